@@ -1,0 +1,181 @@
+//! `sil bench embed`: latency, throughput and memory of the sentence embedders.
+//!
+//! The workload mirrors `bench/embed_baseline.py` (sentence-transformers), so
+//! `bench/embed_baseline.py` can run both and report ratios:
+//! - single-sentence latency: one short command, embedded alone (cache off),
+//!   `--warmup` calls discarded, then `--runs` timed calls → p50, p99;
+//! - throughput: the 64 reference sentences in batches of 32 → sentences/s;
+//! - peak RSS of the process (`VmHWM`) after both models ran.
+
+use super::{load_embedder, EmbedModel};
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// The reference sentences (testdata/embeddings/sentences.json).
+const REFERENCE_SENTENCES: &str = include_str!("../../../../testdata/embeddings/sentences.json");
+
+/// The short (8-word) command of the latency measurement.
+pub const SHORT_COMMAND: &str = "Please drive to the kitchen and come back.";
+
+/// `sil bench …`
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Sentence-embedding latency, throughput and peak memory.
+    Embed(EmbedBenchArgs),
+}
+
+/// Arguments of `sil bench embed`.
+#[derive(Debug, Args)]
+pub struct EmbedBenchArgs {
+    /// Models to measure, in order (default: both).
+    #[arg(long, value_enum, num_args = 1.., default_values = ["minilm", "mpnet"])]
+    model: Vec<EmbedModel>,
+    /// Timed single-sentence calls per model.
+    #[arg(long, default_value_t = 100)]
+    runs: usize,
+    /// Untimed calls before timing.
+    #[arg(long, default_value_t = 10)]
+    warmup: usize,
+    /// Timed passes over the reference sentences.
+    #[arg(long, default_value_t = 3)]
+    passes: usize,
+    /// Write the results as JSON here.
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
+#[derive(Debug, Serialize)]
+struct ModelResult {
+    model: String,
+    load_s: f64,
+    single_p50_ms: f64,
+    single_p99_ms: f64,
+    single_mean_ms: f64,
+    single_runs: usize,
+    throughput_sents_per_s: f64,
+    throughput_sentences: usize,
+    rss_after_mb: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    tool: &'static str,
+    threads: usize,
+    cpu: String,
+    short_command: &'static str,
+    models: Vec<ModelResult>,
+    peak_rss_mb: f64,
+}
+
+/// Runs `sil bench …`.
+pub fn run(command: BenchCommand, threads: usize) -> Result<()> {
+    match command {
+        BenchCommand::Embed(args) => embed(args, threads),
+    }
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let rank = (p / 100.0 * (sorted.len() - 1) as f64).round() as usize;
+    sorted[rank.min(sorted.len() - 1)]
+}
+
+/// `VmHWM` or `VmRSS` of this process in MB (Linux), NaN elsewhere.
+fn proc_status_mb(field: &str) -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with(field))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kb| kb / 1024.0)
+}
+
+fn cpu_name() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".into())
+}
+
+fn embed(args: EmbedBenchArgs, threads: usize) -> Result<()> {
+    let sentences: Vec<String> =
+        serde_json::from_str(REFERENCE_SENTENCES).context("reference sentences")?;
+    let refs: Vec<&str> = sentences.iter().map(String::as_str).collect();
+    let store = sil_models::ModelStore::from_env()?;
+    let mut results = Vec::new();
+    let mut loaded = Vec::new();
+    for model in args.model {
+        let start = Instant::now();
+        let embedder = load_embedder(model, &store)?;
+        let load_s = start.elapsed().as_secs_f64();
+        for _ in 0..args.warmup {
+            embedder.embed_uncached(&[SHORT_COMMAND])?;
+        }
+        let mut times_ms = Vec::with_capacity(args.runs);
+        for _ in 0..args.runs {
+            let t = Instant::now();
+            embedder.embed_uncached(&[SHORT_COMMAND])?;
+            times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        let mean = times_ms.iter().sum::<f64>() / times_ms.len().max(1) as f64;
+        times_ms.sort_by(f64::total_cmp);
+        embedder.embed_uncached(&refs)?;
+        let mut best = f64::INFINITY;
+        for _ in 0..args.passes.max(1) {
+            let t = Instant::now();
+            embedder.embed_uncached(&refs)?;
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        let r = ModelResult {
+            model: format!("{model:?}").to_lowercase(),
+            load_s,
+            single_p50_ms: percentile(&times_ms, 50.0),
+            single_p99_ms: percentile(&times_ms, 99.0),
+            single_mean_ms: mean,
+            single_runs: args.runs,
+            throughput_sents_per_s: refs.len() as f64 / best,
+            throughput_sentences: refs.len(),
+            rss_after_mb: proc_status_mb("VmRSS:"),
+        };
+        eprintln!(
+            "{:<7} load {:.2} s | single p50 {:.2} ms p99 {:.2} ms | {:.1} sentences/s | RSS {:.0} MB",
+            r.model, r.load_s, r.single_p50_ms, r.single_p99_ms, r.throughput_sents_per_s, r.rss_after_mb
+        );
+        results.push(r);
+        // Keep every model loaded: the peak RSS goal is for both at once.
+        loaded.push(embedder);
+    }
+    let report = Report {
+        tool: "sil (candle)",
+        threads,
+        cpu: cpu_name(),
+        short_command: SHORT_COMMAND,
+        models: results,
+        peak_rss_mb: proc_status_mb("VmHWM:"),
+    };
+    eprintln!(
+        "peak RSS {:.0} MB with {} model(s) loaded",
+        report.peak_rss_mb,
+        loaded.len()
+    );
+    let json = serde_json::to_string_pretty(&report)?;
+    match args.json {
+        Some(path) => std::fs::write(&path, json)
+            .with_context(|| format!("cannot write {}", path.display()))?,
+        None => println!("{json}"),
+    }
+    Ok(())
+}

@@ -1,0 +1,45 @@
+//! One module per subcommand.
+
+pub mod bench;
+pub mod embed;
+pub mod models;
+
+use clap::ValueEnum;
+
+/// A sentence-embedding model chosen on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EmbedModel {
+    /// all-mpnet-base-v2 (768-d).
+    Mpnet,
+    /// all-MiniLM-L6-v2 (384-d).
+    Minilm,
+}
+
+/// Loads a sentence embedder from the store (fetching it when missing).
+pub fn load_embedder(
+    model: EmbedModel,
+    store: &sil_models::ModelStore,
+) -> anyhow::Result<Box<dyn LoadedEmbedder>> {
+    Ok(match model {
+        EmbedModel::Mpnet => Box::new(sil_models::Mpnet::from_store(store)?),
+        EmbedModel::Minilm => Box::new(sil_models::Bert::from_store(store)?),
+    })
+}
+
+/// What the CLI needs of a loaded embedder beyond [`sil_core::Embedder`].
+pub trait LoadedEmbedder: sil_core::Embedder {
+    /// Token ids as fed to the transformer.
+    fn token_ids(&self, texts: &[&str]) -> sil_models::Result<Vec<Vec<u32>>>;
+    /// Embeddings computed without the cache.
+    fn embed_uncached(&self, texts: &[&str]) -> sil_models::Result<Vec<Vec<f32>>>;
+}
+
+impl<M: sil_models::TransformerEncoder> LoadedEmbedder for sil_models::SentenceEmbedder<M> {
+    fn token_ids(&self, texts: &[&str]) -> sil_models::Result<Vec<Vec<u32>>> {
+        sil_models::SentenceEmbedder::token_ids(self, texts)
+    }
+
+    fn embed_uncached(&self, texts: &[&str]) -> sil_models::Result<Vec<Vec<f32>>> {
+        sil_models::SentenceEmbedder::embed_uncached(self, texts)
+    }
+}

@@ -1,0 +1,58 @@
+//! `sil` — the command-line interface of SIL (Symbiotic Interactive Learning).
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// SIL: a natural-language interface for mobile robots with shared beliefs,
+/// clarification, memory and continual learning.
+#[derive(Debug, Parser)]
+#[command(name = "sil", version, about, long_about = None)]
+struct Cli {
+    /// Compute threads for the models (default: all cores).
+    #[arg(long, global = true, env = sil_models::SIL_THREADS)]
+    threads: Option<usize>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Embed sentences (one per line) and print JSON lines.
+    Embed(cmd::embed::EmbedArgs),
+    /// Fetch, verify and list model files.
+    #[command(subcommand)]
+    Models(cmd::models::ModelsCommand),
+    /// Benchmarks.
+    #[command(subcommand)]
+    Bench(cmd::bench::BenchCommand),
+}
+
+fn main() -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let cli = Cli::parse();
+    let threads = cli
+        .threads
+        .filter(|n| *n > 0)
+        .unwrap_or_else(sil_models::threads_from_env);
+    sil_models::configure_threads(threads);
+    let result = match cli.command {
+        Command::Embed(args) => cmd::embed::run(args),
+        Command::Models(command) => cmd::models::run(command),
+        Command::Bench(command) => cmd::bench::run(command, threads),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,303 @@
+//! MPNet encoder (all-mpnet-base-v2) on candle, in the manner of
+//! candle-transformers' `bert.rs`: a serde [`Config`] mirroring `config.json`,
+//! [`MpnetModel::load`] and [`MpnetModel::forward`].
+//!
+//! What distinguishes MPNet from BERT, as Hugging Face's `modeling_mpnet.py`
+//! defines it:
+//! - position ids start at `padding_idx + 1 = 2` (RoBERTa style) and there are
+//!   no token-type embeddings;
+//! - every layer adds a relative-position bias to its attention scores, looked
+//!   up from one table `encoder.relative_attention_bias` `[32 buckets, heads]`
+//!   shared by all layers, with T5-style bidirectional buckets (max distance 128);
+//! - attention weights live under `attention.attn.{q,k,v,o}`.
+//!
+//! For speed the three projections are fused into one matrix product and the
+//! `1/sqrt(head_dim)` scale is folded into the query weights at load (an exact
+//! power of two for head size 64).
+
+use crate::Result;
+use candle_core::{DType, Device, Module, Tensor};
+use candle_nn::{layer_norm, linear, Embedding, LayerNorm, Linear, VarBuilder};
+use serde::Deserialize;
+
+/// The fields of MPNet's `config.json` this implementation reads.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct Config {
+    /// Vocabulary size.
+    pub vocab_size: usize,
+    /// Width of the hidden states.
+    pub hidden_size: usize,
+    /// Number of transformer layers.
+    pub num_hidden_layers: usize,
+    /// Attention heads per layer.
+    pub num_attention_heads: usize,
+    /// Width of the feed-forward layer.
+    pub intermediate_size: usize,
+    /// Rows of the position-embedding table.
+    pub max_position_embeddings: usize,
+    /// LayerNorm epsilon (1e-5 for MPNet).
+    pub layer_norm_eps: f64,
+    /// Padding token id (1); positions start at `pad_token_id + 1`.
+    pub pad_token_id: u32,
+    /// Buckets of the relative-position bias (32).
+    #[serde(default = "default_buckets")]
+    pub relative_attention_num_buckets: usize,
+    /// Activation; MPNet uses the exact erf GELU (`"gelu"`).
+    pub hidden_act: String,
+}
+
+fn default_buckets() -> usize {
+    32
+}
+
+/// Largest relative distance with its own log-spaced bucket (fixed in MPNet).
+const MAX_DISTANCE: usize = 128;
+
+/// T5-style bidirectional bucket of a relative position `memory - context`,
+/// computed in `f32` exactly as `MPNetEncoder.relative_position_bucket` does.
+pub fn relative_position_bucket(relative_position: i64, num_buckets: usize) -> usize {
+    let half = num_buckets / 2;
+    let n = -relative_position;
+    let mut bucket = if n < 0 { half } else { 0 };
+    let n = n.unsigned_abs() as usize;
+    let max_exact = half / 2;
+    if n < max_exact {
+        bucket += n;
+    } else {
+        let log_ratio =
+            (n as f32 / max_exact as f32).ln() / (MAX_DISTANCE as f32 / max_exact as f32).ln();
+        let large = max_exact + (log_ratio * (half - max_exact) as f32) as usize;
+        bucket += large.min(half - 1);
+    }
+    bucket
+}
+
+struct MpnetEmbeddings {
+    word_embeddings: Embedding,
+    position_embeddings: Embedding,
+    layer_norm: LayerNorm,
+    first_position: u32,
+}
+
+impl MpnetEmbeddings {
+    fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
+        let h = config.hidden_size;
+        Ok(Self {
+            word_embeddings: candle_nn::embedding(config.vocab_size, h, vb.pp("word_embeddings"))?,
+            position_embeddings: candle_nn::embedding(
+                config.max_position_embeddings,
+                h,
+                vb.pp("position_embeddings"),
+            )?,
+            layer_norm: layer_norm(h, config.layer_norm_eps, vb.pp("LayerNorm"))?,
+            first_position: config.pad_token_id + 1,
+        })
+    }
+
+    fn forward(&self, input_ids: &Tensor) -> Result<Tensor> {
+        let (_, seq_len) = input_ids.dims2()?;
+        let start = self.first_position;
+        let positions = Tensor::arange(start, start + seq_len as u32, input_ids.device())?;
+        let words = self.word_embeddings.forward(input_ids)?;
+        let x = words.broadcast_add(&self.position_embeddings.forward(&positions)?)?;
+        Ok(self.layer_norm.forward(&x)?)
+    }
+}
+
+struct MpnetLayer {
+    qkv: Linear,
+    attn_out: Linear,
+    attn_norm: LayerNorm,
+    intermediate: Linear,
+    output: Linear,
+    output_norm: LayerNorm,
+    heads: usize,
+    head_dim: usize,
+}
+
+impl MpnetLayer {
+    fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
+        let h = config.hidden_size;
+        let heads = config.num_attention_heads;
+        let head_dim = h / heads;
+        let attn = vb.pp("attention.attn");
+        let scale = 1.0 / (head_dim as f64).sqrt();
+        let get = |name: &str| -> Result<(Tensor, Tensor)> {
+            let l = linear(h, h, attn.pp(name))?;
+            let bias = l
+                .bias()
+                .cloned()
+                .ok_or_else(|| crate::Error::Invalid(format!("{name} has no bias")))?;
+            Ok((l.weight().clone(), bias))
+        };
+        let (wq, bq) = get("q")?;
+        let (wk, bk) = get("k")?;
+        let (wv, bv) = get("v")?;
+        let w = Tensor::cat(&[(wq * scale)?, wk, wv], 0)?;
+        let b = Tensor::cat(&[(bq * scale)?, bk, bv], 0)?;
+        Ok(Self {
+            qkv: Linear::new(w, Some(b)),
+            attn_out: linear(h, h, attn.pp("o"))?,
+            attn_norm: layer_norm(h, config.layer_norm_eps, vb.pp("attention.LayerNorm"))?,
+            intermediate: linear(h, config.intermediate_size, vb.pp("intermediate.dense"))?,
+            output: linear(config.intermediate_size, h, vb.pp("output.dense"))?,
+            output_norm: layer_norm(h, config.layer_norm_eps, vb.pp("output.LayerNorm"))?,
+            heads,
+            head_dim,
+        })
+    }
+
+    /// `x`: `(batch * seq, hidden)`; `bias`: `(batch | 1, heads, seq, seq)`.
+    fn forward(&self, x: &Tensor, batch: usize, seq: usize, bias: &Tensor) -> Result<Tensor> {
+        let qkv = self
+            .qkv
+            .forward(x)?
+            .reshape((batch, seq, 3, self.heads, self.head_dim))?
+            .permute((2, 0, 3, 1, 4))?
+            .contiguous()?;
+        let (q, k, v) = (qkv.get(0)?, qkv.get(1)?, qkv.get(2)?);
+        let scores = q.matmul(&k.t()?)?.broadcast_add(bias)?;
+        let probs = candle_nn::ops::softmax_last_dim(&scores)?;
+        let context = probs
+            .matmul(&v)?
+            .transpose(1, 2)?
+            .contiguous()?
+            .reshape((batch * seq, self.heads * self.head_dim))?;
+        let a = self
+            .attn_norm
+            .forward(&(self.attn_out.forward(&context)? + x)?)?;
+        let h = self.intermediate.forward(&a)?.gelu_erf()?;
+        Ok(self.output_norm.forward(&(self.output.forward(&h)? + a)?)?)
+    }
+}
+
+/// The MPNet transformer: token ids in, contextual hidden states out.
+pub struct MpnetModel {
+    embeddings: MpnetEmbeddings,
+    layers: Vec<MpnetLayer>,
+    relative_attention_bias: Tensor,
+    config: Config,
+    device: Device,
+}
+
+impl MpnetModel {
+    /// Builds the model from weights named as in the sentence-transformers
+    /// checkpoint (`embeddings.*`, `encoder.layer.N.*`, no `mpnet.` prefix;
+    /// a prefixed checkpoint is accepted too).
+    pub fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
+        if config.hidden_act != "gelu" {
+            return Err(crate::Error::Invalid(format!(
+                "MPNet activation `{}` is not supported (expected gelu)",
+                config.hidden_act
+            )));
+        }
+        let vb = if vb.contains_tensor("mpnet.embeddings.word_embeddings.weight") {
+            vb.pp("mpnet")
+        } else {
+            vb
+        };
+        let layers = (0..config.num_hidden_layers)
+            .map(|i| MpnetLayer::load(vb.pp(format!("encoder.layer.{i}")), config))
+            .collect::<Result<Vec<_>>>()?;
+        let relative_attention_bias = vb.pp("encoder.relative_attention_bias").get(
+            (
+                config.relative_attention_num_buckets,
+                config.num_attention_heads,
+            ),
+            "weight",
+        )?;
+        Ok(Self {
+            embeddings: MpnetEmbeddings::load(vb.pp("embeddings"), config)?,
+            layers,
+            relative_attention_bias,
+            config: config.clone(),
+            device: vb.device().clone(),
+        })
+    }
+
+    /// The model's configuration.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The relative-position bias `(1, heads, seq, seq)` for a sequence length.
+    fn position_bias(&self, seq: usize) -> Result<Tensor> {
+        let buckets: Vec<u32> = (0..seq)
+            .flat_map(|context| {
+                (0..seq).map(move |memory| {
+                    relative_position_bucket(
+                        memory as i64 - context as i64,
+                        self.config.relative_attention_num_buckets,
+                    ) as u32
+                })
+            })
+            .collect();
+        let idx = Tensor::from_vec(buckets, seq * seq, &self.device)?;
+        let heads = self.config.num_attention_heads;
+        Ok(self
+            .relative_attention_bias
+            .index_select(&idx, 0)?
+            .reshape((seq, seq, heads))?
+            .permute((2, 0, 1))?
+            .unsqueeze(0)?
+            .contiguous()?)
+    }
+
+    /// Hidden states `(batch, seq, hidden)` for `input_ids` `(batch, seq)` (u32).
+    /// `attention_mask` `(batch, seq)` is 1 for real tokens and 0 for padding;
+    /// `None` means no padding.
+    pub fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
+        let (batch, seq) = input_ids.dims2()?;
+        let hidden = self.config.hidden_size;
+        let mut bias = self.position_bias(seq)?;
+        if let Some(mask) = attention_mask {
+            // 0 where attended, the most negative float where padded, as HF does.
+            let blocked = ((mask.to_dtype(DType::F32)?.ones_like()?
+                - mask.to_dtype(DType::F32)?)?
+                * f64::from(f32::MIN))?;
+            bias = bias.broadcast_add(&blocked.reshape((batch, 1, 1, seq))?)?;
+        }
+        let mut x = self
+            .embeddings
+            .forward(input_ids)?
+            .reshape((batch * seq, hidden))?;
+        for layer in &self.layers {
+            x = layer.forward(&x, batch, seq, &bias)?;
+        }
+        Ok(x.reshape((batch, seq, hidden))?)
+    }
+}
+
+impl std::fmt::Debug for MpnetModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MpnetModel")
+            .field("config", &self.config)
+            .finish_non_exhaustive()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Buckets from `rel_bucket` in the reference `verify_numpy.py`, by hand:
+    /// |n| < 8 → exact; then log-spaced up to 128; negative relative
+    /// positions (memory before context) in the upper half.
+    #[test]
+    fn buckets_match_the_reference_formula() {
+        assert_eq!(relative_position_bucket(0, 32), 0);
+        // memory after context: n = -rel < 0 → upper half
+        assert_eq!(relative_position_bucket(1, 32), 17);
+        assert_eq!(relative_position_bucket(-1, 32), 1);
+        assert_eq!(relative_position_bucket(-7, 32), 7);
+        // n = 8: 8 + floor(ln(1)/ln(16)*8) = 8
+        assert_eq!(relative_position_bucket(-8, 32), 8);
+        // n = 16: 8 + floor(ln 2 / ln 16 * 8) = 8 + 2
+        assert_eq!(relative_position_bucket(-16, 32), 10);
+        // n = 20: 8 + floor(ln 2.5 / ln 16 * 8) = 8 + floor(2.64) = 10
+        assert_eq!(relative_position_bucket(-20, 32), 10);
+        // saturates at half - 1
+        assert_eq!(relative_position_bucket(-500, 32), 15);
+        assert_eq!(relative_position_bucket(500, 32), 31);
+    }
+}

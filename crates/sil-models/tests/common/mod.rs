@@ -1,0 +1,57 @@
+//! Shared set-up of the model tests: the store from `SIL_HOME` (models are
+//! fetched on first use), one compute thread, and the reference data.
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
+
+use serde::Deserialize;
+use sil_models::{Bert, ModelStore, Mpnet};
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+pub fn testdata() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../testdata/embeddings")
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Item {
+    pub text: String,
+    pub input_ids: Vec<u32>,
+    pub embedding: Vec<f32>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Reference {
+    pub max_seq_length: usize,
+    pub dim: usize,
+    pub items: Vec<Item>,
+}
+
+pub fn reference(name: &str) -> Reference {
+    let bytes = std::fs::read(testdata().join(format!("{name}.json"))).unwrap();
+    serde_json::from_slice(&bytes).unwrap()
+}
+
+pub fn store() -> ModelStore {
+    sil_models::configure_threads(sil_models::threads_from_env());
+    ModelStore::from_env().unwrap()
+}
+
+pub fn mpnet() -> &'static Mpnet {
+    static M: OnceLock<Mpnet> = OnceLock::new();
+    M.get_or_init(|| Mpnet::from_store(&store()).unwrap())
+}
+
+pub fn minilm() -> &'static Bert {
+    static M: OnceLock<Bert> = OnceLock::new();
+    M.get_or_init(|| Bert::from_store(&store()).unwrap())
+}
+
+pub fn cosine(a: &[f32], b: &[f32]) -> f64 {
+    let dot: f64 = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| f64::from(*x) * f64::from(*y))
+        .sum();
+    let na: f64 = a.iter().map(|x| f64::from(*x).powi(2)).sum::<f64>().sqrt();
+    let nb: f64 = b.iter().map(|x| f64::from(*x).powi(2)).sum::<f64>().sqrt();
+    dot / (na * nb)
+}
