@@ -1,5 +1,6 @@
 //! The two sentence embedders of SIL: [`Mpnet`] and [`Bert`] (MiniLM).
 
+use crate::bert::{BertModel, Config as BertConfig};
 use crate::mpnet::{Config as MpnetConfig, MpnetModel};
 use crate::sentence::{SentenceEmbedder, TransformerEncoder};
 use crate::store::ModelId;
@@ -7,14 +8,13 @@ use crate::weights::load_f32_tensors;
 use crate::{Error, Result};
 use candle_core::{DType, Device, Tensor};
 use candle_nn::VarBuilder;
-use candle_transformers::models::bert::{BertModel, Config as BertConfig};
 use std::path::Path;
 
 /// all-mpnet-base-v2: 768-d sentence embeddings, the input of the latent encoder φ.
 pub type Mpnet = SentenceEmbedder<MpnetModel>;
 
 /// all-MiniLM-L6-v2: 384-d sentence embeddings for similarity (retrieval, dispersion).
-pub type Bert = SentenceEmbedder<BertEncoder>;
+pub type Bert = SentenceEmbedder<BertModel>;
 
 fn read_config<T: serde::de::DeserializeOwned>(dir: &Path) -> Result<T> {
     let path = dir.join("config.json");
@@ -63,40 +63,24 @@ impl TransformerEncoder for MpnetModel {
     }
 }
 
-/// candle-transformers' BERT with the fields the pipeline needs.
-pub struct BertEncoder {
-    model: BertModel,
-    hidden_size: usize,
-    pad_id: u32,
-}
-
-impl TransformerEncoder for BertEncoder {
+impl TransformerEncoder for BertModel {
     const MODEL: ModelId = ModelId::Minilm;
 
     fn load(dir: &Path, device: &Device) -> Result<Self> {
         let config: BertConfig = read_config(dir)?;
-        let pad_id = config.pad_token_id as u32;
         let vb = var_builder(dir, device)?;
-        let model = in_weights(dir, BertModel::load(vb, &config).map_err(Error::from))?;
-        Ok(Self {
-            model,
-            hidden_size: config.hidden_size,
-            pad_id,
-        })
+        in_weights(dir, BertModel::load(vb, &config))
     }
 
     fn hidden_size(&self) -> usize {
-        self.hidden_size
+        self.config().hidden_size
     }
 
     fn pad_id(&self) -> u32 {
-        self.pad_id
+        self.config().pad_token_id
     }
 
     fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        let token_type_ids = input_ids.zeros_like()?;
-        Ok(self
-            .model
-            .forward(input_ids, &token_type_ids, attention_mask)?)
+        BertModel::forward(self, input_ids, attention_mask)
     }
 }

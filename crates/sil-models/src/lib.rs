@@ -18,8 +18,11 @@
 //! ```
 
 mod batching;
+pub mod bert;
 mod embedders;
+mod encoder;
 mod error;
+mod linear;
 pub mod mpnet;
 mod sentence;
 mod store;
@@ -27,7 +30,7 @@ mod threads;
 mod tokenize;
 mod weights;
 
-pub use embedders::{Bert, BertEncoder, Mpnet};
+pub use embedders::{Bert, Mpnet};
 pub use error::{Error, Result};
 pub use sentence::{EmbedOptions, SentenceEmbedder, TransformerEncoder};
 pub use store::{

@@ -11,13 +11,12 @@
 //!   shared by all layers, with T5-style bidirectional buckets (max distance 128);
 //! - attention weights live under `attention.attn.{q,k,v,o}`.
 //!
-//! For speed the three projections are fused into one matrix product and the
-//! `1/sqrt(head_dim)` scale is folded into the query weights at load (an exact
-//! power of two for head size 64).
+//! The layers themselves are shared with BERT ([`crate::encoder`]).
 
+use crate::encoder::{padding_bias, EncoderLayer, LayerShape, MPNET_NAMES};
 use crate::Result;
-use candle_core::{DType, Device, Module, Tensor};
-use candle_nn::{layer_norm, linear, Embedding, LayerNorm, Linear, VarBuilder};
+use candle_core::{Device, Module, Tensor};
+use candle_nn::{layer_norm, Embedding, LayerNorm, VarBuilder};
 use serde::Deserialize;
 
 /// The fields of MPNet's `config.json` this implementation reads.
@@ -104,77 +103,10 @@ impl MpnetEmbeddings {
     }
 }
 
-struct MpnetLayer {
-    qkv: Linear,
-    attn_out: Linear,
-    attn_norm: LayerNorm,
-    intermediate: Linear,
-    output: Linear,
-    output_norm: LayerNorm,
-    heads: usize,
-    head_dim: usize,
-}
-
-impl MpnetLayer {
-    fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
-        let h = config.hidden_size;
-        let heads = config.num_attention_heads;
-        let head_dim = h / heads;
-        let attn = vb.pp("attention.attn");
-        let scale = 1.0 / (head_dim as f64).sqrt();
-        let get = |name: &str| -> Result<(Tensor, Tensor)> {
-            let l = linear(h, h, attn.pp(name))?;
-            let bias = l
-                .bias()
-                .cloned()
-                .ok_or_else(|| crate::Error::Invalid(format!("{name} has no bias")))?;
-            Ok((l.weight().clone(), bias))
-        };
-        let (wq, bq) = get("q")?;
-        let (wk, bk) = get("k")?;
-        let (wv, bv) = get("v")?;
-        let w = Tensor::cat(&[(wq * scale)?, wk, wv], 0)?;
-        let b = Tensor::cat(&[(bq * scale)?, bk, bv], 0)?;
-        Ok(Self {
-            qkv: Linear::new(w, Some(b)),
-            attn_out: linear(h, h, attn.pp("o"))?,
-            attn_norm: layer_norm(h, config.layer_norm_eps, vb.pp("attention.LayerNorm"))?,
-            intermediate: linear(h, config.intermediate_size, vb.pp("intermediate.dense"))?,
-            output: linear(config.intermediate_size, h, vb.pp("output.dense"))?,
-            output_norm: layer_norm(h, config.layer_norm_eps, vb.pp("output.LayerNorm"))?,
-            heads,
-            head_dim,
-        })
-    }
-
-    /// `x`: `(batch * seq, hidden)`; `bias`: `(batch | 1, heads, seq, seq)`.
-    fn forward(&self, x: &Tensor, batch: usize, seq: usize, bias: &Tensor) -> Result<Tensor> {
-        let qkv = self
-            .qkv
-            .forward(x)?
-            .reshape((batch, seq, 3, self.heads, self.head_dim))?
-            .permute((2, 0, 3, 1, 4))?
-            .contiguous()?;
-        let (q, k, v) = (qkv.get(0)?, qkv.get(1)?, qkv.get(2)?);
-        let scores = q.matmul(&k.t()?)?.broadcast_add(bias)?;
-        let probs = candle_nn::ops::softmax_last_dim(&scores)?;
-        let context = probs
-            .matmul(&v)?
-            .transpose(1, 2)?
-            .contiguous()?
-            .reshape((batch * seq, self.heads * self.head_dim))?;
-        let a = self
-            .attn_norm
-            .forward(&(self.attn_out.forward(&context)? + x)?)?;
-        let h = self.intermediate.forward(&a)?.gelu_erf()?;
-        Ok(self.output_norm.forward(&(self.output.forward(&h)? + a)?)?)
-    }
-}
-
 /// The MPNet transformer: token ids in, contextual hidden states out.
 pub struct MpnetModel {
     embeddings: MpnetEmbeddings,
-    layers: Vec<MpnetLayer>,
+    layers: Vec<EncoderLayer>,
     relative_attention_bias: Tensor,
     config: Config,
     device: Device,
@@ -196,8 +128,14 @@ impl MpnetModel {
         } else {
             vb
         };
+        let shape = LayerShape {
+            hidden: config.hidden_size,
+            heads: config.num_attention_heads,
+            intermediate: config.intermediate_size,
+            eps: config.layer_norm_eps,
+        };
         let layers = (0..config.num_hidden_layers)
-            .map(|i| MpnetLayer::load(vb.pp(format!("encoder.layer.{i}")), config))
+            .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, &MPNET_NAMES))
             .collect::<Result<Vec<_>>>()?;
         let relative_attention_bias = vb.pp("encoder.relative_attention_bias").get(
             (
@@ -251,18 +189,14 @@ impl MpnetModel {
         let hidden = self.config.hidden_size;
         let mut bias = self.position_bias(seq)?;
         if let Some(mask) = attention_mask {
-            // 0 where attended, the most negative float where padded, as HF does.
-            let blocked = ((mask.to_dtype(DType::F32)?.ones_like()?
-                - mask.to_dtype(DType::F32)?)?
-                * f64::from(f32::MIN))?;
-            bias = bias.broadcast_add(&blocked.reshape((batch, 1, 1, seq))?)?;
+            bias = bias.broadcast_add(&padding_bias(mask)?)?;
         }
         let mut x = self
             .embeddings
             .forward(input_ids)?
             .reshape((batch * seq, hidden))?;
         for layer in &self.layers {
-            x = layer.forward(&x, batch, seq, &bias)?;
+            x = layer.forward(&x, batch, seq, Some(&bias))?;
         }
         Ok(x.reshape((batch, seq, hidden))?)
     }

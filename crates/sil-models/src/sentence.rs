@@ -146,7 +146,8 @@ impl<M: TransformerEncoder> SentenceEmbedder<M> {
             self.options.max_batch_tokens,
         ) {
             let rows: Vec<&[u32]> = batch.iter().map(|&i| ids[i].as_slice()).collect();
-            for (i, v) in batch.iter().zip(self.embed_ids(&rows)?) {
+            let vectors = crate::threads::compute(|| self.embed_ids(&rows))?;
+            for (i, v) in batch.iter().zip(vectors) {
                 out[*i] = v;
             }
         }

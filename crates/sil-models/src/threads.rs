@@ -1,12 +1,21 @@
-//! The number of compute threads, as a setting.
+//! The number of compute threads, as a setting, and the pool models run on.
 //!
-//! candle's CPU matrix products read `RAYON_NUM_THREADS` on every call and run
-//! on rayon's global pool, so the setting is applied to both. Call
-//! [`configure_threads`] once at start-up, before any model runs. Two busy
-//! threads on two shared cores collapse, so tests use one.
+//! candle's CPU kernels parallelise with rayon (`par_iter`) and with its own
+//! barrier pool, and its matrix products read `RAYON_NUM_THREADS` to choose
+//! their split. Called from a thread outside any rayon pool, every small
+//! kernel pays a cross-thread wake-up (measured here: a 12×11×11 softmax took
+//! 110 µs from outside the pool and 7 µs inside it). So models run their
+//! forward passes inside one process-wide pool via [`compute`], and the
+//! setting is applied to candle's environment variables as well.
+//!
+//! Two busy threads on two shared cores collapse, so tests use one.
+
+use std::sync::OnceLock;
 
 /// Environment variable holding the number of compute threads.
 pub const SIL_THREADS: &str = "SIL_THREADS";
+
+static POOL: OnceLock<rayon::ThreadPool> = OnceLock::new();
 
 /// The thread count from `SIL_THREADS`, else the machine's available parallelism.
 pub fn threads_from_env() -> usize {
@@ -17,16 +26,35 @@ pub fn threads_from_env() -> usize {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
-/// Sets the number of compute threads for candle and rayon. Returns the count in force:
-/// rayon's global pool can be sized only once per process, so a later call
-/// changes candle's split but not the pool.
+/// Sets the number of compute threads for the models. The first call (or the
+/// first model run) fixes the pool; returns the count in force.
 pub fn configure_threads(threads: usize) -> usize {
-    let threads = threads.max(1);
-    // candle reads this on every matmul to choose its parallelism; setting it
-    // here, at start-up, is what makes the thread count a setting.
-    std::env::set_var("RAYON_NUM_THREADS", threads.to_string());
-    let _ = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build_global();
-    threads
+    pool_with(threads.max(1)).current_num_threads()
+}
+
+fn pool_with(threads: usize) -> &'static rayon::ThreadPool {
+    POOL.get_or_init(|| {
+        // candle reads these on every kernel call to choose its parallelism;
+        // they are set once, before the first model runs, from the setting.
+        std::env::set_var("RAYON_NUM_THREADS", threads.to_string());
+        std::env::set_var("CANDLE_NUM_THREADS", threads.to_string());
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(|i| format!("sil-compute-{i}"))
+            .build()
+            .unwrap_or_else(|_| {
+                // Spawning threads failed: run on the caller's thread alone.
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(1)
+                    .use_current_thread()
+                    .build()
+                    .unwrap_or_else(|_| std::process::abort())
+            })
+    })
+}
+
+/// Runs `f` on the compute pool (sized by [`configure_threads`], else by
+/// [`threads_from_env`]).
+pub fn compute<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    pool_with(threads_from_env()).install(f)
 }

@@ -11,6 +11,7 @@ use std::fs::File;
 use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// A scratch folder removed when dropped, whatever happened.
 struct Scratch(PathBuf);
@@ -27,7 +28,10 @@ pub fn fetch(root: &Path, spec: &ModelSpec, python: &Path, progress: &Progress) 
         path: root.to_path_buf(),
         source,
     })?;
-    let scratch = Scratch(root.join(format!(".fetch-{}-{}", spec.id, std::process::id())));
+    // Unique per call: two fetches (two threads or two processes) never share scratch space.
+    static CALLS: AtomicU64 = AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, Ordering::Relaxed);
+    let scratch = Scratch(root.join(format!(".fetch-{}-{}-{call}", spec.id, std::process::id())));
     let _ = std::fs::remove_dir_all(&scratch.0);
     std::fs::create_dir_all(&scratch.0).map_err(|source| Error::NotWritable {
         path: scratch.0.clone(),

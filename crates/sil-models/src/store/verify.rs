@@ -14,6 +14,7 @@ use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::{Read, Write};
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::UNIX_EPOCH;
 
 /// Name of the stamp file inside a model's folder.
@@ -134,7 +135,9 @@ pub fn record_verified(dir: &Path, files: &[PinnedFile]) -> Result<()> {
 }
 
 fn write_stamp(dir: &Path, stamp: &Stamp) -> std::io::Result<()> {
-    let tmp = dir.join(format!("{STAMP}.tmp"));
+    static WRITES: AtomicU64 = AtomicU64::new(0);
+    let n = WRITES.fetch_add(1, Ordering::Relaxed);
+    let tmp = dir.join(format!("{STAMP}.{}-{n}.tmp", std::process::id()));
     let mut f = File::create(&tmp)?;
     f.write_all(&serde_json::to_vec_pretty(stamp).unwrap_or_default())?;
     f.sync_all()?;

@@ -30,8 +30,14 @@ pub fn reference(name: &str) -> Reference {
     serde_json::from_slice(&bytes).unwrap()
 }
 
+/// The shared store; compute threads from `SIL_THREADS`, else one (two busy
+/// test threads with two compute threads each would oversubscribe two cores).
 pub fn store() -> ModelStore {
-    sil_models::configure_threads(sil_models::threads_from_env());
+    let threads = std::env::var(sil_models::SIL_THREADS)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
+    sil_models::configure_threads(threads);
     ModelStore::from_env().unwrap()
 }
 
