@@ -24,6 +24,9 @@ enum Command {
     /// Fetch, verify and list model files.
     #[command(subcommand)]
     Models(cmd::models::ModelsCommand),
+    /// Worlds: info, paths, pictures, the built-in world's generator.
+    #[command(subcommand)]
+    World(cmd::world::WorldCommand),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -47,9 +50,17 @@ fn main() -> ExitCode {
         Command::Embed(args) => cmd::embed::run(args),
         Command::Models(command) => cmd::models::run(command),
         Command::Bench(command) => cmd::bench::run(command, threads),
+        Command::World(command) => cmd::world::run(command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that went away (`sil world info | head`) is not an error.
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            ExitCode::SUCCESS
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

@@ -1,0 +1,232 @@
+//! `sil world info|path|render|generate`.
+
+use anyhow::{anyhow, bail, Context, Result};
+use clap::{Args, Subcommand};
+use serde::Serialize;
+use sil_world::render::{render, Overlay};
+use sil_world::{plan, Point, World};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// `sil world …`
+#[derive(Debug, Subcommand)]
+pub enum WorldCommand {
+    /// Describe a world: map, places, objects, robot.
+    Info(WorldArg),
+    /// Plan a path and print `{length_m, eta_s, waypoints}` as JSON.
+    Path {
+        #[command(flatten)]
+        world: WorldArg,
+        /// Start: `X,Y` in metres, a place name, or `start`.
+        #[arg(long, default_value = "start")]
+        from: String,
+        /// Goal: `X,Y` in metres, a place name, or `start`.
+        #[arg(long)]
+        to: String,
+        /// Speed for the ETA, m/s (default: the robot's default speed).
+        #[arg(long)]
+        speed: Option<f64>,
+    },
+    /// Draw the map, places, objects and optionally a path (yellow) to PNG or SVG.
+    Render {
+        #[command(flatten)]
+        world: WorldArg,
+        /// A path to draw, `FROM:TO` (each `X,Y`, a place or `start`).
+        #[arg(long)]
+        path: Option<String>,
+        /// Output file, `.png` or `.svg`.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Write a built-in world's files into a directory.
+    Generate {
+        /// Which built-in world.
+        #[arg(default_value = "office")]
+        name: String,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+/// The `--world` option.
+#[derive(Debug, Args)]
+pub struct WorldArg {
+    /// A built-in world (`office`) or a world directory.
+    #[arg(long, default_value = "office")]
+    world: String,
+}
+
+impl WorldArg {
+    fn load(&self) -> Result<World> {
+        Ok(World::resolve(&self.world)?)
+    }
+}
+
+/// Resolves `X,Y`, `start`/`origin`, or a place name to a point.
+pub fn locate(world: &World, spec: &str) -> Result<Point> {
+    let spec = spec.trim();
+    if let Some((x, y)) = spec.split_once(',') {
+        if let (Ok(x), Ok(y)) = (x.trim().parse::<f64>(), y.trim().parse::<f64>()) {
+            return Ok(Point::new(x, y));
+        }
+    }
+    if matches!(spec.to_lowercase().as_str(), "start" | "origin") {
+        return Ok(world.robot().start.point());
+    }
+    let candidates = world.find_places(spec, 0.6);
+    match candidates.as_slice() {
+        [] => bail!(
+            "`{spec}` is neither X,Y nor a place of world `{}`",
+            world.name()
+        ),
+        [best, ..] if best.score >= 1.0 => {}
+        [best] if best.score >= 0.85 => {}
+        [best, second, ..] if best.score >= 0.85 && best.score - second.score >= 0.1 => {}
+        many => {
+            let names: Vec<String> = many
+                .iter()
+                .take(4)
+                .map(|m| format!("{} ({:.2})", m.key, m.score))
+                .collect();
+            bail!("`{spec}` is ambiguous: {}", names.join(", "))
+        }
+    }
+    let key = &candidates[0].key;
+    world
+        .place(key)
+        .map(|p| p.position)
+        .ok_or_else(|| anyhow!("place `{key}` vanished"))
+}
+
+#[derive(Serialize)]
+struct PathJson {
+    length_m: f64,
+    eta_s: f64,
+    speed_mps: f64,
+    waypoints: Vec<[f64; 2]>,
+}
+
+/// Runs `sil world …`.
+pub fn run(command: WorldCommand) -> Result<()> {
+    match command {
+        WorldCommand::Info(arg) => info(&arg.load()?),
+        WorldCommand::Path {
+            world,
+            from,
+            to,
+            speed,
+        } => {
+            let world = world.load()?;
+            let speed = speed.unwrap_or(world.robot().default_linear_speed);
+            if !(speed.is_finite() && speed > 0.0) {
+                bail!("--speed must be a positive number of m/s");
+            }
+            let (a, b) = (locate(&world, &from)?, locate(&world, &to)?);
+            let path = plan(world.map(), a, b, world.robot().radius)
+                .map_err(|e| anyhow!("no path: {e}"))?;
+            let json = PathJson {
+                length_m: path.length_m,
+                eta_s: path.eta_s(speed),
+                speed_mps: speed,
+                waypoints: path.waypoints.iter().map(|p| [p.x, p.y]).collect(),
+            };
+            println!("{}", serde_json::to_string(&json)?);
+            Ok(())
+        }
+        WorldCommand::Render { world, path, out } => {
+            let world = world.load()?;
+            let waypoints = match path {
+                Some(spec) => {
+                    let (from, to) = spec
+                        .split_once(':')
+                        .ok_or_else(|| anyhow!("--path takes FROM:TO"))?;
+                    let (a, b) = (locate(&world, from)?, locate(&world, to)?);
+                    Some(
+                        plan(world.map(), a, b, world.robot().radius)
+                            .map_err(|e| anyhow!("no path: {e}"))?
+                            .waypoints,
+                    )
+                }
+                None => None,
+            };
+            let overlay = Overlay {
+                path: waypoints.as_deref(),
+                labels: true,
+            };
+            render(&world, &overlay, &out)?;
+            println!("wrote {}", out.display());
+            Ok(())
+        }
+        WorldCommand::Generate { name, out } => {
+            match name.as_str() {
+                "office" => sil_world::office::write(&out)
+                    .with_context(|| format!("writing {}", out.display()))?,
+                other => bail!("no built-in world `{other}` (office)"),
+            }
+            println!("wrote world `{name}` to {}", out.display());
+            Ok(())
+        }
+    }
+}
+
+fn info(world: &World) -> Result<()> {
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let map = world.map();
+    let (min, max) = map.bounds();
+    writeln!(out, "world `{}`", world.name())?;
+    writeln!(
+        out,
+        "  map: {} × {} cells at {} m ({:.1} × {:.1} m), x {:.2}..{:.2}, y {:.2}..{:.2}",
+        map.width(),
+        map.height(),
+        map.resolution(),
+        max.x - min.x,
+        max.y - min.y,
+        min.x,
+        max.x,
+        min.y,
+        max.y
+    )?;
+    let r = world.robot();
+    writeln!(
+        out,
+        "  robot: radius {} m, speed {} (max {}) m/s, turn ≤ {} rad/s, start ({}, {}, {:.0}°)",
+        r.radius,
+        r.default_linear_speed,
+        r.max_linear_speed,
+        r.max_angular_speed,
+        r.start.x,
+        r.start.y,
+        r.start.yaw.to_degrees()
+    )?;
+    writeln!(out, "  places ({}):", world.places().len())?;
+    for p in world.places() {
+        writeln!(
+            out,
+            "    {:<18} {:<20} {:<14} ({:>6.2}, {:>6.2}) r {:.2}  aliases: {}",
+            p.key,
+            p.display_name,
+            p.room_type.as_deref().unwrap_or("-"),
+            p.position.x,
+            p.position.y,
+            p.radius,
+            p.aliases.join(", ")
+        )?;
+    }
+    let mut by_class: BTreeMap<&str, usize> = BTreeMap::new();
+    for o in world.objects() {
+        *by_class.entry(o.class.as_str()).or_default() += 1;
+    }
+    writeln!(
+        out,
+        "  objects ({} of {} classes):",
+        world.objects().len(),
+        by_class.len()
+    )?;
+    let line: Vec<String> = by_class.iter().map(|(c, n)| format!("{c} {n}")).collect();
+    writeln!(out, "    {}", line.join(", "))?;
+    Ok(())
+}

@@ -1,0 +1,78 @@
+//! The error type of `sil-world`.
+
+use std::path::PathBuf;
+
+/// Errors of loading worlds (each names the file and, where there is one, the entry).
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A YAML file does not parse or does not have the expected shape.
+    #[error("{path}: {detail}")]
+    Yaml {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message (with line and column).
+        detail: String,
+    },
+    /// An entry of a file is invalid.
+    #[error("{path}: entry `{entry}`: {detail}")]
+    Entry {
+        /// The file.
+        path: PathBuf,
+        /// The entry (a place key, an object index, a field).
+        entry: String,
+        /// What is wrong with it.
+        detail: String,
+    },
+    /// The occupancy image is malformed.
+    #[error("{path}: {detail}")]
+    Image {
+        /// The image file.
+        path: PathBuf,
+        /// What is wrong with it.
+        detail: String,
+    },
+    /// A world name is neither built in nor a loadable directory.
+    #[error("unknown world `{0}`: not a built-in world (office) and not a world directory")]
+    UnknownWorld(String),
+    /// Writing a picture failed.
+    #[error("cannot render {path}: {detail}")]
+    Render {
+        /// The output file.
+        path: PathBuf,
+        /// What went wrong.
+        detail: String,
+    },
+}
+
+impl Error {
+    pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Self::Io {
+            path: path.into(),
+            source,
+        }
+    }
+
+    pub(crate) fn entry(
+        path: impl Into<PathBuf>,
+        entry: impl Into<String>,
+        detail: impl Into<String>,
+    ) -> Self {
+        Self::Entry {
+            path: path.into(),
+            entry: entry.into(),
+            detail: detail.into(),
+        }
+    }
+}
+
+/// `Result` with [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,426 @@
+//! Occupancy maps in ROS `map_server` format (`map.yaml` + a PGM image).
+//!
+//! As `map_server` reads them (trinary mode): a pixel value `v` of an image
+//! with maximum `m` has occupancy probability `p = (m − v) / m` (or `v / m`
+//! with `negate: 1`); `p > occupied_thresh` is occupied, `p < free_thresh`
+//! is free, anything between is unknown. Image row 0 is the top of the map;
+//! `origin` is the pose of the lower-left pixel's corner in the world frame.
+
+use crate::geometry::{Point, Pose};
+use crate::pgm;
+use serde::Deserialize;
+
+/// The state of one cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cell {
+    /// Known free space.
+    Free,
+    /// An obstacle.
+    Occupied,
+    /// Neither known free nor occupied (never entered by the robot).
+    Unknown,
+}
+
+/// The fields of `map.yaml`.
+#[derive(Debug, Clone, Deserialize)]
+pub struct MapYaml {
+    /// Image path, relative to the YAML file unless absolute.
+    pub image: String,
+    /// Metres per cell.
+    pub resolution: f64,
+    /// `[x, y, yaw]` of the lower-left pixel.
+    pub origin: [f64; 3],
+    /// Inverts the colour convention (0 or 1).
+    #[serde(default)]
+    pub negate: u8,
+    /// Occupancy probability above which a cell is occupied.
+    #[serde(default = "default_occupied")]
+    pub occupied_thresh: f64,
+    /// Occupancy probability below which a cell is free.
+    #[serde(default = "default_free")]
+    pub free_thresh: f64,
+}
+
+fn default_occupied() -> f64 {
+    0.65
+}
+
+fn default_free() -> f64 {
+    0.196
+}
+
+/// An occupancy grid: `width × height` cells of `resolution` metres, cell
+/// `(col, row)` with row 0 at the bottom (the map frame's y grows upwards).
+#[derive(Debug, Clone)]
+pub struct OccupancyMap {
+    width: usize,
+    height: usize,
+    resolution: f64,
+    origin: Pose,
+    cells: Vec<Cell>,
+    /// Distance in metres from each cell's centre to the nearest non-free cell's centre.
+    clearance: Vec<f32>,
+}
+
+impl OccupancyMap {
+    /// A map from cells given bottom row first.
+    pub fn from_cells(
+        width: usize,
+        height: usize,
+        resolution: f64,
+        origin: Pose,
+        cells: Vec<Cell>,
+    ) -> Self {
+        let clearance = clearance_map(width, height, resolution, &cells);
+        Self {
+            width,
+            height,
+            resolution,
+            origin,
+            cells,
+            clearance,
+        }
+    }
+
+    /// Interprets a greyscale image as `map_server` does.
+    pub fn from_image(img: &pgm::Gray, meta: &MapYaml) -> Self {
+        let max = f64::from(img.maxval);
+        let mut cells = vec![Cell::Unknown; img.width * img.height];
+        for row_top in 0..img.height {
+            let row = img.height - 1 - row_top;
+            for col in 0..img.width {
+                let v = f64::from(img.pixels[row_top * img.width + col]);
+                let p = if meta.negate != 0 {
+                    v / max
+                } else {
+                    (max - v) / max
+                };
+                cells[row * img.width + col] = if p > meta.occupied_thresh {
+                    Cell::Occupied
+                } else if p < meta.free_thresh {
+                    Cell::Free
+                } else {
+                    Cell::Unknown
+                };
+            }
+        }
+        let [x, y, yaw] = meta.origin;
+        Self::from_cells(
+            img.width,
+            img.height,
+            meta.resolution,
+            Pose { x, y, yaw },
+            cells,
+        )
+    }
+
+    /// Cells per row.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Rows.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Metres per cell.
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    /// Pose of the lower-left corner.
+    pub fn origin(&self) -> Pose {
+        self.origin
+    }
+
+    /// The cell containing `p`, or `None` outside the map.
+    pub fn cell_of(&self, p: Point) -> Option<(usize, usize)> {
+        if !p.is_finite() {
+            return None;
+        }
+        let local = self.origin.inverse_transform(p);
+        let col = (local.x / self.resolution).floor();
+        let row = (local.y / self.resolution).floor();
+        (col >= 0.0 && row >= 0.0 && col < self.width as f64 && row < self.height as f64)
+            .then_some((col as usize, row as usize))
+    }
+
+    /// Centre of cell `(col, row)` in the world frame.
+    pub fn cell_center(&self, col: usize, row: usize) -> Point {
+        self.origin.transform(Point::new(
+            (col as f64 + 0.5) * self.resolution,
+            (row as f64 + 0.5) * self.resolution,
+        ))
+    }
+
+    /// Index of cell `(col, row)` into row-major storage.
+    pub fn index(&self, col: usize, row: usize) -> usize {
+        row * self.width + col
+    }
+
+    /// The state of cell `(col, row)` (`Occupied` outside the map).
+    pub fn cell(&self, col: usize, row: usize) -> Cell {
+        if col < self.width && row < self.height {
+            self.cells[self.index(col, row)]
+        } else {
+            Cell::Occupied
+        }
+    }
+
+    /// The state of the cell containing `p` (`None` outside the map).
+    pub fn cell_at(&self, p: Point) -> Option<Cell> {
+        self.cell_of(p).map(|(c, r)| self.cell(c, r))
+    }
+
+    /// Whether `p` lies inside the map.
+    pub fn contains(&self, p: Point) -> bool {
+        self.cell_of(p).is_some()
+    }
+
+    /// Distance (m) from the cell containing `p` to the nearest cell that is
+    /// not free; 0 for a non-free cell or outside the map.
+    pub fn clearance_at(&self, p: Point) -> f64 {
+        self.cell_of(p)
+            .map_or(0.0, |(c, r)| f64::from(self.clearance[self.index(c, r)]))
+    }
+
+    /// Clearance of cell `(col, row)` in metres.
+    pub fn clearance(&self, col: usize, row: usize) -> f64 {
+        f64::from(self.clearance[self.index(col, row)])
+    }
+
+    /// Whether a disk of `radius` metres centred on cell `(col, row)` stays in free space.
+    pub fn is_free_for(&self, col: usize, row: usize, radius: f64) -> bool {
+        col < self.width && row < self.height && self.clearance(col, row) > radius
+    }
+
+    /// The world-frame corners of the map's bounding box: (min, max).
+    pub fn bounds(&self) -> (Point, Point) {
+        let (w, h) = (
+            self.width as f64 * self.resolution,
+            self.height as f64 * self.resolution,
+        );
+        let corners = [(0.0, 0.0), (w, 0.0), (0.0, h), (w, h)]
+            .map(|(x, y)| self.origin.transform(Point::new(x, y)));
+        let min = Point::new(
+            corners.iter().map(|p| p.x).fold(f64::INFINITY, f64::min),
+            corners.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
+        );
+        let max = Point::new(
+            corners
+                .iter()
+                .map(|p| p.x)
+                .fold(f64::NEG_INFINITY, f64::max),
+            corners
+                .iter()
+                .map(|p| p.y)
+                .fold(f64::NEG_INFINITY, f64::max),
+        );
+        (min, max)
+    }
+
+    /// Cells of the straight segment `a → b`, in order (every cell the segment
+    /// passes through, a supercover walk).
+    pub fn cells_on_segment(&self, a: Point, b: Point) -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        let la = self.origin.inverse_transform(a);
+        let lb = self.origin.inverse_transform(b);
+        let (x0, y0) = (la.x / self.resolution, la.y / self.resolution);
+        let (x1, y1) = (lb.x / self.resolution, lb.y / self.resolution);
+        let (mut cx, mut cy) = (x0.floor() as i64, y0.floor() as i64);
+        let (ex, ey) = (x1.floor() as i64, y1.floor() as i64);
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        let step_x: i64 = if dx > 0.0 { 1 } else { -1 };
+        let step_y: i64 = if dy > 0.0 { 1 } else { -1 };
+        let t_dx = if dx != 0.0 {
+            (1.0 / dx).abs()
+        } else {
+            f64::INFINITY
+        };
+        let t_dy = if dy != 0.0 {
+            (1.0 / dy).abs()
+        } else {
+            f64::INFINITY
+        };
+        let mut t_x = if dx > 0.0 {
+            ((cx as f64 + 1.0) - x0) * t_dx
+        } else if dx < 0.0 {
+            (x0 - cx as f64) * t_dx
+        } else {
+            f64::INFINITY
+        };
+        let mut t_y = if dy > 0.0 {
+            ((cy as f64 + 1.0) - y0) * t_dy
+        } else if dy < 0.0 {
+            (y0 - cy as f64) * t_dy
+        } else {
+            f64::INFINITY
+        };
+        let max_steps = ((ex - cx).abs() + (ey - cy).abs() + 2) as usize;
+        for _ in 0..=max_steps {
+            if cx >= 0 && cy >= 0 && (cx as usize) < self.width && (cy as usize) < self.height {
+                out.push((cx as usize, cy as usize));
+            }
+            if cx == ex && cy == ey {
+                break;
+            }
+            if t_x < t_y {
+                t_x += t_dx;
+                cx += step_x;
+            } else {
+                t_y += t_dy;
+                cy += step_y;
+            }
+        }
+        out
+    }
+}
+
+/// Euclidean distance transform (Felzenszwalb & Huttenlocher): metres from
+/// each cell centre to the nearest non-free cell centre.
+fn clearance_map(width: usize, height: usize, resolution: f64, cells: &[Cell]) -> Vec<f32> {
+    const INF: f64 = 1e20;
+    let mut grid: Vec<f64> = cells
+        .iter()
+        .map(|c| if *c == Cell::Free { INF } else { 0.0 })
+        .collect();
+    let mut f = vec![0.0; width.max(height)];
+    let mut d = vec![0.0; width.max(height)];
+    for col in 0..width {
+        for row in 0..height {
+            f[row] = grid[row * width + col];
+        }
+        edt_1d(&f[..height], &mut d[..height]);
+        for row in 0..height {
+            grid[row * width + col] = d[row];
+        }
+    }
+    for row in 0..height {
+        f[..width].copy_from_slice(&grid[row * width..(row + 1) * width]);
+        edt_1d(&f[..width], &mut d[..width]);
+        grid[row * width..(row + 1) * width].copy_from_slice(&d[..width]);
+    }
+    grid.iter()
+        .map(|&d2| (d2.sqrt() * resolution) as f32)
+        .collect()
+}
+
+/// One-dimensional squared distance transform of sampled function `f`
+/// (lower envelope of parabolas; `z[0] = −∞` keeps `k` from underflowing).
+fn edt_1d(f: &[f64], d: &mut [f64]) {
+    let n = f.len();
+    if n == 0 {
+        return;
+    }
+    let mut v = vec![0usize; n];
+    let mut z = vec![0.0f64; n + 1];
+    let mut k = 0usize;
+    z[0] = f64::NEG_INFINITY;
+    z[1] = f64::INFINITY;
+    let intersect = |q: usize, p: usize| {
+        ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64))
+    };
+    for q in 1..n {
+        let mut s = intersect(q, v[k]);
+        while s <= z[k] {
+            k -= 1;
+            s = intersect(q, v[k]);
+        }
+        k += 1;
+        v[k] = q;
+        z[k] = s;
+        z[k + 1] = f64::INFINITY;
+    }
+    k = 0;
+    for (q, out) in d.iter_mut().enumerate() {
+        while z[k + 1] < q as f64 {
+            k += 1;
+        }
+        let dq = q as f64 - v[k] as f64;
+        *out = dq * dq + f[v[k]];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn map_from_rows(rows_top_first: &[&str], resolution: f64) -> OccupancyMap {
+        let height = rows_top_first.len();
+        let width = rows_top_first[0].len();
+        let mut cells = vec![Cell::Free; width * height];
+        for (rt, line) in rows_top_first.iter().enumerate() {
+            for (c, ch) in line.chars().enumerate() {
+                let row = height - 1 - rt;
+                cells[row * width + c] = match ch {
+                    '#' => Cell::Occupied,
+                    '?' => Cell::Unknown,
+                    _ => Cell::Free,
+                };
+            }
+        }
+        OccupancyMap::from_cells(width, height, resolution, Pose::default(), cells)
+    }
+
+    #[test]
+    fn cells_and_world_coordinates_agree() {
+        let map = map_from_rows(&["....", "....", "...#"], 0.5);
+        // The lower-right cell is occupied: (col 3, row 0), centre (1.75, 0.25).
+        assert_eq!(map.cell(3, 0), Cell::Occupied);
+        assert_eq!(map.cell_at(Point::new(1.75, 0.25)), Some(Cell::Occupied));
+        assert_eq!(map.cell_of(Point::new(-0.01, 0.0)), None);
+        assert_eq!(map.cell_of(Point::new(2.0, 0.0)), None);
+        assert_eq!(map.cell_center(0, 2), Point::new(0.25, 1.25));
+    }
+
+    #[test]
+    fn clearance_is_euclidean_distance_to_obstacles() {
+        let map = map_from_rows(&[".....", ".....", "#...."], 1.0);
+        assert_eq!(map.clearance(0, 0), 0.0);
+        assert!((map.clearance(3, 0) - 3.0).abs() < 1e-6);
+        assert!((map.clearance(3, 2) - 13f64.sqrt()).abs() < 1e-6);
+        let open = map_from_rows(&["..."], 1.0);
+        assert!(open.clearance(1, 0) > 1e6);
+    }
+
+    #[test]
+    fn map_server_thresholds_and_negate() {
+        let img = pgm::Gray {
+            width: 3,
+            height: 1,
+            maxval: 255,
+            pixels: vec![0, 205, 254],
+        };
+        let mut meta = MapYaml {
+            image: String::new(),
+            resolution: 0.05,
+            origin: [0.0, 0.0, 0.0],
+            negate: 0,
+            occupied_thresh: 0.65,
+            free_thresh: 0.196,
+        };
+        let m = OccupancyMap::from_image(&img, &meta);
+        assert_eq!(
+            [m.cell(0, 0), m.cell(1, 0), m.cell(2, 0)],
+            [Cell::Occupied, Cell::Unknown, Cell::Free]
+        );
+        meta.negate = 1;
+        let m = OccupancyMap::from_image(&img, &meta);
+        assert_eq!([m.cell(0, 0), m.cell(2, 0)], [Cell::Free, Cell::Occupied]);
+    }
+
+    #[test]
+    fn segment_walk_covers_the_cells_in_order() {
+        let map = map_from_rows(&["....", "....", "....", "...."], 1.0);
+        let cells = map.cells_on_segment(Point::new(0.5, 0.5), Point::new(3.5, 0.5));
+        assert_eq!(cells, vec![(0, 0), (1, 0), (2, 0), (3, 0)]);
+        let diag = map.cells_on_segment(Point::new(0.2, 0.5), Point::new(3.5, 3.3));
+        assert_eq!(diag.first(), Some(&(0, 0)));
+        assert_eq!(diag.last(), Some(&(3, 3)));
+        // Consecutive cells are 4-neighbours (supercover).
+        assert!(diag
+            .windows(2)
+            .all(|w| w[0].0.abs_diff(w[1].0) + w[0].1.abs_diff(w[1].1) == 1));
+    }
+}

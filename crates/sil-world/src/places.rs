@@ -1,0 +1,339 @@
+//! Named places (destinations) in the schema of the official `sil_config.yaml`,
+//! and name lookup that tolerates the way people say them.
+//!
+//! Names match through a place's key, display name and aliases after
+//! normalisation: lower case, possessive `'s` dropped, punctuation and `_`
+//! turned into spaces, articles ("the", "a", "an") dropped — so "the
+//! Professor's office" = "professor office" = `professor_office`. Anything
+//! else is scored by string similarity and returned as ranked candidates:
+//! ambiguity is information for a clarification question, not an error.
+
+use crate::geometry::Point;
+use crate::{Error, Result};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A named destination.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Place {
+    /// The key in `places.yaml` (e.g. `professor_office`).
+    pub key: String,
+    /// How to say it (e.g. "Professor's Office").
+    pub display_name: String,
+    /// Other names for it.
+    pub aliases: Vec<String>,
+    /// Where it is, metres in the world frame.
+    pub position: Point,
+    /// Height of the goal, metres (kept from the file; planning is 2-D).
+    pub z: f64,
+    /// Room type (office, kitchen, corridor, …), if given.
+    pub room_type: Option<String>,
+    /// How far the place's area reaches from `position`, metres.
+    pub radius: f64,
+}
+
+impl Place {
+    /// Every name of this place: key, display name, aliases.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        std::iter::once(self.key.as_str())
+            .chain(std::iter::once(self.display_name.as_str()))
+            .chain(self.aliases.iter().map(String::as_str))
+    }
+}
+
+/// A candidate for a spoken place name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlaceMatch {
+    /// The place's key.
+    pub key: String,
+    /// Similarity in [0, 1]; 1 is an exact match after normalisation.
+    pub score: f64,
+    /// The name of the place that matched best.
+    pub matched: String,
+}
+
+#[derive(Debug, Deserialize)]
+struct PlacesFile {
+    #[serde(default)]
+    destinations: Entries,
+}
+
+/// The `destinations` mapping in file order, duplicates kept (a map type
+/// would silently let the last of two equal keys win).
+#[derive(Debug, Default)]
+struct Entries(Vec<(String, PlaceEntry)>);
+
+impl<'de> Deserialize<'de> for Entries {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Entries;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a mapping from place keys to places")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> std::result::Result<Entries, A::Error> {
+                let mut out = Vec::new();
+                while let Some(entry) = map.next_entry::<String, PlaceEntry>()? {
+                    out.push(entry);
+                }
+                Ok(Entries(out))
+            }
+            fn visit_unit<E: serde::de::Error>(self) -> std::result::Result<Entries, E> {
+                Ok(Entries::default())
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
+#[derive(Debug, Deserialize)]
+struct PlaceEntry {
+    display_name: Option<String>,
+    #[serde(default)]
+    aliases: Vec<String>,
+    coords: Coords,
+    #[serde(rename = "type")]
+    room_type: Option<String>,
+    radius: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+struct Coords {
+    x: f64,
+    y: f64,
+    #[serde(default)]
+    z: f64,
+}
+
+/// Default radius of a place's area, metres (DESIGN.md §5).
+pub const DEFAULT_PLACE_RADIUS: f64 = 1.0;
+
+/// Parses `places.yaml` (or an official `sil_config.yaml`: only its
+/// `destinations` key is read, unknown keys are ignored).
+pub fn parse_places(text: &str, path: &Path) -> Result<Vec<Place>> {
+    let file: PlacesFile = serde_yaml_ng::from_str(text).map_err(|e| Error::Yaml {
+        path: path.to_path_buf(),
+        detail: e.to_string(),
+    })?;
+    let mut places: Vec<Place> = Vec::with_capacity(file.destinations.0.len());
+    for (key, e) in file.destinations.0 {
+        if places.iter().any(|p| p.key == key) {
+            return Err(Error::entry(path, &key, "the key appears twice"));
+        }
+        let bad = |detail: String| Error::entry(path, &key, detail);
+        if !(e.coords.x.is_finite() && e.coords.y.is_finite() && e.coords.z.is_finite()) {
+            return Err(bad(format!(
+                "coords must be finite, got ({}, {}, {})",
+                e.coords.x, e.coords.y, e.coords.z
+            )));
+        }
+        let radius = e.radius.unwrap_or(DEFAULT_PLACE_RADIUS);
+        if !(radius.is_finite() && radius > 0.0) {
+            return Err(bad(format!(
+                "radius must be a positive number, got {radius}"
+            )));
+        }
+        if normalize_name(&key).is_empty() {
+            return Err(bad("the key has no letters or digits".into()));
+        }
+        places.push(Place {
+            display_name: e.display_name.unwrap_or_else(|| key.replace('_', " ")),
+            key: key.clone(),
+            aliases: e.aliases,
+            position: Point::new(e.coords.x, e.coords.y),
+            z: e.coords.z,
+            room_type: e.room_type,
+            radius,
+        });
+    }
+    check_unique_names(&places, path)?;
+    places.sort_by(|a, b| a.key.cmp(&b.key));
+    Ok(places)
+}
+
+fn check_unique_names(places: &[Place], path: &Path) -> Result<()> {
+    let mut owner: BTreeMap<String, &str> = BTreeMap::new();
+    for p in places {
+        for name in p.names() {
+            let n = normalize_name(name);
+            match owner.get(&n) {
+                Some(&other) if other != p.key => {
+                    return Err(Error::entry(
+                        path,
+                        &p.key,
+                        format!("name {name:?} is also a name of `{other}`"),
+                    ))
+                }
+                _ => {
+                    owner.insert(n, &p.key);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Normalises a spoken or written place name (see the module docs).
+pub fn normalize_name(name: &str) -> String {
+    let lower = name.to_lowercase().replace(['’', '`'], "'");
+    let words: Vec<String> = lower
+        .split(|c: char| c.is_whitespace() || c == '_' || c == '-')
+        .map(|raw| {
+            let w = raw.strip_suffix("'s").unwrap_or(raw);
+            w.chars()
+                .filter(|c| c.is_alphanumeric())
+                .collect::<String>()
+        })
+        .filter(|w| !w.is_empty())
+        .collect();
+    let content: Vec<&str> = words
+        .iter()
+        .map(String::as_str)
+        .filter(|w| !matches!(*w, "the" | "a" | "an"))
+        .collect();
+    // A name made only of articles ("a") keeps them.
+    if content.is_empty() {
+        words.join(" ")
+    } else {
+        content.join(" ")
+    }
+}
+
+/// Similarity of two normalised names in [0, 1].
+fn similarity(a: &str, b: &str) -> f64 {
+    if a == b {
+        return 1.0;
+    }
+    let chars = strsim::jaro_winkler(a, b).max(strsim::normalized_levenshtein(a, b));
+    // Word overlap: "lab" against "robotics lab" shares every word of the query.
+    let wa: Vec<&str> = a.split(' ').collect();
+    let wb: Vec<&str> = b.split(' ').collect();
+    let shared = wa.iter().filter(|w| wb.contains(w)).count() as f64;
+    let overlap = if shared > 0.0 {
+        0.9 * shared / wa.len().max(wb.len()) as f64 + 0.05
+    } else {
+        0.0
+    };
+    // Exact matches score 1; everything else stays below.
+    chars.max(overlap).min(0.99)
+}
+
+/// Ranks `places` by how well one of their names matches `query`, best first,
+/// keeping candidates that score at least `min_score`.
+pub fn rank_places(places: &[Place], query: &str, min_score: f64) -> Vec<PlaceMatch> {
+    let q = normalize_name(query);
+    if q.is_empty() {
+        return Vec::new();
+    }
+    let mut out: Vec<PlaceMatch> = places
+        .iter()
+        .filter_map(|p| {
+            p.names()
+                .map(|n| (similarity(&q, &normalize_name(n)), n))
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(score, n)| PlaceMatch {
+                    key: p.key.clone(),
+                    score,
+                    matched: n.to_string(),
+                })
+        })
+        .filter(|m| m.score >= min_score)
+        .collect();
+    out.sort_by(|a, b| b.score.total_cmp(&a.score).then_with(|| a.key.cmp(&b.key)));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const YAML: &str = r#"
+robot_name: tiago          # keys outside `destinations` are ignored
+destinations:
+  professor_office:
+    display_name: "Professor's Office"
+    aliases: ["prof office"]
+    coords: {x: 1.0, y: 2.0}
+    type: office
+  robotics_lab:
+    display_name: "Robotics Lab"
+    aliases: ["lab", "robot lab"]
+    coords: {x: 5.0, y: 2.0, z: 0.0}
+    type: lab
+    radius: 3.0
+    frame_id: map            # unknown per-entry keys are ignored too
+  kitchen:
+    coords: {x: 1.0, y: -2.0}
+"#;
+
+    fn places() -> Vec<Place> {
+        parse_places(YAML, Path::new("places.yaml")).unwrap()
+    }
+
+    #[test]
+    fn official_config_loads_with_defaults() {
+        let p = places();
+        assert_eq!(p.len(), 3);
+        let k = p.iter().find(|p| p.key == "kitchen").unwrap();
+        assert_eq!(k.display_name, "kitchen");
+        assert_eq!(k.radius, DEFAULT_PLACE_RADIUS);
+        assert_eq!(k.room_type, None);
+    }
+
+    #[test]
+    fn names_match_case_punctuation_and_possessive_insensitively() {
+        let p = places();
+        for q in [
+            "professor's office",
+            "Professor Office",
+            "the PROFESSOR'S OFFICE!",
+            "professor_office",
+            "prof. office",
+        ] {
+            let best = &rank_places(&p, q, 0.5)[0];
+            assert_eq!(best.key, "professor_office", "{q}");
+            assert_eq!(best.score, 1.0, "{q}");
+        }
+        assert_eq!(rank_places(&p, "lab", 0.5)[0].key, "robotics_lab");
+    }
+
+    #[test]
+    fn fuzzy_matches_are_scored_candidates() {
+        let p = places();
+        let typo = rank_places(&p, "kitchn", 0.5);
+        assert_eq!(typo[0].key, "kitchen");
+        assert!(typo[0].score < 1.0 && typo[0].score > 0.8);
+        assert!(rank_places(&p, "swimming pool", 0.8).is_empty());
+        assert!(rank_places(&p, "   ", 0.0).is_empty());
+    }
+
+    #[test]
+    fn bad_entries_name_the_file_and_entry() {
+        let nan = "destinations:\n  hall:\n    coords: {x: .nan, y: 0}\n";
+        let err = parse_places(nan, Path::new("w/places.yaml"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("w/places.yaml") && err.contains("hall"),
+            "{err}"
+        );
+        let dup = "destinations:\n  a:\n    coords: {x: 0, y: 0}\n    aliases: [hall]\n  hall:\n    coords: {x: 1, y: 0}\n";
+        let err = parse_places(dup, Path::new("p.yaml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("hall"), "{err}");
+        let dup_key =
+            "destinations:\n  a:\n    coords: {x: 0, y: 0}\n  a:\n    coords: {x: 1, y: 0}\n";
+        assert!(parse_places(dup_key, Path::new("p.yaml")).is_err());
+        assert!(parse_places("destinations: [1, 2", Path::new("p.yaml")).is_err());
+        let missing = "destinations:\n  a:\n    display_name: A\n";
+        assert!(parse_places(missing, Path::new("p.yaml"))
+            .unwrap_err()
+            .to_string()
+            .contains("coords"));
+    }
+}
