@@ -7,7 +7,7 @@
 //! ran ~1.5× slower on short commands here (unfused projections, batched
 //! small matrix products).
 
-use crate::encoder::{padding_bias, EncoderLayer, LayerShape, BERT_NAMES};
+use crate::encoder::{load_encoder, padding_bias, EncoderLayer, LayerShape, BERT_NAMES};
 use crate::Result;
 use candle_core::{Device, Module, Tensor};
 use candle_nn::{embedding, layer_norm, Embedding, LayerNorm, VarBuilder};
@@ -53,28 +53,22 @@ impl BertModel {
     /// Builds the model from weights named as in the sentence-transformers
     /// checkpoint (`embeddings.*`, `encoder.layer.N.*`; a `bert.` prefix is accepted).
     pub fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
-        if config.hidden_act != "gelu" {
-            return Err(crate::Error::Invalid(format!(
-                "BERT activation `{}` is not supported (expected gelu)",
-                config.hidden_act
-            )));
-        }
-        let vb = if vb.contains_tensor("bert.embeddings.word_embeddings.weight") {
-            vb.pp("bert")
-        } else {
-            vb
-        };
         let h = config.hidden_size;
-        let e = vb.pp("embeddings");
         let shape = LayerShape {
             hidden: h,
             heads: config.num_attention_heads,
             intermediate: config.intermediate_size,
             eps: config.layer_norm_eps,
         };
-        let layers = (0..config.num_hidden_layers)
-            .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, &BERT_NAMES))
-            .collect::<Result<Vec<_>>>()?;
+        let (vb, layers) = load_encoder(
+            vb,
+            "bert",
+            &config.hidden_act,
+            config.num_hidden_layers,
+            shape,
+            &BERT_NAMES,
+        )?;
+        let e = vb.pp("embeddings");
         let token_types = e
             .pp("token_type_embeddings")
             .get((config.type_vocab_size, h), "weight")?;

@@ -132,6 +132,34 @@ impl EncoderLayer {
     }
 }
 
+/// The common start of both models' loaders: refuses an activation other
+/// than exact GELU, accepts weights under an optional `prefix.` (as the
+/// Hugging Face task checkpoints store them), and loads `layers` encoder layers.
+/// Returns the (prefixed) builder for the model's own tensors and the layers.
+pub fn load_encoder<'a>(
+    vb: VarBuilder<'a>,
+    prefix: &str,
+    hidden_act: &str,
+    layers: usize,
+    shape: LayerShape,
+    names: &LayerNames,
+) -> Result<(VarBuilder<'a>, Vec<EncoderLayer>)> {
+    if hidden_act != "gelu" {
+        return Err(crate::Error::Invalid(format!(
+            "{prefix} activation `{hidden_act}` is not supported (expected gelu)"
+        )));
+    }
+    let vb = if vb.contains_tensor(&format!("{prefix}.embeddings.word_embeddings.weight")) {
+        vb.pp(prefix)
+    } else {
+        vb
+    };
+    let layers = (0..layers)
+        .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, names))
+        .collect::<Result<Vec<_>>>()?;
+    Ok((vb, layers))
+}
+
 /// Additive attention bias `(batch, 1, 1, seq)`: 0 where `mask` is 1, the most
 /// negative float where it is 0 (as Hugging Face does).
 pub fn padding_bias(mask: &Tensor) -> Result<Tensor> {

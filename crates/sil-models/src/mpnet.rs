@@ -13,7 +13,7 @@
 //!
 //! The layers themselves are shared with BERT ([`crate::encoder`]).
 
-use crate::encoder::{padding_bias, EncoderLayer, LayerShape, MPNET_NAMES};
+use crate::encoder::{load_encoder, padding_bias, EncoderLayer, LayerShape, MPNET_NAMES};
 use crate::Result;
 use candle_core::{Device, Module, Tensor};
 use candle_nn::{layer_norm, Embedding, LayerNorm, VarBuilder};
@@ -117,26 +117,20 @@ impl MpnetModel {
     /// checkpoint (`embeddings.*`, `encoder.layer.N.*`, no `mpnet.` prefix;
     /// a prefixed checkpoint is accepted too).
     pub fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
-        if config.hidden_act != "gelu" {
-            return Err(crate::Error::Invalid(format!(
-                "MPNet activation `{}` is not supported (expected gelu)",
-                config.hidden_act
-            )));
-        }
-        let vb = if vb.contains_tensor("mpnet.embeddings.word_embeddings.weight") {
-            vb.pp("mpnet")
-        } else {
-            vb
-        };
         let shape = LayerShape {
             hidden: config.hidden_size,
             heads: config.num_attention_heads,
             intermediate: config.intermediate_size,
             eps: config.layer_norm_eps,
         };
-        let layers = (0..config.num_hidden_layers)
-            .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, &MPNET_NAMES))
-            .collect::<Result<Vec<_>>>()?;
+        let (vb, layers) = load_encoder(
+            vb,
+            "mpnet",
+            &config.hidden_act,
+            config.num_hidden_layers,
+            shape,
+            &MPNET_NAMES,
+        )?;
         let relative_attention_bias = vb.pp("encoder.relative_attention_bias").get(
             (
                 config.relative_attention_num_buckets,

@@ -35,7 +35,9 @@ pub use geometry::{normalize_angle, Point, Pose};
 pub use map::{Cell, OccupancyMap};
 pub use objects::Object;
 pub use places::{Place, PlaceMatch};
-pub use planner::{plan, safety_radius, segment_passable, End, NoPath, Path, GOAL_SNAP_M};
+pub use planner::{
+    plan, plan_to_vicinity, safety_radius, segment_passable, End, NoPath, Path, GOAL_SNAP_M,
+};
 pub use robot::{CameraConfig, RobotConfig};
 pub use sim::{Motion, MotionError, MotionReport, Outcome, Sample, SimConfig, SimRobot};
 pub use world::{World, WorldFiles, BUILTIN_WORLDS};

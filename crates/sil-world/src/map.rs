@@ -224,10 +224,29 @@ impl OccupancyMap {
     /// passes through, a supercover walk).
     pub fn cells_on_segment(&self, a: Point, b: Point) -> Vec<(usize, usize)> {
         let mut out = Vec::new();
+        self.walk_segment(a, b, |c, r| {
+            out.push((c, r));
+            true
+        });
+        out
+    }
+
+    /// Visits the cells of the segment `a → b` in order while `visit` returns
+    /// true; returns whether every cell was visited (no early stop). Cells off
+    /// the map are skipped.
+    pub fn walk_segment(
+        &self,
+        a: Point,
+        b: Point,
+        mut visit: impl FnMut(usize, usize) -> bool,
+    ) -> bool {
         let la = self.origin.inverse_transform(a);
         let lb = self.origin.inverse_transform(b);
         let (x0, y0) = (la.x / self.resolution, la.y / self.resolution);
         let (x1, y1) = (lb.x / self.resolution, lb.y / self.resolution);
+        if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
+            return false;
+        }
         let (mut cx, mut cy) = (x0.floor() as i64, y0.floor() as i64);
         let (ex, ey) = (x1.floor() as i64, y1.floor() as i64);
         let (dx, dy) = (x1 - x0, y1 - y0);
@@ -257,10 +276,15 @@ impl OccupancyMap {
         } else {
             f64::INFINITY
         };
-        let max_steps = ((ex - cx).abs() + (ey - cy).abs() + 2) as usize;
+        let max_steps = (ex - cx).unsigned_abs() + (ey - cy).unsigned_abs() + 2;
         for _ in 0..=max_steps {
-            if cx >= 0 && cy >= 0 && (cx as usize) < self.width && (cy as usize) < self.height {
-                out.push((cx as usize, cy as usize));
+            if cx >= 0
+                && cy >= 0
+                && (cx as usize) < self.width
+                && (cy as usize) < self.height
+                && !visit(cx as usize, cy as usize)
+            {
+                return false;
             }
             if cx == ex && cy == ey {
                 break;
@@ -273,7 +297,7 @@ impl OccupancyMap {
                 cy += step_y;
             }
         }
-        out
+        true
     }
 }
 

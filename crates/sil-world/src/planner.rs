@@ -99,24 +99,34 @@ pub fn plan(map: &OccupancyMap, from: Point, to: Point, robot_radius: f64) -> Re
     let goal = if map.is_free_for(goal_cell.0, goal_cell.1, safe) {
         goal_cell
     } else {
-        snap(map, goal_cell, safe).ok_or(NoPath::InObstacle {
+        snap(map, goal_cell, safe, GOAL_SNAP_M).ok_or(NoPath::InObstacle {
             end: End::Goal,
             x: to.x,
             y: to.y,
         })?
     };
-    let cells = astar(map, start, goal, safe).ok_or(NoPath::Unreachable {
-        from_x: from.x,
-        from_y: from.y,
-        to_x: to.x,
-        to_y: to.y,
-    })?;
+    let passable: Vec<bool> = (0..map.height())
+        .flat_map(|r| (0..map.width()).map(move |c| (c, r)))
+        .map(|(c, r)| map.clearance(c, r) > safe)
+        .collect();
+    let points = coarse_search(map, &passable, start, goal)
+        .or_else(|| {
+            let (w, h) = (map.width(), map.height());
+            let cells = astar(w, h, &passable, start, goal)?;
+            Some(cells.iter().map(|&(c, r)| map.cell_center(c, r)).collect())
+        })
+        .ok_or(NoPath::Unreachable {
+            from_x: from.x,
+            from_y: from.y,
+            to_x: to.x,
+            to_y: to.y,
+        })?;
     let goal_point = if goal == goal_cell {
         to
     } else {
         map.cell_center(goal.0, goal.1)
     };
-    let waypoints = smooth(map, from, goal_point, &cells, safe);
+    let waypoints = smooth(map, &passable, from, goal_point, points);
     let length_m = waypoints.windows(2).map(|w| w[0].distance(w[1])).sum();
     Ok(Path {
         waypoints,
@@ -143,9 +153,41 @@ fn endpoint(map: &OccupancyMap, p: Point, end: End) -> Result<(usize, usize), No
     Ok(cell)
 }
 
-/// The nearest cell within [`GOAL_SNAP_M`] where the robot fits.
-fn snap(map: &OccupancyMap, (c0, r0): (usize, usize), safe: f64) -> Option<(usize, usize)> {
-    let reach = (GOAL_SNAP_M / map.resolution()).ceil() as i64;
+/// Plans to the point nearest `target` (within `within_m`) where the robot
+/// fits — for "move to the chair": the target itself may stand on occupied
+/// cells. Fails with `InObstacle` when no such point exists.
+pub fn plan_to_vicinity(
+    map: &OccupancyMap,
+    from: Point,
+    target: Point,
+    robot_radius: f64,
+    within_m: f64,
+) -> Result<Path, NoPath> {
+    if !target.is_finite() || !within_m.is_finite() {
+        return Err(NoPath::NonFinite { end: End::Goal });
+    }
+    let cell = map.cell_of(target).ok_or(NoPath::OutsideMap {
+        end: End::Goal,
+        x: target.x,
+        y: target.y,
+    })?;
+    let safe = safety_radius(map, robot_radius);
+    let goal = snap(map, cell, safe, within_m).ok_or(NoPath::InObstacle {
+        end: End::Goal,
+        x: target.x,
+        y: target.y,
+    })?;
+    plan(map, from, map.cell_center(goal.0, goal.1), robot_radius)
+}
+
+/// The nearest cell within `reach_m` of `(c0, r0)` where the robot fits.
+fn snap(
+    map: &OccupancyMap,
+    (c0, r0): (usize, usize),
+    safe: f64,
+    reach_m: f64,
+) -> Option<(usize, usize)> {
+    let reach = (reach_m / map.resolution()).ceil() as i64;
     let mut best: Option<((usize, usize), i64)> = None;
     for dr in -reach..=reach {
         for dc in -reach..=reach {
@@ -162,21 +204,67 @@ fn snap(map: &OccupancyMap, (c0, r0): (usize, usize), safe: f64) -> Option<(usiz
     best.map(|(cell, _)| cell)
 }
 
-/// A* over cells whose clearance exceeds `safe` (the start cell is allowed
-/// anyway, so a robot that stopped close to a wall can still leave).
-fn astar(
+/// A* on a grid of 2 × 2 blocks of cells (a block is passable when all four
+/// cells are): a quarter of the nodes. The path's block centres are then
+/// smoothed on the full-resolution grid. `None` when the blocks do not connect
+/// start and goal (a passage one cell too narrow for the blocks), so the
+/// caller searches the full grid instead.
+fn coarse_search(
     map: &OccupancyMap,
+    passable: &[bool],
     start: (usize, usize),
     goal: (usize, usize),
-    safe: f64,
-) -> Option<Vec<(usize, usize)>> {
+) -> Option<Vec<Point>> {
     let (w, h) = (map.width(), map.height());
+    let (cw, ch) = (w / 2, h / 2);
+    let (cs, cg) = ((start.0 / 2, start.1 / 2), (goal.0 / 2, goal.1 / 2));
+    if cs.0 >= cw || cs.1 >= ch || cg.0 >= cw || cg.1 >= ch {
+        return None;
+    }
+    let blocks: Vec<bool> = (0..ch)
+        .flat_map(|r| (0..cw).map(move |c| (c, r)))
+        .map(|(c, r)| {
+            let (x, y) = (2 * c, 2 * r);
+            passable[y * w + x]
+                && passable[y * w + x + 1]
+                && passable[(y + 1) * w + x]
+                && passable[(y + 1) * w + x + 1]
+        })
+        .collect();
+    if !blocks[cg.1 * cw + cg.0] {
+        return None;
+    }
+    let res = map.resolution();
+    let cells = astar(cw, ch, &blocks, cs, cg)?;
+    Some(
+        cells
+            .iter()
+            .map(|&(c, r)| {
+                map.origin().transform(Point::new(
+                    (2 * c + 1) as f64 * res,
+                    (2 * r + 1) as f64 * res,
+                ))
+            })
+            .collect(),
+    )
+}
+
+/// A* over the `passable` cells of a `w × h` grid, 8-connected without corner
+/// cutting, octile heuristic (the start cell is allowed anyway, so a robot
+/// that stopped close to a wall can still leave).
+fn astar(
+    w: usize,
+    h: usize,
+    passable_cells: &[bool],
+    start: (usize, usize),
+    goal: (usize, usize),
+) -> Option<Vec<(usize, usize)>> {
     let idx = |c: usize, r: usize| r * w + c;
     let (s, g) = (idx(start.0, start.1), idx(goal.0, goal.1));
     let mut cost = vec![f32::INFINITY; w * h];
     let mut parent = vec![u32::MAX; w * h];
     let mut closed = vec![false; w * h];
-    let passable = |c: usize, r: usize| map.is_free_for(c, r, safe);
+    let passable = |c: usize, r: usize| passable_cells[r * w + c];
     let heuristic = |c: usize, r: usize| {
         let dx = c.abs_diff(goal.0) as f32;
         let dy = r.abs_diff(goal.1) as f32;
@@ -184,6 +272,7 @@ fn astar(
     };
     let mut open = BinaryHeap::new();
     cost[s] = 0.0;
+    // f is non-negative, so its bits sort like its value.
     open.push(Reverse((heuristic(start.0, start.1).to_bits(), s as u32)));
     while let Some(Reverse((_, cur))) = open.pop() {
         let cur = cur as usize;
@@ -245,21 +334,20 @@ fn astar(
 /// Whether the robot can drive straight from `a` to `b`: every cell on the
 /// segment has clearance above `safe`.
 pub fn segment_passable(map: &OccupancyMap, a: Point, b: Point, safe: f64) -> bool {
-    map.cells_on_segment(a, b)
-        .into_iter()
-        .all(|(c, r)| map.clearance(c, r) > safe)
+    map.contains(a) && map.contains(b) && map.walk_segment(a, b, |c, r| map.clearance(c, r) > safe)
 }
 
-/// Greedy string pulling: from each anchor, the farthest following cell in
-/// straight-line reach becomes the next waypoint.
+/// Greedy string pulling over the searched path's points: from each anchor,
+/// the farthest following point in straight-line reach becomes the next waypoint.
 fn smooth(
     map: &OccupancyMap,
+    passable: &[bool],
     from: Point,
     to: Point,
-    cells: &[(usize, usize)],
-    safe: f64,
+    mut points: Vec<Point>,
 ) -> Vec<Point> {
-    let mut points: Vec<Point> = cells.iter().map(|&(c, r)| map.cell_center(c, r)).collect();
+    let w = map.width();
+    let clear = |a: Point, b: Point| map.walk_segment(a, b, |c, r| passable[r * w + c]);
     if let Some(first) = points.first_mut() {
         *first = from;
     }
@@ -273,9 +361,7 @@ fn smooth(
     let mut anchor = 0;
     while anchor < points.len() - 1 {
         let mut reach = anchor + 1;
-        while reach + 1 < points.len()
-            && segment_passable(map, points[anchor], points[reach + 1], safe)
-        {
+        while reach + 1 < points.len() && clear(points[anchor], points[reach + 1]) {
             reach += 1;
         }
         out.push(points[reach]);

@@ -9,7 +9,7 @@
 
 use crate::geometry::{normalize_angle, Point, Pose};
 use crate::map::{Cell, OccupancyMap};
-use crate::planner::{plan, safety_radius, NoPath, Path};
+use crate::planner::{plan, plan_to_vicinity, safety_radius, NoPath, Path};
 use crate::robot::RobotConfig;
 use serde::Serialize;
 use std::ops::ControlFlow;
@@ -264,6 +264,26 @@ impl SimRobot {
             self.robot.radius + self.config.comfort_margin_m,
         )
         .or_else(|_| plan(&self.map, start, goal, self.robot.radius))?;
+        self.execute(&Motion::Follow { path, speed_mps }, on_step)
+    }
+
+    /// Drives to the nearest reachable point within `within_m` of `target`
+    /// (moving to a seen object that stands on occupied cells).
+    pub fn approach(
+        &mut self,
+        target: Point,
+        within_m: f64,
+        speed_mps: f64,
+        on_step: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
+    ) -> Result<MotionReport, MotionError> {
+        check_speed(speed_mps)?;
+        let path = plan_to_vicinity(
+            &self.map,
+            self.pose.point(),
+            target,
+            self.robot.radius,
+            within_m,
+        )?;
         self.execute(&Motion::Follow { path, speed_mps }, on_step)
     }
 

@@ -24,9 +24,7 @@ pub fn segment_clear(map: &OccupancyMap, a: Point, b: Point) -> bool {
     if !map.contains(a) || !map.contains(b) {
         return false;
     }
-    map.cells_on_segment(a, b)
-        .into_iter()
-        .all(|(c, r)| map.cell(c, r) != Cell::Occupied)
+    map.walk_segment(a, b, |c, r| map.cell(c, r) != Cell::Occupied)
 }
 
 /// The sorted cell indices of the body of an object at `p` (empty when its cell is not occupied).

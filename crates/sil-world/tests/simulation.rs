@@ -221,3 +221,20 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn approaching_an_object_on_furniture_stops_beside_it() {
+    let (w, mut sim) = office_robot();
+    // The monitor on the professor's desk stands on occupied cells.
+    let monitor = sil_world::Point::new(1.5, 8.8);
+    let r = sim
+        .approach(monitor, 1.2, 0.5, &mut |_| ControlFlow::Continue(()))
+        .unwrap();
+    assert_eq!(r.outcome, Outcome::Completed);
+    assert!(
+        sim.pose().point().distance(monitor) <= 1.25,
+        "{:?}",
+        sim.pose()
+    );
+    assert!(w.map().clearance_at(sim.pose().point()) > w.robot().radius);
+}

@@ -75,23 +75,28 @@ pub fn locate(world: &World, spec: &str) -> Result<Point> {
     if matches!(spec.to_lowercase().as_str(), "start" | "origin") {
         return Ok(world.robot().start.point());
     }
-    let candidates = world.find_places(spec, 0.6);
+    let candidates = world.find_places(spec, 0.5);
+    let listed = |many: &[sil_world::PlaceMatch]| {
+        many.iter()
+            .take(3)
+            .map(|m| format!("{} ({:.2})", m.key, m.score))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     match candidates.as_slice() {
         [] => bail!(
-            "`{spec}` is neither X,Y nor a place of world `{}`",
+            "no place called `{spec}` in world `{}`, and it is not X,Y",
             world.name()
         ),
         [best, ..] if best.score >= 1.0 => {}
         [best] if best.score >= 0.85 => {}
         [best, second, ..] if best.score >= 0.85 && best.score - second.score >= 0.1 => {}
-        many => {
-            let names: Vec<String> = many
-                .iter()
-                .take(4)
-                .map(|m| format!("{} ({:.2})", m.key, m.score))
-                .collect();
-            bail!("`{spec}` is ambiguous: {}", names.join(", "))
-        }
+        [best, ..] if best.score < 0.85 => bail!(
+            "no place called `{spec}` in world `{}` (closest: {})",
+            world.name(),
+            listed(&candidates)
+        ),
+        many => bail!("`{spec}` is ambiguous: {}", listed(many)),
     }
     let key = &candidates[0].key;
     world

@@ -1,0 +1,110 @@
+//! The `sil` binary end to end: world commands, and the bad inputs of
+//! `sil embed` and `sil models` that must fail with a clear message.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn sil(args: &[&str], stdin: &[u8], home: &std::path::Path) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sil"))
+        .args(args)
+        .env("SIL_HOME", home)
+        .env("SIL_THREADS", "1")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(stdin).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn world_path_prints_length_eta_and_waypoints() {
+    let home = tempfile::tempdir().unwrap();
+    let out = sil(
+        &["world", "path", "--to", "the kitchen", "--speed", "0.5"],
+        b"",
+        home.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let length = v["length_m"].as_f64().unwrap();
+    assert!(length > 3.0);
+    assert!((v["eta_s"].as_f64().unwrap() - length / 0.5).abs() < 1e-9);
+    assert_eq!(v["waypoints"][0], serde_json::json!([0.0, 0.0]));
+}
+
+#[test]
+fn world_path_into_an_obstacle_or_off_the_map_is_a_clear_error() {
+    let home = tempfile::tempdir().unwrap();
+    for (to, needle) in [
+        ("1.5,8.6", "inside an obstacle"),
+        ("80,0", "outside the map"),
+        ("swimming pool", "no place called"),
+    ] {
+        let out = sil(&["world", "path", "--to", to], b"", home.path());
+        assert!(!out.status.success());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{to}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
+#[test]
+fn world_render_writes_png_and_svg_and_info_lists_places() {
+    let home = tempfile::tempdir().unwrap();
+    let png = home.path().join("office.png");
+    let svg = home.path().join("office.svg");
+    for out in [&png, &svg] {
+        let o = sil(
+            &[
+                "world",
+                "render",
+                "--path",
+                "start:meeting room",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            b"",
+            home.path(),
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("<svg") && text.contains("#ffc800") && text.contains("Professor"));
+    let info = sil(&["world", "info"], b"", home.path());
+    assert!(String::from_utf8_lossy(&info.stdout).contains("professor_office"));
+}
+
+#[test]
+fn embed_refuses_invalid_utf8_naming_the_line() {
+    let home = tempfile::tempdir().unwrap();
+    let out = sil(
+        &["embed", "--model", "minilm"],
+        b"go to the kitchen\nbad \xff\xfe line\n",
+        home.path(),
+    );
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("line 2") && err.contains("UTF-8"), "{err}");
+}
+
+#[test]
+fn models_list_on_an_empty_home_reports_missing_and_bad_home_is_clear() {
+    let home = tempfile::tempdir().unwrap();
+    let out = sil(&["models", "list"], b"", home.path());
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("missing"));
+    let file = home.path().join("not-a-dir");
+    std::fs::write(&file, b"x").unwrap();
+    let out = sil(&["models", "fetch", "--model", "minilm"], b"", &file);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("SIL_HOME"), "{err}");
+}
