@@ -20,6 +20,9 @@ pub enum Error {
     /// A vector that must have a direction is zero.
     #[error("zero vector has no direction")]
     ZeroVector,
+    /// An operation needs at least one element.
+    #[error("{0}")]
+    Empty(&'static str),
     /// An embedder implementation failed.
     #[error("embedder {model}: {source}")]
     Embedder {

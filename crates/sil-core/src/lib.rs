@@ -1,25 +1,49 @@
 //! # sil-core
 //!
-//! Pure types and math of SIL (Symbiotic Interactive Learning): embeddings and
-//! the [`Embedder`] seam. No I/O and no ML framework live here, so every other
-//! crate shares one definition of each quantity.
+//! Pure types and math of SIL (Symbiotic Interactive Learning), one
+//! definition of each equation of the paper for every other crate: belief
+//! states (Eq. belief), influence (Eq. lin-trans), co-adaptation
+//! (Eq. belief-change), alignment (Eq. belief-align), uncertainty
+//! (Eq. dispersion, U, Eq. llm-int), clarification ranking and the human
+//! model; plus embeddings and the [`Embedder`] seam. No I/O and no ML
+//! framework live here.
 //!
 //! ```
-//! use sil_core::Embedding;
-//! let a = Embedding::new(vec![1.0, 0.0]).unwrap();
-//! let b = Embedding::new(vec![0.0, 2.0]).unwrap();
-//! assert_eq!(a.cosine(&b).unwrap(), 0.0);
+//! use sil_core::{CoreConfig, SharedBeliefs};
+//! let cfg = CoreConfig { dim: 4, ..CoreConfig::default() };
+//! let mut beliefs = SharedBeliefs::new(&[1.0, 0.0, 0.0, 0.0], cfg).unwrap();
+//! let rho0 = beliefs.alignment();
+//! assert!(rho0 <= 0.4);                       // k^H0 · k^A0 = 0.8 · 0.5
+//! assert!(!beliefs.is_misaligned(0.05));      // a clear command is executed
+//! beliefs.update(&[1.0, 0.1, 0.0, 0.0], &[1.0, 0.1, 0.0, 0.0], 1.0).unwrap();
+//! beliefs.record_outcome(1.0, 0.05);
+//! assert!(beliefs.alignment() > rho0);
 //! ```
 //!
 //! Features:
 //! - `test-utils`: the deterministic [`HashEmbedder`], for other crates' unit tests only.
 
+mod belief;
+pub mod clarify;
+pub mod coadapt;
+mod config;
 mod embedding;
 mod error;
 #[cfg(feature = "test-utils")]
 mod hash_embedder;
+pub mod human;
+pub mod influence;
+pub mod uncertainty;
+pub mod vector;
 
+pub use belief::{
+    clamp_unit, ActorModel, BeliefState, History, HumanEstimate, UncertaintyMap, UncertaintySource,
+};
+pub use coadapt::{alignment, SharedBeliefs, UpdateReport};
+pub use config::{Ablation, ConfidenceConfig, CoreConfig, UncertaintyConfig};
 pub use embedding::{Embedder, Embedding};
 pub use error::{Error, Result};
 #[cfg(feature = "test-utils")]
 pub use hash_embedder::HashEmbedder;
+pub use human::{HumanModel, Preference, Style};
+pub use influence::InfluenceMatrix;

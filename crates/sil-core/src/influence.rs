@@ -1,0 +1,135 @@
+//! Cross-agent influence (Eq. lin-trans): δ = tanh(W z).
+//!
+//! The paper says W_HA and W_AH are "updated online based on accumulated
+//! interaction gradients" without naming the loss. Here each matrix learns to
+//! predict where the *other* side's influence should take a belief:
+//!
+//! - W_HA (human → agent): L_A = ½ · s_t · ‖tanh(W_HA z^H_t) − z^A_{t+1}‖².
+//!   After a successful interaction the agent's new belief is the
+//!   interpretation that worked, so δ^A learns to map the human's belief to
+//!   the agent belief that succeeds for it; failures (s_t ≈ 0) teach nothing.
+//! - W_AH (agent → human): L_H = ½ · (2 − s_t)/2 · ‖tanh(W_AH z^A_t) − z^H_{t+1}‖².
+//!   δ^H learns how the human's belief moves in response to the agent's,
+//!   weighted like the human's adaptation in (Eq. belief-change): most after failures.
+//!
+//! Gradient: ∂L/∂W = w · ((δ − target) ⊙ (1 − δ²)) zᵀ; plain SGD.
+
+use crate::vector::check;
+use crate::Result;
+use rand::Rng;
+use rand_distr::{Distribution, Normal};
+use serde::{Deserialize, Serialize};
+
+/// A `d × d` influence matrix, row-major.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct InfluenceMatrix {
+    dim: usize,
+    w: Vec<f32>,
+}
+
+impl InfluenceMatrix {
+    /// Entries drawn from N(0, σ²) with `rng`.
+    pub fn random(dim: usize, sigma: f32, rng: &mut impl Rng) -> Self {
+        let normal = Normal::new(0.0f32, sigma.max(0.0)).ok();
+        let w = (0..dim * dim)
+            .map(|_| normal.map_or(0.0, |n| n.sample(rng)))
+            .collect();
+        Self { dim, w }
+    }
+
+    /// A matrix from row-major entries (`dim²` of them).
+    pub fn from_rows(dim: usize, w: Vec<f32>) -> Result<Self> {
+        check(&w, dim * dim)?;
+        Ok(Self { dim, w })
+    }
+
+    /// The dimension d.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// Row-major entries.
+    pub fn entries(&self) -> &[f32] {
+        &self.w
+    }
+
+    /// δ = tanh(W z).
+    pub fn influence(&self, z: &[f32]) -> Result<Vec<f32>> {
+        check(z, self.dim)?;
+        Ok(self
+            .w
+            .chunks_exact(self.dim)
+            .map(|row| crate::vector::dot(row, z).tanh())
+            .collect())
+    }
+
+    /// One SGD step on `½ · weight · ‖tanh(W z) − target‖²`; returns the loss before the step.
+    pub fn learn(&mut self, z: &[f32], target: &[f32], weight: f32, lr: f32) -> Result<f32> {
+        check(target, self.dim)?;
+        let delta = self.influence(z)?;
+        let loss = 0.5
+            * weight
+            * delta
+                .iter()
+                .zip(target)
+                .map(|(d, t)| (d - t).powi(2))
+                .sum::<f32>();
+        let scale = lr * weight;
+        if scale == 0.0 {
+            return Ok(loss);
+        }
+        for ((row, d), t) in self.w.chunks_exact_mut(self.dim).zip(&delta).zip(target) {
+            let g = scale * (d - t) * (1.0 - d * d);
+            for (w, zj) in row.iter_mut().zip(z) {
+                *w -= g * zj;
+            }
+        }
+        Ok(loss)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn influence_is_tanh_of_the_product() {
+        let m = InfluenceMatrix::from_rows(2, vec![1.0, 0.0, 0.5, -2.0]).unwrap();
+        let d = m.influence(&[0.5, 0.25]).unwrap();
+        assert!((d[0] - 0.5f32.tanh()).abs() < 1e-7);
+        assert!((d[1] - (0.25f32 - 0.5).tanh()).abs() < 1e-7);
+    }
+
+    #[test]
+    fn random_init_has_the_requested_spread_and_is_seeded() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        let m = InfluenceMatrix::random(256, 0.01, &mut rng);
+        let n = m.entries().len() as f32;
+        let mean = m.entries().iter().sum::<f32>() / n;
+        let sd = (m.entries().iter().map(|x| (x - mean).powi(2)).sum::<f32>() / n).sqrt();
+        assert!(
+            mean.abs() < 1e-3 && (sd - 0.01).abs() < 5e-4,
+            "mean {mean} sd {sd}"
+        );
+        let again = InfluenceMatrix::random(256, 0.01, &mut rand::rngs::StdRng::seed_from_u64(3));
+        assert_eq!(m, again);
+    }
+
+    #[test]
+    fn learning_reduces_the_loss_and_zero_weight_changes_nothing() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(1);
+        let mut m = InfluenceMatrix::random(8, 0.01, &mut rng);
+        let z = [0.5f32, -0.5, 0.5, -0.5, 0.0, 0.0, 0.0, 0.0];
+        let target = [0.3f32, 0.0, -0.3, 0.1, 0.0, 0.2, 0.0, 0.0];
+        let frozen = m.clone();
+        m.learn(&z, &target, 0.0, 0.5).unwrap();
+        assert_eq!(m, frozen);
+        let first = m.learn(&z, &target, 1.0, 0.5).unwrap();
+        let mut last = first;
+        for _ in 0..200 {
+            last = m.learn(&z, &target, 1.0, 0.5).unwrap();
+        }
+        assert!(last < first * 0.01, "{first} -> {last}");
+    }
+}

@@ -1,0 +1,336 @@
+//! Uncertainty-aware interpretation (paper §III-D): dispersion D
+//! (Eq. dispersion), linguistic confidence C_ling, context novelty C_ctx, the
+//! overall U, and the weighted consensus ŷ (Eq. llm-int).
+
+use crate::config::UncertaintyConfig;
+use crate::vector::cosine;
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// D = 2 / (K(K − 1)) Σ_{i<j} (1 − cos(v_i, v_j)) ∈ [0, 2]; 0 for fewer than two members.
+pub fn dispersion(members: &[&[f32]]) -> Result<f32> {
+    let k = members.len();
+    if k < 2 {
+        return Ok(0.0);
+    }
+    let mut sum = 0.0f32;
+    for i in 0..k {
+        for j in (i + 1)..k {
+            sum += 1.0 - cosine(members[i], members[j])?;
+        }
+    }
+    Ok((2.0 * sum / (k * (k - 1)) as f32).clamp(0.0, 2.0))
+}
+
+/// C_ctx = 1 − max_i S_s(φ(x), φ(x_i)); total novelty (1) with an empty memory.
+pub fn context_novelty(max_similarity: Option<f32>) -> f32 {
+    match max_similarity {
+        Some(s) if s.is_finite() => (1.0 - s).clamp(0.0, 1.0),
+        _ => 1.0,
+    }
+}
+
+/// U(x) = α_u D + (1 − α_u)(1 − C_ling) + β_u C_ctx, clamped to [0, 1].
+pub fn overall_uncertainty(d: f32, c_ling: f32, c_ctx: f32, cfg: &UncertaintyConfig) -> f32 {
+    let u = cfg.alpha_u * d.clamp(0.0, 2.0)
+        + (1.0 - cfg.alpha_u) * (1.0 - c_ling.clamp(0.0, 1.0))
+        + cfg.beta_u * c_ctx.clamp(0.0, 1.0);
+    if u.is_nan() {
+        1.0
+    } else {
+        u.clamp(0.0, 1.0)
+    }
+}
+
+/// What the rule-based linguistic classifier found in a text.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct LinguisticFeatures {
+    /// Hedging expressions ("maybe", "I think", "perhaps", …).
+    pub hedges: u32,
+    /// Vague quantities ("a bit", "some", "somewhere", …).
+    pub vague: u32,
+    /// Deictic references ("there", "that room", "it", "again", …).
+    pub deictic: u32,
+    /// Whether the dialogue context holds something they could refer to.
+    pub has_referent: bool,
+    /// Clauses (split at "and", "then", "if", "otherwise", commas, …).
+    pub clauses: u32,
+    /// Words.
+    pub words: u32,
+    /// A motion verb without any number, direction or destination word.
+    pub underspecified: bool,
+}
+
+const HEDGES: &[&str] = &[
+    "maybe",
+    "perhaps",
+    "i think",
+    "i guess",
+    "probably",
+    "might",
+    "not sure",
+    "kind of",
+    "sort of",
+    "possibly",
+    "or something",
+    "whatever",
+    "i suppose",
+];
+const VAGUE: &[&str] = &[
+    "a bit",
+    "a little",
+    "some ",
+    "somewhere",
+    "a few",
+    "around",
+    "roughly",
+    "a while",
+    "a couple",
+    "slightly",
+    "somewhat",
+    "stuff",
+];
+const DEICTIC: &[&str] = &[
+    "there",
+    "that room",
+    "that place",
+    "the location",
+    "the place",
+    "this one",
+    "that one",
+    " it ",
+    " it.",
+    "again",
+    "same place",
+    "back there",
+    "over there",
+    "the other",
+    "do that",
+];
+const CLAUSE_MARKERS: &[&str] = &[
+    " and ",
+    " then ",
+    " if ",
+    " otherwise",
+    " unless ",
+    " after that",
+    ", ",
+    " but ",
+    " while ",
+];
+const MOTION_VERBS: &[&str] = &[
+    "move", "go", "turn", "rotate", "drive", "head", "spin", "walk", "back up",
+];
+const SPECIFIERS: &[&str] = &[
+    "forward", "backward", "back", "left", "right", "meter", "metre", "cm", "degree", "°",
+    "kitchen", "office", "lab", "room", "corridor", "hall", "home", "start", "toilet", "elevator",
+    "workshop", "door", "circle", "around",
+];
+
+/// Weights of the classifier (documented in [`linguistic_confidence`]).
+const W_HEDGE: f32 = 0.3;
+const W_VAGUE: f32 = 0.25;
+const W_DEICTIC_UNRESOLVED: f32 = 0.35;
+const W_DEICTIC_RESOLVED: f32 = 0.1;
+const W_COMPLEX: f32 = 0.15;
+const W_UNDERSPECIFIED: f32 = 0.25;
+
+impl LinguisticFeatures {
+    /// Extracts the features of `text`; `has_referent` says whether the dialogue
+    /// context holds an earlier place, task or object a deictic word could mean.
+    pub fn of(text: &str, has_referent: bool) -> Self {
+        let lower = format!(" {} ", text.to_lowercase());
+        let count = |markers: &[&str]| {
+            markers
+                .iter()
+                .map(|m| lower.matches(m).count() as u32)
+                .sum::<u32>()
+        };
+        let words: Vec<&str> = lower.split_whitespace().collect();
+        let has = |list: &[&str]| list.iter().any(|m| lower.contains(m));
+        let motion = words
+            .iter()
+            .any(|w| MOTION_VERBS.contains(&w.trim_matches(|c: char| !c.is_alphanumeric())));
+        let numbers = lower.chars().any(|c| c.is_ascii_digit())
+            || [
+                "one", "two", "three", "four", "five", "ten", "half", "ninety", "hundred",
+            ]
+            .iter()
+            .any(|n| {
+                words
+                    .iter()
+                    .any(|w| w.trim_matches(|c: char| !c.is_alphanumeric()) == *n)
+            });
+        Self {
+            hedges: count(HEDGES),
+            vague: count(VAGUE),
+            deictic: count(DEICTIC),
+            has_referent,
+            clauses: 1 + count(CLAUSE_MARKERS),
+            words: words.len() as u32,
+            underspecified: motion && !numbers && !has(SPECIFIERS),
+        }
+    }
+
+    /// C_ling ∈ [0, 1]: 1 − Σ penalties, where
+    /// hedging 0.3 each, vague quantities 0.25 each, deictic references 0.35
+    /// each without a referent in context (0.1 with one), structural complexity
+    /// 0.15 × (0.5 per clause beyond two + words beyond 30 / 30), and an
+    /// underspecified motion command 0.25.
+    pub fn confidence(&self) -> f32 {
+        let deictic_w = if self.has_referent {
+            W_DEICTIC_RESOLVED
+        } else {
+            W_DEICTIC_UNRESOLVED
+        };
+        let complexity = 0.5 * self.clauses.saturating_sub(2) as f32
+            + self.words.saturating_sub(30) as f32 / 30.0;
+        let penalty = W_HEDGE * self.hedges as f32
+            + W_VAGUE * self.vague as f32
+            + deictic_w * self.deictic as f32
+            + W_COMPLEX * complexity.min(1.0)
+            + if self.underspecified {
+                W_UNDERSPECIFIED
+            } else {
+                0.0
+            };
+        (1.0 - penalty).clamp(0.0, 1.0)
+    }
+}
+
+/// C_ling of `text` (see [`LinguisticFeatures::confidence`]).
+pub fn linguistic_confidence(text: &str, has_referent: bool) -> f32 {
+    LinguisticFeatures::of(text, has_referent).confidence()
+}
+
+/// One ensemble member as the consensus sees it.
+#[derive(Debug, Clone, Copy)]
+pub struct Member<'a> {
+    /// Embedding of its paraphrase.
+    pub embedding: &'a [f32],
+    /// Sampling temperature.
+    pub temperature: f32,
+    /// Its own uncertainty U_k = 1 − C_ling(y_k).
+    pub uncertainty: f32,
+}
+
+/// The outcome of (Eq. llm-int).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Consensus {
+    /// Index of ŷ among the members.
+    pub index: usize,
+    /// Σ_k w_k K(y_k, y_j)(1 − U_k) for every candidate j.
+    pub scores: Vec<f32>,
+    /// w_k = softmax(−T_k / t_scale).
+    pub weights: Vec<f32>,
+}
+
+/// ŷ = argmax_j Σ_k w_k · K(y_k, y_j) · (1 − U_k), with K = max(0, cos) and
+/// temperature weights favouring conservative members. Ties go to the lower index.
+pub fn consensus(members: &[Member<'_>], cfg: &UncertaintyConfig) -> Result<Consensus> {
+    if members.is_empty() {
+        return Err(Error::Empty("consensus of an empty ensemble"));
+    }
+    let scale = if cfg.weight_temperature > 0.0 {
+        cfg.weight_temperature
+    } else {
+        1.0
+    };
+    let logits: Vec<f32> = members
+        .iter()
+        .map(|m| -m.temperature.max(0.0) / scale)
+        .collect();
+    let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let exp: Vec<f32> = logits.iter().map(|l| (l - max).exp()).collect();
+    let total: f32 = exp.iter().sum();
+    let weights: Vec<f32> = exp.iter().map(|e| e / total).collect();
+    let mut scores = Vec::with_capacity(members.len());
+    for candidate in members {
+        let mut s = 0.0;
+        for (k, m) in members.iter().enumerate() {
+            let kernel = cosine(m.embedding, candidate.embedding)?.max(0.0);
+            s += weights[k] * kernel * (1.0 - m.uncertainty.clamp(0.0, 1.0));
+        }
+        scores.push(s);
+    }
+    let index = scores
+        .iter()
+        .enumerate()
+        .fold(0, |best, (i, s)| if *s > scores[best] { i } else { best });
+    Ok(Consensus {
+        index,
+        scores,
+        weights,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dispersion_by_hand() {
+        // Three members: two identical, one orthogonal: pairs 0, 1, 1 → 2/(3·2)·2 = 2/3.
+        let a = [1.0f32, 0.0];
+        let b = [0.0f32, 1.0];
+        let d = dispersion(&[&a, &a, &b]).unwrap();
+        assert!((d - 2.0 / 3.0).abs() < 1e-6);
+        assert_eq!(dispersion(&[&a]).unwrap(), 0.0);
+        let opposite = [-1.0f32, 0.0];
+        assert!((dispersion(&[&a, &opposite]).unwrap() - 2.0).abs() < 1e-6);
+        assert!(dispersion(&[&a, &[0.0, 0.0][..]]).is_err());
+    }
+
+    #[test]
+    fn overall_uncertainty_by_hand() {
+        let cfg = UncertaintyConfig::default();
+        // 0.5·0.4 + 0.5·(1 − 0.6) + 0.1·0.5 = 0.2 + 0.2 + 0.05
+        assert!((overall_uncertainty(0.4, 0.6, 0.5, &cfg) - 0.45).abs() < 1e-6);
+        assert_eq!(overall_uncertainty(2.0, 0.0, 1.0, &cfg), 1.0);
+        assert_eq!(context_novelty(None), 1.0);
+        assert!((context_novelty(Some(0.8)) - 0.2).abs() < 1e-6);
+    }
+
+    #[test]
+    fn clear_and_ambiguous_commands_differ_in_linguistic_confidence() {
+        let clear = linguistic_confidence("Move forward 1.5 m.", false);
+        let go_there = linguistic_confidence("Go there and return here", false);
+        let go_there_known = linguistic_confidence("Go there and return here", true);
+        let hedged = linguistic_confidence("maybe move a bit, I think", false);
+        assert_eq!(clear, 1.0);
+        assert!(go_there < 0.7, "{go_there}");
+        assert!(go_there_known > go_there);
+        assert!(hedged < 0.3, "{hedged}");
+        assert!(LinguisticFeatures::of("move", false).underspecified);
+        assert!(!LinguisticFeatures::of("turn left", false).underspecified);
+    }
+
+    #[test]
+    fn consensus_picks_the_agreeing_conservative_member() {
+        let a = [1.0f32, 0.0, 0.0];
+        let a2 = [0.95f32, 0.05, 0.0];
+        let b = [0.0f32, 0.0, 1.0];
+        let members = [
+            Member {
+                embedding: &b,
+                temperature: 1.2,
+                uncertainty: 0.1,
+            },
+            Member {
+                embedding: &a,
+                temperature: 0.2,
+                uncertainty: 0.1,
+            },
+            Member {
+                embedding: &a2,
+                temperature: 0.6,
+                uncertainty: 0.1,
+            },
+        ];
+        let c = consensus(&members, &UncertaintyConfig::default()).unwrap();
+        assert!(c.index == 1 || c.index == 2);
+        assert!(c.weights[1] > c.weights[2] && c.weights[2] > c.weights[0]);
+        assert!((c.weights.iter().sum::<f32>() - 1.0).abs() < 1e-6);
+        assert!(consensus(&[], &UncertaintyConfig::default()).is_err());
+    }
+}
