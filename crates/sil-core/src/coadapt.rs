@@ -208,8 +208,8 @@ impl SharedBeliefs {
         let (mut loss_a, mut loss_h) = (0.0, 0.0);
         if coadapt {
             let lr = self.config.influence_lr;
-            loss_a = self.w_ha.learn(&z_h, &next_a, s, lr)?;
-            loss_h = self.w_ah.learn(&z_a, &next_h, (2.0 - s) / 2.0, lr)?;
+            loss_a = self.w_ha.learn_with(&z_h, &delta_a, &next_a, s, lr)?;
+            loss_h = self.w_ah.learn_with(&z_a, &delta_h, &next_h, (2.0 - s) / 2.0, lr)?;
         }
         self.agent.set_z(&next_a)?;
         self.human.set_z(&next_h)?;

@@ -43,9 +43,23 @@ impl Embedding {
     }
 }
 
-/// The dot product of two slices of equal length.
+/// The dot product of two slices (over the shorter length).
+///
+/// Eight independent partial sums let the compiler vectorise the loop (a
+/// single running sum cannot be reordered under IEEE rules).
 pub fn dot(a: &[f32], b: &[f32]) -> f32 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f32; 8];
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for i in 0..8 {
+            acc[i] += x[i] * y[i];
+        }
+    }
+    let tail: f32 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    acc.iter().sum::<f32>() + tail
 }
 
 fn norm(a: &[f32]) -> f32 {

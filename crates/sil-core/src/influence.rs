@@ -65,8 +65,15 @@ impl InfluenceMatrix {
 
     /// One SGD step on `½ · weight · ‖tanh(W z) − target‖²`; returns the loss before the step.
     pub fn learn(&mut self, z: &[f32], target: &[f32], weight: f32, lr: f32) -> Result<f32> {
-        check(target, self.dim)?;
         let delta = self.influence(z)?;
+        self.learn_with(z, &delta, target, weight, lr)
+    }
+
+    /// [`learn`](Self::learn) given `delta = tanh(W z)` already computed with the current W.
+    pub fn learn_with(&mut self, z: &[f32], delta: &[f32], target: &[f32], weight: f32, lr: f32) -> Result<f32> {
+        check(z, self.dim)?;
+        check(delta, self.dim)?;
+        check(target, self.dim)?;
         let loss = 0.5
             * weight
             * delta
@@ -78,7 +85,7 @@ impl InfluenceMatrix {
         if scale == 0.0 {
             return Ok(loss);
         }
-        for ((row, d), t) in self.w.chunks_exact_mut(self.dim).zip(&delta).zip(target) {
+        for ((row, d), t) in self.w.chunks_exact_mut(self.dim).zip(delta).zip(target) {
             let g = scale * (d - t) * (1.0 - d * d);
             for (w, zj) in row.iter_mut().zip(z) {
                 *w -= g * zj;

@@ -13,10 +13,17 @@ pub fn dispersion(members: &[&[f32]]) -> Result<f32> {
     if k < 2 {
         return Ok(0.0);
     }
+    let dim = members[0].len();
+    let mut norms = Vec::with_capacity(k);
+    for m in members {
+        crate::vector::check_direction(m, dim)?;
+        norms.push(crate::vector::norm(m));
+    }
     let mut sum = 0.0f32;
     for i in 0..k {
         for j in (i + 1)..k {
-            sum += 1.0 - cosine(members[i], members[j])?;
+            let c = (crate::vector::dot(members[i], members[j]) / (norms[i] * norms[j])).clamp(-1.0, 1.0);
+            sum += 1.0 - c;
         }
     }
     Ok((2.0 * sum / (k * (k - 1)) as f32).clamp(0.0, 2.0))

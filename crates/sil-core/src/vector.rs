@@ -25,10 +25,7 @@ pub fn check_direction(v: &[f32], dim: usize) -> Result<()> {
     Ok(())
 }
 
-/// Dot product.
-pub fn dot(a: &[f32], b: &[f32]) -> f32 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
+pub use crate::embedding::dot;
 
 /// Euclidean norm.
 pub fn norm(a: &[f32]) -> f32 {
