@@ -147,10 +147,36 @@ impl SharedBeliefs {
         .unwrap_or(0.0)
     }
 
+    /// U as the configuration lets it count: 0 with uncertainty quantification ablated.
+    pub fn effective_uncertainty(&self, u: f32) -> f32 {
+        if self.config.ablation.uncertainty {
+            clamp_unit(u)
+        } else {
+            0.0
+        }
+    }
+
     /// The agent's confidence for a turn whose interpretation has uncertainty `u`.
     pub fn turn_confidence(&self, u: f32) -> f32 {
         let lambda = clamp_unit(self.config.confidence.turn_certainty_weight);
-        clamp_unit(lambda * (1.0 - clamp_unit(u)) + (1.0 - lambda) * self.agent.k())
+        let u = self.effective_uncertainty(u);
+        clamp_unit(lambda * (1.0 - u) + (1.0 - lambda) * self.agent.k())
+    }
+
+    /// A stated preference of the human, unless the preference model is ablated.
+    pub fn preference(&self, key: &str) -> Option<&crate::human::Preference> {
+        match (&self.human.model, self.config.ablation.preference_model) {
+            (ActorModel::Human(m), true) => m.preference(key),
+            _ => None,
+        }
+    }
+
+    /// The human model (Ψ^H).
+    pub fn human_model_mut(&mut self) -> Option<&mut HumanModel> {
+        match &mut self.human.model {
+            ActorModel::Human(m) => Some(m),
+            ActorModel::Agent(_) => None,
+        }
     }
 
     /// ρ for the current turn: beliefs as they are, agent confidence from [`turn_confidence`](Self::turn_confidence).
@@ -209,7 +235,9 @@ impl SharedBeliefs {
         if coadapt {
             let lr = self.config.influence_lr;
             loss_a = self.w_ha.learn_with(&z_h, &delta_a, &next_a, s, lr)?;
-            loss_h = self.w_ah.learn_with(&z_a, &delta_h, &next_h, (2.0 - s) / 2.0, lr)?;
+            loss_h = self
+                .w_ah
+                .learn_with(&z_a, &delta_h, &next_h, (2.0 - s) / 2.0, lr)?;
         }
         self.agent.set_z(&next_a)?;
         self.human.set_z(&next_h)?;
@@ -240,7 +268,7 @@ impl SharedBeliefs {
     pub fn record_outcome(&mut self, s: f32, u: f32) {
         let c = &self.config.confidence;
         let s = clamp_unit(s);
-        let u = clamp_unit(u);
+        let u = self.effective_uncertainty(u);
         let ka = self.agent.k();
         self.agent.set_k(
             ka + c.agent_up * s * (1.0 - ka)

@@ -135,6 +135,18 @@ pub struct Ablation {
     pub preference_model: bool,
 }
 
+impl CoreConfig {
+    /// How many interpretations to sample for an ensemble of `k`: one with
+    /// uncertainty quantification ablated.
+    pub fn ensemble_size(&self, k: usize) -> usize {
+        if self.ablation.uncertainty {
+            k.max(1)
+        } else {
+            1
+        }
+    }
+}
+
 impl Default for Ablation {
     fn default() -> Self {
         Self {

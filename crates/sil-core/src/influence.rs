@@ -70,7 +70,14 @@ impl InfluenceMatrix {
     }
 
     /// [`learn`](Self::learn) given `delta = tanh(W z)` already computed with the current W.
-    pub fn learn_with(&mut self, z: &[f32], delta: &[f32], target: &[f32], weight: f32, lr: f32) -> Result<f32> {
+    pub fn learn_with(
+        &mut self,
+        z: &[f32],
+        delta: &[f32],
+        target: &[f32],
+        weight: f32,
+        lr: f32,
+    ) -> Result<f32> {
         check(z, self.dim)?;
         check(delta, self.dim)?;
         check(target, self.dim)?;

@@ -22,7 +22,8 @@ pub fn dispersion(members: &[&[f32]]) -> Result<f32> {
     let mut sum = 0.0f32;
     for i in 0..k {
         for j in (i + 1)..k {
-            let c = (crate::vector::dot(members[i], members[j]) / (norms[i] * norms[j])).clamp(-1.0, 1.0);
+            let c = (crate::vector::dot(members[i], members[j]) / (norms[i] * norms[j]))
+                .clamp(-1.0, 1.0);
             sum += 1.0 - c;
         }
     }

@@ -284,3 +284,43 @@ proptest! {
         prop_assert!(c.scores.iter().all(|s| *s <= c.scores[c.index]));
     }
 }
+
+#[test]
+fn uncertainty_and_preference_ablations_take_effect() {
+    let z0 = unit(&[1.0; 8]);
+    let off = Ablation {
+        uncertainty: false,
+        preference_model: false,
+        coadaptation: true,
+    };
+    let mut b = SharedBeliefs::new(
+        &z0,
+        CoreConfig {
+            dim: 8,
+            ablation: off,
+            ..CoreConfig::default()
+        },
+    )
+    .unwrap();
+    // U is ignored: an ambiguous interpretation counts as certain.
+    assert_eq!(b.turn_alignment(0.9), b.turn_alignment(0.0));
+    assert_eq!(b.config().ensemble_size(5), 1);
+    b.human_model_mut()
+        .unwrap()
+        .set_preference("quick", "fastest", Some(1));
+    assert!(b.preference("quick").is_none());
+    let mut on = SharedBeliefs::new(
+        &z0,
+        CoreConfig {
+            dim: 8,
+            ..CoreConfig::default()
+        },
+    )
+    .unwrap();
+    on.human_model_mut()
+        .unwrap()
+        .set_preference("quick", "fastest", Some(1));
+    assert_eq!(on.preference("quick").unwrap().value, "fastest");
+    assert_eq!(on.config().ensemble_size(5), 5);
+    assert!(on.turn_alignment(0.9) < on.turn_alignment(0.0));
+}
