@@ -2,7 +2,7 @@
 //! learning at d = 256 (≤ 50 µs) and D over K = 5 candidates (≤ 5 µs).
 #![allow(missing_docs, clippy::unwrap_used)]
 
-use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion};
 use sil_core::uncertainty::dispersion;
 use sil_core::{CoreConfig, SharedBeliefs};
 use std::hint::black_box;
@@ -16,18 +16,17 @@ fn unit(seed: usize, d: usize) -> Vec<f32> {
 }
 
 fn benches(c: &mut Criterion) {
-    let beliefs = SharedBeliefs::new(&unit(1, 256), CoreConfig::default()).unwrap();
+    // One persistent pair of beliefs updated turn after turn, as the agent
+    // holds it (cloning fresh 2 × 256 KB matrices per iteration would measure
+    // cold caches instead).
+    let mut beliefs = SharedBeliefs::new(&unit(1, 256), CoreConfig::default()).unwrap();
     let (h, a) = (unit(2, 256), unit(3, 256));
     c.bench_function("belief_update_d256_with_w_learning", |b| {
-        b.iter_batched(
-            || beliefs.clone(),
-            |mut s| {
-                s.update(black_box(&h), black_box(&a), 0.8).unwrap();
-                s.record_outcome(0.8, 0.2);
-                s
-            },
-            BatchSize::SmallInput,
-        )
+        b.iter(|| {
+            let r = beliefs.update(black_box(&h), black_box(&a), 0.8).unwrap();
+            beliefs.record_outcome(0.8, 0.2);
+            r
+        })
     });
     // K = 5 paraphrase embeddings of MiniLM's 384 dimensions.
     let members: Vec<Vec<f32>> = (0..5).map(|k| unit(10 + k, 384)).collect();
