@@ -199,14 +199,16 @@ impl SimRobot {
         true
     }
 
-    fn record(&mut self, v: f64) {
-        self.log.push(Sample {
+    fn record(&mut self, v: f64) -> Sample {
+        let sample = Sample {
             t: self.t,
             x: self.pose.x,
             y: self.pose.y,
             yaw: self.pose.yaw,
             v,
-        });
+        };
+        self.log.push(sample);
+        sample
     }
 
     /// The occupied cell the footprint at `p` would touch, if any.
@@ -294,7 +296,7 @@ impl SimRobot {
         on_step: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, MotionError> {
         validate(motion)?;
-        let (t0, start) = (self.t, self.pose);
+        let t0 = self.t;
         let mut distance = 0.0;
         let outcome = match motion {
             Motion::Straight {
@@ -322,7 +324,6 @@ impl SimRobot {
                 self.follow(path, self.clamp_speed(*speed_mps), &mut distance, on_step)
             }
         };
-        let _ = start;
         Ok(MotionReport {
             outcome,
             distance_m: distance,
@@ -349,8 +350,7 @@ impl SimRobot {
         self.pose = Pose::new(next.x, next.y, next.yaw);
         self.t += dt;
         *distance += moved;
-        self.record(v);
-        let sample = self.log[self.log.len() - 1];
+        let sample = self.record(v);
         match on_step(&sample) {
             ControlFlow::Break(()) => Some(Outcome::Stopped),
             ControlFlow::Continue(()) => None,
