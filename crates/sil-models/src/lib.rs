@@ -24,6 +24,7 @@ mod encoder;
 mod error;
 mod linear;
 pub mod mpnet;
+pub mod phi;
 mod sentence;
 mod store;
 mod threads;
