@@ -4,12 +4,19 @@
 //! Initialisation is seeded and follows PyTorch's `nn.Linear` (weights and
 //! biases uniform in ±1/√fan_in); BatchNorm starts at γ = 1, β = 0, running
 //! mean 0 and variance 1. Dropout draws its masks from the same seeded RNG,
-//! so training is reproducible. Training mode refuses a batch of one:
-//! candle's BatchNorm would silently turn its running variance into NaN.
+//! so training is reproducible. Training mode refuses a batch of one
+//! (candle's BatchNorm would silently turn its running variance into NaN).
+//!
+//! BatchNorm is implemented here rather than taken from candle-nn so that a
+//! training step's batch statistics are only *proposed* by the forward pass
+//! and folded into the running statistics (momentum 0.1, unbiased variance,
+//! as PyTorch) when the trainer commits the step — a skipped step (a
+//! non-finite loss) leaves them untouched — and so that checkpoints can save
+//! and restore them.
 
 use crate::{Error, Result};
-use candle_core::{DType, Device, Module, ModuleT, Tensor, Var};
-use candle_nn::{BatchNorm, Linear};
+use candle_core::{DType, Device, Module, Tensor, Var};
+use candle_nn::Linear;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use std::sync::Mutex;
@@ -25,12 +32,22 @@ pub const LATENT_DIM: usize = 256;
 const DROPOUT: f32 = 0.2;
 const BN_EPS: f64 = 1e-5;
 
+const BN_MOMENTUM: f32 = 0.1;
+
+/// Running statistics of one BatchNorm layer and the batch statistics a
+/// training forward pass proposed.
+#[derive(Debug)]
+struct BnStats {
+    mean: Vec<f32>,
+    var: Vec<f32>,
+    pending: Option<(Vec<f32>, Vec<f32>)>,
+}
+
 /// The encoder φ.
 pub struct Phi {
     /// Trainable parameters, by name (`l1.weight`, …, `bn2.bias`).
     params: Vec<(String, Var)>,
-    bn1: BatchNorm,
-    bn2: BatchNorm,
+    bn: [Mutex<BnStats>; 2],
     rng: Mutex<StdRng>,
     device: Device,
 }
@@ -69,27 +86,22 @@ impl Phi {
             params.push((format!("{name}.weight"), Var::from_tensor(&w)?));
             params.push((format!("{name}.bias"), Var::from_tensor(&b)?));
         }
-        let mut batch_norm = |name: &str, n: usize| -> Result<BatchNorm> {
+        for (name, n) in [("bn1", HIDDEN_1), ("bn2", HIDDEN_2)] {
             let gamma = Var::from_tensor(&Tensor::ones(n, DType::F32, &device)?)?;
             let beta = Var::from_tensor(&Tensor::zeros(n, DType::F32, &device)?)?;
-            let bn = BatchNorm::new(
-                n,
-                Tensor::zeros(n, DType::F32, &device)?,
-                Tensor::ones(n, DType::F32, &device)?,
-                gamma.as_tensor().clone(),
-                beta.as_tensor().clone(),
-                BN_EPS,
-            )?;
             params.push((format!("{name}.weight"), gamma));
             params.push((format!("{name}.bias"), beta));
-            Ok(bn)
+        }
+        let stats = |n: usize| {
+            Mutex::new(BnStats {
+                mean: vec![0.0; n],
+                var: vec![1.0; n],
+                pending: None,
+            })
         };
-        let bn1 = batch_norm("bn1", HIDDEN_1)?;
-        let bn2 = batch_norm("bn2", HIDDEN_2)?;
         Ok(Self {
             params,
-            bn1,
-            bn2,
+            bn: [stats(HIDDEN_1), stats(HIDDEN_2)],
             rng: Mutex::new(rng),
             device,
         })
@@ -116,11 +128,87 @@ impl Phi {
     }
 
     /// The running (mean, variance) of both BatchNorm layers.
-    pub fn batch_norm_stats(&self) -> [(&Tensor, &Tensor); 2] {
-        [
-            (self.bn1.running_mean(), self.bn1.running_var()),
-            (self.bn2.running_mean(), self.bn2.running_var()),
-        ]
+    pub fn batch_norm_stats(&self) -> [(Vec<f32>, Vec<f32>); 2] {
+        self.bn.each_ref().map(|m| {
+            let s = m.lock().unwrap_or_else(|p| p.into_inner());
+            (s.mean.clone(), s.var.clone())
+        })
+    }
+
+    /// Replaces the running statistics (checkpoint restore); lengths must match.
+    pub fn set_batch_norm_stats(&self, stats: [(Vec<f32>, Vec<f32>); 2]) -> Result<()> {
+        for (m, (mean, var)) in self.bn.iter().zip(stats) {
+            let mut s = m.lock().unwrap_or_else(|p| p.into_inner());
+            if mean.len() != s.mean.len() || var.len() != s.var.len() {
+                return Err(Error::Invalid(
+                    "BatchNorm statistics of the wrong size".into(),
+                ));
+            }
+            s.mean = mean;
+            s.var = var;
+            s.pending = None;
+        }
+        Ok(())
+    }
+
+    /// Folds the batch statistics of the last training forward pass into the running ones.
+    pub fn commit_batch_stats(&self) {
+        for m in &self.bn {
+            let mut s = m.lock().unwrap_or_else(|p| p.into_inner());
+            if let Some((mean, var)) = s.pending.take() {
+                for i in 0..s.mean.len() {
+                    s.mean[i] = (1.0 - BN_MOMENTUM) * s.mean[i] + BN_MOMENTUM * mean[i];
+                    s.var[i] = (1.0 - BN_MOMENTUM) * s.var[i] + BN_MOMENTUM * var[i];
+                }
+            }
+        }
+    }
+
+    /// Drops the batch statistics of the last training forward pass.
+    pub fn discard_batch_stats(&self) {
+        for m in &self.bn {
+            m.lock().unwrap_or_else(|p| p.into_inner()).pending = None;
+        }
+    }
+
+    /// BatchNorm layer `layer` (0 or 1) over `x` `(rows, n)`.
+    fn batch_norm(&self, layer: usize, x: &Tensor, train: bool) -> Result<Tensor> {
+        let name = ["bn1", "bn2"][layer];
+        let (gamma, beta) = (
+            self.param(&format!("{name}.weight"))?,
+            self.param(&format!("{name}.bias"))?,
+        );
+        let (rows, n) = x.dims2()?;
+        let normalised = if train {
+            let mean = x.mean_keepdim(0)?;
+            let centred = x.broadcast_sub(&mean)?;
+            let var = centred.sqr()?.mean_keepdim(0)?;
+            let out = centred.broadcast_div(&(var.clone() + BN_EPS)?.sqrt()?)?;
+            // Running variance is unbiased, as in PyTorch.
+            let unbias = rows as f32 / (rows as f32 - 1.0);
+            let mean_v = mean.flatten_all()?.to_vec1::<f32>()?;
+            let var_v: Vec<f32> = var
+                .flatten_all()?
+                .to_vec1::<f32>()?
+                .iter()
+                .map(|v| v * unbias)
+                .collect();
+            self.bn[layer]
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .pending = Some((mean_v, var_v));
+            out
+        } else {
+            let (mean, var) = {
+                let s = self.bn[layer].lock().unwrap_or_else(|p| p.into_inner());
+                (s.mean.clone(), s.var.clone())
+            };
+            let mean = Tensor::from_vec(mean, (1, n), &self.device)?;
+            let std: Vec<f32> = var.iter().map(|v| (v + BN_EPS as f32).sqrt()).collect();
+            let std = Tensor::from_vec(std, (1, n), &self.device)?;
+            x.broadcast_sub(&mean)?.broadcast_div(&std)?
+        };
+        Ok(normalised.broadcast_mul(gamma)?.broadcast_add(beta)?)
     }
 
     fn dropout(&self, x: &Tensor) -> Result<Tensor> {
@@ -157,10 +245,10 @@ impl Phi {
             ));
         }
         let h = self.linear("l1")?.forward(x)?.relu()?;
-        let h = self.bn1.forward_t(&h, train)?;
+        let h = self.batch_norm(0, &h, train)?;
         let h = if train { self.dropout(&h)? } else { h };
         let h = self.linear("l2")?.forward(&h)?.relu()?;
-        let h = self.bn2.forward_t(&h, train)?;
+        let h = self.batch_norm(1, &h, train)?;
         Ok(self.linear("l3")?.forward(&h)?.tanh()?)
     }
 
@@ -218,23 +306,21 @@ mod tests {
         assert!(phi.forward_t(&one, true).is_err());
         let rows: Vec<f32> = (0..4).flat_map(input).collect();
         let batch = Tensor::from_vec(rows, (4, INPUT_DIM), &Device::Cpu).unwrap();
-        let before = phi.batch_norm_stats()[0].0.to_vec1::<f32>().unwrap();
+        let before = phi.batch_norm_stats()[0].0.clone();
         phi.forward_t(&batch, false).unwrap();
-        assert_eq!(
-            phi.batch_norm_stats()[0].0.to_vec1::<f32>().unwrap(),
-            before
-        );
+        assert_eq!(phi.batch_norm_stats()[0].0, before);
         let out = phi.forward_t(&batch, true).unwrap();
         assert_eq!(out.dims(), &[4, LATENT_DIM]);
-        let after = phi.batch_norm_stats()[0].0.to_vec1::<f32>().unwrap();
-        assert_ne!(after, before);
-        assert!(after.iter().all(|v| v.is_finite()));
-        assert!(phi.batch_norm_stats()[0]
-            .1
-            .to_vec1::<f32>()
-            .unwrap()
-            .iter()
-            .all(|v| v.is_finite()));
+        // Proposed, not yet applied; a discarded step leaves the statistics alone.
+        assert_eq!(phi.batch_norm_stats()[0].0, before);
+        phi.discard_batch_stats();
+        phi.commit_batch_stats();
+        assert_eq!(phi.batch_norm_stats()[0].0, before);
+        phi.forward_t(&batch, true).unwrap();
+        phi.commit_batch_stats();
+        let [(mean, var), _] = phi.batch_norm_stats();
+        assert_ne!(mean, before);
+        assert!(mean.iter().chain(&var).all(|v| v.is_finite()));
     }
 
     #[test]

@@ -1,0 +1,122 @@
+//! φ learns (triplet loss falls, triplet accuracy rises), is deterministic
+//! with a seed, and skips non-finite steps leaving everything unchanged.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use sil_models::phi::{Phi, TrainConfig, Trainer, Triplet, INPUT_DIM};
+
+/// `classes` cluster centres (unit vectors) in the 768-d input space.
+fn centres(classes: usize, rng: &mut StdRng) -> Vec<Vec<f32>> {
+    (0..classes)
+        .map(|_| {
+            let v: Vec<f32> = (0..INPUT_DIM)
+                .map(|_| rng.random_range(-1.0f32..1.0))
+                .collect();
+            let n = v.iter().map(|x| x * x).sum::<f32>().sqrt();
+            v.into_iter().map(|x| x / n).collect()
+        })
+        .collect()
+}
+
+fn sample(c: &[f32], rng: &mut StdRng) -> Vec<f32> {
+    c.iter()
+        .map(|x| x + rng.random_range(-0.03f32..0.03))
+        .collect()
+}
+
+/// Triplets whose positive shares the anchor's group and whose negative does not.
+fn triplets(
+    cs: &[Vec<f32>],
+    group: &dyn Fn(usize) -> usize,
+    n: usize,
+    rng: &mut StdRng,
+) -> Vec<Triplet> {
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let (a, p, q) = (
+            rng.random_range(0..cs.len()),
+            rng.random_range(0..cs.len()),
+            rng.random_range(0..cs.len()),
+        );
+        if group(a) == group(p) && group(a) != group(q) {
+            out.push(Triplet {
+                anchor: sample(&cs[a], rng),
+                positive: sample(&cs[p], rng),
+                negative: sample(&cs[q], rng),
+            });
+        }
+    }
+    out
+}
+
+fn train(trainer: &mut Trainer, data: &[Triplet], steps: usize, rng: &mut StdRng) {
+    for _ in 0..steps {
+        for _ in 0..4 {
+            trainer
+                .observe(data[rng.random_range(0..data.len())].clone())
+                .unwrap();
+        }
+        trainer.step().unwrap();
+    }
+}
+
+#[test]
+fn training_lowers_the_loss_and_is_deterministic() {
+    let mut rng = StdRng::seed_from_u64(11);
+    let cs = centres(6, &mut rng);
+    let data = triplets(&cs, &|i| i, 64, &mut rng);
+    let run = || {
+        let mut t = Trainer::new(Phi::new(5).unwrap(), TrainConfig::default()).unwrap();
+        let before = t.eval_loss(&data).unwrap();
+        train(&mut t, &data, 60, &mut StdRng::seed_from_u64(2));
+        (
+            before,
+            t.eval_loss(&data).unwrap(),
+            t.accuracy(&data).unwrap(),
+            t.phi().encode(&data[0].anchor).unwrap(),
+        )
+    };
+    let (before, after, acc, z1) = run();
+    let (_, _, _, z2) = run();
+    assert!(after < 0.5 * before, "loss {before} -> {after}");
+    assert!(acc > 0.9, "accuracy {acc}");
+    assert_eq!(z1, z2, "same seed and data, same encoder");
+}
+
+#[test]
+fn a_non_finite_step_is_skipped_and_changes_nothing() {
+    let mut t = Trainer::new(Phi::new(1).unwrap(), TrainConfig::default()).unwrap();
+    let mut nan = vec![0.1f32; INPUT_DIM];
+    nan[3] = f32::NAN;
+    assert!(t
+        .observe(Triplet {
+            anchor: nan.clone(),
+            positive: nan.clone(),
+            negative: nan
+        })
+        .is_err());
+    // Finite but absurd inputs overflow to a non-finite loss: the step is skipped.
+    let huge = vec![3.0e38f32; INPUT_DIM];
+    let small = vec![-3.0e38f32; INPUT_DIM];
+    t.observe(Triplet {
+        anchor: huge.clone(),
+        positive: small,
+        negative: huge,
+    })
+    .unwrap();
+    let probe = vec![0.05f32; INPUT_DIM];
+    let before = t.phi().encode(&probe).unwrap();
+    let stats = t.phi().batch_norm_stats();
+    let r = t.step().unwrap();
+    assert!(!r.applied, "{r:?}");
+    assert_eq!(t.phi().encode(&probe).unwrap(), before);
+    assert_eq!(t.phi().batch_norm_stats(), stats);
+    assert!(t
+        .observe(Triplet {
+            anchor: vec![0.0; 5],
+            positive: vec![0.0; 5],
+            negative: vec![0.0; 5]
+        })
+        .is_err());
+}
