@@ -248,10 +248,7 @@ pub fn consensus(members: &[Member<'_>], cfg: &UncertaintyConfig) -> Result<Cons
         .iter()
         .map(|m| -m.temperature.max(0.0) / scale)
         .collect();
-    let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    let exp: Vec<f32> = logits.iter().map(|l| (l - max).exp()).collect();
-    let total: f32 = exp.iter().sum();
-    let weights: Vec<f32> = exp.iter().map(|e| e / total).collect();
+    let weights = crate::vector::softmax(&logits);
     let mut scores = Vec::with_capacity(members.len());
     for candidate in members {
         let mut s = 0.0;

@@ -45,3 +45,11 @@ pub fn normalized(v: &[f32]) -> Result<Vec<f32>> {
 pub fn cosine(a: &[f32], b: &[f32]) -> Result<f32> {
     crate::embedding::cosine(a, b)
 }
+
+/// softmax(logits): non-negative weights summing to 1 (max-shifted for stability).
+pub fn softmax(logits: &[f32]) -> Vec<f32> {
+    let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let exp: Vec<f32> = logits.iter().map(|l| (l - max).exp()).collect();
+    let total: f32 = exp.iter().sum();
+    exp.into_iter().map(|e| e / total).collect()
+}

@@ -68,11 +68,9 @@ pub fn attn_pool(u: &[f32], history: &[&[f32]], cfg: &AttnPoolConfig) -> Result<
             .zip(&norms)
             .map(|(h, n)| sil_core::vector::dot(u, h) / (nu * n) / tau)
             .collect();
-        let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-        let weights: Vec<f32> = logits.iter().map(|l| (l - max).exp()).collect();
-        let total: f32 = weights.iter().sum();
+        let weights = sil_core::vector::softmax(&logits);
         for ((h, n), w) in history.iter().zip(&norms).zip(&weights) {
-            let a = cfg.history_weight * w / total / n;
+            let a = cfg.history_weight * w / n;
             for (o, x) in out.iter_mut().zip(h.iter()) {
                 *o += a * x;
             }

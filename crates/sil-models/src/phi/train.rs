@@ -256,46 +256,48 @@ impl Trainer {
         if batch.is_empty() {
             return Err(Error::Invalid("no triplets to train on".into()));
         }
+        let n = batch.len();
         let (loss, _, _) = self.loss(&batch, true)?;
         let triplet_loss = loss.to_scalar::<f32>()?;
         let theta = self.params_flat()?;
         let ewc_penalty = self.ewc_penalty(&theta);
-        if !triplet_loss.is_finite() || !ewc_penalty.is_finite() {
-            self.phi.discard_batch_stats();
-            return Ok(StepReport {
-                triplet_loss,
-                ewc_penalty,
-                batch: batch.len(),
-                applied: false,
-            });
+        let mut report = StepReport {
+            triplet_loss,
+            ewc_penalty,
+            batch: n,
+            applied: false,
+        };
+        let grads = if triplet_loss.is_finite() && ewc_penalty.is_finite() {
+            self.gradients(&loss)?
+        } else {
+            None
+        };
+        match grads {
+            Some(grads) => {
+                self.apply_adam(theta, grads)?;
+                self.phi.commit_batch_stats();
+                report.applied = true;
+            }
+            None => self.phi.discard_batch_stats(),
         }
+        Ok(report)
+    }
+
+    /// ∂loss/∂θ per parameter tensor, or `None` when any component is not finite.
+    fn gradients(&self, loss: &Tensor) -> Result<Option<Vec<Vec<f32>>>> {
         let grads = loss.backward()?;
-        let mut grads_flat = Vec::with_capacity(theta.len());
+        let mut out = Vec::with_capacity(self.phi.params().len());
         for (_, var) in self.phi.params() {
             let g = match grads.get(var.as_tensor()) {
                 Some(g) => flat(g)?,
                 None => vec![0.0; var.as_tensor().elem_count()],
             };
-            grads_flat.push(g);
+            if g.iter().any(|x| !x.is_finite()) {
+                return Ok(None);
+            }
+            out.push(g);
         }
-        if grads_flat.iter().flatten().any(|g| !g.is_finite()) {
-            self.phi.discard_batch_stats();
-            return Ok(StepReport {
-                triplet_loss,
-                ewc_penalty,
-                batch: batch.len(),
-                applied: false,
-            });
-        }
-        let n = batch.len();
-        self.apply_adam(theta, grads_flat)?;
-        self.phi.commit_batch_stats();
-        Ok(StepReport {
-            triplet_loss,
-            ewc_penalty,
-            batch: n,
-            applied: true,
-        })
+        Ok(Some(out))
     }
 
     /// Adam over every parameter tensor in one pass each, EWC gradient included.
