@@ -30,21 +30,11 @@ impl Default for AttnPoolConfig {
     }
 }
 
+/// Checks `v` (dimension, finite, non-zero) and returns its norm.
 fn check(v: &[f32], dim: usize, what: &str) -> Result<f32> {
-    if v.len() != dim {
-        return Err(Error::Invalid(format!(
-            "{what} has dimension {}, expected {dim}",
-            v.len()
-        )));
-    }
-    if v.iter().any(|x| !x.is_finite()) {
-        return Err(Error::Invalid(format!("{what} holds NaN or infinity")));
-    }
-    let n = sil_core::vector::norm(v);
-    if n == 0.0 {
-        return Err(Error::Invalid(format!("{what} is the zero vector")));
-    }
-    Ok(n)
+    sil_core::vector::check_direction(v, dim)
+        .map_err(|e| Error::Invalid(format!("{what}: {e}")))?;
+    Ok(sil_core::vector::norm(v))
 }
 
 /// h_t for the current utterance embedding `u` and the earlier ones `history`
