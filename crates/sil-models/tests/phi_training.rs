@@ -120,3 +120,48 @@ fn a_non_finite_step_is_skipped_and_changes_nothing() {
         })
         .is_err());
 }
+
+#[test]
+fn checkpoints_resume_exactly_and_fall_back_past_a_corrupt_one() {
+    let dir = tempfile::tempdir().unwrap();
+    assert!(Trainer::resume(dir.path(), 5, TrainConfig::default())
+        .unwrap()
+        .is_none());
+    let mut rng = StdRng::seed_from_u64(3);
+    let cs = centres(4, &mut rng);
+    let data = triplets(&cs, &|i| i, 32, &mut rng);
+    let mut t = Trainer::new(Phi::new(5).unwrap(), TrainConfig::default()).unwrap();
+    train(&mut t, &data, 5, &mut StdRng::seed_from_u64(1));
+    t.consolidate(&data[..8]).unwrap();
+    let first = t.save_checkpoint(dir.path()).unwrap();
+    let probe = data[0].anchor.clone();
+    let z_first = t.phi().encode(&probe).unwrap();
+    train(&mut t, &data, 5, &mut StdRng::seed_from_u64(2));
+    let second = t.save_checkpoint(dir.path()).unwrap();
+    let z_second = t.phi().encode(&probe).unwrap();
+
+    let (resumed, from) = Trainer::resume(dir.path(), 5, TrainConfig::default())
+        .unwrap()
+        .unwrap();
+    assert_eq!(from, second);
+    assert_eq!(resumed.phi().encode(&probe).unwrap(), z_second);
+    assert_eq!(resumed.steps(), t.steps());
+    assert_eq!(resumed.tasks(), t.tasks());
+    assert_eq!(resumed.phi().batch_norm_stats(), t.phi().batch_norm_stats());
+
+    // Truncate the newest tensor file: resume falls back to the previous checkpoint.
+    let tensors = second.with_extension("safetensors");
+    let bytes = std::fs::read(&tensors).unwrap();
+    std::fs::write(&tensors, &bytes[..bytes.len() / 2]).unwrap();
+    let (fallback, from) = Trainer::resume(dir.path(), 5, TrainConfig::default())
+        .unwrap()
+        .unwrap();
+    assert_eq!(from, first);
+    assert_eq!(fallback.phi().encode(&probe).unwrap(), z_first);
+    // A garbage manifest is skipped too.
+    std::fs::write(dir.path().join("phi-9999999999.json"), b"{ not json").unwrap();
+    let (_, from) = Trainer::resume(dir.path(), 5, TrainConfig::default())
+        .unwrap()
+        .unwrap();
+    assert_eq!(from, first);
+}

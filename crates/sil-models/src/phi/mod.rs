@@ -2,10 +2,11 @@
 //! the attention pooling of the dialogue history that feeds it.
 //!
 //! Status: the network (seeded), AttnPool, online triplet training with
-//! fused Adam and the EWC penalty. Checkpoints and task-shift detection are
-//! still to come.
+//! fused Adam and the EWC penalty, and atomic checkpoints with resume.
+//! Task-shift detection is still to come.
 
 mod attn_pool;
+mod checkpoint;
 mod network;
 mod train;
 

@@ -125,6 +125,44 @@ impl Trainer {
         })
     }
 
+    /// A trainer with restored optimiser state (checkpoint resume); sizes are checked.
+    pub(crate) fn from_state(
+        phi: Phi,
+        config: TrainConfig,
+        m: Vec<Vec<f32>>,
+        v: Vec<Vec<f32>>,
+        t: u64,
+        tasks: Vec<EwcTask>,
+    ) -> Result<Self> {
+        let sizes: Vec<usize> = phi
+            .params()
+            .iter()
+            .map(|(_, p)| p.as_tensor().elem_count())
+            .collect();
+        let fits = |x: &[Vec<f32>]| {
+            x.len() == sizes.len() && x.iter().zip(&sizes).all(|(a, n)| a.len() == *n)
+        };
+        if !fits(&m) || !fits(&v) || tasks.iter().any(|k| !fits(&k.theta) || !fits(&k.fisher)) {
+            return Err(Error::Invalid(
+                "checkpoint state does not fit φ's parameters".into(),
+            ));
+        }
+        Ok(Self {
+            phi,
+            config,
+            m,
+            v,
+            t,
+            replay: VecDeque::new(),
+            tasks,
+        })
+    }
+
+    /// Adam moments, step count and EWC tasks (for checkpoints).
+    pub(crate) fn optimizer_state(&self) -> (&[Vec<f32>], &[Vec<f32>], u64, &[EwcTask]) {
+        (&self.m, &self.v, self.t, &self.tasks)
+    }
+
     /// The encoder.
     pub fn phi(&self) -> &Phi {
         &self.phi

@@ -9,7 +9,7 @@
 mod catalog;
 mod fetch;
 mod progress;
-mod verify;
+pub(crate) mod verify;
 
 pub use catalog::{spec, ModelSpec};
 pub use progress::Progress;
