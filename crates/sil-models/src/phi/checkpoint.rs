@@ -50,7 +50,8 @@ impl Trainer {
     /// Writes a checkpoint into `dir` (created if missing); returns the manifest's path.
     pub fn save_checkpoint(&self, dir: &Path) -> Result<PathBuf> {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-        let (m, v, t, tasks) = self.optimizer_state();
+        let state = self.optimizer_state();
+        let (m, v, t, tasks) = (state.m, state.v, state.t, state.tasks);
         let mut map: HashMap<String, Tensor> = HashMap::new();
         for (i, (name, var)) in self.phi().params().iter().enumerate() {
             let shape = var.as_tensor().dims().to_vec();

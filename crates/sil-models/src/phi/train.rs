@@ -90,6 +90,18 @@ pub struct StepReport {
     pub applied: bool,
 }
 
+/// A view of the trainer's optimiser state, for checkpoints.
+pub(crate) struct OptimizerState<'a> {
+    /// Adam first moments, per parameter tensor.
+    pub m: &'a [Vec<f32>],
+    /// Adam second moments.
+    pub v: &'a [Vec<f32>],
+    /// Adam steps taken.
+    pub t: u64,
+    /// Consolidated EWC tasks.
+    pub tasks: &'a [EwcTask],
+}
+
 /// φ with its optimiser state, replay buffer and consolidated tasks.
 #[derive(Debug)]
 pub struct Trainer {
@@ -159,8 +171,13 @@ impl Trainer {
     }
 
     /// Adam moments, step count and EWC tasks (for checkpoints).
-    pub(crate) fn optimizer_state(&self) -> (&[Vec<f32>], &[Vec<f32>], u64, &[EwcTask]) {
-        (&self.m, &self.v, self.t, &self.tasks)
+    pub(crate) fn optimizer_state(&self) -> OptimizerState<'_> {
+        OptimizerState {
+            m: &self.m,
+            v: &self.v,
+            t: self.t,
+            tasks: &self.tasks,
+        }
     }
 
     /// The encoder.
