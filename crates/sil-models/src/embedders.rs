@@ -2,7 +2,7 @@
 
 use crate::bert::{BertModel, Config as BertConfig};
 use crate::mpnet::{Config as MpnetConfig, MpnetModel};
-use crate::sentence::{SentenceEmbedder, TransformerEncoder};
+use crate::sentence::{read_json, SentenceEmbedder, TransformerEncoder};
 use crate::store::ModelId;
 use crate::weights::load_f32_tensors;
 use crate::{Error, Result};
@@ -17,12 +17,7 @@ pub type Mpnet = SentenceEmbedder<MpnetModel>;
 pub type Bert = SentenceEmbedder<BertModel>;
 
 fn read_config<T: serde::de::DeserializeOwned>(dir: &Path) -> Result<T> {
-    let path = dir.join("config.json");
-    let bytes = std::fs::read(&path).map_err(|e| Error::io(&path, e))?;
-    serde_json::from_slice(&bytes).map_err(|e| Error::BadModelFile {
-        path,
-        detail: e.to_string(),
-    })
+    read_json(&dir.join("config.json"))
 }
 
 fn var_builder(dir: &Path, device: &Device) -> Result<VarBuilder<'static>> {

@@ -66,7 +66,8 @@ struct PoolingConfig {
     pooling_mode_mean_tokens: bool,
 }
 
-fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T> {
+/// Reads a model folder's JSON file; a malformed one is a `BadModelFile` error naming it.
+pub(crate) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     serde_json::from_slice(&bytes).map_err(|e| Error::BadModelFile {
         path: path.to_path_buf(),

@@ -121,20 +121,12 @@ fn flat(t: &Tensor) -> Result<Vec<f32>> {
 impl Trainer {
     /// A trainer for `phi`.
     pub fn new(phi: Phi, config: TrainConfig) -> Result<Self> {
-        let sizes: Vec<usize> = phi
+        let zeros: Vec<Vec<f32>> = phi
             .params()
             .iter()
-            .map(|(_, v)| v.as_tensor().elem_count())
+            .map(|(_, v)| vec![0.0; v.as_tensor().elem_count()])
             .collect();
-        Ok(Self {
-            m: sizes.iter().map(|&n| vec![0.0; n]).collect(),
-            v: sizes.iter().map(|&n| vec![0.0; n]).collect(),
-            phi,
-            config,
-            t: 0,
-            replay: VecDeque::new(),
-            tasks: Vec::new(),
-        })
+        Self::from_state(phi, config, zeros.clone(), zeros, 0, Vec::new())
     }
 
     /// A trainer with restored optimiser state (checkpoint resume); sizes are checked.
