@@ -19,6 +19,15 @@ fn sil(args: &[&str], stdin: &[u8], home: &std::path::Path) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// Fails with the command's standard error unless it succeeded.
+fn assert_ok(out: &Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 #[test]
 fn world_path_prints_length_eta_and_waypoints() {
     let home = tempfile::tempdir().unwrap();
@@ -27,11 +36,7 @@ fn world_path_prints_length_eta_and_waypoints() {
         b"",
         home.path(),
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_ok(&out);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let length = v["length_m"].as_f64().unwrap();
     assert!(length > 3.0);
@@ -107,4 +112,31 @@ fn models_list_on_an_empty_home_reports_missing_and_bad_home_is_clear() {
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("SIL_HOME"), "{err}");
+}
+
+#[test]
+fn bench_forgetting_writes_its_report_and_refuses_zero_seeds() {
+    let home = tempfile::tempdir().unwrap();
+    let md = home.path().join("forgetting.md");
+    let out = sil(
+        &[
+            "bench",
+            "forgetting",
+            "--seeds",
+            "1",
+            "--steps-b",
+            "10",
+            "--out",
+            md.to_str().unwrap(),
+        ],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let text = std::fs::read_to_string(&md).unwrap();
+    assert!(text.contains("| seed | A steps |"), "{text}");
+    assert!(text.contains("| 7 |"), "{text}");
+    let out = sil(&["bench", "forgetting", "--seeds", "0"], b"", home.path());
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--seeds 0"));
 }

@@ -165,3 +165,63 @@ fn checkpoints_resume_exactly_and_fall_back_past_a_corrupt_one() {
         .unwrap();
     assert_eq!(from, first);
 }
+
+#[test]
+fn a_task_shift_or_task_completed_consolidates_and_checkpoints_and_open_resumes() {
+    use sil_models::phi::{Interaction, LearnerConfig, OnlineLearner};
+    let dir = tempfile::tempdir().unwrap();
+    let mut rng = StdRng::seed_from_u64(9);
+    let cs = centres(4, &mut rng);
+    let data = triplets(&cs, &|i| i, 64, &mut rng);
+    let config = LearnerConfig {
+        seed: 4,
+        keep_checkpoints: 2,
+        ..LearnerConfig::default()
+    };
+    let mut learner = OnlineLearner::open(Some(dir.path()), config.clone()).unwrap();
+    assert_eq!(learner.trainer().steps(), 0);
+    let mut shifts = Vec::new();
+    for i in 0..60 {
+        // 40 successful interactions, then a run of failures: a new task.
+        let r = learner
+            .record(Interaction {
+                success: i < 40,
+                triplet: Some(data[i % data.len()].clone()),
+            })
+            .unwrap();
+        if r.shift.is_some() {
+            assert!(r.checkpoint.is_some());
+            shifts.push(i);
+        }
+    }
+    assert_eq!(shifts.len(), 1, "{shifts:?}");
+    assert!((40..50).contains(&shifts[0]), "{shifts:?}");
+    assert_eq!(learner.trainer().tasks().len(), 1);
+    // An interaction without a triplet trains nothing but still counts.
+    let r = learner
+        .record(Interaction {
+            success: true,
+            triplet: None,
+        })
+        .unwrap();
+    assert!(r.step.is_none());
+    let done = learner.task_completed().unwrap();
+    assert!(done.is_some());
+    assert_eq!(learner.trainer().tasks().len(), 2);
+    // Nothing to consolidate right after a completed task.
+    assert!(learner.task_completed().unwrap().is_none());
+    let manifests = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().path().extension().unwrap() == "json")
+        .count();
+    assert_eq!(manifests, 2, "older checkpoints are pruned");
+
+    let resumed = OnlineLearner::open(Some(dir.path()), config).unwrap();
+    assert_eq!(resumed.trainer().tasks(), learner.trainer().tasks());
+    assert_eq!(resumed.trainer().steps(), learner.trainer().steps());
+    let probe = &data[0].anchor;
+    assert_eq!(
+        resumed.encode(probe).unwrap(),
+        learner.encode(probe).unwrap()
+    );
+}

@@ -25,6 +25,8 @@ pub const SHORT_COMMAND: &str = "Please drive to the kitchen and come back.";
 pub enum BenchCommand {
     /// Sentence-embedding latency, throughput and peak memory.
     Embed(EmbedBenchArgs),
+    /// φ's forgetting experiment: task A, then task B, without and with EWC.
+    Forgetting(super::forgetting::ForgettingArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -74,6 +76,7 @@ struct Report {
 pub fn run(command: BenchCommand, threads: usize) -> Result<()> {
     match command {
         BenchCommand::Embed(args) => embed(args, threads),
+        BenchCommand::Forgetting(args) => super::forgetting::run(args),
     }
 }
 

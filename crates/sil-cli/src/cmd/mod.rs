@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod embed;
+pub mod forgetting;
 pub mod models;
 pub mod world;
 

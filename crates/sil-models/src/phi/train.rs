@@ -7,8 +7,18 @@
 //!   three rows, so BatchNorm never sees a batch of one).
 //! - EWC: for each consolidated task k, θ*(k) and the diagonal Fisher F(k) =
 //!   mean over the task's recent triplets of (∂L₃/∂θ)², per triplet in
-//!   evaluation mode; the penalty λ/2 Σ_k Σ_i F_i(θ_i − θ*_i)² (λ = 2000) enters
-//!   the step through its exact gradient λ Σ_k F(θ − θ*).
+//!   evaluation mode, scaled to mean 1 over all parameters; the penalty
+//!   λ/2 Σ_k Σ_i F_i(θ_i − θ*_i)² (λ = 2000) is applied as an exact proximal
+//!   step after Adam's (see `apply_adam`).
+//!
+//! Why the two departures from textbook EWC — both measured in
+//! `bench/results/forgetting.md`: the raw Fisher of a hinge loss has a scale
+//! set by the margin, the latent width and how many triplets are still
+//! inside the margin (its mean was 4·10⁻⁵ here), so an absolute λ = 2000
+//! protected nothing (A's accuracy after B 0.78 without EWC, 0.81 with);
+//! normalising makes λ a statement about relative importance. And a penalty
+//! gradient fed through Adam is divided by the running RMS of the new task's
+//! gradients, weakening it exactly where the new task pushes hardest.
 //! - A step whose loss or gradients are NaN or infinite is skipped and
 //!   reported; the parameters and BatchNorm statistics stay as they were.
 
@@ -112,10 +122,68 @@ pub struct Trainer {
     t: u64,
     replay: VecDeque<Triplet>,
     tasks: Vec<EwcTask>,
+    ewc: EwcSums,
+}
+
+/// The consolidated tasks folded into per-coordinate sums, so that the
+/// penalty and its proximal step cost one pass however many tasks there are:
+/// S = Σ_k F_k, T = Σ_k F_k θ*_k and the scalar C = Σ_k Σ_i F_k θ*_k², giving
+/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C.
+#[derive(Debug, Clone, Default)]
+struct EwcSums {
+    s: Vec<Vec<f32>>,
+    t: Vec<Vec<f32>>,
+    c: f64,
+}
+
+impl EwcSums {
+    fn of(tasks: &[EwcTask]) -> Self {
+        let Some(first) = tasks.first() else {
+            return Self::default();
+        };
+        let mut sums = Self {
+            s: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
+            t: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
+            c: 0.0,
+        };
+        for task in tasks {
+            for (i, (f, star)) in task.fisher.iter().zip(&task.theta).enumerate() {
+                for j in 0..f.len() {
+                    sums.s[i][j] += f[j];
+                    sums.t[i][j] += f[j] * star[j];
+                    sums.c += f64::from(f[j] * star[j] * star[j]);
+                }
+            }
+        }
+        sums
+    }
+
+    fn is_empty(&self) -> bool {
+        self.s.is_empty()
+    }
 }
 
 fn flat(t: &Tensor) -> Result<Vec<f32>> {
     Ok(t.flatten_all()?.to_vec1::<f32>()?)
+}
+
+/// Σ_j (S_j θ_j − 2 T_j) θ_j, in eight lanes so that it vectorises.
+fn penalty_terms(theta: &[f32], s: &[f32], t: &[f32]) -> f32 {
+    let mut lanes = [0.0f32; 8];
+    let (th, s, t) = (theta.chunks_exact(8), s.chunks_exact(8), t.chunks_exact(8));
+    let tail: f32 = th
+        .remainder()
+        .iter()
+        .zip(s.remainder())
+        .zip(t.remainder())
+        .map(|((x, s), t)| (s * x - 2.0 * t) * x)
+        .sum();
+    for ((x, s), t) in th.zip(s).zip(t) {
+        for k in 0..8 {
+            lanes[k] += (s[k] * x[k] - 2.0 * t[k]) * x[k];
+        }
+    }
+    lanes.iter().sum::<f32>() + tail
 }
 
 impl Trainer {
@@ -158,6 +226,7 @@ impl Trainer {
             v,
             t,
             replay: VecDeque::new(),
+            ewc: EwcSums::of(&tasks),
             tasks,
         })
     }
@@ -185,6 +254,12 @@ impl Trainer {
     /// Adam steps taken.
     pub fn steps(&self) -> u64 {
         self.t
+    }
+
+    /// The `n` most recent triplets of the replay buffer, oldest first.
+    pub fn recent(&self, n: usize) -> Vec<Triplet> {
+        let skip = self.replay.len().saturating_sub(n);
+        self.replay.iter().skip(skip).cloned().collect()
     }
 
     /// Adds a triplet to the replay buffer (checked: three finite 768-d vectors).
@@ -274,25 +349,6 @@ impl Trainer {
             .collect()
     }
 
-    /// λ/2 Σ_k Σ_i F_i(θ_i − θ*_i)² for the current parameters.
-    fn ewc_penalty(&self, theta: &[Vec<f32>]) -> f32 {
-        if !self.config.ewc {
-            return 0.0;
-        }
-        let mut sum = 0.0f32;
-        for task in &self.tasks {
-            for ((th, star), f) in theta.iter().zip(&task.theta).zip(&task.fisher) {
-                sum += th
-                    .iter()
-                    .zip(star)
-                    .zip(f)
-                    .map(|((a, b), f)| f * (a - b) * (a - b))
-                    .sum::<f32>();
-            }
-        }
-        0.5 * self.config.ewc_lambda * sum
-    }
-
     /// One online update on the replay mini-batch.
     pub fn step(&mut self) -> Result<StepReport> {
         let start = self
@@ -306,22 +362,20 @@ impl Trainer {
         let n = batch.len();
         let (loss, _, _) = self.loss(&batch, true)?;
         let triplet_loss = loss.to_scalar::<f32>()?;
-        let theta = self.params_flat()?;
-        let ewc_penalty = self.ewc_penalty(&theta);
         let mut report = StepReport {
             triplet_loss,
-            ewc_penalty,
+            ewc_penalty: 0.0,
             batch: n,
             applied: false,
         };
-        let grads = if triplet_loss.is_finite() && ewc_penalty.is_finite() {
+        let grads = if triplet_loss.is_finite() {
             self.gradients(&loss)?
         } else {
             None
         };
         match grads {
             Some(grads) => {
-                self.apply_adam(theta, grads)?;
+                report.ewc_penalty = self.apply_adam(grads)?;
                 self.phi.commit_batch_stats();
                 report.applied = true;
             }
@@ -347,37 +401,60 @@ impl Trainer {
         Ok(Some(out))
     }
 
-    /// Adam over every parameter tensor in one pass each, EWC gradient included.
-    fn apply_adam(&mut self, mut theta: Vec<Vec<f32>>, grads: Vec<Vec<f32>>) -> Result<()> {
+    /// Adam on the triplet-loss gradient, then the exact proximal step of the
+    /// EWC penalty, over every parameter tensor in one pass each.
+    ///
+    /// The penalty is not fed through Adam: Adam divides each coordinate's
+    /// gradient by its running RMS, so a quadratic penalty added to the
+    /// gradient is normalised away on exactly the coordinates the new task
+    /// pushes hardest (the reason AdamW decouples weight decay). Instead,
+    /// after the Adam step θ′, θ = argmin ½‖θ − θ′‖²/η + λ/2 Σ_k F_k(θ − θ*_k)²
+    /// = (θ′ + ηλ Σ_k F_k θ*_k) / (1 + ηλ Σ_k F_k), stable for any λ.
+    /// Returns the EWC penalty λ/2 Σ_k Σ_i F_k,i(θ_i − θ*_k,i)² at the
+    /// parameters before the step (computed in the same pass).
+    fn apply_adam(&mut self, grads: Vec<Vec<f32>>) -> Result<f32> {
+        let mut theta = self.params_flat()?;
+        let ewc = self.config.ewc && !self.ewc.is_empty();
         let c = &self.config;
         self.t += 1;
         let t = self.t as i32;
         let (b1, b2) = (c.beta1, c.beta2);
         let (bc1, bc2) = (1.0 - b1.powi(t), 1.0 - b2.powi(t));
-        let lambda = if c.ewc { c.ewc_lambda } else { 0.0 };
+        let (lr, eps) = (c.lr, c.eps);
+        let pull = lr * c.ewc_lambda;
+        let mut penalty = 0.0f64;
         for (i, (th, g)) in theta.iter_mut().zip(grads).enumerate() {
+            if ewc {
+                penalty += f64::from(penalty_terms(th, &self.ewc.s[i], &self.ewc.t[i]));
+            }
             let (m, v) = (&mut self.m[i], &mut self.v[i]);
-            for j in 0..th.len() {
-                let mut gj = g[j];
-                if lambda > 0.0 {
-                    for task in &self.tasks {
-                        gj += lambda * task.fisher[i][j] * (th[j] - task.theta[i][j]);
-                    }
+            // θ′ = θ − η m̂ / (√v̂ + ε), left in `th`.
+            for (((x, m), v), g) in th.iter_mut().zip(m.iter_mut()).zip(v.iter_mut()).zip(&g) {
+                *m = b1 * *m + (1.0 - b1) * g;
+                *v = b2 * *v + (1.0 - b2) * g * g;
+                *x -= lr * (*m / bc1) / ((*v / bc2).sqrt() + eps);
+            }
+            if ewc {
+                for ((x, s), t) in th.iter_mut().zip(&self.ewc.s[i]).zip(&self.ewc.t[i]) {
+                    *x = (*x + pull * t) / (1.0 + pull * s);
                 }
-                m[j] = b1 * m[j] + (1.0 - b1) * gj;
-                v[j] = b2 * v[j] + (1.0 - b2) * gj * gj;
-                th[j] -= c.lr * (m[j] / bc1) / ((v[j] / bc2).sqrt() + c.eps);
             }
         }
         for ((_, var), th) in self.phi.params().iter().zip(theta) {
             let shape = var.as_tensor().shape().clone();
             var.set(&Tensor::from_vec(th, shape, &Device::Cpu)?)?;
         }
-        Ok(())
+        Ok(if ewc {
+            (0.5 * f64::from(c.ewc_lambda) * (penalty + self.ewc.c)).max(0.0) as f32
+        } else {
+            0.0
+        })
     }
 
     /// Consolidates the current task: θ* = the current parameters, F = the
-    /// mean squared per-triplet gradient of L₃ over `recent` (evaluation mode).
+    /// mean squared per-triplet gradient of L₃ over `recent` (evaluation
+    /// mode), scaled to mean 1. A task none of whose triplets has a non-zero
+    /// loss gets a zero Fisher (it constrains nothing) and a warning.
     pub fn consolidate(&mut self, recent: &[Triplet]) -> Result<()> {
         if recent.is_empty() {
             return Err(Error::Invalid(
@@ -399,7 +476,18 @@ impl Trainer {
         }
         let n = recent.len() as f32;
         fisher.iter_mut().flatten().for_each(|f| *f /= n);
+        let mean = fisher.iter().flatten().sum::<f32>()
+            / fisher.iter().map(Vec::len).sum::<usize>() as f32;
+        if mean > 0.0 && mean.is_finite() {
+            fisher.iter_mut().flatten().for_each(|f| *f /= mean);
+        } else {
+            tracing::warn!(
+                "no triplet of the consolidated task had a non-zero loss: its Fisher is zero and it is not protected"
+            );
+            fisher.iter_mut().flatten().for_each(|f| *f = 0.0);
+        }
         self.tasks.push(EwcTask { theta, fisher });
+        self.ewc = EwcSums::of(&self.tasks);
         Ok(())
     }
 }

@@ -1,0 +1,204 @@
+//! The online learner: φ's trainer, task-shift detection, consolidation and
+//! checkpoints behind one call per completed interaction.
+//!
+//! After every interaction the agent calls [`OnlineLearner::record`] with the
+//! interaction's outcome and, where its memory yielded one, a triplet. The
+//! learner adds the triplet to the replay buffer and takes one step; it feeds
+//! the outcome to the [`TaskShiftDetector`]. A detected shift or an explicit
+//! [`OnlineLearner::task_completed`] consolidates the task that ended — θ*
+//! and the Fisher over its (up to `fisher_window`) most recent triplets; on a
+//! shift the recent window is left out, since it already belongs to the new
+//! task — and writes a checkpoint, keeping the newest `keep_checkpoints`.
+//! [`OnlineLearner::open`] resumes from the newest valid checkpoint.
+
+use super::network::Phi;
+use super::task_shift::{TaskShift, TaskShiftConfig, TaskShiftDetector};
+use super::train::{StepReport, TrainConfig, Trainer, Triplet};
+use crate::{Error, Result};
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+
+/// Settings of the online learner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnerConfig {
+    /// Seed of φ's initialisation (used when no checkpoint exists).
+    pub seed: u64,
+    /// Training settings.
+    pub train: TrainConfig,
+    /// Task-shift detection.
+    pub shift: TaskShiftConfig,
+    /// The N most recent triplets the Fisher is estimated over (64).
+    pub fisher_window: usize,
+    /// Checkpoints kept on disk (3).
+    pub keep_checkpoints: usize,
+}
+
+impl Default for LearnerConfig {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            train: TrainConfig::default(),
+            shift: TaskShiftConfig::default(),
+            fisher_window: 64,
+            keep_checkpoints: 3,
+        }
+    }
+}
+
+/// One completed interaction, as the learner sees it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Interaction {
+    /// Whether the interaction succeeded.
+    pub success: bool,
+    /// A training triplet anchored on its command, where memory had one.
+    pub triplet: Option<Triplet>,
+}
+
+/// What recording an interaction did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnReport {
+    /// The training step, when there was something to train on.
+    pub step: Option<StepReport>,
+    /// A task shift this interaction revealed.
+    pub shift: Option<TaskShift>,
+    /// The checkpoint written after a consolidation.
+    pub checkpoint: Option<PathBuf>,
+}
+
+/// φ, learning online.
+#[derive(Debug)]
+pub struct OnlineLearner {
+    trainer: Trainer,
+    detector: TaskShiftDetector,
+    config: LearnerConfig,
+    dir: Option<PathBuf>,
+    /// Per interaction of the current task, its triplet if any (newest last).
+    task: VecDeque<Option<Triplet>>,
+}
+
+impl OnlineLearner {
+    /// A learner checkpointing into `dir` (resumed from its newest valid
+    /// checkpoint when there is one), or an in-memory one for `None`.
+    pub fn open(dir: Option<&Path>, config: LearnerConfig) -> Result<Self> {
+        let trainer = match dir {
+            Some(d) => match Trainer::resume(d, config.seed, config.train.clone())? {
+                Some((t, from)) => {
+                    tracing::info!("φ resumed from {}", from.display());
+                    t
+                }
+                None => Trainer::new(Phi::new(config.seed)?, config.train.clone())?,
+            },
+            None => Trainer::new(Phi::new(config.seed)?, config.train.clone())?,
+        };
+        Ok(Self {
+            trainer,
+            detector: TaskShiftDetector::new(config.shift),
+            dir: dir.map(Path::to_path_buf),
+            config,
+            task: VecDeque::new(),
+        })
+    }
+
+    /// The trainer (φ, its steps and consolidated tasks).
+    pub fn trainer(&self) -> &Trainer {
+        &self.trainer
+    }
+
+    /// φ(h) for a pooled 768-d input.
+    pub fn encode(&self, h: &[f32]) -> Result<Vec<f32>> {
+        self.trainer.phi().encode(h)
+    }
+
+    /// Learns from one completed interaction.
+    pub fn record(&mut self, interaction: Interaction) -> Result<LearnReport> {
+        let step = match &interaction.triplet {
+            Some(t) => {
+                self.trainer.observe(t.clone())?;
+                Some(self.trainer.step()?)
+            }
+            None => None,
+        };
+        if let Some(s) = &step {
+            if !s.applied {
+                tracing::warn!(
+                    "φ step skipped: non-finite loss ({}) or gradient",
+                    s.triplet_loss
+                );
+            }
+        }
+        self.task.push_back(interaction.triplet);
+        let cap = self.config.fisher_window + self.config.shift.window;
+        while self.task.len() > cap.max(1) {
+            self.task.pop_front();
+        }
+        let shift = self.detector.record(interaction.success);
+        let mut checkpoint = None;
+        if shift.is_some() {
+            let keep = self.config.shift.window.min(self.task.len());
+            let new_task = self.task.split_off(self.task.len() - keep);
+            checkpoint = self.consolidate()?;
+            self.task = new_task;
+        }
+        Ok(LearnReport {
+            step,
+            shift,
+            checkpoint,
+        })
+    }
+
+    /// The explicit "task completed": consolidates and checkpoints the
+    /// current task, and starts a new one. `Ok(None)` without a checkpoint
+    /// directory or when the task had no triplets.
+    pub fn task_completed(&mut self) -> Result<Option<PathBuf>> {
+        let out = self.consolidate();
+        self.task.clear();
+        self.detector.reset();
+        out
+    }
+
+    /// Writes a checkpoint now (without consolidating); `None` when in memory.
+    pub fn checkpoint(&self) -> Result<Option<PathBuf>> {
+        let Some(dir) = &self.dir else {
+            return Ok(None);
+        };
+        let path = self.trainer.save_checkpoint(dir)?;
+        prune_checkpoints(dir, self.config.keep_checkpoints.max(1))?;
+        Ok(Some(path))
+    }
+
+    /// Consolidates the held task's triplets (when it has any) and checkpoints.
+    fn consolidate(&mut self) -> Result<Option<PathBuf>> {
+        let triplets: Vec<Triplet> = self.task.iter().flatten().cloned().collect();
+        let skip = triplets.len().saturating_sub(self.config.fisher_window);
+        if triplets.is_empty() {
+            return Ok(None);
+        }
+        self.trainer.consolidate(&triplets[skip..])?;
+        self.checkpoint()
+    }
+}
+
+/// Removes all but the newest `keep` checkpoints (manifest and tensors) in `dir`.
+fn prune_checkpoints(dir: &Path, keep: usize) -> Result<()> {
+    let mut stems: Vec<String> = std::fs::read_dir(dir)
+        .map_err(|e| Error::io(dir, e))?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            name.strip_suffix(".json")
+                .filter(|s| s.starts_with("phi-"))
+                .map(str::to_owned)
+        })
+        .collect();
+    stems.sort();
+    let drop = stems.len().saturating_sub(keep);
+    for stem in &stems[..drop] {
+        for ext in ["json", "safetensors"] {
+            let p = dir.join(format!("{stem}.{ext}"));
+            if p.exists() {
+                std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
+            }
+        }
+    }
+    Ok(())
+}
