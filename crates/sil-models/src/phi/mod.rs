@@ -10,6 +10,7 @@
 mod attn_pool;
 mod checkpoint;
 mod forgetting;
+mod fused;
 mod network;
 mod online;
 mod task_shift;

@@ -30,7 +30,7 @@ pub const HIDDEN_2: usize = 384;
 /// Width of the shared latent space 𝒵.
 pub const LATENT_DIM: usize = 256;
 const DROPOUT: f32 = 0.2;
-const BN_EPS: f64 = 1e-5;
+pub(crate) const BN_EPS: f64 = 1e-5;
 
 const BN_MOMENTUM: f32 = 0.1;
 
@@ -185,18 +185,9 @@ impl Phi {
             let var = centred.sqr()?.mean_keepdim(0)?;
             let out = centred.broadcast_div(&(var.clone() + BN_EPS)?.sqrt()?)?;
             // Running variance is unbiased, as in PyTorch.
-            let unbias = rows as f32 / (rows as f32 - 1.0);
             let mean_v = mean.flatten_all()?.to_vec1::<f32>()?;
-            let var_v: Vec<f32> = var
-                .flatten_all()?
-                .to_vec1::<f32>()?
-                .iter()
-                .map(|v| v * unbias)
-                .collect();
-            self.bn[layer]
-                .lock()
-                .unwrap_or_else(|p| p.into_inner())
-                .pending = Some((mean_v, var_v));
+            let var_v = var.flatten_all()?.to_vec1::<f32>()?;
+            self.propose_batch_stats(layer, mean_v, &var_v, rows);
             out
         } else {
             let (mean, var) = {
@@ -211,22 +202,47 @@ impl Phi {
         Ok(normalised.broadcast_mul(gamma)?.broadcast_add(beta)?)
     }
 
-    fn dropout(&self, x: &Tensor) -> Result<Tensor> {
-        let n = x.elem_count();
+    /// The next dropout mask of `n` entries (0 or 1/(1 − p)) from the seeded RNG.
+    pub(crate) fn dropout_mask(&self, n: usize) -> Vec<f32> {
         let keep = 1.0 - DROPOUT;
-        let mask: Vec<f32> = {
-            let mut rng = self.rng.lock().unwrap_or_else(|p| p.into_inner());
-            (0..n)
-                .map(|_| {
-                    if rng.random::<f32>() < keep {
-                        1.0 / keep
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
-        };
+        let mut rng = self.rng.lock().unwrap_or_else(|p| p.into_inner());
+        (0..n)
+            .map(|_| {
+                if rng.random::<f32>() < keep {
+                    1.0 / keep
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
+
+    fn dropout(&self, x: &Tensor) -> Result<Tensor> {
+        let mask = self.dropout_mask(x.elem_count());
         Ok(x.mul(&Tensor::from_vec(mask, x.shape(), &self.device)?)?)
+    }
+
+    /// Records the batch statistics (mean, biased variance over `rows`) a
+    /// training pass computed for BatchNorm `layer`, to be committed or
+    /// discarded with the step; the running variance gets the unbiased one.
+    pub(crate) fn propose_batch_stats(
+        &self,
+        layer: usize,
+        mean: Vec<f32>,
+        biased_var: &[f32],
+        rows: usize,
+    ) {
+        let unbias = rows as f32 / (rows as f32 - 1.0).max(1.0);
+        let var = biased_var.iter().map(|v| v * unbias).collect();
+        self.bn[layer]
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .pending = Some((mean, var));
+    }
+
+    /// Parameter `name`'s tensor (crate-internal: the fused training pass).
+    pub(crate) fn tensor(&self, name: &str) -> Result<&Tensor> {
+        self.param(name)
     }
 
     /// φ over a batch `(rows, 768)` → `(rows, 256)`. In training mode

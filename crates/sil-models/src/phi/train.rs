@@ -1,6 +1,7 @@
 //! Online training of φ with the triplet loss (Eq. contrastive) on a replay
-//! mini-batch, Adam fused over φ's ten parameter tensors, and the elastic
-//! weight consolidation penalty (Eq. Tlos).
+//! mini-batch — the training pass written for φ (`fused.rs`), Adam fused over
+//! φ's ten parameter tensors — and the elastic weight consolidation penalty
+//! (Eq. Tlos).
 //!
 //! - Loss: L₃ = mean over the batch of max(‖φ(a) − φ(p)‖² − ‖φ(a) − φ(n)‖² + m, 0), m = 1.
 //! - Batch: the most recent `replay_batch` triplets (at least one triplet is
@@ -128,16 +129,19 @@ pub struct Trainer {
 /// The consolidated tasks folded into per-coordinate sums, so that the
 /// penalty and its proximal step cost one pass however many tasks there are:
 /// S = Σ_k F_k, T = Σ_k F_k θ*_k and the scalar C = Σ_k Σ_i F_k θ*_k², giving
-/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C.
+/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C. The proximal step
+/// θ = (θ′ + p T)/(1 + p S), p = ηλ, is kept as θ = θ′·scale + shift.
 #[derive(Debug, Clone, Default)]
 struct EwcSums {
     s: Vec<Vec<f32>>,
     t: Vec<Vec<f32>>,
     c: f64,
+    scale: Vec<Vec<f32>>,
+    shift: Vec<Vec<f32>>,
 }
 
 impl EwcSums {
-    fn of(tasks: &[EwcTask]) -> Self {
+    fn of(tasks: &[EwcTask], pull: f32) -> Self {
         let Some(first) = tasks.first() else {
             return Self::default();
         };
@@ -145,6 +149,8 @@ impl EwcSums {
             s: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
             t: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
             c: 0.0,
+            scale: Vec::new(),
+            shift: Vec::new(),
         };
         for task in tasks {
             for (i, (f, star)) in task.fisher.iter().zip(&task.theta).enumerate() {
@@ -155,6 +161,17 @@ impl EwcSums {
                 }
             }
         }
+        sums.scale = sums
+            .s
+            .iter()
+            .map(|s| s.iter().map(|s| 1.0 / (1.0 + pull * s)).collect())
+            .collect();
+        sums.shift = sums
+            .t
+            .iter()
+            .zip(&sums.scale)
+            .map(|(t, a)| t.iter().zip(a).map(|(t, a)| pull * t * a).collect())
+            .collect();
         sums
     }
 
@@ -165,6 +182,46 @@ impl EwcSums {
 
 fn flat(t: &Tensor) -> Result<Vec<f32>> {
     Ok(t.flatten_all()?.to_vec1::<f32>()?)
+}
+
+/// Adam's per-step constants: η/(1 − β₁ᵗ) and 1/√(1 − β₂ᵗ).
+struct AdamStep {
+    b1: f32,
+    b2: f32,
+    rate: f32,
+    inv_sqrt_bc2: f32,
+    eps: f32,
+}
+
+/// The EWC proximal step for one tensor: θ = θ′·scale + shift.
+struct Proximal<'a> {
+    scale: &'a [f32],
+    shift: &'a [f32],
+}
+
+/// One Adam step of one tensor (then the proximal step, if any), written
+/// over equal-length slices so that it vectorises.
+fn adam(
+    theta: &mut [f32],
+    m: &mut [f32],
+    v: &mut [f32],
+    g: &[f32],
+    k: &AdamStep,
+    prox: Option<&Proximal<'_>>,
+) {
+    let n = theta.len();
+    let (m, v, g) = (&mut m[..n], &mut v[..n], &g[..n]);
+    for j in 0..n {
+        m[j] = k.b1 * m[j] + (1.0 - k.b1) * g[j];
+        v[j] = k.b2 * v[j] + (1.0 - k.b2) * g[j] * g[j];
+        theta[j] -= k.rate * m[j] / (v[j].sqrt() * k.inv_sqrt_bc2 + k.eps);
+    }
+    if let Some(p) = prox {
+        let (a, b) = (&p.scale[..n], &p.shift[..n]);
+        for j in 0..n {
+            theta[j] = theta[j] * a[j] + b[j];
+        }
+    }
 }
 
 /// Σ_j (S_j θ_j − 2 T_j) θ_j, in eight lanes so that it vectorises.
@@ -219,6 +276,7 @@ impl Trainer {
                 "checkpoint state does not fit φ's parameters".into(),
             ));
         }
+        let pull = config.lr * config.ewc_lambda;
         Ok(Self {
             phi,
             config,
@@ -226,7 +284,7 @@ impl Trainer {
             v,
             t,
             replay: VecDeque::new(),
-            ewc: EwcSums::of(&tasks),
+            ewc: EwcSums::of(&tasks, pull),
             tasks,
         })
     }
@@ -308,9 +366,11 @@ impl Trainer {
     }
 
     /// L₃ as a graph node, and the per-triplet distances (d_ap, d_an).
-    fn loss(&self, triplets: &[&Triplet], train: bool) -> Result<(Tensor, Tensor, Tensor)> {
+    /// (Evaluation mode: BatchNorm's running statistics, no dropout. Training
+    /// steps use the fused pass of `fused.rs`, checked against this graph.)
+    fn loss(&self, triplets: &[&Triplet]) -> Result<(Tensor, Tensor, Tensor)> {
         let b = triplets.len();
-        let z = self.phi.forward_t(&Self::stack(triplets)?, train)?;
+        let z = self.phi.forward_t(&Self::stack(triplets)?, false)?;
         let (a, p, n) = (
             z.narrow(0, 0, b)?,
             z.narrow(0, b, b)?,
@@ -330,7 +390,7 @@ impl Trainer {
             return Ok(0.0);
         }
         let refs: Vec<&Triplet> = triplets.iter().collect();
-        let (_, d_ap, d_an) = self.loss(&refs, false)?;
+        let (_, d_ap, d_an) = self.loss(&refs)?;
         let (ap, an) = (d_ap.to_vec1::<f32>()?, d_an.to_vec1::<f32>()?);
         Ok(ap.iter().zip(&an).filter(|(p, n)| p < n).count() as f32 / triplets.len() as f32)
     }
@@ -338,7 +398,7 @@ impl Trainer {
     /// L₃ over `triplets` in evaluation mode.
     pub fn eval_loss(&self, triplets: &[Triplet]) -> Result<f32> {
         let refs: Vec<&Triplet> = triplets.iter().collect();
-        Ok(self.loss(&refs, false)?.0.to_scalar::<f32>()?)
+        Ok(self.loss(&refs)?.0.to_scalar::<f32>()?)
     }
 
     fn params_flat(&self) -> Result<Vec<Vec<f32>>> {
@@ -360,45 +420,27 @@ impl Trainer {
             return Err(Error::Invalid("no triplets to train on".into()));
         }
         let n = batch.len();
-        let (loss, _, _) = self.loss(&batch, true)?;
-        let triplet_loss = loss.to_scalar::<f32>()?;
+        let stacked = Self::stack(&batch)?;
+        // On the caller's thread, not the compute pool: the pass allocates a
+        // few MB per step, and glibc's per-thread arenas hand them back to the
+        // kernel eagerly — three times the page faults, measured 17–21 ms
+        // against 10–15 ms per step on one thread.
+        let pass = super::fused::triplet_pass(&self.phi, &stacked, n, self.config.margin)?;
         let mut report = StepReport {
-            triplet_loss,
+            triplet_loss: pass.loss,
             ewc_penalty: 0.0,
             batch: n,
             applied: false,
         };
-        let grads = if triplet_loss.is_finite() {
-            self.gradients(&loss)?
+        let finite = pass.loss.is_finite() && pass.grads.iter().flatten().all(|g| g.is_finite());
+        if finite {
+            report.ewc_penalty = self.apply_adam(pass.grads)?;
+            self.phi.commit_batch_stats();
+            report.applied = true;
         } else {
-            None
-        };
-        match grads {
-            Some(grads) => {
-                report.ewc_penalty = self.apply_adam(grads)?;
-                self.phi.commit_batch_stats();
-                report.applied = true;
-            }
-            None => self.phi.discard_batch_stats(),
+            self.phi.discard_batch_stats();
         }
         Ok(report)
-    }
-
-    /// ∂loss/∂θ per parameter tensor, or `None` when any component is not finite.
-    fn gradients(&self, loss: &Tensor) -> Result<Option<Vec<Vec<f32>>>> {
-        let grads = loss.backward()?;
-        let mut out = Vec::with_capacity(self.phi.params().len());
-        for (_, var) in self.phi.params() {
-            let g = match grads.get(var.as_tensor()) {
-                Some(g) => flat(g)?,
-                None => vec![0.0; var.as_tensor().elem_count()],
-            };
-            if g.iter().any(|x| !x.is_finite()) {
-                return Ok(None);
-            }
-            out.push(g);
-        }
-        Ok(Some(out))
     }
 
     /// Adam on the triplet-loss gradient, then the exact proximal step of the
@@ -421,23 +463,26 @@ impl Trainer {
         let (b1, b2) = (c.beta1, c.beta2);
         let (bc1, bc2) = (1.0 - b1.powi(t), 1.0 - b2.powi(t));
         let (lr, eps) = (c.lr, c.eps);
-        let pull = lr * c.ewc_lambda;
         let mut penalty = 0.0f64;
         for (i, (th, g)) in theta.iter_mut().zip(grads).enumerate() {
             if ewc {
                 penalty += f64::from(penalty_terms(th, &self.ewc.s[i], &self.ewc.t[i]));
             }
-            let (m, v) = (&mut self.m[i], &mut self.v[i]);
-            // θ′ = θ − η m̂ / (√v̂ + ε), left in `th`.
-            for (((x, m), v), g) in th.iter_mut().zip(m.iter_mut()).zip(v.iter_mut()).zip(&g) {
-                *m = b1 * *m + (1.0 - b1) * g;
-                *v = b2 * *v + (1.0 - b2) * g * g;
-                *x -= lr * (*m / bc1) / ((*v / bc2).sqrt() + eps);
-            }
+            let k = AdamStep {
+                b1,
+                b2,
+                rate: lr / bc1,
+                inv_sqrt_bc2: 1.0 / bc2.sqrt(),
+                eps,
+            };
             if ewc {
-                for ((x, s), t) in th.iter_mut().zip(&self.ewc.s[i]).zip(&self.ewc.t[i]) {
-                    *x = (*x + pull * t) / (1.0 + pull * s);
-                }
+                let prox = Proximal {
+                    scale: &self.ewc.scale[i],
+                    shift: &self.ewc.shift[i],
+                };
+                adam(th, &mut self.m[i], &mut self.v[i], &g, &k, Some(&prox));
+            } else {
+                adam(th, &mut self.m[i], &mut self.v[i], &g, &k, None);
             }
         }
         for ((_, var), th) in self.phi.params().iter().zip(theta) {
@@ -464,7 +509,7 @@ impl Trainer {
         let theta = self.params_flat()?;
         let mut fisher: Vec<Vec<f32>> = theta.iter().map(|t| vec![0.0; t.len()]).collect();
         for t in recent {
-            let (loss, _, _) = self.loss(&[t], false)?;
+            let (loss, _, _) = self.loss(&[t])?;
             let grads = loss.backward()?;
             for ((_, var), f) in self.phi.params().iter().zip(fisher.iter_mut()) {
                 if let Some(g) = grads.get(var.as_tensor()) {
@@ -487,7 +532,7 @@ impl Trainer {
             fisher.iter_mut().flatten().for_each(|f| *f = 0.0);
         }
         self.tasks.push(EwcTask { theta, fisher });
-        self.ewc = EwcSums::of(&self.tasks);
+        self.ewc = EwcSums::of(&self.tasks, self.config.lr * self.config.ewc_lambda);
         Ok(())
     }
 }
