@@ -27,6 +27,9 @@ enum Command {
     /// Worlds: info, paths, pictures, the built-in world's generator.
     #[command(subcommand)]
     World(cmd::world::WorldCommand),
+    /// The memory database: show, export, import, forget.
+    #[command(subcommand)]
+    Memory(cmd::memory::MemoryCommand),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -51,6 +54,7 @@ fn main() -> ExitCode {
         Command::Models(command) => cmd::models::run(command),
         Command::Bench(command) => cmd::bench::run(command, threads),
         Command::World(command) => cmd::world::run(command),
+        Command::Memory(command) => cmd::memory::run(command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

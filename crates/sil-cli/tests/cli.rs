@@ -140,3 +140,91 @@ fn bench_forgetting_writes_its_report_and_refuses_zero_seeds() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--seeds 0"));
 }
+
+#[test]
+fn memory_commands_show_export_import_forget_and_refuse_bad_databases() {
+    let home = tempfile::tempdir().unwrap();
+    let db = home.path().join("memory.sqlite");
+    let db_arg = db.to_str().unwrap();
+    // An empty memory.
+    let out = sil(&["memory", "show", "--db", db_arg], b"", home.path());
+    assert_ok(&out);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("no memory"));
+    // Import a hand-written export: one user, one episode, one alias.
+    let episode = serde_json::json!({
+        "user": "ann", "timestamp_ms": 1, "input": "patrol now", "response": "ok",
+        "context": {"pose": [0.0, 0.0, 0.0], "place": null, "plan": {"skill": "patrol"},
+                    "outcome": "succeeded", "detail": ""},
+        "task_type": "navigate", "clarification_asked": false, "latent": vec![0.5f32; 256],
+        "human": {"z": [1.0], "k": 0.8, "u": {"intent": 0.1, "parameters": 0.1, "destination": 0.1}},
+        "agent": {"z": [1.0], "k": 0.5, "u": {"intent": 0.1, "parameters": 0.1, "destination": 0.1}},
+        "rho": 0.7, "success": true
+    });
+    let line = serde_json::json!({
+        "format": 1, "user": "ann",
+        "memory": {
+            "episodes": [[7, episode]],
+            "semantic": {},
+            "procedures": {"current": {"patrol now": {"key": "patrol now", "value": ["corridor", "kitchen"],
+                                                       "source_episode": 7, "defined_ms": 1}},
+                           "history": []},
+            "preferences": {"current": {}, "history": []}
+        }
+    });
+    let file = home.path().join("export.jsonl");
+    std::fs::write(&file, format!("{line}\n")).unwrap();
+    let out = sil(
+        &["memory", "import", file.to_str().unwrap(), "--db", db_arg],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let out = sil(
+        &["memory", "show", "--user", "ann", "--db", db_arg],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(
+        text.contains("1 episodes") && text.contains("procedure \"patrol now\""),
+        "{text}"
+    );
+    // Export reproduces it; importing it again is refused.
+    let out = sil(&["memory", "export", "--db", db_arg], b"", home.path());
+    assert_ok(&out);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("\"patrol now\""));
+    let again = sil(
+        &["memory", "import", "-", "--db", db_arg],
+        &out.stdout,
+        home.path(),
+    );
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("already has memory"));
+    // Forget the alias; forgetting it twice is an error.
+    let forget = [
+        "memory",
+        "forget",
+        "--user",
+        "ann",
+        "--procedure",
+        "Patrol now",
+        "--db",
+        db_arg,
+    ];
+    assert_ok(&sil(&forget, b"", home.path()));
+    let twice = sil(&forget, b"", home.path());
+    assert!(!twice.status.success());
+    assert!(String::from_utf8_lossy(&twice.stderr).contains("no procedure"));
+    // A file that is not a database is refused and left as it was.
+    let notes = home.path().join("notes.txt");
+    std::fs::write(&notes, "x".repeat(5000)).unwrap();
+    let out = sil(
+        &["memory", "show", "--db", notes.to_str().unwrap()],
+        b"",
+        home.path(),
+    );
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("corrupt or not a SIL memory"));
+    assert_eq!(std::fs::read_to_string(&notes).unwrap(), "x".repeat(5000));
+}

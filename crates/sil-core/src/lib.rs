@@ -28,6 +28,7 @@ pub mod clarify;
 pub mod coadapt;
 mod config;
 mod embedding;
+pub mod episode;
 mod error;
 #[cfg(feature = "test-utils")]
 mod hash_embedder;
@@ -42,6 +43,7 @@ pub use belief::{
 pub use coadapt::{alignment, SharedBeliefs, UpdateReport};
 pub use config::{Ablation, ConfidenceConfig, CoreConfig, UncertaintyConfig};
 pub use embedding::{Embedder, Embedding};
+pub use episode::{BeliefSnapshot, Episode, EpisodeId, ExecutionContext, OutcomeStatus};
 pub use error::{Error, Result};
 #[cfg(feature = "test-utils")]
 pub use hash_embedder::HashEmbedder;

@@ -1,0 +1,246 @@
+//! `sil memory show|export|import|forget`: look into, move and prune the
+//! memory database (`$SIL_HOME/memory.sqlite` unless `--db` says otherwise).
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand};
+use sil_memory::{
+    export, import, Memory, MemoryConfig, MemoryStore, SqliteStore, TaughtKind, Teach,
+};
+use std::io::{BufReader, Write};
+use std::path::PathBuf;
+
+/// The database to use.
+#[derive(Debug, Args)]
+pub struct DbArg {
+    /// The memory database (default: $SIL_HOME/memory.sqlite).
+    #[arg(long, global = true)]
+    db: Option<PathBuf>,
+}
+
+/// `sil memory …`
+#[derive(Debug, Subcommand)]
+pub enum MemoryCommand {
+    /// The users, or one user's episodes, semantic memory, procedures and preferences.
+    Show {
+        /// The user (default: list the users).
+        #[arg(long)]
+        user: Option<String>,
+        /// Most recent episodes to list.
+        #[arg(long, default_value_t = 10)]
+        episodes: usize,
+        #[command(flatten)]
+        db: DbArg,
+    },
+    /// Write memory as JSON Lines (one line per user).
+    Export {
+        /// Users to export (default: all).
+        #[arg(long)]
+        user: Vec<String>,
+        /// Output file (default: standard output).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[command(flatten)]
+        db: DbArg,
+    },
+    /// Read an export (a file, or - for standard input); users must not have memory yet.
+    Import {
+        /// The export.
+        file: PathBuf,
+        #[command(flatten)]
+        db: DbArg,
+    },
+    /// Forget a taught procedure, a preference, or everything of a user.
+    Forget {
+        /// The user.
+        #[arg(long)]
+        user: String,
+        /// An alias phrase to forget.
+        #[arg(long, conflicts_with_all = ["preference", "all"])]
+        procedure: Option<String>,
+        /// A preference to forget.
+        #[arg(long, conflicts_with = "all")]
+        preference: Option<String>,
+        /// All of the user's memory.
+        #[arg(long)]
+        all: bool,
+        #[command(flatten)]
+        db: DbArg,
+    },
+}
+
+fn open(db: &DbArg) -> Result<SqliteStore> {
+    let path = match &db.db {
+        Some(p) => p.clone(),
+        None => sil_models::sil_home()?.join("memory.sqlite"),
+    };
+    Ok(SqliteStore::open(&path)?)
+}
+
+/// Runs `sil memory …`.
+pub fn run(command: MemoryCommand) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match command {
+        MemoryCommand::Show { user, episodes, db } => {
+            let store = open(&db)?;
+            match user {
+                None => {
+                    let users = store.users()?;
+                    if users.is_empty() {
+                        writeln!(out, "no memory in {}", store.path().display())?;
+                    }
+                    for u in users {
+                        let data = store.load(&u)?;
+                        writeln!(
+                            out,
+                            "{u}\t{} episodes\t{} procedures\t{} preferences",
+                            data.episodes.len(),
+                            data.procedures.current.len(),
+                            data.preferences.current.len()
+                        )?;
+                    }
+                }
+                Some(u) => show_user(&mut out, store, &u, episodes)?,
+            }
+        }
+        MemoryCommand::Export {
+            user,
+            out: file,
+            db,
+        } => {
+            let store = open(&db)?;
+            let users = (!user.is_empty()).then_some(user.as_slice());
+            let n = match file {
+                Some(path) => {
+                    let f = std::fs::File::create(&path)
+                        .with_context(|| format!("creating {}", path.display()))?;
+                    export(&store, users, std::io::BufWriter::new(f))?
+                }
+                None => export(&store, users, &mut out)?,
+            };
+            eprintln!("exported {n} user(s)");
+        }
+        MemoryCommand::Import { file, db } => {
+            let mut store = open(&db)?;
+            let report = if file.as_os_str() == "-" {
+                import(&mut store, std::io::stdin().lock())?
+            } else {
+                let f = std::fs::File::open(&file)
+                    .with_context(|| format!("opening {}", file.display()))?;
+                import(&mut store, BufReader::new(f))?
+            };
+            writeln!(
+                out,
+                "imported {} episode(s) of {}",
+                report.episodes,
+                report.users.join(", ")
+            )?;
+        }
+        MemoryCommand::Forget {
+            user,
+            procedure,
+            preference,
+            all,
+            db,
+        } => {
+            let mut store = open(&db)?;
+            if all {
+                store.delete_user(&user)?;
+                writeln!(out, "forgot all memory of {user}")?;
+                return Ok(());
+            }
+            let (kind, phrase) = match (procedure, preference) {
+                (Some(p), None) => (TaughtKind::Procedure, p),
+                (None, Some(p)) => (TaughtKind::Preference, p),
+                _ => bail!("say what to forget: --procedure PHRASE, --preference KEY or --all"),
+            };
+            let mut memory = Memory::open(store, &user, MemoryConfig::default())?;
+            let table = match kind {
+                TaughtKind::Procedure => memory.procedures(),
+                TaughtKind::Preference => memory.preferences(),
+            };
+            if table.get(&phrase).is_none() {
+                bail!("{user} has no {} {phrase:?}", kind.as_str());
+            }
+            memory.teach(&[Teach::Forget {
+                kind,
+                phrase: phrase.clone(),
+            }])?;
+            writeln!(out, "forgot the {} {phrase:?} of {user}", kind.as_str())?;
+        }
+    }
+    Ok(())
+}
+
+fn show_user(out: &mut impl Write, store: SqliteStore, user: &str, recent: usize) -> Result<()> {
+    let config = MemoryConfig {
+        capacity: usize::MAX / 2,
+        ..MemoryConfig::default()
+    };
+    let memory = Memory::open(store, user, config)?;
+    writeln!(out, "user {user}: {} episodes", memory.len())?;
+    for (id, e) in memory.episodes().rev().take(recent) {
+        writeln!(
+            out,
+            "  #{id} [{}] {:?} → {:?} ({:?}, ρ {:.2}{})",
+            e.task_type,
+            e.input,
+            e.response,
+            e.context.outcome,
+            e.rho,
+            if e.clarification_asked { ", asked" } else { "" }
+        )?;
+    }
+    for (task, p) in memory.semantic_all() {
+        writeln!(
+            out,
+            "  {task}: {} attempts, {:.0} % success, {} clarifications, mean ρ {:.2}",
+            p.attempts,
+            100.0 * p.success_rate().unwrap_or(0.0),
+            p.clarifications,
+            p.mean_rho
+        )?;
+        for (label, list) in [
+            ("succeeded", &p.success_patterns),
+            ("failed", &p.failure_patterns),
+            ("asked about", &p.clarification_triggers),
+        ] {
+            for pat in list.iter().take(3) {
+                writeln!(
+                    out,
+                    "    {label} ×{}: {} (e.g. {:?})",
+                    pat.count, pat.key, pat.example
+                )?;
+            }
+        }
+        if let Some(c) = p.convergence.last() {
+            writeln!(
+                out,
+                "    converged over {} episode(s) up to #{} (mean ρ {:.2})",
+                c.episodes, c.last_episode, c.mean_rho
+            )?;
+        }
+    }
+    for (label, table) in [
+        ("procedure", memory.procedures()),
+        ("preference", memory.preferences()),
+    ] {
+        for t in table.current.values() {
+            let source = t
+                .source_episode
+                .map_or_else(|| "-".to_string(), |s| format!("#{s}"));
+            writeln!(
+                out,
+                "  {label} {:?} = {} (taught in {source})",
+                t.key, t.value
+            )?;
+        }
+        if !table.history.is_empty() {
+            writeln!(
+                out,
+                "  {} earlier {label} definition(s)",
+                table.history.len()
+            )?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,37 @@
+//! # sil-memory
+//!
+//! SIL's memory (paper §III-C): an episodic buffer of interactions whose
+//! latents sit in one contiguous matrix, semantic memory distilled from it
+//! per task type, taught procedures (alias → plan) and preferences
+//! (word or condition → setting) with their history, belief-aware retrieval
+//! (Eq. S with its softmax) and the max-similarity query behind C_ctx — one
+//! user at a time, persisted through a [`MemoryStore`]: [`SqliteStore`]
+//! (bundled SQLite, WAL, schema migrations, one transaction per turn) or
+//! [`InMemoryStore`]. Export and import as JSON Lines ([`export`], [`import`]).
+//!
+//! ```
+//! use sil_memory::{InMemoryStore, Memory, MemoryConfig};
+//! let memory = Memory::open(InMemoryStore::new(), "alice", MemoryConfig::default())?;
+//! assert!(memory.is_empty());
+//! # Ok::<(), sil_memory::Error>(())
+//! ```
+
+mod error;
+mod jsonl;
+mod matrix;
+mod memory;
+mod retrieval;
+mod semantic;
+mod sqlite;
+mod store;
+mod taught;
+
+pub use error::{Error, Result};
+pub use jsonl::{export, import, ImportReport};
+pub use matrix::LatentMatrix;
+pub use memory::{Memory, MemoryConfig, Teach, TripletIds};
+pub use retrieval::{Query, RetrievalConfig, Retrieved};
+pub use semantic::{ConvergencePeriod, Pattern, SemanticConfig, TaskPatterns};
+pub use sqlite::{SqliteStore, SCHEMA_VERSION};
+pub use store::{InMemoryStore, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN};
+pub use taught::{normalize_key, Ended, PastDefinition, Taught, TaughtKind, TaughtTable};

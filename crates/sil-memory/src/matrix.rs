@@ -1,0 +1,119 @@
+//! The episodes' latents φ(x_i) as one contiguous `f32` matrix, so that a
+//! scan over the whole buffer is a tight loop over memory in order.
+//!
+//! Rows are stored L2-normalised (cosines become dot products) in a ring of
+//! `capacity` slots: once full, a new row overwrites the oldest slot.
+
+use crate::{Error, Result};
+use sil_core::EpisodeId;
+
+/// A ring of unit rows with each row's episode id and ρ.
+#[derive(Debug, Clone)]
+pub struct LatentMatrix {
+    dim: usize,
+    capacity: usize,
+    data: Vec<f32>,
+    ids: Vec<EpisodeId>,
+    rho: Vec<f32>,
+    /// Slot the next row goes to.
+    next: usize,
+}
+
+impl LatentMatrix {
+    /// An empty matrix of `dim`-d rows holding at most `capacity` (≥ 1).
+    pub fn new(dim: usize, capacity: usize) -> Self {
+        Self {
+            dim,
+            capacity: capacity.max(1),
+            data: Vec::new(),
+            ids: Vec::new(),
+            rho: Vec::new(),
+            next: 0,
+        }
+    }
+
+    /// Row dimension.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// Rows held.
+    pub fn len(&self) -> usize {
+        self.ids.len()
+    }
+
+    /// Whether no row is held.
+    pub fn is_empty(&self) -> bool {
+        self.ids.is_empty()
+    }
+
+    /// Whether the next push evicts the oldest row.
+    pub fn is_full(&self) -> bool {
+        self.ids.len() == self.capacity
+    }
+
+    /// The id the next push would evict, if full.
+    pub fn oldest(&self) -> Option<EpisodeId> {
+        self.is_full().then(|| self.ids[self.next])
+    }
+
+    /// Checks a vector for this matrix: dimension and finiteness.
+    pub fn check(&self, v: &[f32], what: &'static str) -> Result<()> {
+        if v.len() != self.dim {
+            return Err(Error::Dimension {
+                expected: self.dim,
+                got: v.len(),
+            });
+        }
+        if v.iter().any(|x| !x.is_finite()) {
+            return Err(Error::NotFinite(what));
+        }
+        Ok(())
+    }
+
+    /// Appends a row (normalised here; a zero vector stays zero) and returns
+    /// its slot and the id it evicted.
+    pub fn push(
+        &mut self,
+        id: EpisodeId,
+        latent: &[f32],
+        rho: f32,
+    ) -> Result<(usize, Option<EpisodeId>)> {
+        self.check(latent, "latent")?;
+        let norm = sil_core::vector::norm(latent);
+        let scale = if norm > 0.0 { 1.0 / norm } else { 0.0 };
+        let slot = self.next;
+        let evicted = if self.is_full() {
+            let old = self.ids[slot];
+            self.ids[slot] = id;
+            self.rho[slot] = rho;
+            let row = &mut self.data[slot * self.dim..(slot + 1) * self.dim];
+            row.iter_mut().zip(latent).for_each(|(r, x)| *r = x * scale);
+            Some(old)
+        } else {
+            self.ids.push(id);
+            self.rho.push(rho);
+            self.data.extend(latent.iter().map(|x| x * scale));
+            None
+        };
+        self.next = (slot + 1) % self.capacity;
+        Ok((slot, evicted))
+    }
+
+    /// (ids, ρ, rows) as parallel slices, slot order.
+    pub(crate) fn parts(&self) -> (&[EpisodeId], &[f32], &[f32]) {
+        (&self.ids, &self.rho, &self.data)
+    }
+
+    /// Slots from oldest to newest.
+    pub fn slots_oldest_first(&self) -> impl Iterator<Item = usize> + '_ {
+        let n = self.ids.len();
+        let start = if self.is_full() { self.next } else { 0 };
+        (0..n).map(move |i| (start + i) % n.max(1))
+    }
+
+    /// The episode id in `slot`.
+    pub fn id(&self, slot: usize) -> EpisodeId {
+        self.ids[slot]
+    }
+}

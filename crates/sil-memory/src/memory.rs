@@ -1,0 +1,344 @@
+//! [`Memory`]: one user's working memory over a [`MemoryStore`] — the
+//! episodic buffer with its latent matrix, semantic memory, procedures and
+//! preferences — with every change written through, one transaction per
+//! turn, before it takes effect in the process (a failed write changes
+//! nothing).
+//!
+//! Eviction policy: the buffer holds the user's `capacity` most recent
+//! episodes (2000, the paper's M_ep); storing one more removes the oldest,
+//! from the buffer and from the store, in the same transaction. What it
+//! taught is not lost: semantic memory folded it in when it was stored, and
+//! procedures and preferences live in their own tables (their source id may
+//! then name an evicted episode).
+
+use crate::matrix::LatentMatrix;
+use crate::retrieval::{Query, RetrievalConfig, Retrieved};
+use crate::semantic::{SemanticConfig, TaskPatterns};
+use crate::store::{apply, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN};
+use crate::taught::{normalize_key, Taught, TaughtKind, TaughtTable};
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+use sil_core::{Episode, EpisodeId};
+use std::collections::HashMap;
+
+/// Settings of the memory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MemoryConfig {
+    /// Episodes kept per user (2000).
+    pub capacity: usize,
+    /// Dimension of the latents φ(x) (256).
+    pub dim: usize,
+    /// Retrieval weights.
+    pub retrieval: RetrievalConfig,
+    /// Semantic consolidation.
+    pub semantic: SemanticConfig,
+}
+
+impl Default for MemoryConfig {
+    fn default() -> Self {
+        Self {
+            capacity: 2000,
+            dim: 256,
+            retrieval: RetrievalConfig::default(),
+            semantic: SemanticConfig::default(),
+        }
+    }
+}
+
+/// A change to what the user taught, made with a turn.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Teach {
+    /// Define (or redefine) `phrase` to mean `value`.
+    Define {
+        /// Procedures or preferences.
+        kind: TaughtKind,
+        /// The alias phrase or preference key (normalised here).
+        phrase: String,
+        /// The plan or setting, as JSON.
+        value: serde_json::Value,
+    },
+    /// Forget `phrase`.
+    Forget {
+        /// Procedures or preferences.
+        kind: TaughtKind,
+        /// The phrase (normalised here).
+        phrase: String,
+    },
+}
+
+/// A pair of past episodes for a triplet anchored on the current command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TripletIds {
+    /// A successful, similar command.
+    pub positive: EpisodeId,
+    /// A dissimilar or failed one.
+    pub negative: EpisodeId,
+}
+
+/// One user's memory.
+#[derive(Debug)]
+pub struct Memory<S: MemoryStore> {
+    store: S,
+    user: String,
+    config: MemoryConfig,
+    data: UserData,
+    matrix: LatentMatrix,
+    slot_of: HashMap<EpisodeId, usize>,
+}
+
+fn now_ms() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as i64)
+}
+
+impl<S: MemoryStore> Memory<S> {
+    /// Loads `user`'s memory from `store`. Episodes beyond the capacity (a
+    /// smaller capacity than before) are evicted, oldest first.
+    pub fn open(mut store: S, user: &str, config: MemoryConfig) -> Result<Self> {
+        let mut data = store.load(user)?;
+        let excess = data.episodes.len().saturating_sub(config.capacity.max(1));
+        if excess > 0 {
+            let evict: Vec<EpisodeId> = data.episodes[..excess].iter().map(|(i, _)| *i).collect();
+            store.commit(
+                user,
+                &TurnWrite {
+                    evict: evict.clone(),
+                    ..TurnWrite::default()
+                },
+            )?;
+            data.episodes.drain(..excess);
+        }
+        let mut matrix = LatentMatrix::new(config.dim, config.capacity);
+        let mut slot_of = HashMap::new();
+        for (id, e) in &data.episodes {
+            let (slot, _) = matrix.push(*id, &e.latent, e.rho)?;
+            slot_of.insert(*id, slot);
+        }
+        Ok(Self {
+            store,
+            user: user.to_string(),
+            config,
+            data,
+            matrix,
+            slot_of,
+        })
+    }
+
+    /// The user this memory belongs to.
+    pub fn user(&self) -> &str {
+        &self.user
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &MemoryConfig {
+        &self.config
+    }
+
+    /// The store underneath.
+    pub fn store(&self) -> &S {
+        &self.store
+    }
+
+    /// Episodes held.
+    pub fn len(&self) -> usize {
+        self.data.episodes.len()
+    }
+
+    /// Whether no episode is held.
+    pub fn is_empty(&self) -> bool {
+        self.data.episodes.is_empty()
+    }
+
+    /// Stores a completed turn — its episode and what it taught — in one
+    /// transaction; returns the episode's id.
+    pub fn record(&mut self, episode: Episode, teach: &[Teach]) -> Result<EpisodeId> {
+        if episode.user != self.user {
+            return Err(Error::BadRecord {
+                line: None,
+                detail: format!(
+                    "episode of user {:?} offered to the memory of {:?}",
+                    episode.user, self.user
+                ),
+            });
+        }
+        self.matrix.check(&episode.latent, "latent")?;
+        if !episode.rho.is_finite() {
+            return Err(Error::NotFinite("rho"));
+        }
+        let mut turn = self.taught_writes(teach, episode.timestamp_ms, Source::ThisTurn);
+        turn.evict = self.matrix.oldest().into_iter().collect();
+        let mut patterns = self
+            .data
+            .semantic
+            .get(&episode.task_type)
+            .cloned()
+            .unwrap_or_default();
+        // The id is assigned by the store inside the transaction; the
+        // semantic entry names this turn's episode by a placeholder that the
+        // store resolves there.
+        patterns.observe(THIS_TURN, &episode, &self.config.semantic);
+        turn.semantic = Some((episode.task_type.clone(), patterns));
+        let latent = episode.latent.clone();
+        let rho = episode.rho;
+        turn.episode = Some(episode);
+        let id = self
+            .store
+            .commit(&self.user, &turn)?
+            .ok_or_else(|| Error::BadRecord {
+                line: None,
+                detail: "the store assigned no episode id".into(),
+            })?;
+        apply(&mut self.data, &turn, Some(id));
+        let (slot, evicted) = self.matrix.push(id, &latent, rho)?;
+        if let Some(old) = evicted {
+            self.slot_of.remove(&old);
+        }
+        self.slot_of.insert(id, slot);
+        Ok(id)
+    }
+
+    /// Applies taught changes without an episode (e.g. `sil memory forget`).
+    pub fn teach(&mut self, teach: &[Teach]) -> Result<()> {
+        let turn = self.taught_writes(teach, now_ms(), Source::Episode(None));
+        self.store.commit(&self.user, &turn)?;
+        apply(&mut self.data, &turn, None);
+        Ok(())
+    }
+
+    fn taught_writes(&self, teach: &[Teach], at: i64, source: Source) -> TurnWrite {
+        // Simulate on a copy so that several changes in one turn compose.
+        let mut tables = (self.data.procedures.clone(), self.data.preferences.clone());
+        let mut writes = Vec::new();
+        for t in teach {
+            let table: &mut TaughtTable = match t {
+                Teach::Define { kind, .. } | Teach::Forget { kind, .. } => match kind {
+                    TaughtKind::Procedure => &mut tables.0,
+                    TaughtKind::Preference => &mut tables.1,
+                },
+            };
+            match t {
+                Teach::Define {
+                    kind,
+                    phrase,
+                    value,
+                } => {
+                    let taught = Taught {
+                        key: normalize_key(phrase),
+                        value: value.clone(),
+                        source_episode: None,
+                        defined_ms: at,
+                    };
+                    let replaced = table.define(taught.clone());
+                    writes.push(TaughtWrite::Define {
+                        kind: *kind,
+                        taught,
+                        source,
+                        replaced,
+                    });
+                }
+                Teach::Forget { kind, phrase } => {
+                    if let Some(past) = table.forget(&normalize_key(phrase), at) {
+                        writes.push(TaughtWrite::Forget { kind: *kind, past });
+                    }
+                }
+            }
+        }
+        TurnWrite {
+            taught: writes,
+            ..TurnWrite::default()
+        }
+    }
+
+    /// Episodes, oldest first.
+    pub fn episodes(&self) -> impl DoubleEndedIterator<Item = (EpisodeId, &Episode)> {
+        self.data.episodes.iter().map(|(i, e)| (*i, e))
+    }
+
+    /// Episode `id`, if held.
+    pub fn episode(&self, id: EpisodeId) -> Option<&Episode> {
+        self.slot_of.get(&id)?;
+        self.data
+            .episodes
+            .iter()
+            .rev()
+            .find(|(i, _)| *i == id)
+            .map(|(_, e)| e)
+    }
+
+    /// The newest episode matching `pred` ("what was the last location you visited?").
+    pub fn last_where(&self, pred: impl Fn(&Episode) -> bool) -> Option<(EpisodeId, &Episode)> {
+        self.episodes().rev().find(|(_, e)| pred(e))
+    }
+
+    /// The top-k episodes by belief-aware relevance S (Eq. S), with π.
+    pub fn retrieve(&self, q: &Query<'_>) -> Result<Vec<Retrieved>> {
+        self.matrix.retrieve(q, &self.config.retrieval)
+    }
+
+    /// max_i S_s(φ(x), φ(x_i)), for C_ctx; `None` with no episodes.
+    pub fn max_similarity(&self, latent: &[f32]) -> Result<Option<f32>> {
+        self.matrix.max_similarity(latent)
+    }
+
+    /// Picks a triplet's positive and negative for an anchor command:
+    /// `similarity(input)` gives the sentence similarity of a past input to
+    /// the anchor (MiniLM cosine in the agent). Positive: the most similar
+    /// successful episode above `positive_above`; negative: the least
+    /// similar episode below `negative_below`, else the most similar failed one.
+    pub fn triplet_for(
+        &self,
+        similarity: impl Fn(&str) -> f32,
+        positive_above: f32,
+        negative_below: f32,
+    ) -> Option<TripletIds> {
+        let scored: Vec<(EpisodeId, f32, bool)> = self
+            .episodes()
+            .map(|(id, e)| (id, similarity(&e.input), e.success))
+            .filter(|(_, s, _)| s.is_finite())
+            .collect();
+        let positive = scored
+            .iter()
+            .filter(|(_, s, ok)| *ok && *s > positive_above)
+            .max_by(|a, b| a.1.total_cmp(&b.1))?
+            .0;
+        let dissimilar = scored
+            .iter()
+            .filter(|(_, s, _)| *s < negative_below)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let failed = || {
+            scored
+                .iter()
+                .filter(|(id, _, ok)| !*ok && *id != positive)
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+        };
+        let negative = dissimilar.or_else(failed)?.0;
+        Some(TripletIds { positive, negative })
+    }
+
+    /// Semantic memory of `task_type`.
+    pub fn semantic(&self, task_type: &str) -> Option<&TaskPatterns> {
+        self.data.semantic.get(task_type)
+    }
+
+    /// Semantic memory of every task type.
+    pub fn semantic_all(&self) -> &std::collections::BTreeMap<String, TaskPatterns> {
+        &self.data.semantic
+    }
+
+    /// Taught procedures.
+    pub fn procedures(&self) -> &TaughtTable {
+        &self.data.procedures
+    }
+
+    /// Taught preferences.
+    pub fn preferences(&self) -> &TaughtTable {
+        &self.data.preferences
+    }
+
+    /// Everything held (for export).
+    pub fn data(&self) -> &UserData {
+        &self.data
+    }
+}

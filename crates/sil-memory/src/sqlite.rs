@@ -1,0 +1,554 @@
+//! [`SqliteStore`]: memory in one SQLite file (bundled SQLite), in WAL mode,
+//! with a schema version table and forward-only migrations, one transaction
+//! per turn and parameterised queries only.
+//!
+//! Durability: `synchronous = NORMAL` in WAL mode — a committed turn
+//! survives the process being killed at any moment (the crash test in
+//! `tests/crash.rs`); surviving a power cut as well needs
+//! [`SqliteStore::set_full_sync`].
+//!
+//! A file that is not a SIL memory, is damaged, comes from a newer schema or
+//! cannot be written is an error naming the file; it is never overwritten.
+
+use crate::semantic::TaskPatterns;
+use crate::store::{
+    remap_sources, resolve, resolve_patterns, MemoryStore, TaughtWrite, TurnWrite, UserData,
+};
+use crate::taught::{Ended, PastDefinition, Taught, TaughtKind};
+use crate::{Error, Result};
+use rusqlite::{params, Connection, OpenFlags, OptionalExtension, Transaction};
+use sil_core::{Episode, EpisodeId};
+use std::path::{Path, PathBuf};
+
+/// The newest schema this build writes.
+pub const SCHEMA_VERSION: i64 = 1;
+
+/// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
+const MIGRATIONS: &[&str] = &[r#"
+CREATE TABLE schema_version (version INTEGER NOT NULL);
+INSERT INTO schema_version (version) VALUES (0);
+CREATE TABLE episodes (
+    id        INTEGER PRIMARY KEY AUTOINCREMENT,
+    user      TEXT    NOT NULL,
+    ts_ms     INTEGER NOT NULL,
+    task_type TEXT    NOT NULL,
+    success   INTEGER NOT NULL,
+    rho       REAL    NOT NULL,
+    record    TEXT    NOT NULL,  -- the episode as JSON, latent left out
+    latent    BLOB    NOT NULL   -- phi(x_i) as little-endian f32
+);
+CREATE INDEX episodes_by_user ON episodes (user, id);
+CREATE TABLE semantic (
+    user      TEXT NOT NULL,
+    task_type TEXT NOT NULL,
+    patterns  TEXT NOT NULL,
+    PRIMARY KEY (user, task_type)
+);
+CREATE TABLE taught (
+    user           TEXT    NOT NULL,
+    kind           TEXT    NOT NULL,
+    key            TEXT    NOT NULL,
+    value          TEXT    NOT NULL,
+    source_episode INTEGER,
+    defined_ms     INTEGER NOT NULL,
+    PRIMARY KEY (user, kind, key)
+);
+CREATE TABLE taught_history (
+    id             INTEGER PRIMARY KEY AUTOINCREMENT,
+    user           TEXT    NOT NULL,
+    kind           TEXT    NOT NULL,
+    key            TEXT    NOT NULL,
+    value          TEXT    NOT NULL,
+    source_episode INTEGER,
+    defined_ms     INTEGER NOT NULL,
+    ended_ms       INTEGER NOT NULL,
+    ended          TEXT    NOT NULL
+);
+CREATE INDEX taught_history_by_user ON taught_history (user, kind, id);
+"#];
+
+/// Memory persisted in a SQLite file.
+#[derive(Debug)]
+pub struct SqliteStore {
+    conn: Connection,
+    path: PathBuf,
+}
+
+fn classify(path: &Path, e: rusqlite::Error) -> Error {
+    use rusqlite::ErrorCode as C;
+    match e.sqlite_error_code() {
+        Some(C::NotADatabase | C::DatabaseCorrupt) => Error::Corrupt {
+            path: path.to_path_buf(),
+            detail: e.to_string(),
+        },
+        Some(C::CannotOpen | C::ReadOnly | C::PermissionDenied | C::DiskFull) => {
+            Error::NotWritable {
+                path: path.to_path_buf(),
+                detail: e.to_string(),
+            }
+        }
+        _ => Error::Sqlite(e),
+    }
+}
+
+fn json<T: serde::Serialize>(v: &T) -> Result<String> {
+    serde_json::to_string(v).map_err(|e| Error::BadRecord {
+        line: None,
+        detail: e.to_string(),
+    })
+}
+
+fn parse<T: serde::de::DeserializeOwned>(s: &str, what: &str) -> Result<T> {
+    serde_json::from_str(s).map_err(|e| Error::BadRecord {
+        line: None,
+        detail: format!("{what}: {e}"),
+    })
+}
+
+fn latent_blob(v: &[f32]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_le_bytes()).collect()
+}
+
+fn latent_of(blob: &[u8]) -> Result<Vec<f32>> {
+    if blob.len() % 4 != 0 {
+        return Err(Error::BadRecord {
+            line: None,
+            detail: format!("latent blob of {} bytes", blob.len()),
+        });
+    }
+    Ok(blob
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect())
+}
+
+impl SqliteStore {
+    /// Opens (creating if missing) the memory database at `path`, migrating
+    /// an older schema.
+    pub fn open(path: &Path) -> Result<Self> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| Error::NotWritable {
+                path: path.to_path_buf(),
+                detail: format!("cannot create {}: {e}", dir.display()),
+            })?;
+        }
+        let bad = |e| classify(path, e);
+        let conn = Connection::open_with_flags(
+            path,
+            OpenFlags::SQLITE_OPEN_READ_WRITE
+                | OpenFlags::SQLITE_OPEN_CREATE
+                | OpenFlags::SQLITE_OPEN_NO_MUTEX,
+        )
+        .map_err(bad)?;
+        if conn.is_readonly(rusqlite::MAIN_DB).map_err(bad)? {
+            return Err(Error::NotWritable {
+                path: path.to_path_buf(),
+                detail: "the file is read-only".into(),
+            });
+        }
+        conn.busy_timeout(std::time::Duration::from_secs(5))
+            .map_err(bad)?;
+        let mode: String = conn
+            .query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0))
+            .map_err(bad)?;
+        if !mode.eq_ignore_ascii_case("wal") {
+            return Err(Error::NotWritable {
+                path: path.to_path_buf(),
+                detail: format!("cannot switch to WAL (journal mode {mode})"),
+            });
+        }
+        conn.pragma_update(None, "synchronous", "NORMAL")
+            .map_err(bad)?;
+        let check: String = conn
+            .query_row("PRAGMA quick_check", [], |r| r.get(0))
+            .map_err(bad)?;
+        if check != "ok" {
+            return Err(Error::Corrupt {
+                path: path.to_path_buf(),
+                detail: check,
+            });
+        }
+        let mut store = Self {
+            conn,
+            path: path.to_path_buf(),
+        };
+        store.migrate()?;
+        Ok(store)
+    }
+
+    /// The database file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// `synchronous = FULL`: every commit is synced to disk (power-cut safe, slower).
+    pub fn set_full_sync(&self, full: bool) -> Result<()> {
+        self.conn
+            .pragma_update(None, "synchronous", if full { "FULL" } else { "NORMAL" })
+            .map_err(|e| classify(&self.path, e))
+    }
+
+    /// The schema version of the open database.
+    pub fn schema_version(&self) -> Result<i64> {
+        let exists: Option<String> = self
+            .conn
+            .query_row(
+                "SELECT name FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'",
+                [],
+                |r| r.get(0),
+            )
+            .optional()
+            .map_err(|e| classify(&self.path, e))?;
+        if exists.is_none() {
+            let tables: i64 = self
+                .conn
+                .query_row("SELECT count(*) FROM sqlite_master", [], |r| r.get(0))
+                .map_err(|e| classify(&self.path, e))?;
+            if tables > 0 {
+                return Err(Error::Corrupt {
+                    path: self.path.clone(),
+                    detail: "a SQLite database without SIL's schema_version table".into(),
+                });
+            }
+            return Ok(0);
+        }
+        self.conn
+            .query_row("SELECT version FROM schema_version", [], |r| r.get(0))
+            .map_err(|e| classify(&self.path, e))
+    }
+
+    /// `PRAGMA integrity_check` — "ok" for a sound database.
+    pub fn integrity_check(&self) -> Result<String> {
+        self.conn
+            .query_row("PRAGMA integrity_check", [], |r| r.get(0))
+            .map_err(|e| classify(&self.path, e))
+    }
+
+    fn migrate(&mut self) -> Result<()> {
+        let found = self.schema_version()?;
+        if found > SCHEMA_VERSION {
+            return Err(Error::NewerSchema {
+                path: self.path.clone(),
+                found,
+                supported: SCHEMA_VERSION,
+            });
+        }
+        for v in found..SCHEMA_VERSION {
+            let path = self.path.clone();
+            let bad = |e| classify(&path, e);
+            let tx = self.conn.transaction().map_err(bad)?;
+            tx.execute_batch(MIGRATIONS[v as usize]).map_err(bad)?;
+            tx.execute("UPDATE schema_version SET version = ?1", params![v + 1])
+                .map_err(bad)?;
+            tx.commit().map_err(bad)?;
+            tracing::info!(
+                "memory database {} migrated to schema {}",
+                path.display(),
+                v + 1
+            );
+        }
+        Ok(())
+    }
+
+    fn transaction(&mut self) -> Result<Transaction<'_>> {
+        let path = self.path.clone();
+        self.conn.transaction().map_err(|e| classify(&path, e))
+    }
+}
+
+fn insert_episode(tx: &Transaction<'_>, user: &str, e: &Episode) -> rusqlite::Result<EpisodeId> {
+    let mut record = e.clone();
+    record.latent = Vec::new();
+    let text = serde_json::to_string(&record)
+        .map_err(|err| rusqlite::Error::ToSqlConversionFailure(Box::new(err)))?;
+    tx.execute(
+        "INSERT INTO episodes (user, ts_ms, task_type, success, rho, record, latent)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+        params![
+            user,
+            e.timestamp_ms,
+            e.task_type,
+            e.success,
+            f64::from(e.rho),
+            text,
+            latent_blob(&e.latent)
+        ],
+    )?;
+    Ok(tx.last_insert_rowid())
+}
+
+fn insert_history(
+    tx: &Transaction<'_>,
+    user: &str,
+    kind: TaughtKind,
+    p: &PastDefinition,
+) -> Result<()> {
+    tx.execute(
+        "INSERT INTO taught_history (user, kind, key, value, source_episode, defined_ms, ended_ms, ended)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+        params![
+            user,
+            kind.as_str(),
+            p.taught.key,
+            json(&p.taught.value)?,
+            p.taught.source_episode,
+            p.taught.defined_ms,
+            p.ended_ms,
+            match p.ended {
+                Ended::Redefined => "redefined",
+                Ended::Forgotten => "forgotten",
+            }
+        ],
+    )?;
+    Ok(())
+}
+
+fn insert_current(tx: &Transaction<'_>, user: &str, kind: TaughtKind, t: &Taught) -> Result<()> {
+    tx.execute(
+        "INSERT OR REPLACE INTO taught (user, kind, key, value, source_episode, defined_ms)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+        params![
+            user,
+            kind.as_str(),
+            t.key,
+            json(&t.value)?,
+            t.source_episode,
+            t.defined_ms
+        ],
+    )?;
+    Ok(())
+}
+
+fn insert_semantic(tx: &Transaction<'_>, user: &str, task: &str, p: &TaskPatterns) -> Result<()> {
+    tx.execute(
+        "INSERT OR REPLACE INTO semantic (user, task_type, patterns) VALUES (?1, ?2, ?3)",
+        params![user, task, json(p)?],
+    )?;
+    Ok(())
+}
+
+fn write_turn(tx: &Transaction<'_>, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+    let id = match &turn.episode {
+        Some(e) => Some(insert_episode(tx, user, e)?),
+        None => None,
+    };
+    for old in &turn.evict {
+        tx.execute(
+            "DELETE FROM episodes WHERE user = ?1 AND id = ?2",
+            params![user, old],
+        )?;
+    }
+    if let Some((task, p)) = &turn.semantic {
+        insert_semantic(tx, user, task, &resolve_patterns(p, id))?;
+    }
+    for w in &turn.taught {
+        match w {
+            TaughtWrite::Define {
+                kind,
+                taught,
+                source,
+                replaced,
+            } => {
+                if let Some(p) = replaced {
+                    insert_history(tx, user, *kind, p)?;
+                }
+                let mut t = taught.clone();
+                t.source_episode = resolve(*source, id);
+                insert_current(tx, user, *kind, &t)?;
+            }
+            TaughtWrite::Forget { kind, past } => {
+                tx.execute(
+                    "DELETE FROM taught WHERE user = ?1 AND kind = ?2 AND key = ?3",
+                    params![user, kind.as_str(), past.taught.key],
+                )?;
+                insert_history(tx, user, *kind, past)?;
+            }
+        }
+    }
+    Ok(id)
+}
+
+impl MemoryStore for SqliteStore {
+    fn load(&self, user: &str) -> Result<UserData> {
+        let bad = |e| classify(&self.path, e);
+        let mut data = UserData::default();
+        let mut q = self
+            .conn
+            .prepare("SELECT id, record, latent FROM episodes WHERE user = ?1 ORDER BY id")
+            .map_err(bad)?;
+        let rows = q
+            .query_map(params![user], |r| {
+                Ok((
+                    r.get::<_, i64>(0)?,
+                    r.get::<_, String>(1)?,
+                    r.get::<_, Vec<u8>>(2)?,
+                ))
+            })
+            .map_err(bad)?;
+        for row in rows {
+            let (id, record, blob) = row.map_err(bad)?;
+            let mut e: Episode = parse(&record, &format!("episode {id}"))?;
+            e.latent = latent_of(&blob)?;
+            data.episodes.push((id, e));
+        }
+        let mut q = self
+            .conn
+            .prepare("SELECT task_type, patterns FROM semantic WHERE user = ?1 ORDER BY task_type")
+            .map_err(bad)?;
+        let rows = q
+            .query_map(params![user], |r| {
+                Ok((r.get::<_, String>(0)?, r.get::<_, String>(1)?))
+            })
+            .map_err(bad)?;
+        for row in rows {
+            let (task, text) = row.map_err(bad)?;
+            let p = parse(&text, &format!("semantic entry {task}"))?;
+            data.semantic.insert(task, p);
+        }
+        let mut q = self
+            .conn
+            .prepare("SELECT kind, key, value, source_episode, defined_ms FROM taught WHERE user = ?1 ORDER BY kind, key")
+            .map_err(bad)?;
+        let rows = q
+            .query_map(params![user], |r| {
+                Ok((
+                    r.get::<_, String>(0)?,
+                    r.get::<_, String>(1)?,
+                    r.get::<_, String>(2)?,
+                    r.get::<_, Option<i64>>(3)?,
+                    r.get::<_, i64>(4)?,
+                ))
+            })
+            .map_err(bad)?;
+        for row in rows {
+            let (kind, key, value, source_episode, defined_ms) = row.map_err(bad)?;
+            let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
+                line: None,
+                detail: format!("taught kind {kind:?}"),
+            })?;
+            let value = parse(&value, &format!("taught {key:?}"))?;
+            data.table_mut(kind).current.insert(
+                key.clone(),
+                Taught {
+                    key,
+                    value,
+                    source_episode,
+                    defined_ms,
+                },
+            );
+        }
+        let mut q = self
+            .conn
+            .prepare(
+                "SELECT kind, key, value, source_episode, defined_ms, ended_ms, ended
+                 FROM taught_history WHERE user = ?1 ORDER BY id",
+            )
+            .map_err(bad)?;
+        let rows = q
+            .query_map(params![user], |r| {
+                Ok((
+                    r.get::<_, String>(0)?,
+                    r.get::<_, String>(1)?,
+                    r.get::<_, String>(2)?,
+                    r.get::<_, Option<i64>>(3)?,
+                    r.get::<_, i64>(4)?,
+                    r.get::<_, i64>(5)?,
+                    r.get::<_, String>(6)?,
+                ))
+            })
+            .map_err(bad)?;
+        for row in rows {
+            let (kind, key, value, source_episode, defined_ms, ended_ms, ended) =
+                row.map_err(bad)?;
+            let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
+                line: None,
+                detail: format!("taught kind {kind:?}"),
+            })?;
+            let ended = match ended.as_str() {
+                "redefined" => Ended::Redefined,
+                _ => Ended::Forgotten,
+            };
+            data.table_mut(kind).history.push(PastDefinition {
+                taught: Taught {
+                    value: parse(&value, &format!("taught {key:?}"))?,
+                    key,
+                    source_episode,
+                    defined_ms,
+                },
+                ended_ms,
+                ended,
+            });
+        }
+        Ok(data)
+    }
+
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+        let path = self.path.clone();
+        let tx = self.transaction()?;
+        let id = write_turn(&tx, user, turn).map_err(|e| match e {
+            Error::Sqlite(e) => classify(&path, e),
+            other => other,
+        })?;
+        tx.commit().map_err(|e| classify(&path, e))?;
+        Ok(id)
+    }
+
+    fn users(&self) -> Result<Vec<String>> {
+        let bad = |e| classify(&self.path, e);
+        let mut q = self
+            .conn
+            .prepare(
+                "SELECT user FROM episodes UNION SELECT user FROM semantic
+                 UNION SELECT user FROM taught UNION SELECT user FROM taught_history ORDER BY 1",
+            )
+            .map_err(bad)?;
+        let rows = q.query_map([], |r| r.get::<_, String>(0)).map_err(bad)?;
+        rows.map(|r| r.map_err(bad)).collect()
+    }
+
+    fn delete_user(&mut self, user: &str) -> Result<()> {
+        let path = self.path.clone();
+        let bad = |e| classify(&path, e);
+        let tx = self.transaction()?;
+        for table in ["episodes", "semantic", "taught", "taught_history"] {
+            tx.execute(
+                &format!("DELETE FROM {table} WHERE user = ?1"),
+                params![user],
+            )
+            .map_err(bad)?;
+        }
+        tx.commit().map_err(bad)
+    }
+
+    fn import_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        if !self.load(user)?.is_empty() {
+            return Err(Error::BadRecord {
+                line: None,
+                detail: format!("user {user:?} already has memory; forget it first"),
+            });
+        }
+        let path = self.path.clone();
+        let bad = |e| classify(&path, e);
+        let tx = self.transaction()?;
+        let mut fresh = Vec::with_capacity(data.episodes.len());
+        for (_, e) in &data.episodes {
+            fresh.push(insert_episode(&tx, user, e).map_err(bad)?);
+        }
+        let data = remap_sources(data, &fresh);
+        for (task, p) in &data.semantic {
+            insert_semantic(&tx, user, task, p)?;
+        }
+        for (kind, table) in [
+            (TaughtKind::Procedure, &data.procedures),
+            (TaughtKind::Preference, &data.preferences),
+        ] {
+            for t in table.current.values() {
+                insert_current(&tx, user, kind, t)?;
+            }
+            for p in &table.history {
+                insert_history(&tx, user, kind, p)?;
+            }
+        }
+        tx.commit().map_err(bad)
+    }
+}

@@ -1,0 +1,399 @@
+//! The memory end to end on SQLite: storing, eviction, retrieval, semantic
+//! consolidation, taught aliases and preferences across restarts, users kept
+//! apart, export/import, and the bad inputs of issue 6.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::{episode, latent};
+use sil_memory::{
+    export, import, Error, InMemoryStore, Memory, MemoryConfig, MemoryStore, Query, SqliteStore,
+    TaughtKind, Teach, SCHEMA_VERSION,
+};
+use std::path::Path;
+
+fn open(path: &Path, user: &str, capacity: usize) -> Memory<SqliteStore> {
+    let config = MemoryConfig {
+        capacity,
+        ..MemoryConfig::default()
+    };
+    Memory::open(SqliteStore::open(path).unwrap(), user, config).unwrap()
+}
+
+#[test]
+fn retrieval_ranks_by_similarity_and_belief_and_eviction_drops_the_oldest() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let mut m = open(&db, "alice", 4);
+    let kitchen = m
+        .record(
+            episode("alice", "go to the kitchen", latent(0, 0.1), 0.9, true),
+            &[],
+        )
+        .unwrap();
+    let lab = m
+        .record(
+            episode("alice", "go to the lab", latent(10, 0.0), 0.9, true),
+            &[],
+        )
+        .unwrap();
+    // Same direction as the kitchen episode, but a low ρ: the belief term ranks it lower.
+    let doubtful = m
+        .record(
+            episode("alice", "kitchen?", latent(0, 0.1), 0.1, false),
+            &[],
+        )
+        .unwrap();
+    let q = latent(0, 0.0);
+    let hits = m
+        .retrieve(&Query {
+            latent: &q,
+            agent_z: &q,
+            agent_k: 0.8,
+        })
+        .unwrap();
+    let ids: Vec<i64> = hits.iter().map(|h| h.id).collect();
+    assert_eq!(ids[..2], [kitchen, doubtful], "{hits:?}");
+    assert_eq!(*ids.last().unwrap(), lab);
+    assert!(hits.windows(2).all(|w| w[0].score >= w[1].score));
+    let total: f32 = hits.iter().map(|h| h.probability).sum();
+    assert!(
+        (total - 1.0).abs() < 1e-5,
+        "all 3 episodes returned: {total}"
+    );
+    assert!((m.max_similarity(&q).unwrap().unwrap() - 0.995).abs() < 0.01);
+
+    // Capacity 4: two more episodes evict the oldest, in memory and on disk.
+    m.record(
+        episode("alice", "go to the office", latent(20, 0.0), 0.8, true),
+        &[],
+    )
+    .unwrap();
+    m.record(
+        episode("alice", "go to the door", latent(30, 0.0), 0.8, true),
+        &[],
+    )
+    .unwrap();
+    assert_eq!(m.len(), 4);
+    assert!(m.episode(kitchen).is_none());
+    let reopened = open(&db, "alice", 4);
+    let inputs: Vec<&str> = reopened.episodes().map(|(_, e)| e.input.as_str()).collect();
+    assert_eq!(
+        inputs,
+        [
+            "go to the lab",
+            "kitchen?",
+            "go to the office",
+            "go to the door"
+        ]
+    );
+    // A smaller capacity on reopening evicts down to it.
+    let smaller = open(&db, "alice", 2);
+    assert_eq!(smaller.len(), 2);
+    assert_eq!(open(&db, "alice", 10).len(), 2);
+}
+
+#[test]
+fn taught_aliases_and_preferences_survive_restarts_redefinition_keeps_history() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let patrol = serde_json::json!({"sequence": ["corridor", "kitchen"]});
+    {
+        let mut m = open(&db, "alice", 100);
+        let id = m
+            .record(
+                episode(
+                    "alice",
+                    "patrol now means go between the corridor and the kitchen",
+                    latent(1, 0.0),
+                    0.9,
+                    true,
+                ),
+                &[
+                    Teach::Define {
+                        kind: TaughtKind::Procedure,
+                        phrase: "Patrol now".into(),
+                        value: patrol.clone(),
+                    },
+                    Teach::Define {
+                        kind: TaughtKind::Preference,
+                        phrase: "quick".into(),
+                        value: serde_json::json!({"speed": "max"}),
+                    },
+                ],
+            )
+            .unwrap();
+        assert_eq!(
+            m.procedures().get("patrol now").unwrap().source_episode,
+            Some(id)
+        );
+        // Distractor turns.
+        for i in 0..10 {
+            m.record(
+                episode(
+                    "alice",
+                    &format!("go to room {i}"),
+                    latent(40 + i, 0.0),
+                    0.7,
+                    true,
+                ),
+                &[],
+            )
+            .unwrap();
+        }
+    }
+    let mut m = open(&db, "alice", 100);
+    assert_eq!(m.procedures().get("PATROL NOW!").unwrap().value, patrol);
+    assert_eq!(m.preferences().get("quick").unwrap().value["speed"], "max");
+    // Redefine: the new meaning replaces the old, which moves to the history.
+    let lab_loop = serde_json::json!({"sequence": ["lab", "kitchen"]});
+    m.record(
+        episode(
+            "alice",
+            "no, patrol now means lab and kitchen",
+            latent(2, 0.0),
+            0.8,
+            true,
+        ),
+        &[Teach::Define {
+            kind: TaughtKind::Procedure,
+            phrase: "patrol now".into(),
+            value: lab_loop.clone(),
+        }],
+    )
+    .unwrap();
+    m.teach(&[Teach::Forget {
+        kind: TaughtKind::Preference,
+        phrase: "Quick".into(),
+    }])
+    .unwrap();
+    let m = open(&db, "alice", 100);
+    assert_eq!(m.procedures().get("patrol now").unwrap().value, lab_loop);
+    assert_eq!(m.procedures().history.len(), 1);
+    assert_eq!(m.procedures().history[0].taught.value, patrol);
+    assert!(m.preferences().get("quick").is_none());
+    assert_eq!(m.preferences().history.len(), 1);
+}
+
+#[test]
+fn semantic_memory_distils_successes_failures_triggers_and_convergence() {
+    let mut m = Memory::open(InMemoryStore::new(), "u", MemoryConfig::default()).unwrap();
+    for i in 0..4 {
+        m.record(
+            episode("u", "go to the kitchen", latent(i, 0.0), 0.9, true),
+            &[],
+        )
+        .unwrap();
+    }
+    let mut asked = episode("u", "go there", latent(9, 0.0), 0.3, false);
+    asked.clarification_asked = true;
+    asked.context.outcome = sil_core::OutcomeStatus::Clarified;
+    m.record(asked, &[]).unwrap();
+    let last = m
+        .record(
+            episode("u", "go to the moon", latent(8, 0.0), 0.2, false),
+            &[],
+        )
+        .unwrap();
+    let p = m.semantic("navigate").unwrap();
+    assert_eq!((p.attempts, p.successes, p.clarifications), (6, 4, 1));
+    assert_eq!(p.success_patterns[0].count, 4);
+    assert_eq!(p.failure_patterns[0].key, "no free path");
+    assert_eq!(p.failure_patterns[0].last_episode, last);
+    assert_eq!(p.clarification_triggers[0].key, "destination");
+    assert_eq!(p.convergence.len(), 1);
+    assert_eq!(
+        p.convergence[0].episodes, 2,
+        "episodes 3 and 4 of the run of four"
+    );
+    assert_eq!(p.run, 0);
+}
+
+#[test]
+fn users_are_kept_apart_and_ids_with_sql_metacharacters_are_literal() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let evil = "bob'; DROP TABLE episodes; --";
+    open(&db, "alice", 10)
+        .record(
+            episode("alice", "alice's command", latent(0, 0.0), 0.9, true),
+            &[],
+        )
+        .unwrap();
+    let mut bob = open(&db, evil, 10);
+    bob.record(
+        episode(evil, "bob's command", latent(0, 0.0), 0.9, true),
+        &[],
+    )
+    .unwrap();
+    assert!(bob
+        .record(episode("alice", "smuggled", latent(0, 0.0), 0.9, true), &[])
+        .is_err());
+    let alice = open(&db, "alice", 10);
+    assert_eq!(alice.len(), 1);
+    assert_eq!(alice.episodes().next().unwrap().1.input, "alice's command");
+    let bob = open(&db, evil, 10);
+    assert_eq!(bob.len(), 1);
+    assert_eq!(bob.episodes().next().unwrap().1.user, evil);
+    assert!(open(&db, "bob", 10).is_empty());
+    assert!(open(&db, "%", 10).is_empty());
+    let users = SqliteStore::open(&db).unwrap().users().unwrap();
+    assert_eq!(users, ["alice".to_string(), evil.to_string()]);
+}
+
+#[test]
+fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.sqlite"), dir.path().join("b.sqlite"));
+    let mut m = open(&a, "alice", 10);
+    m.record(
+        episode("alice", "patrol now", latent(3, 0.2), 0.9, true),
+        &[Teach::Define {
+            kind: TaughtKind::Procedure,
+            phrase: "patrol now".into(),
+            value: serde_json::json!(["corridor", "kitchen"]),
+        }],
+    )
+    .unwrap();
+    m.record(episode("alice", "go", latent(4, 0.0), 0.5, false), &[])
+        .unwrap();
+    let mut out = Vec::new();
+    assert_eq!(export(m.store(), None, &mut out).unwrap(), 1);
+    let mut target = SqliteStore::open(&b).unwrap();
+    let report = import(&mut target, out.as_slice()).unwrap();
+    assert_eq!((report.users.len(), report.episodes), (1, 2));
+    let copy = Memory::open(
+        target,
+        "alice",
+        MemoryConfig {
+            capacity: 10,
+            ..MemoryConfig::default()
+        },
+    )
+    .unwrap();
+    let (orig, new): (Vec<_>, Vec<_>) = (
+        m.episodes().map(|(_, e)| e.clone()).collect(),
+        copy.episodes().map(|(_, e)| e.clone()).collect(),
+    );
+    assert_eq!(
+        orig, new,
+        "episodes, latents included, survive the round trip"
+    );
+    let first = copy.episodes().next().unwrap().0;
+    assert_eq!(
+        copy.procedures().get("patrol now").unwrap().source_episode,
+        Some(first)
+    );
+    assert_eq!(copy.semantic_all(), m.semantic_all());
+    // Importing onto a user that has memory is refused, and changes nothing.
+    let mut target = SqliteStore::open(&b).unwrap();
+    assert!(import(&mut target, out.as_slice()).is_err());
+    assert_eq!(target.load("alice").unwrap().episodes.len(), 2);
+    // A bad line names its number; nothing is written.
+    let bad = format!(
+        "{}\n{{not json\n",
+        String::from_utf8(out)
+            .unwrap()
+            .replace("alice", "carol")
+            .trim()
+    );
+    let err = import(&mut target, bad.as_bytes()).unwrap_err();
+    assert!(err.to_string().contains("line 2"), "{err}");
+    assert!(target.load("carol").unwrap().is_empty());
+}
+
+#[test]
+fn bad_inputs_are_clear_errors_and_never_overwrite() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let mut m = open(&db, "alice", 10);
+    match m.record(episode("alice", "x", vec![0.5; 17], 0.5, true), &[]) {
+        Err(Error::Dimension {
+            expected: 256,
+            got: 17,
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+    let q = vec![0.1f32; 3];
+    assert!(matches!(
+        m.retrieve(&Query {
+            latent: &q,
+            agent_z: &q,
+            agent_k: 1.0
+        }),
+        Err(Error::Dimension { .. })
+    ));
+    let mut nan = latent(0, 0.0);
+    nan[1] = f32::NAN;
+    assert!(matches!(
+        m.record(episode("alice", "x", nan, 0.5, true), &[]),
+        Err(Error::NotFinite(_))
+    ));
+    assert_eq!(m.len(), 0);
+    drop(m);
+    assert_eq!(
+        SqliteStore::open(&db).unwrap().schema_version().unwrap(),
+        SCHEMA_VERSION
+    );
+
+    // Not a database.
+    let garbage = dir.path().join("garbage.sqlite");
+    let bytes = b"this is not a SQLite file, but someone's notes ...".repeat(200);
+    std::fs::write(&garbage, &bytes).unwrap();
+    let err = SqliteStore::open(&garbage).unwrap_err();
+    assert!(matches!(err, Error::Corrupt { .. }), "{err}");
+    assert_eq!(std::fs::read(&garbage).unwrap(), bytes, "left untouched");
+
+    // Another program's SQLite database.
+    let other = dir.path().join("other.sqlite");
+    rusqlite::Connection::open(&other)
+        .unwrap()
+        .execute_batch("CREATE TABLE notes (t TEXT); INSERT INTO notes VALUES ('keep me');")
+        .unwrap();
+    assert!(matches!(
+        SqliteStore::open(&other),
+        Err(Error::Corrupt { .. })
+    ));
+
+    // A newer schema.
+    let newer = dir.path().join("newer.sqlite");
+    drop(SqliteStore::open(&newer).unwrap());
+    rusqlite::Connection::open(&newer)
+        .unwrap()
+        .execute("UPDATE schema_version SET version = 99", [])
+        .unwrap();
+    match SqliteStore::open(&newer) {
+        Err(Error::NewerSchema { found: 99, .. }) => {}
+        other => panic!("{other:?}"),
+    }
+    let v: i64 = rusqlite::Connection::open(&newer)
+        .unwrap()
+        .query_row("SELECT version FROM schema_version", [], |r| r.get(0))
+        .unwrap();
+    assert_eq!(v, 99, "never migrated down or overwritten");
+
+    // Not writable: a read-only file.
+    let ro = dir.path().join("ro.sqlite");
+    drop(SqliteStore::open(&ro).unwrap());
+    for f in std::fs::read_dir(dir.path()).unwrap() {
+        let p = f.unwrap().path();
+        if p.to_string_lossy().contains("ro.sqlite") {
+            let mut perm = std::fs::metadata(&p).unwrap().permissions();
+            perm.set_readonly(true);
+            std::fs::set_permissions(&p, perm).unwrap();
+        }
+    }
+    let running_as_root = std::fs::OpenOptions::new().write(true).open(&ro).is_ok();
+    if !running_as_root {
+        assert!(matches!(
+            SqliteStore::open(&ro),
+            Err(Error::NotWritable { .. })
+        ));
+    }
+    // Not writable: a path under a regular file.
+    let under_file = garbage.join("memory.sqlite");
+    assert!(matches!(
+        SqliteStore::open(&under_file),
+        Err(Error::NotWritable { .. })
+    ));
+}
