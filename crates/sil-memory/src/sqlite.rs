@@ -277,6 +277,32 @@ fn insert_episode(tx: &Transaction<'_>, user: &str, e: &Episode) -> rusqlite::Re
     Ok(tx.last_insert_rowid())
 }
 
+/// The columns (kind, key, value, source_episode, defined_ms) of a taught row.
+type TaughtRow = (String, String, String, Option<i64>, i64);
+
+fn taught_row(r: &rusqlite::Row<'_>) -> rusqlite::Result<TaughtRow> {
+    Ok((r.get(0)?, r.get(1)?, r.get(2)?, r.get(3)?, r.get(4)?))
+}
+
+fn taught_of(
+    (kind, key, value, source_episode, defined_ms): TaughtRow,
+) -> Result<(TaughtKind, Taught)> {
+    let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
+        line: None,
+        detail: format!("taught kind {kind:?}"),
+    })?;
+    let value = parse(&value, &format!("taught {key:?}"))?;
+    Ok((
+        kind,
+        Taught {
+            key,
+            value,
+            source_episode,
+            defined_ms,
+        },
+    ))
+}
+
 fn insert_history(
     tx: &Transaction<'_>,
     user: &str,
@@ -407,35 +433,17 @@ impl MemoryStore for SqliteStore {
         }
         let mut q = self
             .conn
-            .prepare("SELECT kind, key, value, source_episode, defined_ms FROM taught WHERE user = ?1 ORDER BY kind, key")
+            .prepare(
+                "SELECT kind, key, value, source_episode, defined_ms FROM taught
+                 WHERE user = ?1 ORDER BY kind, key",
+            )
             .map_err(bad)?;
-        let rows = q
-            .query_map(params![user], |r| {
-                Ok((
-                    r.get::<_, String>(0)?,
-                    r.get::<_, String>(1)?,
-                    r.get::<_, String>(2)?,
-                    r.get::<_, Option<i64>>(3)?,
-                    r.get::<_, i64>(4)?,
-                ))
-            })
-            .map_err(bad)?;
+        let rows = q.query_map(params![user], taught_row).map_err(bad)?;
         for row in rows {
-            let (kind, key, value, source_episode, defined_ms) = row.map_err(bad)?;
-            let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
-                line: None,
-                detail: format!("taught kind {kind:?}"),
-            })?;
-            let value = parse(&value, &format!("taught {key:?}"))?;
-            data.table_mut(kind).current.insert(
-                key.clone(),
-                Taught {
-                    key,
-                    value,
-                    source_episode,
-                    defined_ms,
-                },
-            );
+            let (kind, taught) = taught_of(row.map_err(bad)?)?;
+            data.table_mut(kind)
+                .current
+                .insert(taught.key.clone(), taught);
         }
         let mut q = self
             .conn
@@ -446,35 +454,18 @@ impl MemoryStore for SqliteStore {
             .map_err(bad)?;
         let rows = q
             .query_map(params![user], |r| {
-                Ok((
-                    r.get::<_, String>(0)?,
-                    r.get::<_, String>(1)?,
-                    r.get::<_, String>(2)?,
-                    r.get::<_, Option<i64>>(3)?,
-                    r.get::<_, i64>(4)?,
-                    r.get::<_, i64>(5)?,
-                    r.get::<_, String>(6)?,
-                ))
+                Ok((taught_row(r)?, r.get::<_, i64>(5)?, r.get::<_, String>(6)?))
             })
             .map_err(bad)?;
         for row in rows {
-            let (kind, key, value, source_episode, defined_ms, ended_ms, ended) =
-                row.map_err(bad)?;
-            let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
-                line: None,
-                detail: format!("taught kind {kind:?}"),
-            })?;
+            let (fields, ended_ms, ended) = row.map_err(bad)?;
+            let (kind, taught) = taught_of(fields)?;
             let ended = match ended.as_str() {
                 "redefined" => Ended::Redefined,
                 _ => Ended::Forgotten,
             };
             data.table_mut(kind).history.push(PastDefinition {
-                taught: Taught {
-                    value: parse(&value, &format!("taught {key:?}"))?,
-                    key,
-                    source_episode,
-                    defined_ms,
-                },
+                taught,
                 ended_ms,
                 ended,
             });
