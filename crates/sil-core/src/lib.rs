@@ -34,6 +34,7 @@ mod error;
 mod hash_embedder;
 pub mod human;
 pub mod influence;
+pub mod plan;
 pub mod uncertainty;
 pub mod vector;
 
@@ -49,3 +50,4 @@ pub use error::{Error, Result};
 pub use hash_embedder::HashEmbedder;
 pub use human::{HumanModel, Preference, Style};
 pub use influence::InfluenceMatrix;
+pub use plan::{plan_schema, PlaceRef, Plan, PlanError, Step};
