@@ -27,6 +27,9 @@ enum Command {
     /// Worlds: info, paths, pictures, the built-in world's generator.
     #[command(subcommand)]
     World(cmd::world::WorldCommand),
+    /// The plan schema, and checking plans against it.
+    #[command(subcommand)]
+    Plan(cmd::plan::PlanCommand),
     /// The memory database: show, export, import, forget.
     #[command(subcommand)]
     Memory(cmd::memory::MemoryCommand),
@@ -55,6 +58,7 @@ fn main() -> ExitCode {
         Command::Bench(command) => cmd::bench::run(command, threads),
         Command::World(command) => cmd::world::run(command),
         Command::Memory(command) => cmd::memory::run(command),
+        Command::Plan(command) => cmd::plan::run(command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

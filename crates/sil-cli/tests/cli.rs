@@ -228,3 +228,26 @@ fn memory_commands_show_export_import_forget_and_refuse_bad_databases() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("corrupt or not a SIL memory"));
     assert_eq!(std::fs::read_to_string(&notes).unwrap(), "x".repeat(5000));
 }
+
+#[test]
+fn plan_schema_prints_and_check_paraphrases_or_refuses() {
+    let home = tempfile::tempdir().unwrap();
+    let out = sil(&["plan", "schema"], b"", home.path());
+    assert_ok(&out);
+    let schema: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(schema.to_string().contains("teach_alias"));
+    let plan = br#"{"steps": [{"op": "navigate", "to": {"ref": "named", "name": "kitchen"}}]}"#;
+    let out = sil(&["plan", "check", "-"], plan, home.path());
+    assert_ok(&out);
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout).trim(),
+        "go to the kitchen"
+    );
+    let out = sil(
+        &["plan", "check", "-"],
+        br#"{"steps": [{"op": "fly"}]}"#,
+        home.path(),
+    );
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not a plan"));
+}

@@ -5,6 +5,7 @@ pub mod embed;
 pub mod forgetting;
 pub mod memory;
 pub mod models;
+pub mod plan;
 pub mod world;
 
 use clap::ValueEnum;
