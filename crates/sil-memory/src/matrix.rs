@@ -72,13 +72,8 @@ impl LatentMatrix {
     }
 
     /// Appends a row (normalised here; a zero vector stays zero) and returns
-    /// its slot and the id it evicted.
-    pub fn push(
-        &mut self,
-        id: EpisodeId,
-        latent: &[f32],
-        rho: f32,
-    ) -> Result<(usize, Option<EpisodeId>)> {
+    /// the id it evicted.
+    pub fn push(&mut self, id: EpisodeId, latent: &[f32], rho: f32) -> Result<Option<EpisodeId>> {
         self.check(latent, "latent")?;
         let norm = sil_core::vector::norm(latent);
         let scale = if norm > 0.0 { 1.0 / norm } else { 0.0 };
@@ -97,23 +92,11 @@ impl LatentMatrix {
             None
         };
         self.next = (slot + 1) % self.capacity;
-        Ok((slot, evicted))
+        Ok(evicted)
     }
 
     /// (ids, ρ, rows) as parallel slices, slot order.
     pub(crate) fn parts(&self) -> (&[EpisodeId], &[f32], &[f32]) {
         (&self.ids, &self.rho, &self.data)
-    }
-
-    /// Slots from oldest to newest.
-    pub fn slots_oldest_first(&self) -> impl Iterator<Item = usize> + '_ {
-        let n = self.ids.len();
-        let start = if self.is_full() { self.next } else { 0 };
-        (0..n).map(move |i| (start + i) % n.max(1))
-    }
-
-    /// The episode id in `slot`.
-    pub fn id(&self, slot: usize) -> EpisodeId {
-        self.ids[slot]
     }
 }

@@ -19,7 +19,6 @@ use crate::taught::{normalize_key, Taught, TaughtKind, TaughtTable};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use sil_core::{Episode, EpisodeId};
-use std::collections::HashMap;
 
 /// Settings of the memory.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -84,7 +83,6 @@ pub struct Memory<S: MemoryStore> {
     config: MemoryConfig,
     data: UserData,
     matrix: LatentMatrix,
-    slot_of: HashMap<EpisodeId, usize>,
 }
 
 fn now_ms() -> i64 {
@@ -104,17 +102,15 @@ impl<S: MemoryStore> Memory<S> {
             store.commit(
                 user,
                 &TurnWrite {
-                    evict: evict.clone(),
+                    evict,
                     ..TurnWrite::default()
                 },
             )?;
             data.episodes.drain(..excess);
         }
         let mut matrix = LatentMatrix::new(config.dim, config.capacity);
-        let mut slot_of = HashMap::new();
         for (id, e) in &data.episodes {
-            let (slot, _) = matrix.push(*id, &e.latent, e.rho)?;
-            slot_of.insert(*id, slot);
+            matrix.push(*id, &e.latent, e.rho)?;
         }
         Ok(Self {
             store,
@@ -122,7 +118,6 @@ impl<S: MemoryStore> Memory<S> {
             config,
             data,
             matrix,
-            slot_of,
         })
     }
 
@@ -191,11 +186,7 @@ impl<S: MemoryStore> Memory<S> {
                 detail: "the store assigned no episode id".into(),
             })?;
         apply(&mut self.data, &turn, Some(id));
-        let (slot, evicted) = self.matrix.push(id, &latent, rho)?;
-        if let Some(old) = evicted {
-            self.slot_of.remove(&old);
-        }
-        self.slot_of.insert(id, slot);
+        self.matrix.push(id, &latent, rho)?;
         Ok(id)
     }
 
@@ -258,13 +249,13 @@ impl<S: MemoryStore> Memory<S> {
 
     /// Episode `id`, if held.
     pub fn episode(&self, id: EpisodeId) -> Option<&Episode> {
-        self.slot_of.get(&id)?;
-        self.data
+        // Stores assign ids in increasing order, so the buffer is sorted by id.
+        let i = self
+            .data
             .episodes
-            .iter()
-            .rev()
-            .find(|(i, _)| *i == id)
-            .map(|(_, e)| e)
+            .binary_search_by_key(&id, |(i, _)| *i)
+            .ok()?;
+        Some(&self.data.episodes[i].1)
     }
 
     /// The newest episode matching `pred` ("what was the last location you visited?").

@@ -12,7 +12,7 @@
 
 use crate::semantic::TaskPatterns;
 use crate::store::{
-    remap_sources, resolve, resolve_patterns, MemoryStore, TaughtWrite, TurnWrite, UserData,
+    remap_sources, resolve_patterns, sourced, MemoryStore, TaughtWrite, TurnWrite, UserData,
 };
 use crate::taught::{Ended, PastDefinition, Taught, TaughtKind};
 use crate::{Error, Result};
@@ -378,9 +378,7 @@ fn write_turn(tx: &Transaction<'_>, user: &str, turn: &TurnWrite) -> Result<Opti
                 if let Some(p) = replaced {
                     insert_history(tx, user, *kind, p)?;
                 }
-                let mut t = taught.clone();
-                t.source_episode = resolve(*source, id);
-                insert_current(tx, user, *kind, &t)?;
+                insert_current(tx, user, *kind, &sourced(taught, *source, id))?;
             }
             TaughtWrite::Forget { kind, past } => {
                 tx.execute(

@@ -122,7 +122,8 @@ pub struct TurnWrite {
 pub trait MemoryStore {
     /// Everything stored for `user` (empty for a new user).
     fn load(&self, user: &str) -> Result<UserData>;
-    /// Writes one turn atomically; returns the new episode's id.
+    /// Writes one turn atomically; returns the new episode's id (ids increase
+    /// with every episode stored).
     fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>>;
     /// Users with stored memory.
     fn users(&self) -> Result<Vec<String>>;
@@ -154,9 +155,7 @@ pub(crate) fn apply(data: &mut UserData, turn: &TurnWrite, id: Option<EpisodeId>
                 source,
                 ..
             } => {
-                let mut t = taught.clone();
-                t.source_episode = resolve(*source, id);
-                data.table_mut(*kind).define(t);
+                data.table_mut(*kind).define(sourced(taught, *source, id));
             }
             TaughtWrite::Forget { kind, past } => {
                 data.table_mut(*kind)
@@ -166,11 +165,14 @@ pub(crate) fn apply(data: &mut UserData, turn: &TurnWrite, id: Option<EpisodeId>
     }
 }
 
-/// The episode id a [`Source`] stands for.
-pub(crate) fn resolve(source: Source, this_turn: Option<EpisodeId>) -> Option<EpisodeId> {
-    match source {
-        Source::ThisTurn => this_turn,
-        Source::Episode(id) => id,
+/// `taught` with its source episode set from `source` (this turn's is `this_turn`).
+pub(crate) fn sourced(taught: &Taught, source: Source, this_turn: Option<EpisodeId>) -> Taught {
+    Taught {
+        source_episode: match source {
+            Source::ThisTurn => this_turn,
+            Source::Episode(id) => id,
+        },
+        ..taught.clone()
     }
 }
 
