@@ -34,6 +34,7 @@ mod error;
 mod hash_embedder;
 pub mod human;
 pub mod influence;
+pub mod names;
 pub mod plan;
 pub mod uncertainty;
 pub mod vector;

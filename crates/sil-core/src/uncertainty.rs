@@ -98,23 +98,66 @@ const VAGUE: &[&str] = &[
     "somewhat",
     "stuff",
 ];
-const DEICTIC: &[&str] = &[
-    "there",
-    "that room",
-    "that place",
-    "the location",
-    "the place",
-    "this one",
-    "that one",
-    " it ",
-    " it.",
-    "again",
-    "same place",
-    "back there",
-    "over there",
-    "the other",
-    "do that",
+/// Deictic phrases, longest first (a longer one consumes its words, so
+/// "over there" counts once).
+const DEICTIC: &[&[&str]] = &[
+    &["same", "place"],
+    &["back", "there"],
+    &["over", "there"],
+    &["that", "room"],
+    &["that", "place"],
+    &["that", "way"],
+    &["the", "location"],
+    &["the", "place"],
+    &["this", "one"],
+    &["that", "one"],
+    &["the", "other"],
+    &["do", "that"],
+    &["there"],
+    &["it"],
+    &["again"],
 ];
+
+/// Words before "there" that make it existential ("is there a cup").
+const EXISTENTIAL_BEFORE_THERE: &[&str] = &["is", "was", "are", "were", "be", "been"];
+/// Words around "it" that make it a dummy subject ("does it take", "it takes").
+const DUMMY_IT_BEFORE: &[&str] = &["does", "do", "did", "would", "will", "is", "was", "make"];
+const DUMMY_IT_AFTER: &[&str] = &["takes", "take", "is", "was", "would", "will"];
+
+/// Deictic references among `words` (lower case, punctuation stripped),
+/// leaving out existential "there" and dummy "it".
+fn count_deictic(words: &[&str]) -> u32 {
+    let mut n = 0;
+    let mut i = 0;
+    'outer: while i < words.len() {
+        for phrase in DEICTIC {
+            let k = phrase.len();
+            if i + k <= words.len() && words[i..i + k] == **phrase {
+                let prev = i.checked_sub(1).map(|j| words[j]);
+                let next = words.get(i + k).copied();
+                let expletive = match *phrase {
+                    ["there"] => {
+                        prev.is_some_and(|p| EXISTENTIAL_BEFORE_THERE.contains(&p))
+                            || next.is_some_and(|w| matches!(w, "is" | "are" | "was" | "were"))
+                    }
+                    ["it"] => {
+                        prev.is_some_and(|p| DUMMY_IT_BEFORE.contains(&p))
+                            || next.is_some_and(|w| DUMMY_IT_AFTER.contains(&w))
+                    }
+                    _ => false,
+                };
+                if !expletive {
+                    n += 1;
+                }
+                i += k;
+                continue 'outer;
+            }
+        }
+        i += 1;
+    }
+    n
+}
+
 const CLAUSE_MARKERS: &[&str] = &[
     " and ",
     " then ",
@@ -155,6 +198,11 @@ impl LinguisticFeatures {
                 .sum::<u32>()
         };
         let words: Vec<&str> = lower.split_whitespace().collect();
+        let bare: Vec<&str> = words
+            .iter()
+            .map(|w| w.trim_matches(|c: char| !c.is_alphanumeric()))
+            .filter(|w| !w.is_empty())
+            .collect();
         let has = |list: &[&str]| list.iter().any(|m| lower.contains(m));
         let motion = words
             .iter()
@@ -172,7 +220,7 @@ impl LinguisticFeatures {
         Self {
             hedges: count(HEDGES),
             vague: count(VAGUE),
-            deictic: count(DEICTIC),
+            deictic: count_deictic(&bare),
             has_referent,
             clauses: 1 + count(CLAUSE_MARKERS),
             words: words.len() as u32,
@@ -307,6 +355,16 @@ mod tests {
         assert!(go_there_known > go_there);
         assert!(hedged < 0.3, "{hedged}");
         assert!(LinguisticFeatures::of("move", false).underspecified);
+        // Existential "there" and dummy "it" point at nothing.
+        assert_eq!(
+            LinguisticFeatures::of("Was there a cup in the kitchen?", false).deictic,
+            0
+        );
+        assert_eq!(
+            LinguisticFeatures::of("how long does it take to get there", false).deictic,
+            1
+        );
+        assert_eq!(LinguisticFeatures::of("go over there", false).deictic, 1);
         assert!(!LinguisticFeatures::of("turn left", false).underspecified);
     }
 

@@ -43,15 +43,7 @@ impl Place {
 }
 
 /// A candidate for a spoken place name.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PlaceMatch {
-    /// The place's key.
-    pub key: String,
-    /// Similarity in [0, 1]; 1 is an exact match after normalisation.
-    pub score: f64,
-    /// The name of the place that matched best.
-    pub matched: String,
-}
+pub type PlaceMatch = sil_core::names::NameMatch;
 
 #[derive(Debug, Deserialize)]
 struct PlacesFile {
@@ -177,74 +169,17 @@ fn check_unique_names(places: &[Place], path: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Normalises a spoken or written place name (see the module docs).
-pub fn normalize_name(name: &str) -> String {
-    let lower = name.to_lowercase().replace(['’', '`'], "'");
-    let words: Vec<String> = lower
-        .split(|c: char| c.is_whitespace() || c == '_' || c == '-')
-        .map(|raw| {
-            let w = raw.strip_suffix("'s").unwrap_or(raw);
-            w.chars()
-                .filter(|c| c.is_alphanumeric())
-                .collect::<String>()
-        })
-        .filter(|w| !w.is_empty())
-        .collect();
-    let content: Vec<&str> = words
-        .iter()
-        .map(String::as_str)
-        .filter(|w| !matches!(*w, "the" | "a" | "an"))
-        .collect();
-    // A name made only of articles ("a") keeps them.
-    if content.is_empty() {
-        words.join(" ")
-    } else {
-        content.join(" ")
-    }
-}
-
-/// Similarity of two normalised names in [0, 1].
-fn similarity(a: &str, b: &str) -> f64 {
-    if a == b {
-        return 1.0;
-    }
-    let chars = strsim::jaro_winkler(a, b).max(strsim::normalized_levenshtein(a, b));
-    // Word overlap: "lab" against "robotics lab" shares every word of the query.
-    let wa: Vec<&str> = a.split(' ').collect();
-    let wb: Vec<&str> = b.split(' ').collect();
-    let shared = wa.iter().filter(|w| wb.contains(w)).count() as f64;
-    let overlap = if shared > 0.0 {
-        0.9 * shared / wa.len().max(wb.len()) as f64 + 0.05
-    } else {
-        0.0
-    };
-    // Exact matches score 1; everything else stays below.
-    chars.max(overlap).min(0.99)
-}
+/// Normalises a spoken or written place name (see [`sil_core::names`]).
+pub use sil_core::names::normalize_name;
 
 /// Ranks `places` by how well one of their names matches `query`, best first,
 /// keeping candidates that score at least `min_score`.
 pub fn rank_places(places: &[Place], query: &str, min_score: f64) -> Vec<PlaceMatch> {
-    let q = normalize_name(query);
-    if q.is_empty() {
-        return Vec::new();
-    }
-    let mut out: Vec<PlaceMatch> = places
-        .iter()
-        .filter_map(|p| {
-            p.names()
-                .map(|n| (similarity(&q, &normalize_name(n)), n))
-                .max_by(|a, b| a.0.total_cmp(&b.0))
-                .map(|(score, n)| PlaceMatch {
-                    key: p.key.clone(),
-                    score,
-                    matched: n.to_string(),
-                })
-        })
-        .filter(|m| m.score >= min_score)
-        .collect();
-    out.sort_by(|a, b| b.score.total_cmp(&a.score).then_with(|| a.key.cmp(&b.key)));
-    out
+    sil_core::names::rank_names(
+        places.iter().map(|p| (p.key.as_str(), p.names())),
+        query,
+        min_score,
+    )
 }
 
 #[cfg(test)]

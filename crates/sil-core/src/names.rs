@@ -1,0 +1,119 @@
+//! Matching spoken names against known ones (places, objects, taught
+//! phrases) in the way people say them.
+//!
+//! Names compare after normalisation: lower case, possessive `'s` dropped,
+//! punctuation and `_` turned into spaces, articles ("the", "a", "an")
+//! dropped — so "the Professor's office" = "professor office" =
+//! `professor_office`. Anything else is scored by string similarity and
+//! returned as ranked candidates: ambiguity is information for a
+//! clarification question, not an error.
+
+/// Normalises a spoken or written name (see the module docs).
+pub fn normalize_name(name: &str) -> String {
+    let lower = name.to_lowercase().replace(['’', '`'], "'");
+    let words: Vec<String> = lower
+        .split(|c: char| c.is_whitespace() || c == '_' || c == '-')
+        .map(|raw| {
+            let w = raw.strip_suffix("'s").unwrap_or(raw);
+            w.chars()
+                .filter(|c| c.is_alphanumeric())
+                .collect::<String>()
+        })
+        .filter(|w| !w.is_empty())
+        .collect();
+    let content: Vec<&str> = words
+        .iter()
+        .map(String::as_str)
+        .filter(|w| !matches!(*w, "the" | "a" | "an"))
+        .collect();
+    // A name made only of articles ("a") keeps them.
+    if content.is_empty() {
+        words.join(" ")
+    } else {
+        content.join(" ")
+    }
+}
+
+/// Similarity of two normalised names in [0, 1]: 1 only when they are
+/// equal; otherwise the best of Jaro–Winkler, normalised Levenshtein and a
+/// word-overlap score ("lab" against "robotics lab"), capped at 0.99.
+pub fn name_similarity(a: &str, b: &str) -> f64 {
+    if a == b {
+        return 1.0;
+    }
+    let chars = strsim::jaro_winkler(a, b).max(strsim::normalized_levenshtein(a, b));
+    let wa: Vec<&str> = a.split(' ').collect();
+    let wb: Vec<&str> = b.split(' ').collect();
+    let shared = wa.iter().filter(|w| wb.contains(w)).count() as f64;
+    let overlap = if shared > 0.0 {
+        0.9 * shared / wa.len().max(wb.len()) as f64 + 0.05
+    } else {
+        0.0
+    };
+    chars.max(overlap).min(0.99)
+}
+
+/// A candidate for a spoken name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NameMatch {
+    /// The key of the entry that matched.
+    pub key: String,
+    /// Similarity in [0, 1]; 1 is an exact match after normalisation.
+    pub score: f64,
+    /// The name of the entry that matched best.
+    pub matched: String,
+}
+
+/// Ranks entries `(key, names)` by how well one of their names matches
+/// `query`, best first (ties by key), keeping those scoring at least `min_score`.
+pub fn rank_names<'a, I, N>(entries: I, query: &str, min_score: f64) -> Vec<NameMatch>
+where
+    I: IntoIterator<Item = (&'a str, N)>,
+    N: IntoIterator<Item = &'a str>,
+{
+    let q = normalize_name(query);
+    if q.is_empty() {
+        return Vec::new();
+    }
+    let mut out: Vec<NameMatch> = entries
+        .into_iter()
+        .filter_map(|(key, names)| {
+            names
+                .into_iter()
+                .map(|n| (name_similarity(&q, &normalize_name(n)), n))
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(score, n)| NameMatch {
+                    key: key.to_string(),
+                    score,
+                    matched: n.to_string(),
+                })
+        })
+        .filter(|m| m.score >= min_score)
+        .collect();
+    out.sort_by(|a, b| b.score.total_cmp(&a.score).then_with(|| a.key.cmp(&b.key)));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normalisation_and_ranking() {
+        assert_eq!(
+            normalize_name("The Professor's Office!"),
+            "professor office"
+        );
+        assert_eq!(normalize_name("a"), "a");
+        let entries = [
+            ("kitchen", vec!["kitchen", "coffee room"]),
+            ("robotics_lab", vec!["robotics_lab", "Robotics Lab", "lab"]),
+        ];
+        let it = || entries.iter().map(|(k, n)| (*k, n.iter().copied()));
+        assert_eq!(rank_names(it(), "the lab", 0.5)[0].score, 1.0);
+        let typo = rank_names(it(), "kitchn", 0.5);
+        assert_eq!(typo[0].key, "kitchen");
+        assert!(typo[0].score > 0.8 && typo[0].score < 1.0);
+        assert!(rank_names(it(), "  ", 0.0).is_empty());
+    }
+}

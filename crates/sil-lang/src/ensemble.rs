@@ -1,0 +1,267 @@
+//! The uncertainty-aware ensemble (paper §III-D): K members sample the
+//! interpreter at temperatures T_k; each member's paraphrase is embedded
+//! (MiniLM); the members' dispersion D (Eq. dispersion), the utterance's
+//! linguistic confidence C_ling, the context novelty C_ctx and U are
+//! computed with `sil-core`, and the consensus ŷ (Eq. llm-int) is chosen.
+//!
+//! Defaults (documented choices; the paper gives neither): K = 5 members at
+//! T = 0, 0.3, 0.6, 0.9, 1.2 — one greedy member and four that explore
+//! further the more the interpreter's readings compete; member weights
+//! w_k = softmax(−T_k / 0.5) (`UncertaintyConfig::weight_temperature`), so
+//! the greedy member counts most (0.475, 0.261, 0.143, 0.078, 0.043; see
+//! [`sil_core::uncertainty::consensus`]); U_k of a member is 1 − C_ling of
+//! its paraphrase. Network members run
+//! concurrently; a network backend that fails falls back to the rules
+//! interpreter and the result says so.
+
+use crate::{
+    Candidate, Context, Error, Interpreter, Result, RulesInterpreter, Sampling, Utterance,
+};
+use serde::{Deserialize, Serialize};
+use sil_core::plan::Plan;
+use sil_core::uncertainty::{self, Member};
+use sil_core::{Embedder, UncertaintyConfig};
+use std::sync::Arc;
+
+/// How the ensemble samples.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct EnsembleConfig {
+    /// One temperature per member (default 0, 0.3, 0.6, 0.9, 1.2).
+    pub temperatures: Vec<f32>,
+    /// Seed of the members' draws (mixed with the utterance and member index).
+    pub seed: u64,
+    /// α_u, β_u and the member-weight temperature.
+    pub uncertainty: UncertaintyConfig,
+}
+
+impl Default for EnsembleConfig {
+    fn default() -> Self {
+        Self {
+            temperatures: vec![0.0, 0.3, 0.6, 0.9, 1.2],
+            seed: 0x5117_1a9e,
+            uncertainty: UncertaintyConfig::default(),
+        }
+    }
+}
+
+/// One member's answer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MemberAnswer {
+    /// Its temperature.
+    pub temperature: f32,
+    /// Its plan.
+    pub plan: Plan,
+    /// Its paraphrase.
+    pub paraphrase: String,
+    /// The interpreter's score for it.
+    pub score: f32,
+    /// Its consensus score Σ_k w_k K(y_k, y_j)(1 − U_k).
+    pub support: f32,
+}
+
+/// What the ensemble made of one utterance.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Interpretation {
+    /// U(x) ∈ [0, 1].
+    pub u: f32,
+    /// D(x) ∈ [0, 2].
+    pub d: f32,
+    /// C_ling(x) ∈ [0, 1].
+    pub c_ling: f32,
+    /// C_ctx ∈ [0, 1].
+    pub c_ctx: f32,
+    /// The consensus plan ŷ.
+    pub consensus: Plan,
+    /// Its paraphrase.
+    pub consensus_paraphrase: String,
+    /// Which member gave it.
+    pub consensus_index: usize,
+    /// Every member, in temperature order.
+    pub members: Vec<MemberAnswer>,
+    /// The interpreter that answered.
+    pub backend: String,
+    /// Why the configured backend did not answer, when the rules
+    /// interpreter stood in for it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fallback: Option<String>,
+}
+
+/// The ensemble over one interpreter.
+pub struct Ensemble {
+    interpreter: Arc<dyn Interpreter>,
+    fallback: RulesInterpreter,
+    embedder: Arc<dyn Embedder>,
+    config: EnsembleConfig,
+}
+
+/// SplitMix64: well-spread per-member seeds from one seed.
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+fn text_hash(s: &str) -> u64 {
+    // FNV-1a: stable across runs and platforms (std's hasher is not).
+    s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+impl Ensemble {
+    /// An ensemble sampling `interpreter`, embedding paraphrases with `embedder`.
+    pub fn new(
+        interpreter: Arc<dyn Interpreter>,
+        embedder: Arc<dyn Embedder>,
+        config: EnsembleConfig,
+    ) -> Result<Self> {
+        if config.temperatures.is_empty()
+            || config
+                .temperatures
+                .iter()
+                .any(|t| !t.is_finite() || *t < 0.0)
+        {
+            return Err(Error::Config(
+                "the ensemble needs at least one finite temperature ≥ 0".into(),
+            ));
+        }
+        Ok(Self {
+            interpreter,
+            fallback: RulesInterpreter::new(),
+            embedder,
+            config,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &EnsembleConfig {
+        &self.config
+    }
+
+    fn samplings(&self, x: &Utterance) -> Vec<Sampling> {
+        let base = self.config.seed ^ text_hash(x.text());
+        self.config
+            .temperatures
+            .iter()
+            .enumerate()
+            .map(|(k, &temperature)| Sampling {
+                temperature,
+                seed: mix(base.wrapping_add(k as u64)),
+            })
+            .collect()
+    }
+
+    fn sample_all(
+        &self,
+        interpreter: &dyn Interpreter,
+        x: &Utterance,
+        ctx: &Context,
+    ) -> Result<Vec<Candidate>> {
+        let samplings = self.samplings(x);
+        if !interpreter.is_remote() {
+            return samplings
+                .into_iter()
+                .map(|s| interpreter.interpret(x, ctx, s))
+                .collect();
+        }
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = samplings
+                .into_iter()
+                .map(|s| scope.spawn(move || interpreter.interpret(x, ctx, s)))
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| {
+                    h.join()
+                        .unwrap_or_else(|_| Err(Error::Model("an ensemble member panicked".into())))
+                })
+                .collect()
+        })
+    }
+
+    /// Interprets `x`: samples every member, measures their disagreement and
+    /// picks the consensus.
+    pub fn interpret(&self, x: &Utterance, ctx: &Context) -> Result<Interpretation> {
+        let (candidates, backend, fallback) =
+            match self.sample_all(self.interpreter.as_ref(), x, ctx) {
+                Ok(c) => (c, self.interpreter.name(), None),
+                Err(
+                    e @ (Error::Backend { .. } | Error::InvalidAnswer { .. } | Error::Model(_)),
+                ) => {
+                    tracing::warn!("{e}; the rules interpreter answers instead");
+                    let c = self.sample_all(&self.fallback, x, ctx)?;
+                    (c, self.fallback.name(), Some(e.to_string()))
+                }
+                Err(e) => return Err(e),
+            };
+        self.score(x, ctx, candidates, backend, fallback)
+    }
+
+    fn score(
+        &self,
+        x: &Utterance,
+        ctx: &Context,
+        candidates: Vec<Candidate>,
+        backend: String,
+        fallback: Option<String>,
+    ) -> Result<Interpretation> {
+        // Embed each distinct paraphrase once.
+        let mut distinct: Vec<&str> = Vec::new();
+        for c in &candidates {
+            if !distinct.contains(&c.paraphrase.as_str()) {
+                distinct.push(&c.paraphrase);
+            }
+        }
+        let vectors = self.embedder.embed(&distinct)?;
+        let embedding_of = |c: &Candidate| {
+            let i = distinct
+                .iter()
+                .position(|d| *d == c.paraphrase)
+                .unwrap_or(0);
+            vectors[i].as_slice()
+        };
+        let embeddings: Vec<&[f32]> = candidates.iter().map(embedding_of).collect();
+        let d = uncertainty::dispersion(&embeddings)?;
+        let has_referent = ctx.has_referent();
+        let c_ling = uncertainty::linguistic_confidence(x.text(), has_referent);
+        let c_ctx = uncertainty::context_novelty(ctx.max_similarity);
+        let u = uncertainty::overall_uncertainty(d, c_ling, c_ctx, &self.config.uncertainty);
+        let members: Vec<Member<'_>> = candidates
+            .iter()
+            .zip(&embeddings)
+            .zip(&self.config.temperatures)
+            .map(|((c, e), &t)| Member {
+                embedding: e,
+                temperature: t,
+                uncertainty: 1.0 - uncertainty::linguistic_confidence(&c.paraphrase, has_referent),
+            })
+            .collect();
+        let consensus = uncertainty::consensus(&members, &self.config.uncertainty)?;
+        let chosen = &candidates[consensus.index];
+        Ok(Interpretation {
+            u,
+            d,
+            c_ling,
+            c_ctx,
+            consensus: chosen.plan.clone(),
+            consensus_paraphrase: chosen.paraphrase.clone(),
+            consensus_index: consensus.index,
+            members: candidates
+                .iter()
+                .zip(&self.config.temperatures)
+                .zip(&consensus.scores)
+                .map(|((c, &temperature), &support)| MemberAnswer {
+                    temperature,
+                    plan: c.plan.clone(),
+                    paraphrase: c.paraphrase.clone(),
+                    score: c.score,
+                    support,
+                })
+                .collect(),
+            backend,
+            fallback,
+        })
+    }
+}

@@ -1,0 +1,35 @@
+//! # sil-lang
+//!
+//! Interpreters that turn what a person says into a [`Plan`](sil_core::plan::Plan),
+//! behind one seam ([`Interpreter`]): the rule-based semantic parser
+//! ([`RulesInterpreter`], the embedded default, no model needed).
+//!
+//! ```
+//! use sil_lang::{Context, Interpreter, PlaceInfo, RulesInterpreter, Sampling, Utterance};
+//! let ctx = Context::with_places(vec![PlaceInfo {
+//!     key: "kitchen".into(),
+//!     display_name: "Kitchen".into(),
+//!     aliases: vec!["coffee room".into()],
+//!     room_type: Some("kitchen".into()),
+//! }]);
+//! let x = Utterance::new("please go to the coffee room, then turn left").unwrap();
+//! let c = RulesInterpreter::new()
+//!     .interpret(&x, &ctx, Sampling { temperature: 0.0, seed: 1 })
+//!     .unwrap();
+//! assert_eq!(c.paraphrase, "go to the kitchen, then turn left 90°");
+//! ```
+
+mod context;
+mod ensemble;
+mod error;
+mod interpreter;
+pub mod rules;
+
+pub use context::{
+    Candidate, Context, PlaceInfo, Sampling, TaughtAlias, TaughtPreference, Utterance,
+    MAX_UTTERANCE,
+};
+pub use ensemble::{Ensemble, EnsembleConfig, Interpretation, MemberAnswer};
+pub use error::{Error, Result};
+pub use interpreter::Interpreter;
+pub use rules::RulesInterpreter;

@@ -1,0 +1,523 @@
+//! One clause of a sequence: aliases, repetition, speed words, questions
+//! and the skills (stop, image, describe, report, arc, turn, go to
+//! coordinates, navigate, move to an object, drive straight).
+
+use super::alts::Alts;
+use super::lexer::{distance_unit, strip_politeness, words, Tok};
+use super::motion::{self, take_speed};
+use super::objects::{object_class, object_phrase};
+use super::places::{self, resolve};
+use super::questions;
+use super::words::{find, has, has_any, starts_with, trim_leading};
+use super::Parse;
+use sil_core::names::normalize_name;
+use sil_core::plan::{PlaceRef, Slot, Speed, Step, MAX_TEXT};
+
+/// Verbs that move the robot to a destination.
+const NAV_VERBS: &[&str] = &[
+    "go", "navigate", "head", "drive", "walk", "come", "return", "get", "proceed", "travel",
+    "visit", "move", "reach", "bring", "take", "lead", "run", "roll", "hurry", "rush", "patrol",
+    "pop", "make",
+];
+
+/// Words between a navigation verb and its destination.
+const NAV_FILLERS: &[&str] = &[
+    "me", "us", "yourself", "your", "way", "over", "on", "back", "again", "straight", "directly",
+    "right", "all", "the", "to", "into", "towards", "toward", "in", "inside", "up", "down", "off",
+    "along", "a", "an", "at", "for",
+];
+
+/// A clarification of what to do, quoting the words.
+pub(crate) fn clarify(slot: Slot, toks: &[Tok]) -> Vec<Step> {
+    let about: String = words(toks).chars().take(MAX_TEXT).collect();
+    vec![Step::Clarify {
+        slot,
+        about: if about.trim().is_empty() {
+            "the command".into()
+        } else {
+            about
+        },
+    }]
+}
+
+/// "N times", "twice", "three times over" at the end of a clause.
+fn repeat_suffix(toks: &[Tok]) -> Option<(u32, &[Tok])> {
+    let n = toks.len();
+    let last = toks.last()?;
+    let (times, cut) = match last.word() {
+        Some("twice") => (2.0, 1),
+        Some("thrice") => (3.0, 1),
+        Some("times") => (toks.get(n.checked_sub(2)?)?.num()?, 2),
+        _ => return None,
+    };
+    if !(1.0..=100.0).contains(&times) || times.fract() != 0.0 {
+        return None;
+    }
+    Some((times as u32, &toks[..n - cut]))
+}
+
+/// "do that again", "repeat", "same again", "once more".
+fn is_again(toks: &[Tok]) -> bool {
+    let w: Vec<&str> = toks.iter().filter_map(Tok::word).collect();
+    let pointing = w.iter().all(|w| {
+        matches!(
+            *w,
+            "do" | "that"
+                | "it"
+                | "this"
+                | "again"
+                | "repeat"
+                | "the"
+                | "same"
+                | "thing"
+                | "once"
+                | "more"
+                | "last"
+                | "task"
+                | "command"
+                | "one"
+                | "what"
+                | "you"
+                | "just"
+                | "did"
+        )
+    });
+    pointing
+        && (w.contains(&"again")
+            || w.contains(&"repeat")
+            || (w.contains(&"once") && w.contains(&"more")))
+}
+
+/// A taught alias the clause says (exactly, or nearly), as alternatives.
+fn alias(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    let said = normalize_name(&words(toks));
+    let mut best: Option<(f64, &str)> = None;
+    for a in &p.ctx.aliases {
+        let s = strsim::normalized_levenshtein(&said, &normalize_name(&a.phrase));
+        if best.is_none_or(|(b, _)| s > b) {
+            best = Some((s, a.phrase.as_str()));
+        }
+    }
+    let (score, phrase) = best.filter(|(s, _)| *s >= 0.85)?;
+    let run = vec![Step::RunAlias {
+        phrase: phrase.to_string(),
+    }];
+    if score >= 1.0 {
+        return Some(Alts::one(run));
+    }
+    let other = actions(toks, p, None).unwrap_or_default();
+    Some(Alts::weighted([(run, score)]).mix(other, 1.0 - score))
+}
+
+/// The readings of one clause. Never empty for a clause with words: what
+/// cannot be read becomes a clarification of intent.
+pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
+    if let Some((times, inner)) = repeat_suffix(super::words::trim_trailing(raw, &["please"])) {
+        let inner = if inner.iter().all(|t| {
+            t.word()
+                .is_some_and(|w| matches!(w, "do" | "it" | "that" | "this"))
+        }) {
+            match &p.ctx.last_plan {
+                Some(plan) => Alts::one(plan.steps.clone()),
+                None => Alts::one(clarify(Slot::Intent, raw)),
+            }
+        } else {
+            clause(inner, p)
+        };
+        return inner.map(|steps| {
+            if steps.iter().any(|s| matches!(s, Step::Clarify { .. })) {
+                steps
+            } else {
+                vec![Step::Repeat { times, steps }]
+            }
+        });
+    }
+    // A taught phrase is matched as said ("patrol now" keeps its "now").
+    if let Some(a) = alias(super::words::trim_trailing(raw, &["please"]), p) {
+        return a;
+    }
+    let mut toks = raw.to_vec();
+    strip_politeness(&mut toks);
+    if toks.iter().all(|t| matches!(t, Tok::Punct(_))) {
+        return Alts::default();
+    }
+    if let Some(a) = alias(&toks, p) {
+        return a;
+    }
+    if is_again(&toks) {
+        return match &p.ctx.last_plan {
+            Some(plan) => Alts::weighted([
+                (plan.steps.clone(), 0.85),
+                (clarify(Slot::Intent, &toks), 0.15),
+            ]),
+            None => Alts::one(clarify(Slot::Intent, &toks)),
+        };
+    }
+    let question = questions::is_question(&toks);
+    let speed = take_speed(&mut toks, &p.taught_speeds);
+    if question {
+        if let Some(a) = questions::question(&toks, p.ctx, &p.refs, speed) {
+            remember(p, &a);
+            return a;
+        }
+    }
+    if toks.iter().all(|t| matches!(t, Tok::Punct(_))) {
+        return match speed {
+            Some(s) => Alts::one(vec![Step::SetSpeed { speed: s }]),
+            None => Alts::default(),
+        };
+    }
+    if let Some(a) = motion::speed_only(&toks, speed) {
+        return a;
+    }
+    let alts = actions(&toks, p, speed).unwrap_or_else(|| Alts::one(clarify(Slot::Intent, &toks)));
+    remember(p, &alts);
+    match speed {
+        Some(speed) => alts.map(|mut steps| {
+            if steps.iter().any(moves) {
+                steps.insert(0, Step::SetSpeed { speed });
+            }
+            steps
+        }),
+        None => alts,
+    }
+}
+
+/// The best reading's places become what later clauses' "there" means;
+/// a reading that moves makes a later "come back" mean this turn's start.
+fn remember(p: &mut Parse<'_>, alts: &Alts) {
+    let best = alts.best().unwrap_or(&[]);
+    for name in named_places(best) {
+        p.refs.mention(&name);
+    }
+    if best.iter().any(moves) {
+        p.refs.moved = true;
+    }
+}
+
+/// The named places a plan mentions, in order (questions and conditions included).
+fn named_places(steps: &[Step]) -> Vec<String> {
+    let json = serde_json::to_value(steps).unwrap_or_default();
+    let mut out = Vec::new();
+    fn walk(v: &serde_json::Value, out: &mut Vec<String>) {
+        match v {
+            serde_json::Value::Object(m) => {
+                if m.get("ref").and_then(|r| r.as_str()) == Some("named") {
+                    if let Some(n) = m.get("name").and_then(|n| n.as_str()) {
+                        out.push(n.to_string());
+                    }
+                }
+                m.values().for_each(|x| walk(x, out));
+            }
+            serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+            _ => {}
+        }
+    }
+    walk(&json, &mut out);
+    out
+}
+
+/// Whether a step drives the robot.
+fn moves(s: &Step) -> bool {
+    matches!(
+        s,
+        Step::Forward { .. }
+            | Step::Backward { .. }
+            | Step::Turn { .. }
+            | Step::Rotate { .. }
+            | Step::Navigate { .. }
+            | Step::GoTo { .. }
+            | Step::MoveToObject { .. }
+            | Step::Arc { .. }
+            | Step::Repeat { .. }
+            | Step::RunAlias { .. }
+    )
+}
+
+/// The skills a clause may name.
+fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
+    let first = toks.first().and_then(Tok::word).unwrap_or("");
+    if matches!(first, "stop" | "halt" | "freeze" | "brake")
+        || has(toks, &["emergency", "stop"])
+        || has(toks, &["stand", "still"])
+    {
+        return Some(Alts::one(vec![Step::Stop]));
+    }
+    if has_any(
+        toks,
+        &["picture", "photo", "image", "snapshot", "pic", "photograph"],
+    ) {
+        return Some(Alts::one(vec![Step::SendImage]));
+    }
+    if matches!(first, "describe")
+        || has(toks, &["look", "around"])
+        || has_any(toks, &["surroundings", "surrounding"])
+    {
+        return Some(Alts::one(vec![Step::DescribeSurroundings]));
+    }
+    let reporting = has_any(
+        toks,
+        &["report", "tell", "give", "say", "send", "share", "state"],
+    );
+    if reporting
+        && has_any(
+            toks,
+            &["coordinates", "coordinate", "position", "location", "pose"],
+        )
+    {
+        return Some(Alts::one(vec![Step::ReportCoordinates]));
+    }
+    if reporting
+        && has_any(
+            toks,
+            &["orientation", "heading", "direction", "yaw", "bearing"],
+        )
+    {
+        return Some(Alts::one(vec![Step::ReportOrientation]));
+    }
+    if let Some(a) = questions::question(toks, p.ctx, &p.refs, speed).filter(|_| reporting) {
+        return Some(a);
+    }
+    if let Some(a) = motion::arc(toks) {
+        return Some(a);
+    }
+    if let Some(a) = motion::turn(toks) {
+        return Some(a);
+    }
+    if let Some(a) = coordinates(toks) {
+        return Some(a);
+    }
+    let straight = motion::distance_of(toks).is_some()
+        || has_any(
+            toks,
+            &[
+                "forward",
+                "forwards",
+                "ahead",
+                "backward",
+                "backwards",
+                "reverse",
+            ],
+        )
+        || starts_with(toks, &["back", "up"])
+        || starts_with(toks, &["straight"])
+        || motion::is_vague(toks)
+        || has_any(toks, &["further", "farther", "closer"])
+        || has(toks, &["some", "distance"]);
+    if straight && !has_any(toks, &["to", "into", "towards", "toward"]) {
+        if let Some(a) = motion::linear(toks) {
+            return Some(a);
+        }
+    }
+    if let Some(a) = navigation(toks, p) {
+        return Some(a);
+    }
+    if let Some(a) = motion::linear(toks) {
+        return Some(a);
+    }
+    if matches!(first, "approach" | "find") {
+        let said = object_phrase(&toks[1..]);
+        return Some(match object_class(&said, p.ctx) {
+            Some(object) => Alts::one(vec![Step::MoveToObject { object }]),
+            None => Alts::one(clarify(Slot::Object, toks)),
+        });
+    }
+    if matches!(first, "wait" | "stay" | "pause" | "hold") {
+        return Some(Alts::one(vec![Step::Stop]));
+    }
+    // A bare place name: "the kitchen".
+    let said = places::phrase(toks);
+    if !said.is_empty() && places::is_exact_place(&words(said), p.ctx) {
+        return navigate_to(said, p);
+    }
+    None
+}
+
+/// "go to x 3 y 4", "go to coordinates (3, -1.5)", "move to position 2, 5".
+fn coordinates(toks: &[Tok]) -> Option<Alts> {
+    if !has_any(toks, NAV_VERBS) && !has_any(toks, &["coordinates", "position", "point"]) {
+        return None;
+    }
+    let nums: Vec<(usize, f64)> = toks
+        .iter()
+        .enumerate()
+        .filter_map(|(i, t)| t.num().map(|v| (i, v)))
+        .collect();
+    if nums.len() < 2 || nums.len() > 3 {
+        return None;
+    }
+    let unitless = nums.iter().all(|(i, _)| {
+        toks.get(i + 1)
+            .and_then(Tok::word)
+            .is_none_or(|w| distance_unit(w) == Some(1.0) || !super::lexer::is_unit_word(w))
+    });
+    let marked = has_any(
+        toks,
+        &["coordinates", "coordinate", "position", "point", "x", "y"],
+    );
+    if !unitless || !(marked || has_any(toks, &["to"])) {
+        return None;
+    }
+    let (x, y) = match (find(toks, &["x"]), find(toks, &["y"])) {
+        (Some(ix), Some(iy)) => {
+            let after = |i: usize| toks[i..].iter().find_map(Tok::num);
+            (after(ix)?, after(iy)?)
+        }
+        _ => (nums[0].1, nums[1].1),
+    };
+    let z = nums.get(2).map(|n| n.1).unwrap_or(0.0);
+    Some(Alts::one(vec![Step::GoTo { x, y, z }]))
+}
+
+/// The destination phrase after a navigation verb.
+fn destination(toks: &[Tok]) -> Option<&[Tok]> {
+    let v = toks
+        .iter()
+        .position(|t| t.word().is_some_and(|w| NAV_VERBS.contains(&w)));
+    let rest = match v {
+        Some(i) => &toks[i + 1..],
+        None if has_any(toks, &["to", "into", "towards", "toward"]) => toks,
+        None => return None,
+    };
+    // Keep "back here", "back there", "where you were" whole.
+    if places::is_deictic(rest)
+        || matches!(rest.first().and_then(Tok::word), Some("back")) && rest.len() <= 2
+    {
+        return Some(rest);
+    }
+    Some(trim_leading(rest, NAV_FILLERS))
+}
+
+fn navigation(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    let verb_at = toks
+        .iter()
+        .position(|t| t.word().is_some_and(|w| NAV_VERBS.contains(&w)));
+    if verb_at.is_none() && !has_any(toks, &["to", "into", "towards", "toward"]) {
+        return None;
+    }
+    let verb = verb_at.and_then(|i| toks[i].word()).unwrap_or("");
+    // "and back" at the end: return to where the turn began.
+    let mut body: Vec<Tok> = toks.to_vec();
+    let round_trip = ["and", "back"].len() <= body.len()
+        && (super::words::remove(&mut body, &["and", "come", "back"])
+            || super::words::remove(&mut body, &["and", "back", "again"])
+            || super::words::remove(&mut body, &["and", "back"])
+            || super::words::remove(&mut body, &["and", "return"]));
+    let back = |alts: Alts| {
+        if round_trip {
+            alts.then(Alts::one(vec![Step::Navigate {
+                to: PlaceRef::TurnStart,
+            }]))
+        } else {
+            alts
+        }
+    };
+    // "between A and B": both, in order.
+    if let Some(i) = find(&body, &["between"]) {
+        let rest = &body[i + 1..];
+        let and = rest.iter().position(|t| t.is("and"))?;
+        let a = navigate_to(&rest[..and], p)?;
+        let b = navigate_to(&rest[and + 1..], p)?;
+        return Some(back(a.then(b)));
+    }
+    // "go to the lab, or maybe the workshop": the alternative after a comma.
+    let body: Vec<Tok> = body
+        .into_iter()
+        .filter(|t| !matches!(t, Tok::Punct(',')))
+        .collect();
+    let dest = destination(&body).unwrap_or(&[]);
+    if dest.is_empty() || dest.iter().all(|t| t.is("back")) {
+        return match verb {
+            // "go there and come back": back to where this turn began.
+            "return" | "come" if p.refs.moved => Some(Alts::one(vec![Step::Navigate {
+                to: PlaceRef::TurnStart,
+            }])),
+            "return" | "come" => Some(back(Alts::weighted([
+                (
+                    vec![Step::Navigate {
+                        to: PlaceRef::TurnStart,
+                    }],
+                    0.7,
+                ),
+                (
+                    vec![Step::Navigate {
+                        to: PlaceRef::SessionStart,
+                    }],
+                    0.3,
+                ),
+            ]))),
+            "go" | "move" | "drive" | "head" if has_any(toks, &["back"]) => {
+                // "go back": drive backwards, or go back where it came from.
+                let mut options = vec![(vec![Step::Backward { distance_m: 1.0 }], 0.4)];
+                if let Some(prev) = p
+                    .ctx
+                    .recent_places
+                    .iter()
+                    .find(|k| p.ctx.current_place.as_deref() != Some(k.as_str()))
+                {
+                    options.push((
+                        vec![Step::Navigate {
+                            to: PlaceRef::Named { name: prev.clone() },
+                        }],
+                        0.4,
+                    ));
+                }
+                options.push((
+                    vec![Step::Navigate {
+                        to: PlaceRef::TurnStart,
+                    }],
+                    0.2,
+                ));
+                Some(Alts::weighted(options))
+            }
+            _ if verb_at.is_some()
+                && !matches!(
+                    verb,
+                    "move" | "drive" | "roll" | "make" | "take" | "run" | "get"
+                ) =>
+            {
+                Some(Alts::one(clarify(Slot::Destination, toks)))
+            }
+            _ => None,
+        };
+    }
+    navigate_to(dest, p).map(back)
+}
+
+/// Navigation to a phrase: an object the robot knows of, or a place; "A or
+/// (maybe) B" is either, equally.
+fn navigate_to(dest: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    if let Some(i) = dest.iter().position(|t| t.is("or")) {
+        let b =
+            super::words::trim_leading(&dest[i + 1..], &["maybe", "perhaps", "possibly", "else"]);
+        let a = navigate_to(&dest[..i], p)?;
+        return match navigate_to(b, p) {
+            Some(b) => Some(Alts(
+                a.normalized()
+                    .0
+                    .into_iter()
+                    .chain(b.normalized().0)
+                    .collect(),
+            )),
+            None => Some(a),
+        };
+    }
+    let said = words(places::phrase(dest));
+    if said.is_empty() {
+        return None;
+    }
+    if !places::is_exact_place(&said, p.ctx) && !places::is_deictic(dest) {
+        if let Some(object) = object_class(&object_phrase(dest), p.ctx) {
+            return Some(Alts::one(vec![Step::MoveToObject { object }]));
+        }
+    }
+    let options = resolve(dest, p.ctx, &p.refs);
+    if options.is_empty() {
+        return None;
+    }
+    Some(Alts::weighted(
+        options
+            .into_iter()
+            .map(|(to, w)| (vec![Step::Navigate { to }], w)),
+    ))
+}

@@ -1,0 +1,621 @@
+//! From raw text to tokens: lower case, quotes kept as phrases, numbers in
+//! digits or words turned into values, units and degree signs split off,
+//! politeness dropped and typos corrected against the interpreter's lexicon.
+
+use std::collections::HashSet;
+
+/// One token of an utterance.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Tok {
+    /// A lower-case word.
+    Word(String),
+    /// A number, from digits or words.
+    Num(f64),
+    /// Clause punctuation: `,` `;` `.` `?` `!` `:`.
+    Punct(char),
+    /// A phrase in quotes, as written (lower case).
+    Quoted(String),
+}
+
+impl Tok {
+    pub(crate) fn word(&self) -> Option<&str> {
+        match self {
+            Tok::Word(w) => Some(w),
+            _ => None,
+        }
+    }
+
+    pub(crate) fn is(&self, w: &str) -> bool {
+        self.word() == Some(w)
+    }
+
+    pub(crate) fn num(&self) -> Option<f64> {
+        match self {
+            Tok::Num(v) => Some(*v),
+            _ => None,
+        }
+    }
+
+    /// The token as text (numbers in shortest form).
+    pub(crate) fn text(&self) -> String {
+        match self {
+            Tok::Word(w) => w.clone(),
+            Tok::Num(v) => format!("{v}"),
+            Tok::Punct(c) => c.to_string(),
+            Tok::Quoted(q) => q.clone(),
+        }
+    }
+}
+
+/// Words of the tokens joined by spaces (numbers as digits, punctuation dropped).
+pub(crate) fn words(toks: &[Tok]) -> String {
+    toks.iter()
+        .filter(|t| !matches!(t, Tok::Punct(_)))
+        .map(Tok::text)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn unit_value(w: &str) -> Option<f64> {
+    Some(match w {
+        "zero" | "none" => 0.0,
+        "one" => 1.0,
+        "two" => 2.0,
+        "three" => 3.0,
+        "four" => 4.0,
+        "five" => 5.0,
+        "six" => 6.0,
+        "seven" => 7.0,
+        "eight" => 8.0,
+        "nine" => 9.0,
+        "ten" => 10.0,
+        "eleven" => 11.0,
+        "twelve" => 12.0,
+        "thirteen" => 13.0,
+        "fourteen" => 14.0,
+        "fifteen" => 15.0,
+        "sixteen" => 16.0,
+        "seventeen" => 17.0,
+        "eighteen" => 18.0,
+        "nineteen" => 19.0,
+        _ => return None,
+    })
+}
+
+fn tens_value(w: &str) -> Option<f64> {
+    Some(match w {
+        "twenty" => 20.0,
+        "thirty" => 30.0,
+        "forty" => 40.0,
+        "fifty" => 50.0,
+        "sixty" => 60.0,
+        "seventy" => 70.0,
+        "eighty" => 80.0,
+        "ninety" => 90.0,
+        _ => return None,
+    })
+}
+
+/// Words the lexer itself understands (kept out of typo correction's reach).
+pub(crate) const NUMBER_WORDS: &[&str] = &[
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
+    "nineteen",
+    "twenty",
+    "thirty",
+    "forty",
+    "fifty",
+    "sixty",
+    "seventy",
+    "eighty",
+    "ninety",
+    "hundred",
+    "half",
+    "quarter",
+    "point",
+    "twice",
+    "thrice",
+    "once",
+];
+
+/// Splits text into raw pieces: words, numbers with their decimals, quoted
+/// phrases, punctuation; `90°` → `90 degrees`, `2m` → `2 m`.
+fn raw_pieces(text: &str) -> Vec<Tok> {
+    let text = text
+        .to_lowercase()
+        .replace(['’', '‘', '`'], "'")
+        .replace(['“', '”'], "\"");
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if c == '"' || (c == '\'' && (i == 0 || !chars[i - 1].is_alphanumeric())) {
+            // A quoted phrase, if it closes.
+            if let Some(end) = chars[i + 1..].iter().position(|&d| d == c) {
+                let inner: String = chars[i + 1..i + 1 + end].iter().collect();
+                let inner = inner.trim().to_string();
+                if !inner.is_empty() {
+                    out.push(Tok::Quoted(inner));
+                }
+                i += end + 2;
+                continue;
+            }
+            i += 1;
+            continue;
+        }
+        let negative = c == '-'
+            && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
+            && (i == 0 || chars[i - 1].is_whitespace());
+        if c.is_ascii_digit() || negative {
+            let start = i;
+            i += 1;
+            while i < chars.len()
+                && (chars[i].is_ascii_digit()
+                    || (chars[i] == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())))
+            {
+                i += 1;
+            }
+            let s: String = chars[start..i].iter().collect();
+            if let Ok(v) = s.parse::<f64>() {
+                out.push(Tok::Num(v));
+            }
+            continue;
+        }
+        if c == '°' {
+            out.push(Tok::Word("degrees".into()));
+            i += 1;
+            continue;
+        }
+        if c.is_alphabetic() {
+            let start = i;
+            while i < chars.len()
+                && (chars[i].is_alphanumeric()
+                    || (chars[i] == '\'' && chars.get(i + 1).is_some_and(|d| d.is_alphabetic()))
+                    || (chars[i] == '-' && chars.get(i + 1).is_some_and(|d| d.is_alphabetic())))
+            {
+                i += 1;
+            }
+            let w: String = chars[start..i].iter().collect();
+            push_word(&mut out, &w);
+            continue;
+        }
+        if matches!(c, ',' | ';' | '.' | '?' | '!' | ':') {
+            out.push(Tok::Punct(c));
+        }
+        i += 1;
+    }
+    out
+}
+
+/// Pushes a word, expanding contractions and possessives the grammar reads.
+fn push_word(out: &mut Vec<Tok>, w: &str) {
+    let expanded: &[&str] = match w {
+        "what's" => &["what", "is"],
+        "where's" => &["where", "is"],
+        "how's" => &["how", "is"],
+        "it's" => &["it", "is"],
+        "that's" => &["that", "is"],
+        "there's" => &["there", "is"],
+        "let's" => &["let", "us"],
+        "i'd" => &["i", "would"],
+        "i'm" => &["i", "am"],
+        "you're" => &["you", "are"],
+        "don't" => &["do", "not"],
+        "didn't" => &["did", "not"],
+        "can't" | "cannot" => &["can", "not"],
+        "won't" => &["will", "not"],
+        "isn't" => &["is", "not"],
+        "wasn't" => &["was", "not"],
+        "u-turn" | "uturn" => &["u-turn"],
+        _ => &[],
+    };
+    if !expanded.is_empty() {
+        out.extend(expanded.iter().map(|w| Tok::Word((*w).into())));
+        return;
+    }
+    let w = w.strip_suffix("'s").unwrap_or(w).replace('\'', "");
+    out.push(Tok::Word(w));
+}
+
+/// Replaces number words by values: "twenty five" → 25, "one and a half" →
+/// 1.5, "one point five" → 1.5, "half a" → 0.5, "a quarter" → 0.25,
+/// "a hundred" → 100; "a meter and a half" becomes 1.5 with the unit kept.
+fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
+    // "a hundred" is "one hundred".
+    for i in 0..toks.len().saturating_sub(1) {
+        if matches!(toks[i].word(), Some("a" | "an")) && toks[i + 1].is("hundred") {
+            toks[i] = Tok::Word("one".into());
+        }
+    }
+    let mut out: Vec<Tok> = Vec::with_capacity(toks.len());
+    let mut i = 0;
+    let word = |i: usize| toks.get(i).and_then(Tok::word).unwrap_or("");
+    while i < toks.len() {
+        let w = word(i);
+        // "half a (meter)" / "half of a"
+        if w == "half" && !matches!(out.last(), Some(Tok::Num(_))) {
+            let mut j = i + 1;
+            if word(j) == "of" {
+                j += 1;
+            }
+            if matches!(word(j), "a" | "an") {
+                j += 1;
+            }
+            out.push(Tok::Num(0.5));
+            i = j;
+            continue;
+        }
+        if w == "quarter" && matches!(out.last(), Some(Tok::Word(a)) if a == "a") {
+            out.pop();
+            let mut j = i + 1;
+            if word(j) == "of" {
+                j += 1;
+            }
+            if matches!(word(j), "a" | "an") {
+                j += 1;
+            }
+            out.push(Tok::Num(0.25));
+            i = j;
+            continue;
+        }
+        let start_value = unit_value(w)
+            .or_else(|| tens_value(w))
+            .or_else(|| (w == "hundred").then_some(100.0));
+        let Some(mut value) = start_value.or_else(|| toks[i].num()) else {
+            out.push(toks[i].clone());
+            i += 1;
+            continue;
+        };
+        let from_words = start_value.is_some();
+        let mut j = i + 1;
+        if from_words {
+            if tens_value(w).is_some() {
+                if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
+                    value += u;
+                    j += 1;
+                }
+            }
+            if word(j) == "hundred" {
+                value *= 100.0;
+                j += 1;
+                let mut k = j;
+                if word(k) == "and" {
+                    k += 1;
+                }
+                let rest = unit_value(word(k)).or_else(|| tens_value(word(k)));
+                if let Some(r) = rest {
+                    value += r;
+                    j = k + 1;
+                    if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
+                        if r >= 20.0 {
+                            value += u;
+                            j += 1;
+                        }
+                    }
+                }
+            }
+            if word(j) == "point" {
+                let mut digits = String::new();
+                let mut k = j + 1;
+                while let Some(d) = unit_value(word(k)).filter(|d| *d < 10.0) {
+                    digits.push_str(&format!("{}", d as u32));
+                    k += 1;
+                }
+                if let Ok(frac) = format!("0.{digits}").parse::<f64>() {
+                    if !digits.is_empty() {
+                        value += frac;
+                        j = k;
+                    }
+                }
+            }
+        }
+        // "one and a half", "2 and a half"
+        if word(j) == "and" && matches!(word(j + 1), "a" | "an") && word(j + 2) == "half" {
+            value += 0.5;
+            j += 3;
+        }
+        out.push(Tok::Num(value));
+        i = j;
+    }
+    // "a meter and a half": a unit after "a", then "and a half".
+    let mut k = 0;
+    while k + 4 < out.len() {
+        let is_a = matches!(out.get(k), Some(Tok::Word(a)) if a == "a" || a == "an");
+        let unit = out.get(k + 1).and_then(Tok::word).is_some_and(is_unit_word);
+        let and_half = out.get(k + 2).is_some_and(|t| t.is("and"))
+            && out.get(k + 3).is_some_and(|t| t.is("a"))
+            && out
+                .get(k + 4)
+                .is_some_and(|t| matches!(t, Tok::Num(v) if *v == 0.5) || t.is("half"));
+        if is_a && unit && and_half {
+            out[k] = Tok::Num(1.5);
+            out.drain(k + 2..k + 5);
+        }
+        k += 1;
+    }
+    out
+}
+
+/// Whether `w` is a unit of distance, angle, time or speed.
+pub(crate) fn is_unit_word(w: &str) -> bool {
+    distance_unit(w).is_some()
+        || angle_unit(w)
+        || time_unit(w).is_some()
+        || matches!(w, "mps" | "m/s")
+}
+
+/// Metres per unit of distance.
+pub(crate) fn distance_unit(w: &str) -> Option<f64> {
+    Some(match w {
+        "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" => 1.0,
+        "cm" | "centimeter" | "centimeters" | "centimetre" | "centimetres" => 0.01,
+        "mm" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => 0.001,
+        "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => 1000.0,
+        "ft" | "foot" | "feet" => 0.3048,
+        "in" | "inch" | "inches" => 0.0254,
+        "step" | "steps" => 0.5,
+        _ => return None,
+    })
+}
+
+/// Whether `w` names degrees.
+pub(crate) fn angle_unit(w: &str) -> bool {
+    matches!(w, "degree" | "degrees" | "deg" | "degs")
+}
+
+/// Seconds per unit of time.
+pub(crate) fn time_unit(w: &str) -> Option<f64> {
+    Some(match w {
+        "s" | "sec" | "secs" | "second" | "seconds" => 1.0,
+        "min" | "mins" | "minute" | "minutes" => 60.0,
+        "h" | "hour" | "hours" => 3600.0,
+        _ => return None,
+    })
+}
+
+/// Words that carry no meaning for a robot command.
+const FILLERS: &[&str] = &[
+    "please", "pls", "plz", "kindly", "thanks", "thx", "hey", "hi", "hello", "okay", "ok", "um",
+    "uh", "erm", "robot", "buddy",
+];
+
+/// Multi-word openers dropped at the start of a clause.
+const OPENERS: &[&[&str]] = &[
+    &["i", "would", "like", "you", "to"],
+    &["i", "want", "you", "to"],
+    &["i", "need", "you", "to"],
+    &["would", "you", "mind"],
+    &["could", "you"],
+    &["can", "you"],
+    &["would", "you"],
+    &["will", "you"],
+    &["go", "ahead", "and"],
+    &["thank", "you"],
+    &["now"],
+    &["just"],
+    &["so"],
+    &["and"],
+    &["also"],
+    &["first"],
+    &["firstly"],
+    &["finally"],
+    &["lastly"],
+    &["next"],
+];
+
+/// Drops filler words anywhere and polite openers at the start.
+pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
+    toks.retain(|t| !t.word().is_some_and(|w| FILLERS.contains(&w)));
+    loop {
+        let before = toks.len();
+        while matches!(toks.first(), Some(Tok::Punct(_))) {
+            toks.remove(0);
+        }
+        for opener in OPENERS {
+            let n = opener.len();
+            if toks.len() > n && toks[..n].iter().zip(opener.iter()).all(|(t, w)| t.is(w)) {
+                toks.drain(..n);
+                // "would you mind moving …": the verb's base form.
+                if opener.last() == Some(&"mind") {
+                    if let Some(Tok::Word(w)) = toks.first_mut() {
+                        if let Some(base) = base_of_gerund(w) {
+                            *w = base.to_string();
+                        }
+                    }
+                }
+                break;
+            }
+        }
+        if toks.len() == before {
+            break;
+        }
+    }
+    // "… for me", "… thank you" at the end.
+    while toks.last().is_some_and(|t| matches!(t, Tok::Punct(_))) && toks.len() > 1 {
+        toks.pop();
+    }
+    for tail in [&["for", "me"][..], &["thank", "you"][..], &["now"][..]] {
+        let n = tail.len();
+        if toks.len() > n + 1
+            && toks[toks.len() - n..]
+                .iter()
+                .zip(tail)
+                .all(|(t, w)| t.is(w))
+        {
+            toks.truncate(toks.len() - n);
+        }
+    }
+}
+
+/// The base form of a motion verb's -ing form.
+fn base_of_gerund(w: &str) -> Option<&'static str> {
+    Some(match w {
+        "moving" => "move",
+        "driving" => "drive",
+        "going" => "go",
+        "turning" => "turn",
+        "rotating" => "rotate",
+        "navigating" => "navigate",
+        "heading" => "head",
+        "coming" => "come",
+        "returning" => "return",
+        "taking" => "take",
+        "stopping" => "stop",
+        "sending" => "send",
+        "describing" => "describe",
+        "backing" => "back",
+        "spinning" => "spin",
+        _ => return None,
+    })
+}
+
+/// The words typo correction may map an unknown word to.
+pub(crate) struct Lexicon {
+    words: HashSet<String>,
+    by_len: Vec<Vec<String>>,
+}
+
+impl Lexicon {
+    /// A lexicon of the grammar's words and the context's names.
+    pub(crate) fn new<'a>(words: impl IntoIterator<Item = &'a str>) -> Self {
+        let mut set = HashSet::new();
+        for w in words {
+            for part in w.split(|c: char| !c.is_alphanumeric()) {
+                if !part.is_empty() {
+                    set.insert(part.to_lowercase());
+                }
+            }
+        }
+        let mut by_len: Vec<Vec<String>> = vec![Vec::new(); 32];
+        let mut sorted: Vec<&String> = set.iter().collect();
+        sorted.sort();
+        for w in sorted {
+            let n = w.chars().count().min(31);
+            by_len[n].push(w.clone());
+        }
+        Self { words: set, by_len }
+    }
+
+    /// Whether `w` is known.
+    pub(crate) fn contains(&self, w: &str) -> bool {
+        self.words.contains(w)
+    }
+
+    /// The known word closest to `w` within one edit (two for words of 8
+    /// letters or more), or `None` when `w` is short (under 5 letters: "sing"
+    /// is no typo of "sink"), known, or nothing is close enough. Among equally
+    /// close words one with the same first letter wins (people rarely mistype
+    /// the first letter: "foward" is "forward", not "toward").
+    pub(crate) fn correct(&self, w: &str) -> Option<&str> {
+        let n = w.chars().count();
+        if n < 5 || self.contains(w) || !w.chars().all(char::is_alphabetic) {
+            return None;
+        }
+        let max_edits = if n >= 8 { 2 } else { 1 };
+        let first = w.chars().next();
+        let mut best: Option<(usize, &str)> = None;
+        for len in n.saturating_sub(max_edits)..=(n + max_edits).min(31) {
+            for cand in &self.by_len[len] {
+                let d = strsim::damerau_levenshtein(w, cand);
+                if d > max_edits {
+                    continue;
+                }
+                let cost = 2 * d + usize::from(cand.chars().next() != first);
+                if best.is_none_or(|(bc, _)| cost < bc) {
+                    best = Some((cost, cand));
+                }
+            }
+        }
+        best.map(|(_, c)| c)
+    }
+}
+
+/// Tokenizes `text`: pieces, numbers folded, typos corrected against `lexicon`.
+pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
+    let pieces = raw_pieces(text)
+        .into_iter()
+        .map(|t| match t {
+            Tok::Word(w) if !NUMBER_WORDS.contains(&w.as_str()) => match lexicon.correct(&w) {
+                Some(c) => Tok::Word(c.to_string()),
+                None => Tok::Word(w),
+            },
+            other => other,
+        })
+        .collect();
+    fold_numbers(pieces)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn toks(s: &str) -> Vec<Tok> {
+        tokenize(
+            s,
+            &Lexicon::new([
+                "forward", "toward", "meter", "meters", "kitchen", "degrees", "sink",
+            ]),
+        )
+    }
+
+    fn nums(s: &str) -> Vec<f64> {
+        toks(s).iter().filter_map(Tok::num).collect()
+    }
+
+    #[test]
+    fn numbers_in_digits_and_words() {
+        assert_eq!(nums("move 1.5 m"), [1.5]);
+        assert_eq!(nums("twenty five degrees"), [25.0]);
+        assert_eq!(nums("one and a half meters"), [1.5]);
+        assert_eq!(nums("one point five meters"), [1.5]);
+        assert_eq!(nums("half a meter"), [0.5]);
+        assert_eq!(nums("a hundred and twenty cm"), [120.0]);
+        assert_eq!(nums("two hundred fifty"), [250.0]);
+        assert_eq!(nums("turn -30 degrees"), [-30.0]);
+        assert_eq!(nums("a quarter of a meter"), [0.25]);
+        assert_eq!(words(&toks("a meter and a half")), "1.5 meter");
+        assert_eq!(words(&toks("turn 90° left")), "turn 90 degrees left");
+        assert_eq!(words(&toks("2m then 50cm")), "2 m then 50 cm");
+    }
+
+    #[test]
+    fn quotes_contractions_and_typos() {
+        let t = toks("When I say 'patrol now', go to the kitchn");
+        assert!(t.contains(&Tok::Quoted("patrol now".into())), "{t:?}");
+        assert!(t.contains(&Tok::Word("kitchen".into())), "{t:?}");
+        assert_eq!(
+            words(&toks("what's the professor's office")),
+            "what is the professor office"
+        );
+        assert_eq!(
+            words(&toks("move foward 2 meterss")),
+            "move forward 2 meters"
+        );
+        assert_eq!(words(&toks("sing a song")), "sing a song");
+    }
+
+    #[test]
+    fn politeness_is_dropped() {
+        let mut t = toks("could you please move forward for me");
+        strip_politeness(&mut t);
+        assert_eq!(words(&t), "move forward");
+    }
+}

@@ -1,0 +1,298 @@
+//! The rule-based interpreter: a semantic parser for how people talk to a
+//! robot, returning an n-best list of plans with probabilities.
+//!
+//! The pipeline: [`lexer`] (lower case, quotes, numbers in digits and words,
+//! units, typo correction against the grammar's and the world's words) →
+//! utterance forms ([`teach`]: teaching and forgetting; [`conditions`]:
+//! "if … otherwise …") → [`sequence`] (clauses joined by "then", "and",
+//! "after that") → [`clause`] (aliases, repetition, speed words, questions,
+//! skills) with [`places`] (world names, fuzzy matches, "here", "the start",
+//! deictic words resolved from the dialogue). Every ambiguous piece yields
+//! weighted alternatives ([`alts`]); a sequence's readings multiply. The
+//! n-best list is the normalised result, and a member at temperature T
+//! draws from softmax(ln p / T): ambiguity shows up as members disagreeing,
+//! not as a keyword that forces a question.
+
+mod alts;
+mod clause;
+mod conditions;
+mod lexer;
+mod motion;
+mod objects;
+mod places;
+mod questions;
+mod sequence;
+mod teach;
+mod words;
+
+use crate::{Candidate, Context, Interpreter, Result, Sampling, Utterance};
+use alts::Alts;
+use lexer::{Lexicon, Tok};
+use places::Referents;
+use rand::{Rng, SeedableRng};
+use sil_core::plan::{Plan, Setting, Slot, Speed, Step};
+
+/// The parser's state for one utterance.
+pub(crate) struct Parse<'a> {
+    ctx: &'a Context,
+    refs: Referents,
+    /// Taught speed words (split into words) and their speeds.
+    taught_speeds: Vec<(Vec<String>, Speed)>,
+}
+
+/// The readings of a sequence of clauses.
+pub(crate) fn sequence_alts(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
+    let mut out = Alts::default();
+    for c in sequence::split(toks) {
+        let a = clause::clause(c, p);
+        out = out.then(a);
+    }
+    out.normalized()
+}
+
+/// The readings of a whole utterance.
+fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
+    let mut t = toks.to_vec();
+    lexer::strip_politeness(&mut t);
+    // What to forget is taken as said (the politeness pass drops a final "now").
+    let mut said: Vec<Tok> = toks.to_vec();
+    said.retain(|t| !t.word().is_some_and(|w| matches!(w, "please" | "kindly")));
+    let said = words::trim_leading(
+        &said,
+        &["can", "could", "you", "would", "will", "just", "now"],
+    );
+    if let Some(a) = teach::forgetting(said) {
+        return a;
+    }
+    if let Some(a) = teach::teaching(&t, p) {
+        return a;
+    }
+    if let Some(a) = conditions::conditional(&t, p) {
+        return a;
+    }
+    sequence_alts(&t, p)
+}
+
+/// The grammar's sources: its words are the quoted words of its tables.
+const GRAMMAR_SOURCES: &[&str] = &[
+    include_str!("clause.rs"),
+    include_str!("conditions.rs"),
+    include_str!("lexer.rs"),
+    include_str!("motion.rs"),
+    include_str!("objects.rs"),
+    include_str!("places.rs"),
+    include_str!("questions.rs"),
+    include_str!("sequence.rs"),
+    include_str!("teach.rs"),
+    include_str!("words.rs"),
+];
+
+/// Every word the grammar matches (typo correction maps unknown words onto
+/// these and onto the context's names, never onto anything else). Taken
+/// from the grammar's own string literals so that no table can be missed.
+fn grammar_words() -> &'static [String] {
+    static WORDS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    WORDS.get_or_init(|| {
+        let mut out = std::collections::BTreeSet::new();
+        for src in GRAMMAR_SOURCES {
+            for (i, piece) in src.split('"').enumerate() {
+                let word = i % 2 == 1
+                    && !piece.is_empty()
+                    && piece.len() <= 20
+                    && piece.chars().all(|c| c.is_ascii_lowercase() || c == '-');
+                if word {
+                    out.insert(piece.to_string());
+                }
+            }
+        }
+        out.into_iter().collect()
+    })
+}
+
+/// Common English words typo correction leaves alone.
+const ENGLISH: &[&str] = &[
+    "when",
+    "what",
+    "that",
+    "this",
+    "with",
+    "from",
+    "your",
+    "have",
+    "been",
+    "were",
+    "they",
+    "them",
+    "then",
+    "than",
+    "there",
+    "their",
+    "would",
+    "could",
+    "should",
+    "about",
+    "into",
+    "mean",
+    "means",
+    "say",
+    "said",
+    "want",
+    "need",
+    "like",
+    "know",
+    "tell",
+    "also",
+    "just",
+    "only",
+    "very",
+    "much",
+    "many",
+    "some",
+    "more",
+    "most",
+    "next",
+    "last",
+    "time",
+    "room",
+    "make",
+    "sure",
+    "wait",
+    "while",
+    "before",
+    "after",
+    "again",
+    "always",
+    "never",
+    "going",
+    "think",
+    "guess",
+    "maybe",
+    "perhaps",
+    "probably",
+    "somewhere",
+    "something",
+    "anything",
+];
+
+/// The rule-based interpreter (the embedded default; needs no model).
+#[derive(Debug, Clone, Default)]
+pub struct RulesInterpreter;
+
+impl RulesInterpreter {
+    /// A rules interpreter.
+    pub fn new() -> Self {
+        Self
+    }
+
+    /// Every reading of `x` with its probability, best first; scores are
+    /// ln p (they sum to 1 in probability). Never empty: what cannot be read
+    /// is a clarification of intent.
+    pub fn n_best(&self, x: &Utterance, ctx: &Context) -> Result<Vec<Candidate>> {
+        let lexicon = Lexicon::new(
+            grammar_words()
+                .iter()
+                .map(String::as_str)
+                .chain(ENGLISH.iter().copied())
+                .chain(ctx.places.iter().flat_map(|p| p.names()))
+                .chain(ctx.places.iter().filter_map(|p| p.room_type.as_deref()))
+                .chain(ctx.objects.iter().map(String::as_str))
+                .chain(objects::COMMON_OBJECTS.iter().copied())
+                .chain(ctx.aliases.iter().map(|a| a.phrase.as_str()))
+                .chain(ctx.preferences.iter().map(|p| p.key.as_str())),
+        );
+        let toks = lexer::tokenize(x.text(), &lexicon);
+        let taught_speeds = ctx
+            .preferences
+            .iter()
+            .filter_map(|p| match &p.setting {
+                Setting::Speed { speed } => {
+                    let words = lexer::tokenize(&p.key, &Lexicon::new([]))
+                        .iter()
+                        .filter_map(|t| t.word().map(str::to_string))
+                        .collect::<Vec<_>>();
+                    (!words.is_empty()).then_some((words, *speed))
+                }
+                _ => None,
+            })
+            .collect();
+        let mut parse = Parse {
+            ctx,
+            refs: Referents::of(ctx),
+            taught_speeds,
+        };
+        let alts = utterance(&toks, &mut parse).normalized();
+        let mut out: Vec<Candidate> = alts
+            .0
+            .into_iter()
+            .filter(|a| !a.steps.is_empty())
+            .filter_map(|a| {
+                let plan = Plan::new(a.steps);
+                plan.validate().ok()?;
+                Some(Candidate::new(plan, a.weight.ln() as f32))
+            })
+            .collect();
+        // A plan made only of questions about what to do is one question
+        // about the whole utterance.
+        for c in &mut out {
+            let all_unclear = c.plan.steps.len() > 1
+                && c.plan.steps.iter().all(|s| {
+                    matches!(
+                        s,
+                        Step::Clarify {
+                            slot: Slot::Intent,
+                            ..
+                        }
+                    )
+                });
+            if all_unclear {
+                *c = Candidate::new(Plan::new(clause::clarify(Slot::Intent, &toks)), c.score);
+            }
+        }
+        if out.is_empty() {
+            let plan = Plan::new(clause::clarify(Slot::Intent, &toks));
+            out.push(Candidate::new(plan, 0.0));
+        }
+        Ok(out)
+    }
+}
+
+/// Draws one candidate from softmax(score / T); T ≤ 0.01 takes the best.
+pub fn sample(candidates: &[Candidate], sampling: Sampling) -> Option<&Candidate> {
+    let t = sampling.temperature;
+    if candidates.len() <= 1 || !t.is_finite() || t <= 0.01 {
+        return candidates
+            .iter()
+            .reduce(|best, c| if c.score > best.score { c } else { best });
+    }
+    let max = candidates
+        .iter()
+        .map(|c| c.score)
+        .fold(f32::NEG_INFINITY, f32::max);
+    let weights: Vec<f64> = candidates
+        .iter()
+        .map(|c| (((c.score - max) / t) as f64).exp())
+        .collect();
+    let total: f64 = weights.iter().sum();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(sampling.seed);
+    let mut r = rng.random::<f64>() * total;
+    for (c, w) in candidates.iter().zip(&weights) {
+        if r < *w {
+            return Some(c);
+        }
+        r -= w;
+    }
+    candidates.last()
+}
+
+impl Interpreter for RulesInterpreter {
+    fn name(&self) -> String {
+        "rules".into()
+    }
+
+    fn interpret(&self, x: &Utterance, ctx: &Context, sampling: Sampling) -> Result<Candidate> {
+        let best = self.n_best(x, ctx)?;
+        Ok(sample(&best, sampling)
+            .cloned()
+            .unwrap_or_else(|| Candidate::new(Plan::new(vec![Step::Stop]), 0.0)))
+    }
+}

@@ -1,0 +1,117 @@
+//! Object phrases ("the red chair", "a coffee machine", "cups").
+
+use super::lexer::{words, Tok};
+use super::words::{trim_leading, trim_trailing, LEADERS};
+use crate::Context;
+use sil_core::names::{name_similarity, normalize_name};
+
+/// Object classes people commonly name indoors, known even before the robot
+/// has seen one (so "where did you see a cup?" parses before any cup is seen).
+pub(crate) const COMMON_OBJECTS: &[&str] = &[
+    "chair",
+    "table",
+    "desk",
+    "door",
+    "cup",
+    "mug",
+    "bottle",
+    "book",
+    "bookshelf",
+    "shelf",
+    "monitor",
+    "screen",
+    "computer",
+    "laptop",
+    "keyboard",
+    "printer",
+    "plant",
+    "bin",
+    "trash can",
+    "cabinet",
+    "whiteboard",
+    "sofa",
+    "couch",
+    "sink",
+    "fridge",
+    "refrigerator",
+    "microwave",
+    "coffee machine",
+    "toilet",
+    "mirror",
+    "toolbox",
+    "workbench",
+    "robot arm",
+    "fire extinguisher",
+    "window",
+    "lamp",
+    "box",
+    "bag",
+    "backpack",
+    "phone",
+    "person",
+    "ball",
+    "bed",
+    "tv",
+    "television",
+    "clock",
+    "kettle",
+    "oven",
+    "bench",
+];
+
+/// Adjectives dropped from object phrases.
+const ADJECTIVES: &[&str] = &[
+    "red", "blue", "green", "yellow", "black", "white", "big", "small", "large", "little",
+    "nearest", "closest", "any", "some", "other", "same",
+];
+
+/// The noun phrase of an object, articles, adjectives and trailing words dropped.
+pub(crate) fn object_phrase(toks: &[Tok]) -> String {
+    let mut lead: Vec<&str> = LEADERS.to_vec();
+    lead.extend_from_slice(ADJECTIVES);
+    let p = trim_trailing(
+        trim_leading(toks, &lead),
+        &["please", "again", "now", "there"],
+    );
+    words(p)
+}
+
+/// The singular of a simple English plural ("cups" → "cup", "benches" → "bench").
+pub(crate) fn singular(w: &str) -> String {
+    if let Some(stem) = w.strip_suffix("ies") {
+        return format!("{stem}y");
+    }
+    for suffix in ["ches", "shes", "xes", "ses"] {
+        if let Some(stem) = w.strip_suffix(suffix) {
+            return format!("{stem}{}", &suffix[..suffix.len() - 2]);
+        }
+    }
+    match w.strip_suffix('s') {
+        Some(stem) if !w.ends_with("ss") && stem.len() >= 2 => stem.to_string(),
+        _ => w.to_string(),
+    }
+}
+
+/// The object class `said` names: one the robot knows of (`ctx.objects`) or a
+/// common one, matched after normalisation, singular form and small typos.
+pub(crate) fn object_class(said: &str, ctx: &Context) -> Option<String> {
+    let q = normalize_name(said);
+    if q.is_empty() {
+        return None;
+    }
+    let q1: String = q.split(' ').map(singular).collect::<Vec<_>>().join(" ");
+    let known = ctx
+        .objects
+        .iter()
+        .map(String::as_str)
+        .chain(COMMON_OBJECTS.iter().copied());
+    let mut best: Option<(f64, String)> = None;
+    for name in known {
+        let n = normalize_name(name);
+        let s = name_similarity(&q1, &n).max(name_similarity(&q, &n));
+        if s >= 0.9 && best.as_ref().is_none_or(|(b, _)| s > *b) {
+            best = Some((s, name.replace(' ', "_")));
+        }
+    }
+    best.map(|(_, n)| n)
+}

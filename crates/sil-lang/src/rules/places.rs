@@ -1,0 +1,256 @@
+//! Place phrases: world names and aliases with fuzzy matching, "here" and
+//! "the start", and deictic references ("there", "that room") resolved from
+//! the dialogue into scored alternatives.
+
+use super::lexer::{words, Tok};
+use super::words::{starts_with, trim_leading, trim_trailing, LEADERS};
+use crate::Context;
+use sil_core::names::{normalize_name, rank_names};
+use sil_core::plan::PlaceRef;
+
+/// Lowest name similarity that still counts as a candidate.
+const MIN_NAME_SCORE: f64 = 0.5;
+/// Sharpness of the preference for better name matches: a candidate's
+/// weight is exp(SHARPNESS · (score − 1)).
+const SHARPNESS: f64 = 20.0;
+/// How far below the best fuzzy match a candidate may score and still count.
+const FUZZY_SPREAD: f64 = 0.15;
+/// The score "I could not tell" competes with when no name matches exactly:
+/// a typo scoring 0.95 wins clearly, a distant match (0.7) loses.
+const UNRESOLVED_SCORE: f64 = 0.8;
+/// How much each older dialogue referent counts against the newer one.
+const RECENCY: f64 = 0.5;
+/// Weight of referents from earlier turns once this utterance named a place.
+const OLDER: f64 = 0.25;
+/// Weight of "none of those" beside dialogue referents for a deictic word.
+const DEICTIC_OPEN: f64 = 0.35;
+
+/// Phrases that mean the robot's pose at the start of this turn.
+const HERE: &[&[&str]] = &[
+    &["here"],
+    &["back", "here"],
+    &["where", "you", "are", "now"],
+    &["where", "you", "are", "right", "now"],
+    &["where", "you", "are"],
+    &["where", "you", "are", "standing"],
+    &["where", "i", "am"],
+    &["this", "spot"],
+    &["this", "place"],
+    &["your", "current", "position"],
+    &["current", "position"],
+    &["me"],
+];
+/// Phrases that mean the session's start pose.
+const START: &[&[&str]] = &[
+    &["home"],
+    &["start"],
+    &["the", "start"],
+    &["starting", "point"],
+    &["starting", "position"],
+    &["start", "position"],
+    &["start", "point"],
+    &["origin"],
+    &["where", "you", "started"],
+    &["where", "you", "began"],
+    &["base"],
+    &["home", "base"],
+    &["beginning"],
+    &["initial", "position"],
+    &["dock"],
+    &["charging", "station"],
+];
+/// Phrases that point at something said or done before.
+const DEICTIC: &[&[&str]] = &[
+    &["there"],
+    &["back", "there"],
+    &["over", "there"],
+    &["that", "room"],
+    &["that", "place"],
+    &["that", "location"],
+    &["that", "spot"],
+    &["that", "one"],
+    &["the", "location"],
+    &["location"],
+    &["the", "place"],
+    &["place"],
+    &["the", "room"],
+    &["room"],
+    &["it"],
+    &["same", "place"],
+    &["the", "same", "place"],
+    &["the", "other", "room"],
+    &["other", "room"],
+    &["the", "previous", "room"],
+    &["previous", "room"],
+    &["previous", "place"],
+    &["previous", "location"],
+    &["where", "you", "were"],
+    &["where", "you", "were", "before"],
+    &["where", "you", "came", "from"],
+    &["the", "last", "place"],
+    &["last", "place"],
+];
+
+/// Dialogue referents: places mentioned or visited, most recent first.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Referents {
+    recent: Vec<String>,
+    current: Option<String>,
+    /// Places named in this utterance (never excluded as "where the robot is").
+    fresh: Vec<String>,
+    /// Whether an earlier clause of this utterance moves the robot.
+    pub(crate) moved: bool,
+}
+
+impl Referents {
+    pub(crate) fn of(ctx: &Context) -> Self {
+        Self {
+            recent: ctx.recent_places.clone(),
+            current: ctx.current_place.clone(),
+            fresh: Vec::new(),
+            moved: false,
+        }
+    }
+
+    /// The newest referent, if any.
+    pub(crate) fn latest(&self) -> Option<&str> {
+        self.recent.first().map(String::as_str)
+    }
+
+    /// A place named in this utterance becomes the newest referent.
+    pub(crate) fn mention(&mut self, key: &str) {
+        self.recent.retain(|k| k != key);
+        self.recent.insert(0, key.to_string());
+        self.fresh.push(key.to_string());
+    }
+
+    /// Referents a deictic word may mean, with weights: places named in this
+    /// utterance first, then older ones (a quarter as likely), newest first
+    /// within each; never the place the robot is in unless just named
+    /// (nobody says "go there" of where the robot stands).
+    fn candidates(&self) -> Vec<(&str, f64)> {
+        let fresh = |k: &str| self.fresh.iter().any(|f| f == k);
+        let mut out: Vec<(&str, f64)> = Vec::new();
+        for pass_fresh in [true, false] {
+            let factor = if pass_fresh { 1.0 } else { OLDER };
+            let n = out.len();
+            for k in self.recent.iter().map(String::as_str) {
+                if fresh(k) == pass_fresh && (pass_fresh || self.current.as_deref() != Some(k)) {
+                    let i = (out.len() - n) as i32;
+                    out.push((k, factor * RECENCY.powi(i)));
+                }
+            }
+        }
+        if out.first().is_some_and(|(k, _)| !fresh(k)) {
+            // Only older referents: they count fully.
+            for o in &mut out {
+                o.1 /= OLDER;
+            }
+        }
+        out
+    }
+}
+
+fn matches_exactly(toks: &[Tok], table: &[&[&str]]) -> bool {
+    table
+        .iter()
+        .any(|p| p.len() == toks.len() && starts_with(toks, p))
+}
+
+/// The noun phrase of a place: leading articles/prepositions and trailing
+/// punctuation removed.
+pub(crate) fn phrase(toks: &[Tok]) -> &[Tok] {
+    trim_trailing(trim_leading(toks, LEADERS), &["please", "again", "now"])
+}
+
+/// Whether the phrase is deictic ("there", "that room").
+pub(crate) fn is_deictic(toks: &[Tok]) -> bool {
+    matches_exactly(phrase(toks), DEICTIC) || matches_exactly(toks, DEICTIC)
+}
+
+/// What a place phrase may mean, with weights (unnormalised), best first.
+/// Empty when `toks` holds no words.
+pub(crate) fn resolve(toks: &[Tok], ctx: &Context, refs: &Referents) -> Vec<(PlaceRef, f64)> {
+    let p = phrase(toks);
+    if p.is_empty() {
+        return Vec::new();
+    }
+    if matches_exactly(p, HERE) || matches_exactly(toks, HERE) {
+        return vec![(PlaceRef::TurnStart, 1.0)];
+    }
+    if matches_exactly(p, START) || matches_exactly(toks, START) {
+        return vec![(PlaceRef::SessionStart, 1.0)];
+    }
+    let said = words(p);
+    if is_deictic(toks) {
+        let mut out: Vec<(PlaceRef, f64)> = refs
+            .candidates()
+            .into_iter()
+            .take(3)
+            .map(|(k, w)| {
+                (
+                    PlaceRef::Named {
+                        name: k.to_string(),
+                    },
+                    w,
+                )
+            })
+            .collect();
+        let open = match out.first() {
+            None => 1.0,
+            Some((PlaceRef::Named { name }, _)) if refs.fresh.contains(name) => DEICTIC_OPEN / 3.0,
+            Some(_) => DEICTIC_OPEN,
+        };
+        out.push((PlaceRef::Unresolved { phrase: said }, open));
+        return out;
+    }
+    named(&said, ctx)
+}
+
+/// Candidates for a spoken name among the context's places: every exact
+/// match (several when the name is shared, like a room type); otherwise the
+/// close fuzzy matches and "unresolved", weighted by exp(SHARPNESS · (score − 1))
+/// with "unresolved" scored [`UNRESOLVED_SCORE`].
+pub(crate) fn named(said: &str, ctx: &Context) -> Vec<(PlaceRef, f64)> {
+    let entries = ctx.places.iter().map(|p| {
+        let names: Vec<&str> = p.names().chain(p.room_type.as_deref()).collect();
+        (p.key.as_str(), names)
+    });
+    let ranked = rank_names(entries, said, MIN_NAME_SCORE);
+    let best = ranked.first().map(|m| m.score).unwrap_or(0.0);
+    let floor = if best >= 1.0 {
+        1.0
+    } else {
+        best - FUZZY_SPREAD
+    };
+    let mut out: Vec<(PlaceRef, f64)> = ranked
+        .iter()
+        .filter(|m| m.score >= floor)
+        .take(6)
+        .map(|m| {
+            (
+                PlaceRef::Named {
+                    name: m.key.clone(),
+                },
+                weight(m.score),
+            )
+        })
+        .collect();
+    if best < 1.0 {
+        let phrase: String = said.chars().take(sil_core::plan::MAX_TEXT).collect();
+        out.push((PlaceRef::Unresolved { phrase }, weight(UNRESOLVED_SCORE)));
+    }
+    out
+}
+
+fn weight(score: f64) -> f64 {
+    (SHARPNESS * (score - 1.0)).exp()
+}
+
+/// Whether a phrase names a known place well (an exact match after normalisation).
+pub(crate) fn is_exact_place(said: &str, ctx: &Context) -> bool {
+    let q = normalize_name(said);
+    ctx.places
+        .iter()
+        .any(|p| p.names().any(|n| normalize_name(n) == q))
+}

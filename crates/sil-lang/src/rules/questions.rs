@@ -1,0 +1,439 @@
+//! Questions the robot answers from memory, the map and perception.
+
+use super::alts::Alts;
+use super::lexer::Tok;
+use super::objects::{object_class, object_phrase, singular};
+use super::places::{resolve, Referents};
+use super::words::{has, has_any, starts_with};
+use crate::Context;
+use sil_core::plan::{PlaceRef, Question, Speed, Step};
+
+/// Openers that turn a request into a question ("tell me where …").
+const ASKING: &[&[&str]] = &[
+    &["can", "you", "tell", "me"],
+    &["could", "you", "tell", "me"],
+    &["do", "you", "know"],
+    &["do", "you", "remember"],
+    &["tell", "me"],
+    &["let", "me", "know"],
+    &["i", "wonder"],
+    &["i", "want", "to", "know"],
+    &["i", "would", "like", "to", "know"],
+    &["remind", "me"],
+];
+
+/// Words that open a question.
+const QUESTION_WORDS: &[&str] = &[
+    "what", "where", "which", "how", "was", "were", "is", "are", "did", "do", "does", "have",
+    "has", "whether", "if", "when", "who",
+];
+
+/// Whether the clause reads as a question.
+pub(crate) fn is_question(toks: &[Tok]) -> bool {
+    let body = strip_asking(toks);
+    matches!(toks.last(), Some(Tok::Punct('?')))
+        || body
+            .first()
+            .and_then(Tok::word)
+            .is_some_and(|w| QUESTION_WORDS.contains(&w))
+        || body.len() < toks.len()
+}
+
+fn strip_asking(toks: &[Tok]) -> &[Tok] {
+    for a in ASKING {
+        if starts_with(toks, a) {
+            return &toks[a.len()..];
+        }
+    }
+    toks
+}
+
+/// The words after the first of `markers`, up to the next of `stops`.
+fn span_after<'a>(toks: &'a [Tok], markers: &[&str], stops: &[&str]) -> Option<&'a [Tok]> {
+    let i = toks
+        .iter()
+        .position(|t| t.word().is_some_and(|w| markers.contains(&w)))?;
+    let rest = &toks[i + 1..];
+    let end = rest
+        .iter()
+        .position(|t| matches!(t, Tok::Punct(_)) || t.word().is_some_and(|w| stops.contains(&w)))
+        .unwrap_or(rest.len());
+    Some(&rest[..end])
+}
+
+/// A question over one place: one alternative per reading of the place.
+fn over_place(
+    toks: &[Tok],
+    ctx: &Context,
+    refs: &Referents,
+    make: impl Fn(PlaceRef) -> Question,
+) -> Option<Alts> {
+    let options = resolve(toks, ctx, refs);
+    if options.is_empty() {
+        return None;
+    }
+    Some(Alts::weighted(
+        options
+            .into_iter()
+            .map(|(p, w)| (vec![Step::Answer { question: make(p) }], w)),
+    ))
+}
+
+fn answer(q: Question) -> Alts {
+    Alts::one(vec![Step::Answer { question: q }])
+}
+
+/// Route words of "how long / how far" questions: the destination, an
+/// optional start ("from P"), whether it is a round trip.
+struct Route<'a> {
+    to: &'a [Tok],
+    from: Option<&'a [Tok]>,
+}
+
+const ROUND_TRIP: &[&[&str]] = &[
+    &["and", "back"],
+    &["and", "come", "back"],
+    &["and", "return"],
+    &["and", "then", "back"],
+    &["there", "and", "back"],
+    &["round", "trip"],
+    &["both", "ways"],
+];
+
+fn route(toks: &[Tok]) -> Option<Route<'_>> {
+    let stops = [
+        "and", "at", "from", "with", "if", "in", "using", "round", "both", "there", "back",
+        "takes", "take",
+    ];
+    // The destination follows the last "to" ("how long does it take to get to the lab").
+    let last_to = toks
+        .iter()
+        .rposition(|t| t.is("to"))
+        .map_or(toks, |i| &toks[i..]);
+    let to = span_after(last_to, &["to"], &stops)
+        .filter(|s| !s.is_empty())
+        .or_else(|| span_after(toks, &["reach", "is", "till", "until"], &stops))
+        .filter(|s| !s.is_empty())
+        .or_else(|| {
+            span_after(toks, &["get", "go", "drive", "travel"], &stops).filter(|s| !s.is_empty())
+        })?;
+    let from =
+        span_after(toks, &["from"], &["to", "and", "at", "if", "with"]).filter(|s| !s.is_empty());
+    // "how far is it from the lab to the kitchen": destination after "to".
+    let to = if to.iter().all(|t| t.is("it")) {
+        span_after(toks, &["to"], &stops).filter(|s| !s.is_empty())?
+    } else {
+        to
+    };
+    Some(Route { to, from })
+}
+
+fn route_options(
+    r: &Route<'_>,
+    ctx: &Context,
+    refs: &Referents,
+) -> Vec<(Option<PlaceRef>, PlaceRef, f64)> {
+    let to = resolve(r.to, ctx, refs);
+    let from: Vec<(Option<PlaceRef>, f64)> = match r.from {
+        Some(f) => resolve(f, ctx, refs)
+            .into_iter()
+            .map(|(p, w)| (Some(p), w))
+            .collect(),
+        None => vec![(None, 1.0)],
+    };
+    let mut out = Vec::new();
+    for (f, wf) in &from {
+        for (t, wt) in &to {
+            out.push((f.clone(), t.clone(), wf * wt));
+        }
+    }
+    out
+}
+
+/// Parses a question clause.
+pub(crate) fn question(
+    toks: &[Tok],
+    ctx: &Context,
+    refs: &Referents,
+    speed: Option<Speed>,
+) -> Option<Alts> {
+    let q = strip_asking(toks);
+    // Where am I / which way am I facing.
+    let where_now = has(q, &["where", "are", "you"])
+        || has(q, &["where", "you", "are"])
+        || has(q, &["where", "am", "i"])
+        || has(q, &["which", "room", "are", "you"])
+        || has(q, &["what", "room", "are", "you"]);
+    let elsewhere = [
+        "going", "headed", "seen", "see", "saw", "been", "last", "were",
+    ];
+    if where_now && !has_any(q, &elsewhere) {
+        return Some(answer(Question::WhereAmI));
+    }
+    if has_any(q, &["heading", "orientation", "bearing"]) {
+        return Some(Alts::one(vec![Step::ReportOrientation]));
+    }
+    if has_any(q, &["facing"])
+        || has(q, &["which", "way", "are", "you"])
+        || has(q, &["which", "direction"])
+    {
+        return Some(answer(Question::Facing));
+    }
+    if has_any(q, &["coordinates", "coordinate", "position"]) {
+        return Some(Alts::one(vec![Step::ReportCoordinates]));
+    }
+    // The last location / task.
+    let last = has_any(
+        q,
+        &[
+            "last",
+            "latest",
+            "previous",
+            "previously",
+            "recently",
+            "just",
+        ],
+    );
+    if last
+        && has_any(
+            q,
+            &[
+                "location",
+                "place",
+                "room",
+                "where",
+                "destination",
+                "visit",
+                "visited",
+                "been",
+            ],
+        )
+        && !has_any(q, &["task", "command", "thing", "action"])
+    {
+        return Some(answer(Question::LastLocation));
+    }
+    if (last
+        && has_any(
+            q,
+            &[
+                "task", "command", "thing", "action", "do", "did", "done", "job",
+            ],
+        ))
+        || has(q, &["what", "did", "you", "do"])
+        || has(q, &["what", "have", "you", "done"])
+    {
+        return Some(answer(Question::LastTask));
+    }
+    if has(q, &["where", "have", "you", "been"])
+        || has(q, &["where", "did", "you", "go"])
+        || has(q, &["where", "were", "you"])
+    {
+        return Some(answer(Question::LastLocation));
+    }
+    // How long / how far.
+    let how_long = has(q, &["how", "long"])
+        || has(q, &["how", "much", "time"])
+        || has(q, &["how", "many", "seconds"])
+        || has(q, &["how", "many", "minutes"])
+        || has_any(q, &["eta"]);
+    let how_far = has(q, &["how", "far"])
+        || has_any(q, &["distance"])
+        || has(q, &["how", "many", "meters"])
+        || has(q, &["how", "many", "metres"]);
+    if how_long || how_far {
+        let options = match route(q) {
+            Some(r) => route_options(&r, ctx, refs),
+            // "how long does it take": the route last spoken of.
+            None if has_any(q, &["it", "that", "there"]) => {
+                let latest = refs.latest()?;
+                vec![(
+                    None,
+                    PlaceRef::Named {
+                        name: latest.to_string(),
+                    },
+                    1.0,
+                )]
+            }
+            None => return None,
+        };
+        let round_trip = ROUND_TRIP.iter().any(|r| has(q, r));
+        let explicit_speed = speed.or_else(|| {
+            has_any(q, &["max", "maximum", "fastest", "full", "top"]).then_some(Speed::Max)
+        });
+        return Some(Alts::weighted(options.into_iter().map(|(from, to, w)| {
+            let question = if how_long {
+                Question::HowLong {
+                    from,
+                    to,
+                    round_trip,
+                    speed: explicit_speed,
+                }
+            } else {
+                Question::HowFar {
+                    from,
+                    to,
+                    round_trip,
+                }
+            };
+            (vec![Step::Answer { question }], w)
+        })));
+    }
+    // Visibility from a place.
+    let visible = has_any(q, &["visible"])
+        || has(q, &["be", "seen", "from"])
+        || (has_any(q, &["see"]) && has_any(q, &["from"]));
+    if visible && has_any(q, &["from"]) {
+        let span = span_after(q, &["from"], &[])?;
+        return over_place(span, ctx, refs, |place| Question::VisibleFrom { place });
+    }
+    // Typical objects of a room type.
+    if has_any(
+        q,
+        &[
+            "usually",
+            "typically",
+            "normally",
+            "typical",
+            "commonly",
+            "generally",
+        ],
+    ) {
+        let span = span_after(
+            q,
+            &["in", "do", "does", "of"],
+            &[
+                "usually",
+                "typically",
+                "normally",
+                "commonly",
+                "generally",
+                "have",
+                "has",
+                "contain",
+                "contains",
+            ],
+        )
+        .filter(|s| !s.is_empty())
+        .or_else(|| span_after(q, &["a", "an"], &["usually", "have", "has", "contain"]))?;
+        let mut room: Vec<String> = span
+            .iter()
+            .filter_map(Tok::word)
+            .filter(|w| {
+                !matches!(
+                    *w,
+                    "a" | "an" | "the" | "rooms" | "room" | "of" | "type" | "kind"
+                )
+            })
+            .map(singular)
+            .collect();
+        if room.is_empty() {
+            return None;
+        }
+        // "rooms of type kitchen" / "kitchens" / "meeting rooms"
+        if has(span, &["meeting"]) && room == ["meeting"] {
+            room = vec!["meeting_room".into()];
+        }
+        return Some(answer(Question::TypicalObject {
+            room_type: room.join("_"),
+        }));
+    }
+    // Was there an X in P / did you see an X in P.
+    let seen_verb = has_any(
+        q,
+        &[
+            "see", "saw", "seen", "notice", "noticed", "spot", "spotted", "find", "found",
+        ],
+    );
+    let there_is = starts_with(q, &["was", "there"])
+        || starts_with(q, &["is", "there"])
+        || starts_with(q, &["were", "there"])
+        || starts_with(q, &["are", "there"]);
+    if (there_is || seen_verb)
+        && has_any(q, &["in", "at", "inside"])
+        && !has_any(q, &["what", "which", "where"])
+    {
+        let at = q.iter().rposition(|t| {
+            t.word()
+                .is_some_and(|w| matches!(w, "in" | "at" | "inside"))
+        })?;
+        let obj_start = if there_is {
+            2
+        } else {
+            q.iter().position(|t| {
+                t.word().is_some_and(|w| {
+                    matches!(
+                        w,
+                        "see"
+                            | "saw"
+                            | "seen"
+                            | "notice"
+                            | "noticed"
+                            | "spot"
+                            | "spotted"
+                            | "find"
+                            | "found"
+                    )
+                })
+            })? + 1
+        };
+        if obj_start >= at {
+            return None;
+        }
+        let object = object_name(&q[obj_start..at], ctx)?;
+        return over_place(&q[at + 1..], ctx, refs, |place| Question::WasThere {
+            object: object.clone(),
+            place,
+        });
+    }
+    // Where did you see X / where is X.
+    if starts_with(q, &["where"]) || (seen_verb && !has_any(q, &["what", "which"])) {
+        let span = span_after(
+            q,
+            &[
+                "see", "saw", "seen", "is", "are", "was", "were", "find", "found", "spot",
+                "spotted", "notice", "noticed",
+            ],
+            &[],
+        )
+        .filter(|s| !s.is_empty())?;
+        let said = object_phrase(span);
+        if super::places::is_exact_place(&said, ctx) {
+            // "where is the kitchen": how far it is.
+            return over_place(span, ctx, refs, |to| Question::HowFar {
+                from: None,
+                to,
+                round_trip: false,
+            });
+        }
+        let object = object_name(span, ctx)?;
+        return Some(answer(Question::WhereSeen { object }));
+    }
+    // What did you see (in P) / what is in P.
+    if has_any(q, &["what", "which", "anything", "objects", "things"]) {
+        let past = has_any(q, &["did", "saw", "seen", "was", "were", "have", "had"]);
+        let span = span_after(q, &["in", "at", "inside"], &[]).filter(|s| !s.is_empty());
+        if let Some(span) = span {
+            return over_place(span, ctx, refs, |p| Question::WhatSeen { place: Some(p) });
+        }
+        if past {
+            return Some(answer(Question::WhatSeen { place: None }));
+        }
+        if has_any(q, &["see", "around", "surroundings"]) {
+            return Some(Alts::one(vec![Step::DescribeSurroundings]));
+        }
+    }
+    None
+}
+
+/// The object class named by `toks`, or the phrase itself when it is no
+/// known class (a question may ask about anything).
+fn object_name(toks: &[Tok], ctx: &Context) -> Option<String> {
+    let said = object_phrase(toks);
+    if said.is_empty() {
+        return None;
+    }
+    Some(
+        object_class(&said, ctx)
+            .unwrap_or_else(|| said.split(' ').map(singular).collect::<Vec<_>>().join("_")),
+    )
+}

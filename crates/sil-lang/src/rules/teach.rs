@@ -1,0 +1,241 @@
+//! Teaching and forgetting: "when I say 'patrol now', go between the
+//! corridor and the kitchen", "'quick' means the fastest speed",
+//! "forget patrol now".
+
+use super::alts::Alts;
+use super::clause::clarify;
+use super::lexer::{words, Tok};
+use super::motion::take_speed;
+use super::words::{find, has_any, starts_with, trim_leading, trim_trailing};
+use super::{sequence_alts, Parse};
+use sil_core::plan::{Setting, Slot, Step, MAX_TEXT};
+
+/// Openers of a teaching utterance before the taught phrase.
+const TEACH_OPENERS: &[&[&str]] = &[
+    &["when", "i", "say"],
+    &["whenever", "i", "say"],
+    &["if", "i", "say"],
+    &["when", "i", "tell", "you"],
+    &["whenever", "i", "tell", "you"],
+];
+
+/// What joins the phrase and its meaning.
+const CONNECTORS: &[&[&str]] = &[
+    &["i", "mean"],
+    &["i", "want", "you", "to"],
+    &["that", "means"],
+    &["it", "means"],
+    &["this", "means"],
+    &["means"],
+    &["mean"],
+    &["you", "should"],
+    &["is", "short", "for"],
+    &["stands", "for"],
+    &["should", "mean"],
+    &["is", "when", "you"],
+    &["is", "when"],
+];
+
+/// Words that may stand between "means" and a setting ("use the fastest speed").
+const SETTING_FILLERS: &[&str] = &[
+    "the", "use", "speed", "move", "go", "drive", "at", "mode", "driving", "moving", "you",
+    "should", "to", "a", "be", "your", "set", "in",
+];
+
+/// Openers that announce a definition without "when I say".
+const LEARN_OPENERS: &[&[&str]] = &[
+    &["learn", "that"],
+    &["remember", "that"],
+    &["note", "that"],
+    &["from", "now", "on"],
+    &["understand", "that"],
+    &["keep", "in", "mind", "that"],
+];
+
+/// Connectors that define without "when I say" ("X means Y").
+const DEFINING: &[&[&str]] = &[
+    &["means"],
+    &["stands", "for"],
+    &["is", "short", "for"],
+    &["should", "mean"],
+];
+
+fn split_at_connector(toks: &[Tok]) -> Option<(&[Tok], &[Tok])> {
+    split_at(toks, CONNECTORS)
+}
+
+fn split_at<'a>(toks: &'a [Tok], connectors: &[&[&str]]) -> Option<(&'a [Tok], &'a [Tok])> {
+    let mut best: Option<(usize, usize)> = None;
+    for c in connectors {
+        if let Some(i) = find(toks, c) {
+            if i > 0 && best.is_none_or(|(b, _)| i < b) {
+                best = Some((i, c.len()));
+            }
+        }
+    }
+    let (i, n) = best?;
+    Some((&toks[..i], &toks[i + n..]))
+}
+
+/// A teaching utterance's readings, or `None` when it teaches nothing.
+pub(crate) fn teaching(toks: &[Tok], p: &mut Parse<'_>) -> Option<Alts> {
+    let opener = TEACH_OPENERS.iter().find(|o| starts_with(toks, o));
+    let (phrase, meaning): (String, &[Tok]) = if let Some(o) = opener {
+        let rest = &toks[o.len()..];
+        match rest.first() {
+            Some(Tok::Quoted(q)) => (q.clone(), &rest[1..]),
+            _ => {
+                // The phrase runs to a comma or a connector.
+                let comma = rest.iter().position(|t| matches!(t, Tok::Punct(',')));
+                match (split_at_connector(rest), comma) {
+                    (Some((a, _)), Some(c)) if c < a.len() => (words(&rest[..c]), &rest[c + 1..]),
+                    (Some((a, b)), _) => (words(a), b),
+                    (None, Some(c)) => (words(&rest[..c]), &rest[c + 1..]),
+                    (None, None) => return Some(Alts::one(clarify(Slot::Intent, toks))),
+                }
+            }
+        }
+    } else {
+        let body = LEARN_OPENERS
+            .iter()
+            .find(|o| starts_with(toks, o))
+            .map_or(toks, |o| &toks[o.len()..]);
+        match body.first() {
+            Some(Tok::Quoted(q)) if split_at(body, DEFINING).is_some() => {
+                let (_, b) = split_at(body, DEFINING)?;
+                (q.clone(), b)
+            }
+            _ => {
+                let (a, b) = split_at(body, DEFINING)?;
+                // "it means" inside an ordinary command is no definition.
+                if a.len() > 5 || has_any(a, &["if", "how", "what", "where"]) {
+                    return None;
+                }
+                (words(a), b)
+            }
+        }
+    };
+    let phrase = phrase
+        .trim()
+        .trim_matches(|c: char| !c.is_alphanumeric())
+        .to_string();
+    if phrase.is_empty() || phrase.len() > MAX_TEXT {
+        return Some(Alts::one(clarify(Slot::Intent, toks)));
+    }
+    let meaning = trim_leading(
+        meaning,
+        &["that", "it", "means", "mean", "to", "you", "should", "i"],
+    );
+    let meaning = strip_connector(meaning);
+    if meaning.is_empty() {
+        return Some(Alts::one(clarify(Slot::Intent, toks)));
+    }
+    if let Some(setting) = setting(meaning) {
+        return Some(Alts::one(vec![Step::TeachPreference {
+            key: phrase,
+            setting,
+        }]));
+    }
+    let plan = sequence_alts(meaning, p);
+    Some(plan.map(|steps| {
+        if steps.iter().any(|s| matches!(s, Step::Clarify { .. })) {
+            steps
+        } else {
+            vec![Step::TeachAlias {
+                phrase: phrase.clone(),
+                plan: steps,
+            }]
+        }
+    }))
+}
+
+fn strip_connector(toks: &[Tok]) -> &[Tok] {
+    for c in CONNECTORS {
+        if starts_with(toks, c) {
+            return &toks[c.len()..];
+        }
+    }
+    toks
+}
+
+/// A setting phrase ("the fastest speed", "slowly", "ask me first", "short answers").
+fn setting(toks: &[Tok]) -> Option<Setting> {
+    let mut rest = toks.to_vec();
+    if let Some(speed) = take_speed(&mut rest, &[]) {
+        let only_fillers = rest.iter().all(|t| {
+            matches!(t, Tok::Punct(_)) || t.word().is_some_and(|w| SETTING_FILLERS.contains(&w))
+        });
+        if only_fillers {
+            return Some(Setting::Speed { speed });
+        }
+        return None;
+    }
+    let w: Vec<&str> = toks.iter().filter_map(Tok::word).collect();
+    let has = |x: &str| w.contains(&x);
+    if (has("ask") || has("confirm") || has("check")) && (has("first") || has("before")) {
+        return Some(Setting::Confirm { on: true });
+    }
+    if (has("short") || has("brief") || has("terse") || has("concise"))
+        && (has("answers") || has("replies") || has("answer") || has("reply"))
+    {
+        return Some(Setting::Replies { terse: true });
+    }
+    if (has("detailed") || has("long") || has("verbose"))
+        && (has("answers") || has("replies") || has("answer") || has("reply"))
+    {
+        return Some(Setting::Replies { terse: false });
+    }
+    None
+}
+
+/// "forget patrol now", "forget what 'quick' means", "unlearn the alias X".
+pub(crate) fn forgetting(toks: &[Tok]) -> Option<Alts> {
+    let first = toks.first()?.word()?;
+    if !matches!(first, "forget" | "unlearn" | "delete" | "remove" | "drop") {
+        return None;
+    }
+    let quoted = toks.iter().find_map(|t| match t {
+        Tok::Quoted(q) => Some(q.clone()),
+        _ => None,
+    });
+    let phrase = quoted.unwrap_or_else(|| {
+        let rest = trim_leading(
+            &toks[1..],
+            &[
+                "about",
+                "the",
+                "alias",
+                "preference",
+                "word",
+                "phrase",
+                "command",
+                "what",
+                "that",
+                "my",
+                "meaning",
+                "of",
+            ],
+        );
+        let rest = trim_trailing(
+            rest,
+            &[
+                "means",
+                "meant",
+                "is",
+                "was",
+                "alias",
+                "preference",
+                "please",
+            ],
+        );
+        words(rest)
+    });
+    let phrase = phrase.trim().to_string();
+    if phrase.is_empty()
+        || matches!(phrase.as_str(), "it" | "that" | "this")
+        || phrase.len() > MAX_TEXT
+    {
+        return Some(Alts::one(clarify(Slot::Intent, toks)));
+    }
+    Some(Alts::one(vec![Step::Forget { phrase }]))
+}
