@@ -27,6 +27,8 @@ enum Command {
     /// Worlds: info, paths, pictures, the built-in world's generator.
     #[command(subcommand)]
     World(cmd::world::WorldCommand),
+    /// What the interpreter ensemble makes of one utterance.
+    Interpret(cmd::interpret::InterpretArgs),
     /// The plan schema, and checking plans against it.
     #[command(subcommand)]
     Plan(cmd::plan::PlanCommand),
@@ -59,6 +61,7 @@ fn main() -> ExitCode {
         Command::World(command) => cmd::world::run(command),
         Command::Memory(command) => cmd::memory::run(command),
         Command::Plan(command) => cmd::plan::run(command),
+        Command::Interpret(args) => cmd::interpret::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

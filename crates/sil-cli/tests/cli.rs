@@ -251,3 +251,43 @@ fn plan_schema_prints_and_check_paraphrases_or_refuses() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("not a plan"));
 }
+
+#[test]
+fn interpret_prints_members_uncertainty_and_consensus_as_json() {
+    // MiniLM embeds the paraphrases: use the model store of the environment.
+    let home = sil_models::sil_home().unwrap();
+    let out = sil(
+        &[
+            "interpret",
+            "--json",
+            "--recent",
+            "kitchen,robotics_lab",
+            "--at",
+            "kitchen",
+            "go there and come back",
+        ],
+        b"",
+        &home,
+    );
+    assert_ok(&out);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["u", "d", "c_ling", "c_ctx"] {
+        let x = v[key].as_f64().unwrap();
+        assert!((0.0..=2.0).contains(&x), "{key} = {x}");
+    }
+    assert_eq!(v["members"].as_array().unwrap().len(), 5);
+    for m in v["members"].as_array().unwrap() {
+        assert!(m["temperature"].is_number() && m["paraphrase"].is_string());
+        sil_core::Plan::from_json(&m["plan"].to_string()).unwrap();
+    }
+    sil_core::Plan::from_json(&v["consensus"].to_string()).unwrap();
+
+    // Bad input: an unknown place in the context, a command too long.
+    let out = sil(&["interpret", "--recent", "moon", "go there"], b"", &home);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no place `moon`"));
+    let long = "go ".repeat(40_000);
+    let out = sil(&["interpret", &long], b"", &home);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("at most"));
+}

@@ -32,6 +32,7 @@ pub const MAX_TEXT: usize = 200;
 #[serde(deny_unknown_fields)]
 pub struct Plan {
     /// The steps, in order.
+    #[schemars(length(min = 1, max = 64))]
     pub steps: Vec<Step>,
 }
 
@@ -334,8 +335,10 @@ pub enum Step {
     /// Repeat steps.
     Repeat {
         /// How often (1–100).
+        #[schemars(range(min = 1, max = 100))]
         times: u32,
         /// The steps.
+        #[schemars(length(min = 1))]
         steps: Vec<Step>,
     },
     /// Answer a question.
@@ -348,6 +351,7 @@ pub enum Step {
         /// The alias phrase ("patrol now").
         phrase: String,
         /// What it means.
+        #[schemars(length(min = 1))]
         plan: Vec<Step>,
     },
     /// Learn a preference (a word or condition → a setting).

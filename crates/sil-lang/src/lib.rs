@@ -23,6 +23,7 @@ mod context;
 mod ensemble;
 mod error;
 mod interpreter;
+pub mod providers;
 pub mod rules;
 
 pub use context::{
@@ -32,4 +33,5 @@ pub use context::{
 pub use ensemble::{Ensemble, EnsembleConfig, Interpretation, MemberAnswer};
 pub use error::{Error, Result};
 pub use interpreter::Interpreter;
+pub use providers::openai::{OpenAiConfig, OpenAiInterpreter};
 pub use rules::RulesInterpreter;

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod embed;
 pub mod forgetting;
+pub mod interpret;
 pub mod memory;
 pub mod models;
 pub mod plan;

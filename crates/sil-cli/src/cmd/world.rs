@@ -59,7 +59,8 @@ pub struct WorldArg {
 }
 
 impl WorldArg {
-    fn load(&self) -> Result<World> {
+    /// The world named or found at the path.
+    pub fn load(&self) -> Result<World> {
         Ok(World::resolve(&self.world)?)
     }
 }
