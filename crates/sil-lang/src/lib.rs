@@ -33,5 +33,7 @@ pub use context::{
 pub use ensemble::{Ensemble, EnsembleConfig, Interpretation, MemberAnswer};
 pub use error::{Error, Result};
 pub use interpreter::Interpreter;
+#[cfg(feature = "local-llm")]
+pub use providers::local::LocalInterpreter;
 pub use providers::openai::{OpenAiConfig, OpenAiInterpreter};
 pub use rules::RulesInterpreter;

@@ -26,6 +26,8 @@ mod linear;
 pub mod mpnet;
 pub mod phi;
 mod sentence;
+#[cfg(feature = "local-llm")]
+pub mod smollm;
 mod store;
 mod threads;
 mod tokenize;

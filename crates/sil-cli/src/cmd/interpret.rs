@@ -86,9 +86,9 @@ pub fn run(args: InterpretArgs) -> Result<()> {
     let interpreter: Arc<dyn Interpreter> = match args.llm {
         Llm::Rules => Arc::new(RulesInterpreter::new()),
         Llm::Openai => Arc::new(OpenAiInterpreter::new(OpenAiConfig::from_env())?),
-        Llm::Local => bail!(
-            "the local backend is not built into this binary yet; use --llm rules or --llm openai"
-        ),
+        Llm::Local => Arc::new(sil_lang::LocalInterpreter::from_store(
+            &sil_models::ModelStore::from_env()?,
+        )?),
     };
     let store = sil_models::ModelStore::from_env()?;
     let minilm = sil_models::Bert::from_store(&store)?;

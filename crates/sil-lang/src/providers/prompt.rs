@@ -211,6 +211,38 @@ mod tests {
     }
 
     #[test]
+    fn places_the_world_lacks_become_unresolved() {
+        let ctx = Context::with_places(vec![crate::PlaceInfo {
+            key: "professor_office".into(),
+            display_name: "Professor's Office".into(),
+            aliases: vec!["prof office".into()],
+            room_type: None,
+        }]);
+        let plan = Plan::from_json(
+            r#"{"steps": [{"op": "navigate", "to": {"ref": "named", "name": "Professor's office"}},
+                          {"op": "navigate", "to": {"ref": "named", "name": "swimming_pool"}}]}"#,
+        )
+        .unwrap();
+        let grounded = super::super::ground_places(plan, &ctx);
+        assert_eq!(
+            grounded.paraphrase(),
+            "go to the professor office, then go to \"swimming pool\""
+        );
+        assert!(grounded.needs_clarification());
+    }
+
+    #[test]
+    fn invented_coordinates_are_refused() {
+        let plan = |x: f64, y: f64| Plan::new(vec![sil_core::plan::Step::GoTo { x, y, z: 0.0 }]);
+        assert!(super::super::check_grounded(&plan(3.0, 4.0), "go to x 3 y 4").is_ok());
+        assert!(
+            super::super::check_grounded(&plan(3.5, 4.0), "go to x three point five, y four")
+                .is_ok()
+        );
+        assert!(super::super::check_grounded(&plan(10.0, 10.0), "go there").is_err());
+    }
+
+    #[test]
     fn json_is_found_in_chatty_answers() {
         assert_eq!(
             extract_json("```json\n{\"steps\": []}\n```"),

@@ -256,6 +256,14 @@ impl RulesInterpreter {
     }
 }
 
+/// The numbers said in `text` (digits or words: "three point five" → 3.5).
+pub(crate) fn numbers_in(text: &str) -> Vec<f64> {
+    lexer::tokenize(text, &Lexicon::new([]))
+        .iter()
+        .filter_map(Tok::num)
+        .collect()
+}
+
 /// Draws one candidate from softmax(score / T); T ≤ 0.01 takes the best.
 pub fn sample(candidates: &[Candidate], sampling: Sampling) -> Option<&Candidate> {
     let t = sampling.temperature;

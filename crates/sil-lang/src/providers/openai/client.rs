@@ -2,6 +2,7 @@
 
 use super::OpenAiConfig;
 use crate::providers::prompt::{extract_json, reask_message, system_prompt, user_message};
+use crate::providers::{check_grounded, ground_places};
 use crate::{Candidate, Context, Error, Interpreter, Result, Sampling, Utterance};
 use serde_json::{json, Value};
 use sil_core::plan::{plan_schema, Plan};
@@ -220,10 +221,13 @@ impl Interpreter for OpenAiInterpreter {
         let mut reason = String::new();
         for attempt in 1..=2u32 {
             let answer = self.chat(&messages, sampling)?;
-            match Plan::from_json(extract_json(&answer)) {
-                Ok(plan) => return Ok(Candidate::new(plan, 0.0)),
+            let checked = Plan::from_json(extract_json(&answer))
+                .map_err(|e| e.to_string())
+                .and_then(|plan| check_grounded(&plan, x.text()).map(|()| plan));
+            match checked {
+                Ok(plan) => return Ok(Candidate::new(ground_places(plan, ctx), 0.0)),
                 Err(e) => {
-                    reason = e.to_string();
+                    reason = e;
                     tracing::debug!("invalid plan from the LLM (attempt {attempt}): {reason}");
                     messages.push(json!({"role": "assistant", "content": answer}));
                     messages.push(json!({"role": "user", "content": reask_message(&reason)}));
