@@ -8,8 +8,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use sil_lang::{
-    Context, Ensemble, EnsembleConfig, Interpreter, PlaceInfo, RulesInterpreter, Sampling,
-    Utterance,
+    Context, Ensemble, EnsembleConfig, Interpreter, RulesInterpreter, Sampling, Utterance,
 };
 use sil_models::{Bert, EmbedOptions, ModelStore};
 use std::hint::black_box;
