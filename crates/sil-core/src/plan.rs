@@ -635,6 +635,53 @@ impl Plan {
     }
 }
 
+/// Calls `f` on every place a sequence of steps refers to, nested steps,
+/// conditions and questions included, in order.
+pub fn for_each_place_mut(steps: &mut [Step], f: &mut dyn FnMut(&mut PlaceRef)) {
+    fn opt(p: &mut Option<PlaceRef>, f: &mut dyn FnMut(&mut PlaceRef)) {
+        if let Some(p) = p {
+            f(p);
+        }
+    }
+    for s in steps {
+        match s {
+            Step::Navigate { to } => f(to),
+            Step::If {
+                condition,
+                then,
+                otherwise,
+            } => {
+                match condition {
+                    Condition::Compare {
+                        quantity:
+                            Quantity::TravelTime { from, to, .. } | Quantity::Distance { from, to, .. },
+                        ..
+                    } => {
+                        opt(from, f);
+                        f(to);
+                    }
+                    Condition::Seen { place, .. } => opt(place, f),
+                }
+                for_each_place_mut(then, f);
+                for_each_place_mut(otherwise, f);
+            }
+            Step::Repeat { steps: inner, .. } | Step::TeachAlias { plan: inner, .. } => {
+                for_each_place_mut(inner, f)
+            }
+            Step::Answer { question } => match question {
+                Question::WhatSeen { place } => opt(place, f),
+                Question::WasThere { place, .. } | Question::VisibleFrom { place } => f(place),
+                Question::HowLong { from, to, .. } | Question::HowFar { from, to, .. } => {
+                    opt(from, f);
+                    f(to);
+                }
+                _ => {}
+            },
+            _ => {}
+        }
+    }
+}
+
 /// The JSON Schema of [`Plan`] (draft 2020-12), generated from the types.
 pub fn plan_schema() -> serde_json::Value {
     serde_json::to_value(schemars::schema_for!(Plan)).unwrap_or(serde_json::Value::Null)

@@ -17,54 +17,36 @@ pub mod prompt;
 
 use crate::Context;
 use sil_core::names::{normalize_name, rank_names};
-use sil_core::plan::{Plan, Step};
+use sil_core::plan::{for_each_place_mut, PlaceRef, Plan, Step};
 
 /// Maps every named place of an LLM's plan onto the world: a key stays, a
 /// name or alias of a place becomes its key, anything else becomes
 /// `unresolved` with the name as its phrase — a model cannot send the robot
 /// to a place the world does not have.
-pub(crate) fn ground_places(plan: Plan, ctx: &Context) -> Plan {
-    fn walk(v: &mut serde_json::Value, ctx: &Context) {
-        match v {
-            serde_json::Value::Object(m) => {
-                let named = m.get("ref").and_then(|r| r.as_str()) == Some("named");
-                if named {
-                    let name = m
-                        .get("name")
-                        .and_then(|n| n.as_str())
-                        .unwrap_or("")
-                        .to_string();
-                    let entries = ctx.places.iter().map(|p| (p.key.as_str(), p.names()));
-                    let exact = rank_names(entries, &name, 1.0);
-                    match exact.first() {
-                        Some(found) => {
-                            m.insert("name".into(), found.key.clone().into());
-                        }
-                        None => {
-                            m.clear();
-                            m.insert("ref".into(), "unresolved".into());
-                            let phrase = normalize_name(&name);
-                            let phrase = if phrase.is_empty() {
-                                "the place".to_string()
-                            } else {
-                                phrase
-                            };
-                            m.insert("phrase".into(), phrase.into());
-                        }
-                    }
-                    return;
+pub(crate) fn ground_places(mut plan: Plan, ctx: &Context) -> Plan {
+    for_each_place_mut(&mut plan.steps, &mut |p| {
+        let PlaceRef::Named { name } = p else { return };
+        let entries = ctx
+            .places
+            .iter()
+            .map(|place| (place.key.as_str(), place.names()));
+        *p = match rank_names(entries, name, 1.0).first() {
+            Some(found) => PlaceRef::Named {
+                name: found.key.clone(),
+            },
+            None => {
+                let phrase = normalize_name(name);
+                PlaceRef::Unresolved {
+                    phrase: if phrase.is_empty() {
+                        "the place".into()
+                    } else {
+                        phrase
+                    },
                 }
-                m.values_mut().for_each(|x| walk(x, ctx));
             }
-            serde_json::Value::Array(a) => a.iter_mut().for_each(|x| walk(x, ctx)),
-            _ => {}
-        }
-    }
-    let Ok(mut v) = serde_json::to_value(&plan) else {
-        return plan;
-    };
-    walk(&mut v, ctx);
-    serde_json::from_value(v).unwrap_or(plan)
+        };
+    });
+    plan
 }
 
 /// Refuses coordinates the person did not say: an LLM's `go_to` whose x or

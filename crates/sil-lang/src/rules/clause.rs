@@ -197,23 +197,12 @@ fn remember(p: &mut Parse<'_>, alts: &Alts) {
 
 /// The named places a plan mentions, in order (questions and conditions included).
 fn named_places(steps: &[Step]) -> Vec<String> {
-    let json = serde_json::to_value(steps).unwrap_or_default();
     let mut out = Vec::new();
-    fn walk(v: &serde_json::Value, out: &mut Vec<String>) {
-        match v {
-            serde_json::Value::Object(m) => {
-                if m.get("ref").and_then(|r| r.as_str()) == Some("named") {
-                    if let Some(n) = m.get("name").and_then(|n| n.as_str()) {
-                        out.push(n.to_string());
-                    }
-                }
-                m.values().for_each(|x| walk(x, out));
-            }
-            serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
-            _ => {}
+    sil_core::plan::for_each_place_mut(&mut steps.to_vec(), &mut |p| {
+        if let PlaceRef::Named { name } = p {
+            out.push(name.clone());
         }
-    }
-    walk(&json, &mut out);
+    });
     out
 }
 
@@ -275,8 +264,10 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     {
         return Some(Alts::one(vec![Step::ReportOrientation]));
     }
-    if let Some(a) = questions::question(toks, p.ctx, &p.refs, speed).filter(|_| reporting) {
-        return Some(a);
+    if reporting {
+        if let Some(a) = questions::question(toks, p.ctx, &p.refs, speed) {
+            return Some(a);
+        }
     }
     if let Some(a) = motion::arc(toks) {
         return Some(a);
@@ -398,11 +389,10 @@ fn navigation(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     let verb = verb_at.and_then(|i| toks[i].word()).unwrap_or("");
     // "and back" at the end: return to where the turn began.
     let mut body: Vec<Tok> = toks.to_vec();
-    let round_trip = ["and", "back"].len() <= body.len()
-        && (super::words::remove(&mut body, &["and", "come", "back"])
-            || super::words::remove(&mut body, &["and", "back", "again"])
-            || super::words::remove(&mut body, &["and", "back"])
-            || super::words::remove(&mut body, &["and", "return"]));
+    let round_trip = super::words::remove(&mut body, &["and", "come", "back"])
+        || super::words::remove(&mut body, &["and", "back", "again"])
+        || super::words::remove(&mut body, &["and", "back"])
+        || super::words::remove(&mut body, &["and", "return"]);
     let back = |alts: Alts| {
         if round_trip {
             alts.then(Alts::one(vec![Step::Navigate {
