@@ -56,6 +56,10 @@ pub struct ExecutionContext {
     pub outcome: OutcomeStatus,
     /// The reason, for a failure (e.g. "no free path to the lab").
     pub detail: String,
+    /// The places whose area the robot entered during the turn, in order
+    /// (absent in records written before it existed).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub visits: Vec<String>,
 }
 
 /// One interaction e_i = (x_i, y_i, c_i, φ(x_i), B^H_i, B^A_i, ρ_i, s_i, t_i).

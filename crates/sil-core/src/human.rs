@@ -164,7 +164,7 @@ impl HumanModel {
 
     /// Whether replies should be short (a terse human).
     pub fn prefers_terse(&self) -> bool {
-        self.style.verbosity < 0.25
+        self.style.verbosity < 0.15
     }
 
     /// Sets (or replaces) a preference; keys are matched case-insensitively.

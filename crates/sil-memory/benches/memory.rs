@@ -31,6 +31,7 @@ fn episode(rng: &mut StdRng, i: usize) -> Episode {
             plan: Some(serde_json::json!({"skill": "navigate", "target": "kitchen"})),
             outcome: OutcomeStatus::Succeeded,
             detail: String::new(),
+            visits: Vec::new(),
         },
         task_type: "navigate".into(),
         clarification_asked: false,

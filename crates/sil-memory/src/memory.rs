@@ -190,6 +190,27 @@ impl<S: MemoryStore> Memory<S> {
         Ok(id)
     }
 
+    /// Marks episode `id` failed with `reason` (the user said it was wrong):
+    /// its success, outcome and detail are rewritten in one transaction.
+    /// Semantic memory keeps what it distilled when the episode was stored.
+    /// `Ok(false)` when the episode is no longer held.
+    pub fn mark_failed(&mut self, id: EpisodeId, reason: &str) -> Result<bool> {
+        let Some(old) = self.episode(id) else {
+            return Ok(false);
+        };
+        let mut e = old.clone();
+        e.success = false;
+        e.context.outcome = sil_core::OutcomeStatus::Failed;
+        e.context.detail = reason.to_string();
+        let turn = TurnWrite {
+            corrections: vec![(id, e)],
+            ..TurnWrite::default()
+        };
+        self.store.commit(&self.user, &turn)?;
+        apply(&mut self.data, &turn, None);
+        Ok(true)
+    }
+
     /// Applies taught changes without an episode (e.g. `sil memory forget`).
     pub fn teach(&mut self, teach: &[Teach]) -> Result<()> {
         let turn = self.taught_writes(teach, now_ms(), Source::Episode(None));

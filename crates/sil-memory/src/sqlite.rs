@@ -367,6 +367,16 @@ fn write_turn(tx: &Transaction<'_>, user: &str, turn: &TurnWrite) -> Result<Opti
     if let Some((task, p)) = &turn.semantic {
         insert_semantic(tx, user, task, &resolve_patterns(p, id))?;
     }
+    for (cid, e) in &turn.corrections {
+        let mut record = e.clone();
+        record.latent = Vec::new();
+        let text = serde_json::to_string(&record)
+            .map_err(|err| rusqlite::Error::ToSqlConversionFailure(Box::new(err)))?;
+        tx.execute(
+            "UPDATE episodes SET success = ?1, record = ?2 WHERE user = ?3 AND id = ?4",
+            params![e.success, text, user, cid],
+        )?;
+    }
     for w in &turn.taught {
         match w {
             TaughtWrite::Define {

@@ -116,6 +116,9 @@ pub struct TurnWrite {
     pub semantic: Option<(String, TaskPatterns)>,
     /// Taught changes.
     pub taught: Vec<TaughtWrite>,
+    /// Earlier episodes rewritten (the user said a turn was wrong), with
+    /// their corrected records.
+    pub corrections: Vec<(EpisodeId, Episode)>,
 }
 
 /// A store of users' memories.
@@ -142,6 +145,11 @@ pub(crate) fn apply(data: &mut UserData, turn: &TurnWrite, id: Option<EpisodeId>
     }
     if let (Some(e), Some(id)) = (&turn.episode, id) {
         data.episodes.push((id, e.clone()));
+    }
+    for (cid, corrected) in &turn.corrections {
+        if let Some((_, e)) = data.episodes.iter_mut().find(|(i, _)| i == cid) {
+            *e = corrected.clone();
+        }
     }
     if let Some((task, patterns)) = &turn.semantic {
         data.semantic

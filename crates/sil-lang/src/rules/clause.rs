@@ -360,6 +360,26 @@ fn coordinates(toks: &[Tok]) -> Option<Alts> {
     Some(Alts::one(vec![Step::GoTo { x, y, z }]))
 }
 
+/// "(2, 3, 0)", "the coordinates 2, 3": one end of "between … and …" given
+/// as two or three bare numbers (x, y[, z]).
+fn point_of(toks: &[Tok]) -> Option<Alts> {
+    let nums: Vec<f64> = toks.iter().filter_map(Tok::num).collect();
+    let words_ok = toks.iter().filter_map(Tok::word).all(|w| {
+        matches!(
+            w,
+            "the" | "coordinates" | "coordinate" | "point" | "position" | "x" | "y" | "z"
+        )
+    });
+    if !(2..=3).contains(&nums.len()) || !words_ok {
+        return None;
+    }
+    Some(Alts::one(vec![Step::GoTo {
+        x: nums[0],
+        y: nums[1],
+        z: nums.get(2).copied().unwrap_or(0.0),
+    }]))
+}
+
 /// The destination phrase after a navigation verb.
 fn destination(toks: &[Tok]) -> Option<&[Tok]> {
     let v = toks
@@ -406,8 +426,9 @@ fn navigation(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     if let Some(i) = find(&body, &["between"]) {
         let rest = &body[i + 1..];
         let and = rest.iter().position(|t| t.is("and"))?;
-        let a = navigate_to(&rest[..and], p)?;
-        let b = navigate_to(&rest[and + 1..], p)?;
+        let end = |span: &[Tok]| point_of(span).or_else(|| navigate_to(span, p));
+        let a = end(&rest[..and])?;
+        let b = end(&rest[and + 1..])?;
         return Some(back(a.then(b)));
     }
     // "go to the lab, or maybe the workshop": the alternative after a comma.

@@ -47,6 +47,11 @@ fn parts(toks: &[Tok]) -> Option<(&[Tok], &[Tok], &[Tok])> {
     if at > 0 && find(&toks[..at], &["when", "i", "say"]).is_some() {
         return None;
     }
+    // "If you were in the kitchen, which places would you see?" is a
+    // hypothetical question, not a condition to act on.
+    if find(&toks[at..], &["if", "you", "were"]) == Some(0) {
+        return None;
+    }
     let (cond_and_then, otherwise) = match ELSE
         .iter()
         .filter_map(|e| find(toks, e).filter(|i| *i > at).map(|i| (i, e.len())))

@@ -163,7 +163,7 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
         }
         let negative = c == '-'
             && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
-            && (i == 0 || chars[i - 1].is_whitespace());
+            && (i == 0 || chars[i - 1].is_whitespace() || matches!(chars[i - 1], '(' | '[' | ','));
         if c.is_ascii_digit() || negative {
             let start = i;
             i += 1;

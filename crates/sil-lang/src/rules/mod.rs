@@ -70,8 +70,26 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     if let Some(a) = conditions::conditional(&t, p) {
         return a;
     }
+    // A question with a preface ("if you were in X, which …", "based on
+    // the offices you saw, what …") is one clause, asked first.
+    if PREFACES.iter().any(|p| words::starts_with(&t, p)) {
+        if let Some(i) = t.iter().position(|x| matches!(x, Tok::Punct(','))) {
+            let preface: Vec<Tok> = t.drain(..=i).take(i).collect();
+            t.extend(preface);
+        }
+    }
     sequence_alts(&t, p)
 }
+
+/// Openings of a question whose first comma ends a preface, not a clause.
+const PREFACES: &[&[&str]] = &[
+    &["if", "you", "were"],
+    &["based", "on"],
+    &["base", "on"],
+    &["judging", "by"],
+    &["judging", "from"],
+    &["from", "what", "you"],
+];
 
 /// The grammar's sources: its words are the quoted words of its tables.
 const GRAMMAR_SOURCES: &[&str] = &[

@@ -91,6 +91,22 @@ const DEICTIC: &[&[&str]] = &[
     &["last", "place"],
 ];
 
+/// Phrases that mean the place visited last (even the one the robot is in).
+const LAST_VISITED: &[&[&str]] = &[
+    &["the", "last", "visited", "area"],
+    &["last", "visited", "area"],
+    &["the", "last", "visited", "place"],
+    &["last", "visited", "place"],
+    &["the", "last", "visited", "location"],
+    &["last", "visited", "location"],
+    &["the", "last", "visited", "room"],
+    &["last", "visited", "room"],
+    &["the", "last", "area", "you", "visited"],
+    &["the", "last", "place", "you", "visited"],
+    &["the", "last", "location", "you", "visited"],
+    &["the", "last", "room", "you", "visited"],
+];
+
 /// Dialogue referents: places mentioned or visited, most recent first.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Referents {
@@ -182,6 +198,12 @@ pub(crate) fn resolve(toks: &[Tok], ctx: &Context, refs: &Referents) -> Vec<(Pla
         return vec![(PlaceRef::SessionStart, 1.0)];
     }
     let said = words(p);
+    if matches_exactly(p, LAST_VISITED) || matches_exactly(toks, LAST_VISITED) {
+        return match refs.recent.first() {
+            Some(k) => vec![(PlaceRef::Named { name: k.clone() }, 1.0)],
+            None => vec![(PlaceRef::Unresolved { phrase: said }, 1.0)],
+        };
+    }
     if is_deictic(toks) {
         let mut out: Vec<(PlaceRef, f64)> = refs
             .candidates()

@@ -61,6 +61,16 @@ fn span_after<'a>(toks: &'a [Tok], markers: &[&str], stops: &[&str]) -> Option<&
     Some(&rest[..end])
 }
 
+/// "Was there a chair in the last visited area?", "did you see a cup in …":
+/// the question is about an object, whatever place it names.
+fn asks_about_object(q: &[Tok]) -> bool {
+    ["was", "is", "were", "are"]
+        .iter()
+        .any(|w| starts_with(q, &[w, "there"]))
+        || has(q, &["did", "you", "see"])
+        || has(q, &["have", "you", "seen", "a"])
+}
+
 /// A question over one place: one alternative per reading of the place.
 fn over_place(
     toks: &[Tok],
@@ -209,6 +219,7 @@ pub(crate) fn question(
             ],
         )
         && !has_any(q, &["task", "command", "thing", "action"])
+        && !asks_about_object(q)
     {
         return Some(answer(Question::LastLocation));
     }
@@ -279,11 +290,16 @@ pub(crate) fn question(
         })));
     }
     // Visibility from a place.
+    let supposed = has(q, &["if", "you", "were"]);
     let visible = has_any(q, &["visible"])
         || has(q, &["be", "seen", "from"])
-        || (has_any(q, &["see"]) && has_any(q, &["from"]));
-    if visible && has_any(q, &["from"]) {
-        let span = span_after(q, &["from"], &[])?;
+        || (has_any(q, &["see"]) && (has_any(q, &["from"]) || supposed));
+    if visible && (has_any(q, &["from"]) || supposed) {
+        let span = if has_any(q, &["from"]) {
+            span_after(q, &["from"], &[])?
+        } else {
+            span_after(q, &["in", "at"], &[])?
+        };
         return over_place(span, ctx, refs, |place| Question::VisibleFrom { place });
     }
     // Typical objects of a room type.
@@ -296,8 +312,12 @@ pub(crate) fn question(
             "typical",
             "commonly",
             "generally",
+            "often",
+            "frequently",
+            "mostly",
         ],
-    ) {
+    ) || has(q, &["most", "common"])
+    {
         let span = span_after(
             q,
             &["in", "do", "does", "of"],
@@ -326,6 +346,27 @@ pub(crate) fn question(
             })
             .map(singular)
             .collect();
+        // "Based on the offices you have seen, what is often found in them?":
+        // the room type is named elsewhere in the question.
+        let types: Vec<&str> = ctx
+            .places
+            .iter()
+            .filter_map(|p| p.room_type.as_deref())
+            .collect();
+        if let Some(t) = room.iter().find(|r| types.contains(&r.as_str())) {
+            if room.len() > 1 && !(room.len() == 2 && room[1] == "room") {
+                room = vec![t.clone()];
+            }
+        } else {
+            if let Some(t) = q
+                .iter()
+                .filter_map(Tok::word)
+                .map(singular)
+                .find(|w| types.contains(&w.as_str()))
+            {
+                room = vec![t];
+            }
+        }
         if room.is_empty() {
             return None;
         }

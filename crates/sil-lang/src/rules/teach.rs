@@ -79,6 +79,18 @@ fn split_at<'a>(toks: &'a [Tok], connectors: &[&[&str]]) -> Option<(&'a [Tok], &
 
 /// A teaching utterance's readings, or `None` when it teaches nothing.
 pub(crate) fn teaching(toks: &[Tok], p: &mut Parse<'_>) -> Option<Alts> {
+    // "From now on, when I say …": the learn opener only announces the definition.
+    for o in LEARN_OPENERS {
+        if starts_with(toks, o) {
+            let mut rest = &toks[o.len()..];
+            while let Some(Tok::Punct(',')) = rest.first() {
+                rest = &rest[1..];
+            }
+            if TEACH_OPENERS.iter().any(|t| starts_with(rest, t)) {
+                return teaching(rest, p);
+            }
+        }
+    }
     let opener = TEACH_OPENERS.iter().find(|o| starts_with(toks, o));
     let (phrase, meaning): (String, &[Tok]) = if let Some(o) = opener {
         let rest = &toks[o.len()..];

@@ -203,6 +203,7 @@ cases:
   - {say: "was there a cup in the kitchen?", plan: "tell you whether there was a cup in the kitchen"}
   - {say: "did you see a chair in the meeting room", plan: "tell you whether there was a chair in the meeting room"}
   - {say: "is there a printer in the printing room?", plan: "tell you whether there was a printer in the printing room"}
+  - {say: "was there a chair in the last visited area?", ctx: after_lab_then_kitchen, plan: "tell you whether there was a chair in the kitchen"}
   - {say: "were there any plants in the corridor", plan: "tell you whether there was a plant in the corridor"}
   - {say: "where did you see the fridge", plan: "tell you where I saw a fridge"}
   - {say: "where have you seen a whiteboard?", plan: "tell you where I saw a whiteboard"}
@@ -218,9 +219,12 @@ cases:
   - {say: "which places can be seen from the corridor", plan: "tell you which places can be seen from the corridor"}
   - {say: "what rooms are visible from the kitchen?", plan: "tell you which places can be seen from the kitchen"}
   - {say: "which locations are directly visible from the elevator", plan: "tell you which places can be seen from the elevator"}
+  - {say: "If you were in the kitchen, which locations are directly visible?", plan: "tell you which places can be seen from the kitchen"}
+  - {say: "if you were at the corridor which rooms could you see", plan: "tell you which places can be seen from the corridor"}
   - {say: "which object do kitchens usually have", plan: "tell you what a kitchen usually has"}
   - {say: "what is usually found in an office?", plan: "tell you what a office usually has"}
   - {say: "what do rooms of type workshop typically contain", plan: "tell you what a workshop usually has"}
+  - {say: "Based on the offices you have observed, what object is often found in them?", plan: "tell you what a office usually has"}
   - {say: "where are you?", plan: "tell you where I am"}
   - {say: "where am I", plan: "tell you where I am"}
   - {say: "which room are you in", plan: "tell you where I am"}
@@ -240,6 +244,7 @@ cases:
   - {say: "'coffee run' means go to the kitchen and come back", plan: "learn that \"coffee run\" means: go to the kitchen, then go to where I am now"}
   - {say: "learn that check the lab means go to the robotics lab and take a picture", plan: "learn that \"check the lab\" means: go to the robotics lab, then send you a camera image"}
   - {say: "when I say quick I mean the fastest speed", plan: "learn that \"quick\" means moving at maximum speed"}
+  - {say: "From now on, when I say quick, I mean move at your fastest speed", plan: "learn that \"quick\" means moving at maximum speed"}
   - {say: "\"quick\" means maximum speed", plan: "learn that \"quick\" means moving at maximum speed"}
   - {say: "from now on, careful means slowly", plan: "learn that \"careful\" means moving slowly"}
   - {say: "when I say 'be careful', ask me first", plan: "learn that \"be careful\" means asking before risky actions"}

@@ -37,6 +37,7 @@ pub fn episode(user: &str, input: &str, latent: Vec<f32>, rho: f32, success: boo
             } else {
                 "no free path".into()
             },
+            visits: Vec::new(),
         },
         task_type: "navigate".into(),
         clarification_asked: false,

@@ -1,0 +1,1311 @@
+//! [`Agent`]: the SIL turn (DESIGN.md §2) — embed → AttnPool → φ → ensemble
+//! → beliefs and ρ → clarification or safety check → robot → reply →
+//! learning — with the clarification protocol across turns.
+
+use crate::clarify::{read_answer, Answer, ClarOption, Pending, PendingKind};
+use crate::config::AgentConfig;
+use crate::context::{build_context, ContextInputs};
+use crate::events::{BeliefMetrics, Event, EventSink};
+use crate::execute::{area_of, Execution, Executor, StopHandle};
+use crate::feedback::{correction, Correction};
+use crate::reply::{options_question, Style};
+use crate::robot::Robot;
+use crate::safety::{self, Verdict};
+use crate::state::SessionState;
+use crate::store::AnyStore;
+use crate::timing::{Stage, StageTimes};
+use crate::{Error, Result};
+use sil_core::clarify::{rank_candidates, Candidate as RankCandidate};
+use sil_core::plan::{PlaceRef, Plan, Setting, Slot, Step};
+use sil_core::{Embedder, EpisodeId, OutcomeStatus, SharedBeliefs};
+use sil_lang::{Ensemble, Interpretation, Interpreter, Utterance};
+use sil_memory::{Memory, MemoryStore, Query};
+use sil_models::phi::{attn_pool, AttnPoolConfig, LearnerConfig, OnlineLearner};
+use sil_world::perception::{SemanticMap, TrackerConfig};
+use sil_world::World;
+use std::collections::{HashMap, VecDeque};
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Utterances of the dialogue kept for AttnPool.
+const DIALOGUE: usize = 8;
+/// MiniLM similarity a past command needs to be offered as an option.
+const RETRIEVED_SIMILARITY: f32 = 0.6;
+/// Turns between automatic saves of the session state and φ.
+const SAVE_EVERY: u64 = 10;
+
+/// What the agent is built from.
+pub struct AgentParts {
+    /// The world model (map and places; its objects are the simulator's ground truth).
+    pub world: Arc<World>,
+    /// The robot it drives.
+    pub robot: Box<dyn Robot>,
+    /// The interpreter behind the ensemble.
+    pub interpreter: Arc<dyn Interpreter>,
+    /// The sentence embedder of φ's input (all-mpnet-base-v2, 768-d).
+    pub mpnet: Arc<dyn Embedder>,
+    /// The embedder of paraphrases and similarities (all-MiniLM-L6-v2).
+    pub minilm: Arc<dyn Embedder>,
+    /// Where memory lives.
+    pub store: Box<dyn MemoryStore + Send>,
+    /// Whose memory.
+    pub user: String,
+    /// Where φ's checkpoints and the session state live (`None`: nothing persists but memory).
+    pub state_dir: Option<PathBuf>,
+    /// Settings.
+    pub config: AgentConfig,
+}
+
+/// What one turn did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TurnReport {
+    /// How it ended.
+    pub outcome: OutcomeStatus,
+    /// Everything the agent said.
+    pub said: Vec<String>,
+    /// Whether a clarification question is open after it.
+    pub asked: bool,
+    /// ρ of the turn (None when nothing was interpreted).
+    pub rho: Option<f32>,
+    /// Places entered.
+    pub visits: Vec<String>,
+    /// Highest speed, m/s.
+    pub max_speed_mps: f64,
+    /// The path driven.
+    pub path: Vec<sil_world::Point>,
+    /// Time per stage.
+    pub times: StageTimes,
+}
+
+impl TurnReport {
+    fn new(outcome: OutcomeStatus) -> Self {
+        Self {
+            outcome,
+            said: Vec::new(),
+            asked: false,
+            rho: None,
+            visits: Vec::new(),
+            max_speed_mps: 0.0,
+            path: Vec::new(),
+            times: StageTimes::default(),
+        }
+    }
+
+    /// Whether the turn achieved what was asked.
+    pub fn success(&self) -> bool {
+        self.outcome == OutcomeStatus::Succeeded
+    }
+}
+
+/// One interpreted command, before acting.
+struct Understood {
+    text: String,
+    u: Vec<f32>,
+    z: Vec<f32>,
+    interp: Interpretation,
+    options: Vec<ClarOption>,
+    consensus: usize,
+}
+
+/// The SIL agent.
+pub struct Agent {
+    config: AgentConfig,
+    world: Arc<World>,
+    robot: Box<dyn Robot>,
+    seen: SemanticMap,
+    memory: Memory<AnyStore>,
+    ensemble: Ensemble,
+    mpnet: Arc<dyn Embedder>,
+    minilm: Arc<dyn Embedder>,
+    learner: OnlineLearner,
+    state: SessionState,
+    state_dir: Option<PathBuf>,
+    dialogue: VecDeque<Vec<f32>>,
+    pending: Option<Pending>,
+    stop: StopHandle,
+    /// MiniLM embeddings of past inputs (for φ's triplets), by input text.
+    similar_cache: HashMap<String, Vec<f32>>,
+    /// MPNet embeddings of past inputs, by input text.
+    u_cache: HashMap<String, Vec<f32>>,
+    last_episode: Option<EpisodeId>,
+    turns: u64,
+}
+
+impl Agent {
+    /// An agent from its parts; resumes φ and the session state from
+    /// `state_dir` and the user's memory from the store.
+    pub fn new(parts: AgentParts) -> Result<Self> {
+        let AgentParts {
+            world,
+            robot,
+            interpreter,
+            mpnet,
+            minilm,
+            store,
+            user,
+            state_dir,
+            config,
+        } = parts;
+        if mpnet.dim() != sil_models::phi::INPUT_DIM {
+            return Err(Error::Config(format!(
+                "φ takes {}-d sentence embeddings; the embedder gives {}",
+                sil_models::phi::INPUT_DIM,
+                mpnet.dim()
+            )));
+        }
+        let user = user.trim().to_string();
+        if user.is_empty() || user.len() > 64 || user.chars().any(char::is_control) {
+            return Err(Error::Config(
+                "a user name must be 1 to 64 printable characters".into(),
+            ));
+        }
+        let memory = Memory::open(AnyStore(store), &user, config.memory.clone())?;
+        let mut learner_config = LearnerConfig {
+            seed: config.seed,
+            ..LearnerConfig::default()
+        };
+        learner_config.train.ewc = config.ewc;
+        let phi_dir = state_dir.as_ref().map(|d| d.join("phi"));
+        let learner = OnlineLearner::open(phi_dir.as_deref(), learner_config)?;
+        let state = match &state_dir {
+            Some(d) => SessionState::load(d, &config.core)?,
+            None => SessionState::default(),
+        };
+        let mut ensemble_config = config.ensemble.clone();
+        ensemble_config.seed = config.seed;
+        let ensemble = Ensemble::new(interpreter, minilm.clone(), ensemble_config)?;
+        Ok(Self {
+            seen: SemanticMap::new(TrackerConfig::default()),
+            config,
+            world,
+            robot,
+            memory,
+            ensemble,
+            mpnet,
+            minilm,
+            learner,
+            state,
+            state_dir,
+            dialogue: VecDeque::new(),
+            pending: None,
+            stop: StopHandle::default(),
+            similar_cache: HashMap::new(),
+            u_cache: HashMap::new(),
+            last_episode: None,
+            turns: 0,
+        })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &AgentConfig {
+        &self.config
+    }
+
+    /// The world model.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &dyn Robot {
+        self.robot.as_ref()
+    }
+
+    /// The memory.
+    pub fn memory(&self) -> &Memory<AnyStore> {
+        &self.memory
+    }
+
+    /// The beliefs (None before the first command).
+    pub fn beliefs(&self) -> Option<&SharedBeliefs> {
+        self.state.beliefs.as_ref()
+    }
+
+    /// The agent's perception map.
+    pub fn semantic_map(&self) -> &SemanticMap {
+        &self.seen
+    }
+
+    /// The online learner (φ).
+    pub fn learner(&self) -> &OnlineLearner {
+        &self.learner
+    }
+
+    /// A handle that stops the current motion from another thread.
+    pub fn stop_handle(&self) -> StopHandle {
+        self.stop.clone()
+    }
+
+    /// Whether a clarification question is open.
+    pub fn is_waiting(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    /// Writes φ's checkpoint and the session state (beliefs, influence
+    /// matrices, human model, reply settings) to the state folder.
+    pub fn save(&mut self) -> Result<()> {
+        if let Some(dir) = &self.state_dir {
+            self.learner.checkpoint()?;
+            self.state.save(dir)?;
+        }
+        Ok(())
+    }
+
+    /// The explicit "task completed": φ consolidates the task (EWC) and checkpoints.
+    pub fn task_completed(&mut self) -> Result<()> {
+        self.learner.task_completed()?;
+        Ok(())
+    }
+
+    fn style(&self) -> Style {
+        let terse = self.state.terse.unwrap_or_else(|| {
+            self.state
+                .beliefs
+                .as_ref()
+                .and_then(|b| match &b.human.model {
+                    sil_core::ActorModel::Human(m) => Some(m.prefers_terse()),
+                    _ => None,
+                })
+                .unwrap_or(false)
+        });
+        if terse {
+            Style::Terse
+        } else {
+            Style::Normal
+        }
+    }
+
+    /// One turn: the human says `text`; events go to `sink`.
+    pub fn turn(&mut self, text: &str, sink: &mut dyn EventSink) -> TurnReport {
+        self.stop.clear();
+        let mut times = StageTimes::default();
+        let t0 = Instant::now();
+        let mut report = match self.turn_inner(text, sink, &mut times) {
+            Ok(r) => r,
+            Err(e) => {
+                // Nothing an utterance does may crash the session: say what broke.
+                tracing::warn!("turn failed: {e}");
+                let text = format!("Sorry, something went wrong on my side: {e}");
+                sink.emit(Event::Reply { text: text.clone() });
+                let mut r = TurnReport::new(OutcomeStatus::Failed);
+                r.said.push(text);
+                r
+            }
+        };
+        times.add(Stage::Total, t0.elapsed());
+        report.times = times;
+        sink.emit(Event::Done {
+            success: report.success(),
+            outcome: outcome_name(report.outcome).into(),
+        });
+        self.turns += 1;
+        if self.turns % SAVE_EVERY == 0 {
+            if let Err(e) = self.save() {
+                tracing::warn!("could not save the session: {e}");
+            }
+        }
+        report
+    }
+
+    fn say(sink: &mut dyn EventSink, report: &mut TurnReport, text: impl Into<String>) {
+        let text = text.into();
+        report.said.push(text.clone());
+        sink.emit(Event::Reply { text });
+    }
+
+    fn turn_inner(
+        &mut self,
+        text: &str,
+        sink: &mut dyn EventSink,
+        times: &mut StageTimes,
+    ) -> Result<TurnReport> {
+        let trimmed = text.trim();
+        if trimmed.is_empty() {
+            let mut r = TurnReport::new(OutcomeStatus::Failed);
+            Self::say(
+                sink,
+                &mut r,
+                "I didn't hear a command. Try, for example, \"go to the kitchen\".",
+            );
+            return Ok(r);
+        }
+        if let Err(e) = Utterance::new(trimmed) {
+            let mut r = TurnReport::new(OutcomeStatus::Failed);
+            Self::say(sink, &mut r, format!("I can't take that: {e}."));
+            return Ok(r);
+        }
+        if safety::is_stop(trimmed) {
+            self.robot.stop();
+            let mut r = TurnReport::new(OutcomeStatus::Interrupted);
+            let text = if self.pending.take().is_some() {
+                "Okay, cancelled. What would you like me to do?"
+            } else {
+                "Stopped."
+            };
+            Self::say(sink, &mut r, text);
+            return Ok(r);
+        }
+        let mut text = trimmed.to_string();
+        if let Some(c) = correction(trimmed) {
+            // With a question open, "no, I meant …" answers it by a new
+            // instruction; otherwise it says the previous turn was wrong.
+            match self.pending.take() {
+                Some(p) => self.learn_abandoned(&p, trimmed)?,
+                None => self.mark_previous_failed()?,
+            }
+            match c {
+                Correction::Only => {
+                    let mut r = TurnReport::new(OutcomeStatus::Failed);
+                    Self::say(sink, &mut r, "Sorry about that. What did you mean?");
+                    return Ok(r);
+                }
+                Correction::Instead(rest) => text = rest,
+            }
+        }
+        if let Some(pending) = self.pending.take() {
+            if let Some(r) = self.answer_pending(&text, pending, sink, times)? {
+                return Ok(r);
+            }
+        }
+        let understood = self.understand(&text, times)?;
+        self.decide(understood, 0, sink, times)
+    }
+
+    /// The human's reply to an open question; `None` when it is a new instruction.
+    fn answer_pending(
+        &mut self,
+        text: &str,
+        pending: Pending,
+        sink: &mut dyn EventSink,
+        times: &mut StageTimes,
+    ) -> Result<Option<TurnReport>> {
+        let labels: Vec<String> = match &pending.kind {
+            PendingKind::Choose(o) => o.iter().map(|o| o.label.clone()).collect(),
+            PendingKind::Confirm(o) => vec![o.label.clone()],
+        };
+        match read_answer(text, &labels) {
+            Answer::Choose(i) => {
+                let option = match pending.kind.clone() {
+                    PendingKind::Choose(mut o) => o.swap_remove(i),
+                    PendingKind::Confirm(o) => o,
+                };
+                if let Some(b) = self.state.beliefs.as_mut() {
+                    if self.config.adapt {
+                        b.clarification_resolved();
+                    }
+                }
+                let r = self.act(&pending, option, true, sink, times)?;
+                Ok(Some(r))
+            }
+            Answer::Decline => {
+                // The question did not help: a negative episode for φ and memory.
+                self.learn_abandoned(&pending, text)?;
+                let mut r = TurnReport::new(OutcomeStatus::Failed);
+                Self::say(
+                    sink,
+                    &mut r,
+                    "Okay, I won't do that. What would you like me to do?",
+                );
+                Ok(Some(r))
+            }
+            Answer::NewInstruction => {
+                if let Some(option) = self.named_place_answer(text, &pending)? {
+                    if let Some(b) = self.state.beliefs.as_mut() {
+                        if self.config.adapt {
+                            b.clarification_resolved();
+                        }
+                    }
+                    return Ok(Some(self.act(&pending, option, true, sink, times)?));
+                }
+                self.learn_abandoned(&pending, text)?;
+                Ok(None)
+            }
+        }
+    }
+
+    /// An answer that only names a place ("the kitchen") fills the unclear
+    /// destination of the pending command.
+    fn named_place_answer(&self, text: &str, pending: &Pending) -> Result<Option<ClarOption>> {
+        let Some(template) = &pending.template else {
+            return Ok(None);
+        };
+        if text.split_whitespace().count() > 6 {
+            return Ok(None);
+        }
+        let Some(best) = self.world.find_places(text, 0.85).into_iter().next() else {
+            return Ok(None);
+        };
+        Ok(self
+            .substituted(template, vec![best.key])?
+            .into_iter()
+            .next())
+    }
+
+    /// Embedding, pooling, φ, context and the ensemble.
+    fn understand(&mut self, text: &str, times: &mut StageTimes) -> Result<Understood> {
+        let t = Instant::now();
+        let u = self.mpnet.embed_one(text)?.into_vec();
+        times.add(Stage::Embed, t.elapsed());
+        let t = Instant::now();
+        let z = self.encode(&u)?;
+        times.add(Stage::Encode, t.elapsed());
+        let t = Instant::now();
+        let max_similarity = if self.config.episodic {
+            self.memory.max_similarity(&z)?
+        } else {
+            None
+        };
+        let ctx = build_context(ContextInputs {
+            world: &self.world,
+            seen: &self.seen,
+            memory: &self.memory,
+            here: area_of(&self.world, self.robot.pose().point()),
+            recent_places: &self.state.recent_places,
+            last_plan: self.state.last_plan.as_ref(),
+            episodic: self.config.episodic,
+            preferences: self.config.core.ablation.preference_model,
+            max_similarity,
+        });
+        let x = Utterance::new(text)?;
+        let interp = self.ensemble.interpret(&x, &ctx)?;
+        times.add(Stage::Interpret, t.elapsed());
+        if self.state.beliefs.is_none() {
+            self.state.beliefs = Some(SharedBeliefs::new(&z, self.config.core.clone())?);
+        }
+        let t = Instant::now();
+        let (options, consensus) = self.candidates(text, &interp, &z)?;
+        times.add(Stage::Candidates, t.elapsed());
+        Ok(Understood {
+            text: text.to_string(),
+            u,
+            z,
+            interp,
+            options,
+            consensus,
+        })
+    }
+
+    fn encode(&self, u: &[f32]) -> Result<Vec<f32>> {
+        let history: Vec<&[f32]> = self.dialogue.iter().map(Vec::as_slice).collect();
+        let h = attn_pool(u, &history, &AttnPoolConfig::default())?;
+        Ok(self.learner.encode(&h)?)
+    }
+
+    /// The ensemble's distinct plans (with their support and latents), then
+    /// executable plans of similar past episodes (belief-aware retrieval).
+    fn candidates(
+        &mut self,
+        text: &str,
+        interp: &Interpretation,
+        z: &[f32],
+    ) -> Result<(Vec<ClarOption>, usize)> {
+        let mut plans: Vec<(Plan, String, f32)> = Vec::new();
+        let mut consensus = 0;
+        for (i, m) in interp.members.iter().enumerate() {
+            match plans.iter_mut().position(|(p, _, _)| *p == m.plan) {
+                Some(k) => {
+                    plans[k].2 += m.support;
+                    if i == interp.consensus_index {
+                        consensus = k;
+                    }
+                }
+                None => {
+                    if i == interp.consensus_index {
+                        consensus = plans.len();
+                    }
+                    plans.push((m.plan.clone(), m.paraphrase.clone(), m.support));
+                }
+            }
+        }
+        if self.config.episodic {
+            if let Some(b) = &self.state.beliefs {
+                let hits = self.memory.retrieve(&Query {
+                    latent: z,
+                    agent_z: b.agent.z(),
+                    agent_k: b.agent.k(),
+                })?;
+                let said = self.minilm.embed_one(text)?.into_vec();
+                for hit in hits {
+                    let Some(e) = self.memory.episode(hit.id) else {
+                        continue;
+                    };
+                    if !e.success {
+                        continue;
+                    }
+                    // Offered only when the past command also reads like this one.
+                    let past = match self.similar_cache.get(&e.input) {
+                        Some(v) => v.clone(),
+                        None => {
+                            let v = self.minilm.embed_one(&e.input)?.into_vec();
+                            self.similar_cache.insert(e.input.clone(), v.clone());
+                            v
+                        }
+                    };
+                    if sil_core::vector::dot(&said, &past) < RETRIEVED_SIMILARITY {
+                        continue;
+                    }
+                    let Some(plan) = e
+                        .context
+                        .plan
+                        .as_ref()
+                        .and_then(|v| serde_json::from_value::<Plan>(v.clone()).ok())
+                    else {
+                        continue;
+                    };
+                    if !plans.iter().any(|(p, _, _)| *p == plan) {
+                        let words = plan.paraphrase();
+                        plans.push((plan, words, hit.probability * 0.5));
+                    }
+                }
+            }
+        }
+        let labels: Vec<&str> = plans.iter().map(|(_, w, _)| w.as_str()).collect();
+        let embedded = self.mpnet.embed(&labels)?;
+        let mut options = Vec::with_capacity(plans.len());
+        for ((plan, label, score), v) in plans.into_iter().zip(embedded) {
+            let z = self.encode(v.as_slice())?;
+            options.push(ClarOption {
+                plan,
+                label,
+                z,
+                score,
+            });
+        }
+        Ok((options, consensus))
+    }
+
+    /// Acts on an understood command: executes, asks, or refuses.
+    fn decide(
+        &mut self,
+        understood: Understood,
+        attempts: usize,
+        sink: &mut dyn EventSink,
+        times: &mut StageTimes,
+    ) -> Result<TurnReport> {
+        let u_raw = understood.interp.u;
+        let beliefs = self
+            .state
+            .beliefs
+            .as_ref()
+            .ok_or_else(|| Error::Config("beliefs missing after initialisation".into()))?;
+        let rho = beliefs.turn_alignment(u_raw);
+        let u_eff = beliefs.effective_uncertainty(u_raw);
+        let misaligned = beliefs.is_misaligned(u_raw);
+        let source = {
+            let map = uncertainty_map(&understood);
+            let (s, _) = map.dominant();
+            format!("{s:?}").to_lowercase()
+        };
+        sink.emit(Event::Belief(BeliefMetrics {
+            rho,
+            k_h: beliefs.human.k(),
+            k_a: beliefs.turn_confidence(u_raw),
+            u: u_eff,
+            d: understood.interp.d,
+            c_ling: understood.interp.c_ling,
+            c_ctx: understood.interp.c_ctx,
+            source: source.clone(),
+        }));
+        let consensus = understood.options[understood.consensus].clone();
+        let limits = self.robot.limits();
+        let confirm = (self.state.confirm.unwrap_or(self.config.confirm_risky))
+            .then_some((self.config.risky_distance_m, self.config.risky_speed_mps));
+        let verdict = safety::check_plan(&consensus.plan, &self.world, &limits, confirm);
+        let template = match &verdict {
+            Verdict::Clarify {
+                slot: Slot::Destination,
+                ..
+            } => Some(consensus.plan.clone()),
+            _ => None,
+        };
+        let pending = |kind| Pending {
+            utterance: understood.text.clone(),
+            u: understood.u.clone(),
+            z: understood.z.clone(),
+            uncertainty: u_raw,
+            kind,
+            attempts: attempts + 1,
+            template: template.clone(),
+        };
+        let unclear = matches!(verdict, Verdict::Clarify { .. });
+        let reading_p = understood
+            .interp
+            .members
+            .get(understood.interp.consensus_index)
+            .map_or(1.0, |m| m.score.min(0.0).exp());
+        let has_places = places_of(&consensus.plan)
+            .iter()
+            .any(|p| matches!(p, PlaceRef::Named { .. }));
+        let disagreement = place_disagreement(&understood.interp);
+        let doubtful_reading = reading_p < self.config.min_reading_probability;
+        let in_doubt = disagreement >= self.config.place_disagreement || doubtful_reading;
+        let place_doubt = in_doubt && (disagreement > 0.0 || has_places);
+        if self.config.clarify && (unclear || misaligned || in_doubt) {
+            if attempts >= self.config.max_clarifications {
+                let mut r = TurnReport::new(OutcomeStatus::Failed);
+                r.rho = Some(rho);
+                Self::say(
+                    sink,
+                    &mut r,
+                    "I still can't tell what you mean; could you say it another way?",
+                );
+                return Ok(r);
+            }
+            let options = self.ranked_options(&understood, &verdict, place_doubt)?;
+            if !options.is_empty() {
+                let source = if place_doubt {
+                    "destination"
+                } else {
+                    source.as_str()
+                };
+                let lead = clarification_lead(&verdict, source);
+                let labels: Vec<String> = options.iter().map(|o| o.label.clone()).collect();
+                let question = options_question(&lead, &labels);
+                sink.emit(Event::Clarification {
+                    question: question.clone(),
+                    options: labels,
+                });
+                let mut r = TurnReport::new(OutcomeStatus::Clarified);
+                r.said.push(question);
+                r.asked = true;
+                r.rho = Some(rho);
+                self.pending = Some(pending(PendingKind::Choose(options)));
+                return Ok(r);
+            }
+            if unclear {
+                let mut r = TurnReport::new(OutcomeStatus::Clarified);
+                r.rho = Some(rho);
+                r.asked = true;
+                let about = match &verdict {
+                    Verdict::Clarify { about, .. } => about.clone(),
+                    _ => understood.text.clone(),
+                };
+                let question = format!(
+                    "I'm not sure what you mean by \"{about}\". Could you say it another way?"
+                );
+                sink.emit(Event::Clarification {
+                    question: question.clone(),
+                    options: Vec::new(),
+                });
+                r.said.push(question);
+                return Ok(r);
+            }
+        }
+        if let Verdict::Confirm(what) = &verdict {
+            let question = format!("That would {what}. Shall I go ahead?");
+            sink.emit(Event::Clarification {
+                question: question.clone(),
+                options: vec![consensus.label.clone()],
+            });
+            let mut r = TurnReport::new(OutcomeStatus::Clarified);
+            r.said.push(question);
+            r.asked = true;
+            r.rho = Some(rho);
+            self.pending = Some(pending(PendingKind::Confirm(consensus)));
+            return Ok(r);
+        }
+        let p = pending(PendingKind::Choose(Vec::new()));
+        let mut r = self.act(&p, consensus, false, sink, times)?;
+        r.rho = Some(rho);
+        Ok(r)
+    }
+
+    /// Options for a question, best first: executable candidates, or for an
+    /// unresolved place the consensus with each likely place substituted.
+    fn ranked_options(
+        &self,
+        u: &Understood,
+        verdict: &Verdict,
+        place_doubt: bool,
+    ) -> Result<Vec<ClarOption>> {
+        let mut opts: Vec<ClarOption> = u
+            .options
+            .iter()
+            .filter(|o| {
+                matches!(
+                    safety::check_plan(&o.plan, &self.world, &self.robot.limits(), None),
+                    Verdict::Go
+                )
+            })
+            .cloned()
+            .collect();
+        if let Verdict::Clarify {
+            slot: Slot::Destination,
+            about,
+        } = verdict
+        {
+            // The command as said, with each likely place for the unclear one.
+            let mut places = self.place_options(&u.options[u.consensus].plan, about)?;
+            places.retain(|p| !opts.iter().any(|o| o.plan == p.plan));
+            opts.extend(places);
+        } else if place_doubt {
+            // The reading's place is a guess: the dialogue's other places instead.
+            let plan = &u.options[u.consensus].plan;
+            let here = area_of(&self.world, self.robot.pose().point());
+            let used = places_of(plan);
+            let keys: Vec<String> = self
+                .state
+                .recent_places
+                .iter()
+                .filter(|k| Some(*k) != here.as_ref())
+                .filter(|k| !used.contains(&PlaceRef::Named { name: (*k).clone() }))
+                .take(self.config.max_options)
+                .cloned()
+                .collect();
+            let mut places = self.substituted_where(plan, keys, true)?;
+            places.retain(|p| !opts.iter().any(|o| o.plan == p.plan));
+            opts.extend(places);
+        }
+        let Some(b) = &self.state.beliefs else {
+            return Ok(opts);
+        };
+        let ranked = {
+            let cands: Vec<RankCandidate<'_>> = opts
+                .iter()
+                .map(|o| RankCandidate {
+                    z: &o.z,
+                    prior: o.score.clamp(0.0, 1.0),
+                })
+                .collect();
+            rank_candidates(b.agent.z(), &cands, 0.5)?
+        };
+        let mut out: Vec<ClarOption> = ranked
+            .into_iter()
+            .map(|r| ClarOption {
+                score: r.score,
+                ..opts[r.index].clone()
+            })
+            .collect();
+        out.truncate(self.config.max_options.max(1));
+        Ok(out)
+    }
+
+    /// The plan with its unresolved place replaced by each likely place:
+    /// the dialogue's recent places, then those whose names resemble the words.
+    fn place_options(&self, plan: &Plan, about: &str) -> Result<Vec<ClarOption>> {
+        let mut keys: Vec<String> = self.state.recent_places.clone();
+        for m in self.world.find_places(about, 0.8) {
+            if !keys.contains(&m.key) {
+                keys.push(m.key);
+            }
+        }
+        let here = area_of(&self.world, self.robot.pose().point());
+        for p in self.world.places() {
+            if !keys.contains(&p.key) {
+                keys.push(p.key.clone());
+            }
+        }
+        keys.retain(|k| Some(k) != here.as_ref());
+        keys.truncate(self.config.max_options.max(1) + 2);
+        self.substituted(plan, keys)
+    }
+
+    /// `plan` with its unclear places replaced by each of `keys`, as options
+    /// scored by their order.
+    fn substituted(&self, plan: &Plan, keys: Vec<String>) -> Result<Vec<ClarOption>> {
+        self.substituted_where(plan, keys, false)
+    }
+
+    /// As [`Self::substituted`]; with `first_named`, the plan's first known
+    /// place is the one replaced (a reading whose place is in doubt).
+    fn substituted_where(
+        &self,
+        plan: &Plan,
+        keys: Vec<String>,
+        first_named: bool,
+    ) -> Result<Vec<ClarOption>> {
+        let mut plans = Vec::new();
+        let first = places_of(plan).into_iter().find_map(|r| match r {
+            PlaceRef::Named { name } if first_named => Some(name),
+            _ => None,
+        });
+        for key in keys {
+            let mut p = plan.clone();
+            sil_core::plan::for_each_place_mut(&mut p.steps, &mut |r| {
+                let bad = match r {
+                    PlaceRef::Unresolved { .. } => true,
+                    PlaceRef::Named { name } => {
+                        self.world.place(name).is_none() || first.as_ref() == Some(name)
+                    }
+                    _ => false,
+                };
+                if bad {
+                    *r = PlaceRef::Named { name: key.clone() };
+                }
+            });
+            p.steps.retain(|s| !matches!(s, Step::Clarify { .. }));
+            if !p.steps.is_empty() {
+                plans.push(p);
+            }
+        }
+        let labels: Vec<String> = plans.iter().map(Plan::paraphrase).collect();
+        let refs: Vec<&str> = labels.iter().map(String::as_str).collect();
+        let embedded = self.mpnet.embed(&refs)?;
+        let n = plans.len().max(1) as f32;
+        plans
+            .into_iter()
+            .zip(labels)
+            .zip(embedded)
+            .enumerate()
+            .map(|(i, ((plan, label), v))| {
+                Ok(ClarOption {
+                    plan,
+                    label,
+                    z: self.encode(v.as_slice())?,
+                    score: 1.0 - i as f32 / n,
+                })
+            })
+            .collect()
+    }
+
+    /// Executes `option` for the command in `p`, replies and learns.
+    fn act(
+        &mut self,
+        p: &Pending,
+        option: ClarOption,
+        clarified: bool,
+        sink: &mut dyn EventSink,
+        times: &mut StageTimes,
+    ) -> Result<TurnReport> {
+        let t = Instant::now();
+        let style = self.style();
+        let start_pose = self.robot.pose();
+        let start_area = area_of(&self.world, start_pose.point());
+        let exec = {
+            let mut ex = Executor::new(
+                self.robot.as_mut(),
+                &self.world,
+                &mut self.seen,
+                &self.memory,
+                self.config.episodic,
+                &self.stop,
+                sink,
+                style,
+            );
+            ex.absorb_perception();
+            ex.run(&option.plan.steps);
+            if ex.out.said.is_empty() && ex.out.failure.is_none() && !ex.out.interrupted {
+                let done = match style {
+                    Style::Terse => "Done.".to_string(),
+                    Style::Normal => format!("Done: {}.", option.plan.paraphrase()),
+                };
+                ex.say(done);
+            }
+            ex.out
+        };
+        times.add(Stage::Execute, t.elapsed());
+        let outcome = if exec.interrupted {
+            OutcomeStatus::Interrupted
+        } else if exec.failure.is_some() {
+            OutcomeStatus::Failed
+        } else {
+            OutcomeStatus::Succeeded
+        };
+        let mut report = TurnReport::new(outcome);
+        report.said = exec.said.clone();
+        report.visits = exec.visits.clone();
+        report.max_speed_mps = exec.max_speed_mps;
+        report.path = exec.path.clone();
+        let t = Instant::now();
+        self.apply_settings(&exec);
+        let suggestion = self.learn(
+            p, &option, &exec, outcome, clarified, start_pose, start_area,
+        )?;
+        times.add(Stage::Learn, t.elapsed());
+        if let Some(s) = suggestion {
+            if style == Style::Normal {
+                Self::say(sink, &mut report, s);
+            }
+        }
+        Ok(report)
+    }
+
+    fn apply_settings(&mut self, exec: &Execution) {
+        for (_, s) in &exec.settings {
+            match s {
+                Setting::Confirm { on } => self.state.confirm = Some(*on),
+                Setting::Replies { terse } => self.state.terse = Some(*terse),
+                Setting::Speed { .. } => {}
+            }
+        }
+        if self.config.core.ablation.preference_model {
+            if let Some(b) = self.state.beliefs.as_mut() {
+                if let Some(m) = b.human_model_mut() {
+                    for (k, s) in &exec.settings {
+                        m.set_preference(k, &crate::execute::setting_words(s), None);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Learning after a turn (DESIGN.md §2): s_t, the belief update and
+    /// confidences, the human model, the episode with what it taught,
+    /// semantic consolidation, one step of φ and task-shift detection.
+    /// Returns an adaptive suggestion from semantic memory, if any.
+    #[allow(clippy::too_many_arguments)]
+    fn learn(
+        &mut self,
+        p: &Pending,
+        option: &ClarOption,
+        exec: &Execution,
+        outcome: OutcomeStatus,
+        clarified: bool,
+        start_pose: sil_world::Pose,
+        start_area: Option<String>,
+    ) -> Result<Option<String>> {
+        let success = outcome == OutcomeStatus::Succeeded;
+        let s = if success { 1.0 } else { 0.0 };
+        let task_type = task_type(&option.plan);
+        let mut rho = 0.0;
+        if let Some(b) = self.state.beliefs.as_mut() {
+            if self.config.adapt {
+                b.update(&p.z, &option.z, s)?;
+                b.record_outcome(s, p.uncertainty);
+                if let Some(m) = b.human_model_mut() {
+                    m.observe(&p.utterance);
+                }
+            }
+            rho = b.alignment();
+        }
+        // Dialogue context for the next turns.
+        self.dialogue.push_back(p.u.clone());
+        while self.dialogue.len() > DIALOGUE {
+            self.dialogue.pop_front();
+        }
+        let mut named = Vec::new();
+        let mut plan = option.plan.clone();
+        sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |r| {
+            if let PlaceRef::Named { name } = r {
+                named.push(name.clone());
+            }
+        });
+        // The dialogue's referents: the places the plan named; for a plan
+        // without one, the area it ended in (not the corridors passed through).
+        let referents: Vec<String> = if named.is_empty() {
+            exec.visits.last().cloned().into_iter().collect()
+        } else {
+            named
+        };
+        for key in &referents {
+            if let Some(place) = self.world.place(key) {
+                let k = place.key.clone();
+                self.state.recent_places.retain(|x| *x != k);
+                self.state.recent_places.insert(0, k);
+            }
+        }
+        self.state.recent_places.truncate(5);
+        if !exec.question_only {
+            self.state.last_plan = Some(option.plan.clone());
+        }
+        if !self.config.adapt && !self.config.episodic {
+            // The static baseline keeps nothing.
+            return Ok(None);
+        }
+        let Some(b) = self.state.beliefs.as_ref() else {
+            return Ok(None);
+        };
+        let episode = sil_core::Episode {
+            user: self.memory.user().to_string(),
+            timestamp_ms: now_ms(),
+            input: p.utterance.clone(),
+            response: exec.said.join(" "),
+            context: sil_core::ExecutionContext {
+                pose: [start_pose.x, start_pose.y, start_pose.yaw],
+                place: start_area,
+                plan: serde_json::to_value(&option.plan).ok(),
+                outcome,
+                detail: exec.failure.clone().unwrap_or_default(),
+                visits: exec.visits.clone(),
+            },
+            task_type: task_type.clone(),
+            clarification_asked: clarified,
+            latent: p.z.clone(),
+            human: sil_core::BeliefSnapshot::of(&b.human),
+            agent: sil_core::BeliefSnapshot::of(&b.agent),
+            rho,
+            success,
+        };
+        if self.config.episodic {
+            let triplet = if self.config.adapt {
+                self.triplet(&p.utterance, &p.u)?
+            } else {
+                None
+            };
+            let id = self.memory.record(episode, &exec.teach)?;
+            self.last_episode = Some(id);
+            self.u_cache.insert(p.utterance.clone(), p.u.clone());
+            if self.config.adapt {
+                self.learner
+                    .record(sil_models::phi::Interaction { success, triplet })?;
+            }
+        } else {
+            self.memory.teach(&exec.teach)?;
+            if self.config.adapt {
+                self.learner.record(sil_models::phi::Interaction {
+                    success,
+                    triplet: None,
+                })?;
+            }
+        }
+        if let Some(dir) = &self.state_dir {
+            self.state.save(dir)?;
+        }
+        Ok(self.suggestion(&task_type, &option.plan, success))
+    }
+
+    /// A past successful, similar command and a dissimilar or failed one,
+    /// as φ's training triplet anchored on this command.
+    fn triplet(&mut self, text: &str, u: &[f32]) -> Result<Option<sil_models::phi::Triplet>> {
+        let anchor = self.minilm.embed_one(text)?.into_vec();
+        let window = self.config.triplet_window;
+        let recent: Vec<String> = self
+            .memory
+            .episodes()
+            .rev()
+            .take(window)
+            .map(|(_, e)| e.input.clone())
+            .collect();
+        let missing: Vec<&str> = recent
+            .iter()
+            .filter(|t| !self.similar_cache.contains_key(*t))
+            .map(String::as_str)
+            .collect();
+        if !missing.is_empty() {
+            let embedded = self.minilm.embed(&missing)?;
+            for (t, e) in missing.iter().zip(embedded) {
+                self.similar_cache.insert((*t).to_string(), e.into_vec());
+            }
+        }
+        self.similar_cache.insert(text.to_string(), anchor.clone());
+        let cache = &self.similar_cache;
+        let ids = self.memory.triplet_for(
+            |input| {
+                cache
+                    .get(input)
+                    .map_or(f32::NAN, |v| sil_core::vector::dot(v, &anchor))
+            },
+            0.7,
+            0.3,
+        );
+        let Some(ids) = ids else {
+            return Ok(None);
+        };
+        let mut input_u = |id: EpisodeId| -> Result<Option<Vec<f32>>> {
+            let Some(e) = self.memory.episode(id) else {
+                return Ok(None);
+            };
+            if let Some(v) = self.u_cache.get(&e.input) {
+                return Ok(Some(v.clone()));
+            }
+            let v = self.mpnet.embed_one(&e.input)?.into_vec();
+            self.u_cache.insert(e.input.clone(), v.clone());
+            Ok(Some(v))
+        };
+        let (Some(positive), Some(negative)) = (input_u(ids.positive)?, input_u(ids.negative)?)
+        else {
+            return Ok(None);
+        };
+        Ok(Some(sil_models::phi::Triplet {
+            anchor: u.to_vec(),
+            positive,
+            negative,
+        }))
+    }
+
+    /// An adaptive suggestion from semantic memory after a task.
+    fn suggestion(&self, task_type: &str, plan: &Plan, success: bool) -> Option<String> {
+        if !self.config.episodic || task_type == "question" || task_type == "teach" {
+            return None;
+        }
+        let patterns = self.memory.semantic(task_type)?;
+        if success {
+            let key = serde_json::to_string(plan).ok()?;
+            let top = patterns.success_patterns.iter().find(|p| p.key == key)?;
+            let taught = self
+                .memory
+                .procedures()
+                .current
+                .values()
+                .any(|t| serde_json::to_string(&t.value).ok().as_deref() == Some(key.as_str()));
+            (top.count >= 3 && top.count % 3 == 0 && !taught).then(|| {
+                format!(
+                    "You've asked me this {} times. You can give it a short name: say \"<name> means {}\".",
+                    top.count, top.example
+                )
+            })
+        } else {
+            let top = patterns.failure_patterns.first()?;
+            (top.count >= 2).then(|| {
+                format!(
+                    "This kind of task has failed {} times for the same reason; another route or place may work better.",
+                    top.count
+                )
+            })
+        }
+    }
+
+    /// A question the human answered with something else: the agent's
+    /// confidence in its reading falls (the human did nothing wrong).
+    fn learn_abandoned(&mut self, _pending: &Pending, _reply: &str) -> Result<()> {
+        if let Some(b) = self.state.beliefs.as_mut() {
+            if self.config.adapt {
+                let down = self.config.core.confidence.agent_down;
+                let k = b.agent.k();
+                b.agent.set_k(k - down * k);
+            }
+        }
+        Ok(())
+    }
+
+    /// "No, I meant …": the previous turn failed.
+    fn mark_previous_failed(&mut self) -> Result<()> {
+        if let Some(b) = self.state.beliefs.as_mut() {
+            if self.config.adapt {
+                b.record_outcome(0.0, 0.0);
+            }
+        }
+        if let (Some(id), true) = (self.last_episode, self.config.episodic) {
+            self.memory.mark_failed(id, "the user said it was wrong")?;
+        }
+        if self.config.adapt {
+            self.learner.record(sil_models::phi::Interaction {
+                success: false,
+                triplet: None,
+            })?;
+        }
+        Ok(())
+    }
+}
+
+fn uncertainty_map(u: &Understood) -> sil_core::UncertaintyMap {
+    // Attribute U to the slot the members disagree on.
+    let plans: Vec<&Plan> = u.interp.members.iter().map(|m| &m.plan).collect();
+    let mut dest = 0.0;
+    let mut params = 0.0;
+    let mut intent = 0.0;
+    let first = plans.first().copied();
+    for p in &plans {
+        let Some(f) = first else { break };
+        if *p == f {
+            continue;
+        }
+        let kinds = |q: &Plan| -> Vec<std::mem::Discriminant<Step>> {
+            q.steps.iter().map(std::mem::discriminant).collect()
+        };
+        if kinds(p) != kinds(f) {
+            intent += 1.0;
+        } else if places_of(p) != places_of(f) {
+            dest += 1.0;
+        } else {
+            params += 1.0;
+        }
+    }
+    let mut has_unresolved = false;
+    for p in &plans {
+        let mut q = (*p).clone();
+        sil_core::plan::for_each_place_mut(&mut q.steps, &mut |r| {
+            has_unresolved |= matches!(r, PlaceRef::Unresolved { .. });
+        });
+    }
+    if has_unresolved {
+        dest += plans.len() as f32;
+    }
+    let n = plans.len().max(1) as f32;
+    let scale = u.interp.u.max(0.01);
+    if intent + params + dest == 0.0 {
+        // The members agree: what doubt there is lies in the words.
+        intent = 1.0 - u.interp.c_ling;
+    }
+    sil_core::UncertaintyMap::new(
+        (intent / n).min(1.0) * scale,
+        (params / n).min(1.0) * scale,
+        (dest / n).min(1.0) * scale,
+    )
+}
+
+/// The share of members whose plan goes to other places than the consensus.
+fn place_disagreement(i: &Interpretation) -> f32 {
+    let Some(c) = i.members.get(i.consensus_index) else {
+        return 0.0;
+    };
+    let want = places_of(&c.plan);
+    let differ = i
+        .members
+        .iter()
+        .filter(|m| places_of(&m.plan) != want)
+        .count();
+    differ as f32 / i.members.len().max(1) as f32
+}
+
+fn places_of(p: &Plan) -> Vec<PlaceRef> {
+    let mut q = p.clone();
+    let mut out = Vec::new();
+    sil_core::plan::for_each_place_mut(&mut q.steps, &mut |r| out.push(r.clone()));
+    out
+}
+
+fn clarification_lead(verdict: &Verdict, source: &str) -> String {
+    match verdict {
+        Verdict::Clarify {
+            slot: Slot::Destination,
+            about,
+        } => format!("I'm not sure where \"{about}\" is."),
+        Verdict::Clarify { about, .. } => format!("I'm not sure what you mean by \"{about}\"."),
+        _ if source == "destination" => "I'm not sure which place you mean.".into(),
+        _ => match source {
+            "destination" => "I'm not sure which place you mean.".into(),
+            "parameters" => "I'm not sure how far or how much you mean.".into(),
+            _ => "I'm not sure what you want me to do.".into(),
+        },
+    }
+}
+
+/// The task type of a plan, for semantic memory.
+pub fn task_type(plan: &Plan) -> String {
+    fn kind(s: &Step) -> &'static str {
+        match s {
+            Step::Answer { .. }
+            | Step::ReportCoordinates
+            | Step::ReportOrientation
+            | Step::DescribeSurroundings
+            | Step::SendImage => "question",
+            Step::TeachAlias { .. } | Step::TeachPreference { .. } | Step::Forget { .. } => "teach",
+            Step::RunAlias { .. } => "alias",
+            Step::If { .. } => "conditional",
+            Step::Navigate { .. } | Step::GoTo { .. } | Step::MoveToObject { .. } => "navigate",
+            Step::Clarify { .. } => "clarify",
+            _ => "motion",
+        }
+    }
+    let kinds: Vec<&str> = plan.steps.iter().map(kind).collect();
+    for k in [
+        "teach",
+        "conditional",
+        "alias",
+        "navigate",
+        "motion",
+        "question",
+    ] {
+        if kinds.contains(&k) {
+            return k.to_string();
+        }
+    }
+    "motion".into()
+}
+
+fn outcome_name(o: OutcomeStatus) -> &'static str {
+    match o {
+        OutcomeStatus::Succeeded => "succeeded",
+        OutcomeStatus::Failed => "failed",
+        OutcomeStatus::Clarified => "clarified",
+        OutcomeStatus::Interrupted => "interrupted",
+    }
+}
+
+fn now_ms() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as i64)
+}

@@ -1,0 +1,350 @@
+//! Answers to questions, computed from the world model (map, places,
+//! planner, line of sight), from the agent's **own** perception map and from
+//! its memory — never from the world's object list, which is ground truth.
+
+use crate::execute::Executor;
+use crate::reply::{list_words, place_name};
+use sil_core::plan::{Plan, Question};
+use sil_core::Episode;
+use sil_world::perception::Track;
+use sil_world::Point;
+use std::collections::BTreeMap;
+
+/// Objects within this distance of the robot count as "around me", metres.
+const NEARBY_M: f64 = 3.5;
+
+fn matches_class(track: &Track, object: &str) -> bool {
+    sil_core::names::name_similarity(&track.class, object) >= 0.85
+}
+
+/// "a chair, two tables and a fridge" from tracks.
+fn objects_words(tracks: &[&Track]) -> String {
+    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
+    for t in tracks {
+        *counts.entry(t.class.as_str()).or_default() += 1;
+    }
+    let items: Vec<String> = counts
+        .into_iter()
+        .map(|(c, n)| match n {
+            1 => format!("a {c}"),
+            n => format!("{n} {c}s"),
+        })
+        .collect();
+    list_words(&items)
+}
+
+impl Executor<'_> {
+    fn place_label(&self, key: &str) -> String {
+        self.world
+            .place(key)
+            .map(place_name)
+            .unwrap_or_else(|| key.replace('_', " "))
+    }
+
+    fn episodes(&self) -> Vec<&Episode> {
+        if !self.episodic {
+            return Vec::new();
+        }
+        self.memory.episodes().map(|(_, e)| e).collect()
+    }
+
+    /// The answer to `q`, in words.
+    pub fn answer(&mut self, q: &Question) -> String {
+        match q {
+            Question::LastLocation => self.last_location(),
+            Question::LastTask => self.last_task(),
+            Question::WhatSeen { place } => {
+                let key = match place {
+                    Some(p) => match self.place_key(p) {
+                        Ok(k) => Some(k),
+                        Err(why) => return why,
+                    },
+                    None => None,
+                };
+                let tracks: Vec<&Track> = self
+                    .seen
+                    .tracks()
+                    .iter()
+                    .filter(|t| key.as_ref().is_none_or(|k| t.place.as_ref() == Some(k)))
+                    .collect();
+                let where_ = key
+                    .as_deref()
+                    .map(|k| format!(" in {}", self.place_label(k)))
+                    .unwrap_or_default();
+                if tracks.is_empty() {
+                    format!("I haven't seen anything{where_} yet.")
+                } else {
+                    format!("I saw {}{where_}.", objects_words(&tracks))
+                }
+            }
+            Question::WasThere { object, place } => {
+                let key = match self.place_key(place) {
+                    Ok(k) => k,
+                    Err(why) => return why,
+                };
+                let label = self.place_label(&key);
+                let seen = self
+                    .seen
+                    .tracks()
+                    .iter()
+                    .any(|t| matches_class(t, object) && t.place.as_deref() == Some(&key));
+                if seen {
+                    format!("Yes, I saw a {object} in {label}.")
+                } else {
+                    format!("No, I haven't seen a {object} in {label}.")
+                }
+            }
+            Question::WhereSeen { object } => {
+                let places: Vec<String> = {
+                    let mut keys: Vec<&str> = self
+                        .seen
+                        .tracks()
+                        .iter()
+                        .filter(|t| matches_class(t, object))
+                        .filter_map(|t| t.place.as_deref())
+                        .collect();
+                    keys.dedup();
+                    keys.into_iter().map(|k| self.place_label(k)).collect()
+                };
+                if places.is_empty() {
+                    format!("I haven't seen a {object} yet.")
+                } else {
+                    format!("I saw a {object} in {}.", list_words(&places))
+                }
+            }
+            Question::HowLong {
+                from,
+                to,
+                round_trip,
+                speed,
+            } => {
+                let speed = speed.unwrap_or(sil_core::plan::Speed::Normal);
+                let q = sil_core::plan::Quantity::TravelTime {
+                    from: from.clone(),
+                    to: to.clone(),
+                    round_trip: *round_trip,
+                    speed,
+                };
+                match self.quantity(&q) {
+                    Ok((_, words)) => capitalised(&words) + ".",
+                    Err(why) => why,
+                }
+            }
+            Question::HowFar {
+                from,
+                to,
+                round_trip,
+            } => match self.route(from.as_ref(), to, *round_trip) {
+                Ok((m, name)) => {
+                    let trip = if *round_trip { "there and back " } else { "" };
+                    format!(
+                        "{} is {m:.1} m away {trip}along the way I'd drive.",
+                        capitalised(&name)
+                    )
+                }
+                Err(why) => why,
+            },
+            Question::VisibleFrom { place } => match self.resolve(place) {
+                Ok((p, name)) => {
+                    let visible: Vec<String> =
+                        sil_world::visibility::places_visible_from(self.world, p)
+                            .into_iter()
+                            .filter(|pl| pl.position.distance(p) > 0.1)
+                            .map(place_name)
+                            .collect();
+                    if visible.is_empty() {
+                        format!("No other place is directly visible from {name}.")
+                    } else {
+                        format!("From {name} I can see {}.", list_words(&visible))
+                    }
+                }
+                Err(why) => why,
+            },
+            Question::TypicalObject { room_type } => self.typical_object(room_type),
+            Question::WhereAmI => {
+                let p = self.robot.pose();
+                match self.world.place_of(p.point()) {
+                    Some(pl) if pl.position.distance(p.point()) <= pl.radius => format!(
+                        "I'm in {} (x = {:.2} m, y = {:.2} m).",
+                        place_name(pl),
+                        p.x,
+                        p.y
+                    ),
+                    Some(pl) => format!(
+                        "I'm near {} (x = {:.2} m, y = {:.2} m).",
+                        place_name(pl),
+                        p.x,
+                        p.y
+                    ),
+                    None => format!("I'm at x = {:.2} m, y = {:.2} m.", p.x, p.y),
+                }
+            }
+            Question::Facing => {
+                let p = self.robot.pose();
+                let ahead = Point::new(p.x + 2.0 * p.yaw.cos(), p.y + 2.0 * p.yaw.sin());
+                let toward = self
+                    .world
+                    .place_of(ahead)
+                    .map(|pl| format!(", towards {}", place_name(pl)))
+                    .unwrap_or_default();
+                format!("I'm facing {:.0}°{toward}.", p.yaw.to_degrees())
+            }
+        }
+    }
+
+    fn last_location(&self) -> String {
+        if let Some(k) = self.out.visits.last() {
+            return format!("The last location I visited was {}.", self.place_label(k));
+        }
+        let last = self
+            .episodes()
+            .into_iter()
+            .rev()
+            .find_map(last_destination);
+        match last {
+            Some(k) => format!("The last location I visited was {}.", self.place_label(&k)),
+            None if self.episodic => "I haven't been anywhere yet.".into(),
+            None => "I don't keep a memory of past tasks.".into(),
+        }
+    }
+
+    fn last_task(&self) -> String {
+        let last = self
+            .episodes()
+            .into_iter()
+            .rev()
+            .find(|e| e.success && e.task_type != "question" && e.context.plan.is_some());
+        let Some(e) = last else {
+            return if self.episodic {
+                "I haven't performed a task yet.".into()
+            } else {
+                "I don't keep a memory of past tasks.".into()
+            };
+        };
+        let words = e
+            .context
+            .plan
+            .as_ref()
+            .and_then(|v| serde_json::from_value::<Plan>(v.clone()).ok())
+            .map(|p| p.paraphrase())
+            .unwrap_or_else(|| e.input.clone());
+        format!(
+            "The last task I performed was: {words} (you said \"{}\").",
+            e.input
+        )
+    }
+
+    fn typical_object(&self, room_type: &str) -> String {
+        let rooms: Vec<&str> = self
+            .world
+            .places()
+            .iter()
+            .filter(|p| {
+                p.room_type
+                    .as_deref()
+                    .is_some_and(|t| sil_core::names::name_similarity(t, room_type) >= 0.85)
+            })
+            .map(|p| p.key.as_str())
+            .collect();
+        let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
+        for t in self.seen.tracks() {
+            if t.place.as_deref().is_some_and(|k| rooms.contains(&k)) {
+                *counts.entry(t.class.as_str()).or_default() += 1;
+            }
+        }
+        let room = room_type.replace('_', " ");
+        match counts
+            .into_iter()
+            .max_by(|a, b| a.1.cmp(&b.1).then(b.0.cmp(a.0)))
+        {
+            Some((class, _)) => {
+                format!("In the {room}s I've seen, the most common object is a {class}.")
+            }
+            None if rooms.is_empty() => format!("This map has no {room}."),
+            None => format!("I haven't seen inside a {room} yet."),
+        }
+    }
+
+    /// "describe your surroundings": the place, what is around, what is visible.
+    pub fn describe(&mut self) {
+        self.absorb_perception();
+        let p = self.robot.pose();
+        let here = p.point();
+        let near: Vec<&Track> = self
+            .seen
+            .tracks()
+            .iter()
+            .filter(|t| Point::new(t.position[0], t.position[1]).distance(here) <= NEARBY_M)
+            .collect();
+        let place = self
+            .world
+            .place_of(here)
+            .map(|pl| format!("I'm near {}. ", place_name(pl)))
+            .unwrap_or_default();
+        let objects = if near.is_empty() {
+            "I see no objects close by.".to_string()
+        } else {
+            format!("Around me I see {}.", objects_words(&near))
+        };
+        self.say(format!("{place}{objects}"));
+    }
+
+    /// "send me an image": what the camera sees now, as a list of detections.
+    pub fn send_image(&mut self) {
+        let obs = self.robot.perceive();
+        let mut classes: Vec<String> = Vec::new();
+        for o in &obs {
+            self.seen.update(&o.measurements, o.t_s, self.world);
+        }
+        if let Some(o) = obs.last() {
+            classes = o.measurements.iter().map(|m| m.class.clone()).collect();
+        }
+        classes.sort();
+        let text = if classes.is_empty() {
+            "Image taken: no objects in view.".to_string()
+        } else {
+            let n = classes.len();
+            classes.dedup();
+            format!(
+                "Image taken: {n} object(s) in view ({}).",
+                classes.join(", ")
+            )
+        };
+        self.say(text);
+    }
+}
+
+/// The place an episode went to: the last named destination of its plan
+/// that the robot reached (a trip "there and back here" visited "there",
+/// not the corridors on the way); else the last area it entered.
+pub fn last_destination(e: &Episode) -> Option<String> {
+    if e.context.visits.is_empty() {
+        return None;
+    }
+    let mut targets = Vec::new();
+    if let Some(mut plan) = e
+        .context
+        .plan
+        .as_ref()
+        .and_then(|v| serde_json::from_value::<Plan>(v.clone()).ok())
+    {
+        sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |r| {
+            if let sil_core::PlaceRef::Named { name } = r {
+                targets.push(name.clone());
+            }
+        });
+    }
+    targets
+        .into_iter()
+        .rev()
+        .find(|t| e.context.visits.contains(t))
+        .or_else(|| e.context.visits.last().cloned())
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
+        None => String::new(),
+    }
+}

@@ -1,0 +1,200 @@
+//! The clarification protocol's state and the reading of the human's answer
+//! (paper §III-B, stage iii): a number ("2", "option 2"), an ordinal ("the
+//! second one", "the last"), the option's own words ("the kitchen one"), a
+//! yes to a single option or a confirmation, a no — or a new instruction.
+
+use sil_core::plan::Plan;
+
+/// One offered option.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClarOption {
+    /// The plan it stands for.
+    pub plan: Plan,
+    /// How it was offered (its paraphrase).
+    pub label: String,
+    /// Its latent (φ of the paraphrase), for the belief update.
+    pub z: Vec<f32>,
+    /// Its ranking score.
+    pub score: f32,
+}
+
+/// What the agent is waiting for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PendingKind {
+    /// A choice among options.
+    Choose(Vec<ClarOption>),
+    /// A yes/no before a risky plan.
+    Confirm(ClarOption),
+}
+
+/// An open question.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pending {
+    /// The command that raised it.
+    pub utterance: String,
+    /// Its sentence embedding u (768-d).
+    pub u: Vec<f32>,
+    /// Its latent φ(h).
+    pub z: Vec<f32>,
+    /// U of its interpretation.
+    pub uncertainty: f32,
+    /// What is asked.
+    pub kind: PendingKind,
+    /// Questions asked for this command so far.
+    pub attempts: usize,
+    /// For an unclear destination: the command's plan, whose unclear place
+    /// a place named in the answer fills ("go there" — "the kitchen").
+    pub template: Option<Plan>,
+}
+
+/// How the human answered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Answer {
+    /// Chose option `n` (0-based), or confirmed (0).
+    Choose(usize),
+    /// Declined all options.
+    Decline,
+    /// Not an answer: a new instruction.
+    NewInstruction,
+}
+
+const ORDINALS: [(&str, usize); 10] = [
+    ("first", 0),
+    ("one", 0),
+    ("second", 1),
+    ("two", 1),
+    ("third", 2),
+    ("three", 2),
+    ("fourth", 3),
+    ("four", 3),
+    ("fifth", 4),
+    ("five", 4),
+];
+
+const YES: [&str; 9] = [
+    "yes", "yeah", "yep", "sure", "ok", "okay", "correct", "right", "exactly",
+];
+const NO: [&str; 5] = ["no", "nope", "none", "neither", "nah"];
+/// Words that carry no choice.
+const FILLER: [&str; 14] = [
+    "the", "one", "option", "number", "please", "that", "this", "i", "mean", "meant", "want", "go",
+    "with", "a",
+];
+
+fn words(text: &str) -> Vec<String> {
+    text.split(|c: char| !(c.is_alphanumeric() || c == '\''))
+        .filter(|w| !w.is_empty())
+        .map(str::to_lowercase)
+        .collect()
+}
+
+/// Reads `reply` against `n` options labelled `labels`.
+pub fn read_answer(reply: &str, labels: &[String]) -> Answer {
+    let w = words(reply);
+    let n = labels.len();
+    if w.is_empty() || n == 0 {
+        return Answer::NewInstruction;
+    }
+    // A bare number or an ordinal, within the first few words.
+    if w.len() <= 4 {
+        for word in &w {
+            if let Ok(k) = word.trim_end_matches(')').parse::<usize>() {
+                if (1..=n).contains(&k) {
+                    return Answer::Choose(k - 1);
+                }
+            }
+            if word == "last" {
+                return Answer::Choose(n - 1);
+            }
+            if let Some((_, k)) = ORDINALS.iter().find(|(o, _)| o == word) {
+                if *k < n && (word != "one" || w.len() == 1) {
+                    return Answer::Choose(*k);
+                }
+            }
+        }
+        if YES.contains(&w[0].as_str()) && n == 1 {
+            return Answer::Choose(0);
+        }
+        if NO.contains(&w[0].as_str()) && w.len() <= 2 {
+            return Answer::Decline;
+        }
+    }
+    // The option's own words: the option sharing most content words, if clearly best.
+    let content: Vec<&String> = w.iter().filter(|x| !FILLER.contains(&x.as_str())).collect();
+    if content.is_empty() || content.len() > 8 {
+        return Answer::NewInstruction;
+    }
+    let scores: Vec<f64> = labels
+        .iter()
+        .map(|l| {
+            let lw = words(l);
+            let hits = content
+                .iter()
+                .filter(|c| {
+                    lw.iter()
+                        .any(|x| sil_core::names::name_similarity(x, c) >= 0.9)
+                })
+                .count();
+            hits as f64 / content.len() as f64
+        })
+        .collect();
+    let best = scores
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(i, s)| (i, *s));
+    match best {
+        Some((i, s)) if s >= 0.6 && scores.iter().filter(|x| **x >= s).count() == 1 => {
+            Answer::Choose(i)
+        }
+        _ => Answer::NewInstruction,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn labels() -> Vec<String> {
+        vec![
+            "go to the kitchen, then return to where I was".into(),
+            "go to the professor's office, then return to where I was".into(),
+            "go to the lab, then return to where I was".into(),
+        ]
+    }
+
+    #[test]
+    fn numbers_ordinals_and_words_choose() {
+        let l = labels();
+        assert_eq!(read_answer("2", &l), Answer::Choose(1));
+        assert_eq!(read_answer("option 3", &l), Answer::Choose(2));
+        assert_eq!(read_answer("the second one", &l), Answer::Choose(1));
+        assert_eq!(read_answer("the last", &l), Answer::Choose(2));
+        assert_eq!(read_answer("the kitchen", &l), Answer::Choose(0));
+        assert_eq!(read_answer("professor's office", &l), Answer::Choose(1));
+        assert_eq!(read_answer("none", &l), Answer::Decline);
+    }
+
+    #[test]
+    fn other_words_are_a_new_instruction() {
+        let l = labels();
+        assert_eq!(
+            read_answer("turn left 90 degrees", &l),
+            Answer::NewInstruction
+        );
+        assert_eq!(read_answer("7", &l), Answer::NewInstruction);
+        assert_eq!(read_answer("", &l), Answer::NewInstruction);
+        // Shared words only ("return", "where") do not single out an option.
+        assert_eq!(
+            read_answer("return to where I was", &l),
+            Answer::NewInstruction
+        );
+    }
+
+    #[test]
+    fn yes_picks_a_single_option() {
+        let one = vec!["go to the kitchen".to_string()];
+        assert_eq!(read_answer("yes please", &one), Answer::Choose(0));
+        assert_eq!(read_answer("no", &one), Answer::Decline);
+    }
+}

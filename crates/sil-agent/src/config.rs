@@ -1,0 +1,170 @@
+//! The agent's settings and the evaluation's variants (paper Table II).
+
+use serde::{Deserialize, Serialize};
+use sil_core::CoreConfig;
+use sil_lang::EnsembleConfig;
+use sil_memory::MemoryConfig;
+use std::fmt;
+use std::str::FromStr;
+
+/// A configuration of the agent for the evaluation (paper Table II).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Variant {
+    /// Everything on.
+    Full,
+    /// The master–apprentice baseline: one low-temperature interpretation
+    /// per turn, no memory, no adaptation, no clarification.
+    Static,
+    /// Without the influence terms of the co-adaptation update.
+    NoCoadapt,
+    /// Without episodic memory (no retrieval, no recall, no triplets).
+    NoEpisodic,
+    /// Without elastic weight consolidation in φ's training.
+    NoEwc,
+    /// Without uncertainty quantification (one interpretation, U = 0).
+    NoUncertainty,
+    /// Without the human's preference model.
+    NoPreference,
+}
+
+impl Variant {
+    /// Every variant, in the order of the paper's table.
+    pub const ALL: [Variant; 7] = [
+        Variant::Full,
+        Variant::Static,
+        Variant::NoCoadapt,
+        Variant::NoEpisodic,
+        Variant::NoEwc,
+        Variant::NoUncertainty,
+        Variant::NoPreference,
+    ];
+
+    /// The variant's name as the command line spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variant::Full => "full",
+            Variant::Static => "static",
+            Variant::NoCoadapt => "no-coadapt",
+            Variant::NoEpisodic => "no-episodic",
+            Variant::NoEwc => "no-ewc",
+            Variant::NoUncertainty => "no-uncertainty",
+            Variant::NoPreference => "no-preference",
+        }
+    }
+}
+
+impl fmt::Display for Variant {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Variant {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Variant::ALL
+            .into_iter()
+            .find(|v| v.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<_> = Variant::ALL.iter().map(|v| v.name()).collect();
+                format!("unknown variant `{s}`; one of: {}", names.join(", "))
+            })
+    }
+}
+
+/// What the agent does; [`AgentConfig::for_variant`] derives each variant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AgentConfig {
+    /// The variant these settings implement.
+    pub variant: Variant,
+    /// Belief, uncertainty and ablation settings.
+    pub core: CoreConfig,
+    /// The ensemble.
+    pub ensemble: EnsembleConfig,
+    /// The memory.
+    pub memory: MemoryConfig,
+    /// Whether episodes are stored and retrieved.
+    pub episodic: bool,
+    /// Whether the agent asks for clarification at all.
+    pub clarify: bool,
+    /// Whether beliefs, the human model and φ learn after a turn.
+    pub adapt: bool,
+    /// Whether φ's training uses elastic weight consolidation.
+    pub ewc: bool,
+    /// Clarification attempts for one command before the agent gives up.
+    pub max_clarifications: usize,
+    /// Options offered in a clarification question.
+    pub max_options: usize,
+    /// Ask before risky actions (see [`crate::safety`]); a taught
+    /// preference ("always confirm") can switch it on.
+    pub confirm_risky: bool,
+    /// A straight or backward motion longer than this is risky, metres.
+    pub risky_distance_m: f64,
+    /// A speed above this is risky, m/s.
+    pub risky_speed_mps: f64,
+    /// Ask when at least this share of the ensemble's members reads a
+    /// different place than the consensus (the destination is in doubt
+    /// even when ρ is not low: "go there" with two earlier places).
+    pub place_disagreement: f32,
+    /// Ask when the interpreter's own probability of the consensus reading
+    /// (e^score, for interpreters that report ln p) is below this: "turn"
+    /// (left or right), "go to the office" (which of four).
+    pub min_reading_probability: f32,
+    /// Seed of φ's initialisation, the beliefs' noise and the ensemble.
+    pub seed: u64,
+    /// Past commands considered when picking φ's triplets (the newest ones).
+    pub triplet_window: usize,
+}
+
+impl AgentConfig {
+    /// The settings of `variant`.
+    pub fn for_variant(variant: Variant) -> Self {
+        let mut c = Self {
+            variant,
+            core: CoreConfig::default(),
+            ensemble: EnsembleConfig::default(),
+            memory: MemoryConfig::default(),
+            episodic: true,
+            clarify: true,
+            adapt: true,
+            ewc: true,
+            max_clarifications: 2,
+            max_options: 3,
+            confirm_risky: false,
+            risky_distance_m: 10.0,
+            risky_speed_mps: 1.0,
+            place_disagreement: 0.2,
+            min_reading_probability: 0.6,
+            seed: 0,
+            triplet_window: 200,
+        };
+        match variant {
+            Variant::Full => {}
+            Variant::Static => {
+                c.ensemble.temperatures = vec![0.0];
+                c.core.ablation.uncertainty = false;
+                c.core.ablation.coadaptation = false;
+                c.core.ablation.preference_model = false;
+                c.episodic = false;
+                c.clarify = false;
+                c.adapt = false;
+            }
+            Variant::NoCoadapt => c.core.ablation.coadaptation = false,
+            Variant::NoEpisodic => c.episodic = false,
+            Variant::NoEwc => c.ewc = false,
+            Variant::NoUncertainty => {
+                c.core.ablation.uncertainty = false;
+                c.ensemble.temperatures = vec![0.0];
+            }
+            Variant::NoPreference => c.core.ablation.preference_model = false,
+        }
+        c
+    }
+}
+
+impl Default for AgentConfig {
+    fn default() -> Self {
+        Self::for_variant(Variant::Full)
+    }
+}

@@ -1,0 +1,104 @@
+//! What the interpreters are told: the world's places, the objects the
+//! robot has perceived (never the world's object list), where it is, the
+//! dialogue's referents, the previous plan, taught aliases and preferences,
+//! recalled episodes and C_ctx's similarity.
+
+use crate::store::AnyStore;
+use sil_core::plan::{Plan, Setting, Step};
+use sil_lang::{Context, PlaceInfo, TaughtAlias, TaughtPreference};
+use sil_memory::Memory;
+use sil_world::perception::SemanticMap;
+use sil_world::World;
+
+/// Recent episodes quoted to LLM interpreters.
+const MEMORY_LINES: usize = 5;
+
+/// The interpreter's view of a world's places (the one conversion).
+pub fn places_of(world: &World) -> Vec<PlaceInfo> {
+    world
+        .places()
+        .iter()
+        .map(|p| PlaceInfo {
+            key: p.key.clone(),
+            display_name: p.display_name.clone(),
+            aliases: p.aliases.clone(),
+            room_type: p.room_type.clone(),
+        })
+        .collect()
+}
+
+/// What a context is built from.
+pub struct ContextInputs<'a> {
+    /// The world model.
+    pub world: &'a World,
+    /// The agent's perception map.
+    pub seen: &'a SemanticMap,
+    /// The memory.
+    pub memory: &'a Memory<AnyStore>,
+    /// The place the robot is in.
+    pub here: Option<String>,
+    /// The dialogue's places, newest first.
+    pub recent_places: &'a [String],
+    /// The previous plan.
+    pub last_plan: Option<&'a Plan>,
+    /// Whether episodes may be quoted.
+    pub episodic: bool,
+    /// Whether taught preferences count.
+    pub preferences: bool,
+    /// max_i S_s for C_ctx.
+    pub max_similarity: Option<f32>,
+}
+
+/// The interpreter context of one turn.
+pub fn build_context(i: ContextInputs<'_>) -> Context {
+    let mut ctx = Context::with_places(places_of(i.world));
+    let mut objects: Vec<String> = i.seen.tracks().iter().map(|t| t.class.clone()).collect();
+    objects.sort();
+    objects.dedup();
+    ctx.objects = objects;
+    ctx.current_place = i.here;
+    ctx.recent_places = i.recent_places.to_vec();
+    ctx.last_plan = i.last_plan.cloned();
+    ctx.aliases = i
+        .memory
+        .procedures()
+        .current
+        .values()
+        .filter_map(|t| {
+            let steps: Vec<Step> = serde_json::from_value(t.value.clone()).ok()?;
+            Some(TaughtAlias {
+                phrase: t.key.clone(),
+                plan: Plan { steps },
+            })
+        })
+        .collect();
+    if i.preferences {
+        ctx.preferences = i
+            .memory
+            .preferences()
+            .current
+            .values()
+            .filter_map(|t| {
+                let setting: Setting = serde_json::from_value(t.value.clone()).ok()?;
+                Some(TaughtPreference {
+                    key: t.key.clone(),
+                    setting,
+                })
+            })
+            .collect();
+    }
+    if i.episodic {
+        ctx.memory = i
+            .memory
+            .episodes()
+            .rev()
+            .take(MEMORY_LINES)
+            .map(|(_, e)| {
+                let verdict = if e.success { "done" } else { "failed" };
+                format!("\"{}\" → {} ({verdict})", e.input, e.response)
+            })
+            .collect();
+        ctx.max_similarity = i.max_similarity;
+    }
+    ctx
+}

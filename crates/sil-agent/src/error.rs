@@ -1,0 +1,32 @@
+//! Errors of the agent.
+
+/// What can go wrong building or running the agent.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A setting or part does not fit.
+    #[error("{0}")]
+    Config(String),
+    /// Core math refused a vector.
+    #[error(transparent)]
+    Core(#[from] sil_core::Error),
+    /// The models (φ, embedders).
+    #[error(transparent)]
+    Models(#[from] sil_models::Error),
+    /// The memory.
+    #[error(transparent)]
+    Memory(#[from] sil_memory::Error),
+    /// The interpreters.
+    #[error(transparent)]
+    Lang(#[from] sil_lang::Error),
+    /// The session state file.
+    #[error("session state {path}: {detail}")]
+    State {
+        /// The file.
+        path: std::path::PathBuf,
+        /// What is wrong.
+        detail: String,
+    },
+}
+
+/// Result with the agent's error.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

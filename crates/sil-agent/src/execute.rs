@@ -1,0 +1,663 @@
+//! The executor: runs a checked plan's steps on a [`Robot`], with the
+//! agent's world model (map, places, planner) and its own perception map,
+//! and collects what happened — what was said, the places entered, the
+//! highest speed, the path, what was taught, and why it failed if it did.
+
+use crate::events::{Event, EventSink};
+use crate::reply::{place_name, Style};
+use crate::robot::{Command, Limits, Robot};
+use crate::safety;
+use crate::store::AnyStore;
+use sil_core::plan::{Cmp, Condition, PlaceRef, Quantity, Setting, Side, Speed, Step};
+use sil_memory::{Memory, TaughtKind, Teach};
+use sil_world::perception::SemanticMap;
+use sil_world::{Outcome, Point, Pose, World};
+use std::ops::ControlFlow;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+/// Alias expansions nested deeper than this are refused (an alias that runs itself).
+const MAX_ALIAS_DEPTH: usize = 4;
+
+/// Stops a running motion from anywhere (a stop word, Ctrl-C, the server).
+#[derive(Debug, Clone, Default)]
+pub struct StopHandle(Arc<AtomicBool>);
+
+impl StopHandle {
+    /// Asks the current motion to stop.
+    pub fn stop(&self) {
+        self.0.store(true, Ordering::SeqCst);
+    }
+
+    /// Whether a stop was asked for.
+    pub fn is_set(&self) -> bool {
+        self.0.load(Ordering::SeqCst)
+    }
+
+    /// Clears the request (at the start of a turn).
+    pub fn clear(&self) {
+        self.0.store(false, Ordering::SeqCst);
+    }
+}
+
+/// What running a plan did.
+#[derive(Debug, Clone, Default)]
+pub struct Execution {
+    /// Everything said, in order.
+    pub said: Vec<String>,
+    /// Places whose area the robot entered, in order.
+    pub visits: Vec<String>,
+    /// Highest linear speed reached, m/s.
+    pub max_speed_mps: f64,
+    /// The path driven (world frame).
+    pub path: Vec<Point>,
+    /// Taught changes to store with the turn.
+    pub teach: Vec<Teach>,
+    /// Preference settings taught (key, setting), for the human model.
+    pub settings: Vec<(String, Setting)>,
+    /// Why the plan failed, if it did.
+    pub failure: Option<String>,
+    /// Whether a stop interrupted it.
+    pub interrupted: bool,
+    /// Whether any motion command ran.
+    pub moved: bool,
+    /// Whether the plan only answered questions or reported.
+    pub question_only: bool,
+}
+
+/// The executor's view of one turn.
+pub struct Executor<'a> {
+    /// The robot.
+    pub robot: &'a mut dyn Robot,
+    /// The world model: map, places (not its objects, which are ground truth).
+    pub world: &'a World,
+    /// The agent's own perception map.
+    pub seen: &'a mut SemanticMap,
+    /// Memory: procedures always; episodes when `episodic`.
+    pub memory: &'a Memory<AnyStore>,
+    /// Whether episodic memory may be read.
+    pub episodic: bool,
+    /// The stop request.
+    pub stop: &'a StopHandle,
+    /// Where events go.
+    pub sink: &'a mut dyn EventSink,
+    /// Reply style.
+    pub style: Style,
+    /// The robot's limits.
+    pub limits: Limits,
+    /// Current speed setting, m/s.
+    pub speed_mps: f64,
+    /// Pose at the start of the turn ("here").
+    pub turn_start: Pose,
+    /// The session's start pose ("the start").
+    pub session_start: Pose,
+    /// Results so far.
+    pub out: Execution,
+    area: Option<String>,
+    depth: usize,
+}
+
+impl<'a> Executor<'a> {
+    /// An executor for one turn.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        robot: &'a mut dyn Robot,
+        world: &'a World,
+        seen: &'a mut SemanticMap,
+        memory: &'a Memory<AnyStore>,
+        episodic: bool,
+        stop: &'a StopHandle,
+        sink: &'a mut dyn EventSink,
+        style: Style,
+    ) -> Self {
+        let limits = robot.limits();
+        let turn_start = robot.pose();
+        let area = area_of(world, turn_start.point());
+        Self {
+            speed_mps: limits.default_linear_mps,
+            session_start: world.robot().start,
+            turn_start,
+            limits,
+            robot,
+            world,
+            seen,
+            memory,
+            episodic,
+            stop,
+            sink,
+            style,
+            out: Execution {
+                question_only: true,
+                ..Execution::default()
+            },
+            area,
+            depth: 0,
+        }
+    }
+
+    /// Says `text` (a reply event, kept for the episode's response).
+    pub fn say(&mut self, text: impl Into<String>) {
+        let text = text.into();
+        self.out.said.push(text.clone());
+        self.sink.emit(Event::Reply { text });
+    }
+
+    fn fail(&mut self, why: String) {
+        self.say(why.clone());
+        self.out.failure = Some(why);
+    }
+
+    /// Runs `steps` in order; stops at the first failure or interruption.
+    pub fn run(&mut self, steps: &[Step]) {
+        for step in steps {
+            if self.out.failure.is_some() || self.out.interrupted {
+                return;
+            }
+            self.step(step);
+        }
+    }
+
+    /// Feeds what the robot perceived into the agent's map.
+    pub fn absorb_perception(&mut self) {
+        for o in self.robot.perceive() {
+            self.seen.update(&o.measurements, o.t_s, self.world);
+        }
+    }
+
+    fn step(&mut self, step: &Step) {
+        if !matches!(
+            step,
+            Step::Answer { .. }
+                | Step::ReportCoordinates
+                | Step::ReportOrientation
+                | Step::DescribeSurroundings
+                | Step::SendImage
+        ) {
+            self.out.question_only = false;
+        }
+        match step {
+            Step::Forward { distance_m } => self.straight(*distance_m),
+            Step::Backward { distance_m } => self.straight(-*distance_m),
+            Step::Turn { side, angle_deg } => {
+                let sign = if *side == Side::Left { 1.0 } else { -1.0 };
+                self.motion(
+                    Command::Rotate {
+                        angle_rad: sign * angle_deg.to_radians(),
+                    },
+                    None,
+                );
+            }
+            Step::Rotate { angle_deg } => self.motion(
+                Command::Rotate {
+                    angle_rad: angle_deg.to_radians(),
+                },
+                None,
+            ),
+            Step::Navigate { to } => match self.resolve(to) {
+                Ok((goal, name)) => self.navigate(goal, &name),
+                Err(why) => self.fail(why),
+            },
+            Step::GoTo { x, y, .. } => {
+                let goal = Point::new(*x, *y);
+                match safety::check_target(self.world, goal, self.limits.radius_m) {
+                    Ok(()) => self.navigate(goal, &format!("({x:.2}, {y:.2})")),
+                    Err(why) => self.fail(why),
+                }
+            }
+            Step::MoveToObject { object } => self.move_to_object(object),
+            Step::Arc {
+                radius_m,
+                angle_deg,
+                side,
+            } => {
+                let sign = if *side == Side::Left { 1.0 } else { -1.0 };
+                self.motion(
+                    Command::Arc {
+                        radius_m: *radius_m,
+                        angle_rad: sign * angle_deg.to_radians(),
+                        speed_mps: self.speed_mps,
+                    },
+                    None,
+                );
+            }
+            Step::SendImage => self.send_image(),
+            Step::DescribeSurroundings => self.describe(),
+            Step::ReportCoordinates => {
+                let p = self.robot.pose();
+                self.say(format!("I'm at x = {:.2} m, y = {:.2} m.", p.x, p.y));
+            }
+            Step::ReportOrientation => {
+                let p = self.robot.pose();
+                self.say(format!("I'm facing {:.0}°.", p.yaw.to_degrees()));
+            }
+            Step::Stop => {
+                self.robot.stop();
+                self.say("Stopped.");
+            }
+            Step::SetSpeed { speed } => {
+                let (v, note) = safety::clamp_speed(self.speed_of(speed), &self.limits);
+                self.speed_mps = v;
+                if let Some(note) = note {
+                    self.say(note);
+                }
+            }
+            Step::If {
+                condition,
+                then,
+                otherwise,
+            } => match self.condition(condition) {
+                Ok(holds) => {
+                    let branch = if holds { then } else { otherwise };
+                    self.run(branch);
+                }
+                Err(why) => self.fail(why),
+            },
+            Step::Repeat { times, steps } => {
+                for _ in 0..*times {
+                    self.run(steps);
+                }
+            }
+            Step::Answer { question } => {
+                let answer = self.answer(question);
+                self.say(answer);
+            }
+            Step::TeachAlias { phrase, plan } => {
+                let value = serde_json::to_value(plan).unwrap_or_default();
+                let meaning = sil_core::Plan {
+                    steps: plan.clone(),
+                }
+                .paraphrase();
+                self.out.teach.push(Teach::Define {
+                    kind: TaughtKind::Procedure,
+                    phrase: phrase.clone(),
+                    value,
+                });
+                self.say(format!("Got it: \"{phrase}\" means {meaning}."));
+            }
+            Step::TeachPreference { key, setting } => {
+                self.out.teach.push(Teach::Define {
+                    kind: TaughtKind::Preference,
+                    phrase: key.clone(),
+                    value: serde_json::to_value(setting).unwrap_or_default(),
+                });
+                self.out.settings.push((key.clone(), setting.clone()));
+                self.say(format!(
+                    "Noted: \"{key}\" means {}.",
+                    setting_words(setting)
+                ));
+            }
+            Step::Forget { phrase } => self.forget(phrase),
+            Step::RunAlias { phrase } => self.run_alias(phrase),
+            Step::Clarify { about, .. } => {
+                // Clarifications are asked before execution; one inside a
+                // branch that was taken means the plan cannot go on.
+                self.fail(format!("I'm not sure what you mean by \"{about}\"."));
+            }
+        }
+    }
+
+    /// m/s for a speed word.
+    pub fn speed_of(&self, s: &Speed) -> f64 {
+        match s {
+            Speed::Max => self.limits.max_linear_mps,
+            Speed::Normal => self.limits.default_linear_mps,
+            Speed::Slow => (0.5 * self.limits.default_linear_mps).max(0.05),
+            Speed::Value { m_s } => *m_s,
+        }
+    }
+
+    /// A place reference as a point and a name to say.
+    pub fn resolve(&self, p: &PlaceRef) -> Result<(Point, String), String> {
+        match p {
+            PlaceRef::Named { name } => {
+                let place = self.world.place(name).or_else(|| {
+                    self.world
+                        .find_places(name, 0.85)
+                        .first()
+                        .and_then(|m| self.world.place(&m.key))
+                });
+                place
+                    .map(|pl| (pl.position, place_name(pl)))
+                    .ok_or_else(|| format!("I don't know a place called \"{name}\"."))
+            }
+            PlaceRef::TurnStart => Ok((
+                self.turn_start.point(),
+                "the spot where you asked".to_string(),
+            )),
+            PlaceRef::SessionStart => Ok((self.session_start.point(), "the start".to_string())),
+            PlaceRef::Unresolved { phrase } => Err(format!("I don't know where \"{phrase}\" is.")),
+        }
+    }
+
+    fn straight(&mut self, distance_m: f64) {
+        let pose = self.robot.pose();
+        if let Err(why) = safety::check_straight(self.world, pose, distance_m) {
+            self.fail(why);
+            return;
+        }
+        let what = if distance_m >= 0.0 { "forward" } else { "back" };
+        self.motion(
+            Command::Straight {
+                distance_m,
+                speed_mps: self.speed_mps,
+            },
+            Some(format!("moving {what} {:.2} m", distance_m.abs())),
+        );
+    }
+
+    fn navigate(&mut self, goal: Point, name: &str) {
+        let from = self.robot.pose().point();
+        if from.distance(goal) <= 0.1 {
+            self.say(format!("I'm already at {name}."));
+            return;
+        }
+        let before = self.out.failure.is_none();
+        self.motion(
+            Command::NavigateTo {
+                goal,
+                speed_mps: self.speed_mps,
+            },
+            Some(format!("on my way to {name}")),
+        );
+        if before && self.out.failure.is_none() && !self.out.interrupted {
+            let text = match self.style {
+                Style::Terse => format!("At {name}."),
+                Style::Normal => format!("I'm at {name}."),
+            };
+            self.say(text);
+        }
+    }
+
+    fn move_to_object(&mut self, object: &str) {
+        let here = self.robot.pose().point();
+        let track = self
+            .seen
+            .tracks()
+            .iter()
+            .filter(|t| sil_core::names::name_similarity(&t.class, object) >= 0.85)
+            .min_by(|a, b| {
+                let da = Point::new(a.position[0], a.position[1]).distance(here);
+                let db = Point::new(b.position[0], b.position[1]).distance(here);
+                da.total_cmp(&db)
+            })
+            .map(|t| (t.class.clone(), Point::new(t.position[0], t.position[1])));
+        let Some((class, target)) = track else {
+            self.fail(format!(
+                "I haven't seen a {object} yet, so I can't go to one."
+            ));
+            return;
+        };
+        self.motion(
+            Command::Approach {
+                target,
+                within_m: self.limits.radius_m + 0.6,
+                speed_mps: self.speed_mps,
+            },
+            Some(format!("going to the {class}")),
+        );
+        if self.out.failure.is_none() && !self.out.interrupted {
+            self.say(format!("I'm next to the {class}."));
+        }
+    }
+
+    /// Runs one motion command, with progress, visits, speed and path bookkeeping.
+    fn motion(&mut self, command: Command, label: Option<String>) {
+        self.out.moved = true;
+        let total = match &command {
+            Command::NavigateTo { goal, .. } => Some(self.robot.pose().point().distance(*goal)),
+            Command::Straight { distance_m, .. } => Some(distance_m.abs()),
+            _ => None,
+        };
+        let mut visits = Vec::new();
+        let mut path = Vec::new();
+        let mut max_speed = self.out.max_speed_mps;
+        let mut area = self.area.clone();
+        let report_progress = self.style == Style::Normal;
+        let mut next_report = 0.25;
+        let mut driven = 0.0;
+        let mut last: Option<Point> = None;
+        let stop = self.stop.clone();
+        let world = self.world;
+        let sink = &mut *self.sink;
+        let report = self.robot.execute(&command, &mut |s| {
+            let p = Point::new(s.x, s.y);
+            if let Some(l) = last {
+                driven += l.distance(p);
+            }
+            last = Some(p);
+            path.push(p);
+            max_speed = f64::max(max_speed, s.v.abs());
+            let now = area_of(world, p);
+            if now != area {
+                if let Some(k) = &now {
+                    visits.push(k.clone());
+                }
+                area = now;
+            }
+            if let (Some(total), Some(label)) = (total, &label) {
+                if report_progress
+                    && total >= 3.0
+                    && driven / total >= next_report
+                    && next_report < 1.0
+                {
+                    sink.emit(Event::Progress {
+                        text: format!(
+                            "{label}: {:.0}% ({driven:.1} of {total:.1} m)",
+                            next_report * 100.0
+                        ),
+                        fraction: Some(next_report),
+                    });
+                    next_report += 0.25;
+                }
+            }
+            if stop.is_set() {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        });
+        self.area = area;
+        self.out.visits.extend(visits);
+        self.out.path.extend(path);
+        self.out.max_speed_mps = max_speed;
+        let pose = self.robot.pose();
+        self.sink.emit(Event::Pose {
+            x: pose.x,
+            y: pose.y,
+            yaw_deg: pose.yaw.to_degrees(),
+        });
+        self.absorb_perception();
+        let what = label.unwrap_or_else(|| "moving".into());
+        match report {
+            Ok(r) => match r.outcome {
+                Outcome::Completed => {}
+                Outcome::Blocked { obstacle } => self.fail(format!(
+                    "I stopped after {:.2} m while {what}: an obstacle at ({:.2}, {:.2}) is in the way.",
+                    r.distance_m, obstacle.x, obstacle.y
+                )),
+                Outcome::Stopped => {
+                    self.out.interrupted = true;
+                    self.say(format!("Stopped after {:.2} m, as you asked.", r.distance_m));
+                }
+            },
+            Err(e) => self.fail(format!("I couldn't do that ({what}): {e}.")),
+        }
+    }
+
+    fn condition(&mut self, c: &Condition) -> Result<bool, String> {
+        match c {
+            Condition::Compare {
+                quantity,
+                cmp,
+                value,
+            } => {
+                let (q, words) = self.quantity(quantity)?;
+                let holds = match cmp {
+                    Cmp::Lt => q < *value,
+                    Cmp::Le => q <= *value,
+                    Cmp::Gt => q > *value,
+                    Cmp::Ge => q >= *value,
+                };
+                let verdict = if holds { "so yes" } else { "so no" };
+                self.say(format!("{words}; {verdict}."));
+                Ok(holds)
+            }
+            Condition::Seen { object, place } => {
+                let key = match place {
+                    Some(p) => Some(self.place_key(p)?),
+                    None => None,
+                };
+                let seen = self.seen.tracks().iter().any(|t| {
+                    sil_core::names::name_similarity(&t.class, object) >= 0.85
+                        && key.as_ref().is_none_or(|k| t.place.as_ref() == Some(k))
+                });
+                Ok(seen)
+            }
+        }
+    }
+
+    /// The world key of a place reference (for perception queries).
+    pub fn place_key(&self, p: &PlaceRef) -> Result<String, String> {
+        let (point, _) = self.resolve(p)?;
+        self.world
+            .place_of(point)
+            .map(|pl| pl.key.clone())
+            .ok_or_else(|| "this world has no places".to_string())
+    }
+
+    /// A computed quantity and the sentence that reports it.
+    pub fn quantity(&self, q: &Quantity) -> Result<(f64, String), String> {
+        match q {
+            Quantity::TravelTime {
+                from,
+                to,
+                round_trip,
+                speed,
+            } => {
+                let (metres, name) = self.route(from.as_ref(), to, *round_trip)?;
+                let v = safety::clamp_speed(self.speed_of(speed), &self.limits).0;
+                let t = metres / v;
+                let trip = if *round_trip {
+                    "the round trip to"
+                } else {
+                    "the way to"
+                };
+                Ok((
+                    t,
+                    format!("{trip} {name} is {metres:.1} m; at {v:.1} m/s that takes {t:.0} s"),
+                ))
+            }
+            Quantity::Distance {
+                from,
+                to,
+                round_trip,
+            } => {
+                let (metres, name) = self.route(from.as_ref(), to, *round_trip)?;
+                let trip = if *round_trip {
+                    "the round trip to"
+                } else {
+                    "the way to"
+                };
+                Ok((metres, format!("{trip} {name} is {metres:.1} m")))
+            }
+        }
+    }
+
+    /// Length of the planned route (doubled for a round trip) and the destination's name.
+    pub fn route(
+        &self,
+        from: Option<&PlaceRef>,
+        to: &PlaceRef,
+        round_trip: bool,
+    ) -> Result<(f64, String), String> {
+        let start = match from {
+            Some(p) => self.resolve(p)?.0,
+            None => self.robot.pose().point(),
+        };
+        let (goal, name) = self.resolve(to)?;
+        let path = sil_world::plan(self.world.map(), start, goal, self.limits.radius_m)
+            .map_err(|e| format!("I can't find a way to {name}: {e}"))?;
+        let factor = if round_trip { 2.0 } else { 1.0 };
+        Ok((path.length_m * factor, name))
+    }
+
+    fn forget(&mut self, phrase: &str) {
+        let mut any = false;
+        for kind in [TaughtKind::Procedure, TaughtKind::Preference] {
+            let table = match kind {
+                TaughtKind::Procedure => self.memory.procedures(),
+                TaughtKind::Preference => self.memory.preferences(),
+            };
+            if table.get(phrase).is_some() {
+                any = true;
+                self.out.teach.push(Teach::Forget {
+                    kind,
+                    phrase: phrase.to_string(),
+                });
+            }
+        }
+        if any {
+            self.say(format!("Forgotten: \"{phrase}\"."));
+        } else {
+            self.fail(format!(
+                "I wasn't taught \"{phrase}\", so there is nothing to forget."
+            ));
+        }
+    }
+
+    fn run_alias(&mut self, phrase: &str) {
+        let taught = self
+            .memory
+            .procedures()
+            .get(phrase)
+            .map(|t| t.value.clone());
+        let Some(value) = taught else {
+            self.fail(format!(
+                "I don't know what \"{phrase}\" means yet; you can teach me (\"{phrase} means …\")."
+            ));
+            return;
+        };
+        let steps: Vec<Step> = match serde_json::from_value(value) {
+            Ok(s) => s,
+            Err(e) => {
+                self.fail(format!(
+                    "What I learned for \"{phrase}\" is unreadable: {e}."
+                ));
+                return;
+            }
+        };
+        if self.depth >= MAX_ALIAS_DEPTH {
+            self.fail(format!("\"{phrase}\" refers to itself too deeply to run."));
+            return;
+        }
+        self.depth += 1;
+        self.run(&steps);
+        self.depth -= 1;
+    }
+}
+
+/// The place whose area (radius) contains `p`, if any.
+pub fn area_of(world: &World, p: Point) -> Option<String> {
+    world
+        .places()
+        .iter()
+        .filter(|pl| pl.position.distance(p) <= pl.radius)
+        .min_by(|a, b| a.position.distance(p).total_cmp(&b.position.distance(p)))
+        .map(|pl| pl.key.clone())
+}
+
+/// A setting in words.
+pub fn setting_words(s: &Setting) -> String {
+    match s {
+        Setting::Speed { speed } => match speed {
+            Speed::Max => "the fastest speed".into(),
+            Speed::Normal => "normal speed".into(),
+            Speed::Slow => "slow speed".into(),
+            Speed::Value { m_s } => format!("{m_s} m/s"),
+        },
+        Setting::Confirm { on: true } => "asking before risky actions".into(),
+        Setting::Confirm { on: false } => "not asking before risky actions".into(),
+        Setting::Replies { terse: true } => "short replies".into(),
+        Setting::Replies { terse: false } => "full replies".into(),
+    }
+}

@@ -1,0 +1,74 @@
+//! The human's feedback on the previous turn: "no, I meant …", "that's
+//! wrong", "wrong place" mark the previous turn failed; what follows "I
+//! meant" is the instruction to carry out instead.
+
+/// A correction of the previous turn.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Correction {
+    /// Only the correction ("no, that's wrong").
+    Only,
+    /// The correction and what was meant instead.
+    Instead(String),
+}
+
+const MEANT: [&str; 4] = ["i meant", "i mean", "i said", "i wanted"];
+const WRONG: [&str; 7] = [
+    "that's wrong",
+    "that is wrong",
+    "that was wrong",
+    "wrong",
+    "not that",
+    "that's not what i meant",
+    "that is not what i meant",
+];
+
+/// Reads `text` as a correction of the previous turn, if it is one.
+pub fn correction(text: &str) -> Option<Correction> {
+    let lower = text.trim().to_lowercase();
+    let body = lower
+        .strip_prefix("no,")
+        .or_else(|| lower.strip_prefix("no!"))
+        .or_else(|| lower.strip_prefix("no "))
+        .or_else(|| lower.strip_prefix("nope,"));
+    let said_no = body.is_some();
+    let body = body.unwrap_or(&lower).trim_start_matches([' ', ',']).trim();
+    for m in MEANT {
+        if let Some(rest) = body.strip_prefix(m) {
+            let start = text.len() - rest.len();
+            let rest = text[start..].trim().trim_start_matches([',', ':']).trim();
+            return Some(if rest.is_empty() {
+                Correction::Only
+            } else {
+                Correction::Instead(rest.to_string())
+            });
+        }
+    }
+    let stripped = body.trim_end_matches(['.', '!']);
+    if WRONG.contains(&stripped) || (said_no && stripped.is_empty()) {
+        return Some(Correction::Only);
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn corrections() {
+        assert_eq!(
+            correction("No, I meant the kitchen"),
+            Some(Correction::Instead("the kitchen".into()))
+        );
+        assert_eq!(
+            correction("no I meant: go to the lab"),
+            Some(Correction::Instead("go to the lab".into()))
+        );
+        assert_eq!(correction("That's wrong."), Some(Correction::Only));
+        assert_eq!(correction("no, that's wrong"), Some(Correction::Only));
+        assert_eq!(correction("no!"), Some(Correction::Only));
+        assert_eq!(correction("go to the kitchen"), None);
+        assert_eq!(correction("now go to the kitchen"), None);
+        assert_eq!(correction("no"), None);
+    }
+}

@@ -1,0 +1,243 @@
+//! The safety layer between a plan and the robot: speeds clamped to the
+//! robot's limits, targets inside the map and in free space, straight
+//! motions checked against the map before they start, unresolved
+//! references turned into clarification, risky actions confirmed first
+//! (when configured), and the stop words.
+
+use crate::robot::Limits;
+use sil_core::plan::{PlaceRef, Plan, Slot, Step};
+use sil_world::{Point, Pose, World};
+
+/// Words that stop the robot and cancel what is pending.
+pub const STOP_WORDS: [&str; 5] = ["stop", "halt", "cancel", "abort", "freeze"];
+
+/// Whether `text` is a stop command ("stop", "halt!", "cancel that").
+pub fn is_stop(text: &str) -> bool {
+    let words: Vec<String> = text
+        .split(|c: char| !c.is_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .map(str::to_lowercase)
+        .collect();
+    words.len() <= 3
+        && words
+            .first()
+            .is_some_and(|w| STOP_WORDS.contains(&w.as_str()))
+}
+
+/// A speed within the robot's limits, and a note when it had to change.
+pub fn clamp_speed(v: f64, limits: &Limits) -> (f64, Option<String>) {
+    if !v.is_finite() || v <= 0.0 {
+        return (
+            limits.default_linear_mps,
+            Some(format!(
+                "That speed makes no sense; I'll use {:.1} m/s.",
+                limits.default_linear_mps
+            )),
+        );
+    }
+    if v > limits.max_linear_mps {
+        return (
+            limits.max_linear_mps,
+            Some(format!(
+                "{v:.1} m/s is above my limit; I'll go at {:.1} m/s, my top speed.",
+                limits.max_linear_mps
+            )),
+        );
+    }
+    (v, None)
+}
+
+/// A goal must be finite, inside the map and in free space for the footprint.
+pub fn check_target(world: &World, goal: Point, radius_m: f64) -> Result<(), String> {
+    let map = world.map();
+    if !goal.is_finite() || !map.contains(goal) {
+        let (lo, hi) = map.bounds();
+        return Err(format!(
+            "({:.2}, {:.2}) is outside the map (x {:.1}…{:.1} m, y {:.1}…{:.1} m); I won't go there.",
+            goal.x, goal.y, lo.x, hi.x, lo.y, hi.y
+        ));
+    }
+    if map.clearance_at(goal) < radius_m {
+        return Err(format!(
+            "({:.2}, {:.2}) is inside or too close to an obstacle; I can't stand there.",
+            goal.x, goal.y
+        ));
+    }
+    Ok(())
+}
+
+/// Free distance along the heading (or against it, for `backward`) before
+/// the footprint would touch an obstacle or leave the map, up to `limit_m`.
+pub fn free_distance(
+    world: &World,
+    pose: Pose,
+    limit_m: f64,
+    radius_m: f64,
+    backward: bool,
+) -> f64 {
+    let map = world.map();
+    let step = (map.resolution() / 2.0).max(0.01);
+    let dir = if backward { -1.0 } else { 1.0 };
+    let (c, s) = (pose.yaw.cos() * dir, pose.yaw.sin() * dir);
+    let mut d = 0.0;
+    while d < limit_m {
+        let next = (d + step).min(limit_m);
+        let p = Point::new(pose.x + c * next, pose.y + s * next);
+        if !map.contains(p) || map.clearance_at(p) < radius_m {
+            return d;
+        }
+        d = next;
+    }
+    limit_m
+}
+
+/// A straight motion of `distance_m` (negative: backwards) from `pose` must
+/// stay inside the map and clear of obstacles; checked before it starts.
+pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), String> {
+    if !distance_m.is_finite() {
+        return Err("That distance is not a number I can drive.".into());
+    }
+    let map = world.map();
+    let radius = world.robot().radius;
+    let want = distance_m.abs();
+    let free = free_distance(world, pose, want, radius, distance_m < 0.0);
+    if free + 1e-6 >= want {
+        return Ok(());
+    }
+    let dir = if distance_m < 0.0 { "back" } else { "forward" };
+    let end = Point::new(
+        pose.x + pose.yaw.cos() * distance_m,
+        pose.y + pose.yaw.sin() * distance_m,
+    );
+    if !map.contains(end) {
+        Err(format!(
+            "I won't move {dir} {want:.2} m: that would take me outside the map; I have {free:.2} m of free space that way."
+        ))
+    } else {
+        Err(format!(
+            "I can't move {dir} {want:.2} m: there is an obstacle {free:.2} m {}.",
+            if distance_m < 0.0 {
+                "behind me"
+            } else {
+                "ahead"
+            }
+        ))
+    }
+}
+
+/// What the safety check decided about a whole plan before it runs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict {
+    /// Run it.
+    Go,
+    /// Ask first: something is unresolved.
+    Clarify {
+        /// What kind of thing.
+        slot: Slot,
+        /// The words that could not be resolved.
+        about: String,
+    },
+    /// Ask for confirmation: the plan is risky.
+    Confirm(String),
+}
+
+fn unresolved_place(world: &World, p: &PlaceRef) -> Option<String> {
+    match p {
+        PlaceRef::Unresolved { phrase } => Some(phrase.clone()),
+        PlaceRef::Named { name } => (world.place(name).is_none()
+            && world.find_places(name, 0.85).is_empty())
+        .then(|| name.clone()),
+        PlaceRef::TurnStart | PlaceRef::SessionStart => None,
+    }
+}
+
+fn risk(steps: &[Step], limits: &Limits, distance_m: f64, speed_mps: f64) -> Option<String> {
+    steps.iter().find_map(|s| match s {
+        Step::Forward { distance_m: d } | Step::Backward { distance_m: d } if *d > distance_m => {
+            Some(format!("drive {d:.1} m in a straight line"))
+        }
+        Step::SetSpeed {
+            speed: sil_core::plan::Speed::Max,
+        } if limits.max_linear_mps > speed_mps => Some(format!(
+            "go at my top speed of {:.1} m/s",
+            limits.max_linear_mps
+        )),
+        Step::SetSpeed {
+            speed: sil_core::plan::Speed::Value { m_s },
+        } if *m_s > speed_mps => Some(format!("go at {m_s:.1} m/s")),
+        Step::If {
+            then, otherwise, ..
+        } => risk(then, limits, distance_m, speed_mps)
+            .or_else(|| risk(otherwise, limits, distance_m, speed_mps)),
+        Step::Repeat { steps, .. } => risk(steps, limits, distance_m, speed_mps),
+        _ => None,
+    })
+}
+
+/// Checks a plan before it runs: unresolved references and clarify steps
+/// at its top level ask; risky actions ask when `confirm` is on.
+pub fn check_plan(
+    plan: &Plan,
+    world: &World,
+    limits: &Limits,
+    confirm: Option<(f64, f64)>,
+) -> Verdict {
+    let mut plan = plan.clone();
+    let mut unresolved = None;
+    sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |p| {
+        if unresolved.is_none() {
+            unresolved = unresolved_place(world, p);
+        }
+    });
+    if let Some(about) = unresolved {
+        return Verdict::Clarify {
+            slot: Slot::Destination,
+            about,
+        };
+    }
+    if let Some(Step::Clarify { slot, about }) = plan
+        .steps
+        .iter()
+        .find(|s| matches!(s, Step::Clarify { .. }))
+    {
+        return Verdict::Clarify {
+            slot: *slot,
+            about: about.clone(),
+        };
+    }
+    if let Some((distance_m, speed_mps)) = confirm {
+        if let Some(what) = risk(&plan.steps, limits, distance_m, speed_mps) {
+            return Verdict::Confirm(what);
+        }
+    }
+    Verdict::Go
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stop_words() {
+        assert!(is_stop("Stop!"));
+        assert!(is_stop("halt"));
+        assert!(is_stop("cancel that"));
+        assert!(!is_stop("go to the bus stop"));
+        assert!(!is_stop("stop by the kitchen and then go to the lab"));
+    }
+
+    #[test]
+    fn speeds_are_clamped() {
+        let l = Limits {
+            radius_m: 0.25,
+            max_linear_mps: 1.0,
+            default_linear_mps: 0.5,
+            max_angular_rps: 1.5,
+        };
+        assert_eq!(clamp_speed(0.7, &l), (0.7, None));
+        assert_eq!(clamp_speed(5.0, &l).0, 1.0);
+        assert!(clamp_speed(5.0, &l).1.is_some());
+        assert_eq!(clamp_speed(f64::NAN, &l).0, 0.5);
+        assert_eq!(clamp_speed(-1.0, &l).0, 0.5);
+    }
+}

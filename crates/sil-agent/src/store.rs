@@ -1,0 +1,32 @@
+//! [`AnyStore`]: any [`MemoryStore`] behind one type, so the agent is not
+//! generic over where its memory lives (SQLite on disk, or in memory).
+
+use sil_core::EpisodeId;
+use sil_memory::{MemoryStore, Result, TurnWrite, UserData};
+
+/// A boxed memory store.
+pub struct AnyStore(pub Box<dyn MemoryStore + Send>);
+
+impl std::fmt::Debug for AnyStore {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("AnyStore")
+    }
+}
+
+impl MemoryStore for AnyStore {
+    fn load(&self, user: &str) -> Result<UserData> {
+        self.0.load(user)
+    }
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+        self.0.commit(user, turn)
+    }
+    fn users(&self) -> Result<Vec<String>> {
+        self.0.users()
+    }
+    fn delete_user(&mut self, user: &str) -> Result<()> {
+        self.0.delete_user(user)
+    }
+    fn import_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        self.0.import_user(user, data)
+    }
+}
