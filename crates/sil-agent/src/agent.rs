@@ -659,7 +659,11 @@ impl Agent {
                 } else {
                     source.as_str()
                 };
-                let lead = clarification_lead(&verdict, source);
+                let lead = if options.len() == 1 && !unclear {
+                    "Just to be sure.".to_string()
+                } else {
+                    clarification_lead(&verdict, source)
+                };
                 let labels: Vec<String> = options.iter().map(|o| o.label.clone()).collect();
                 let question = options_question(&lead, &labels);
                 sink.emit(Event::Clarification {
@@ -885,7 +889,8 @@ impl Agent {
             );
             ex.absorb_perception();
             ex.run(&option.plan.steps);
-            if ex.out.said.is_empty() && ex.out.failure.is_none() && !ex.out.interrupted {
+            let quiet = ex.out.said.is_empty() || ex.out.unreported_motion;
+            if quiet && ex.out.failure.is_none() && !ex.out.interrupted {
                 let done = match style {
                     Style::Terse => "Done.".to_string(),
                     Style::Normal => format!("Done: {}.", option.plan.paraphrase()),

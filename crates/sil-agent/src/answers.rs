@@ -167,16 +167,16 @@ impl Executor<'_> {
                     Some(pl) if pl.position.distance(p.point()) <= pl.radius => format!(
                         "I'm in {} (x = {:.2} m, y = {:.2} m).",
                         place_name(pl),
-                        p.x,
-                        p.y
+                        metres(p.x),
+                        metres(p.y)
                     ),
                     Some(pl) => format!(
                         "I'm near {} (x = {:.2} m, y = {:.2} m).",
                         place_name(pl),
-                        p.x,
-                        p.y
+                        metres(p.x),
+                        metres(p.y)
                     ),
-                    None => format!("I'm at x = {:.2} m, y = {:.2} m.", p.x, p.y),
+                    None => format!("I'm at x = {:.2} m, y = {:.2} m.", metres(p.x), metres(p.y)),
                 }
             }
             Question::Facing => {
@@ -196,11 +196,7 @@ impl Executor<'_> {
         if let Some(k) = self.out.visits.last() {
             return format!("The last location I visited was {}.", self.place_label(k));
         }
-        let last = self
-            .episodes()
-            .into_iter()
-            .rev()
-            .find_map(last_destination);
+        let last = self.episodes().into_iter().rev().find_map(last_destination);
         match last {
             Some(k) => format!("The last location I visited was {}.", self.place_label(&k)),
             None if self.episodic => "I haven't been anywhere yet.".into(),
@@ -339,6 +335,15 @@ pub fn last_destination(e: &Episode) -> Option<String> {
         .rev()
         .find(|t| e.context.visits.contains(t))
         .or_else(|| e.context.visits.last().cloned())
+}
+
+/// Metres for a reply: no "-0.00".
+pub fn metres(v: f64) -> f64 {
+    if v.abs() < 0.005 {
+        0.0
+    } else {
+        v
+    }
 }
 
 fn capitalised(s: &str) -> String {

@@ -112,7 +112,8 @@ pub fn read_answer(reply: &str, labels: &[String]) -> Answer {
                 }
             }
         }
-        if YES.contains(&w[0].as_str()) && n == 1 {
+        // "Yes" to a list takes the first option, the agent's best reading.
+        if YES.contains(&w[0].as_str()) {
             return Answer::Choose(0);
         }
         if NO.contains(&w[0].as_str()) && w.len() <= 2 {

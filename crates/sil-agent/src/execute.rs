@@ -63,6 +63,8 @@ pub struct Execution {
     pub moved: bool,
     /// Whether the plan only answered questions or reported.
     pub question_only: bool,
+    /// Whether the last thing that happened was a motion nobody reported yet.
+    pub unreported_motion: bool,
 }
 
 /// The executor's view of one turn.
@@ -138,6 +140,7 @@ impl<'a> Executor<'a> {
     /// Says `text` (a reply event, kept for the episode's response).
     pub fn say(&mut self, text: impl Into<String>) {
         let text = text.into();
+        self.out.unreported_motion = false;
         self.out.said.push(text.clone());
         self.sink.emit(Event::Reply { text });
     }
@@ -211,20 +214,29 @@ impl<'a> Executor<'a> {
                 side,
             } => {
                 let sign = if *side == Side::Left { 1.0 } else { -1.0 };
-                self.motion(
-                    Command::Arc {
-                        radius_m: *radius_m,
-                        angle_rad: sign * angle_deg.to_radians(),
-                        speed_mps: self.speed_mps,
-                    },
-                    None,
-                );
+                let angle_rad = sign * angle_deg.to_radians();
+                let pose = self.robot.pose();
+                match safety::check_arc(self.world, pose, *radius_m, angle_rad) {
+                    Ok(()) => self.motion(
+                        Command::Arc {
+                            radius_m: *radius_m,
+                            angle_rad,
+                            speed_mps: self.speed_mps,
+                        },
+                        None,
+                    ),
+                    Err(why) => self.fail(why),
+                }
             }
             Step::SendImage => self.send_image(),
             Step::DescribeSurroundings => self.describe(),
             Step::ReportCoordinates => {
                 let p = self.robot.pose();
-                self.say(format!("I'm at x = {:.2} m, y = {:.2} m.", p.x, p.y));
+                self.say(format!(
+                    "I'm at x = {:.2} m, y = {:.2} m.",
+                    crate::answers::metres(p.x),
+                    crate::answers::metres(p.y)
+                ));
             }
             Step::ReportOrientation => {
                 let p = self.robot.pose();
@@ -470,7 +482,7 @@ impl<'a> Executor<'a> {
         let what = label.unwrap_or_else(|| "moving".into());
         match report {
             Ok(r) => match r.outcome {
-                Outcome::Completed => {}
+                Outcome::Completed => self.out.unreported_motion = true,
                 Outcome::Blocked { obstacle } => self.fail(format!(
                     "I stopped after {:.2} m while {what}: an obstacle at ({:.2}, {:.2}) is in the way.",
                     r.distance_m, obstacle.x, obstacle.y

@@ -4,7 +4,7 @@
 //! online learning, and emits typed [`Event`]s.
 
 pub mod agent;
-mod answers;
+pub mod answers;
 pub mod clarify;
 pub mod config;
 pub mod context;

@@ -125,6 +125,38 @@ pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), 
     }
 }
 
+/// An arc of `radius_m` sweeping `angle_rad` (positive: curving left) from
+/// `pose` must stay inside the map and clear of obstacles; checked before it starts.
+pub fn check_arc(world: &World, pose: Pose, radius_m: f64, angle_rad: f64) -> Result<(), String> {
+    if !radius_m.is_finite() || !angle_rad.is_finite() || radius_m <= 0.0 {
+        return Err("That arc is not one I can drive.".into());
+    }
+    let map = world.map();
+    let robot = world.robot().radius;
+    let side = angle_rad.signum();
+    // The centre lies to the left (counter-clockwise arc) or to the right.
+    let (cx, cy) = (
+        pose.x - side * radius_m * pose.yaw.sin(),
+        pose.y + side * radius_m * pose.yaw.cos(),
+    );
+    let start = (pose.y - cy).atan2(pose.x - cx);
+    let steps = ((angle_rad.abs() * radius_m) / (map.resolution() / 2.0).max(0.01)).ceil() as usize;
+    for i in 1..=steps.max(1) {
+        let a = start + angle_rad * i as f64 / steps.max(1) as f64;
+        let p = Point::new(cx + radius_m * a.cos(), cy + radius_m * a.sin());
+        if !map.contains(p) || map.clearance_at(p) < robot {
+            let side = if side > 0.0 { "left" } else { "right" };
+            return Err(format!(
+                "I can't drive that {:.0}° arc of radius {radius_m:.2} m to the {side} here: it would pass ({:.2}, {:.2}), too close to an obstacle.",
+                angle_rad.abs().to_degrees(),
+                p.x,
+                p.y
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// What the safety check decided about a whole plan before it runs.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Verdict {

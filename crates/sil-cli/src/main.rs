@@ -19,6 +19,10 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Talk to the simulated robot (a REPL; one utterance per line when piped).
+    Chat(cmd::chat::ChatArgs),
+    /// Replay the paper's example dialogues (Fig. 2, Fig. 6) and write pictures and a report.
+    Demo(cmd::demo::DemoArgs),
     /// Embed sentences (one per line) and print JSON lines.
     Embed(cmd::embed::EmbedArgs),
     /// Fetch, verify and list model files.
@@ -55,6 +59,8 @@ fn main() -> ExitCode {
         .unwrap_or_else(sil_models::threads_from_env);
     sil_models::configure_threads(threads);
     let result = match cli.command {
+        Command::Chat(args) => cmd::chat::run(args),
+        Command::Demo(args) => cmd::demo::run(args),
         Command::Embed(args) => cmd::embed::run(args),
         Command::Models(command) => cmd::models::run(command),
         Command::Bench(command) => cmd::bench::run(command, threads),

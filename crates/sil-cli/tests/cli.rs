@@ -291,3 +291,125 @@ fn interpret_prints_members_uncertainty_and_consensus_as_json() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("at most"));
 }
+
+/// A fresh SIL home that shares the environment's model files.
+fn home_with_models() -> tempfile::TempDir {
+    let home = tempfile::tempdir().unwrap();
+    let models = sil_models::sil_home().unwrap().join("models");
+    std::os::unix::fs::symlink(&models, home.path().join("models")).unwrap();
+    home
+}
+
+fn json_events(out: &Output) -> Vec<serde_json::Value> {
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter(|l| l.starts_with('{'))
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn chat_answers_piped_lines_as_json_events_and_remembers_across_runs() {
+    let home = home_with_models();
+    let out = sil(
+        &["chat", "--json"],
+        b"go to the kitchen\n\nwhat was the last location you visited?\n",
+        home.path(),
+    );
+    assert_ok(&out);
+    let events = json_events(&out);
+    let kinds: Vec<&str> = events.iter().map(|e| e["type"].as_str().unwrap()).collect();
+    for k in ["reply", "pose", "belief", "done"] {
+        assert!(kinds.contains(&k), "no {k} event in {kinds:?}");
+    }
+    assert_eq!(
+        kinds.iter().filter(|k| **k == "done").count(),
+        3,
+        "one turn per line"
+    );
+    let pose = events.iter().rfind(|e| e["type"] == "pose").unwrap();
+    assert!(pose["x"].is_number() && pose["y"].is_number() && pose["yaw_deg"].is_number());
+    let belief = events.iter().find(|e| e["type"] == "belief").unwrap();
+    for k in ["rho", "k_h", "k_a", "u"] {
+        assert!(
+            belief[k].as_f64().is_some_and(|v| (0.0..=1.0).contains(&v)),
+            "{k}"
+        );
+    }
+    let last_reply = events.iter().rfind(|e| e["type"] == "reply").unwrap();
+    assert!(last_reply["text"].as_str().unwrap().contains("Kitchen"));
+
+    // A restart remembers; another user does not.
+    let out = sil(
+        &["chat"],
+        b"what was the last location you visited?\n",
+        home.path(),
+    );
+    assert_ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("robot: The last location I visited was the Kitchen"),
+        "{text}"
+    );
+    let out = sil(
+        &["chat", "--user", "bob"],
+        b"what was the last location you visited?\n/memory\n/map map.svg\n/bogus\n",
+        home.path(),
+    );
+    assert_ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("Kitchen"), "{text}");
+    assert!(text.contains("0 episodes of user bob") || text.contains("1 episodes of user bob"));
+    assert!(text.contains("unknown command /bogus"));
+
+    // A clarification comes with its options.
+    let out = sil(
+        &["chat", "--json", "--ephemeral"],
+        b"go there\n",
+        home.path(),
+    );
+    assert_ok(&out);
+    let events = json_events(&out);
+    let c = events
+        .iter()
+        .find(|e| e["type"] == "clarification")
+        .unwrap();
+    assert!(c["question"].as_str().unwrap().contains("Some options are"));
+    assert!(!c["options"].as_array().unwrap().is_empty());
+    let out = sil(&["chat", "--variant", "nonsense"], b"", home.path());
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown variant"));
+}
+
+#[test]
+fn demo_replays_the_papers_dialogues_and_writes_pictures_and_a_report() {
+    let home = home_with_models();
+    let out_dir = home.path().join("demo");
+    let out = sil(
+        &["demo", "--out", out_dir.to_str().unwrap()],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("Some options are: 1)"), "{text}");
+    assert!(
+        text.contains("The last location I visited was the Professor's Office"),
+        "{text}"
+    );
+    assert!(text.contains("round trip to the Kitchen"), "{text}");
+    assert!(text.contains("The last task I performed was"), "{text}");
+    for f in [
+        "fig2.png",
+        "fig6a.png",
+        "fig6b.png",
+        "fig6c.png",
+        "rho.svg",
+        "demo.md",
+    ] {
+        let m = std::fs::metadata(out_dir.join(f)).unwrap();
+        assert!(m.len() > 100, "{f}");
+    }
+    let svg = std::fs::read_to_string(out_dir.join("rho.svg")).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("fig6c"));
+}

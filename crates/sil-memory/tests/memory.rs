@@ -6,6 +6,7 @@
 mod common;
 
 use common::{episode, latent};
+use sil_core::OutcomeStatus;
 use sil_memory::{
     export, import, Error, InMemoryStore, Memory, MemoryConfig, MemoryStore, Query, SqliteStore,
     TaughtKind, Teach, SCHEMA_VERSION,
@@ -396,4 +397,35 @@ fn bad_inputs_are_clear_errors_and_never_overwrite() {
         SqliteStore::open(&under_file),
         Err(Error::NotWritable { .. })
     ));
+}
+
+#[test]
+fn a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("memory.sqlite");
+    let (first, second) = {
+        let mut m = open(&path, "ana", 10);
+        let a = m
+            .record(
+                episode("ana", "go to the kitchen", latent(1, 0.1), 0.8, true),
+                &[],
+            )
+            .unwrap();
+        let b = m
+            .record(episode("ana", "turn left", latent(2, 0.1), 0.8, true), &[])
+            .unwrap();
+        assert!(m.mark_failed(a, "the user said it was wrong").unwrap());
+        assert!(!m.episode(a).unwrap().success);
+        (a, b)
+    };
+    let m = open(&path, "ana", 10);
+    let e = m.episode(first).unwrap();
+    assert!(!e.success);
+    assert_eq!(e.context.outcome, OutcomeStatus::Failed);
+    assert_eq!(e.context.detail, "the user said it was wrong");
+    assert!(m.episode(second).unwrap().success);
+    assert_eq!(m.len(), 2);
+    // An id no longer held is no error.
+    let mut m = m;
+    assert!(!m.mark_failed(9_999, "x").unwrap());
 }

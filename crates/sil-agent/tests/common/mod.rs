@@ -50,14 +50,14 @@ pub fn agent_with(
     .unwrap()
 }
 
+/// An agent of `variant` with memory in the process only.
+pub fn agent_of(variant: Variant) -> Agent {
+    agent_with(variant, Box::new(InMemoryStore::new()), None, "tester")
+}
+
 /// A full agent with memory in the process only.
 pub fn agent() -> Agent {
-    agent_with(
-        Variant::Full,
-        Box::new(InMemoryStore::new()),
-        None,
-        "tester",
-    )
+    agent_of(Variant::Full)
 }
 
 /// One turn: its report and events.

@@ -27,6 +27,8 @@ pub enum BenchCommand {
     Embed(EmbedBenchArgs),
     /// φ's forgetting experiment: task A, then task B, without and with EWC.
     Forgetting(super::forgetting::ForgettingArgs),
+    /// Latency of one agent turn, per stage, beside the static baseline.
+    Turn(super::turn_bench::TurnBenchArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -77,6 +79,7 @@ pub fn run(command: BenchCommand, threads: usize) -> Result<()> {
     match command {
         BenchCommand::Embed(args) => embed(args, threads),
         BenchCommand::Forgetting(args) => super::forgetting::run(args),
+        BenchCommand::Turn(args) => super::turn_bench::run(args, threads),
     }
 }
 

@@ -1,26 +1,13 @@
 //! `sil interpret`: what the ensemble makes of one utterance — every
 //! member's plan and paraphrase, D, C_ling, C_ctx, U and the consensus.
 
+use super::session::Llm;
 use super::world::WorldArg;
 use anyhow::{bail, Result};
-use clap::{Args, ValueEnum};
-use sil_lang::{
-    Context, Ensemble, EnsembleConfig, Interpreter, OpenAiConfig, OpenAiInterpreter, PlaceInfo,
-    RulesInterpreter, Utterance,
-};
+use clap::Args;
+use sil_lang::{Context, Ensemble, EnsembleConfig, Utterance};
 use std::io::Write;
 use std::sync::Arc;
-
-/// Which interpreter the ensemble samples.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Llm {
-    /// The rule-based parser (no model).
-    Rules,
-    /// SmolLM2-135M on the CPU, schema-constrained.
-    Local,
-    /// An OpenAI-compatible server (SIL_LLM_URL, SIL_LLM_MODEL, SIL_LLM_API_KEY).
-    Openai,
-}
 
 /// `sil interpret …`
 #[derive(Debug, Args)]
@@ -48,18 +35,7 @@ pub struct InterpretArgs {
 
 /// The interpreter's view of a world: its places.
 pub fn context_for(world: &sil_world::World) -> Context {
-    Context::with_places(
-        world
-            .places()
-            .iter()
-            .map(|p| PlaceInfo {
-                key: p.key.clone(),
-                display_name: p.display_name.clone(),
-                aliases: p.aliases.clone(),
-                room_type: p.room_type.clone(),
-            })
-            .collect(),
-    )
+    Context::with_places(sil_agent::places_of(world))
 }
 
 /// Runs `sil interpret`.
@@ -83,13 +59,7 @@ pub fn run(args: InterpretArgs) -> Result<()> {
     ctx.recent_places = args.recent.clone();
     ctx.current_place = args.at.clone();
     let x = Utterance::new(args.utterance.as_str())?;
-    let interpreter: Arc<dyn Interpreter> = match args.llm {
-        Llm::Rules => Arc::new(RulesInterpreter::new()),
-        Llm::Openai => Arc::new(OpenAiInterpreter::new(OpenAiConfig::from_env())?),
-        Llm::Local => Arc::new(sil_lang::LocalInterpreter::from_store(
-            &sil_models::ModelStore::from_env()?,
-        )?),
-    };
+    let interpreter = super::session::interpreter(args.llm)?;
     let store = sil_models::ModelStore::from_env()?;
     let minilm = sil_models::Bert::from_store(&store)?;
     let mut config = EnsembleConfig::default();

@@ -1,12 +1,16 @@
 //! One module per subcommand.
 
 pub mod bench;
+pub mod chat;
+pub mod demo;
 pub mod embed;
 pub mod forgetting;
 pub mod interpret;
 pub mod memory;
 pub mod models;
 pub mod plan;
+pub mod session;
+pub mod turn_bench;
 pub mod world;
 
 use clap::ValueEnum;

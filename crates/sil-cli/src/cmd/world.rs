@@ -51,7 +51,7 @@ pub enum WorldCommand {
 }
 
 /// The `--world` option.
-#[derive(Debug, Args)]
+#[derive(Debug, Clone, Args)]
 pub struct WorldArg {
     /// A built-in world (`office`) or a world directory.
     #[arg(long, default_value = "office")]

@@ -1,0 +1,89 @@
+//! A restart keeps what was learned: memory (SQLite), φ's checkpoint, the
+//! beliefs with their influence matrices, taught aliases and preferences —
+//! and users stay apart.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::{agent_with, said, say};
+use sil_agent::{Agent, Variant};
+use sil_memory::SqliteStore;
+use std::path::Path;
+
+fn open(dir: &Path, user: &str) -> Agent {
+    let store = SqliteStore::open(&dir.join("memory.sqlite")).unwrap();
+    agent_with(
+        Variant::Full,
+        Box::new(store),
+        Some(&dir.join("state").join(user)),
+        user,
+    )
+}
+
+fn answer(a: &mut Agent, text: &str) -> sil_agent::TurnReport {
+    let (r, _) = say(a, text);
+    if r.asked {
+        say(a, "1").0
+    } else {
+        r
+    }
+}
+
+#[test]
+fn a_restart_keeps_memory_phi_beliefs_aliases_and_preferences() {
+    let dir = tempfile::tempdir().unwrap();
+    let probe: Vec<f32> = (0..768)
+        .map(|i| ((i * 37 % 101) as f32 - 50.0) / 50.0)
+        .collect();
+    let (episodes, k_h, k_a, z_a, w_ha, phi_out) = {
+        let mut a = open(dir.path(), "ana");
+        answer(
+            &mut a,
+            "when I say patrol now, I mean go to the corridor and then the kitchen",
+        );
+        answer(
+            &mut a,
+            "from now on, when I say quick, I mean move at your fastest speed",
+        );
+        for t in [
+            "go to the kitchen",
+            "turn left",
+            "go to the robotics lab",
+            "go to the kitchen",
+        ] {
+            answer(&mut a, t);
+        }
+        assert!(a.learner().trainer().steps() > 0, "φ trained");
+        a.save().unwrap();
+        let b = a.beliefs().unwrap();
+        (
+            a.memory().len(),
+            b.human.k(),
+            b.agent.k(),
+            b.agent.z().to_vec(),
+            b.influence().0.entries().to_vec(),
+            a.learner().encode(&probe).unwrap(),
+        )
+    };
+    let mut a = open(dir.path(), "ana");
+    assert_eq!(a.memory().len(), episodes);
+    let b = a.beliefs().unwrap();
+    assert_eq!((b.human.k(), b.agent.k()), (k_h, k_a));
+    assert_eq!(b.agent.z(), &z_a[..]);
+    assert_eq!(b.influence().0.entries(), &w_ha[..]);
+    assert_eq!(a.learner().encode(&probe).unwrap(), phi_out, "φ resumed");
+    let r = answer(&mut a, "patrol now");
+    assert!(r.visits.contains(&"corridor".to_string()), "{:?}", r.said);
+    let r = answer(&mut a, "go to the meeting room quick");
+    let max = a.world().robot().max_linear_speed;
+    assert!(r.max_speed_mps >= 0.95 * max, "{} m/s", r.max_speed_mps);
+    let r = answer(&mut a, "what was the last task you performed?");
+    assert!(said(&r).contains("meeting room"), "{:?}", r.said);
+
+    // Another user shares the database but nothing else.
+    let mut bob = open(dir.path(), "bob");
+    assert_eq!(bob.memory().len(), 0);
+    assert!(bob.beliefs().is_none());
+    let r = answer(&mut bob, "patrol now");
+    assert!(!r.visits.contains(&"corridor".to_string()), "{:?}", r.said);
+}

@@ -1,0 +1,128 @@
+//! What `sil chat`, `sil demo` and `sil bench turn` share: choosing the
+//! interpreter and building an agent in a world, with memory and session
+//! state under `$SIL_HOME` (or nowhere, for a fresh demo).
+
+use super::world::WorldArg;
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use sil_agent::{Agent, AgentConfig, AgentParts, SimulatedRobot, Variant};
+use sil_lang::{Interpreter, OpenAiConfig, OpenAiInterpreter, RulesInterpreter};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// Which interpreter the ensemble samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Llm {
+    /// The rule-based parser (no model).
+    Rules,
+    /// SmolLM2-135M on the CPU, schema-constrained.
+    Local,
+    /// An OpenAI-compatible server (SIL_LLM_URL, SIL_LLM_MODEL, SIL_LLM_API_KEY).
+    Openai,
+}
+
+/// The interpreter for `llm`.
+pub fn interpreter(llm: Llm) -> Result<Arc<dyn Interpreter>> {
+    Ok(match llm {
+        Llm::Rules => Arc::new(RulesInterpreter::new()),
+        Llm::Openai => Arc::new(OpenAiInterpreter::new(OpenAiConfig::from_env())?),
+        Llm::Local => Arc::new(sil_lang::LocalInterpreter::from_store(
+            &sil_models::ModelStore::from_env()?,
+        )?),
+    })
+}
+
+/// How an agent session is set up.
+#[derive(Debug, Clone, Args)]
+pub struct SessionArgs {
+    #[command(flatten)]
+    pub world: WorldArg,
+    /// The interpreter behind the ensemble.
+    #[arg(long, value_enum, default_value = "rules")]
+    pub llm: Llm,
+    /// Whose memory and beliefs (users are kept apart).
+    #[arg(long, default_value = "default")]
+    pub user: String,
+    /// The agent variant (paper Table II): full, static, no-coadapt,
+    /// no-episodic, no-ewc, no-uncertainty, no-preference.
+    #[arg(long, default_value = "full")]
+    pub variant: Variant,
+    /// The memory database (default: $SIL_HOME/memory.sqlite).
+    #[arg(long)]
+    pub db: Option<PathBuf>,
+    /// Seed of φ, the beliefs and the ensemble.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+/// Where a session keeps its memory and state.
+pub enum Persistence {
+    /// `$SIL_HOME` (or `--db`): memory, φ and beliefs survive.
+    Home,
+    /// Nothing kept (demos, benchmarks).
+    None,
+}
+
+/// Builds the agent of `args`.
+pub fn open(args: &SessionArgs, persistence: Persistence) -> Result<Agent> {
+    open_with(args, persistence, sil_models::EmbedOptions::default())
+}
+
+/// Builds the agent of `args` with the embedders' `options` (a benchmark
+/// turns their caches off).
+pub fn open_with(
+    args: &SessionArgs,
+    persistence: Persistence,
+    options: sil_models::EmbedOptions,
+) -> Result<Agent> {
+    let world = Arc::new(args.world.load()?);
+    let store = sil_models::ModelStore::from_env()?;
+    let mpnet = Arc::new(sil_models::Mpnet::from_store_with(&store, options.clone())?);
+    let minilm = Arc::new(sil_models::Bert::from_store_with(&store, options)?);
+    let (memory, state_dir): (Box<dyn sil_memory::MemoryStore + Send>, _) = match persistence {
+        Persistence::Home => {
+            let home = sil_models::sil_home()?;
+            let db = args
+                .db
+                .clone()
+                .unwrap_or_else(|| home.join("memory.sqlite"));
+            let sqlite = sil_memory::SqliteStore::open(&db)
+                .with_context(|| format!("opening the memory database {}", db.display()))?;
+            let state = home.join("state").join(state_folder(&args.user));
+            (Box::new(sqlite), Some(state))
+        }
+        Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
+    };
+    let mut config = AgentConfig::for_variant(args.variant);
+    config.seed = args.seed;
+    Ok(Agent::new(AgentParts {
+        robot: Box::new(SimulatedRobot::new(world.clone(), args.seed)),
+        world,
+        interpreter: interpreter(args.llm)?,
+        mpnet,
+        minilm,
+        store: memory,
+        user: args.user.clone(),
+        state_dir,
+        config,
+    })?)
+}
+
+/// A file-system-safe folder name for a user (any user name is allowed).
+fn state_folder(user: &str) -> String {
+    let safe: String = user
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    // The hash keeps "a b" and "a_b" apart.
+    let h = user.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    });
+    format!("{safe}-{:08x}", h as u32)
+}
