@@ -1126,14 +1126,15 @@ impl Agent {
         }
         let patterns = self.memory.semantic(task_type)?;
         if success {
-            let key = serde_json::to_string(plan).ok()?;
+            // Semantic memory keys a plan by its stored JSON value.
+            let key = serde_json::to_value(plan).ok()?.to_string();
             let top = patterns.success_patterns.iter().find(|p| p.key == key)?;
             let taught = self
                 .memory
                 .procedures()
                 .current
                 .values()
-                .any(|t| serde_json::to_string(&t.value).ok().as_deref() == Some(key.as_str()));
+                .any(|t| serde_json::to_value(&plan.steps).ok().as_ref() == Some(&t.value));
             (top.count >= 3 && top.count % 3 == 0 && !taught).then(|| {
                 format!(
                     "You've asked me this {} times. You can give it a short name: say \"<name> means {}\".",

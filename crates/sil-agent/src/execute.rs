@@ -16,6 +16,8 @@ use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
+/// Motions at least this long (straight-line metres) report their progress.
+const PROGRESS_MIN_M: f64 = 8.0;
 /// Alias expansions nested deeper than this are refused (an alias that runs itself).
 const MAX_ALIAS_DEPTH: usize = 4;
 
@@ -448,7 +450,7 @@ impl<'a> Executor<'a> {
             }
             if let (Some(total), Some(label)) = (total, &label) {
                 if report_progress
-                    && total >= 3.0
+                    && total >= PROGRESS_MIN_M
                     && driven / total >= next_report
                     && next_report < 1.0
                 {

@@ -371,3 +371,73 @@ fn a_stop_interrupts_motion() {
     let (r, _) = say(&mut a, "stop");
     assert_eq!(r.outcome, OutcomeStatus::Interrupted);
 }
+
+#[test]
+fn risky_plans_are_confirmed_first_when_configured() {
+    let mut a = common::agent_configured(sil_agent::AgentConfig {
+        confirm_risky: true,
+        ..Default::default()
+    });
+    let start = a.robot().pose();
+    let (r, events) = say(&mut a, "move forward 12 meters");
+    assert!(r.asked, "{:?}", r.said);
+    assert!(events.iter().any(|e| matches!(e, Event::Clarification { question, .. } if question.contains("Shall I go ahead"))));
+    let (r, _) = say(&mut a, "no");
+    assert_eq!(r.outcome, OutcomeStatus::Failed);
+    assert!(
+        a.robot().pose().point().distance(start.point()) < 0.05,
+        "declined: no motion"
+    );
+    let (r, _) = say(&mut a, "move forward 12 meters");
+    assert!(r.asked);
+    let (r, _) = say(&mut a, "yes");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    assert!((a.robot().pose().point().distance(start.point()) - 12.0).abs() < 0.1);
+}
+
+#[test]
+fn replies_follow_the_human_model_and_suggestions_come_from_semantic_memory() {
+    let mut a = agent();
+    let (r, events) = say(&mut a, "could you please go to the meeting room for me");
+    let r = if r.asked { say(&mut a, "1").0 } else { r };
+    assert!(said(&r).contains("i'm at the meeting room"), "{:?}", r.said);
+    let _ = events;
+    for t in [
+        "go kitchen",
+        "go lab",
+        "go kitchen",
+        "go lab",
+        "go kitchen",
+        "go lab",
+        "go kitchen",
+    ] {
+        let (r, _) = say(&mut a, t);
+        go_ahead(&mut a, r);
+    }
+    let mut events = Vec::new();
+    let r = a.turn("go lab", &mut |e: Event| events.push(e));
+    let r = go_ahead(&mut a, r);
+    assert!(
+        r.said.iter().any(|s| s.starts_with("At the")),
+        "terse: {:?}",
+        r.said
+    );
+    assert!(
+        !events.iter().any(|e| matches!(e, Event::Progress { .. })),
+        "no progress chatter"
+    );
+
+    // The same task three times: a suggestion to give it a name.
+    let mut b = agent();
+    let mut text = String::new();
+    for _ in 0..3 {
+        let (r, _) = say(&mut b, "please go to the kitchen and come back");
+        text = go_ahead(&mut b, r).said.join(" ");
+        let (r, _) = say(&mut b, "please turn left 90 degrees");
+        go_ahead(&mut b, r);
+    }
+    assert!(
+        text.contains("You've asked me this"),
+        "no suggestion: {text}"
+    );
+}

@@ -50,6 +50,24 @@ pub fn agent_with(
     .unwrap()
 }
 
+/// An agent with `config`, memory in the process only.
+pub fn agent_configured(config: AgentConfig) -> Agent {
+    let world = office();
+    let (mpnet, minilm) = models();
+    Agent::new(AgentParts {
+        robot: Box::new(SimulatedRobot::new(world.clone(), 7)),
+        world,
+        interpreter: Arc::new(sil_lang::RulesInterpreter::new()),
+        mpnet,
+        minilm,
+        store: Box::new(InMemoryStore::new()),
+        user: "tester".into(),
+        state_dir: None,
+        config,
+    })
+    .unwrap()
+}
+
 /// An agent of `variant` with memory in the process only.
 pub fn agent_of(variant: Variant) -> Agent {
     agent_with(variant, Box::new(InMemoryStore::new()), None, "tester")
