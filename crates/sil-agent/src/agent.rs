@@ -364,12 +364,15 @@ impl Agent {
             }
         }
         if let Some(pending) = self.pending.take() {
-            if let Some(r) = self.answer_pending(&text, pending, sink, times)? {
+            let answered = decision_time(times, |times| {
+                self.answer_pending(&text, pending, sink, times)
+            })?;
+            if let Some(r) = answered {
                 return Ok(r);
             }
         }
         let understood = self.understand(&text, times)?;
-        self.decide(understood, 0, sink, times)
+        decision_time(times, |times| self.decide(understood, 0, sink, times))
     }
 
     /// The human's reply to an open question; `None` when it is a new instruction.
@@ -444,18 +447,10 @@ impl Agent {
 
     /// Embedding, pooling, φ, context and the ensemble.
     fn understand(&mut self, text: &str, times: &mut StageTimes) -> Result<Understood> {
+        // Interpret first: the utterance and the consensus paraphrase then
+        // go through MPNet in one batch, and C_ctx joins U once φ's latent
+        // is known.
         let t = Instant::now();
-        let u = self.mpnet.embed_one(text)?.into_vec();
-        times.add(Stage::Embed, t.elapsed());
-        let t = Instant::now();
-        let z = self.encode(&u)?;
-        times.add(Stage::Encode, t.elapsed());
-        let t = Instant::now();
-        let max_similarity = if self.config.episodic {
-            self.memory.max_similarity(&z)?
-        } else {
-            None
-        };
         let ctx = build_context(ContextInputs {
             world: &self.world,
             seen: &self.seen,
@@ -465,16 +460,43 @@ impl Agent {
             last_plan: self.state.last_plan.as_ref(),
             episodic: self.config.episodic,
             preferences: self.config.core.ablation.preference_model,
-            max_similarity,
+            max_similarity: None,
         });
         let x = Utterance::new(text)?;
-        let interp = self.ensemble.interpret(&x, &ctx)?;
+        let mut interp = self.ensemble.interpret(&x, &ctx)?;
         times.add(Stage::Interpret, t.elapsed());
+        let t = Instant::now();
+        let mut embedded = self
+            .mpnet
+            .embed(&[text, interp.consensus_paraphrase.as_str()])?
+            .into_iter();
+        let (Some(u), Some(v)) = (embedded.next(), embedded.next()) else {
+            return Err(Error::Config(
+                "the embedder returned too few embeddings".into(),
+            ));
+        };
+        let u = u.into_vec();
+        times.add(Stage::Embed, t.elapsed());
+        let t = Instant::now();
+        let z = self.encode(&u)?;
+        let z_consensus = self.encode(v.as_slice())?;
+        let max_similarity = if self.config.episodic {
+            self.memory.max_similarity(&z)?
+        } else {
+            None
+        };
+        self.ensemble.rescore_context(&mut interp, max_similarity);
+        times.add(Stage::Encode, t.elapsed());
         if self.state.beliefs.is_none() {
             self.state.beliefs = Some(SharedBeliefs::new(&z, self.config.core.clone())?);
         }
         let t = Instant::now();
-        let (options, consensus) = self.candidates(text, &interp, &z)?;
+        let (mut options, consensus) = self.candidates(text, &interp, &z)?;
+        if let Some(o) = options.get_mut(consensus) {
+            if o.label == interp.consensus_paraphrase {
+                o.z = z_consensus;
+            }
+        }
         times.add(Stage::Candidates, t.elapsed());
         Ok(Understood {
             text: text.to_string(),
@@ -560,19 +582,34 @@ impl Agent {
                 }
             }
         }
-        let labels: Vec<&str> = plans.iter().map(|(_, w, _)| w.as_str()).collect();
-        let embedded = self.mpnet.embed(&labels)?;
-        let mut options = Vec::with_capacity(plans.len());
-        for ((plan, label, score), v) in plans.into_iter().zip(embedded) {
-            let z = self.encode(v.as_slice())?;
-            options.push(ClarOption {
+        let options = plans
+            .into_iter()
+            .map(|(plan, label, score)| ClarOption {
                 plan,
                 label,
-                z,
+                z: Vec::new(),
                 score,
-            });
-        }
+                from_interpreter: true,
+            })
+            .collect();
         Ok((options, consensus))
+    }
+
+    /// φ of the paraphrase of every option that has no latent yet, in one
+    /// MPNet batch (computed only for options that are offered or executed).
+    fn with_latents(&self, options: &mut [ClarOption]) -> Result<()> {
+        let missing: Vec<usize> = (0..options.len())
+            .filter(|&i| options[i].z.is_empty())
+            .collect();
+        if missing.is_empty() {
+            return Ok(());
+        }
+        let labels: Vec<&str> = missing.iter().map(|&i| options[i].label.as_str()).collect();
+        let embedded = self.mpnet.embed(&labels)?;
+        for (i, v) in missing.into_iter().zip(embedded) {
+            options[i].z = self.encode(v.as_slice())?;
+        }
+        Ok(())
     }
 
     /// Acts on an understood command: executes, asks, or refuses.
@@ -607,7 +644,8 @@ impl Agent {
             c_ctx: understood.interp.c_ctx,
             source: source.clone(),
         }));
-        let consensus = understood.options[understood.consensus].clone();
+        let mut consensus = understood.options[understood.consensus].clone();
+        self.with_latents(std::slice::from_mut(&mut consensus))?;
         let limits = self.robot.limits();
         let confirm = (self.state.confirm.unwrap_or(self.config.confirm_risky))
             .then_some((self.config.risky_distance_m, self.config.risky_speed_mps));
@@ -761,26 +799,40 @@ impl Agent {
             places.retain(|p| !opts.iter().any(|o| o.plan == p.plan));
             opts.extend(places);
         }
-        let Some(b) = &self.state.beliefs else {
-            return Ok(opts);
+        // The interpreters' candidates are ranked by alignment with the
+        // agent's belief (φ of each paraphrase); the dialogue's substitutes
+        // by their recency alone (a neutral alignment), which spares an MPNet
+        // batch of long paraphrases in every place question.
+        let (mut read, substitutes): (Vec<ClarOption>, Vec<ClarOption>) =
+            opts.into_iter().partition(|o| o.from_interpreter);
+        read.sort_by(|a, b| b.score.total_cmp(&a.score));
+        read.truncate(self.config.max_options.max(1));
+        self.with_latents(&mut read)?;
+        const W_ALIGN: f32 = 0.5;
+        let mut out: Vec<ClarOption> = match &self.state.beliefs {
+            Some(b) => {
+                let cands: Vec<RankCandidate<'_>> = read
+                    .iter()
+                    .map(|o| RankCandidate {
+                        z: &o.z,
+                        prior: o.score.clamp(0.0, 1.0),
+                    })
+                    .collect();
+                rank_candidates(b.agent.z(), &cands, W_ALIGN)?
+                    .into_iter()
+                    .map(|r| ClarOption {
+                        score: r.score,
+                        ..read[r.index].clone()
+                    })
+                    .collect()
+            }
+            None => read,
         };
-        let ranked = {
-            let cands: Vec<RankCandidate<'_>> = opts
-                .iter()
-                .map(|o| RankCandidate {
-                    z: &o.z,
-                    prior: o.score.clamp(0.0, 1.0),
-                })
-                .collect();
-            rank_candidates(b.agent.z(), &cands, 0.5)?
-        };
-        let mut out: Vec<ClarOption> = ranked
-            .into_iter()
-            .map(|r| ClarOption {
-                score: r.score,
-                ..opts[r.index].clone()
-            })
-            .collect();
+        out.extend(substitutes.into_iter().map(|o| ClarOption {
+            score: W_ALIGN * 0.5 + (1.0 - W_ALIGN) * o.score.clamp(0.0, 1.0),
+            ..o
+        }));
+        out.sort_by(|a, b| b.score.total_cmp(&a.score));
         out.truncate(self.config.max_options.max(1));
         Ok(out)
     }
@@ -843,35 +895,30 @@ impl Agent {
                 plans.push(p);
             }
         }
-        let labels: Vec<String> = plans.iter().map(Plan::paraphrase).collect();
-        let refs: Vec<&str> = labels.iter().map(String::as_str).collect();
-        let embedded = self.mpnet.embed(&refs)?;
         let n = plans.len().max(1) as f32;
-        plans
+        Ok(plans
             .into_iter()
-            .zip(labels)
-            .zip(embedded)
             .enumerate()
-            .map(|(i, ((plan, label), v))| {
-                Ok(ClarOption {
-                    plan,
-                    label,
-                    z: self.encode(v.as_slice())?,
-                    score: 1.0 - i as f32 / n,
-                })
+            .map(|(i, plan)| ClarOption {
+                label: plan.paraphrase(),
+                plan,
+                z: Vec::new(),
+                score: 1.0 - i as f32 / n,
+                from_interpreter: false,
             })
-            .collect()
+            .collect())
     }
 
     /// Executes `option` for the command in `p`, replies and learns.
     fn act(
         &mut self,
         p: &Pending,
-        option: ClarOption,
+        mut option: ClarOption,
         clarified: bool,
         sink: &mut dyn EventSink,
         times: &mut StageTimes,
     ) -> Result<TurnReport> {
+        self.with_latents(std::slice::from_mut(&mut option))?;
         let t = Instant::now();
         let style = self.style();
         let start_pose = self.robot.pose();
@@ -1183,6 +1230,24 @@ impl Agent {
         }
         Ok(())
     }
+}
+
+/// Runs `f`, adding its time outside execution and learning to the
+/// candidates stage (ranking options, their latents, the safety check).
+fn decision_time<T>(
+    times: &mut StageTimes,
+    f: impl FnOnce(&mut StageTimes) -> Result<T>,
+) -> Result<T> {
+    let acted = |t: &StageTimes| t.get(Stage::Execute) + t.get(Stage::Learn);
+    let before = acted(times);
+    let t = Instant::now();
+    let out = f(times);
+    let other = t.elapsed().as_secs_f64() - (acted(times) - before);
+    times.add(
+        Stage::Candidates,
+        std::time::Duration::from_secs_f64(other.max(0.0)),
+    );
+    out
 }
 
 fn uncertainty_map(u: &Understood) -> sil_core::UncertaintyMap {

@@ -16,6 +16,9 @@ pub struct ClarOption {
     pub z: Vec<f32>,
     /// Its ranking score.
     pub score: f32,
+    /// Whether an interpreter (or a retrieved episode) proposed it, rather
+    /// than the dialogue's places filling an unclear one.
+    pub from_interpreter: bool,
 }
 
 /// What the agent is waiting for.

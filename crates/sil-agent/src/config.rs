@@ -105,7 +105,8 @@ pub struct AgentConfig {
     pub risky_speed_mps: f64,
     /// Ask when at least this share of the ensemble's members reads a
     /// different place than the consensus (the destination is in doubt
-    /// even when ρ is not low: "go there" with two earlier places).
+    /// even when ρ is not low); 0.4 = two of five members, so one hot
+    /// member drawing an unlikely reading does not make the agent ask.
     pub place_disagreement: f32,
     /// Ask when the interpreter's own probability of the consensus reading
     /// (e^score, for interpreters that report ln p) is below this: "turn"
@@ -134,7 +135,7 @@ impl AgentConfig {
             confirm_risky: false,
             risky_distance_m: 10.0,
             risky_speed_mps: 1.0,
-            place_disagreement: 0.2,
+            place_disagreement: 0.4,
             min_reading_probability: 0.6,
             seed: 0,
             triplet_window: 200,

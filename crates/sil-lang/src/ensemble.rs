@@ -199,6 +199,20 @@ impl Ensemble {
         self.score(x, ctx, candidates, backend, fallback)
     }
 
+    /// Sets C_ctx from `max_similarity` (max_i S_s of the command's latent
+    /// over memory) and recomputes U, for a caller that learns the latent
+    /// only after interpreting (the agent embeds the utterance and the
+    /// consensus paraphrase in one batch).
+    pub fn rescore_context(&self, interp: &mut Interpretation, max_similarity: Option<f32>) {
+        interp.c_ctx = uncertainty::context_novelty(max_similarity);
+        interp.u = uncertainty::overall_uncertainty(
+            interp.d,
+            interp.c_ling,
+            interp.c_ctx,
+            &self.config.uncertainty,
+        );
+    }
+
     fn score(
         &self,
         x: &Utterance,

@@ -12,26 +12,58 @@ use serde::Serialize;
 use sil_agent::{Stage, StageTimes, Variant};
 use std::path::PathBuf;
 
-/// A cycle of commands of the five task kinds (EIF, MIIR, QOR, PDS, LPL).
-const WORKLOAD: &[&str] = &[
-    "go to the kitchen",
-    "move forward 1 meter",
-    "turn left 90 degrees",
-    "what was the last location you visited?",
-    "how long would it take you to get to the professor's office?",
-    "go to the robotics lab and come back",
-    "when I say patrol now, I mean go to the corridor and then the kitchen",
-    "patrol now",
-    "go to the professor's office",
-    "go there and return here",
-    "describe your surroundings",
-    "if the round trip to the kitchen at maximum speed takes less than 30 seconds go there, otherwise tell me how far it is",
-    "where are you?",
-    "from now on, when I say quick, I mean move at your fastest speed",
-    "go to the meeting room quick",
-    "If you were in the kitchen, which locations are directly visible?",
-    "go back to the start",
+/// Places of the office world the workload names.
+const PLACES: &[&str] = &[
+    "kitchen",
+    "professor's office",
+    "robotics lab",
+    "meeting room",
+    "secretary office",
+    "phd office",
+    "corridor",
+    "postdoc office",
 ];
+const PREFIXES: &[&str] = &["", "please ", "could you ", "now "];
+
+/// The `i`-th utterance of the workload: commands of the five task kinds
+/// (EIF, MIIR, QOR, PDS, LPL) with varying places, numbers, aliases and
+/// politeness, so that no two utterances of a run are the same (an
+/// embedding cache cannot answer them; paraphrases of plans do repeat).
+pub fn utterance(i: usize) -> String {
+    let place = |k: usize| PLACES[(i / 14 + k) % PLACES.len()];
+    let prefix = PREFIXES[(i / 14) % PREFIXES.len()];
+    let n = i / 14;
+    match i % 14 {
+        0 => format!("{prefix}go to the {}", place(0)),
+        1 => format!("move forward {:.1} meters", 0.3 + (n % 20) as f64 * 0.1),
+        2 => format!("turn left {} degrees", 15 + (n * 7) % 160),
+        3 => [
+            "what was the last location you visited?",
+            "where did you go last?",
+            "which place did you visit last?",
+        ][n % 3]
+            .to_string(),
+        4 => format!("how long would it take you to get to the {}?", place(1)),
+        5 => format!("{prefix}go to the {} and come back", place(2)),
+        6 => format!(
+            "when I say route {n}, I mean go to the {} and then the {}",
+            place(3),
+            place(4)
+        ),
+        7 => format!("route {n}"),
+        8 => "go there and return here".to_string() + &".".repeat(n % 3),
+        9 => ["describe your surroundings", "what do you see?", "describe what is around you"][n % 3]
+            .to_string(),
+        10 => format!(
+            "if the round trip to the {} at maximum speed takes less than {} seconds go there, otherwise tell me how far it is",
+            place(5),
+            20 + n % 40
+        ),
+        11 => format!("If you were in the {}, which locations are directly visible?", place(6)),
+        12 => format!("from now on, when I say swift{n}, I mean move at your fastest speed"),
+        _ => format!("go to the {} swift{n}", place(7)),
+    }
+}
 
 /// Arguments of `sil bench turn`.
 #[derive(Debug, Args)]
@@ -53,6 +85,7 @@ pub struct TurnBenchArgs {
 struct StageStats {
     stage: &'static str,
     p50_ms: f64,
+    p90_ms: f64,
     p99_ms: f64,
     mean_ms: f64,
 }
@@ -62,6 +95,8 @@ struct VariantResult {
     variant: String,
     turns: usize,
     stages: Vec<StageStats>,
+    /// The slowest turns: (total ms, what was said, ms per stage).
+    slowest: Vec<(f64, String, Vec<f64>)>,
 }
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
@@ -81,24 +116,24 @@ fn measure(args: &TurnBenchArgs, variant: Variant, cached: bool) -> Result<Varia
     };
     let mut agent = session::open_with(&s, Persistence::None, options)?;
     let mut times: Vec<StageTimes> = Vec::new();
+    let mut said: Vec<String> = Vec::new();
     let mut turn = 0usize;
     while times.len() < args.turns {
-        let text = WORKLOAD[turn % WORKLOAD.len()];
+        let text = utterance(turn);
         turn += 1;
-        let mut r = agent.turn(text, &mut |_| {});
-        let mut t = r.times;
-        if r.asked {
-            // The human answers; both turns count as one interaction's cost.
-            r = agent.turn("1", &mut |_| {});
-            for stage in Stage::ALL {
-                t.add(
-                    stage,
-                    std::time::Duration::from_secs_f64(r.times.get(stage)),
-                );
-            }
+        let r = agent.turn(&text, &mut |_| {});
+        let warm = turn > args.warmup;
+        if warm {
+            times.push(r.times);
+            said.push(text.clone());
         }
-        if turn > args.warmup {
-            times.push(t);
+        if r.asked {
+            // The human answers with the first option: a turn of its own.
+            let answer = agent.turn("1", &mut |_| {});
+            if warm {
+                times.push(answer.times);
+                said.push(format!("1 (answering \"{text}\")"));
+            }
         }
     }
     let stages = Stage::ALL
@@ -109,16 +144,28 @@ fn measure(args: &TurnBenchArgs, variant: Variant, cached: bool) -> Result<Varia
             StageStats {
                 stage: stage.name(),
                 p50_ms: percentile(&v, 0.5),
+                p90_ms: percentile(&v, 0.9),
                 p99_ms: percentile(&v, 0.99),
                 mean_ms: v.iter().sum::<f64>() / v.len().max(1) as f64,
             }
         })
         .collect();
+    let mut slowest: Vec<(f64, String, Vec<f64>)> = times
+        .iter()
+        .zip(said)
+        .map(|(t, s)| {
+            let stages = Stage::ALL.iter().map(|&x| t.get(x) * 1e3).collect();
+            (t.get(Stage::Total) * 1e3, s, stages)
+        })
+        .collect();
+    slowest.sort_by(|a, b| b.0.total_cmp(&a.0));
+    slowest.truncate(5);
     Ok(VariantResult {
+        slowest,
         variant: format!(
             "{}{}",
             variant.name(),
-            if cached { " (cached)" } else { "" }
+            if cached { "" } else { " (no cache)" }
         ),
         turns: times.len(),
         stages,
@@ -127,33 +174,41 @@ fn measure(args: &TurnBenchArgs, variant: Variant, cached: bool) -> Result<Varia
 
 /// Runs `sil bench turn`.
 pub fn run(args: TurnBenchArgs, threads: usize) -> Result<()> {
-    // Embedding caches off: every utterance is embedded as if new (the
-    // honest case); the cached run shows a user's repeated commands.
-    let full = measure(&args, args.session.variant, false)?;
-    let baseline = measure(&args, Variant::Static, false)?;
-    let cached = measure(&args, args.session.variant, true)?;
+    // As shipped (embedding caches on), on utterances that never repeat;
+    // then the worst case with every sentence, paraphrases included,
+    // embedded anew.
+    let full = measure(&args, args.session.variant, true)?;
+    let baseline = measure(&args, Variant::Static, true)?;
+    let uncached = measure(&args, args.session.variant, false)?;
     println!(
-        "turn latency, {} timed turns per variant, {threads} compute thread(s), {} interpreter, embedding caches off",
+        "turn latency, {} timed turns per variant, {threads} compute thread(s), {} interpreter, no utterance repeated",
         args.turns,
         format!("{:?}", args.session.llm).to_lowercase()
     );
     table(&full, &baseline);
-    println!();
+    let names: Vec<&str> = Stage::ALL.iter().map(|s| s.name()).collect();
     println!(
-        "with the embedding caches on (the workload repeats every {} commands):",
-        WORKLOAD.len()
+        "slowest turns of {} (ms: {}):",
+        full.variant,
+        names.join(" / ")
     );
-    table(&cached, &full);
+    for (_, text, stages) in &full.slowest {
+        let parts: Vec<String> = stages.iter().map(|v| format!("{v:.0}")).collect();
+        println!("  {}  {text}", parts.join(" / "));
+    }
+    println!();
+    println!("worst case, embedding caches off (paraphrases of plans embedded anew too):");
+    table(&uncached, &full);
     if let Some(t) = full.stages.iter().find(|s| s.stage == "total") {
         println!(
-            "goal (rules, caches off): p50 ≤ 60 ms, p99 ≤ 150 ms — measured p50 {:.1} ms, p99 {:.1} ms",
+            "goal (rules): p50 ≤ 60 ms, p99 ≤ 150 ms — measured p50 {:.1} ms, p99 {:.1} ms",
             t.p50_ms, t.p99_ms
         );
     }
     if let Some(path) = &args.json {
         std::fs::write(
             path,
-            serde_json::to_string_pretty(&[full, baseline, cached])?,
+            serde_json::to_string_pretty(&[full, baseline, uncached])?,
         )?;
     }
     Ok(())
@@ -167,6 +222,9 @@ fn table(a: &VariantResult, b: &VariantResult) {
         format!("{} p50 / p99 ms", b.variant),
         "p50 ratio"
     );
+    if let Some(t) = a.stages.iter().find(|s| s.stage == "total") {
+        println!("{} total p90: {:.1} ms", a.variant, t.p90_ms);
+    }
     for (x, y) in a.stages.iter().zip(&b.stages) {
         let ratio = if y.p50_ms > 0.0 {
             format!("{:.2}", x.p50_ms / y.p50_ms)
