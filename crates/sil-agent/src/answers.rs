@@ -3,7 +3,7 @@
 //! its memory — never from the world's object list, which is ground truth.
 
 use crate::execute::Executor;
-use crate::reply::{list_words, place_name};
+use crate::reply::{capitalised, list_words, place_name};
 use sil_core::plan::{Plan, Question};
 use sil_core::Episode;
 use sil_world::perception::Track;
@@ -125,7 +125,7 @@ impl Executor<'_> {
                     round_trip: *round_trip,
                     speed,
                 };
-                match self.quantity(&q) {
+                match self.quantity(&q, &[]) {
                     Ok((_, words)) => capitalised(&words) + ".",
                     Err(why) => why,
                 }
@@ -343,13 +343,5 @@ pub fn metres(v: f64) -> f64 {
         0.0
     } else {
         v
-    }
-}
-
-fn capitalised(s: &str) -> String {
-    let mut c = s.chars();
-    match c.next() {
-        Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
-        None => String::new(),
     }
 }

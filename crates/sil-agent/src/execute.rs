@@ -259,7 +259,7 @@ impl<'a> Executor<'a> {
                 condition,
                 then,
                 otherwise,
-            } => match self.condition(condition) {
+            } => match self.condition(condition, then) {
                 Ok(holds) => {
                     let branch = if holds { then } else { otherwise };
                     self.run(branch);
@@ -498,14 +498,16 @@ impl<'a> Executor<'a> {
         }
     }
 
-    fn condition(&mut self, c: &Condition) -> Result<bool, String> {
+    /// Whether `c` holds; `guarded` are the steps it guards (their route is
+    /// what a route quantity measures).
+    fn condition(&mut self, c: &Condition, guarded: &[Step]) -> Result<bool, String> {
         match c {
             Condition::Compare {
                 quantity,
                 cmp,
                 value,
             } => {
-                let (q, words) = self.quantity(quantity)?;
+                let (q, words) = self.quantity(quantity, guarded)?;
                 let holds = match cmp {
                     Cmp::Lt => q < *value,
                     Cmp::Le => q <= *value,
@@ -513,7 +515,7 @@ impl<'a> Executor<'a> {
                     Cmp::Ge => q >= *value,
                 };
                 let verdict = if holds { "so yes" } else { "so no" };
-                self.say(format!("{words}; {verdict}."));
+                self.say(crate::reply::capitalised(&format!("{words}; {verdict}.")));
                 Ok(holds)
             }
             Condition::Seen { object, place } => {
@@ -539,9 +541,25 @@ impl<'a> Executor<'a> {
             .ok_or_else(|| "this world has no places".to_string())
     }
 
-    /// A computed quantity and the sentence that reports it.
-    pub fn quantity(&self, q: &Quantity) -> Result<(f64, String), String> {
+    /// A computed quantity and the sentence that reports it; `guarded` are
+    /// the steps whose route a route quantity measures.
+    pub fn quantity(&self, q: &Quantity, guarded: &[Step]) -> Result<(f64, String), String> {
         match q {
+            Quantity::RouteTime { round_trip, speed } => {
+                let (metres, through) = self.steps_route(guarded, *round_trip)?;
+                let v = safety::clamp_speed(self.speed_of(speed), &self.limits).0;
+                let t = metres / v;
+                Ok((
+                    t,
+                    format!(
+                        "the route {through} is {metres:.1} m; at {v:.1} m/s that takes {t:.0} s"
+                    ),
+                ))
+            }
+            Quantity::RouteLength { round_trip } => {
+                let (metres, through) = self.steps_route(guarded, *round_trip)?;
+                Ok((metres, format!("the route {through} is {metres:.1} m")))
+            }
             Quantity::TravelTime {
                 from,
                 to,
@@ -575,6 +593,44 @@ impl<'a> Executor<'a> {
                 Ok((metres, format!("{trip} {name} is {metres:.1} m")))
             }
         }
+    }
+
+    /// Length of the planned route through the places of `steps` in order
+    /// (and back to the robot's pose for a round trip), and its words.
+    pub fn steps_route(&self, steps: &[Step], round_trip: bool) -> Result<(f64, String), String> {
+        let mut points: Vec<(Point, String)> = Vec::new();
+        for s in steps {
+            match s {
+                Step::Navigate { to } => points.push(self.resolve(to)?),
+                Step::GoTo { x, y, .. } => {
+                    points.push((Point::new(*x, *y), format!("({x:.1}, {y:.1})")))
+                }
+                _ => {}
+            }
+        }
+        if points.is_empty() {
+            return Err("there is no route to measure in what I should do".into());
+        }
+        let start = self.robot.pose().point();
+        let mut at = start;
+        let mut metres = 0.0;
+        let legs = points
+            .iter()
+            .map(|(p, _)| *p)
+            .chain(round_trip.then_some(start))
+            .collect::<Vec<_>>();
+        for p in legs {
+            let path = sil_world::plan(self.world.map(), at, p, self.limits.radius_m)
+                .map_err(|e| format!("I can't find a way to ({:.2}, {:.2}): {e}", p.x, p.y))?;
+            metres += path.length_m;
+            at = p;
+        }
+        let names: Vec<String> = points.into_iter().map(|(_, n)| n).collect();
+        let back = if round_trip { " and back" } else { "" };
+        Ok((
+            metres,
+            format!("through {}{back}", crate::reply::list_words(&names)),
+        ))
     }
 
     /// Length of the planned route (doubled for a round trip) and the destination's name.

@@ -36,3 +36,12 @@ pub fn options_question(lead: &str, options: &[String]) -> String {
         .collect();
     format!("{lead} Some options are: {}", listed.join(" "))
 }
+
+/// `s` with its first letter in upper case.
+pub fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
+        None => String::new(),
+    }
+}

@@ -108,6 +108,36 @@ fn eif_single_step_multi_step_and_conditional_instructions() {
 }
 
 #[test]
+fn eif_a_condition_over_the_round_trip_of_the_route_it_guards() {
+    let mut a = agent();
+    let w = a.world();
+    let r = w.robot().radius;
+    let start = a.robot().pose().point();
+    let (p, q) = (
+        sil_world::Point::new(2.0, 1.0),
+        sil_world::Point::new(6.0, -1.0),
+    );
+    let leg = |x, y| sil_world::plan(w.map(), x, y, r).unwrap().length_m;
+    let round_trip_s = (leg(start, p) + leg(p, q) + leg(q, start)) / w.robot().max_linear_speed;
+    let turn = say(
+        &mut a,
+        "navigate between the coordinates (2,1,0) and (6,-1,0) if the round-trip time at max speed is under 15 s, otherwise report your orientation",
+    );
+    let r = meaning(&mut a, turn, "route there and back");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    let at_q = a.robot().pose().point().distance(q) < 0.3;
+    assert_eq!(
+        at_q,
+        round_trip_s < 15.0,
+        "{round_trip_s:.1} s: {:?}",
+        r.said
+    );
+    if round_trip_s >= 15.0 {
+        assert!(said(&r).contains("facing"), "{:?}", r.said);
+    }
+}
+
+#[test]
 fn miir_recall_and_a_taught_alias_after_distractors() {
     let mut a = agent();
     say(&mut a, "go to the kitchen");

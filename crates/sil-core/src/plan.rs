@@ -125,6 +125,22 @@ pub enum Quantity {
         #[serde(default)]
         round_trip: bool,
     },
+    /// Travel time, in seconds, of the route through the places of the
+    /// steps this condition guards ("if the round trip takes under 15 s,
+    /// go between A and B"), from the robot's pose.
+    RouteTime {
+        /// Back to the start at the end.
+        #[serde(default)]
+        round_trip: bool,
+        /// At which speed.
+        speed: Speed,
+    },
+    /// Length, in metres, of that route.
+    RouteLength {
+        /// Back to the start at the end.
+        #[serde(default)]
+        round_trip: bool,
+    },
 }
 
 /// A condition.
@@ -437,6 +453,8 @@ fn check_quantity(q: &Quantity) -> Result<(), PlanError> {
             from.iter().try_for_each(check_place)?;
             check_place(to)
         }
+        Quantity::RouteTime { speed, .. } => check_speed(speed),
+        Quantity::RouteLength { .. } => Ok(()),
     }
 }
 
@@ -595,6 +613,7 @@ impl Plan {
                 Quantity::TravelTime { from, to, .. } | Quantity::Distance { from, to, .. } => {
                     opt(from) || place(to)
                 }
+                Quantity::RouteTime { .. } | Quantity::RouteLength { .. } => false,
             }
         }
         fn question(q: &Question) -> bool {
@@ -660,6 +679,7 @@ pub fn for_each_place_mut(steps: &mut [Step], f: &mut dyn FnMut(&mut PlaceRef)) 
                         opt(from, f);
                         f(to);
                     }
+                    Condition::Compare { .. } => {}
                     Condition::Seen { place, .. } => opt(place, f),
                 }
                 for_each_place_mut(then, f);
@@ -855,6 +875,19 @@ fn step_words(s: &Step) -> String {
                     } => format!(
                         "the way to {} is {} {} m",
                         route_words(from, to, *round_trip),
+                        cmp_words(*cmp),
+                        num(*value)
+                    ),
+                    Quantity::RouteTime { round_trip, speed } => format!(
+                        "the route{} {} takes {} {} s",
+                        if *round_trip { " there and back" } else { "" },
+                        speed_words(speed),
+                        cmp_words(*cmp),
+                        num(*value)
+                    ),
+                    Quantity::RouteLength { round_trip } => format!(
+                        "the route{} is {} {} m",
+                        if *round_trip { " there and back" } else { "" },
                         cmp_words(*cmp),
                         num(*value)
                     ),

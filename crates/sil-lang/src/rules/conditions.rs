@@ -32,6 +32,30 @@ const COMPARATORS: &[(&[&str], Cmp)] = &[
     (&["at", "least"], Cmp::Ge),
 ];
 
+/// Words of a condition's subject that name no place, only "the route"
+/// ("the round-trip time", "the whole trip", "it").
+const ROUTE_WORDS: &[&str] = &[
+    "the",
+    "round",
+    "trip",
+    "round-trip",
+    "roundtrip",
+    "time",
+    "travel",
+    "journey",
+    "drive",
+    "route",
+    "whole",
+    "total",
+    "it",
+    "this",
+    "that",
+    "ride",
+    "duration",
+    "length",
+    "distance",
+];
+
 const ELSE: &[&[&str]] = &[
     &["otherwise"],
     &["else"],
@@ -203,6 +227,7 @@ fn condition(toks: &[Tok], p: &Parse<'_>) -> Vec<(Condition, f64)> {
     let mut head: Vec<Tok> = toks[..cmp_at].to_vec();
     let speed = take_speed(&mut head, &p.taught_speeds).unwrap_or(Speed::Normal);
     let round_trip = has(&head, &["round", "trip"])
+        || has_any(&head, &["round-trip", "roundtrip"])
         || has(&head, &["and", "back"])
         || has(&head, &["there", "and", "back"])
         || has(&head, &["both", "ways"]);
@@ -232,6 +257,26 @@ fn condition(toks: &[Tok], p: &Parse<'_>) -> Vec<(Condition, f64)> {
                 .cloned()
                 .collect()
         });
+    // "If the round-trip time is under 15 s, go between A and B": no
+    // destination of its own — the route of the steps it guards.
+    let route_only = to_words
+        .iter()
+        .all(|t| t.word().is_some_and(|w| ROUTE_WORDS.contains(&w)) || matches!(t, Tok::Punct(_)));
+    if route_only {
+        let quantity = if is_time {
+            Quantity::RouteTime { round_trip, speed }
+        } else {
+            Quantity::RouteLength { round_trip }
+        };
+        return vec![(
+            Condition::Compare {
+                quantity,
+                cmp,
+                value,
+            },
+            1.0,
+        )];
+    }
     let targets: Vec<(PlaceRef, f64)> = {
         let r = resolve(&to_words, p.ctx, &p.refs);
         if r.is_empty() {

@@ -245,6 +245,8 @@ cases:
   - {say: "learn that check the lab means go to the robotics lab and take a picture", plan: "learn that \"check the lab\" means: go to the robotics lab, then send you a camera image"}
   - {say: "when I say quick I mean the fastest speed", plan: "learn that \"quick\" means moving at maximum speed"}
   - {say: "From now on, when I say quick, I mean move at your fastest speed", plan: "learn that \"quick\" means moving at maximum speed"}
+  - {say: "if the whole trip takes less than 60 seconds, go to the kitchen and then the lab", plan: "if the route at normal speed takes under 60 s, go to the kitchen, then go to the robotics lab"}
+  - {say: "navigate between the coordinates (2,1,0) and (6,-1,0) if the round-trip time at max speed is under 15 s, otherwise report your orientation", plan: "if the route there and back at maximum speed takes under 15 s, go to x = 2 m, y = 1 m, then go to x = 6 m, y = -1 m; otherwise tell you my heading"}
   - {say: "\"quick\" means maximum speed", plan: "learn that \"quick\" means moving at maximum speed"}
   - {say: "from now on, careful means slowly", plan: "learn that \"careful\" means moving slowly"}
   - {say: "when I say 'be careful', ask me first", plan: "learn that \"be careful\" means asking before risky actions"}
