@@ -175,8 +175,9 @@ impl Agent {
         let mut ensemble_config = config.ensemble.clone();
         ensemble_config.seed = config.seed;
         let ensemble = Ensemble::new(interpreter, minilm.clone(), ensemble_config)?;
+        let seen = SemanticMap::from_tracks(state.seen.clone(), TrackerConfig::default());
         Ok(Self {
-            seen: SemanticMap::new(TrackerConfig::default()),
+            seen,
             config,
             world,
             robot,
@@ -247,6 +248,7 @@ impl Agent {
     pub fn save(&mut self) -> Result<()> {
         if let Some(dir) = &self.state_dir {
             self.learner.checkpoint()?;
+            self.state.seen = self.seen.tracks().to_vec();
             self.state.save(dir)?;
         }
         Ok(())
@@ -1102,6 +1104,7 @@ impl Agent {
             }
         }
         if let Some(dir) = &self.state_dir {
+            self.state.seen = self.seen.tracks().to_vec();
             self.state.save(dir)?;
         }
         Ok(self.suggestion(&task_type, &option.plan, success))

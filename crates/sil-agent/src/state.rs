@@ -1,6 +1,7 @@
 //! The session state that survives a restart beside memory and φ: the
 //! beliefs with their influence matrices and the human model, the
-//! dialogue's referents, the previous plan, and taught reply settings.
+//! dialogue's referents, the previous plan, taught reply settings and the
+//! agent's perception map.
 //! One JSON file, written atomically (temporary file, then rename).
 
 use crate::{Error, Result};
@@ -26,6 +27,8 @@ pub struct SessionState {
     pub confirm: Option<bool>,
     /// Taught: short replies.
     pub terse: Option<bool>,
+    /// The agent's perception map (what it has seen where).
+    pub seen: Vec<sil_world::perception::Track>,
 }
 
 fn file(dir: &Path) -> PathBuf {

@@ -35,7 +35,7 @@ fn a_restart_keeps_memory_phi_beliefs_aliases_and_preferences() {
     let probe: Vec<f32> = (0..768)
         .map(|i| ((i * 37 % 101) as f32 - 50.0) / 50.0)
         .collect();
-    let (episodes, k_h, k_a, z_a, w_ha, phi_out) = {
+    let (episodes, k_h, k_a, z_a, w_ha, phi_out, seen) = {
         let mut a = open(dir.path(), "ana");
         answer(
             &mut a,
@@ -63,6 +63,7 @@ fn a_restart_keeps_memory_phi_beliefs_aliases_and_preferences() {
             b.agent.z().to_vec(),
             b.influence().0.entries().to_vec(),
             a.learner().encode(&probe).unwrap(),
+            a.semantic_map().tracks().to_vec(),
         )
     };
     let mut a = open(dir.path(), "ana");
@@ -72,6 +73,14 @@ fn a_restart_keeps_memory_phi_beliefs_aliases_and_preferences() {
     assert_eq!(b.agent.z(), &z_a[..]);
     assert_eq!(b.influence().0.entries(), &w_ha[..]);
     assert_eq!(a.learner().encode(&probe).unwrap(), phi_out, "φ resumed");
+    assert!(!seen.is_empty());
+    assert_eq!(
+        a.semantic_map().tracks(),
+        &seen[..],
+        "the perception map is kept"
+    );
+    let r = answer(&mut a, "what did you see in the kitchen?");
+    assert!(said(&r).starts_with("i saw"), "{:?}", r.said);
     let r = answer(&mut a, "patrol now");
     assert!(r.visits.contains(&"corridor".to_string()), "{:?}", r.said);
     let r = answer(&mut a, "go to the meeting room quick");
@@ -86,4 +95,41 @@ fn a_restart_keeps_memory_phi_beliefs_aliases_and_preferences() {
     assert!(bob.beliefs().is_none());
     let r = answer(&mut bob, "patrol now");
     assert!(!r.visits.contains(&"corridor".to_string()), "{:?}", r.said);
+}
+
+#[test]
+fn a_corrupt_session_state_is_a_clear_error_and_is_left_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("state");
+    std::fs::create_dir_all(&state).unwrap();
+    let file = state.join(sil_agent::state::STATE_FILE);
+    std::fs::write(&file, b"{ not json").unwrap();
+    let err = common::try_agent_with(
+        Variant::Full,
+        Box::new(sil_memory::InMemoryStore::new()),
+        Some(&state),
+        "ana",
+    )
+    .err()
+    .expect("a corrupt state must not start silently");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("not a session state") && msg.contains("session.json"),
+        "{msg}"
+    );
+    assert_eq!(
+        std::fs::read(&file).unwrap(),
+        b"{ not json",
+        "never overwritten"
+    );
+    // A bad user name is refused too.
+    let err = common::try_agent_with(
+        Variant::Full,
+        Box::new(sil_memory::InMemoryStore::new()),
+        None,
+        "  ",
+    )
+    .err()
+    .unwrap();
+    assert!(err.to_string().contains("user name"));
 }

@@ -34,6 +34,16 @@ pub fn agent_with(
     state_dir: Option<&Path>,
     user: &str,
 ) -> Agent {
+    try_agent_with(variant, store, state_dir, user).unwrap()
+}
+
+/// As [`agent_with`], with the error of a failed start.
+pub fn try_agent_with(
+    variant: Variant,
+    store: Box<dyn MemoryStore + Send>,
+    state_dir: Option<&Path>,
+    user: &str,
+) -> sil_agent::Result<Agent> {
     let world = office();
     let (mpnet, minilm) = models();
     Agent::new(AgentParts {
@@ -47,7 +57,6 @@ pub fn agent_with(
         state_dir: state_dir.map(Path::to_path_buf),
         config: AgentConfig::for_variant(variant),
     })
-    .unwrap()
 }
 
 /// An agent with `config`, memory in the process only.

@@ -10,7 +10,7 @@ use super::camera::Measurement;
 use crate::geometry::Point;
 use crate::World;
 use nalgebra::{Matrix3, Vector3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Tracker settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,6 +59,45 @@ pub struct Track {
     cov: Matrix3<f64>,
 }
 
+/// A track as written: its public fields (the filter state follows from them).
+#[derive(Deserialize)]
+struct TrackRecord {
+    id: usize,
+    class: String,
+    position: [f64; 3],
+    covariance: [[f64; 3]; 3],
+    place: Option<String>,
+    times_seen: usize,
+    first_seen_s: f64,
+    last_seen_s: f64,
+}
+
+impl<'de> Deserialize<'de> for Track {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let r = TrackRecord::deserialize(d)?;
+        let finite = r
+            .position
+            .iter()
+            .chain(r.covariance.iter().flatten())
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err(serde::de::Error::custom("a track with a non-finite number"));
+        }
+        Ok(Self {
+            mean: Vector3::from(r.position),
+            cov: Matrix3::from_fn(|i, j| r.covariance[i][j]),
+            id: r.id,
+            class: r.class,
+            position: r.position,
+            covariance: r.covariance,
+            place: r.place,
+            times_seen: r.times_seen,
+            first_seen_s: r.first_seen_s,
+            last_seen_s: r.last_seen_s,
+        })
+    }
+}
+
 impl Track {
     /// The estimated position.
     pub fn mean(&self) -> Vector3<f64> {
@@ -95,6 +134,15 @@ impl SemanticMap {
             tracks: Vec::new(),
             config,
         }
+    }
+
+    /// A map holding `tracks` (as saved by a session before), ids renumbered
+    /// in order.
+    pub fn from_tracks(mut tracks: Vec<Track>, config: TrackerConfig) -> Self {
+        for (i, t) in tracks.iter_mut().enumerate() {
+            t.id = i;
+        }
+        Self { tracks, config }
     }
 
     /// The tracks, in order of creation.
