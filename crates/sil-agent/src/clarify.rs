@@ -177,6 +177,10 @@ mod tests {
         assert_eq!(read_answer("the kitchen", &l), Answer::Choose(0));
         assert_eq!(read_answer("professor's office", &l), Answer::Choose(1));
         assert_eq!(read_answer("none", &l), Answer::Decline);
+        // The evaluation's simulated human answers in these forms.
+        assert_eq!(read_answer("number 2", &l), Answer::Choose(1));
+        assert_eq!(read_answer("option number 3 please", &l), Answer::Choose(2));
+        assert_eq!(read_answer("the first one, please", &l), Answer::Choose(0));
     }
 
     #[test]

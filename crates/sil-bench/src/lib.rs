@@ -1,0 +1,15 @@
+//! The evaluation of DESIGN.md §5 and issue 9: scenario files (a contract:
+//! files written by others must load unchanged) and the checks of a turn,
+//! scored against the simulated world's ground truth — the robot's real
+//! trajectory and the world's places — never against what the agent says
+//! about itself.
+
+pub mod checks;
+mod error;
+pub mod human;
+pub mod scenario;
+
+pub use checks::{evaluate, CheckResult, TurnObservation};
+pub use error::{Error, Result};
+pub use human::{Reply, SimulatedHuman};
+pub use scenario::{Domain, Episode, Expect, Persona, Scenario, Turn};
