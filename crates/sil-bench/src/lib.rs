@@ -7,9 +7,11 @@
 pub mod checks;
 mod error;
 pub mod human;
+pub mod runner;
 pub mod scenario;
 
 pub use checks::{evaluate, CheckResult, TurnObservation};
 pub use error::{Error, Result};
 pub use human::{Reply, SimulatedHuman};
+pub use runner::{metrics, run_scenario, EpisodeResult, Metrics, Models};
 pub use scenario::{Domain, Episode, Expect, Persona, Scenario, Turn};

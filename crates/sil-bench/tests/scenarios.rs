@@ -33,7 +33,7 @@ fn parse(text: &str) -> sil_bench::Result<Scenario> {
 }
 
 fn error_of(text: &str) -> String {
-    parse(text).err().expect("must be refused").to_string()
+    parse(text).expect_err("must be refused").to_string()
 }
 
 #[test]

@@ -413,3 +413,85 @@ fn demo_replays_the_papers_dialogues_and_writes_pictures_and_a_report() {
     let svg = std::fs::read_to_string(out_dir.join("rho.svg")).unwrap();
     assert!(svg.contains("<svg") && svg.contains("fig6c"));
 }
+
+#[test]
+fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
+    let home = home_with_models();
+    let scenarios = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../bench/scenarios/design-examples.yaml"
+    );
+    let out_dir = home.path().join("results");
+    let out = sil(
+        &[
+            "bench",
+            "run",
+            "--scenarios",
+            scenarios,
+            "--variant",
+            "full,static",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("results.json")).unwrap())
+            .unwrap();
+    for variant in ["full", "static"] {
+        let o = &v["variants"][variant]["overall"];
+        for k in ["tcr", "ce", "ba"] {
+            assert!(o[k].is_number(), "{variant} {k}");
+        }
+        assert_eq!(o["episodes"], 6);
+        assert!(v["variants"][variant]["domains"]["PDS"]["tcr"].is_number());
+        let eps = v["variants"][variant]["episodes"].as_array().unwrap();
+        assert!(eps
+            .iter()
+            .all(|e| e["id"].is_string() && e["success"].is_boolean()));
+    }
+    assert!(
+        v["variants"]["full"]["overall"]["tcr"].as_f64()
+            > v["variants"]["static"]["overall"]["tcr"].as_f64()
+    );
+    let log = std::fs::read_to_string(out_dir.join("turns.jsonl")).unwrap();
+    assert!(log
+        .lines()
+        .all(|l| serde_json::from_str::<serde_json::Value>(l).is_ok()));
+    assert!(std::fs::read_to_string(out_dir.join("report.md"))
+        .unwrap()
+        .contains("| full |"));
+
+    let bad = home.path().join("bad.yaml");
+    std::fs::write(
+        &bad,
+        "world: office\nepisodes:\n  - id: x1\n    domain: EIF\n    turns:\n      - say: go\n        expect: {pose: {place: moon}}\n",
+    )
+    .unwrap();
+    let out = sil(
+        &["bench", "run", "--scenarios", bad.to_str().unwrap()],
+        b"",
+        home.path(),
+    );
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad.yaml, episode x1, turn 1") && err.contains("no place `moon`"),
+        "{err}"
+    );
+    let out = sil(
+        &[
+            "bench",
+            "run",
+            "--scenarios",
+            scenarios,
+            "--variant",
+            "best",
+        ],
+        b"",
+        home.path(),
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown variant"));
+}

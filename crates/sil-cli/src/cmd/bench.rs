@@ -29,6 +29,8 @@ pub enum BenchCommand {
     Forgetting(super::forgetting::ForgettingArgs),
     /// Latency of one agent turn, per stage, beside the static baseline.
     Turn(super::turn_bench::TurnBenchArgs),
+    /// Scenario files through the agent: TCR, CE, BA per domain and variant.
+    Run(super::bench_run::RunArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -80,6 +82,7 @@ pub fn run(command: BenchCommand, threads: usize) -> Result<()> {
         BenchCommand::Embed(args) => embed(args, threads),
         BenchCommand::Forgetting(args) => super::forgetting::run(args),
         BenchCommand::Turn(args) => super::turn_bench::run(args, threads),
+        BenchCommand::Run(args) => super::bench_run::run(args),
     }
 }
 
