@@ -442,8 +442,10 @@ fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
             .unwrap();
     for variant in ["full", "static"] {
         let o = &v["variants"][variant]["overall"];
-        for k in ["tcr", "ce", "ba"] {
-            assert!(o[k].is_number(), "{variant} {k}");
+        assert!(o["tcr"].is_number(), "{variant}");
+        for k in ["ce", "ba"] {
+            // Undefined for the static baseline, as in the paper.
+            assert_eq!(o[k].is_null(), variant == "static", "{variant} {k}");
         }
         assert_eq!(o["episodes"], 6);
         assert!(v["variants"][variant]["domains"]["PDS"]["tcr"].is_number());

@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use serde_json::json;
 use sil_agent::Variant;
-use sil_bench::runner::{domain_metrics, metrics, Models};
+use sil_bench::runner::{domain_metrics, metrics, Metrics, Models};
 use sil_bench::{run_scenario, Domain, EpisodeResult, Scenario};
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -49,6 +49,30 @@ fn variants(spec: &str) -> Result<Vec<Variant>> {
     spec.split(',')
         .map(|v| v.trim().parse::<Variant>().map_err(anyhow::Error::msg))
         .collect()
+}
+
+/// Whether CE and BA mean anything for `v`: the static baseline asks no
+/// questions and keeps no beliefs (the paper calls both undefined for it).
+fn has_beliefs(v: Variant) -> bool {
+    v != Variant::Static
+}
+
+/// Metrics as written to `results.json` (`null` where undefined).
+fn shown(v: Variant, m: Metrics) -> serde_json::Value {
+    if has_beliefs(v) {
+        json!(m)
+    } else {
+        json!({"tcr": m.tcr, "ce": null, "ba": null, "episodes": m.episodes})
+    }
+}
+
+/// CE and BA in words ("–" where undefined).
+fn words(v: Variant, m: Metrics) -> (String, String) {
+    if has_beliefs(v) {
+        (format!("{:.2}", m.ce), format!("{:.2}", m.ba))
+    } else {
+        ("–".into(), "–".into())
+    }
 }
 
 /// Runs `sil bench run`.
@@ -93,15 +117,19 @@ pub fn run(args: RunArgs) -> Result<()> {
         let overall = metrics(&results);
         let domains: serde_json::Map<String, serde_json::Value> = DOMAINS
             .iter()
-            .map(|d| (d.name().to_string(), json!(domain_metrics(&results, *d))))
+            .map(|d| {
+                (
+                    d.name().to_string(),
+                    shown(*v, domain_metrics(&results, *d)),
+                )
+            })
             .collect();
+        let (ce, ba) = words(*v, overall);
         let _ = writeln!(
             table,
-            "| {} | {:.1} % | {:.2} | {:.2} | {} |",
+            "| {} | {:.1} % | {ce} | {ba} | {} |",
             v.name(),
             overall.tcr * 100.0,
-            overall.ce,
-            overall.ba,
             overall.episodes
         );
         let episodes: Vec<serde_json::Value> = results
@@ -109,16 +137,14 @@ pub fn run(args: RunArgs) -> Result<()> {
             .map(|r| json!({"id": r.id, "domain": r.domain, "success": r.success, "failures": r.failures}))
             .collect();
         println!(
-            "{:<15} TCR {:5.1} %  CE {:.2}  BA {:.2}  ({} episodes)",
+            "{:<15} TCR {:5.1} %  CE {ce}  BA {ba}  ({} episodes)",
             v.name(),
             overall.tcr * 100.0,
-            overall.ce,
-            overall.ba,
             overall.episodes
         );
         by_variant.insert(
             v.name().to_string(),
-            json!({"overall": overall, "domains": domains, "episodes": episodes}),
+            json!({"overall": shown(*v, overall), "domains": domains, "episodes": episodes}),
         );
     }
     log.flush()?;
