@@ -353,7 +353,7 @@ impl Agent {
             // With a question open, "no, I meant …" answers it by a new
             // instruction; otherwise it says the previous turn was wrong.
             match self.pending.take() {
-                Some(p) => self.learn_abandoned(&p, trimmed)?,
+                Some(_) => self.learn_abandoned()?,
                 None => self.mark_previous_failed()?,
             }
             match c {
@@ -405,7 +405,7 @@ impl Agent {
             }
             Answer::Decline => {
                 // The question did not help: a negative episode for φ and memory.
-                self.learn_abandoned(&pending, text)?;
+                self.learn_abandoned()?;
                 let mut r = TurnReport::new(OutcomeStatus::Failed);
                 Self::say(
                     sink,
@@ -423,7 +423,7 @@ impl Agent {
                     }
                     return Ok(Some(self.act(&pending, option, true, sink, times)?));
                 }
-                self.learn_abandoned(&pending, text)?;
+                self.learn_abandoned()?;
                 Ok(None)
             }
         }
@@ -549,37 +549,25 @@ impl Agent {
                     agent_z: b.agent.z(),
                     agent_k: b.agent.k(),
                 })?;
-                let said = self.minilm.embed_one(text)?.into_vec();
-                for hit in hits {
-                    let Some(e) = self.memory.episode(hit.id) else {
-                        continue;
-                    };
-                    if !e.success {
-                        continue;
-                    }
+                // Successful past commands with a readable plan, best first.
+                let found: Vec<(String, Plan, f32)> = hits
+                    .iter()
+                    .filter_map(|hit| {
+                        let e = self.memory.episode(hit.id).filter(|e| e.success)?;
+                        let plan = serde_json::from_value::<Plan>(e.context.plan.clone()?).ok()?;
+                        Some((e.input.clone(), plan, hit.probability))
+                    })
+                    .collect();
+                let said = self.similarity_vector(text)?;
+                for (input, plan, probability) in found {
                     // Offered only when the past command also reads like this one.
-                    let past = match self.similar_cache.get(&e.input) {
-                        Some(v) => v.clone(),
-                        None => {
-                            let v = self.minilm.embed_one(&e.input)?.into_vec();
-                            self.similar_cache.insert(e.input.clone(), v.clone());
-                            v
-                        }
-                    };
+                    let past = self.similarity_vector(&input)?;
                     if sil_core::vector::dot(&said, &past) < RETRIEVED_SIMILARITY {
                         continue;
                     }
-                    let Some(plan) = e
-                        .context
-                        .plan
-                        .as_ref()
-                        .and_then(|v| serde_json::from_value::<Plan>(v.clone()).ok())
-                    else {
-                        continue;
-                    };
                     if !plans.iter().any(|(p, _, _)| *p == plan) {
                         let words = plan.paraphrase();
-                        plans.push((plan, words, hit.probability * 0.5));
+                        plans.push((plan, words, probability * 0.5));
                     }
                 }
             }
@@ -1028,13 +1016,7 @@ impl Agent {
         while self.dialogue.len() > DIALOGUE {
             self.dialogue.pop_front();
         }
-        let mut named = Vec::new();
-        let mut plan = option.plan.clone();
-        sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |r| {
-            if let PlaceRef::Named { name } = r {
-                named.push(name.clone());
-            }
-        });
+        let named = sil_core::plan::named_places(&option.plan.steps);
         // The dialogue's referents: the places the plan named; for a plan
         // without one, the area it ended in (not the corridors passed through).
         let referents: Vec<String> = if named.is_empty() {
@@ -1112,8 +1094,18 @@ impl Agent {
 
     /// A past successful, similar command and a dissimilar or failed one,
     /// as φ's training triplet anchored on this command.
+    /// The MiniLM embedding of `text`, through the agent's cache of past commands.
+    fn similarity_vector(&mut self, text: &str) -> Result<Vec<f32>> {
+        if let Some(v) = self.similar_cache.get(text) {
+            return Ok(v.clone());
+        }
+        let v = self.minilm.embed_one(text)?.into_vec();
+        self.similar_cache.insert(text.to_string(), v.clone());
+        Ok(v)
+    }
+
     fn triplet(&mut self, text: &str, u: &[f32]) -> Result<Option<sil_models::phi::Triplet>> {
-        let anchor = self.minilm.embed_one(text)?.into_vec();
+        let anchor = self.similarity_vector(text)?;
         let window = self.config.triplet_window;
         let recent: Vec<String> = self
             .memory
@@ -1133,7 +1125,12 @@ impl Agent {
                 self.similar_cache.insert((*t).to_string(), e.into_vec());
             }
         }
-        self.similar_cache.insert(text.to_string(), anchor.clone());
+        // The caches hold only what the window can use: they stay bounded
+        // however long the session runs.
+        let keep: std::collections::HashSet<&str> =
+            recent.iter().map(String::as_str).chain([text]).collect();
+        self.similar_cache.retain(|k, _| keep.contains(k.as_str()));
+        self.u_cache.retain(|k, _| keep.contains(k.as_str()));
         let cache = &self.similar_cache;
         let ids = self.memory.triplet_for(
             |input| {
@@ -1204,7 +1201,7 @@ impl Agent {
 
     /// A question the human answered with something else: the agent's
     /// confidence in its reading falls (the human did nothing wrong).
-    fn learn_abandoned(&mut self, _pending: &Pending, _reply: &str) -> Result<()> {
+    fn learn_abandoned(&mut self) -> Result<()> {
         if let Some(b) = self.state.beliefs.as_mut() {
             if self.config.adapt {
                 let down = self.config.core.confidence.agent_down;
@@ -1276,13 +1273,11 @@ fn uncertainty_map(u: &Understood) -> sil_core::UncertaintyMap {
             params += 1.0;
         }
     }
-    let mut has_unresolved = false;
-    for p in &plans {
-        let mut q = (*p).clone();
-        sil_core::plan::for_each_place_mut(&mut q.steps, &mut |r| {
-            has_unresolved |= matches!(r, PlaceRef::Unresolved { .. });
-        });
-    }
+    let has_unresolved = plans.iter().any(|p| {
+        places_of(p)
+            .iter()
+            .any(|r| matches!(r, PlaceRef::Unresolved { .. }))
+    });
     if has_unresolved {
         dest += plans.len() as f32;
     }
@@ -1314,10 +1309,7 @@ fn place_disagreement(i: &Interpretation) -> f32 {
 }
 
 fn places_of(p: &Plan) -> Vec<PlaceRef> {
-    let mut q = p.clone();
-    let mut out = Vec::new();
-    sil_core::plan::for_each_place_mut(&mut q.steps, &mut |r| out.push(r.clone()));
-    out
+    sil_core::plan::places(&p.steps)
 }
 
 fn clarification_lead(verdict: &Verdict, source: &str) -> String {

@@ -317,19 +317,13 @@ pub fn last_destination(e: &Episode) -> Option<String> {
     if e.context.visits.is_empty() {
         return None;
     }
-    let mut targets = Vec::new();
-    if let Some(mut plan) = e
+    let targets = e
         .context
         .plan
         .as_ref()
         .and_then(|v| serde_json::from_value::<Plan>(v.clone()).ok())
-    {
-        sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |r| {
-            if let sil_core::PlaceRef::Named { name } = r {
-                targets.push(name.clone());
-            }
-        });
-    }
+        .map(|plan| sil_core::plan::named_places(&plan.steps))
+        .unwrap_or_default();
     targets
         .into_iter()
         .rev()

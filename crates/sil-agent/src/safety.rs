@@ -214,13 +214,9 @@ pub fn check_plan(
     limits: &Limits,
     confirm: Option<(f64, f64)>,
 ) -> Verdict {
-    let mut plan = plan.clone();
-    let mut unresolved = None;
-    sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |p| {
-        if unresolved.is_none() {
-            unresolved = unresolved_place(world, p);
-        }
-    });
+    let unresolved = sil_core::plan::places(&plan.steps)
+        .iter()
+        .find_map(|p| unresolved_place(world, p));
     if let Some(about) = unresolved {
         return Verdict::Clarify {
             slot: Slot::Destination,

@@ -654,6 +654,26 @@ impl Plan {
     }
 }
 
+/// Every place a sequence of steps refers to, in the order of
+/// [`for_each_place_mut`].
+pub fn places(steps: &[Step]) -> Vec<PlaceRef> {
+    let mut copy = steps.to_vec();
+    let mut out = Vec::new();
+    for_each_place_mut(&mut copy, &mut |p| out.push(p.clone()));
+    out
+}
+
+/// The names of the named places among [`places`], in order.
+pub fn named_places(steps: &[Step]) -> Vec<String> {
+    places(steps)
+        .into_iter()
+        .filter_map(|p| match p {
+            PlaceRef::Named { name } => Some(name),
+            _ => None,
+        })
+        .collect()
+}
+
 /// Calls `f` on every place a sequence of steps refers to, nested steps,
 /// conditions and questions included, in order.
 pub fn for_each_place_mut(steps: &mut [Step], f: &mut dyn FnMut(&mut PlaceRef)) {

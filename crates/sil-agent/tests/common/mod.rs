@@ -44,6 +44,21 @@ pub fn try_agent_with(
     state_dir: Option<&Path>,
     user: &str,
 ) -> sil_agent::Result<Agent> {
+    build(AgentConfig::for_variant(variant), store, state_dir, user)
+}
+
+/// An agent with `config`, memory in the process only.
+pub fn agent_configured(config: AgentConfig) -> Agent {
+    build(config, Box::new(InMemoryStore::new()), None, "tester").unwrap()
+}
+
+/// The office world's agent with the real embedders and the rules interpreter.
+fn build(
+    config: AgentConfig,
+    store: Box<dyn MemoryStore + Send>,
+    state_dir: Option<&Path>,
+    user: &str,
+) -> sil_agent::Result<Agent> {
     let world = office();
     let (mpnet, minilm) = models();
     Agent::new(AgentParts {
@@ -55,26 +70,8 @@ pub fn try_agent_with(
         store,
         user: user.into(),
         state_dir: state_dir.map(Path::to_path_buf),
-        config: AgentConfig::for_variant(variant),
-    })
-}
-
-/// An agent with `config`, memory in the process only.
-pub fn agent_configured(config: AgentConfig) -> Agent {
-    let world = office();
-    let (mpnet, minilm) = models();
-    Agent::new(AgentParts {
-        robot: Box::new(SimulatedRobot::new(world.clone(), 7)),
-        world,
-        interpreter: Arc::new(sil_lang::RulesInterpreter::new()),
-        mpnet,
-        minilm,
-        store: Box::new(InMemoryStore::new()),
-        user: "tester".into(),
-        state_dir: None,
         config,
     })
-    .unwrap()
 }
 
 /// An agent of `variant` with memory in the process only.

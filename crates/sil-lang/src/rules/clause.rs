@@ -11,7 +11,7 @@ use super::questions;
 use super::words::{find, has, has_any, starts_with, trim_leading};
 use super::Parse;
 use sil_core::names::normalize_name;
-use sil_core::plan::{PlaceRef, Slot, Speed, Step, MAX_TEXT};
+use sil_core::plan::{named_places, PlaceRef, Slot, Speed, Step, MAX_TEXT};
 
 /// Verbs that move the robot to a destination.
 const NAV_VERBS: &[&str] = &[
@@ -193,17 +193,6 @@ fn remember(p: &mut Parse<'_>, alts: &Alts) {
     if best.iter().any(moves) {
         p.refs.moved = true;
     }
-}
-
-/// The named places a plan mentions, in order (questions and conditions included).
-fn named_places(steps: &[Step]) -> Vec<String> {
-    let mut out = Vec::new();
-    sil_core::plan::for_each_place_mut(&mut steps.to_vec(), &mut |p| {
-        if let PlaceRef::Named { name } = p {
-            out.push(name.clone());
-        }
-    });
-    out
 }
 
 /// Whether a step drives the robot.
