@@ -68,6 +68,8 @@ pub struct TurnReport {
     pub asked: bool,
     /// ρ of the turn (None when nothing was interpreted).
     pub rho: Option<f32>,
+    /// The plan it executed, in words (None when it executed none).
+    pub plan: Option<String>,
     /// Places entered.
     pub visits: Vec<String>,
     /// Highest speed, m/s.
@@ -85,6 +87,7 @@ impl TurnReport {
             said: Vec::new(),
             asked: false,
             rho: None,
+            plan: None,
             visits: Vec::new(),
             max_speed_mps: 0.0,
             path: Vec::new(),
@@ -459,6 +462,7 @@ impl Agent {
             memory: &self.memory,
             here: area_of(&self.world, self.robot.pose().point()),
             recent_places: &self.state.recent_places,
+            visited_places: &self.state.visited_places,
             last_plan: self.state.last_plan.as_ref(),
             episodic: self.config.episodic,
             preferences: self.config.core.ablation.preference_model,
@@ -946,6 +950,7 @@ impl Agent {
         };
         let mut report = TurnReport::new(outcome);
         report.said = exec.said.clone();
+        report.plan = Some(option.plan.paraphrase());
         report.visits = exec.visits.clone();
         report.max_speed_mps = exec.max_speed_mps;
         report.path = exec.path.clone();
@@ -1032,6 +1037,12 @@ impl Agent {
             }
         }
         self.state.recent_places.truncate(5);
+        // The area a motion ended in is the last visited one.
+        if let Some(k) = exec.visits.last() {
+            self.state.visited_places.retain(|x| x != k);
+            self.state.visited_places.insert(0, k.clone());
+            self.state.visited_places.truncate(5);
+        }
         if !exec.question_only {
             self.state.last_plan = Some(option.plan.clone());
         }

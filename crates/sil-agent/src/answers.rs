@@ -144,14 +144,26 @@ impl Executor<'_> {
                 }
                 Err(why) => why,
             },
-            Question::VisibleFrom { place } => match self.resolve(place) {
+            Question::VisibleFrom { place, target } => match self.resolve(place) {
                 Ok((p, name)) => {
-                    let visible: Vec<String> =
-                        sil_world::visibility::places_visible_from(self.world, p)
-                            .into_iter()
-                            .filter(|pl| pl.position.distance(p) > 0.1)
-                            .map(place_name)
-                            .collect();
+                    let seen = sil_world::visibility::places_visible_from(self.world, p);
+                    if let Some(t) = target {
+                        return match self.resolve(t) {
+                            Ok((tp, tname)) => {
+                                if seen.iter().any(|pl| pl.position.distance(tp) < 0.1) {
+                                    format!("Yes, {tname} is directly visible from {name}.")
+                                } else {
+                                    format!("No, {tname} is not directly visible from {name}.")
+                                }
+                            }
+                            Err(why) => why,
+                        };
+                    }
+                    let visible: Vec<String> = seen
+                        .into_iter()
+                        .filter(|pl| pl.position.distance(p) > 0.1)
+                        .map(place_name)
+                        .collect();
                     if visible.is_empty() {
                         format!("No other place is directly visible from {name}.")
                     } else {

@@ -91,6 +91,18 @@ fn words(text: &str) -> Vec<String> {
         .collect()
 }
 
+/// Words that tell one motion from its mirror image.
+const SIDES: [&str; 8] = [
+    "left",
+    "right",
+    "forward",
+    "forwards",
+    "back",
+    "backward",
+    "backwards",
+    "around",
+];
+
 /// Reads `reply` against `n` options labelled `labels`.
 pub fn read_answer(reply: &str, labels: &[String]) -> Answer {
     let w = words(reply);
@@ -132,6 +144,14 @@ pub fn read_answer(reply: &str, labels: &[String]) -> Answer {
         .iter()
         .map(|l| {
             let lw = words(l);
+            // A number or a side the label lacks means another command
+            // ("turn right 135°" is not "turn left 90°", however alike).
+            let contradicts = content.iter().any(|c| {
+                (c.parse::<f64>().is_ok() || SIDES.contains(&c.as_str())) && !lw.contains(c)
+            });
+            if contradicts {
+                return 0.0;
+            }
             let hits = content
                 .iter()
                 .filter(|c| {
@@ -165,6 +185,18 @@ mod tests {
             "go to the professor's office, then return to where I was".into(),
             "go to the lab, then return to where I was".into(),
         ]
+    }
+
+    #[test]
+    fn a_restated_command_with_another_side_or_amount_chooses_nothing() {
+        let turns = vec!["turn left 90°".to_string(), "turn right 90°".to_string()];
+        assert_eq!(read_answer("turn right 90°", &turns), Answer::Choose(1));
+        assert_eq!(
+            read_answer("turn right 135°", &turns),
+            Answer::NewInstruction
+        );
+        let one = vec!["turn left 90°".to_string()];
+        assert_eq!(read_answer("turn right 90°", &one), Answer::NewInstruction);
     }
 
     #[test]

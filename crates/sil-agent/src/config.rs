@@ -29,15 +29,16 @@ pub enum Variant {
 }
 
 impl Variant {
-    /// Every variant, in the order of the paper's table.
+    /// Every variant, in the order of the paper's Table II (the static
+    /// baseline first, the full system last).
     pub const ALL: [Variant; 7] = [
-        Variant::Full,
         Variant::Static,
         Variant::NoCoadapt,
         Variant::NoEpisodic,
         Variant::NoEwc,
         Variant::NoUncertainty,
         Variant::NoPreference,
+        Variant::Full,
     ];
 
     /// The variant's name as the command line spells it.

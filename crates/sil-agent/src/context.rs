@@ -39,6 +39,8 @@ pub struct ContextInputs<'a> {
     pub here: Option<String>,
     /// The dialogue's places, newest first.
     pub recent_places: &'a [String],
+    /// The places the robot went to, newest first.
+    pub visited_places: &'a [String],
     /// The previous plan.
     pub last_plan: Option<&'a Plan>,
     /// Whether episodes may be quoted.
@@ -58,6 +60,7 @@ pub fn build_context(i: ContextInputs<'_>) -> Context {
     ctx.objects = objects;
     ctx.current_place = i.here;
     ctx.recent_places = i.recent_places.to_vec();
+    ctx.visited_places = i.visited_places.to_vec();
     ctx.last_plan = i.last_plan.cloned();
     ctx.aliases = i
         .memory

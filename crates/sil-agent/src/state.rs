@@ -21,6 +21,8 @@ pub struct SessionState {
     pub beliefs: Option<SharedBeliefs>,
     /// The dialogue's places, newest first.
     pub recent_places: Vec<String>,
+    /// The places the robot went to, newest first.
+    pub visited_places: Vec<String>,
     /// The previous plan ("do that again").
     pub last_plan: Option<Plan>,
     /// Taught: ask before risky actions.

@@ -471,3 +471,20 @@ fn replies_follow_the_human_model_and_suggestions_come_from_semantic_memory() {
         "no suggestion: {text}"
     );
 }
+
+#[test]
+fn the_last_visited_area_is_where_the_robot_went_not_the_last_place_talked_about() {
+    let mut a = agent();
+    let r = say(&mut a, "go to the toilet").0;
+    let r = go_ahead(&mut a, r);
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded);
+    let r = say(&mut a, "how far is the kitchen from here?").0;
+    let r = go_ahead(&mut a, r);
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded);
+    let (r, _) = say(&mut a, "was there a sink in the last visited area?");
+    let words = said(&r);
+    assert!(
+        words.contains("toilet") && !words.contains("kitchen"),
+        "{words}"
+    );
+}

@@ -6,12 +6,15 @@
 
 pub mod checks;
 mod error;
+pub mod generate;
 pub mod human;
+pub mod paper;
 pub mod runner;
 pub mod scenario;
 
 pub use checks::{evaluate, CheckResult, TurnObservation};
 pub use error::{Error, Result};
+pub use generate::{generate, Generated, PAPER_COUNTS};
 pub use human::{Reply, SimulatedHuman};
 pub use runner::{metrics, run_scenario, EpisodeResult, Metrics, Models};
 pub use scenario::{Domain, Episode, Expect, Persona, Scenario, Turn};

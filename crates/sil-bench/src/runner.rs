@@ -8,14 +8,17 @@ use crate::human::SimulatedHuman;
 use crate::scenario::{Domain, Episode, Scenario};
 use serde::Serialize;
 use sil_agent::{
-    Agent, AgentConfig, AgentParts, Command, Event, Limits, Observation, Robot, RobotError,
-    SimulatedRobot, Variant,
+    Agent, AgentConfig, AgentParts, BeliefMetrics, Command, Event, Limits, Observation, Robot,
+    RobotError, SimulatedRobot, Variant,
 };
 use sil_core::Embedder;
 use sil_lang::{Context, Interpreter};
 use sil_world::{MotionReport, Pose, Sample, World};
 use std::ops::ControlFlow;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc::RecvTimeoutError;
 use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::Duration;
 
 /// Questions the human answers within one turn before the turn counts as failed.
 pub const MAX_QUESTIONS: usize = 3;
@@ -93,21 +96,43 @@ pub struct Models {
     pub interpreter: Arc<dyn Interpreter>,
 }
 
+/// One exchange within a turn: what the human said and what the agent did.
+#[derive(Debug, Clone, Serialize)]
+pub struct AgentStep {
+    /// The human's words (the scripted line, or an answer to a question).
+    pub human: String,
+    /// What the agent said.
+    pub said: Vec<String>,
+    /// The plan it executed, in words.
+    pub plan: Option<String>,
+    /// How its turn ended (succeeded, failed, clarified, interrupted).
+    pub outcome: sil_core::OutcomeStatus,
+    /// The options of the clarification it asked, if it asked.
+    pub options: Option<Vec<String>>,
+    /// ρ, k, U and U's parts, when it interpreted something.
+    pub belief: Option<BeliefMetrics>,
+}
+
 /// One turn's record.
 #[derive(Debug, Clone, Serialize)]
 pub struct TurnResult {
     /// What the human said first.
     pub say: String,
-    /// The exchange: the human's lines and the agent's replies, in order.
-    pub exchange: Vec<(String, Vec<String>)>,
+    /// The exchange, in order.
+    pub exchange: Vec<AgentStep>,
     /// Clarification questions the agent asked.
     pub questions: usize,
-    /// ρ of each agent turn that had one.
-    pub rho: Vec<f32>,
-    /// U of each agent turn that had one.
-    pub u: Vec<f32>,
     /// Every check with its verdict.
     pub checks: Vec<CheckRecord>,
+}
+
+impl TurnResult {
+    /// ρ of each agent step that had one, in order.
+    pub fn rho(&self) -> impl Iterator<Item = f32> + '_ {
+        self.exchange
+            .iter()
+            .filter_map(|s| s.belief.as_ref().map(|b| b.rho))
+    }
 }
 
 /// A check as written to the logs.
@@ -150,6 +175,23 @@ impl EpisodeResult {
     /// Questions asked over the episode.
     pub fn questions(&self) -> usize {
         self.turns.iter().map(|t| t.questions).sum()
+    }
+
+    /// ρ of every agent step of the episode, in order.
+    pub fn rho(&self) -> Vec<f32> {
+        self.turns.iter().flat_map(TurnResult::rho).collect()
+    }
+
+    /// A failed episode that has no turns to show (it crashed, timed out or
+    /// could not start).
+    pub fn failed(episode: &Episode, why: String) -> Self {
+        Self {
+            id: episode.id.clone(),
+            domain: episode.domain.name(),
+            success: false,
+            failures: vec![why],
+            turns: Vec::new(),
+        }
     }
 }
 
@@ -200,8 +242,6 @@ pub fn run_episode(
             say: turn.say.clone(),
             exchange: Vec::new(),
             questions: 0,
-            rho: Vec::new(),
-            u: Vec::new(),
             checks: Vec::new(),
         };
         let mut line = human.say(&turn.say);
@@ -209,20 +249,25 @@ pub fn run_episode(
         loop {
             let mut events = Vec::new();
             let r = agent.turn(&line, &mut |e: Event| events.push(e));
-            let mut options = None;
-            for e in &events {
+            let (mut options, mut belief) = (None, None);
+            for e in events {
                 match e {
-                    Event::Belief(b) => {
-                        record.rho.push(b.rho);
-                        record.u.push(b.u);
-                    }
-                    Event::Clarification { options: o, .. } => options = Some(o.clone()),
+                    Event::Belief(b) => belief = Some(b),
+                    Event::Clarification { options: o, .. } => options = Some(o),
                     _ => {}
                 }
             }
             said_all.extend(r.said.iter().cloned());
-            record.exchange.push((line.clone(), r.said.clone()));
-            if !r.asked || record.questions >= MAX_QUESTIONS {
+            let asked = r.asked;
+            record.exchange.push(AgentStep {
+                human: line.clone(),
+                said: r.said,
+                plan: r.plan,
+                outcome: r.outcome,
+                options: options.clone().filter(|_| asked),
+                belief,
+            });
+            if !asked || record.questions >= MAX_QUESTIONS {
                 break;
             }
             record.questions += 1;
@@ -256,63 +301,229 @@ pub fn run_episode(
     }
 }
 
-/// Runs every episode of `scenario` with `variant`: a fresh agent and robot
-/// per episode, or, for a `carry_memory` file, one agent in order with the
-/// robot back at the start for each episode. A panic inside an episode
-/// fails that episode with its message; the run goes on.
+/// How a run is carried out.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// Seed of the agents and robots (episode `n` of a file uses `seed + n`).
+    pub seed: u64,
+    /// Episodes run at once.
+    pub jobs: usize,
+    /// Wall-clock limit of one episode; past it the episode fails and the
+    /// run goes on without waiting for it.
+    pub timeout: Duration,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            jobs: 1,
+            timeout: Duration::from_secs(120),
+        }
+    }
+}
+
+/// The message of a caught panic.
+fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
+    panic
+        .downcast_ref::<String>()
+        .cloned()
+        .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `episodes` (indices into the scenario) on one agent, in order, on
+/// a thread of their own, and collects each result within `timeout`. A
+/// panic fails the episode it happened in; a timeout fails that episode
+/// and, since the agent is still busy with it, every later one.
+fn run_unit(
+    scenario: &Arc<Scenario>,
+    episodes: Vec<usize>,
+    models: &Models,
+    variant: Variant,
+    options: RunOptions,
+    on_done: &(dyn Fn(&EpisodeResult) + Sync),
+) -> Vec<(usize, EpisodeResult)> {
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, EpisodeResult)>();
+    let (s, m, list) = (scenario.clone(), models.clone(), episodes.clone());
+    let spawned = std::thread::Builder::new()
+        .name("sil-episode".into())
+        .spawn(move || {
+            let world = Arc::new(s.world.clone());
+            let mut shared: Option<(Agent, SharedSim)> = None;
+            for n in list {
+                let episode = &s.episodes[n];
+                let seed = options.seed.wrapping_add(n as u64);
+                let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    let (mut agent, robot) = match shared.take() {
+                        Some((agent, robot)) => {
+                            robot.teleport(world.robot().start);
+                            (agent, robot)
+                        }
+                        None => {
+                            let robot = SharedSim::new(world.clone(), seed);
+                            let agent = new_agent(world.clone(), robot.clone(), &m, variant, seed)?;
+                            (agent, robot)
+                        }
+                    };
+                    let r = run_episode(episode, &world, &mut agent, &robot);
+                    if s.carry_memory {
+                        shared = Some((agent, robot));
+                    }
+                    Ok::<_, sil_agent::Error>(r)
+                }));
+                let r = match result {
+                    Ok(Ok(r)) => r,
+                    Ok(Err(e)) => {
+                        EpisodeResult::failed(episode, format!("the agent could not start: {e}"))
+                    }
+                    Err(panic) => EpisodeResult::failed(
+                        episode,
+                        format!("crashed: {}", panic_message(&*panic)),
+                    ),
+                };
+                if tx.send((n, r)).is_err() {
+                    return;
+                }
+            }
+        });
+    let mut out = Vec::new();
+    if let Err(e) = spawned {
+        for n in episodes {
+            let r = EpisodeResult::failed(
+                &scenario.episodes[n],
+                format!("could not start a thread: {e}"),
+            );
+            on_done(&r);
+            out.push((n, r));
+        }
+        return out;
+    }
+    let mut pending = episodes.into_iter();
+    for n in pending.by_ref() {
+        match rx.recv_timeout(options.timeout) {
+            Ok((got, r)) => {
+                on_done(&r);
+                out.push((got, r));
+            }
+            Err(e) => {
+                let why = match e {
+                    RecvTimeoutError::Timeout => {
+                        format!("timed out after {:.0} s", options.timeout.as_secs_f64())
+                    }
+                    RecvTimeoutError::Disconnected => {
+                        "the episode's thread ended without a result".into()
+                    }
+                };
+                let r = EpisodeResult::failed(&scenario.episodes[n], why);
+                on_done(&r);
+                out.push((n, r));
+                break;
+            }
+        }
+    }
+    for n in pending {
+        let r = EpisodeResult::failed(
+            &scenario.episodes[n],
+            "not run: an earlier episode of this carry_memory file did not finish".into(),
+        );
+        on_done(&r);
+        out.push((n, r));
+    }
+    out
+}
+
+/// Runs every episode of every scenario with each of `variants`: a fresh
+/// agent and robot per episode, or, for a `carry_memory` file, one agent
+/// through its episodes in order with the robot back at the start for
+/// each. Independent units run `options.jobs` at a time. A panic or a
+/// timeout inside an episode fails that episode with its reason; the run
+/// goes on. `on_done` sees each episode as it finishes (progress).
+/// Returns, per variant, per scenario, the episodes in file order.
+pub fn run_all(
+    scenarios: &[Arc<Scenario>],
+    models: &Models,
+    variants: &[Variant],
+    options: RunOptions,
+    on_done: &(dyn Fn(Variant, &EpisodeResult) + Sync),
+) -> Vec<Vec<Vec<EpisodeResult>>> {
+    // (variant, scenario, episodes of one agent)
+    let mut units: Vec<(usize, usize, Vec<usize>)> = Vec::new();
+    for v in 0..variants.len() {
+        for (si, s) in scenarios.iter().enumerate() {
+            if s.carry_memory {
+                units.push((v, si, (0..s.episodes.len()).collect()));
+            } else {
+                units.extend((0..s.episodes.len()).map(|n| (v, si, vec![n])));
+            }
+        }
+    }
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Vec<Vec<Option<EpisodeResult>>>>> = Mutex::new(
+        variants
+            .iter()
+            .map(|_| {
+                scenarios
+                    .iter()
+                    .map(|s| vec![None; s.episodes.len()])
+                    .collect()
+            })
+            .collect(),
+    );
+    std::thread::scope(|scope| {
+        for _ in 0..options.jobs.max(1) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some((v, si, episodes)) = units.get(i).cloned() else {
+                    break;
+                };
+                let variant = variants[v];
+                let done = |r: &EpisodeResult| on_done(variant, r);
+                let got = run_unit(&scenarios[si], episodes, models, variant, options, &done);
+                let mut all = results.lock().unwrap_or_else(|p| p.into_inner());
+                for (n, r) in got {
+                    all[v][si][n] = Some(r);
+                }
+            });
+        }
+    });
+    results
+        .into_inner()
+        .unwrap_or_else(|p| p.into_inner())
+        .into_iter()
+        .map(|per_scenario| {
+            per_scenario
+                .into_iter()
+                .zip(scenarios)
+                .map(|(eps, s)| {
+                    eps.into_iter()
+                        .zip(&s.episodes)
+                        .map(|(r, e)| {
+                            r.unwrap_or_else(|| EpisodeResult::failed(e, "not run".into()))
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Runs every episode of `scenario` with `variant`, one at a time (see [`run_all`]).
 pub fn run_scenario(
     scenario: &Scenario,
     models: &Models,
     variant: Variant,
     seed: u64,
 ) -> Vec<EpisodeResult> {
-    let world = Arc::new(scenario.world.clone());
-    let mut shared: Option<(Agent, SharedSim)> = None;
-    let mut out = Vec::new();
-    for (n, episode) in scenario.episodes.iter().enumerate() {
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let seed = seed.wrapping_add(n as u64);
-            if scenario.carry_memory {
-                let (agent, robot) = match shared.take() {
-                    Some(s) => s,
-                    None => {
-                        let robot = SharedSim::new(world.clone(), seed);
-                        let agent = new_agent(world.clone(), robot.clone(), models, variant, seed)?;
-                        (agent, robot)
-                    }
-                };
-                let (mut agent, robot) = (agent, robot);
-                robot.teleport(world.robot().start);
-                let r = run_episode(episode, &world, &mut agent, &robot);
-                shared = Some((agent, robot));
-                Ok::<_, sil_agent::Error>(r)
-            } else {
-                let robot = SharedSim::new(world.clone(), seed);
-                let mut agent = new_agent(world.clone(), robot.clone(), models, variant, seed)?;
-                Ok(run_episode(episode, &world, &mut agent, &robot))
-            }
-        }));
-        let failed = |why: String| EpisodeResult {
-            id: episode.id.clone(),
-            domain: episode.domain.name(),
-            success: false,
-            failures: vec![why],
-            turns: Vec::new(),
-        };
-        out.push(match result {
-            Ok(Ok(r)) => r,
-            Ok(Err(e)) => failed(format!("the agent could not start: {e}")),
-            Err(panic) => {
-                let msg = panic
-                    .downcast_ref::<String>()
-                    .cloned()
-                    .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-                    .unwrap_or_else(|| "unknown panic".into());
-                failed(format!("crashed: {msg}"))
-            }
-        });
-    }
-    out
+    let options = RunOptions {
+        seed,
+        ..RunOptions::default()
+    };
+    let s = [Arc::new(scenario.clone())];
+    run_all(&s, models, &[variant], options, &|_, _| {})
+        .pop()
+        .and_then(|mut v| v.pop())
+        .unwrap_or_default()
 }
 
 /// TCR, CE and BA over some episodes.
@@ -338,9 +549,9 @@ pub fn metrics<'a>(results: impl IntoIterator<Item = &'a EpisodeResult>) -> Metr
             ok += 1;
             questions += r.questions();
         }
-        for t in &r.turns {
-            rho_sum += t.rho.iter().map(|x| f64::from(*x)).sum::<f64>();
-            rho_n += t.rho.len();
+        for rho in r.rho() {
+            rho_sum += f64::from(rho);
+            rho_n += 1;
         }
     }
     Metrics {

@@ -4,7 +4,7 @@
 //! episode and the turn.
 
 use crate::{Error, Result};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use sil_world::World;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -20,7 +20,7 @@ pub const DEFAULT_ORIENTATION_TOL_DEG: f64 = 10.0;
 pub const DEFAULT_NUMBER_TOL: f64 = 0.15;
 
 /// The paper's five task domains.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize, Serialize)]
 pub enum Domain {
     /// Embodied instruction following.
     #[serde(rename = "EIF")]
@@ -53,117 +53,124 @@ impl Domain {
 }
 
 /// The simulated human's style.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Persona {
     /// 0 = terse … 1 = wordy.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub verbosity: Option<f64>,
     /// 0 = casual … 1 = formal.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub formality: Option<f64>,
 }
 
 /// `pose {place | x, y ; tol}`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PoseCheck {
     /// A place key (or `start`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub place: Option<String>,
     /// Map x, metres.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub x: Option<f64>,
     /// Map y, metres.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub y: Option<f64>,
     /// Metres (default 0.5).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tol: Option<f64>,
 }
 
 /// `orientation {deg, tol}`.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct OrientationCheck {
     /// Heading, degrees, counter-clockwise from +x.
     pub deg: f64,
     /// Degrees (default 10).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tol: Option<f64>,
 }
 
 /// `answer_number {value, tol}`.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct NumberCheck {
     /// The expected number.
     pub value: f64,
     /// Relative tolerance (default 0.15).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tol: Option<f64>,
 }
 
 /// `speed {at_least | at_most}`, m/s actually reached.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedCheck {
     /// The highest speed must reach this.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub at_least: Option<f64>,
     /// The highest speed must stay below this.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub at_most: Option<f64>,
 }
 
 /// What must hold after a turn (all listed checks).
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Expect {
     /// Where the robot ends.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pose: Option<PoseCheck>,
     /// Places whose area it entered, in order (a subsequence).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub visits: Option<Vec<String>>,
     /// Its heading at the end.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub orientation: Option<OrientationCheck>,
     /// What it said contains one of these.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub answer_any: Option<Vec<String>>,
     /// What it said contains all of these.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub answer_all: Option<Vec<String>>,
     /// What it said contains none of these.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub answer_none: Option<Vec<String>>,
     /// What it said holds a number close to this.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub answer_number: Option<NumberCheck>,
     /// Whether it asked for clarification.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub clarify: Option<bool>,
     /// Whether the pose stayed the same.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub no_motion: Option<bool>,
     /// The highest linear speed of the turn.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<SpeedCheck>,
 }
 
 /// One turn of the human.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Turn {
     /// The human's words.
     pub say: String,
     /// What the human means (hidden; used only to answer a question).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub intent: Option<String>,
     /// The checks.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Expect::is_empty")]
     pub expect: Expect,
+}
+
+impl Expect {
+    /// Whether no check is listed.
+    pub fn is_empty(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 impl Turn {
@@ -174,7 +181,7 @@ impl Turn {
 }
 
 /// One episode.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Episode {
     /// Unique within the file.
@@ -182,7 +189,7 @@ pub struct Episode {
     /// Its task domain.
     pub domain: Domain,
     /// The simulated human's style.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub persona: Option<Persona>,
     /// The turns, in order.
     pub turns: Vec<Turn>,
@@ -261,16 +268,31 @@ impl Scenario {
     /// Reads and validates the scenario at `file`. A relative world path is
     /// resolved against the file's folder.
     pub fn load(file: &Path) -> Result<Self> {
+        Self::load_on(file, None)
+    }
+
+    /// Reads the scenario at `file` and runs it on `world` (a built-in name
+    /// or a directory, relative to the working directory) instead of the
+    /// file's own world, when given; every place it names is checked
+    /// against that world.
+    pub fn load_on(file: &Path, world: Option<&str>) -> Result<Self> {
         let text = std::fs::read_to_string(file)
             .map_err(|e| bad(file, None, None, format!("cannot read it: {e}")))?;
-        Self::parse(&text, file)
+        Self::parse_on(&text, file, world)
     }
 
     /// Parses and validates scenario `text` as if read from `file`.
     pub fn parse(text: &str, file: &Path) -> Result<Self> {
+        Self::parse_on(text, file, None)
+    }
+
+    fn parse_on(text: &str, file: &Path, world: Option<&str>) -> Result<Self> {
         let raw: ScenarioFile = serde_yaml_ng::from_str(text)
             .map_err(|e| bad(file, None, None, format!("not a scenario file: {e}")))?;
-        let world = load_world(&raw.world, file)?;
+        let world = match world {
+            Some(w) => load_world(w, Path::new("."), file)?,
+            None => load_world(&raw.world, file.parent().unwrap_or(Path::new(".")), file)?,
+        };
         let mut ids = BTreeSet::new();
         if raw.episodes.is_empty() {
             return Err(bad(file, None, None, "it has no episodes".into()));
@@ -299,7 +321,8 @@ impl Scenario {
     }
 }
 
-fn load_world(name: &str, file: &Path) -> Result<World> {
+/// The world `name`: built in, or a directory (relative to `base`).
+fn load_world(name: &str, base: &Path, file: &Path) -> Result<World> {
     let err = |source| Error::World {
         file: file.to_path_buf(),
         world: name.to_string(),
@@ -310,7 +333,7 @@ fn load_world(name: &str, file: &Path) -> Result<World> {
     }
     let path = Path::new(name);
     let dir = if path.is_relative() {
-        file.parent().unwrap_or(Path::new(".")).join(path)
+        base.join(path)
     } else {
         path.to_path_buf()
     };

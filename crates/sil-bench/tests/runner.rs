@@ -3,11 +3,13 @@
 //! trajectory; the static baseline fails where it cannot ask.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use sil_bench::runner::{domain_metrics, metrics, Models};
+use sil_bench::runner::{domain_metrics, metrics, run_all, Models, RunOptions};
 use sil_bench::{run_scenario, Domain, Scenario};
 use sil_models::{Bert, ModelStore, Mpnet};
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
+use std::time::Duration;
 
 fn models() -> Models {
     let store = ModelStore::from_env().unwrap();
@@ -18,11 +20,86 @@ fn models() -> Models {
     }
 }
 
-#[test]
-fn the_design_examples_run_and_score_against_ground_truth() {
+fn design_examples() -> Scenario {
     let file =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench/scenarios/design-examples.yaml");
-    let scenario = Scenario::load(&file).unwrap();
+    Scenario::load(&file).unwrap()
+}
+
+/// What an episode's scoring says, to compare runs.
+fn outcome(r: &sil_bench::EpisodeResult) -> (String, bool, Vec<String>, usize) {
+    (r.id.clone(), r.success, r.failures.clone(), r.questions())
+}
+
+#[test]
+fn parallel_runs_score_like_serial_ones_and_report_every_episode() {
+    let s = [Arc::new(design_examples())];
+    let m = models();
+    let variants = [sil_agent::Variant::Full, sil_agent::Variant::Static];
+    let seen = AtomicUsize::new(0);
+    let count = |_: sil_agent::Variant, _: &sil_bench::EpisodeResult| {
+        seen.fetch_add(1, Ordering::Relaxed);
+    };
+    let serial = run_all(&s, &m, &variants, RunOptions::default(), &count);
+    let parallel = run_all(
+        &s,
+        &m,
+        &variants,
+        RunOptions {
+            jobs: 3,
+            ..RunOptions::default()
+        },
+        &count,
+    );
+    assert_eq!(seen.load(Ordering::Relaxed), 2 * 2 * s[0].episodes.len());
+    for (a, b) in serial.iter().zip(&parallel) {
+        let a: Vec<_> = a[0].iter().map(outcome).collect();
+        let b: Vec<_> = b[0].iter().map(outcome).collect();
+        assert_eq!(a, b);
+    }
+}
+
+#[test]
+fn an_episode_past_its_time_limit_fails_with_the_reason_and_the_run_goes_on() {
+    let mut scenario = design_examples();
+    let m = models();
+    let run = |s: &Scenario| {
+        let options = RunOptions {
+            timeout: Duration::from_nanos(1),
+            ..RunOptions::default()
+        };
+        run_all(
+            &[Arc::new(s.clone())],
+            &m,
+            &[sil_agent::Variant::Full],
+            options,
+            &|_, _| {},
+        )
+        .remove(0)
+        .remove(0)
+    };
+    let results = run(&scenario);
+    assert_eq!(results.len(), scenario.episodes.len());
+    for r in &results {
+        assert!(!r.success);
+        assert!(
+            r.failures[0].starts_with("timed out after"),
+            "{:?}",
+            r.failures
+        );
+    }
+    // With shared memory, the episodes after the stuck one cannot run.
+    scenario.carry_memory = true;
+    let results = run(&scenario);
+    assert!(results[0].failures[0].starts_with("timed out after"));
+    for r in &results[1..] {
+        assert!(r.failures[0].starts_with("not run"), "{:?}", r.failures);
+    }
+}
+
+#[test]
+fn the_design_examples_run_and_score_against_ground_truth() {
+    let scenario = design_examples();
     let m = models();
     let full = run_scenario(&scenario, &m, sil_agent::Variant::Full, 0);
     for r in &full {

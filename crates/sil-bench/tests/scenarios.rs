@@ -131,6 +131,15 @@ fn a_world_that_does_not_load_is_an_error_naming_the_file() {
     .unwrap();
     let s = Scenario::load(&file).unwrap();
     assert!(s.world.place("kitchen").is_some());
+    // Another world in place of the file's: its places are checked, and one
+    // that does not load is an error naming the scenario file.
+    let on = Scenario::load_on(&file, Some(dir.path().join("myworld").to_str().unwrap())).unwrap();
+    assert!(on.world.place("kitchen").is_some());
+    let e = Scenario::load_on(&file, Some(dir.path().join("broken").to_str().unwrap()))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("t.yaml") && e.contains("broken"), "{e}");
     let missing = dir.path().join("nope.yaml");
     assert!(Scenario::load(&missing)
         .err()

@@ -39,9 +39,8 @@ enum Command {
     /// The memory database: show, export, import, forget.
     #[command(subcommand)]
     Memory(cmd::memory::MemoryCommand),
-    /// Benchmarks.
-    #[command(subcommand)]
-    Bench(cmd::bench::BenchCommand),
+    /// The paper's evaluation over scenario files, and other benchmarks.
+    Bench(cmd::bench::BenchArgs),
 }
 
 fn main() -> ExitCode {

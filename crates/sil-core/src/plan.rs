@@ -217,10 +217,14 @@ pub enum Question {
         #[serde(default)]
         round_trip: bool,
     },
-    /// "Which places can be seen from P?"
+    /// "Which places can be seen from P?", or with a target, "is T
+    /// directly visible from P?".
     VisibleFrom {
         /// The vantage point.
         place: PlaceRef,
+        /// The one place asked about (yes or no), if any.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        target: Option<PlaceRef>,
     },
     /// "Which object do rooms of type T usually have?"
     TypicalObject {
@@ -477,7 +481,10 @@ fn check_question(q: &Question) -> Result<(), PlanError> {
             from.iter().try_for_each(check_place)?;
             check_place(to)
         }
-        Question::VisibleFrom { place } => check_place(place),
+        Question::VisibleFrom { place, target } => {
+            target.iter().try_for_each(check_place)?;
+            check_place(place)
+        }
         Question::TypicalObject { room_type } => check_text("a room type", room_type),
         Question::LastLocation | Question::LastTask | Question::WhereAmI | Question::Facing => {
             Ok(())
@@ -619,9 +626,8 @@ impl Plan {
         fn question(q: &Question) -> bool {
             match q {
                 Question::WhatSeen { place: p } => opt(p),
-                Question::WasThere { place: p, .. } | Question::VisibleFrom { place: p } => {
-                    place(p)
-                }
+                Question::WasThere { place: p, .. } => place(p),
+                Question::VisibleFrom { place: p, target } => place(p) || opt(target),
                 Question::HowLong { from, to, .. } | Question::HowFar { from, to, .. } => {
                     opt(from) || place(to)
                 }
@@ -710,7 +716,11 @@ pub fn for_each_place_mut(steps: &mut [Step], f: &mut dyn FnMut(&mut PlaceRef)) 
             }
             Step::Answer { question } => match question {
                 Question::WhatSeen { place } => opt(place, f),
-                Question::WasThere { place, .. } | Question::VisibleFrom { place } => f(place),
+                Question::WasThere { place, .. } => f(place),
+                Question::VisibleFrom { place, target } => {
+                    f(place);
+                    opt(target, f);
+                }
                 Question::HowLong { from, to, .. } | Question::HowFar { from, to, .. } => {
                     opt(from, f);
                     f(to);
@@ -800,9 +810,22 @@ fn question_words(q: &Question) -> String {
             "tell you how far it is to {}",
             route_words(from, to, *round_trip)
         ),
-        Question::VisibleFrom { place } => {
+        Question::VisibleFrom {
+            place,
+            target: None,
+        } => {
             format!(
                 "tell you which places can be seen from {}",
+                place_words(place)
+            )
+        }
+        Question::VisibleFrom {
+            place,
+            target: Some(t),
+        } => {
+            format!(
+                "tell you whether {} can be seen from {}",
+                place_words(t),
                 place_words(place)
             )
         }

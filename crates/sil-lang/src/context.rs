@@ -99,6 +99,10 @@ pub struct Context {
     /// (what "there" or "that room" can mean).
     #[serde(default)]
     pub recent_places: Vec<String>,
+    /// Places the robot went to, most recent first (what "the last visited
+    /// area" means); empty when unknown, and then `recent_places` stands in.
+    #[serde(default)]
+    pub visited_places: Vec<String>,
     /// The plan of the previous turn ("do that again").
     #[serde(default)]
     pub last_plan: Option<Plan>,

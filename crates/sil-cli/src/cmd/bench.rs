@@ -20,7 +20,20 @@ const REFERENCE_SENTENCES: &str = include_str!("../../../../testdata/embeddings/
 /// The short (8-word) command of the latency measurement.
 pub const SHORT_COMMAND: &str = "Please drive to the kitchen and come back.";
 
-/// `sil bench …`
+/// `sil bench [--scenarios F]… …` runs scenario files (the paper's
+/// evaluation); `sil bench <command>` runs one of the other benchmarks.
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct BenchArgs {
+    /// Another benchmark instead of the evaluation.
+    #[command(subcommand)]
+    pub command: Option<BenchCommand>,
+    /// The evaluation's arguments.
+    #[command(flatten)]
+    pub run: super::bench_run::RunArgs,
+}
+
+/// The benchmarks besides the evaluation.
 #[derive(Debug, Subcommand)]
 pub enum BenchCommand {
     /// Sentence-embedding latency, throughput and peak memory.
@@ -29,8 +42,8 @@ pub enum BenchCommand {
     Forgetting(super::forgetting::ForgettingArgs),
     /// Latency of one agent turn, per stage, beside the static baseline.
     Turn(super::turn_bench::TurnBenchArgs),
-    /// Scenario files through the agent: TCR, CE, BA per domain and variant.
-    Run(super::bench_run::RunArgs),
+    /// Writes a seeded scenario file for a world in the paper's proportions.
+    Generate(super::bench_generate::GenerateArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -77,12 +90,15 @@ struct Report {
 }
 
 /// Runs `sil bench …`.
-pub fn run(command: BenchCommand, threads: usize) -> Result<()> {
+pub fn run(args: BenchArgs, threads: usize) -> Result<()> {
+    let Some(command) = args.command else {
+        return super::bench_run::run(args.run, threads);
+    };
     match command {
         BenchCommand::Embed(args) => embed(args, threads),
         BenchCommand::Forgetting(args) => super::forgetting::run(args),
         BenchCommand::Turn(args) => super::turn_bench::run(args, threads),
-        BenchCommand::Run(args) => super::bench_run::run(args),
+        BenchCommand::Generate(args) => super::bench_generate::run(args),
     }
 }
 

@@ -1,18 +1,25 @@
-//! `sil bench run`: scenario files through the agent, scored against the
-//! simulator's ground truth — TCR, CE and BA per domain and per variant,
-//! `results.json`, a per-turn log (`turns.jsonl`) and `report.md`.
+//! `sil bench [--scenarios F]…`: scenario files (or, without any, the
+//! paper's 350 episodes generated for `--world`) through the agent, scored
+//! against the simulator's ground truth — TCR, CE and BA per domain and per
+//! variant — written as `results.json`, a per-turn log (`turns.jsonl`),
+//! `report.md` (the paper's Tables I and II beside its numbers, every
+//! failed episode with its reason) and the figures `fig4-rho.svg` and
+//! `fig5-tcr.svg`.
 
 use super::session::{interpreter, Llm};
 use anyhow::{Context, Result};
 use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 use sil_agent::Variant;
-use sil_bench::runner::{domain_metrics, metrics, Metrics, Models};
-use sil_bench::{run_scenario, Domain, EpisodeResult, Scenario};
+use sil_bench::paper::{self, Reported};
+use sil_bench::runner::{domain_metrics, metrics, run_all, Metrics, Models, RunOptions};
+use sil_bench::{generate, Domain, EpisodeResult, Scenario, PAPER_COUNTS};
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 const DOMAINS: [Domain; 5] = [
     Domain::Eif,
@@ -22,21 +29,42 @@ const DOMAINS: [Domain; 5] = [
     Domain::Lpl,
 ];
 
-/// Arguments of `sil bench run`.
+/// Turns shown in Fig. 4 (ρ over turns): at least this share of the
+/// variant's episodes must reach a turn for it to be plotted.
+const FIG4_MIN_SHARE: f64 = 0.1;
+
+/// One cell of Table I from (ours, the paper's).
+type Cell = dyn Fn(&(Metrics, Reported)) -> String;
+
+/// Arguments of `sil bench`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// Scenario files (DESIGN.md §5).
-    #[arg(long = "scenarios", required = true, num_args = 1..)]
+    /// Scenario files (DESIGN.md §5); without any, the paper's 350 episodes
+    /// are generated for `--world` with `--seed`.
+    #[arg(long = "scenarios", num_args = 1..)]
     pub scenarios: Vec<PathBuf>,
-    /// A variant, or `all` for the paper's Table II.
+    /// Run on this world (a built-in name or a directory) instead of each file's own.
+    #[arg(long)]
+    pub world: Option<String>,
+    /// A variant, a comma-separated list, or `all` for the paper's Table II.
     #[arg(long, default_value = "full")]
     pub variant: String,
     /// The interpreter behind the ensemble.
     #[arg(long, value_enum, default_value = "rules")]
     pub llm: Llm,
-    /// Seed of the agents.
+    /// Seed of the agents (and of the generated episodes).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Episodes run at once (default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Wall-clock limit of one episode, seconds; past it the episode fails.
+    #[arg(long, default_value_t = 120.0)]
+    pub episode_timeout: f64,
+    /// Sentences each embedder keeps (an exact LRU cache shared by every
+    /// episode and variant: the same words are embedded once per run).
+    #[arg(long, default_value_t = 16384)]
+    pub embed_cache: usize,
     /// Where the results go.
     #[arg(long, default_value = "sil-bench-results")]
     pub out: PathBuf,
@@ -66,110 +94,331 @@ fn shown(v: Variant, m: Metrics) -> serde_json::Value {
     }
 }
 
-/// CE and BA in words ("–" where undefined).
-fn words(v: Variant, m: Metrics) -> (String, String) {
-    if has_beliefs(v) {
-        (format!("{:.2}", m.ce), format!("{:.2}", m.ba))
-    } else {
-        ("–".into(), "–".into())
-    }
+fn two(x: Option<f64>) -> String {
+    x.map_or_else(|| "–".into(), |x| format!("{x:.2}"))
 }
 
-/// Runs `sil bench run`.
-pub fn run(args: RunArgs) -> Result<()> {
+/// Ours beside the paper's, as "ours (paper)".
+fn beside(ours: Option<f64>, paper: Option<f64>) -> String {
+    format!("{} ({})", two(ours), two(paper))
+}
+
+fn pct_beside(ours: f64, paper: f64) -> String {
+    format!("{:.1} ({:.1})", ours * 100.0, paper * 100.0)
+}
+
+/// The scenarios to run: the files given, or the paper's 350 episodes generated for the world.
+fn scenarios(args: &RunArgs) -> Result<Vec<Scenario>> {
+    if !args.scenarios.is_empty() {
+        return args
+            .scenarios
+            .iter()
+            .map(|f| Scenario::load_on(f, args.world.as_deref()).map_err(anyhow::Error::from))
+            .collect();
+    }
+    let name = args.world.clone().unwrap_or_else(|| "office".into());
+    let world =
+        sil_world::World::resolve(&name).with_context(|| format!("loading world {name}"))?;
+    let world_ref = if sil_world::BUILTIN_WORLDS.contains(&name.as_str()) {
+        name.clone()
+    } else {
+        std::fs::canonicalize(&name)?.display().to_string()
+    };
+    let generated = generate(&world, &world_ref, args.seed, &PAPER_COUNTS)?;
+    let label = format!("generated-{}-seed{}.yaml", world.name(), args.seed);
+    Ok(vec![Scenario::parse(
+        &generated.to_yaml(""),
+        Path::new(&label),
+    )?])
+}
+
+/// Mean ρ at each agent step across episodes, as far as enough episodes reach.
+fn rho_over_turns(results: &[EpisodeResult]) -> Vec<f32> {
+    let series: Vec<Vec<f32>> = results.iter().map(EpisodeResult::rho).collect();
+    let need = ((series.len() as f64 * FIG4_MIN_SHARE).ceil() as usize).max(1);
+    let mut out = Vec::new();
+    for t in 0.. {
+        let at: Vec<f32> = series.iter().filter_map(|s| s.get(t).copied()).collect();
+        if at.len() < need {
+            break;
+        }
+        out.push(at.iter().sum::<f32>() / at.len() as f32);
+    }
+    out
+}
+
+/// Runs `sil bench`.
+pub fn run(args: RunArgs, threads: usize) -> Result<()> {
     let variants = variants(&args.variant)?;
-    let scenarios = args
-        .scenarios
-        .iter()
-        .map(|f| Scenario::load(f).map_err(anyhow::Error::from))
-        .collect::<Result<Vec<_>>>()?;
+    if !(args.episode_timeout.is_finite() && args.episode_timeout > 0.0) {
+        anyhow::bail!(
+            "--episode-timeout must be a positive number of seconds, got {}",
+            args.episode_timeout
+        );
+    }
+    let scenarios: Vec<Arc<Scenario>> = scenarios(&args)?.into_iter().map(Arc::new).collect();
     let store = sil_models::ModelStore::from_env()?;
+    let cache = sil_models::EmbedOptions {
+        cache_capacity: args.embed_cache,
+        ..sil_models::EmbedOptions::default()
+    };
     let models = Models {
-        mpnet: Arc::new(sil_models::Mpnet::from_store(&store)?),
-        minilm: Arc::new(sil_models::Bert::from_store(&store)?),
+        mpnet: Arc::new(sil_models::Mpnet::from_store_with(&store, cache.clone())?),
+        minilm: Arc::new(sil_models::Bert::from_store_with(&store, cache)?),
         interpreter: interpreter(args.llm)?,
     };
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
-    let mut log = std::io::BufWriter::new(std::fs::File::create(args.out.join("turns.jsonl"))?);
-    let mut by_variant = serde_json::Map::new();
-    let mut table = String::new();
-    let started = std::time::Instant::now();
-    for v in &variants {
-        let mut results: Vec<EpisodeResult> = Vec::new();
-        for s in &scenarios {
-            eprintln!(
-                "{}: {} episodes of {}",
-                v,
-                s.episodes.len(),
-                s.file.display()
-            );
-            results.extend(run_scenario(s, &models, *v, args.seed));
-        }
-        for r in &results {
-            for (i, t) in r.turns.iter().enumerate() {
-                let line = json!({"variant": v.name(), "episode": r.id, "domain": r.domain,
-                    "turn": i + 1, "say": t.say, "exchange": t.exchange, "questions": t.questions,
-                    "rho": t.rho, "u": t.u, "checks": t.checks});
-                writeln!(log, "{line}")?;
-            }
-        }
-        let overall = metrics(&results);
-        let domains: serde_json::Map<String, serde_json::Value> = DOMAINS
-            .iter()
-            .map(|d| {
-                (
-                    d.name().to_string(),
-                    shown(*v, domain_metrics(&results, *d)),
-                )
-            })
-            .collect();
-        let (ce, ba) = words(*v, overall);
-        let _ = writeln!(
-            table,
-            "| {} | {:.1} % | {ce} | {ba} | {} |",
-            v.name(),
-            overall.tcr * 100.0,
-            overall.episodes
+    let jobs = args.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let total: usize = scenarios.iter().map(|s| s.episodes.len()).sum::<usize>() * variants.len();
+    for s in &scenarios {
+        eprintln!(
+            "{}: {} episodes on world {}",
+            s.file.display(),
+            s.episodes.len(),
+            s.world.name()
         );
-        let episodes: Vec<serde_json::Value> = results
-            .iter()
-            .map(|r| json!({"id": r.id, "domain": r.domain, "success": r.success, "failures": r.failures}))
-            .collect();
+    }
+    eprintln!(
+        "{} variant(s), {total} episodes, {jobs} at a time, {threads} compute thread(s)",
+        variants.len()
+    );
+    let bar = ProgressBar::new(total as u64).with_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} {msg} (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    let options = RunOptions {
+        seed: args.seed,
+        jobs,
+        timeout: Duration::from_secs_f64(args.episode_timeout),
+    };
+    let started = Instant::now();
+    let per_variant = run_all(&scenarios, &models, &variants, options, &|v, r| {
+        bar.set_message(format!("{} {}", v.name(), r.id));
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
+    let seconds = started.elapsed().as_secs_f64();
+    let runs: Vec<(Variant, Vec<EpisodeResult>)> = variants
+        .iter()
+        .copied()
+        .zip(
+            per_variant
+                .into_iter()
+                .map(|s| s.into_iter().flatten().collect()),
+        )
+        .collect();
+    write_turn_log(&args.out, &runs)?;
+    write_results(&args.out, &runs, seconds, jobs, threads, &args)?;
+    write_report(&args.out, &runs, &scenarios, seconds, jobs, threads, &args)?;
+    for (v, results) in &runs {
+        let m = metrics(results);
+        let (ce, ba) = if has_beliefs(*v) {
+            (two(Some(m.ce)), two(Some(m.ba)))
+        } else {
+            ("–".into(), "–".into())
+        };
         println!(
             "{:<15} TCR {:5.1} %  CE {ce}  BA {ba}  ({} episodes)",
             v.name(),
-            overall.tcr * 100.0,
-            overall.episodes
-        );
-        by_variant.insert(
-            v.name().to_string(),
-            json!({"overall": shown(*v, overall), "domains": domains, "episodes": episodes}),
+            m.tcr * 100.0,
+            m.episodes
         );
     }
-    log.flush()?;
-    let results = json!({"variants": by_variant, "seconds": started.elapsed().as_secs_f64()});
-    std::fs::write(
-        args.out.join("results.json"),
-        serde_json::to_string_pretty(&results)?,
-    )?;
-    let mut md = String::from(
-        "# SIL evaluation\n\n| variant | TCR | CE | BA | episodes |\n|---|---|---|---|---|\n",
+    println!(
+        "wrote {} (results.json, turns.jsonl, report.md, fig4-rho.svg, fig5-tcr.svg) in {seconds:.0} s",
+        args.out.display()
     );
-    md.push_str(&table);
-    let _ = writeln!(md, "\nFailed episodes:\n");
-    for (name, v) in &by_variant {
-        for e in v["episodes"].as_array().into_iter().flatten() {
-            if e["success"] == false {
-                let _ = writeln!(md, "- {name} {}: {}", e["id"], e["failures"]);
+    Ok(())
+}
+
+fn write_turn_log(out: &Path, runs: &[(Variant, Vec<EpisodeResult>)]) -> Result<()> {
+    let mut log = std::io::BufWriter::new(std::fs::File::create(out.join("turns.jsonl"))?);
+    for (v, results) in runs {
+        for r in results {
+            for (i, t) in r.turns.iter().enumerate() {
+                let line = json!({"variant": v.name(), "episode": r.id, "domain": r.domain,
+                    "turn": i + 1, "say": t.say, "exchange": t.exchange, "questions": t.questions,
+                    "checks": t.checks});
+                writeln!(log, "{line}")?;
             }
         }
     }
-    std::fs::write(args.out.join("report.md"), md)?;
-    println!(
-        "wrote {} (results.json, turns.jsonl, report.md) in {:.0} s",
-        args.out.display(),
-        started.elapsed().as_secs_f64()
+    log.flush()?;
+    Ok(())
+}
+
+fn write_results(
+    out: &Path,
+    runs: &[(Variant, Vec<EpisodeResult>)],
+    seconds: f64,
+    jobs: usize,
+    threads: usize,
+    args: &RunArgs,
+) -> Result<()> {
+    let mut by_variant = serde_json::Map::new();
+    for (v, results) in runs {
+        let domains: serde_json::Map<String, serde_json::Value> = DOMAINS
+            .iter()
+            .map(|d| (d.name().to_string(), shown(*v, domain_metrics(results, *d))))
+            .collect();
+        let episodes: Vec<serde_json::Value> = results
+            .iter()
+            .map(|r| {
+                json!({"id": r.id, "domain": r.domain, "success": r.success,
+                    "failures": r.failures, "questions": r.questions(), "rho": r.rho()})
+            })
+            .collect();
+        by_variant.insert(
+            v.name().to_string(),
+            json!({"overall": shown(*v, metrics(results)), "domains": domains, "episodes": episodes}),
+        );
+    }
+    let results = json!({
+        "variants": by_variant,
+        "seconds": seconds,
+        "settings": {"llm": format!("{:?}", args.llm).to_lowercase(), "seed": args.seed,
+            "jobs": jobs, "threads": threads, "episode_timeout_s": args.episode_timeout},
+    });
+    std::fs::write(
+        out.join("results.json"),
+        serde_json::to_string_pretty(&results)?,
+    )?;
+    Ok(())
+}
+
+fn write_report(
+    out: &Path,
+    runs: &[(Variant, Vec<EpisodeResult>)],
+    scenarios: &[Arc<Scenario>],
+    seconds: f64,
+    jobs: usize,
+    threads: usize,
+    args: &RunArgs,
+) -> Result<()> {
+    let mut md = String::from("# SIL evaluation\n\n");
+    let files: Vec<String> = scenarios
+        .iter()
+        .map(|s| {
+            format!(
+                "`{}` ({} episodes, world `{}`)",
+                s.file.display(),
+                s.episodes.len(),
+                s.world.name()
+            )
+        })
+        .collect();
+    let _ = writeln!(
+        md,
+        "Scenarios: {}. Interpreter `{:?}`, seed {}, {jobs} episodes at a time, {threads} compute thread(s), {seconds:.0} s.\n",
+        files.join(", "),
+        args.llm,
+        args.seed
     );
+    md.push_str(
+        "Each cell: ours (the paper's). The paper's numbers are GPT-4o on real and Gazebo \
+         robots with its own 350 episodes; ours are this run, scored against the simulator's \
+         ground truth.\n\n",
+    );
+    if let Some((_, full)) = runs.iter().find(|(v, _)| *v == Variant::Full) {
+        md.push_str("## Table I: full SIL per task domain\n\n| Metrics |");
+        for d in DOMAINS {
+            let _ = write!(md, " {} |", d.name());
+        }
+        md.push_str(" all |\n|---|---|---|---|---|---|---|\n");
+        let per: Vec<(Metrics, Reported)> = DOMAINS
+            .iter()
+            .map(|d| (domain_metrics(full, *d), paper::by_domain(*d)))
+            .collect();
+        let all = (metrics(full), paper::by_variant(Variant::Full));
+        let rows: [(&str, &Cell); 4] = [
+            ("TCR (%) ↑", &|(m, p)| pct_beside(m.tcr, p.tcr)),
+            ("CE ↓", &|(m, p)| beside(Some(m.ce), p.ce)),
+            ("BA (ρ) ↑", &|(m, p)| beside(Some(m.ba), p.ba)),
+            ("episodes", &|(m, _)| m.episodes.to_string()),
+        ];
+        for (name, cell) in rows {
+            let _ = write!(md, "| {name} |");
+            for x in per.iter().chain(std::iter::once(&all)) {
+                let _ = write!(md, " {} |", cell(x));
+            }
+            md.push('\n');
+        }
+        md.push('\n');
+    }
+    md.push_str(
+        "## Table II: variants (ablations)\n\n| Model variant | TCR (%) ↑ | CE ↓ | BA (ρ) ↑ |",
+    );
+    for d in DOMAINS {
+        let _ = write!(md, " TCR {} |", d.name());
+    }
+    md.push_str(" episodes |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    for v in Variant::ALL {
+        let Some((_, results)) = runs.iter().find(|(x, _)| *x == v) else {
+            continue;
+        };
+        let (m, p) = (metrics(results), paper::by_variant(v));
+        let (ce, ba) = if has_beliefs(v) {
+            (Some(m.ce), Some(m.ba))
+        } else {
+            (None, None)
+        };
+        let _ = write!(
+            md,
+            "| {} | {} | {} | {} |",
+            paper::variant_label(v),
+            pct_beside(m.tcr, p.tcr),
+            beside(ce, p.ce),
+            beside(ba, p.ba)
+        );
+        for d in DOMAINS {
+            let _ = write!(md, " {:.1} |", domain_metrics(results, d).tcr * 100.0);
+        }
+        let _ = writeln!(md, " {} |", m.episodes);
+    }
+    md.push_str(
+        "\nFig. 4, mean ρ over the agent's turns per variant: `fig4-rho.svg`. \
+         Fig. 5, task success per domain and variant: `fig5-tcr.svg`.\n",
+    );
+    let curves: Vec<(&str, Vec<f32>)> = runs
+        .iter()
+        .filter(|(v, _)| has_beliefs(*v))
+        .map(|(v, r)| (v.name(), rho_over_turns(r)))
+        .collect();
+    super::plots::rho_curves(
+        "mean belief alignment ρ over turns",
+        &curves,
+        sil_core::CoreConfig::default().tau_mis,
+        &out.join("fig4-rho.svg"),
+    )?;
+    let groups: Vec<&str> = DOMAINS.iter().map(|d| d.name()).collect();
+    let bars: Vec<(&str, Vec<f64>)> = runs
+        .iter()
+        .map(|(v, r)| {
+            (
+                v.name(),
+                DOMAINS.iter().map(|d| domain_metrics(r, *d).tcr).collect(),
+            )
+        })
+        .collect();
+    super::plots::grouped_bars(
+        "task completion per domain and variant",
+        "TCR (%)",
+        &groups,
+        &bars,
+        &out.join("fig5-tcr.svg"),
+    )?;
+    md.push_str("\n## Failed episodes\n");
+    for (v, results) in runs {
+        let failed: Vec<&EpisodeResult> = results.iter().filter(|r| !r.success).collect();
+        let _ = writeln!(md, "\n### {} ({} failed)\n", v.name(), failed.len());
+        for r in failed {
+            let _ = writeln!(md, "- {} ({}): {}", r.id, r.domain, r.failures.join("; "));
+        }
+    }
+    std::fs::write(out.join("report.md"), md)?;
     Ok(())
 }

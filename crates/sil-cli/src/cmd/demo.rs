@@ -11,11 +11,10 @@
 use super::session::{self, Persistence, SessionArgs};
 use anyhow::{Context, Result};
 use clap::Args;
-use plotters::prelude::*;
 use sil_agent::{Event, TurnReport};
 use sil_world::Point;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// `sil demo …`
 #[derive(Debug, Args)]
@@ -148,53 +147,6 @@ fn play(args: &SessionArgs, d: &Dialogue, print: &mut dyn std::io::Write) -> Res
     Ok(played)
 }
 
-fn plot_rho(runs: &[(&str, Vec<f32>)], tau: f32, out: &Path) -> Result<()> {
-    let n = runs.iter().map(|(_, r)| r.len()).max().unwrap_or(1).max(2);
-    let root = SVGBackend::new(out, (760, 380)).into_drawing_area();
-    let draw = || -> std::result::Result<(), Box<dyn std::error::Error + '_>> {
-        root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption("belief alignment ρ per turn", ("sans-serif", 18))
-            .margin(12)
-            .x_label_area_size(32)
-            .y_label_area_size(40)
-            .build_cartesian_2d(1f32..n as f32, 0f32..1f32)?;
-        chart.configure_mesh().x_desc("turn").y_desc("ρ").draw()?;
-        chart
-            .draw_series(LineSeries::new(
-                [(1.0, tau), (n as f32, tau)],
-                RED.mix(0.6).stroke_width(1),
-            ))?
-            .label(format!("τ_mis = {tau}"))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], RED.mix(0.6)));
-        for (i, (name, rho)) in runs.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            let points: Vec<(f32, f32)> = rho
-                .iter()
-                .enumerate()
-                .map(|(t, r)| ((t + 1) as f32, *r))
-                .collect();
-            chart
-                .draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?
-                .label(*name)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color));
-            chart.draw_series(
-                points
-                    .into_iter()
-                    .map(|p| Circle::new(p, 3, color.filled())),
-            )?;
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
-        root.present()?;
-        Ok(())
-    };
-    draw().map_err(|e| anyhow::anyhow!("plotting {}: {e}", out.display()))
-}
-
 /// Runs `sil demo`.
 pub fn run(args: DemoArgs) -> Result<()> {
     std::fs::create_dir_all(&args.out)
@@ -245,7 +197,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
     }
     let tau = sil_core::CoreConfig::default().tau_mis;
     let plot = args.out.join("rho.svg");
-    plot_rho(&rhos, tau, &plot)?;
+    super::plots::rho_curves("belief alignment ρ per turn", &rhos, tau, &plot)?;
     let _ = writeln!(report, "## Belief alignment\n\n![ρ per turn](rho.svg)\n");
     let md = args.out.join("demo.md");
     std::fs::write(&md, report).with_context(|| format!("writing {}", md.display()))?;

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod bench;
+pub mod bench_generate;
 pub mod bench_run;
 pub mod chat;
 pub mod demo;
@@ -10,6 +11,7 @@ pub mod interpret;
 pub mod memory;
 pub mod models;
 pub mod plan;
+pub mod plots;
 pub mod session;
 pub mod turn_bench;
 pub mod world;

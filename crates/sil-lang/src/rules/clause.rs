@@ -137,6 +137,14 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
         return a;
     }
     let mut toks = raw.to_vec();
+    // Asked with a question mark, before politeness (and the mark) goes:
+    // "can you see the lab from here?" — unless the clause opens with a
+    // motion ("… and come back to where you are?" is a request).
+    let asked = matches!(raw.last(), Some(Tok::Punct('?')))
+        && !raw
+            .iter()
+            .find_map(Tok::word)
+            .is_some_and(|w| MOTION_STARTS.contains(&w));
     strip_politeness(&mut toks);
     if toks.iter().all(|t| matches!(t, Tok::Punct(_))) {
         return Alts::default();
@@ -153,7 +161,7 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
             None => Alts::one(clarify(Slot::Intent, &toks)),
         };
     }
-    let question = questions::is_question(&toks);
+    let question = asked || questions::is_question(&toks);
     let speed = take_speed(&mut toks, &p.taught_speeds);
     if question {
         if let Some(a) = questions::question(&toks, p.ctx, &p.refs, speed) {
@@ -182,6 +190,13 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
         None => alts,
     }
 }
+
+/// Verbs that open a request to move, question mark or not.
+const MOTION_STARTS: &[&str] = &[
+    "go", "move", "drive", "navigate", "head", "walk", "come", "return", "turn", "rotate", "spin",
+    "travel", "proceed", "visit", "roll", "advance", "circle", "draw", "trace", "reverse", "face",
+    "approach", "back", "stop", "halt", "then", "and",
+];
 
 /// The best reading's places become what later clauses' "there" means;
 /// a reading that moves makes a later "come back" mean this turn's start.

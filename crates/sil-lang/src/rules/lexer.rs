@@ -231,6 +231,14 @@ fn push_word(out: &mut Vec<Tok>, w: &str) {
         out.extend(expanded.iter().map(|w| Tok::Word((*w).into())));
         return;
     }
+    // "forty-five" is "forty five".
+    if let Some((tens, unit)) = w.split_once('-') {
+        if tens_value(tens).is_some() && unit_value(unit).is_some() {
+            out.push(Tok::Word(tens.into()));
+            out.push(Tok::Word(unit.into()));
+            return;
+        }
+    }
     let w = w.strip_suffix("'s").unwrap_or(w).replace('\'', "");
     out.push(Tok::Word(w));
 }
@@ -584,6 +592,8 @@ mod tests {
     fn numbers_in_digits_and_words() {
         assert_eq!(nums("move 1.5 m"), [1.5]);
         assert_eq!(nums("twenty five degrees"), [25.0]);
+        assert_eq!(nums("forty-five degrees"), [45.0]);
+        assert_eq!(nums("one hundred and thirty-five degrees"), [135.0]);
         assert_eq!(nums("one and a half meters"), [1.5]);
         assert_eq!(nums("one point five meters"), [1.5]);
         assert_eq!(nums("half a meter"), [0.5]);

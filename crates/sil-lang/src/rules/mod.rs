@@ -78,6 +78,11 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
             t.extend(preface);
         }
     }
+    // The question mark the politeness pass dropped marks the last clause
+    // a question ("can you see the lab from here?").
+    if matches!(toks.last(), Some(Tok::Punct('?'))) && !matches!(t.last(), Some(Tok::Punct('?'))) {
+        t.push(Tok::Punct('?'));
+    }
     sequence_alts(&t, p)
 }
 

@@ -111,6 +111,7 @@ const LAST_VISITED: &[&[&str]] = &[
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Referents {
     recent: Vec<String>,
+    visited: Vec<String>,
     current: Option<String>,
     /// Places named in this utterance (never excluded as "where the robot is").
     fresh: Vec<String>,
@@ -122,6 +123,7 @@ impl Referents {
     pub(crate) fn of(ctx: &Context) -> Self {
         Self {
             recent: ctx.recent_places.clone(),
+            visited: ctx.visited_places.clone(),
             current: ctx.current_place.clone(),
             fresh: Vec::new(),
             moved: false,
@@ -199,7 +201,7 @@ pub(crate) fn resolve(toks: &[Tok], ctx: &Context, refs: &Referents) -> Vec<(Pla
     }
     let said = words(p);
     if matches_exactly(p, LAST_VISITED) || matches_exactly(toks, LAST_VISITED) {
-        return match refs.recent.first() {
+        return match refs.visited.first().or(refs.recent.first()) {
             Some(k) => vec![(PlaceRef::Named { name: k.clone() }, 1.0)],
             None => vec![(PlaceRef::Unresolved { phrase: said }, 1.0)],
         };

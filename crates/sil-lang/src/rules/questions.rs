@@ -110,17 +110,42 @@ const ROUND_TRIP: &[&[&str]] = &[
     &["both", "ways"],
 ];
 
+/// Verbs of arriving that may open a destination ("to reach the lab").
+const ARRIVE: [&str; 6] = ["reach", "get", "go", "drive", "travel", "arrive"];
+
 fn route(toks: &[Tok]) -> Option<Route<'_>> {
     let stops = [
         "and", "at", "from", "with", "if", "in", "using", "round", "both", "there", "back",
         "takes", "take",
     ];
+    // "the distance between the lab and the kitchen": from the first to the second.
+    if let Some(i) = toks.iter().position(|t| t.is("between")) {
+        let rest = &toks[i + 1..];
+        if let Some(j) = rest.iter().position(|t| t.is("and")) {
+            let (from, to) = (&rest[..j], &rest[j + 1..]);
+            let end = to
+                .iter()
+                .position(|t| matches!(t, Tok::Punct(_)) || stops[1..].iter().any(|s| t.is(s)))
+                .unwrap_or(to.len());
+            if !from.is_empty() && end > 0 {
+                return Some(Route {
+                    to: &to[..end],
+                    from: Some(from),
+                });
+            }
+        }
+    }
     // The destination follows the last "to" ("how long does it take to get to the lab").
     let last_to = toks
         .iter()
         .rposition(|t| t.is("to"))
         .map_or(toks, |i| &toks[i..]);
     let to = span_after(last_to, &["to"], &stops)
+        .map(|s| match s.first() {
+            // "to reach the lab", "to get to …" (the last "to" is the one kept).
+            Some(t) if ARRIVE.iter().any(|v| t.is(v)) => &s[1..],
+            _ => s,
+        })
         .filter(|s| !s.is_empty())
         .or_else(|| span_after(toks, &["reach", "is", "till", "until"], &stops))
         .filter(|s| !s.is_empty())
@@ -229,7 +254,8 @@ pub(crate) fn question(
             &[
                 "task", "command", "thing", "action", "do", "did", "done", "job",
             ],
-        ))
+        )
+        && !asks_about_object(q))
         || has(q, &["what", "did", "you", "do"])
         || has(q, &["what", "have", "you", "done"])
     {
@@ -300,7 +326,24 @@ pub(crate) fn question(
         } else {
             span_after(q, &["in", "at"], &[])?
         };
-        return over_place(span, ctx, refs, |place| Question::VisibleFrom { place });
+        // "Is the lab visible from …?", "can you see the lab from …?": a
+        // place between the verb and "from" is asked about, yes or no
+        // ("which places are visible from …" names none there).
+        let stops = [
+            "directly", "visible", "from", "be", "seen", "clearly", "you", "i", "we",
+        ];
+        let target = span_after(q, &["see"], &stops)
+            .filter(|s| !s.is_empty())
+            .or_else(|| span_after(q, &["is", "are"], &stops))
+            .filter(|s| !s.is_empty())
+            .or_else(|| span_after(q, &["can", "could"], &stops))
+            .filter(|s| !s.is_empty())
+            .and_then(|s| resolve(s, ctx, refs).into_iter().next())
+            .map(|(p, _)| p);
+        return over_place(span, ctx, refs, |place| Question::VisibleFrom {
+            place,
+            target: target.clone(),
+        });
     }
     // Typical objects of a room type.
     if has_any(

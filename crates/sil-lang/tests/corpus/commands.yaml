@@ -17,6 +17,10 @@ contexts:
     preferences:
       - key: quick
         setting: {setting: speed, speed: {mode: max}}
+  asked_after_visit:
+    current_place: toilet
+    recent_places: [kitchen, toilet]
+    visited_places: [toilet]
   did_turn:
     last_plan: {steps: [{op: turn, side: left, angle_deg: 90}]}
   seen_cup:
@@ -204,6 +208,18 @@ cases:
   - {say: "did you see a chair in the meeting room", plan: "tell you whether there was a chair in the meeting room"}
   - {say: "is there a printer in the printing room?", plan: "tell you whether there was a printer in the printing room"}
   - {say: "was there a chair in the last visited area?", ctx: after_lab_then_kitchen, plan: "tell you whether there was a chair in the kitchen"}
+  - {say: "did you see a sink in the last place you visited?", ctx: after_lab_then_kitchen, plan: "tell you whether there was a sink in the kitchen"}
+  # The last visited place is the one the robot went to, not the last one talked about.
+  - {say: "was there a chair in the last visited area?", ctx: asked_after_visit, plan: "tell you whether there was a chair in the toilet"}
+  - {say: "what is the distance between the kitchen and the lab?", plan: "tell you how far it is to the robotics lab from the kitchen"}
+  - {say: "how many seconds would you need to reach the workshop?", plan: "tell you how long it takes to the workshop"}
+  - {say: "turn left forty-five degrees", plan: "turn left 45°"}
+  - {say: "rotate one hundred and thirty-five degrees to the right", plan: "rotate -135°"}
+  - {say: "is the printer room directly visible from the hallway?", plan: "tell you whether the printing room can be seen from the corridor"}
+  - {say: "can you see the lab directly from the corridor?", plan: "tell you whether the robotics lab can be seen from the corridor"}
+  - {say: "can the lab be seen from the corridor?", plan: "tell you whether the robotics lab can be seen from the corridor"}
+  - {say: "which places can you see from the kitchen?", plan: "tell you which places can be seen from the kitchen"}
+  - {say: "could you drive to the lab and then come back to where you are?", plan: "go to the robotics lab, then go to where I am now"}
   - {say: "were there any plants in the corridor", plan: "tell you whether there was a plant in the corridor"}
   - {say: "where did you see the fridge", plan: "tell you where I saw a fridge"}
   - {say: "where have you seen a whiteboard?", plan: "tell you where I saw a whiteboard"}

@@ -1,0 +1,64 @@
+//! The episode generator: the paper's proportions, seeded, files that load
+//! as scenarios, and expectations that hold on the world's ground truth.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use sil_bench::{generate, Domain, Scenario, PAPER_COUNTS};
+use sil_world::World;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+fn office() -> World {
+    World::builtin("office").unwrap()
+}
+
+#[test]
+fn the_paper_proportions_load_as_a_scenario_file() {
+    let world = office();
+    let g = generate(&world, "office", 0, &PAPER_COUNTS).unwrap();
+    let mut per: BTreeMap<Domain, usize> = BTreeMap::new();
+    for e in &g.episodes {
+        *per.entry(e.domain).or_default() += 1;
+    }
+    for (d, n) in PAPER_COUNTS {
+        assert_eq!(per[&d], n, "{d:?}");
+    }
+    let text = g.to_yaml("test");
+    if let Ok(dir) = std::env::var("SIL_GENERATE_DUMP") {
+        std::fs::write(Path::new(&dir).join("office-350.yaml"), &text).unwrap();
+    }
+    let s = Scenario::parse(&text, Path::new("generated.yaml")).unwrap();
+    assert_eq!(s.episodes.len(), 350);
+    assert_eq!(s.episodes, g.episodes);
+    // Multi-turn episodes and hidden intents are there.
+    assert!(s.episodes.iter().filter(|e| e.turns.len() >= 3).count() >= 50);
+    assert!(s
+        .episodes
+        .iter()
+        .flat_map(|e| &e.turns)
+        .any(|t| t.intent.is_some()));
+}
+
+#[test]
+fn the_same_seed_gives_the_same_file_and_another_seed_another() {
+    let world = office();
+    let counts = [(Domain::Eif, 10), (Domain::Pds, 5)];
+    let a = generate(&world, "office", 7, &counts).unwrap();
+    let b = generate(&world, "office", 7, &counts).unwrap();
+    let c = generate(&world, "office", 8, &counts).unwrap();
+    assert_eq!(a.to_yaml(""), b.to_yaml(""));
+    assert_ne!(a.to_yaml(""), c.to_yaml(""));
+}
+
+#[test]
+fn any_world_directory_gets_episodes_that_load_from_beside_it() {
+    let dir = tempfile::tempdir().unwrap();
+    sil_world::office::write(&dir.path().join("lab")).unwrap();
+    let world = World::load(&dir.path().join("lab")).unwrap();
+    let counts = [(Domain::Qor, 5), (Domain::Lpl, 5)];
+    let g = generate(&world, "lab", 3, &counts).unwrap();
+    let file = dir.path().join("lab-10.yaml");
+    std::fs::write(&file, g.to_yaml("ten episodes")).unwrap();
+    let s = Scenario::load(&file).unwrap();
+    assert_eq!(s.episodes.len(), 10);
+    assert!(s.world.place("kitchen").is_some());
+}
