@@ -1746,7 +1746,7 @@ episodes:
   - say: was there a toilet in the last visited area?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-003
   domain: MIIR
@@ -1778,7 +1778,7 @@ episodes:
   - say: was there a bin in the secretary office?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-005
   domain: MIIR
@@ -1853,7 +1853,7 @@ episodes:
   - say: did you see a monitor in the last place you visited?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-009
   domain: MIIR
@@ -2004,9 +2004,9 @@ episodes:
   - say: was there a table in the last visited area?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-016
   domain: MIIR
@@ -2049,7 +2049,7 @@ episodes:
   - say: did you see a toilet in the last place you visited?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-018
   domain: MIIR
@@ -2286,9 +2286,9 @@ episodes:
   - say: was there a bookshelf in the last visited area?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-028
   domain: MIIR
@@ -2553,7 +2553,7 @@ episodes:
   - say: did you see a plant in the last place you visited?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-040
   domain: MIIR
@@ -2627,7 +2627,7 @@ episodes:
   - say: was there a toilet in the last visited area?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-043
   domain: MIIR
@@ -2695,7 +2695,7 @@ episodes:
   - say: was there a plant in the last visited area?
     expect:
       answer_any:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-046
   domain: MIIR
@@ -3046,9 +3046,9 @@ episodes:
   - say: was there a bookshelf in the last visited area?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: miir-060
   domain: MIIR
@@ -3276,9 +3276,9 @@ episodes:
   - say: is the elevator directly visible from the workshop?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-013
   domain: QOR
@@ -3546,9 +3546,9 @@ episodes:
   - say: can you see the coffee room directly from the postdoc office?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-028
   domain: QOR
@@ -3559,9 +3559,9 @@ episodes:
   - say: is the hall directly visible from the restroom?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-029
   domain: QOR
@@ -3572,9 +3572,9 @@ episodes:
   - say: can you see the restroom directly from the professor room?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-030
   domain: QOR
@@ -3649,9 +3649,9 @@ episodes:
   - say: can you see the elevator directly from the bathroom?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-035
   domain: QOR
@@ -3716,9 +3716,9 @@ episodes:
   - say: is the lab directly visible from the postdoc office?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-039
   domain: QOR
@@ -3729,9 +3729,9 @@ episodes:
   - say: can you see the mechanical workshop directly from the bathroom?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-040
   domain: QOR
@@ -3791,9 +3791,9 @@ episodes:
   - say: can you see the professor room directly from the kitchen?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-044
   domain: QOR
@@ -3970,7 +3970,7 @@ episodes:
   - say: can you see the front office directly from the printer room?
     expect:
       answer_any:
-      - yes
+      - "yes"
       answer_none:
       - no,
       - not
@@ -3984,9 +3984,9 @@ episodes:
   - say: is the printing room directly visible from the phd room?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-057
   domain: QOR
@@ -3997,9 +3997,9 @@ episodes:
   - say: can you see the secretary office directly from the postdoc room?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-058
   domain: QOR
@@ -4068,9 +4068,9 @@ episodes:
   - say: is the printer room directly visible from the hallway?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-064
   domain: QOR
@@ -4167,9 +4167,9 @@ episodes:
   - say: is the wc directly visible from the meeting room?
     expect:
       answer_any:
-      - no
+      - "no"
       answer_none:
-      - yes
+      - "yes"
       no_motion: true
 - id: qor-070
   domain: QOR

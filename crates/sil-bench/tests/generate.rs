@@ -26,6 +26,9 @@ fn the_paper_proportions_load_as_a_scenario_file() {
     if let Ok(dir) = std::env::var("SIL_GENERATE_DUMP") {
         std::fs::write(Path::new(&dir).join("office-350.yaml"), &text).unwrap();
     }
+    // Readers of YAML 1.1 (PyYAML) see strings, not booleans.
+    assert!(text.lines().any(|l| l.trim() == "- \"yes\""));
+    assert!(!text.lines().any(|l| matches!(l.trim(), "- yes" | "- no")));
     let s = Scenario::parse(&text, Path::new("generated.yaml")).unwrap();
     assert_eq!(s.episodes.len(), 350);
     assert_eq!(s.episodes, g.episodes);

@@ -415,7 +415,7 @@ fn demo_replays_the_papers_dialogues_and_writes_pictures_and_a_report() {
 }
 
 #[test]
-fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
+fn bench_scores_scenarios_and_refuses_bad_files_by_name() {
     let home = home_with_models();
     let scenarios = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -425,11 +425,12 @@ fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
     let out = sil(
         &[
             "bench",
-            "run",
             "--scenarios",
             scenarios,
             "--variant",
             "full,static",
+            "--jobs",
+            "2",
             "--out",
             out_dir.to_str().unwrap(),
         ],
@@ -462,9 +463,13 @@ fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
     assert!(log
         .lines()
         .all(|l| serde_json::from_str::<serde_json::Value>(l).is_ok()));
-    assert!(std::fs::read_to_string(out_dir.join("report.md"))
-        .unwrap()
-        .contains("| full |"));
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(report.contains("## Table I") && report.contains("| SIL (Full) |"));
+    assert!(report.contains("| Static LLM | ") && report.contains("(60.1)"));
+    for fig in ["fig4-rho.svg", "fig5-tcr.svg"] {
+        let svg = std::fs::read_to_string(out_dir.join(fig)).unwrap();
+        assert!(svg.starts_with("<svg"), "{fig}");
+    }
 
     let bad = home.path().join("bad.yaml");
     std::fs::write(
@@ -473,7 +478,7 @@ fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
     )
     .unwrap();
     let out = sil(
-        &["bench", "run", "--scenarios", bad.to_str().unwrap()],
+        &["bench", "--scenarios", bad.to_str().unwrap()],
         b"",
         home.path(),
     );
@@ -483,17 +488,59 @@ fn bench_run_scores_scenarios_and_refuses_bad_files_by_name() {
         err.contains("bad.yaml, episode x1, turn 1") && err.contains("no place `moon`"),
         "{err}"
     );
+    let refused = |args: &[&str], says: &str| {
+        let out = sil(args, b"", home.path());
+        assert!(!out.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(says), "{args:?}: {err}");
+    };
+    refused(
+        &["bench", "--scenarios", scenarios, "--variant", "best"],
+        "unknown variant",
+    );
+    refused(
+        &["bench", "--scenarios", scenarios, "--episode-timeout", "0"],
+        "--episode-timeout",
+    );
+    let nowhere = home.path().join("no-such-world");
+    refused(
+        &[
+            "bench",
+            "--scenarios",
+            scenarios,
+            "--world",
+            nowhere.to_str().unwrap(),
+        ],
+        "design-examples.yaml",
+    );
+    let file = home.path().join("gen.yaml");
+    refused(
+        &[
+            "bench",
+            "generate",
+            "--scale",
+            "0",
+            "--out",
+            file.to_str().unwrap(),
+        ],
+        "--scale",
+    );
+    // A small generated set loads as a scenario file.
     let out = sil(
         &[
             "bench",
-            "run",
-            "--scenarios",
-            scenarios,
-            "--variant",
-            "best",
+            "generate",
+            "--scale",
+            "0.02",
+            "--seed",
+            "5",
+            "--out",
+            file.to_str().unwrap(),
         ],
         b"",
         home.path(),
     );
-    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown variant"));
+    assert_ok(&out);
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.contains("world: office") && text.contains("id: lpl-001"));
 }

@@ -66,7 +66,22 @@ impl Generated {
     pub fn to_yaml(&self, header: &str) -> String {
         let body = serde_yaml_ng::to_string(self).unwrap_or_default();
         let comment: String = header.lines().map(|l| format!("# {l}\n")).collect();
+        let body: String = body.lines().map(|l| quote_yaml11_word(l) + "\n").collect();
         format!("{comment}{body}")
+    }
+}
+
+/// Quotes a list item that YAML 1.1 readers (PyYAML) would take for a
+/// boolean (`- yes` → `- "yes"`); YAML 1.2, which the loader reads, sees a
+/// string either way.
+fn quote_yaml11_word(line: &str) -> String {
+    const WORDS: [&str; 8] = ["yes", "no", "on", "off", "y", "n", "true", "false"];
+    match line.trim_start().strip_prefix("- ") {
+        Some(w) if WORDS.contains(&w.to_lowercase().as_str()) => {
+            let indent = &line[..line.len() - line.trim_start().len()];
+            format!("{indent}- \"{w}\"")
+        }
+        _ => line.to_string(),
     }
 }
 
