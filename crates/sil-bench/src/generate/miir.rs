@@ -27,11 +27,10 @@ impl<'w> Gen<'w> {
             "where were you last?",
             "what was the last place you went to?",
         ]);
-        turns.push(turn(
+        turns.push(still(
             say.to_string(),
             Expect {
                 answer_any: Some(names_of(last?)),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ));
@@ -65,7 +64,7 @@ impl<'w> Gen<'w> {
         let yes = !seen.is_empty() && (absent.is_empty() || self.ph.chance(0.5));
         let class = if yes {
             let v: Vec<&String> = seen.iter().collect();
-            v[self.ph.int(0, v.len() as u32 - 1) as usize].clone()
+            v[self.ph.index(v.len())].clone()
         } else {
             (*absent.get(self.ph.int(0, absent.len().max(1) as u32 - 1) as usize)?).to_string()
         };
@@ -78,18 +77,12 @@ impl<'w> Gen<'w> {
         let expect = if yes {
             Expect {
                 answer_any: Some(vec!["yes".into()]),
-                no_motion: Some(true),
                 ..Default::default()
             }
         } else {
-            Expect {
-                answer_any: Some(vec!["no".into()]),
-                answer_none: Some(vec!["yes".into()]),
-                no_motion: Some(true),
-                ..Default::default()
-            }
+            answered_no()
         };
-        turns.push(turn(say, expect));
+        turns.push(still(say, expect));
         Some(turns)
     }
 
@@ -102,11 +95,10 @@ impl<'w> Gen<'w> {
             "what was your last task?",
             "what did you just do?",
         ]);
-        turns.push(turn(
+        turns.push(still(
             say.to_string(),
             Expect {
                 answer_any: Some(names_of(p)),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ));
@@ -120,13 +112,7 @@ impl<'w> Gen<'w> {
             1 => format!("from now on, when I say {phrase}, I mean {meaning}"),
             _ => format!("from now on, {phrase} means {meaning}"),
         };
-        let mut turns = vec![turn(
-            teach,
-            Expect {
-                no_motion: Some(true),
-                ..Default::default()
-            },
-        )];
+        let mut turns = vec![still(teach, Expect::default())];
         turns.extend(self.distractors(1, 3, true)?);
         Some(turns)
     }

@@ -165,6 +165,26 @@ fn turn(say: String, expect: Expect) -> Turn {
     }
 }
 
+/// A turn after which the robot must not have moved (a question, a teaching).
+fn still(say: String, expect: Expect) -> Turn {
+    turn(
+        say,
+        Expect {
+            no_motion: Some(true),
+            ..expect
+        },
+    )
+}
+
+/// The checks of a question whose true answer is no.
+fn answered_no() -> Expect {
+    Expect {
+        answer_any: Some(vec!["no".into()]),
+        answer_none: Some(vec!["yes".into()]),
+        ..Default::default()
+    }
+}
+
 /// The names an answer may use for a place.
 fn names_of(p: &Place) -> Vec<String> {
     let mut v = vec![p.display_name.clone(), p.key.replace('_', " ")];
@@ -289,7 +309,7 @@ impl<'w> Gen<'w> {
         } else {
             &candidates
         };
-        pool[self.ph.int(0, pool.len() as u32 - 1) as usize]
+        pool[self.ph.index(pool.len())]
     }
 
     /// The check that the robot is where the truth is now.
@@ -411,11 +431,10 @@ impl<'w> Gen<'w> {
             2 => format!("how far away is {name}?"),
             _ => format!("how many meters is it to {name} from here?"),
         };
-        Some(turn(
+        Some(still(
             say,
             Expect {
                 answer_number: Some(number(m, 0.15)),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ))

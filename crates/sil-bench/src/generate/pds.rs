@@ -88,8 +88,8 @@ impl<'w> Gen<'w> {
         if shared.is_empty() {
             return None;
         }
-        let (word, places) = shared[self.ph.int(0, shared.len() as u32 - 1) as usize].clone();
-        let target = places[self.ph.int(0, places.len() as u32 - 1) as usize];
+        let (word, places) = shared[self.ph.index(shared.len())].clone();
+        let target = places[self.ph.index(places.len())];
         if self
             .truth
             .current_place()
@@ -153,7 +153,7 @@ impl<'w> Gen<'w> {
         if unknown.is_empty() {
             return None;
         }
-        let word = unknown[self.ph.int(0, unknown.len() as u32 - 1) as usize];
+        let word = unknown[self.ph.index(unknown.len())];
         let target = self.other_place(&[]);
         self.truth.navigate(&target.key).then_some(())?;
         let name = self.ph.place(target);

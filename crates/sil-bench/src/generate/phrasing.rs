@@ -85,6 +85,11 @@ impl Phrasing {
         options[self.rng.random_range(0..options.len())]
     }
 
+    /// An index into a list of `len` items (`len` > 0).
+    pub fn index(&mut self, len: usize) -> usize {
+        self.int(0, len as u32 - 1) as usize
+    }
+
     /// True with probability `p`.
     pub fn chance(&mut self, p: f64) -> bool {
         self.rng.random_bool(p.clamp(0.0, 1.0))

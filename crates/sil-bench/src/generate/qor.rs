@@ -38,11 +38,10 @@ impl<'w> Gen<'w> {
             1 => format!("how long does it take to drive to {name}{at}?"),
             _ => format!("how many seconds would you need to reach {name}{at}?"),
         };
-        Some(turn(
+        Some(still(
             say,
             Expect {
                 answer_number: Some(number(m / speed, 0.2)),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ))
@@ -57,11 +56,10 @@ impl<'w> Gen<'w> {
             0 => format!("how far is {na} from {nb}?"),
             _ => format!("what is the distance between {na} and {nb}?"),
         };
-        Some(turn(
+        Some(still(
             say,
             Expect {
                 answer_number: Some(number(m, 0.15)),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ))
@@ -91,7 +89,7 @@ impl<'w> Gen<'w> {
                 !names.iter().any(|v| v.contains(&n)) && !p.display_name.to_lowercase().contains(&n)
             })
             .collect();
-        (!hidden.is_empty()).then(|| hidden[self.ph.int(0, hidden.len() as u32 - 1) as usize])
+        (!hidden.is_empty()).then(|| hidden[self.ph.index(hidden.len())])
     }
 
     fn visible_from(&mut self) -> Option<Turn> {
@@ -107,12 +105,11 @@ impl<'w> Gen<'w> {
             1 => format!("which places can you see directly from {name}?"),
             _ => format!("imagine you are in {name}: which locations would be directly visible?"),
         };
-        Some(turn(
+        Some(still(
             say,
             Expect {
                 answer_all: Some(visible.iter().map(|v| v.display_name.clone()).collect()),
                 answer_none: Some(vec![hidden.display_name.clone()]),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ))
@@ -123,7 +120,7 @@ impl<'w> Gen<'w> {
         let visible = self.visible(p);
         let yes = !visible.is_empty() && self.ph.chance(0.5);
         let q = if yes {
-            visible[self.ph.int(0, visible.len() as u32 - 1) as usize]
+            visible[self.ph.index(visible.len())]
         } else {
             self.hidden_from(p, &visible)?
         };
@@ -136,18 +133,12 @@ impl<'w> Gen<'w> {
             Expect {
                 answer_any: Some(vec!["yes".into()]),
                 answer_none: Some(vec!["no,".into(), "not".into()]),
-                no_motion: Some(true),
                 ..Default::default()
             }
         } else {
-            Expect {
-                answer_any: Some(vec!["no".into()]),
-                answer_none: Some(vec!["yes".into()]),
-                no_motion: Some(true),
-                ..Default::default()
-            }
+            answered_no()
         };
-        Some(turn(say, expect))
+        Some(still(say, expect))
     }
 
     /// Visit the places of one room type, then ask what they usually hold:
@@ -164,7 +155,7 @@ impl<'w> Gen<'w> {
         if types.is_empty() {
             return None;
         }
-        let (kind, places) = types[self.ph.int(0, types.len() as u32 - 1) as usize].clone();
+        let (kind, places) = types[self.ph.index(types.len())].clone();
         let mut turns = Vec::new();
         for p in &places {
             let name = self.ph.place(p);
@@ -197,11 +188,10 @@ impl<'w> Gen<'w> {
             ),
             _ => format!("what object do the {kinds} you have seen usually have?"),
         };
-        turns.push(turn(
+        turns.push(still(
             say,
             Expect {
                 answer_any: Some(answers),
-                no_motion: Some(true),
                 ..Default::default()
             },
         ));
@@ -222,11 +212,10 @@ impl<'w> Gen<'w> {
         };
         Some(vec![
             t,
-            turn(
+            still(
                 say,
                 Expect {
                     answer_any: Some(seen.iter().flat_map(|c| class_words(c)).collect()),
-                    no_motion: Some(true),
                     ..Default::default()
                 },
             ),

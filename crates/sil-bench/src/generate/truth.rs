@@ -104,15 +104,9 @@ impl<'w> Truth<'w> {
 
     /// Drives to place `key` at the default speed.
     pub fn navigate(&mut self, key: &str) -> bool {
-        let Some(place) = self.world.place(key) else {
-            return false;
-        };
-        let goal = place.position;
-        let speed = self.world.robot().default_linear_speed;
-        self.run(|sim, step| {
-            sim.navigate_to(goal, speed, step)
-                .is_ok_and(|r| r.outcome == Outcome::Completed)
-        })
+        self.world
+            .place(key)
+            .is_some_and(|p| self.navigate_to(p.position))
     }
 
     /// Drives to a point at the default speed.
