@@ -17,7 +17,7 @@ fn ewc_keeps_task_a_while_task_b_is_learned() {
         assert!(run.b_after() >= 0.9, "B is learned either way: {run:?}");
     }
     // Measured with this configuration (bench/results/forgetting.md): A falls
-    // to about 0.79 without EWC and stays at about 0.98 with it.
+    // to about 0.76 without EWC and stays at about 0.98 with it.
     assert!(
         r.plain.a_after() < r.plain.a_before - 0.1,
         "without EWC, B overwrites A: {:?}",

@@ -7,6 +7,7 @@
 //!   detection, consolidation, checkpoints and resume.
 //! - [`forgetting_experiment`]: the measurement that EWC keeps old tasks.
 
+mod adam;
 mod attn_pool;
 mod checkpoint;
 mod forgetting;

@@ -202,23 +202,22 @@ impl Phi {
         Ok(normalised.broadcast_mul(gamma)?.broadcast_add(beta)?)
     }
 
-    /// The next dropout mask of `n` entries (0 or 1/(1 − p)) from the seeded RNG.
-    pub(crate) fn dropout_mask(&self, n: usize) -> Vec<f32> {
+    /// Fills `mask` with the next dropout mask (0 or 1/(1 − p) per entry) from the seeded RNG.
+    pub(crate) fn fill_dropout_mask(&self, mask: &mut [f32]) {
         let keep = 1.0 - DROPOUT;
         let mut rng = self.rng.lock().unwrap_or_else(|p| p.into_inner());
-        (0..n)
-            .map(|_| {
-                if rng.random::<f32>() < keep {
-                    1.0 / keep
-                } else {
-                    0.0
-                }
-            })
-            .collect()
+        for m in mask {
+            *m = if rng.random::<f32>() < keep {
+                1.0 / keep
+            } else {
+                0.0
+            };
+        }
     }
 
     fn dropout(&self, x: &Tensor) -> Result<Tensor> {
-        let mask = self.dropout_mask(x.elem_count());
+        let mut mask = vec![0.0; x.elem_count()];
+        self.fill_dropout_mask(&mut mask);
         Ok(x.mul(&Tensor::from_vec(mask, x.shape(), &self.device)?)?)
     }
 
@@ -238,11 +237,6 @@ impl Phi {
             .lock()
             .unwrap_or_else(|p| p.into_inner())
             .pending = Some((mean, var));
-    }
-
-    /// Parameter `name`'s tensor (crate-internal: the fused training pass).
-    pub(crate) fn tensor(&self, name: &str) -> Result<&Tensor> {
-        self.param(name)
     }
 
     /// φ over a batch `(rows, 768)` → `(rows, 256)`. In training mode

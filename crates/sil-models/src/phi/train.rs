@@ -23,6 +23,8 @@
 //! - A step whose loss or gradients are NaN or infinite is skipped and
 //!   reported; the parameters and BatchNorm statistics stay as they were.
 
+use super::adam::{adam_step, all_finite, AdamStep, Proximal};
+use super::fused::{triplet_pass, Workspace};
 use super::network::{Phi, INPUT_DIM};
 use crate::{Error, Result};
 use candle_core::{Device, Tensor, D};
@@ -118,6 +120,12 @@ pub(crate) struct OptimizerState<'a> {
 pub struct Trainer {
     phi: Phi,
     config: TrainConfig,
+    /// φ's parameters as the trainer's own arrays (φ's order), written back
+    /// into φ's tensors after every step.
+    theta: Vec<Vec<f32>>,
+    /// ∂L₃/∂θ of the last pass, same shapes.
+    grads: Vec<Vec<f32>>,
+    work: Workspace,
     m: Vec<Vec<f32>>,
     v: Vec<Vec<f32>>,
     t: u64,
@@ -129,19 +137,17 @@ pub struct Trainer {
 /// The consolidated tasks folded into per-coordinate sums, so that the
 /// penalty and its proximal step cost one pass however many tasks there are:
 /// S = Σ_k F_k, T = Σ_k F_k θ*_k and the scalar C = Σ_k Σ_i F_k θ*_k², giving
-/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C. The proximal step
-/// θ = (θ′ + p T)/(1 + p S), p = ηλ, is kept as θ = θ′·scale + shift.
+/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C. The proximal step is
+/// θ = (θ′ + p T)/(1 + p S), p = ηλ.
 #[derive(Debug, Clone, Default)]
 struct EwcSums {
     s: Vec<Vec<f32>>,
     t: Vec<Vec<f32>>,
     c: f64,
-    scale: Vec<Vec<f32>>,
-    shift: Vec<Vec<f32>>,
 }
 
 impl EwcSums {
-    fn of(tasks: &[EwcTask], pull: f32) -> Self {
+    fn of(tasks: &[EwcTask]) -> Self {
         let Some(first) = tasks.first() else {
             return Self::default();
         };
@@ -149,8 +155,6 @@ impl EwcSums {
             s: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
             t: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
             c: 0.0,
-            scale: Vec::new(),
-            shift: Vec::new(),
         };
         for task in tasks {
             for (i, (f, star)) in task.fisher.iter().zip(&task.theta).enumerate() {
@@ -161,17 +165,6 @@ impl EwcSums {
                 }
             }
         }
-        sums.scale = sums
-            .s
-            .iter()
-            .map(|s| s.iter().map(|s| 1.0 / (1.0 + pull * s)).collect())
-            .collect();
-        sums.shift = sums
-            .t
-            .iter()
-            .zip(&sums.scale)
-            .map(|(t, a)| t.iter().zip(a).map(|(t, a)| pull * t * a).collect())
-            .collect();
         sums
     }
 
@@ -184,63 +177,19 @@ fn flat(t: &Tensor) -> Result<Vec<f32>> {
     Ok(t.flatten_all()?.to_vec1::<f32>()?)
 }
 
-/// Adam's per-step constants: η/(1 − β₁ᵗ) and 1/√(1 − β₂ᵗ).
-struct AdamStep {
-    b1: f32,
-    b2: f32,
-    rate: f32,
-    inv_sqrt_bc2: f32,
-    eps: f32,
-}
-
-/// The EWC proximal step for one tensor: θ = θ′·scale + shift.
-struct Proximal<'a> {
-    scale: &'a [f32],
-    shift: &'a [f32],
-}
-
-/// One Adam step of one tensor (then the proximal step, if any), written
-/// over equal-length slices so that it vectorises.
-fn adam(
-    theta: &mut [f32],
-    m: &mut [f32],
-    v: &mut [f32],
-    g: &[f32],
-    k: &AdamStep,
-    prox: Option<&Proximal<'_>>,
-) {
-    let n = theta.len();
-    let (m, v, g) = (&mut m[..n], &mut v[..n], &g[..n]);
-    for j in 0..n {
-        m[j] = k.b1 * m[j] + (1.0 - k.b1) * g[j];
-        v[j] = k.b2 * v[j] + (1.0 - k.b2) * g[j] * g[j];
-        theta[j] -= k.rate * m[j] / (v[j].sqrt() * k.inv_sqrt_bc2 + k.eps);
-    }
-    if let Some(p) = prox {
-        let (a, b) = (&p.scale[..n], &p.shift[..n]);
-        for j in 0..n {
-            theta[j] = theta[j] * a[j] + b[j];
+/// Writes rows `[anchors; positives; negatives]` of `triplets` into `out`
+/// (reusing its capacity).
+fn stack_rows(triplets: &[&Triplet], out: &mut Vec<f32>) {
+    out.clear();
+    for pick in [0, 1, 2] {
+        for t in triplets {
+            out.extend_from_slice(match pick {
+                0 => &t.anchor,
+                1 => &t.positive,
+                _ => &t.negative,
+            });
         }
     }
-}
-
-/// Σ_j (S_j θ_j − 2 T_j) θ_j, in eight lanes so that it vectorises.
-fn penalty_terms(theta: &[f32], s: &[f32], t: &[f32]) -> f32 {
-    let mut lanes = [0.0f32; 8];
-    let (th, s, t) = (theta.chunks_exact(8), s.chunks_exact(8), t.chunks_exact(8));
-    let tail: f32 = th
-        .remainder()
-        .iter()
-        .zip(s.remainder())
-        .zip(t.remainder())
-        .map(|((x, s), t)| (s * x - 2.0 * t) * x)
-        .sum();
-    for ((x, s), t) in th.zip(s).zip(t) {
-        for k in 0..8 {
-            lanes[k] += (s[k] * x[k] - 2.0 * t[k]) * x[k];
-        }
-    }
-    lanes.iter().sum::<f32>() + tail
 }
 
 impl Trainer {
@@ -276,15 +225,22 @@ impl Trainer {
                 "checkpoint state does not fit φ's parameters".into(),
             ));
         }
-        let pull = config.lr * config.ewc_lambda;
+        let theta: Vec<Vec<f32>> = phi
+            .params()
+            .iter()
+            .map(|(_, v)| flat(v.as_tensor()))
+            .collect::<Result<_>>()?;
         Ok(Self {
+            grads: theta.iter().map(|t| vec![0.0; t.len()]).collect(),
+            theta,
+            work: Workspace::default(),
             phi,
             config,
             m,
             v,
             t,
             replay: VecDeque::new(),
-            ewc: EwcSums::of(&tasks, pull),
+            ewc: EwcSums::of(&tasks),
             tasks,
         })
     }
@@ -348,16 +304,8 @@ impl Trainer {
 
     /// Rows `[anchors; positives; negatives]` of `triplets` as one `(3B, 768)` tensor.
     fn stack(triplets: &[&Triplet]) -> Result<Tensor> {
-        let mut rows = Vec::with_capacity(3 * triplets.len() * INPUT_DIM);
-        for pick in [0, 1, 2] {
-            for t in triplets {
-                rows.extend_from_slice(match pick {
-                    0 => &t.anchor,
-                    1 => &t.positive,
-                    _ => &t.negative,
-                });
-            }
-        }
+        let mut rows = Vec::new();
+        stack_rows(triplets, &mut rows);
         Ok(Tensor::from_vec(
             rows,
             (3 * triplets.len(), INPUT_DIM),
@@ -401,14 +349,6 @@ impl Trainer {
         Ok(self.loss(&refs)?.0.to_scalar::<f32>()?)
     }
 
-    fn params_flat(&self) -> Result<Vec<Vec<f32>>> {
-        self.phi
-            .params()
-            .iter()
-            .map(|(_, v)| flat(v.as_tensor()))
-            .collect()
-    }
-
     /// One online update on the replay mini-batch.
     pub fn step(&mut self) -> Result<StepReport> {
         let start = self
@@ -420,21 +360,27 @@ impl Trainer {
             return Err(Error::Invalid("no triplets to train on".into()));
         }
         let n = batch.len();
-        let stacked = Self::stack(&batch)?;
-        // On the caller's thread, not the compute pool: the pass allocates a
-        // few MB per step, and glibc's per-thread arenas hand them back to the
-        // kernel eagerly — three times the page faults, measured 17–21 ms
-        // against 10–15 ms per step on one thread.
-        let pass = super::fused::triplet_pass(&self.phi, &stacked, n, self.config.margin)?;
+        stack_rows(&batch, &mut self.work.x);
+        // On the caller's thread, not the compute pool: the pass's matmuls
+        // are single-threaded (48-row matrices gain nothing from a split
+        // across two shared cores) and its buffers are the trainer's own.
+        let loss = triplet_pass(
+            &self.phi,
+            &self.theta,
+            &mut self.work,
+            n,
+            self.config.margin,
+            &mut self.grads,
+        );
         let mut report = StepReport {
-            triplet_loss: pass.loss,
+            triplet_loss: loss,
             ewc_penalty: 0.0,
             batch: n,
             applied: false,
         };
-        let finite = pass.loss.is_finite() && pass.grads.iter().flatten().all(|g| g.is_finite());
+        let finite = loss.is_finite() && self.grads.iter().all(|g| all_finite(g));
         if finite {
-            report.ewc_penalty = self.apply_adam(pass.grads)?;
+            report.ewc_penalty = self.apply_adam()?;
             self.phi.commit_batch_stats();
             report.applied = true;
         } else {
@@ -444,7 +390,8 @@ impl Trainer {
     }
 
     /// Adam on the triplet-loss gradient, then the exact proximal step of the
-    /// EWC penalty, over every parameter tensor in one pass each.
+    /// EWC penalty, over every parameter tensor in one pass each; the new
+    /// parameters are then written into φ's tensors.
     ///
     /// The penalty is not fed through Adam: Adam divides each coordinate's
     /// gradient by its running RMS, so a quadratic penalty added to the
@@ -454,40 +401,33 @@ impl Trainer {
     /// = (θ′ + ηλ Σ_k F_k θ*_k) / (1 + ηλ Σ_k F_k), stable for any λ.
     /// Returns the EWC penalty λ/2 Σ_k Σ_i F_k,i(θ_i − θ*_k,i)² at the
     /// parameters before the step (computed in the same pass).
-    fn apply_adam(&mut self, grads: Vec<Vec<f32>>) -> Result<f32> {
-        let mut theta = self.params_flat()?;
+    fn apply_adam(&mut self) -> Result<f32> {
         let ewc = self.config.ewc && !self.ewc.is_empty();
         let c = &self.config;
         self.t += 1;
         let t = self.t as i32;
         let (b1, b2) = (c.beta1, c.beta2);
         let (bc1, bc2) = (1.0 - b1.powi(t), 1.0 - b2.powi(t));
-        let (lr, eps) = (c.lr, c.eps);
+        let k = AdamStep {
+            b1,
+            b2,
+            rate: c.lr / bc1,
+            inv_sqrt_bc2: 1.0 / bc2.sqrt(),
+            eps: c.eps,
+        };
+        let pull = c.lr * c.ewc_lambda;
         let mut penalty = 0.0f64;
-        for (i, (th, g)) in theta.iter_mut().zip(grads).enumerate() {
-            if ewc {
-                penalty += f64::from(penalty_terms(th, &self.ewc.s[i], &self.ewc.t[i]));
-            }
-            let k = AdamStep {
-                b1,
-                b2,
-                rate: lr / bc1,
-                inv_sqrt_bc2: 1.0 / bc2.sqrt(),
-                eps,
-            };
-            if ewc {
-                let prox = Proximal {
-                    scale: &self.ewc.scale[i],
-                    shift: &self.ewc.shift[i],
-                };
-                adam(th, &mut self.m[i], &mut self.v[i], &g, &k, Some(&prox));
-            } else {
-                adam(th, &mut self.m[i], &mut self.v[i], &g, &k, None);
-            }
+        for (i, (th, g)) in self.theta.iter_mut().zip(&self.grads).enumerate() {
+            let prox = ewc.then(|| Proximal {
+                s: &self.ewc.s[i],
+                t: &self.ewc.t[i],
+                pull,
+            });
+            penalty += adam_step(th, &mut self.m[i], &mut self.v[i], g, k, prox);
         }
-        for ((_, var), th) in self.phi.params().iter().zip(theta) {
+        for ((_, var), th) in self.phi.params().iter().zip(&self.theta) {
             let shape = var.as_tensor().shape().clone();
-            var.set(&Tensor::from_vec(th, shape, &Device::Cpu)?)?;
+            var.set(&Tensor::from_slice(th, shape, &Device::Cpu)?)?;
         }
         Ok(if ewc {
             (0.5 * f64::from(c.ewc_lambda) * (penalty + self.ewc.c)).max(0.0) as f32
@@ -506,7 +446,7 @@ impl Trainer {
                 "no triplets to estimate the Fisher information from".into(),
             ));
         }
-        let theta = self.params_flat()?;
+        let theta = self.theta.clone();
         let mut fisher: Vec<Vec<f32>> = theta.iter().map(|t| vec![0.0; t.len()]).collect();
         for t in recent {
             let (loss, _, _) = self.loss(&[t])?;
@@ -532,7 +472,7 @@ impl Trainer {
             fisher.iter_mut().flatten().for_each(|f| *f = 0.0);
         }
         self.tasks.push(EwcTask { theta, fisher });
-        self.ewc = EwcSums::of(&self.tasks, self.config.lr * self.config.ewc_lambda);
+        self.ewc = EwcSums::of(&self.tasks);
         Ok(())
     }
 }
