@@ -52,6 +52,12 @@ fn benches(c: &mut Criterion) {
         agent_k: 0.6,
     };
     let cfg = RetrievalConfig::default();
+    // The baseline beside it: every row scored exactly (the f32 scan alone).
+    let all_exact = RetrievalConfig {
+        exact_up_to: usize::MAX,
+        ..cfg
+    };
+    let mut exact_group = Vec::new();
     let mut group = c.benchmark_group("retrieve_top5");
     for n in [2_000usize, 10_000, 100_000] {
         let mut m = LatentMatrix::new(256, n);
@@ -62,8 +68,22 @@ fn benches(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::from_parameter(n), &m, |b, m| {
             b.iter(|| m.retrieve(black_box(&query), &cfg).unwrap())
         });
+        if n > cfg.exact_up_to {
+            exact_group.push((n, m));
+        }
     }
     group.finish();
+    let mut group = c.benchmark_group("retrieve_top5_all_exact");
+    for (n, m) in &exact_group {
+        group.bench_with_input(BenchmarkId::from_parameter(n), m, |b, m| {
+            b.iter(|| m.retrieve(black_box(&query), &all_exact).unwrap())
+        });
+    }
+    group.finish();
+    let (n, m) = &exact_group[exact_group.len() - 1];
+    c.bench_function(&format!("max_similarity/{n}"), |b| {
+        b.iter(|| m.max_similarity(black_box(&q), &cfg).unwrap())
+    });
 
     let dir = tempfile::tempdir().unwrap();
     let store = SqliteStore::open(&dir.path().join("memory.sqlite")).unwrap();

@@ -21,6 +21,7 @@ mod jsonl;
 mod matrix;
 mod memory;
 mod retrieval;
+mod scan;
 mod semantic;
 mod sqlite;
 mod store;

@@ -2,8 +2,11 @@
 //! scan over the whole buffer is a tight loop over memory in order.
 //!
 //! Rows are stored L2-normalised (cosines become dot products) in a ring of
-//! `capacity` slots: once full, a new row overwrites the oldest slot.
+//! `capacity` slots: once full, a new row overwrites the oldest slot. Each
+//! row is also kept as an int8 code with its scale and residual (`scan.rs`),
+//! which large buffers scan instead of the `f32` rows.
 
+use crate::scan::quantize_into;
 use crate::{Error, Result};
 use sil_core::EpisodeId;
 
@@ -15,6 +18,11 @@ pub struct LatentMatrix {
     data: Vec<f32>,
     ids: Vec<EpisodeId>,
     rho: Vec<f32>,
+    /// The rows' int8 codes, row-major like `data`.
+    codes: Vec<i8>,
+    /// Per row: the code's scale and the norm of its rounding residual.
+    code_scale: Vec<f32>,
+    code_residual: Vec<f32>,
     /// Slot the next row goes to.
     next: usize,
 }
@@ -28,6 +36,9 @@ impl LatentMatrix {
             data: Vec::new(),
             ids: Vec::new(),
             rho: Vec::new(),
+            codes: Vec::new(),
+            code_scale: Vec::new(),
+            code_residual: Vec::new(),
             next: 0,
         }
     }
@@ -78,21 +89,38 @@ impl LatentMatrix {
         let norm = sil_core::vector::norm(latent);
         let scale = if norm > 0.0 { 1.0 / norm } else { 0.0 };
         let slot = self.next;
+        let d = self.dim;
         let evicted = if self.is_full() {
             let old = self.ids[slot];
             self.ids[slot] = id;
             self.rho[slot] = rho;
-            let row = &mut self.data[slot * self.dim..(slot + 1) * self.dim];
-            row.iter_mut().zip(latent).for_each(|(r, x)| *r = x * scale);
             Some(old)
         } else {
             self.ids.push(id);
             self.rho.push(rho);
-            self.data.extend(latent.iter().map(|x| x * scale));
+            self.data.resize(self.data.len() + d, 0.0);
+            self.codes.resize(self.codes.len() + d, 0);
+            self.code_scale.push(0.0);
+            self.code_residual.push(0.0);
             None
         };
+        let row = &mut self.data[slot * d..(slot + 1) * d];
+        row.iter_mut().zip(latent).for_each(|(r, x)| *r = x * scale);
+        let (s, e) = quantize_into(row, &mut self.codes[slot * d..(slot + 1) * d]);
+        self.code_scale[slot] = s;
+        self.code_residual[slot] = e;
         self.next = (slot + 1) % self.capacity;
         Ok(evicted)
+    }
+
+    /// One row, by slot.
+    pub(crate) fn row(&self, slot: usize) -> &[f32] {
+        &self.data[slot * self.dim..(slot + 1) * self.dim]
+    }
+
+    /// The rows' codes: (codes, scales, residuals), slot order.
+    pub(crate) fn codes(&self) -> (&[i8], &[f32], &[f32]) {
+        (&self.codes, &self.code_scale, &self.code_residual)
     }
 
     /// (ids, ρ, rows) as parallel slices, slot order.

@@ -291,7 +291,7 @@ impl<S: MemoryStore> Memory<S> {
 
     /// max_i S_s(φ(x), φ(x_i)), for C_ctx; `None` with no episodes.
     pub fn max_similarity(&self, latent: &[f32]) -> Result<Option<f32>> {
-        self.matrix.max_similarity(latent)
+        self.matrix.max_similarity(latent, &self.config.retrieval)
     }
 
     /// Picks a triplet's positive and negative for an anchor command:
