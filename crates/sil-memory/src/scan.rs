@@ -20,25 +20,31 @@ use pulp::{Simd, WithSimd};
 /// (256 fused multiply-adds of values ≤ 1) and of the estimate's products.
 const ROUNDING_ALLOWANCE: f32 = 1e-4;
 
-/// Writes a row's int8 code into `codes` (same length): c = round(x / s),
-/// s = max|x_j| / 127; returns (s, e) with e = ‖x − s c‖, rounded up. A zero
-/// vector has s = 0, c = 0, e = 0.
-pub(crate) fn quantize_into(x: &[f32], codes: &mut [i8]) -> (f32, f32) {
+/// Writes the code of `x` with `levels` steps each side of zero into `out`
+/// (same length): c = round(x / s), s = max|x_j| / levels; returns (s, e)
+/// with e = ‖x − s c‖, rounded up. A zero vector has s = 0, c = 0, e = 0.
+fn code_into<T>(x: &[f32], out: &mut [T], levels: f32, to: impl Fn(f32) -> T) -> (f32, f32) {
     let max = x.iter().fold(0.0f32, |m, v| m.max(v.abs()));
-    if max == 0.0 {
-        codes.fill(0);
-        return (0.0, 0.0);
-    }
-    let scale = max / 127.0;
+    let scale = max / levels;
     let mut residual = 0.0f64;
-    for (c, v) in codes.iter_mut().zip(x) {
-        let q = (v / scale).round().clamp(-127.0, 127.0);
-        // In range by the clamp; `as` on a float saturates in any case.
-        *c = q as i8;
+    for (c, v) in out.iter_mut().zip(x) {
+        let q = if scale > 0.0 {
+            (v / scale).round().clamp(-levels, levels)
+        } else {
+            0.0
+        };
+        *c = to(q);
         let r = f64::from(*v) - f64::from(scale) * f64::from(q);
         residual += r * r;
     }
     (scale, residual.sqrt() as f32 * (1.0 + 1e-6))
+}
+
+/// Writes a row's int8 code into `codes` (same length): s = max|x_j| / 127;
+/// returns (s, e).
+pub(crate) fn quantize_into(x: &[f32], codes: &mut [i8]) -> (f32, f32) {
+    // In range by the clamp; `as` on a float saturates in any case.
+    code_into(x, codes, 127.0, |q| q as i8)
 }
 
 /// The bound on |x·q − estimate| for a unit row with residual `row_residual`
@@ -120,27 +126,13 @@ pub(crate) struct QueryCode {
 
 /// A query's code.
 pub(crate) fn quantize(q: &[f32]) -> QueryCode {
-    let max = q.iter().fold(0.0f32, |m, v| m.max(v.abs()));
-    let scale = max / 32767.0;
-    let mut residual = 0.0f64;
-    let codes = q
-        .iter()
-        .map(|v| {
-            let c = if scale > 0.0 {
-                (v / scale).round().clamp(-32767.0, 32767.0)
-            } else {
-                0.0
-            };
-            let r = f64::from(*v) - f64::from(scale) * f64::from(c);
-            residual += r * r;
-            // In range by the clamp; `as` on a float saturates in any case.
-            c as i16
-        })
-        .collect();
+    let mut codes = vec![0i16; q.len()];
+    // In range by the clamp; `as` on a float saturates in any case.
+    let (scale, residual) = code_into(q, &mut codes, 32767.0, |c| c as i16);
     QueryCode {
         codes,
         scale,
-        residual: residual.sqrt() as f32 * (1.0 + 1e-6),
+        residual,
     }
 }
 
