@@ -13,6 +13,10 @@ struct Cli {
     /// Compute threads for the models (default: all cores).
     #[arg(long, global = true, env = sil_models::SIL_THREADS)]
     threads: Option<usize>,
+    /// Arithmetic of the encoders' linear layers: auto (bf16 on CPUs with
+    /// AMX, else f32), f32 (matches sentence-transformers), or bf16.
+    #[arg(long, global = true, env = sil_models::SIL_PRECISION, default_value = "auto")]
+    precision: sil_models::Precision,
     #[command(subcommand)]
     command: Command,
 }
@@ -57,6 +61,11 @@ fn main() -> ExitCode {
         .filter(|n| *n > 0)
         .unwrap_or_else(sil_models::threads_from_env);
     sil_models::configure_threads(threads);
+    if let Err(e) = cli.precision.resolve() {
+        eprintln!("error: {e}");
+        return ExitCode::FAILURE;
+    }
+    sil_models::configure_precision(cli.precision);
     let result = match cli.command {
         Command::Chat(args) => cmd::chat::run(args),
         Command::Demo(args) => cmd::demo::run(args),

@@ -544,3 +544,45 @@ fn bench_scores_scenarios_and_refuses_bad_files_by_name() {
     let text = std::fs::read_to_string(&file).unwrap();
     assert!(text.contains("world: office") && text.contains("id: lpl-001"));
 }
+
+/// `--precision`: an unknown value is refused by name; bf16 gives the f32
+/// embedding within its rounding where the CPU has AMX, and a clear error
+/// where it has not.
+#[test]
+fn precision_is_a_setting_with_clear_refusals() {
+    let home = home_with_models();
+    let out = sil(&["--precision", "fp8", "world", "info"], b"", home.path());
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("fp8") && err.contains("bf16"), "{err}");
+    let line = b"drive to the kitchen and come back\n";
+    let embed = |precision: &str| {
+        sil(
+            &["--precision", precision, "embed", "--model", "minilm"],
+            line,
+            home.path(),
+        )
+    };
+    let vector = |out: &Output| -> Vec<f64> {
+        let v: serde_json::Value = json_events(out).remove(0);
+        v["embedding"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let f32_out = embed("f32");
+    assert_ok(&f32_out);
+    let bf16_out = embed("bf16");
+    if sil_models::Precision::Bf16.resolve().is_ok() {
+        assert_ok(&bf16_out);
+        let (a, b) = (vector(&f32_out), vector(&bf16_out));
+        let cos: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+        assert!(cos > 0.9999 && cos < 1.0, "cosine {cos}");
+    } else {
+        assert!(!bf16_out.status.success());
+        let err = String::from_utf8_lossy(&bf16_out.stderr);
+        assert!(err.contains("AMX"), "{err}");
+    }
+}

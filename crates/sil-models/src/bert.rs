@@ -8,6 +8,7 @@
 //! small matrix products).
 
 use crate::encoder::{load_encoder, padding_bias, EncoderLayer, LayerShape, BERT_NAMES};
+use crate::linear::Precision;
 use crate::Result;
 use candle_core::{Device, Module, Tensor};
 use candle_nn::{embedding, layer_norm, Embedding, LayerNorm, VarBuilder};
@@ -52,7 +53,7 @@ pub struct BertModel {
 impl BertModel {
     /// Builds the model from weights named as in the sentence-transformers
     /// checkpoint (`embeddings.*`, `encoder.layer.N.*`; a `bert.` prefix is accepted).
-    pub fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
+    pub fn load(vb: VarBuilder, config: &Config, precision: Precision) -> Result<Self> {
         let h = config.hidden_size;
         let shape = LayerShape {
             hidden: h,
@@ -67,6 +68,7 @@ impl BertModel {
             config.num_hidden_layers,
             shape,
             &BERT_NAMES,
+            precision,
         )?;
         let e = vb.pp("embeddings");
         let token_types = e

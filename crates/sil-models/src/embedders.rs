@@ -1,6 +1,7 @@
 //! The two sentence embedders of SIL: [`Mpnet`] and [`Bert`] (MiniLM).
 
 use crate::bert::{BertModel, Config as BertConfig};
+use crate::linear::Precision;
 use crate::mpnet::{Config as MpnetConfig, MpnetModel};
 use crate::sentence::{read_json, SentenceEmbedder, TransformerEncoder};
 use crate::store::ModelId;
@@ -39,10 +40,10 @@ fn in_weights<T>(dir: &Path, r: Result<T>) -> Result<T> {
 impl TransformerEncoder for MpnetModel {
     const MODEL: ModelId = ModelId::Mpnet;
 
-    fn load(dir: &Path, device: &Device) -> Result<Self> {
+    fn load(dir: &Path, device: &Device, precision: Precision) -> Result<Self> {
         let config: MpnetConfig = read_config(dir)?;
         let vb = var_builder(dir, device)?;
-        in_weights(dir, MpnetModel::load(vb, &config))
+        in_weights(dir, MpnetModel::load(vb, &config, precision))
     }
 
     fn hidden_size(&self) -> usize {
@@ -61,10 +62,10 @@ impl TransformerEncoder for MpnetModel {
 impl TransformerEncoder for BertModel {
     const MODEL: ModelId = ModelId::Minilm;
 
-    fn load(dir: &Path, device: &Device) -> Result<Self> {
+    fn load(dir: &Path, device: &Device, precision: Precision) -> Result<Self> {
         let config: BertConfig = read_config(dir)?;
         let vb = var_builder(dir, device)?;
-        in_weights(dir, BertModel::load(vb, &config))
+        in_weights(dir, BertModel::load(vb, &config, precision))
     }
 
     fn hidden_size(&self) -> usize {

@@ -9,7 +9,7 @@
 //! small-input orientation of [`crate::linear`], and GELU uses a vectorisable
 //! erf (max abs error 4.2e-7 against `math.erf`, checked over [-6, 6]).
 
-use crate::linear::{linear, Linear};
+use crate::linear::{linear, Linear, Precision};
 use crate::Result;
 use candle_core::{Module, Tensor};
 use candle_nn::{layer_norm, LayerNorm, VarBuilder};
@@ -71,8 +71,14 @@ pub struct EncoderLayer {
 }
 
 impl EncoderLayer {
-    /// Loads layer weights from `vb` (= `encoder.layer.N`).
-    pub fn load(vb: VarBuilder, shape: LayerShape, names: &LayerNames) -> Result<Self> {
+    /// Loads layer weights from `vb` (= `encoder.layer.N`); the linear
+    /// layers compute in `precision`.
+    pub fn load(
+        vb: VarBuilder,
+        shape: LayerShape,
+        names: &LayerNames,
+        precision: Precision,
+    ) -> Result<Self> {
         let h = shape.hidden;
         let head_dim = h / shape.heads;
         let scale = 1.0 / (head_dim as f64).sqrt();
@@ -87,11 +93,16 @@ impl EncoderLayer {
         let w = Tensor::cat(&[(wq * scale)?, wk, wv], 0)?;
         let b = Tensor::cat(&[(bq * scale)?, bk, bv], 0)?;
         Ok(Self {
-            qkv: Linear::new(w, Some(b)),
-            attn_out: linear(h, h, vb.pp(o))?,
+            qkv: Linear::with_precision(w, Some(b), precision)?,
+            attn_out: linear(h, h, vb.pp(o), precision)?,
             attn_norm: layer_norm(h, shape.eps, vb.pp(names.attention_norm))?,
-            intermediate: linear(h, shape.intermediate, vb.pp("intermediate.dense"))?,
-            output: linear(shape.intermediate, h, vb.pp("output.dense"))?,
+            intermediate: linear(
+                h,
+                shape.intermediate,
+                vb.pp("intermediate.dense"),
+                precision,
+            )?,
+            output: linear(shape.intermediate, h, vb.pp("output.dense"), precision)?,
             output_norm: layer_norm(h, shape.eps, vb.pp("output.LayerNorm"))?,
             heads: shape.heads,
             head_dim,
@@ -134,7 +145,8 @@ impl EncoderLayer {
 
 /// The common start of both models' loaders: refuses an activation other
 /// than exact GELU, accepts weights under an optional `prefix.` (as the
-/// Hugging Face task checkpoints store them), and loads `layers` encoder layers.
+/// Hugging Face task checkpoints store them), and loads `layers` encoder layers
+/// whose linear layers compute in `precision`.
 /// Returns the (prefixed) builder for the model's own tensors and the layers.
 pub fn load_encoder<'a>(
     vb: VarBuilder<'a>,
@@ -143,6 +155,7 @@ pub fn load_encoder<'a>(
     layers: usize,
     shape: LayerShape,
     names: &LayerNames,
+    precision: Precision,
 ) -> Result<(VarBuilder<'a>, Vec<EncoderLayer>)> {
     if hidden_act != "gelu" {
         return Err(crate::Error::Invalid(format!(
@@ -155,7 +168,7 @@ pub fn load_encoder<'a>(
         vb
     };
     let layers = (0..layers)
-        .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, names))
+        .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, names, precision))
         .collect::<Result<Vec<_>>>()?;
     Ok((vb, layers))
 }

@@ -17,6 +17,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod amx;
 mod batching;
 pub mod bert;
 mod embedders;
@@ -35,6 +36,7 @@ mod weights;
 
 pub use embedders::{Bert, Mpnet};
 pub use error::{Error, Result};
+pub use linear::{configure_precision, default_precision, Precision, SIL_PRECISION};
 pub use sentence::{EmbedOptions, SentenceEmbedder, TransformerEncoder};
 pub use store::{
     sil_home, spec, FetchReport, ModelId, ModelSpec, ModelStatus, ModelStore, Progress, SIL_HOME,

@@ -14,6 +14,7 @@
 //! The layers themselves are shared with BERT ([`crate::encoder`]).
 
 use crate::encoder::{load_encoder, padding_bias, EncoderLayer, LayerShape, MPNET_NAMES};
+use crate::linear::Precision;
 use crate::Result;
 use candle_core::{Device, Module, Tensor};
 use candle_nn::{layer_norm, Embedding, LayerNorm, VarBuilder};
@@ -116,7 +117,7 @@ impl MpnetModel {
     /// Builds the model from weights named as in the sentence-transformers
     /// checkpoint (`embeddings.*`, `encoder.layer.N.*`, no `mpnet.` prefix;
     /// a prefixed checkpoint is accepted too).
-    pub fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
+    pub fn load(vb: VarBuilder, config: &Config, precision: Precision) -> Result<Self> {
         let shape = LayerShape {
             hidden: config.hidden_size,
             heads: config.num_attention_heads,
@@ -130,6 +131,7 @@ impl MpnetModel {
             config.num_hidden_layers,
             shape,
             &MPNET_NAMES,
+            precision,
         )?;
         let relative_attention_bias = vb.pp("encoder.relative_attention_bias").get(
             (

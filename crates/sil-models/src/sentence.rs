@@ -4,6 +4,7 @@
 //! and a small LRU cache of recent sentences.
 
 use crate::batching::plan_batches;
+use crate::linear::Precision;
 use crate::store::{ModelId, ModelStore};
 use crate::tokenize::SentenceTokenizer;
 use crate::{Error, Result};
@@ -20,8 +21,9 @@ pub trait TransformerEncoder: Send + Sync + Sized {
     /// Which model of the store this is.
     const MODEL: ModelId;
 
-    /// Loads the transformer from a model folder (`config.json`, `model.safetensors`).
-    fn load(dir: &Path, device: &Device) -> Result<Self>;
+    /// Loads the transformer from a model folder (`config.json`,
+    /// `model.safetensors`), its linear layers computing in `precision`.
+    fn load(dir: &Path, device: &Device, precision: Precision) -> Result<Self>;
 
     /// Width of the hidden states (the embedding dimension).
     fn hidden_size(&self) -> usize;
@@ -43,6 +45,9 @@ pub struct EmbedOptions {
     pub max_batch_tokens: usize,
     /// Sentences kept in the LRU cache (0 disables it).
     pub cache_capacity: usize,
+    /// Arithmetic of the linear layers; the default is
+    /// [`default_precision`](crate::default_precision) (bf16 on AMX where available).
+    pub precision: Precision,
 }
 
 impl Default for EmbedOptions {
@@ -51,6 +56,7 @@ impl Default for EmbedOptions {
             batch_size: 32,
             max_batch_tokens: 4096,
             cache_capacity: 256,
+            precision: crate::linear::default_precision(),
         }
     }
 }
@@ -99,7 +105,7 @@ impl<M: TransformerEncoder> SentenceEmbedder<M> {
         }
         let tokenizer =
             SentenceTokenizer::from_file(&dir.join("tokenizer.json"), st.max_seq_length)?;
-        let model = M::load(dir, &device)?;
+        let model = M::load(dir, &device, options.precision)?;
         let cache = NonZeroUsize::new(options.cache_capacity).map(|n| Mutex::new(LruCache::new(n)));
         Ok(Self {
             model,

@@ -1,12 +1,13 @@
 //! The Rust embedders against Python sentence-transformers
 //! (`testdata/embeddings`, see its README): token ids equal, cosine ≥ 0.9999
 //! per sentence — one at a time and in padded batches — and the reference
-//! cosine pairs within 1e-3.
+//! cosine pairs within 1e-3, all in f32. Where the CPU has AMX, the bf16
+//! layers are held to looser bounds measured for them.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 
-use common::{cosine, minilm, mpnet, reference, Reference};
+use common::{cosine, minilm, minilm_bf16, mpnet, mpnet_bf16, reference, Reference};
 use serde::Deserialize;
 use sil_core::Embedder;
 use sil_models::SentenceEmbedder;
@@ -24,9 +25,27 @@ fn check_ids<M: sil_models::TransformerEncoder>(e: &SentenceEmbedder<M>, r: &Ref
     }
 }
 
+/// How close an embedding must be to the reference.
+struct Bound {
+    /// Least cosine per sentence.
+    cosine: f64,
+    /// Largest difference of one component.
+    max_abs: f32,
+}
+
+/// f32: the README expects ~1e-5 per component from a float32 port.
+const F32: Bound = Bound {
+    cosine: 0.9999,
+    max_abs: 1e-4,
+};
+
 /// Embeds every reference sentence alone and all of them as one call (padded,
 /// length-grouped batches) and compares both with the reference.
-fn check_embeddings<M: sil_models::TransformerEncoder>(e: &SentenceEmbedder<M>, r: &Reference) {
+fn check_embeddings<M: sil_models::TransformerEncoder>(
+    e: &SentenceEmbedder<M>,
+    r: &Reference,
+    bound: &Bound,
+) {
     let texts: Vec<&str> = r.items.iter().map(|i| i.text.as_str()).collect();
     let batched = e.embed_uncached(&texts).unwrap();
     let mut worst = (1.0f64, 0.0f32);
@@ -41,15 +60,14 @@ fn check_embeddings<M: sil_models::TransformerEncoder>(e: &SentenceEmbedder<M>, 
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f32::max);
             assert!(
-                cos >= 0.9999,
+                cos >= bound.cosine,
                 "{how} item {i} {:?}: cosine {cos}",
                 item.text
             );
             worst = (worst.0.min(cos), worst.1.max(max_abs));
         }
     }
-    // The README expects ~1e-5 per component from a float32 port.
-    assert!(worst.1 < 1e-4, "max abs difference {}", worst.1);
+    assert!(worst.1 < bound.max_abs, "max abs difference {}", worst.1);
     eprintln!("worst cosine {:.9}, worst |diff| {:.2e}", worst.0, worst.1);
 }
 
@@ -65,12 +83,32 @@ fn minilm_token_ids_match_sentence_transformers() {
 
 #[test]
 fn mpnet_embeddings_match_sentence_transformers() {
-    check_embeddings(mpnet(), &reference("mpnet"));
+    check_embeddings(mpnet(), &reference("mpnet"), &F32);
 }
 
 #[test]
 fn minilm_embeddings_match_sentence_transformers() {
-    check_embeddings(minilm(), &reference("minilm"));
+    check_embeddings(minilm(), &reference("minilm"), &F32);
+}
+
+/// bf16 inputs and weights (8 significant bits) with f32 accumulation:
+/// measured worst cosine 0.99995 (MPNet) and 0.99996 (MiniLM), worst
+/// component 1.1e-3 and 1.7e-3.
+const BF16: Bound = Bound {
+    cosine: 0.9999,
+    max_abs: 5e-3,
+};
+
+#[test]
+fn bf16_embeddings_stay_close_to_sentence_transformers() {
+    let (Some(m), Some(b)) = (mpnet_bf16(), minilm_bf16()) else {
+        eprintln!("no AMX on this CPU: the bf16 layers are not exercised");
+        return;
+    };
+    check_embeddings(m, &reference("mpnet"), &BF16);
+    check_embeddings(b, &reference("minilm"), &BF16);
+    check_pairs(m, "sentence-transformers/all-mpnet-base-v2");
+    check_pairs(b, "sentence-transformers/all-MiniLM-L6-v2");
 }
 
 #[derive(Deserialize)]

@@ -83,6 +83,8 @@ struct ModelResult {
 struct Report {
     tool: &'static str,
     threads: usize,
+    /// The linear layers' arithmetic in force (`f32` or `bf16`).
+    precision: String,
     cpu: String,
     short_command: &'static str,
     models: Vec<ModelResult>,
@@ -186,6 +188,7 @@ fn embed(args: EmbedBenchArgs, threads: usize) -> Result<()> {
     let report = Report {
         tool: "sil (candle)",
         threads,
+        precision: super::precision_in_force()?.to_string(),
         cpu: cpu_name(),
         short_command: SHORT_COMMAND,
         models: results,

@@ -182,8 +182,9 @@ pub fn run(args: RunArgs, threads: usize) -> Result<()> {
         );
     }
     eprintln!(
-        "{} variant(s), {total} episodes, {jobs} at a time, {threads} compute thread(s)",
-        variants.len()
+        "{} variant(s), {total} episodes, {jobs} at a time, {threads} compute thread(s), {} linear layers",
+        variants.len(),
+        super::precision_in_force()?
     );
     let bar = ProgressBar::new(total as u64).with_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} {msg} (eta {eta})")
@@ -281,7 +282,8 @@ fn write_results(
         "variants": by_variant,
         "seconds": seconds,
         "settings": {"llm": format!("{:?}", args.llm).to_lowercase(), "seed": args.seed,
-            "jobs": jobs, "threads": threads, "episode_timeout_s": args.episode_timeout},
+            "jobs": jobs, "threads": threads, "episode_timeout_s": args.episode_timeout,
+            "precision": super::precision_in_force()?.to_string()},
     });
     std::fs::write(
         out.join("results.json"),
@@ -313,10 +315,11 @@ fn write_report(
         .collect();
     let _ = writeln!(
         md,
-        "Scenarios: {}. Interpreter `{:?}`, seed {}, {jobs} episodes at a time, {threads} compute thread(s), {seconds:.0} s.\n",
+        "Scenarios: {}. Interpreter `{:?}`, seed {}, {jobs} episodes at a time, {threads} compute thread(s), {} linear layers, {seconds:.0} s.\n",
         files.join(", "),
         args.llm,
-        args.seed
+        args.seed,
+        super::precision_in_force()?
     );
     md.push_str(
         "Each cell: ours (the paper's). The paper's numbers are GPT-4o on real and Gazebo \

@@ -27,6 +27,12 @@ pub enum EmbedModel {
     Minilm,
 }
 
+/// The arithmetic of the encoders' linear layers in force (`f32` or `bf16`),
+/// as benchmark reports state it.
+pub fn precision_in_force() -> anyhow::Result<sil_models::Precision> {
+    Ok(sil_models::default_precision().resolve()?)
+}
+
 /// Loads a sentence embedder from the store (fetching it when missing).
 pub fn load_embedder(
     model: EmbedModel,

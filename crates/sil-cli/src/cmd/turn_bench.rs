@@ -181,8 +181,9 @@ pub fn run(args: TurnBenchArgs, threads: usize) -> Result<()> {
     let baseline = measure(&args, Variant::Static, true)?;
     let uncached = measure(&args, args.session.variant, false)?;
     println!(
-        "turn latency, {} timed turns per variant, {threads} compute thread(s), {} interpreter, no utterance repeated",
+        "turn latency, {} timed turns per variant, {threads} compute thread(s), {} linear layers, {} interpreter, no utterance repeated",
         args.turns,
+        super::precision_in_force()?,
         format!("{:?}", args.session.llm).to_lowercase()
     );
     table(&full, &baseline);

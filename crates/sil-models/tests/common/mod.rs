@@ -3,7 +3,7 @@
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
 use serde::Deserialize;
-use sil_models::{Bert, ModelStore, Mpnet};
+use sil_models::{Bert, EmbedOptions, ModelStore, Mpnet, Precision};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -41,14 +41,37 @@ pub fn store() -> ModelStore {
     ModelStore::from_env().unwrap()
 }
 
-pub fn mpnet() -> &'static Mpnet {
-    static M: OnceLock<Mpnet> = OnceLock::new();
-    M.get_or_init(|| Mpnet::from_store(&store()).unwrap())
+fn options(precision: Precision) -> EmbedOptions {
+    EmbedOptions {
+        precision,
+        ..EmbedOptions::default()
+    }
 }
 
+/// MPNet in f32 (the arithmetic the reference data was made with).
+pub fn mpnet() -> &'static Mpnet {
+    static M: OnceLock<Mpnet> = OnceLock::new();
+    M.get_or_init(|| Mpnet::from_store_with(&store(), options(Precision::F32)).unwrap())
+}
+
+/// MiniLM in f32.
 pub fn minilm() -> &'static Bert {
     static M: OnceLock<Bert> = OnceLock::new();
-    M.get_or_init(|| Bert::from_store(&store()).unwrap())
+    M.get_or_init(|| Bert::from_store_with(&store(), options(Precision::F32)).unwrap())
+}
+
+/// MPNet with bf16 linear layers, where this CPU has AMX.
+pub fn mpnet_bf16() -> Option<&'static Mpnet> {
+    static M: OnceLock<Option<Mpnet>> = OnceLock::new();
+    M.get_or_init(|| Mpnet::from_store_with(&store(), options(Precision::Bf16)).ok())
+        .as_ref()
+}
+
+/// MiniLM with bf16 linear layers, where this CPU has AMX.
+pub fn minilm_bf16() -> Option<&'static Bert> {
+    static M: OnceLock<Option<Bert>> = OnceLock::new();
+    M.get_or_init(|| Bert::from_store_with(&store(), options(Precision::Bf16)).ok())
+        .as_ref()
 }
 
 pub fn cosine(a: &[f32], b: &[f32]) -> f64 {
