@@ -13,18 +13,77 @@
 //!   weighted like the human's adaptation in (Eq. belief-change): most after failures.
 //!
 //! Gradient: ∂L/∂W = w · ((δ − target) ⊙ (1 − δ²)) zᵀ; plain SGD.
+//!
+//! Saved, the entries are one base64 string of little-endian f32 bytes
+//! (exact, ~350 KB for d = 256 against ~900 KB as JSON numbers, and ~20×
+//! cheaper to write); the older form, a JSON array of numbers, still loads.
+//! Loading checks the length (d²) and that every entry is finite.
 
 use crate::vector::check;
 use crate::Result;
+use base64::Engine;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Serialize, Serializer};
 
 /// A `d × d` influence matrix, row-major.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "Stored")]
 pub struct InfluenceMatrix {
     dim: usize,
+    #[serde(serialize_with = "packed")]
     w: Vec<f32>,
+}
+
+/// The saved form: the entries packed, or (older files) as numbers.
+#[derive(Deserialize)]
+struct Stored {
+    dim: usize,
+    w: Entries,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Entries {
+    Packed(String),
+    Numbers(Vec<f32>),
+}
+
+fn packed<S: Serializer>(w: &[f32], s: S) -> std::result::Result<S::Ok, S::Error> {
+    let bytes: Vec<u8> = w.iter().flat_map(|v| v.to_le_bytes()).collect();
+    s.serialize_str(&base64::engine::general_purpose::STANDARD.encode(bytes))
+}
+
+impl TryFrom<Stored> for InfluenceMatrix {
+    type Error = String;
+
+    fn try_from(stored: Stored) -> std::result::Result<Self, String> {
+        let w = match stored.w {
+            Entries::Numbers(w) => w,
+            Entries::Packed(text) => {
+                let bytes = base64::engine::general_purpose::STANDARD
+                    .decode(text)
+                    .map_err(|e| format!("influence matrix entries: {e}"))?;
+                if bytes.len() % 4 != 0 {
+                    return Err(format!(
+                        "influence matrix entries: {} bytes is not a whole number of f32",
+                        bytes.len()
+                    ));
+                }
+                bytes
+                    .chunks_exact(4)
+                    .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                    .collect()
+            }
+        };
+        let Some(len) = stored.dim.checked_mul(stored.dim) else {
+            return Err(format!(
+                "influence matrix dimension {} is too large",
+                stored.dim
+            ));
+        };
+        Self::from_rows_checked(stored.dim, len, w).map_err(|e| format!("influence matrix: {e}"))
+    }
 }
 
 impl InfluenceMatrix {
@@ -37,9 +96,13 @@ impl InfluenceMatrix {
         Self { dim, w }
     }
 
-    /// A matrix from row-major entries (`dim²` of them).
+    /// A matrix from row-major entries (`dim²` of them, all finite).
     pub fn from_rows(dim: usize, w: Vec<f32>) -> Result<Self> {
-        check(&w, dim * dim)?;
+        Self::from_rows_checked(dim, dim.saturating_mul(dim), w)
+    }
+
+    fn from_rows_checked(dim: usize, len: usize, w: Vec<f32>) -> Result<Self> {
+        check(&w, len)?;
         Ok(Self { dim, w })
     }
 
@@ -106,6 +169,42 @@ impl InfluenceMatrix {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+
+    #[test]
+    fn saved_matrices_round_trip_exactly_and_older_files_still_load() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let m = InfluenceMatrix::random(16, 0.01, &mut rng);
+        let text = serde_json::to_string(&m).unwrap();
+        assert!(text.len() < 16 * 16 * 6, "{} bytes", text.len());
+        let back: InfluenceMatrix = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, m);
+        // The earlier form: the entries as JSON numbers.
+        let old = serde_json::json!({"dim": 16, "w": m.entries()}).to_string();
+        assert_eq!(serde_json::from_str::<InfluenceMatrix>(&old).unwrap(), m);
+    }
+
+    #[test]
+    fn corrupt_saved_matrices_are_refused() {
+        let nan = base64::engine::general_purpose::STANDARD.encode(
+            [1.0f32, f32::NAN, 0.0, 0.0]
+                .iter()
+                .flat_map(|v| v.to_le_bytes())
+                .collect::<Vec<u8>>(),
+        );
+        for bad in [
+            r#"{"dim": 2, "w": [1.0, 2.0, 3.0]}"#.to_string(),
+            r#"{"dim": 2, "w": "not base64!"}"#.to_string(),
+            r#"{"dim": 2, "w": "AAAAAAA="}"#.to_string(),
+            format!(r#"{{"dim": 2, "w": "{nan}"}}"#),
+            r#"{"dim": 4294967296, "w": []}"#.to_string(),
+            r#"{"dim": 2}"#.to_string(),
+        ] {
+            assert!(
+                serde_json::from_str::<InfluenceMatrix>(&bad).is_err(),
+                "{bad}"
+            );
+        }
+    }
 
     #[test]
     fn influence_is_tanh_of_the_product() {
