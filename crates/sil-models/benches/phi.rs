@@ -32,7 +32,7 @@ fn benches(c: &mut Criterion) {
     trainer.consolidate(&data[..32]).unwrap();
     trainer.step().unwrap();
     trainer.consolidate(&data[32..]).unwrap();
-    assert_eq!(trainer.tasks().len(), 2);
+    assert_eq!(trainer.ewc().tasks(), 2);
     c.bench_function("phi_online_update_batch16_ewc2", |b| {
         b.iter(|| black_box(trainer.step().unwrap()))
     });

@@ -146,7 +146,24 @@ fn checkpoints_resume_exactly_and_fall_back_past_a_corrupt_one() {
     assert_eq!(from, second);
     assert_eq!(resumed.phi().encode(&probe).unwrap(), z_second);
     assert_eq!(resumed.steps(), t.steps());
-    assert_eq!(resumed.tasks(), t.tasks());
+    assert_eq!(resumed.ewc(), t.ewc());
+    assert_eq!(t.ewc().tasks(), 1);
+    // More consolidated tasks do not make checkpoints larger.
+    let size = |manifest: &std::path::Path| {
+        std::fs::metadata(manifest.with_extension("safetensors"))
+            .unwrap()
+            .len()
+    };
+    let mut more = Trainer::resume(dir.path(), 5, TrainConfig::default())
+        .unwrap()
+        .unwrap()
+        .0;
+    more.consolidate(&data[8..16]).unwrap();
+    more.consolidate(&data[16..24]).unwrap();
+    assert_eq!(more.ewc().tasks(), 3);
+    let later = tempfile::tempdir().unwrap();
+    let third = more.save_checkpoint(later.path()).unwrap();
+    assert_eq!(size(&third), size(&second));
     assert_eq!(resumed.phi().batch_norm_stats(), t.phi().batch_norm_stats());
 
     // Truncate the newest tensor file: resume falls back to the previous checkpoint.
@@ -196,7 +213,7 @@ fn a_task_shift_or_task_completed_consolidates_and_checkpoints_and_open_resumes(
     }
     assert_eq!(shifts.len(), 1, "{shifts:?}");
     assert!((40..50).contains(&shifts[0]), "{shifts:?}");
-    assert_eq!(learner.trainer().tasks().len(), 1);
+    assert_eq!(learner.trainer().ewc().tasks(), 1);
     // An interaction without a triplet trains nothing but still counts.
     let r = learner
         .record(Interaction {
@@ -207,7 +224,7 @@ fn a_task_shift_or_task_completed_consolidates_and_checkpoints_and_open_resumes(
     assert!(r.step.is_none());
     let done = learner.task_completed().unwrap();
     assert!(done.is_some());
-    assert_eq!(learner.trainer().tasks().len(), 2);
+    assert_eq!(learner.trainer().ewc().tasks(), 2);
     // Nothing to consolidate right after a completed task.
     assert!(learner.task_completed().unwrap().is_none());
     let manifests = std::fs::read_dir(dir.path())
@@ -217,7 +234,7 @@ fn a_task_shift_or_task_completed_consolidates_and_checkpoints_and_open_resumes(
     assert_eq!(manifests, 2, "older checkpoints are pruned");
 
     let resumed = OnlineLearner::open(Some(dir.path()), config).unwrap();
-    assert_eq!(resumed.trainer().tasks(), learner.trainer().tasks());
+    assert_eq!(resumed.trainer().ewc(), learner.trainer().ewc());
     assert_eq!(resumed.trainer().steps(), learner.trainer().steps());
     let probe = &data[0].anchor;
     assert_eq!(

@@ -1,5 +1,10 @@
 //! Checkpoints of φ's training state: parameters, Adam moments, BatchNorm
-//! statistics and EWC tasks in one safetensors file, plus a JSON manifest.
+//! statistics and the EWC sums in one safetensors file, plus a JSON manifest.
+//!
+//! Format 2 stores EWC as its sums S and T (`ewc/s/…`, `ewc/t/…`) with C in
+//! the manifest, so a checkpoint's size does not grow with the number of
+//! consolidated tasks. Format 1 (each task's θ* and F under `ewc/K/…`) still
+//! loads: its tasks are folded into the sums as they were consolidated.
 //!
 //! Writes are atomic: each file is written under a temporary name, synced
 //! and renamed; the manifest (which carries the SHA-256 of the tensor file)
@@ -9,7 +14,7 @@
 //! the previous one is used — never a silent re-initialisation.
 
 use super::network::Phi;
-use super::train::{EwcTask, TrainConfig, Trainer};
+use super::train::{EwcSums, TrainConfig, Trainer};
 use crate::store::verify::{hash_file, hex};
 use crate::{Error, Result};
 use candle_core::{Device, Tensor};
@@ -19,14 +24,21 @@ use std::collections::HashMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// Version of the checkpoint layout.
-const FORMAT: u32 = 1;
+/// Version of the checkpoint layout written.
+const FORMAT: u32 = 2;
+
+/// The first layout: each EWC task's θ* and F.
+const FORMAT_PER_TASK: u32 = 1;
 
 #[derive(Debug, Serialize, Deserialize)]
 struct Manifest {
     format: u32,
     step: u64,
+    /// Consolidated EWC tasks.
     tasks: usize,
+    /// C = Σ_k Σ_i F_k θ*_k² (format 2).
+    #[serde(default)]
+    ewc_c: f64,
     tensors: String,
     sha256: String,
 }
@@ -51,22 +63,17 @@ impl Trainer {
     pub fn save_checkpoint(&self, dir: &Path) -> Result<PathBuf> {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         let state = self.optimizer_state();
-        let (m, v, t, tasks) = (state.m, state.v, state.t, state.tasks);
+        let (m, v, t, ewc) = (state.m, state.v, state.t, state.ewc);
+        let (s_sums, t_sums, c) = ewc.parts();
         let mut map: HashMap<String, Tensor> = HashMap::new();
         for (i, (name, var)) in self.phi().params().iter().enumerate() {
             let shape = var.as_tensor().dims().to_vec();
             map.insert(format!("param/{name}"), var.as_tensor().clone());
             map.insert(format!("adam_m/{name}"), tensor(&m[i], &shape)?);
             map.insert(format!("adam_v/{name}"), tensor(&v[i], &shape)?);
-            for (k, task) in tasks.iter().enumerate() {
-                map.insert(
-                    format!("ewc/{k}/theta/{name}"),
-                    tensor(&task.theta[i], &shape)?,
-                );
-                map.insert(
-                    format!("ewc/{k}/fisher/{name}"),
-                    tensor(&task.fisher[i], &shape)?,
-                );
+            if let (Some(s), Some(t)) = (s_sums.get(i), t_sums.get(i)) {
+                map.insert(format!("ewc/s/{name}"), tensor(s, &shape)?);
+                map.insert(format!("ewc/t/{name}"), tensor(t, &shape)?);
             }
         }
         for (i, (mean, var)) in self.phi().batch_norm_stats().iter().enumerate() {
@@ -85,7 +92,8 @@ impl Trainer {
         let manifest = Manifest {
             format: FORMAT,
             step: t,
-            tasks: tasks.len(),
+            tasks: ewc.tasks(),
+            ewc_c: c,
             tensors: format!("{stem}.safetensors"),
             sha256: hex(&Sha256::digest(&bytes)),
         };
@@ -123,11 +131,14 @@ impl Trainer {
         };
         let text = std::fs::read(manifest_path).map_err(|e| Error::io(manifest_path, e))?;
         let m: Manifest = serde_json::from_slice(&text).map_err(|e| bad(e.to_string()))?;
-        if m.format != FORMAT {
+        if m.format != FORMAT && m.format != FORMAT_PER_TASK {
             return Err(bad(format!(
-                "checkpoint format {} (this build reads {FORMAT})",
+                "checkpoint format {} (this build reads {FORMAT_PER_TASK} and {FORMAT})",
                 m.format
             )));
+        }
+        if !m.ewc_c.is_finite() {
+            return Err(bad("the EWC constant is not finite".into()));
         }
         let dir = manifest_path.parent().unwrap_or_else(|| Path::new("."));
         let tensors_path = dir.join(&m.tensors);
@@ -148,12 +159,16 @@ impl Trainer {
         };
         let phi = Phi::new(seed)?;
         let (mut adam_m, mut adam_v) = (Vec::new(), Vec::new());
-        let mut tasks: Vec<EwcTask> = (0..m.tasks)
-            .map(|_| EwcTask {
-                theta: Vec::new(),
-                fisher: Vec::new(),
-            })
-            .collect();
+        // Format 1: every task's θ* and F, per parameter tensor.
+        let per_task = if m.format == FORMAT_PER_TASK {
+            m.tasks
+        } else {
+            0
+        };
+        let mut thetas: Vec<Vec<Vec<f32>>> = vec![Vec::new(); per_task];
+        let mut fishers: Vec<Vec<Vec<f32>>> = vec![Vec::new(); per_task];
+        let sums = m.format == FORMAT && m.tasks > 0;
+        let (mut s_sums, mut t_sums) = (Vec::new(), Vec::new());
         for (name, var) in phi.params() {
             let shape = var.as_tensor().shape().clone();
             let values = get(&format!("param/{name}"))?;
@@ -163,15 +178,107 @@ impl Trainer {
             var.set(&Tensor::from_vec(values, shape, &Device::Cpu)?)?;
             adam_m.push(get(&format!("adam_m/{name}"))?);
             adam_v.push(get(&format!("adam_v/{name}"))?);
-            for (k, task) in tasks.iter_mut().enumerate() {
-                task.theta.push(get(&format!("ewc/{k}/theta/{name}"))?);
-                task.fisher.push(get(&format!("ewc/{k}/fisher/{name}"))?);
+            for k in 0..per_task {
+                thetas[k].push(get(&format!("ewc/{k}/theta/{name}"))?);
+                fishers[k].push(get(&format!("ewc/{k}/fisher/{name}"))?);
+            }
+            if sums {
+                s_sums.push(get(&format!("ewc/s/{name}"))?);
+                t_sums.push(get(&format!("ewc/t/{name}"))?);
             }
         }
+        let sizes: Vec<usize> = phi
+            .params()
+            .iter()
+            .map(|(_, p)| p.as_tensor().elem_count())
+            .collect();
+        let fits = |x: &[Vec<f32>]| x.iter().map(Vec::len).eq(sizes.iter().copied());
+        let ewc = if sums {
+            EwcSums::from_parts(m.tasks, s_sums, t_sums, m.ewc_c)
+        } else {
+            let mut ewc = EwcSums::default();
+            for (theta, fisher) in thetas.iter().zip(&fishers) {
+                if !fits(theta) || !fits(fisher) {
+                    return Err(bad("an EWC task does not fit φ's parameters".into()));
+                }
+                ewc.add(theta, fisher);
+            }
+            ewc
+        };
         phi.set_batch_norm_stats([
             (get("bn1/mean")?, get("bn1/var")?),
             (get("bn2/mean")?, get("bn2/var")?),
         ])?;
-        Trainer::from_state(phi, config, adam_m, adam_v, m.step, tasks)
+        Trainer::from_state(phi, config, adam_m, adam_v, m.step, ewc)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A format-1 checkpoint (each task's θ* and F), written as the first
+    /// layout wrote it, resumes with the same EWC sums as folding its tasks.
+    #[test]
+    fn per_task_checkpoints_still_load_as_sums() {
+        let dir = tempfile::tempdir().unwrap();
+        let trainer = Trainer::new(Phi::new(3).unwrap(), TrainConfig::default()).unwrap();
+        let params = trainer.phi().params();
+        let task = |k: usize| -> (Vec<Vec<f32>>, Vec<Vec<f32>>) {
+            params
+                .iter()
+                .map(|(_, var)| {
+                    let n = var.as_tensor().elem_count();
+                    let theta = (0..n).map(|j| ((j * 31 + k * 7) % 97) as f32 / 97.0 - 0.5);
+                    let fisher = (0..n).map(|j| ((j * 17 + k * 5) % 89) as f32 / 44.5);
+                    (theta.collect(), fisher.collect())
+                })
+                .unzip()
+        };
+        let tasks = [task(0), task(1)];
+        let mut map: HashMap<String, Tensor> = HashMap::new();
+        for (i, (name, var)) in params.iter().enumerate() {
+            let shape = var.as_tensor().dims().to_vec();
+            let zeros = vec![0.0; var.as_tensor().elem_count()];
+            map.insert(format!("param/{name}"), var.as_tensor().clone());
+            map.insert(format!("adam_m/{name}"), tensor(&zeros, &shape).unwrap());
+            map.insert(format!("adam_v/{name}"), tensor(&zeros, &shape).unwrap());
+            for (k, (theta, fisher)) in tasks.iter().enumerate() {
+                map.insert(
+                    format!("ewc/{k}/theta/{name}"),
+                    tensor(&theta[i], &shape).unwrap(),
+                );
+                map.insert(
+                    format!("ewc/{k}/fisher/{name}"),
+                    tensor(&fisher[i], &shape).unwrap(),
+                );
+            }
+        }
+        for (i, (mean, var)) in trainer.phi().batch_norm_stats().iter().enumerate() {
+            map.insert(
+                format!("bn{}/mean", i + 1),
+                tensor(mean, &[mean.len()]).unwrap(),
+            );
+            map.insert(
+                format!("bn{}/var", i + 1),
+                tensor(var, &[var.len()]).unwrap(),
+            );
+        }
+        let tensors = dir.path().join("phi-0000000000.safetensors");
+        candle_core::safetensors::save(&map, &tensors).unwrap();
+        let sha256 = hex(&Sha256::digest(std::fs::read(&tensors).unwrap()));
+        let manifest = serde_json::json!({"format": 1, "step": 0, "tasks": 2,
+            "tensors": "phi-0000000000.safetensors", "sha256": sha256});
+        std::fs::write(dir.path().join("phi-0000000000.json"), manifest.to_string()).unwrap();
+
+        let (resumed, _) = Trainer::resume(dir.path(), 3, TrainConfig::default())
+            .unwrap()
+            .unwrap();
+        let mut want = EwcSums::default();
+        for (theta, fisher) in &tasks {
+            want.add(theta, fisher);
+        }
+        assert_eq!(resumed.ewc(), &want);
+        assert_eq!(resumed.ewc().tasks(), 2);
     }
 }

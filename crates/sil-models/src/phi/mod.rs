@@ -22,4 +22,4 @@ pub use forgetting::{forgetting_experiment, ForgettingConfig, ForgettingReport, 
 pub use network::{Phi, HIDDEN_1, HIDDEN_2, INPUT_DIM, LATENT_DIM};
 pub use online::{Interaction, LearnReport, LearnerConfig, OnlineLearner};
 pub use task_shift::{TaskShift, TaskShiftConfig, TaskShiftDetector};
-pub use train::{EwcTask, StepReport, TrainConfig, Trainer, Triplet};
+pub use train::{EwcSums, StepReport, TrainConfig, Trainer, Triplet};

@@ -81,15 +81,6 @@ impl Default for TrainConfig {
     }
 }
 
-/// A consolidated task: the parameters it ended with and their importance.
-#[derive(Debug, Clone, PartialEq)]
-pub struct EwcTask {
-    /// θ*(k), per parameter tensor (φ's parameter order).
-    pub theta: Vec<Vec<f32>>,
-    /// F(k), per parameter tensor.
-    pub fisher: Vec<Vec<f32>>,
-}
-
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepReport {
@@ -111,8 +102,8 @@ pub(crate) struct OptimizerState<'a> {
     pub v: &'a [Vec<f32>],
     /// Adam steps taken.
     pub t: u64,
-    /// Consolidated EWC tasks.
-    pub tasks: &'a [EwcTask],
+    /// The consolidated EWC tasks.
+    pub ewc: &'a EwcSums,
 }
 
 /// φ with its optimiser state, replay buffer and consolidated tasks.
@@ -130,42 +121,55 @@ pub struct Trainer {
     v: Vec<Vec<f32>>,
     t: u64,
     replay: VecDeque<Triplet>,
-    tasks: Vec<EwcTask>,
     ewc: EwcSums,
 }
 
-/// The consolidated tasks folded into per-coordinate sums, so that the
-/// penalty and its proximal step cost one pass however many tasks there are:
-/// S = Σ_k F_k, T = Σ_k F_k θ*_k and the scalar C = Σ_k Σ_i F_k θ*_k², giving
-/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C. The proximal step is
-/// θ = (θ′ + p T)/(1 + p S), p = ηλ.
-#[derive(Debug, Clone, Default)]
-struct EwcSums {
+/// The consolidated EWC tasks, folded into per-coordinate sums: S = Σ_k F_k,
+/// T = Σ_k F_k θ*_k and the scalar C = Σ_k Σ_i F_k θ*_k², so that
+/// Σ_k F_k(θ − θ*_k)² = Σ_i (S θ² − 2 T θ) + C exactly. The penalty and its
+/// proximal step θ = (θ′ + p T)/(1 + p S), p = ηλ, then cost one pass, and
+/// memory and checkpoints hold two arrays the size of φ however many tasks
+/// were consolidated (each task's θ* and F are not kept).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct EwcSums {
+    tasks: usize,
     s: Vec<Vec<f32>>,
     t: Vec<Vec<f32>>,
     c: f64,
 }
 
 impl EwcSums {
-    fn of(tasks: &[EwcTask]) -> Self {
-        let Some(first) = tasks.first() else {
-            return Self::default();
-        };
-        let mut sums = Self {
-            s: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
-            t: first.fisher.iter().map(|f| vec![0.0; f.len()]).collect(),
-            c: 0.0,
-        };
-        for task in tasks {
-            for (i, (f, star)) in task.fisher.iter().zip(&task.theta).enumerate() {
-                for j in 0..f.len() {
-                    sums.s[i][j] += f[j];
-                    sums.t[i][j] += f[j] * star[j];
-                    sums.c += f64::from(f[j] * star[j] * star[j]);
-                }
+    /// Folds in one task: its parameters θ* and their importance F, per
+    /// parameter tensor (φ's order).
+    pub(crate) fn add(&mut self, theta: &[Vec<f32>], fisher: &[Vec<f32>]) {
+        if self.s.is_empty() {
+            self.s = fisher.iter().map(|f| vec![0.0; f.len()]).collect();
+            self.t = self.s.clone();
+        }
+        for (i, (f, star)) in fisher.iter().zip(theta).enumerate() {
+            for j in 0..f.len() {
+                self.s[i][j] += f[j];
+                self.t[i][j] += f[j] * star[j];
+                self.c += f64::from(f[j] * star[j] * star[j]);
             }
         }
-        sums
+        self.tasks += 1;
+    }
+
+    /// Sums restored from a checkpoint.
+    pub(crate) fn from_parts(tasks: usize, s: Vec<Vec<f32>>, t: Vec<Vec<f32>>, c: f64) -> Self {
+        Self { tasks, s, t, c }
+    }
+
+    /// How many tasks were consolidated.
+    pub fn tasks(&self) -> usize {
+        self.tasks
+    }
+
+    /// S = Σ_k F_k and T = Σ_k F_k θ*_k per parameter tensor (empty before
+    /// the first task), and C.
+    pub(crate) fn parts(&self) -> (&[Vec<f32>], &[Vec<f32>], f64) {
+        (&self.s, &self.t, self.c)
     }
 
     fn is_empty(&self) -> bool {
@@ -200,7 +204,7 @@ impl Trainer {
             .iter()
             .map(|(_, v)| vec![0.0; v.as_tensor().elem_count()])
             .collect();
-        Self::from_state(phi, config, zeros.clone(), zeros, 0, Vec::new())
+        Self::from_state(phi, config, zeros.clone(), zeros, 0, EwcSums::default())
     }
 
     /// A trainer with restored optimiser state (checkpoint resume); sizes are checked.
@@ -210,7 +214,7 @@ impl Trainer {
         m: Vec<Vec<f32>>,
         v: Vec<Vec<f32>>,
         t: u64,
-        tasks: Vec<EwcTask>,
+        ewc: EwcSums,
     ) -> Result<Self> {
         let sizes: Vec<usize> = phi
             .params()
@@ -220,7 +224,12 @@ impl Trainer {
         let fits = |x: &[Vec<f32>]| {
             x.len() == sizes.len() && x.iter().zip(&sizes).all(|(a, n)| a.len() == *n)
         };
-        if !fits(&m) || !fits(&v) || tasks.iter().any(|k| !fits(&k.theta) || !fits(&k.fisher)) {
+        let ewc_fits = ewc.is_empty()
+            || (fits(&ewc.s)
+                && fits(&ewc.t)
+                && ewc.s.iter().chain(&ewc.t).flatten().all(|x| x.is_finite())
+                && ewc.c.is_finite());
+        if !fits(&m) || !fits(&v) || !ewc_fits {
             return Err(Error::Invalid(
                 "checkpoint state does not fit φ's parameters".into(),
             ));
@@ -240,18 +249,17 @@ impl Trainer {
             v,
             t,
             replay: VecDeque::new(),
-            ewc: EwcSums::of(&tasks),
-            tasks,
+            ewc,
         })
     }
 
-    /// Adam moments, step count and EWC tasks (for checkpoints).
+    /// Adam moments, step count and EWC sums (for checkpoints).
     pub(crate) fn optimizer_state(&self) -> OptimizerState<'_> {
         OptimizerState {
             m: &self.m,
             v: &self.v,
             t: self.t,
-            tasks: &self.tasks,
+            ewc: &self.ewc,
         }
     }
 
@@ -260,9 +268,9 @@ impl Trainer {
         &self.phi
     }
 
-    /// The consolidated tasks.
-    pub fn tasks(&self) -> &[EwcTask] {
-        &self.tasks
+    /// The consolidated tasks, as EWC's sums.
+    pub fn ewc(&self) -> &EwcSums {
+        &self.ewc
     }
 
     /// Adam steps taken.
@@ -471,8 +479,7 @@ impl Trainer {
             );
             fisher.iter_mut().flatten().for_each(|f| *f = 0.0);
         }
-        self.tasks.push(EwcTask { theta, fisher });
-        self.ewc = EwcSums::of(&self.tasks);
+        self.ewc.add(&theta, &fisher);
         Ok(())
     }
 }
