@@ -10,7 +10,10 @@ with the same number of threads, and writes bench/results/embed.md (+ embed.json
   best of 3 passes -> sentences/s;
 - peak RSS (ru_maxrss for Python, one process per model; VmHWM for sil, both models in one process).
 
-Usage:  python3 bench/embed_baseline.py [--threads 2] [--runs 100]
+sil runs once per --precision (default: f32, then auto = bf16 on CPUs with AMX); every run gets its
+own table, with the goals, beside the same sentence-transformers numbers.
+
+Usage:  python3 bench/embed_baseline.py [--threads 2] [--runs 100] [--precision f32 auto]
 It creates its own virtual environment (bench/.venv) with sentence-transformers on first use,
 and builds `sil` in release mode if target/release/sil is missing.
 """
@@ -116,6 +119,8 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=100)
     ap.add_argument("--warmup", type=int, default=10)
     ap.add_argument("--passes", type=int, default=3)
+    ap.add_argument("--precision", nargs="+", default=["f32", "auto"], choices=["f32", "auto", "bf16"],
+                    help="sil's linear-layer arithmetic, one run each")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
@@ -137,13 +142,15 @@ def main() -> None:
         out = subprocess.run([str(py), __file__, "--worker", model, "--threads", str(args.threads), *common],
                              env=env, check=True, capture_output=True, text=True).stdout
         st[model] = json.loads(out.strip().splitlines()[-1])
-    print("sil: minilm, mpnet ...", file=sys.stderr)
     RESULTS.mkdir(parents=True, exist_ok=True)
     sil_json = RESULTS / "embed-sil.json"
-    subprocess.run([str(exe), "bench", "embed", "--model", "minilm", "mpnet", *common, "--json", str(sil_json)],
-                   env=env, check=True)
-    sil = json.loads(sil_json.read_text())
-    sil_json.unlink()
+    sil = []
+    for precision in args.precision:
+        print(f"sil ({precision}): minilm, mpnet ...", file=sys.stderr)
+        subprocess.run([str(exe), "--precision", precision, "bench", "embed", "--model", "minilm", "mpnet",
+                        *common, "--json", str(sil_json)], env=env, check=True)
+        sil.append(json.loads(sil_json.read_text()))
+        sil_json.unlink()
     load_after = os.getloadavg()
     rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
     report = {"machine": {"cpu": cpu_name(), "cores": os.cpu_count(), "threads": args.threads,
@@ -155,11 +162,10 @@ def main() -> None:
     print((RESULTS / "embed.md").read_text())
 
 
-def write_markdown(r: dict) -> None:
-    st, sil, m = r["sentence_transformers"], r["sil"], r["machine"]
+def table(st: dict, sil: dict) -> str:
+    """One sil run beside sentence-transformers, with the goals."""
     by_model = {x["model"]: x for x in sil["models"]}
-    v = next(iter(st.values()))["versions"]
-    rows = []
+    rows = ["| model | metric | sentence-transformers | sil | ratio | goal | met |", "|---|---|---|---|---|---|---|"]
     ok = lambda b: "yes" if b else "**no**"
     for model in ("minilm", "mpnet"):
         a, b = st[model], by_model[model]
@@ -175,6 +181,14 @@ def write_markdown(r: dict) -> None:
                     f"{b['rss_after_mb']:.0f} (RSS after it ran) | | | |")
     rows.append(f"| both | peak RSS, both models loaded, benchmark done (MB) | | {sil['peak_rss_mb']:.0f} | | "
                 f"≤ {RSS_GOAL_MB} MB | {ok(sil['peak_rss_mb'] <= RSS_GOAL_MB)} |")
+    return "\n".join(rows) + "\n"
+
+
+def write_markdown(r: dict) -> None:
+    st, runs, m = r["sentence_transformers"], r["sil"], r["machine"]
+    v = next(iter(st.values()))["versions"]
+    tables = "\n".join(
+        f"### sil with {run.get('precision', 'f32')} linear layers\n\n" + table(st, run) for run in runs)
     text = f"""# Sentence-embedding benchmark: sil (candle) vs sentence-transformers
 
 Written by `python3 bench/embed_baseline.py --threads {m['threads']}` — both sides in one run, same model
@@ -185,12 +199,13 @@ load average before {m['loadavg_before'][0]:.2f}, after {m['loadavg_after'][0]:.
 Python side: torch {v['torch']}, sentence-transformers {v['sentence-transformers']}, Python {v['python']}.
 Rust side: {m['rustc']}, candle 0.11.1, `target/release/sil bench embed`.
 
-Latency: "{sil['short_command']}" embedded alone, {st['minilm']['single_runs']} timed calls after warm-up.
-Ratios are sil / sentence-transformers.
+Latency: "{runs[0]['short_command']}" embedded alone, {st['minilm']['single_runs']} timed calls after warm-up.
+Ratios are sil / sentence-transformers (float32 on the CPU). sil ran once per precision, one after the
+other: f32 matches sentence-transformers' arithmetic; bf16 (AMX tiles) stays within cosine 0.99995 of it
+(`crates/sil-models/tests/reference_embeddings.rs`). sentence-transformers ran in float32 only (torch's
+bf16 autocast was not measured).
 
-| model | metric | sentence-transformers | sil | ratio | goal | met |
-|---|---|---|---|---|---|---|
-""" + "\n".join(rows) + "\n"
+""" + tables
     (RESULTS / "embed.md").write_text(text)
 
 
