@@ -128,11 +128,34 @@ pub fn matmul(x: &[f32], rows: usize, w: &PackedWeight, bias: Option<&[f32]>) ->
         assert_eq!(b.len(), w.out, "bias length");
     }
     let padded = rows.div_ceil(TILE) * TILE;
-    let mut a = vec![0u16; padded * w.inp];
-    for (dst, &src) in a.iter_mut().zip(x) {
-        *dst = to_bf16(src);
-    }
-    let mut y = vec![0f32; padded * w.out];
+    // Taken out of the thread's slot, not borrowed: while this thread waits
+    // for its tasks, rayon may run another product on it.
+    let mut a = INPUT.take();
+    a.clear();
+    a.extend(x.iter().map(|&v| to_bf16(v)));
+    a.resize(padded * w.inp, 0);
+    let y = product(&a, rows, padded, w, bias);
+    INPUT.set(a);
+    y
+}
+
+thread_local! {
+    /// The bf16 input rows of the calling thread's last product, kept for
+    /// the next one: fresh buffers for batch activations were paid for in
+    /// page faults. With the output left unzeroed (the tiles write all of
+    /// it), MPNet batch throughput rose 39–52 % (`embed-profile.md`).
+    static INPUT: std::cell::Cell<Vec<u16>> = const { std::cell::Cell::new(Vec::new()) };
+}
+
+/// The product of the bf16 rows `a` (`padded` of them, `rows` real).
+fn product(
+    a: &[u16],
+    rows: usize,
+    padded: usize,
+    w: &PackedWeight,
+    bias: Option<&[f32]>,
+) -> Vec<f32> {
+    let mut y: Vec<f32> = Vec::with_capacity(padded * w.out);
     let blocks = w.out / BLOCK;
     let tasks = rayon::current_num_threads().clamp(1, blocks);
     let out_addr = y.as_mut_ptr() as usize;
@@ -142,7 +165,7 @@ pub fn matmul(x: &[f32], rows: usize, w: &PackedWeight, bias: Option<&[f32]>) ->
         // rows of `w.inp` bf16 values and `y` `padded` rows of `w.out` f32
         // values, so every tile load and store below stays inside them; the
         // tasks write disjoint column ranges of `y`, which outlives them.
-        unsafe { tiles::columns(&a, padded, w, range, out_addr as *mut f32) }
+        unsafe { tiles::columns(a, padded, w, range, out_addr as *mut f32) }
     };
     if tasks == 1 {
         run(0);
@@ -154,6 +177,10 @@ pub fn matmul(x: &[f32], rows: usize, w: &PackedWeight, bias: Option<&[f32]>) ->
             run(0);
         });
     }
+    // SAFETY: the tasks above stored every one of the `padded · w.out`
+    // values (all row tiles of every 32-column block, the blocks covering
+    // all columns), and f32 has no invalid bit patterns.
+    unsafe { y.set_len(padded * w.out) };
     y.truncate(rows * w.out);
     if let Some(b) = bias {
         for row in y.chunks_exact_mut(w.out) {
@@ -444,6 +471,44 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// Products running at once on one pool (a thread waiting for its own
+    /// tasks may be handed another product) give the results they give alone.
+    #[test]
+    fn concurrent_products_share_the_pool_safely() {
+        if !available() {
+            eprintln!("AMX not available on this CPU: tile product not exercised");
+            return;
+        }
+        use rayon::prelude::*;
+        let (out, inp) = (64, 96);
+        let p = PackedWeight::pack(&weight(out, inp), out, inp).unwrap();
+        let inputs: Vec<(usize, Vec<f32>)> = (1..40)
+            .map(|rows| {
+                let x = (0..rows * inp)
+                    .map(|i| ((i * 13 + rows) % 29) as f32 / 29.0)
+                    .collect();
+                (rows, x)
+            })
+            .collect();
+        let alone: Vec<Vec<f32>> = inputs
+            .iter()
+            .map(|(r, x)| matmul(x, *r, &p, None))
+            .collect();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        for _ in 0..5 {
+            let together: Vec<Vec<f32>> = pool.install(|| {
+                inputs
+                    .par_iter()
+                    .map(|(r, x)| matmul(x, *r, &p, None))
+                    .collect()
+            });
+            assert_eq!(together, alone);
         }
     }
 }
