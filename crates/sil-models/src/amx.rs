@@ -147,7 +147,8 @@ thread_local! {
     static INPUT: std::cell::Cell<Vec<u16>> = const { std::cell::Cell::new(Vec::new()) };
 }
 
-/// The product of the bf16 rows `a` (`padded` of them, `rows` real).
+/// The product of the bf16 rows `a` (`padded` of them, `rows` real), for
+/// [`matmul`], which has checked AMX and the lengths.
 fn product(
     a: &[u16],
     rows: usize,
@@ -155,16 +156,18 @@ fn product(
     w: &PackedWeight,
     bias: Option<&[f32]>,
 ) -> Vec<f32> {
+    debug_assert!(available() && a.len() == padded * w.inp && padded % TILE == 0);
     let mut y: Vec<f32> = Vec::with_capacity(padded * w.out);
     let blocks = w.out / BLOCK;
     let tasks = rayon::current_num_threads().clamp(1, blocks);
     let out_addr = y.as_mut_ptr() as usize;
     let run = |task: usize| {
         let range = (blocks * task / tasks)..(blocks * (task + 1) / tasks);
-        // SAFETY: `available()` holds (checked above); `a` holds `padded`
-        // rows of `w.inp` bf16 values and `y` `padded` rows of `w.out` f32
-        // values, so every tile load and store below stays inside them; the
-        // tasks write disjoint column ranges of `y`, which outlives them.
+        // SAFETY: `available()` holds and `a` holds `padded` rows of
+        // `w.inp` bf16 values (`matmul` checked and built them); `y` has
+        // room for `padded` rows of `w.out` f32 values, so every tile load
+        // and store stays inside the two; the tasks write disjoint column
+        // ranges of `y`, which outlives them.
         unsafe { tiles::columns(a, padded, w, range, out_addr as *mut f32) }
     };
     if tasks == 1 {
