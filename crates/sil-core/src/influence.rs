@@ -17,7 +17,8 @@
 //! Saved, the entries are one base64 string of little-endian f32 bytes
 //! (exact, ~350 KB for d = 256 against ~900 KB as JSON numbers, and ~20×
 //! cheaper to write); the older form, a JSON array of numbers, still loads.
-//! Loading checks the length (d²) and that every entry is finite.
+//! Loading checks the length (d²) and that every entry is finite, as
+//! [`InfluenceMatrix::from_rows`] does.
 
 use crate::vector::check;
 use crate::Result;
@@ -76,13 +77,7 @@ impl TryFrom<Stored> for InfluenceMatrix {
                     .collect()
             }
         };
-        let Some(len) = stored.dim.checked_mul(stored.dim) else {
-            return Err(format!(
-                "influence matrix dimension {} is too large",
-                stored.dim
-            ));
-        };
-        Self::from_rows_checked(stored.dim, len, w).map_err(|e| format!("influence matrix: {e}"))
+        Self::from_rows(stored.dim, w).map_err(|e| format!("influence matrix: {e}"))
     }
 }
 
@@ -96,13 +91,10 @@ impl InfluenceMatrix {
         Self { dim, w }
     }
 
-    /// A matrix from row-major entries (`dim²` of them, all finite).
+    /// A matrix from row-major entries (`dim²` of them, all finite; a `dim`
+    /// whose square overflows matches no length).
     pub fn from_rows(dim: usize, w: Vec<f32>) -> Result<Self> {
-        Self::from_rows_checked(dim, dim.saturating_mul(dim), w)
-    }
-
-    fn from_rows_checked(dim: usize, len: usize, w: Vec<f32>) -> Result<Self> {
-        check(&w, len)?;
+        check(&w, dim.saturating_mul(dim))?;
         Ok(Self { dim, w })
     }
 

@@ -157,6 +157,14 @@ impl Trainer {
                 .and_then(|t| t.to_vec1::<f32>())
                 .map_err(Error::from)
         };
+        // A tensor that must hold `n` values (one of φ's parameter shapes).
+        let sized = |key: String, n: usize| -> Result<Vec<f32>> {
+            let values = get(&key)?;
+            if values.len() != n {
+                return Err(bad(format!("tensor {key} has the wrong size")));
+            }
+            Ok(values)
+        };
         let phi = Phi::new(seed)?;
         let (mut adam_m, mut adam_v) = (Vec::new(), Vec::new());
         // Format 1: every task's θ* and F, per parameter tensor.
@@ -171,36 +179,26 @@ impl Trainer {
         let (mut s_sums, mut t_sums) = (Vec::new(), Vec::new());
         for (name, var) in phi.params() {
             let shape = var.as_tensor().shape().clone();
-            let values = get(&format!("param/{name}"))?;
-            if values.len() != shape.elem_count() {
-                return Err(bad(format!("tensor param/{name} has the wrong size")));
-            }
+            let n = shape.elem_count();
+            let values = sized(format!("param/{name}"), n)?;
             var.set(&Tensor::from_vec(values, shape, &Device::Cpu)?)?;
             adam_m.push(get(&format!("adam_m/{name}"))?);
             adam_v.push(get(&format!("adam_v/{name}"))?);
             for k in 0..per_task {
-                thetas[k].push(get(&format!("ewc/{k}/theta/{name}"))?);
-                fishers[k].push(get(&format!("ewc/{k}/fisher/{name}"))?);
+                thetas[k].push(sized(format!("ewc/{k}/theta/{name}"), n)?);
+                fishers[k].push(sized(format!("ewc/{k}/fisher/{name}"), n)?);
             }
             if sums {
                 s_sums.push(get(&format!("ewc/s/{name}"))?);
                 t_sums.push(get(&format!("ewc/t/{name}"))?);
             }
         }
-        let sizes: Vec<usize> = phi
-            .params()
-            .iter()
-            .map(|(_, p)| p.as_tensor().elem_count())
-            .collect();
-        let fits = |x: &[Vec<f32>]| x.iter().map(Vec::len).eq(sizes.iter().copied());
+        // The sums' sizes are checked by `from_state`, like Adam's moments.
         let ewc = if sums {
             EwcSums::from_parts(m.tasks, s_sums, t_sums, m.ewc_c)
         } else {
             let mut ewc = EwcSums::default();
             for (theta, fisher) in thetas.iter().zip(&fishers) {
-                if !fits(theta) || !fits(fisher) {
-                    return Err(bad("an EWC task does not fit φ's parameters".into()));
-                }
                 ewc.add(theta, fisher);
             }
             ewc

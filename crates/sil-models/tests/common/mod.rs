@@ -60,18 +60,29 @@ pub fn minilm() -> &'static Bert {
     M.get_or_init(|| Bert::from_store_with(&store(), options(Precision::F32)).unwrap())
 }
 
+/// Whether this CPU offers bf16 (AMX): only then are the bf16 models loaded,
+/// and a failure to load them fails the test.
+fn bf16_available() -> bool {
+    Precision::Bf16.resolve().is_ok()
+}
+
 /// MPNet with bf16 linear layers, where this CPU has AMX.
 pub fn mpnet_bf16() -> Option<&'static Mpnet> {
     static M: OnceLock<Option<Mpnet>> = OnceLock::new();
-    M.get_or_init(|| Mpnet::from_store_with(&store(), options(Precision::Bf16)).ok())
-        .as_ref()
+    M.get_or_init(|| {
+        bf16_available()
+            .then(|| Mpnet::from_store_with(&store(), options(Precision::Bf16)).unwrap())
+    })
+    .as_ref()
 }
 
 /// MiniLM with bf16 linear layers, where this CPU has AMX.
 pub fn minilm_bf16() -> Option<&'static Bert> {
     static M: OnceLock<Option<Bert>> = OnceLock::new();
-    M.get_or_init(|| Bert::from_store_with(&store(), options(Precision::Bf16)).ok())
-        .as_ref()
+    M.get_or_init(|| {
+        bf16_available().then(|| Bert::from_store_with(&store(), options(Precision::Bf16)).unwrap())
+    })
+    .as_ref()
 }
 
 pub fn cosine(a: &[f32], b: &[f32]) -> f64 {
