@@ -1,0 +1,33 @@
+# Ground truth for perception and scoring (written by ../make_warehouse.py).
+objects:
+  - {class: pallet, x: 2.0, y: 9.5, z: 0.15, place: loading_bay}
+  - {class: pallet, x: 6.5, y: 9.5, z: 0.15, place: loading_bay}
+  - {class: truck, x: 4.0, y: 10.8, z: 1.5, place: loading_bay}
+  - {class: box, x: 1.0, y: 5.5, z: 0.3, place: loading_bay}
+  - {class: freezer, x: 11.0, y: 10.5, z: 1.0, place: cold_storage}
+  - {class: freezer, x: 16.0, y: 10.5, z: 1.0, place: cold_storage}
+  - {class: thermometer, x: 13.5, y: 11.2, z: 1.5, place: cold_storage}
+  - {class: shelf, x: 18.5, y: 8.0, z: 1.2, place: aisle_a}
+  - {class: shelf, x: 22.5, y: 8.0, z: 1.2, place: aisle_a}
+  - {class: box, x: 20.5, y: 10.5, z: 0.3, place: aisle_a}
+  - {class: shelf, x: 24.5, y: 8.0, z: 1.2, place: aisle_b}
+  - {class: shelf, x: 28.5, y: 8.0, z: 1.2, place: aisle_b}
+  - {class: ladder, x: 26.5, y: 10.8, z: 1.0, place: aisle_b}
+  - {class: table, x: 33.5, y: 9.5, z: 0.8, place: packing_area}
+  - {class: tape, x: 33.0, y: 9.5, z: 0.85, place: packing_area}
+  - {class: scale, x: 35.5, y: 5.5, z: 0.4, place: packing_area}
+  - {class: charger, x: 1.5, y: -10.8, z: 0.3, place: charging_station}
+  - {class: fridge, x: 5.3, y: -10.6, z: 0.9, place: break_room}
+  - {class: microwave, x: 8.0, y: -11.0, z: 1.0, place: break_room}
+  - {class: table, x: 8.0, y: -8.0, z: 0.75, place: break_room}
+  - {class: chair, x: 6.8, y: -8.0, z: 0.45, place: break_room}
+  - {class: computer, x: 13.5, y: -10.6, z: 0.8, place: shipping_office}
+  - {class: desk, x: 13.5, y: -10.5, z: 0.75, place: shipping_office}
+  - {class: printer, x: 11.3, y: -5.0, z: 0.9, place: shipping_office}
+  - {class: desk, x: 19.5, y: -10.5, z: 0.75, place: manager_office}
+  - {class: plant, x: 21.8, y: -4.0, z: 0.6, place: manager_office}
+  - {class: microscope, x: 26.5, y: -10.5, z: 1.0, place: quality_lab}
+  - {class: bench, x: 26.5, y: -10.6, z: 0.9, place: quality_lab}
+  - {class: forklift, x: 34.0, y: -9.5, z: 1.2, place: forklift_garage}
+  - {class: toolbox, x: 36.5, y: -5.0, z: 0.5, place: forklift_garage}
+  - {class: "fire extinguisher", x: 18.0, y: 2.6, z: 0.5, place: main_hall}
