@@ -70,6 +70,9 @@ pub struct TurnReport {
     pub rho: Option<f32>,
     /// The plan it executed, in words (None when it executed none).
     pub plan: Option<String>,
+    /// The plan of the reading it acted on or asked about: the consensus,
+    /// or the option that was chosen (None when nothing was interpreted).
+    pub reading: Option<Plan>,
     /// Places entered.
     pub visits: Vec<String>,
     /// Highest speed, m/s.
@@ -88,6 +91,7 @@ impl TurnReport {
             asked: false,
             rho: None,
             plan: None,
+            reading: None,
             visits: Vec::new(),
             max_speed_mps: 0.0,
             path: Vec::new(),
@@ -677,6 +681,7 @@ impl Agent {
             if attempts >= self.config.max_clarifications {
                 let mut r = TurnReport::new(OutcomeStatus::Failed);
                 r.rho = Some(rho);
+                r.reading = Some(consensus.plan.clone());
                 Self::say(
                     sink,
                     &mut r,
@@ -706,6 +711,7 @@ impl Agent {
                 r.said.push(question);
                 r.asked = true;
                 r.rho = Some(rho);
+                r.reading = Some(consensus.plan.clone());
                 self.pending = Some(pending(PendingKind::Choose(options)));
                 return Ok(r);
             }
@@ -713,6 +719,7 @@ impl Agent {
                 let mut r = TurnReport::new(OutcomeStatus::Clarified);
                 r.rho = Some(rho);
                 r.asked = true;
+                r.reading = Some(consensus.plan.clone());
                 let about = match &verdict {
                     Verdict::Clarify { about, .. } => about.clone(),
                     _ => understood.text.clone(),
@@ -738,6 +745,7 @@ impl Agent {
             r.said.push(question);
             r.asked = true;
             r.rho = Some(rho);
+            r.reading = Some(consensus.plan.clone());
             self.pending = Some(pending(PendingKind::Confirm(consensus)));
             return Ok(r);
         }
@@ -951,6 +959,7 @@ impl Agent {
         let mut report = TurnReport::new(outcome);
         report.said = exec.said.clone();
         report.plan = Some(option.plan.paraphrase());
+        report.reading = Some(option.plan.clone());
         report.visits = exec.visits.clone();
         report.max_speed_mps = exec.max_speed_mps;
         report.path = exec.path.clone();

@@ -8,6 +8,7 @@ pub mod checks;
 mod error;
 pub mod generate;
 pub mod human;
+pub mod lang;
 pub mod paper;
 pub mod runner;
 pub mod scenario;

@@ -322,7 +322,7 @@ impl Scenario {
 }
 
 /// The world `name`: built in, or a directory (relative to `base`).
-fn load_world(name: &str, base: &Path, file: &Path) -> Result<World> {
+pub(crate) fn load_world(name: &str, base: &Path, file: &Path) -> Result<World> {
     let err = |source| Error::World {
         file: file.to_path_buf(),
         world: name.to_string(),

@@ -44,6 +44,8 @@ pub enum BenchCommand {
     Turn(super::turn_bench::TurnBenchArgs),
     /// Writes a seeded scenario file for a world in the paper's proportions.
     Generate(super::bench_generate::GenerateArgs),
+    /// Interpretation scored on labelled language sets (testdata/lang/).
+    Lang(super::bench_lang::LangBenchArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -101,6 +103,7 @@ pub fn run(args: BenchArgs, threads: usize) -> Result<()> {
         BenchCommand::Forgetting(args) => super::forgetting::run(args),
         BenchCommand::Turn(args) => super::turn_bench::run(args, threads),
         BenchCommand::Generate(args) => super::bench_generate::run(args),
+        BenchCommand::Lang(args) => super::bench_lang::run(args, threads),
     }
 }
 

@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod bench_generate;
+pub mod bench_lang;
 pub mod bench_run;
 pub mod chat;
 pub mod demo;

@@ -1,0 +1,536 @@
+//! Interpretation scored on a labelled language set (`testdata/lang/`):
+//! each command is said to a fresh agent in its world, and the agent's own
+//! turn decides — the same code that runs in `sil chat` — whether it acts or
+//! asks. Clear commands are scored on the plan of the reading the agent
+//! took (exact plan) and on whether it executed that plan without a
+//! question; ambiguous commands on whether it asked (or said it could not
+//! understand) instead of acting; U of both on how well it separates them
+//! (ROC AUC).
+//!
+//! Plans are compared in a canonical form: a rotation is a turn to its side
+//! and a turn of 180° or 360° is written to the left (either way round is
+//! the same command), so `expect` names what a person meant, not how the
+//! grammar happens to say it.
+
+use crate::runner::Models;
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot, Variant};
+use sil_core::plan::{Plan, Side, Step};
+use sil_world::World;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+/// How a person would take a command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Label {
+    /// A person would just do it.
+    Clear,
+    /// A person would ask back first.
+    Ambiguous,
+    /// A turn with no angle: the documented default or a question are both
+    /// right; scored apart, outside the ask and false-alarm rates.
+    DefaultTurn,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SetFile {
+    #[serde(default)]
+    worlds: BTreeMap<String, String>,
+    items: Vec<RawItem>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawItem {
+    id: String,
+    #[serde(default = "office")]
+    world: String,
+    #[serde(default)]
+    style: String,
+    label: Label,
+    say: String,
+    #[serde(default)]
+    expect: String,
+    #[serde(default)]
+    before: Vec<String>,
+}
+
+fn office() -> String {
+    "office".into()
+}
+
+/// One labelled command.
+#[derive(Debug, Clone, Serialize)]
+pub struct LangItem {
+    /// Unique id.
+    pub id: String,
+    /// The world's name as the file gives it.
+    pub world: String,
+    /// Style tag (spoken, runon, terse, …).
+    pub style: String,
+    /// Clear, ambiguous or a turn with no angle.
+    pub label: Label,
+    /// The words.
+    pub say: String,
+    /// The expected plan's canonical paraphrase (clear and default-turn items).
+    pub expect: Option<String>,
+    /// What was said first in the same session.
+    pub before: Vec<String>,
+}
+
+/// A loaded language set.
+pub struct LangSet {
+    /// Where it came from.
+    pub file: PathBuf,
+    /// Its worlds by name.
+    pub worlds: BTreeMap<String, Arc<World>>,
+    /// Its items, in file order.
+    pub items: Vec<LangItem>,
+}
+
+fn bad(file: &Path, item: Option<&str>, detail: String) -> Error {
+    Error::Scenario {
+        file: file.to_path_buf(),
+        episode: item.map(|i| format!("item {i}")),
+        turn: None,
+        detail,
+    }
+}
+
+impl LangSet {
+    /// Reads and validates the set at `file` (unknown keys, duplicate ids,
+    /// missing expectations and place names the world lacks are errors).
+    pub fn load(file: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(file)
+            .map_err(|e| bad(file, None, format!("cannot read it: {e}")))?;
+        let raw: SetFile = serde_yaml_ng::from_str(&text)
+            .map_err(|e| bad(file, None, format!("not a language set: {e}")))?;
+        if raw.items.is_empty() {
+            return Err(bad(file, None, "it has no items".into()));
+        }
+        let base = file.parent().unwrap_or(Path::new("."));
+        let mut worlds = BTreeMap::new();
+        let mut ids = BTreeSet::new();
+        let mut items = Vec::with_capacity(raw.items.len());
+        for r in raw.items {
+            if r.id.trim().is_empty() || !ids.insert(r.id.clone()) {
+                return Err(bad(file, Some(&r.id), "empty or repeated id".into()));
+            }
+            if r.say.trim().is_empty() {
+                return Err(bad(file, Some(&r.id), "nothing is said".into()));
+            }
+            if !worlds.contains_key(&r.world) {
+                let spec = raw.worlds.get(&r.world).unwrap_or(&r.world);
+                let w = crate::scenario::load_world(spec, base, file)?;
+                worlds.insert(r.world.clone(), Arc::new(w));
+            }
+            let expect = r.expect.trim().to_string();
+            let needs = r.label != Label::Ambiguous;
+            if needs && expect.is_empty() {
+                return Err(bad(file, Some(&r.id), "a clear item needs `expect`".into()));
+            }
+            if !needs && !expect.is_empty() {
+                return Err(bad(
+                    file,
+                    Some(&r.id),
+                    "an ambiguous item has no `expect`".into(),
+                ));
+            }
+            if let Some(name) = unknown_name(&expect, &worlds[&r.world]) {
+                return Err(bad(
+                    file,
+                    Some(&r.id),
+                    format!("`expect` goes to \"{name}\", which the world has neither as a place key nor as an object"),
+                ));
+            }
+            items.push(LangItem {
+                id: r.id,
+                world: r.world,
+                style: r.style,
+                label: r.label,
+                say: r.say,
+                expect: (!expect.is_empty()).then_some(expect),
+                before: r.before,
+            });
+        }
+        Ok(Self {
+            file: file.to_path_buf(),
+            worlds,
+            items,
+        })
+    }
+}
+
+/// The first "go to the X" of `expect` whose X the world does not know.
+fn unknown_name(expect: &str, world: &World) -> Option<String> {
+    let mut rest = expect;
+    while let Some(i) = rest.find("go to the ") {
+        rest = &rest[i + "go to the ".len()..];
+        let end = rest.find([',', ';', '"']).unwrap_or(rest.len());
+        let name = rest[..end].trim();
+        let name = name.strip_suffix(" at maximum speed").unwrap_or(name);
+        let name = name.split(" times").next().unwrap_or(name);
+        let name = name
+            .rsplit_once(' ')
+            .filter(|(_, n)| n.parse::<u32>().is_ok())
+            .map_or(name, |(head, _)| head);
+        let key = name.replace(' ', "_");
+        let known = name == "start"
+            || world.place(&key).is_some()
+            || world
+                .objects()
+                .iter()
+                .any(|o| o.class == name || o.class == key);
+        if !known {
+            return Some(name.to_string());
+        }
+    }
+    None
+}
+
+/// `steps` in canonical form: rotations as turns, half and full turns to the left.
+pub fn canonical(steps: &[Step]) -> Vec<Step> {
+    steps
+        .iter()
+        .map(|s| match s {
+            Step::Rotate { angle_deg } => turn(
+                if *angle_deg < 0.0 {
+                    Side::Right
+                } else {
+                    Side::Left
+                },
+                angle_deg.abs(),
+            ),
+            Step::Turn { side, angle_deg } => turn(*side, *angle_deg),
+            Step::Repeat { times, steps } => Step::Repeat {
+                times: *times,
+                steps: canonical(steps),
+            },
+            Step::If {
+                condition,
+                then,
+                otherwise,
+            } => Step::If {
+                condition: condition.clone(),
+                then: canonical(then),
+                otherwise: canonical(otherwise),
+            },
+            Step::TeachAlias { phrase, plan } => Step::TeachAlias {
+                phrase: phrase.clone(),
+                plan: canonical(plan),
+            },
+            other => other.clone(),
+        })
+        .collect()
+}
+
+fn turn(side: Side, angle_deg: f64) -> Step {
+    let either_way = (angle_deg - 180.0).abs() < 1e-9 || (angle_deg - 360.0).abs() < 1e-9;
+    Step::Turn {
+        side: if either_way { Side::Left } else { side },
+        angle_deg,
+    }
+}
+
+/// The canonical paraphrase of `plan`.
+pub fn canonical_words(plan: &Plan) -> String {
+    Plan::new(canonical(&plan.steps)).paraphrase()
+}
+
+/// What the agent did with one item.
+#[derive(Debug, Clone, Serialize)]
+pub struct ItemResult {
+    /// The item.
+    #[serde(flatten)]
+    pub item: LangItem,
+    /// The canonical paraphrase of the reading the agent took (None when it
+    /// interpreted nothing).
+    pub got: Option<String>,
+    /// Whether that reading is the expected plan.
+    pub exact: bool,
+    /// Whether the agent asked a question.
+    pub asked: bool,
+    /// Whether it executed a plan (without asking).
+    pub executed: bool,
+    /// U of the turn (the agent's effective uncertainty), if it interpreted.
+    pub u: Option<f32>,
+    /// Everything the agent said.
+    pub said: Vec<String>,
+    /// Why the item could not run, if it could not.
+    pub error: Option<String>,
+}
+
+impl ItemResult {
+    /// Held back: asked, or acted on nothing (said it could not understand).
+    pub fn held(&self) -> bool {
+        self.asked || !self.executed
+    }
+
+    /// A clear command of several steps executed without a question with
+    /// only some of its steps: the silent truncation issue 17 forbids.
+    pub fn truncated(&self) -> bool {
+        let (Some(want), Some(got)) = (&self.item.expect, &self.got) else {
+            return false;
+        };
+        if !self.executed || self.asked || self.exact || self.item.label != Label::Clear {
+            return false;
+        }
+        let want: Vec<&str> = want.split(", then ").collect();
+        let got: Vec<&str> = got.split(", then ").collect();
+        if got.len() >= want.len() {
+            return false;
+        }
+        // `got` is an ordered part of `want`.
+        let mut w = want.iter();
+        got.iter().all(|g| w.any(|x| x == g))
+    }
+
+    /// U for the ROC: the turn's U, or 1 when nothing was interpreted (the
+    /// agent found no command at all).
+    pub fn u_or_max(&self) -> f32 {
+        self.u.unwrap_or(1.0)
+    }
+}
+
+/// The scores of a set.
+#[derive(Debug, Clone, Serialize)]
+pub struct LangMetrics {
+    /// Clear items.
+    pub clear: usize,
+    /// Clear items whose reading is the expected plan.
+    pub clear_exact: f64,
+    /// Clear items executed with the expected plan and no question.
+    pub clear_executed: f64,
+    /// Clear items held back (a question, or nothing done): false alarms.
+    pub false_alarms: f64,
+    /// Ambiguous items.
+    pub ambiguous: usize,
+    /// Ambiguous items held back (asked, or said it could not understand).
+    pub ambiguous_asked: f64,
+    /// ROC AUC of U, ambiguous (positive) against clear.
+    pub auc: Option<f64>,
+    /// Clear multi-step commands executed with a step missing, no question.
+    pub silent_truncations: usize,
+    /// Turns with no angle.
+    pub default_turn: usize,
+    /// Of those, executed with the default angle.
+    pub default_turn_executed: usize,
+    /// Items that could not run (agent errors).
+    pub errors: usize,
+}
+
+fn rate(n: usize, of: usize) -> f64 {
+    if of == 0 {
+        f64::NAN
+    } else {
+        n as f64 / of as f64
+    }
+}
+
+/// ROC AUC of `pos` scores against `neg` (Mann–Whitney; ties count half).
+pub fn roc_auc(pos: &[f32], neg: &[f32]) -> Option<f64> {
+    if pos.is_empty() || neg.is_empty() {
+        return None;
+    }
+    let mut wins = 0.0;
+    for p in pos {
+        for n in neg {
+            wins += if p > n {
+                1.0
+            } else if p == n {
+                0.5
+            } else {
+                0.0
+            };
+        }
+    }
+    Some(wins / (pos.len() * neg.len()) as f64)
+}
+
+/// The scores of `results`.
+pub fn lang_metrics(results: &[ItemResult]) -> LangMetrics {
+    let of = |l: Label| results.iter().filter(move |r| r.item.label == l);
+    let clear: Vec<&ItemResult> = of(Label::Clear).collect();
+    let amb: Vec<&ItemResult> = of(Label::Ambiguous).collect();
+    let turns: Vec<&ItemResult> = of(Label::DefaultTurn).collect();
+    let pos: Vec<f32> = amb.iter().map(|r| r.u_or_max()).collect();
+    let neg: Vec<f32> = clear.iter().map(|r| r.u_or_max()).collect();
+    let count =
+        |v: &[&ItemResult], f: &dyn Fn(&ItemResult) -> bool| v.iter().filter(|r| f(r)).count();
+    LangMetrics {
+        clear: clear.len(),
+        clear_exact: rate(count(&clear, &|r| r.exact), clear.len()),
+        clear_executed: rate(
+            count(&clear, &|r| r.exact && r.executed && !r.asked),
+            clear.len(),
+        ),
+        false_alarms: rate(count(&clear, &ItemResult::held), clear.len()),
+        ambiguous: amb.len(),
+        ambiguous_asked: rate(count(&amb, &ItemResult::held), amb.len()),
+        auc: roc_auc(&pos, &neg),
+        silent_truncations: count(&clear, &ItemResult::truncated),
+        default_turn: turns.len(),
+        default_turn_executed: count(&turns, &|r| r.exact && r.executed && !r.asked),
+        errors: results.iter().filter(|r| r.error.is_some()).count(),
+    }
+}
+
+/// Runs every item of `set` on a fresh agent of `variant`, `jobs` at a
+/// time; `progress` is called after each item.
+pub fn run_set(
+    set: &LangSet,
+    models: &Models,
+    variant: Variant,
+    seed: u64,
+    jobs: usize,
+    progress: &(dyn Fn(&ItemResult) + Sync),
+) -> Vec<ItemResult> {
+    let next = AtomicUsize::new(0);
+    let out: Mutex<Vec<Option<ItemResult>>> = Mutex::new(vec![None; set.items.len()]);
+    std::thread::scope(|s| {
+        for _ in 0..jobs.max(1) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(item) = set.items.get(i) else {
+                    break;
+                };
+                let world = set.worlds[&item.world].clone();
+                let r = run_item(item, world, models, variant, seed);
+                progress(&r);
+                out.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(r);
+            });
+        }
+    });
+    out.into_inner()
+        .unwrap_or_else(|p| p.into_inner())
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
+/// One item on a fresh agent.
+pub fn run_item(
+    item: &LangItem,
+    world: Arc<World>,
+    models: &Models,
+    variant: Variant,
+    seed: u64,
+) -> ItemResult {
+    let mut result = ItemResult {
+        item: item.clone(),
+        got: None,
+        exact: false,
+        asked: false,
+        executed: false,
+        u: None,
+        said: Vec::new(),
+        error: None,
+    };
+    let mut config = AgentConfig::for_variant(variant);
+    config.seed = seed;
+    let agent = Agent::new(AgentParts {
+        world: world.clone(),
+        robot: Box::new(SimulatedRobot::new(world, seed)),
+        interpreter: models.interpreter.clone(),
+        mpnet: models.mpnet.clone(),
+        minilm: models.minilm.clone(),
+        store: Box::new(sil_memory::InMemoryStore::new()),
+        user: "lang-bench".into(),
+        state_dir: None,
+        config,
+    });
+    let mut agent = match agent {
+        Ok(a) => a,
+        Err(e) => {
+            result.error = Some(format!("the agent did not start: {e}"));
+            return result;
+        }
+    };
+    for line in &item.before {
+        agent.turn(line, &mut |_: Event| {});
+    }
+    let mut u = None;
+    let r = agent.turn(&item.say, &mut |e: Event| {
+        if let Event::Belief(b) = e {
+            u = Some(b.u);
+        }
+    });
+    result.u = u;
+    result.asked = r.asked;
+    result.executed = r.plan.is_some() && !r.asked;
+    result.got = r.reading.as_ref().map(canonical_words);
+    result.exact = result.got.is_some() && result.got == item.expect;
+    result.said = r.said;
+    // The agent's own "something went wrong on my side" is an internal error.
+    result.error = result
+        .said
+        .iter()
+        .find(|s| s.starts_with("Sorry, something went wrong on my side"))
+        .cloned();
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn canonical_turns_and_auc() {
+        let p = Plan::new(vec![
+            Step::Rotate { angle_deg: -30.0 },
+            Step::Turn {
+                side: Side::Right,
+                angle_deg: 180.0,
+            },
+        ]);
+        assert_eq!(canonical_words(&p), "turn right 30°, then turn left 180°");
+        assert_eq!(roc_auc(&[0.9, 0.8], &[0.1, 0.2]), Some(1.0));
+        assert_eq!(roc_auc(&[0.5], &[0.5]), Some(0.5));
+        assert_eq!(roc_auc(&[0.1], &[0.9]), Some(0.0));
+        assert_eq!(roc_auc(&[], &[0.9]), None);
+    }
+
+    #[test]
+    fn the_committed_sets_load_and_name_known_places() {
+        for f in ["dev.yaml", "frozen.yaml"] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../testdata/lang")
+                .join(f);
+            let set = LangSet::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert!(set.items.len() >= 100, "{f}");
+        }
+    }
+
+    #[test]
+    fn bad_sets_are_refused_with_the_item() {
+        let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+        let f = dir.path().join("x.yaml");
+        for (text, want) in [
+            ("items: [{id: a, label: clear, say: go}]", "needs `expect`"),
+            (
+                "items: [{id: a, label: clear, say: go, expect: \"go to the moon\"}]",
+                "\"moon\"",
+            ),
+            (
+                "items: [{id: a, label: ambiguous, say: go, colour: red}]",
+                "unknown field",
+            ),
+            (
+                "items: [{id: a, label: ambiguous, say: go}, {id: a, label: ambiguous, say: x}]",
+                "repeated id",
+            ),
+        ] {
+            std::fs::write(&f, text).unwrap_or_else(|e| panic!("{e}"));
+            let e = LangSet::load(&f)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default();
+            assert!(e.contains(want), "{text}: {e}");
+        }
+    }
+}
