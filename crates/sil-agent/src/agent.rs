@@ -347,6 +347,9 @@ impl Agent {
         if safety::is_stop(trimmed) {
             self.robot.stop();
             let mut r = TurnReport::new(OutcomeStatus::Interrupted);
+            let stop = Plan::new(vec![Step::Stop]);
+            r.plan = Some(stop.paraphrase());
+            r.reading = Some(stop);
             let text = if self.pending.take().is_some() {
                 "Okay, cancelled. What would you like me to do?"
             } else {

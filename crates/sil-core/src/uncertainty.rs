@@ -50,6 +50,22 @@ pub fn overall_uncertainty(d: f32, c_ling: f32, c_ctx: f32, cfg: &UncertaintyCon
     }
 }
 
+/// What C_ling may know besides the words: the dialogue and the
+/// vocabulary of the world and the session. Nothing about one building is
+/// built in: the names come from the world's places (names, aliases, room
+/// types), the objects the robot knows of and the user's taught words.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LingContext<'a> {
+    /// Whether the dialogue holds something a deictic word could refer to.
+    pub has_referent: bool,
+    /// Known names or words of names, lower case, words separated by
+    /// spaces ("loading bay", "ortiz", "patrol now").
+    pub known: &'a [String],
+    /// Content words the interpretation read nothing into (coverage
+    /// accounting of the interpreter; 0 when it does not say).
+    pub unread: u32,
+}
+
 /// What the rule-based linguistic classifier found in a text.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct LinguisticFeatures {
@@ -65,8 +81,11 @@ pub struct LinguisticFeatures {
     pub clauses: u32,
     /// Words.
     pub words: u32,
-    /// A motion verb without any number, direction or destination word.
+    /// A motion verb without any number, direction or known name.
     pub underspecified: bool,
+    /// Content words the interpretation did not read.
+    #[serde(default)]
+    pub unread: u32,
 }
 
 const HEDGES: &[&str] = &[
@@ -90,7 +109,6 @@ const VAGUE: &[&str] = &[
     "some ",
     "somewhere",
     "a few",
-    "around",
     "roughly",
     "a while",
     "a couple",
@@ -98,6 +116,8 @@ const VAGUE: &[&str] = &[
     "somewhat",
     "stuff",
 ];
+/// "around" is vague before an amount ("around 2 m"), not in "turn around".
+const VAGUE_AROUND_AFTER: &[&str] = &["turn", "spin", "look", "swing", "come", "walk", "drive"];
 /// Deictic phrases, longest first (a longer one consumes its words, so
 /// "over there" counts once).
 const DEICTIC: &[&[&str]] = &[
@@ -172,10 +192,15 @@ const CLAUSE_MARKERS: &[&str] = &[
 const MOTION_VERBS: &[&str] = &[
     "move", "go", "turn", "rotate", "drive", "head", "spin", "walk", "back up",
 ];
+/// Words that specify a motion in any world: directions, units, the start.
 const SPECIFIERS: &[&str] = &[
-    "forward", "backward", "back", "left", "right", "meter", "metre", "cm", "degree", "°",
-    "kitchen", "office", "lab", "room", "corridor", "hall", "home", "start", "toilet", "elevator",
-    "workshop", "door", "circle", "around",
+    "forward", "backward", "back", "left", "right", "ahead", "meter", "metre", "feet", "foot",
+    "inch", "yard", "cm", "degree", "°", "home", "start", "origin", "circle", "around", "here",
+];
+/// Number words that make a motion specific.
+const NUMBER_WORDS: &[&str] = &[
+    "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "twenty",
+    "thirty", "forty", "fifty", "sixty", "ninety", "half", "hundred", "quarter",
 ];
 
 /// Weights of the classifier (documented in [`linguistic_confidence`]).
@@ -185,11 +210,17 @@ const W_DEICTIC_UNRESOLVED: f32 = 0.35;
 const W_DEICTIC_RESOLVED: f32 = 0.1;
 const W_COMPLEX: f32 = 0.15;
 const W_UNDERSPECIFIED: f32 = 0.25;
+const W_UNREAD: f32 = 0.3;
+
+/// Whether the word sequence `phrase` occurs in `words`.
+fn contains_words(words: &[&str], phrase: &str) -> bool {
+    let p: Vec<&str> = phrase.split_whitespace().collect();
+    !p.is_empty() && words.windows(p.len()).any(|w| w == p.as_slice())
+}
 
 impl LinguisticFeatures {
-    /// Extracts the features of `text`; `has_referent` says whether the dialogue
-    /// context holds an earlier place, task or object a deictic word could mean.
-    pub fn of(text: &str, has_referent: bool) -> Self {
+    /// Extracts the features of `text` in the context `ctx`.
+    pub fn of(text: &str, ctx: &LingContext<'_>) -> Self {
         let lower = format!(" {} ", text.to_lowercase());
         let count = |markers: &[&str]| {
             markers
@@ -200,39 +231,51 @@ impl LinguisticFeatures {
         let words: Vec<&str> = lower.split_whitespace().collect();
         let bare: Vec<&str> = words
             .iter()
-            .map(|w| w.trim_matches(|c: char| !c.is_alphanumeric()))
+            .map(|w| w.trim_matches(|c: char| !c.is_alphanumeric() && c != '°'))
             .filter(|w| !w.is_empty())
             .collect();
-        let has = |list: &[&str]| list.iter().any(|m| lower.contains(m));
-        let motion = words
-            .iter()
-            .any(|w| MOTION_VERBS.contains(&w.trim_matches(|c: char| !c.is_alphanumeric())));
+        let motion = bare.iter().any(|w| MOTION_VERBS.contains(w)) || lower.contains(" back up ");
         let numbers = lower.chars().any(|c| c.is_ascii_digit())
-            || [
-                "one", "two", "three", "four", "five", "ten", "half", "ninety", "hundred",
-            ]
+            || bare.iter().any(|w| NUMBER_WORDS.contains(w));
+        let specific = bare.iter().any(|w| {
+            SPECIFIERS
+                .iter()
+                .any(|s| w.starts_with(s) && w.len() <= s.len() + 2)
+        }) || {
+            let tokens: Vec<&str> = lower
+                .split(|c: char| !c.is_alphanumeric())
+                .filter(|w| !w.is_empty())
+                .collect();
+            ctx.known.iter().any(|k| contains_words(&tokens, k))
+        };
+        let around_vague = bare
             .iter()
-            .any(|n| {
-                words
-                    .iter()
-                    .any(|w| w.trim_matches(|c: char| !c.is_alphanumeric()) == *n)
-            });
+            .enumerate()
+            .filter(|(i, w)| {
+                **w == "around"
+                    && !i
+                        .checked_sub(1)
+                        .is_some_and(|j| VAGUE_AROUND_AFTER.contains(&bare[j]))
+            })
+            .count() as u32;
         Self {
             hedges: count(HEDGES),
-            vague: count(VAGUE),
+            vague: count(VAGUE) + around_vague,
             deictic: count_deictic(&bare),
-            has_referent,
+            has_referent: ctx.has_referent,
             clauses: 1 + count(CLAUSE_MARKERS),
             words: words.len() as u32,
-            underspecified: motion && !numbers && !has(SPECIFIERS),
+            underspecified: motion && !numbers && !specific,
+            unread: ctx.unread,
         }
     }
 
     /// C_ling ∈ [0, 1]: 1 − Σ penalties, where
     /// hedging 0.3 each, vague quantities 0.25 each, deictic references 0.35
     /// each without a referent in context (0.1 with one), structural complexity
-    /// 0.15 × (0.5 per clause beyond two + words beyond 30 / 30), and an
-    /// underspecified motion command 0.25.
+    /// 0.15 × (0.5 per clause beyond two + words beyond 30 / 30), an
+    /// underspecified motion command 0.25, and 0.3 for each content word the
+    /// interpretation read nothing into.
     pub fn confidence(&self) -> f32 {
         let deictic_w = if self.has_referent {
             W_DEICTIC_RESOLVED
@@ -249,14 +292,15 @@ impl LinguisticFeatures {
                 W_UNDERSPECIFIED
             } else {
                 0.0
-            };
+            }
+            + W_UNREAD * self.unread as f32;
         (1.0 - penalty).clamp(0.0, 1.0)
     }
 }
 
-/// C_ling of `text` (see [`LinguisticFeatures::confidence`]).
-pub fn linguistic_confidence(text: &str, has_referent: bool) -> f32 {
-    LinguisticFeatures::of(text, has_referent).confidence()
+/// C_ling of `text` in `ctx` (see [`LinguisticFeatures::confidence`]).
+pub fn linguistic_confidence(text: &str, ctx: &LingContext<'_>) -> f32 {
+    LinguisticFeatures::of(text, ctx).confidence()
 }
 
 /// One ensemble member as the consensus sees it.
@@ -346,26 +390,41 @@ mod tests {
 
     #[test]
     fn clear_and_ambiguous_commands_differ_in_linguistic_confidence() {
-        let clear = linguistic_confidence("Move forward 1.5 m.", false);
-        let go_there = linguistic_confidence("Go there and return here", false);
-        let go_there_known = linguistic_confidence("Go there and return here", true);
-        let hedged = linguistic_confidence("maybe move a bit, I think", false);
+        let none = LingContext::default();
+        let known = LingContext {
+            has_referent: true,
+            ..none
+        };
+        let f = |t: &str| LinguisticFeatures::of(t, &none);
+        let clear = linguistic_confidence("Move forward 1.5 m.", &none);
+        let go_there = linguistic_confidence("Go there and return here", &none);
+        let go_there_known = linguistic_confidence("Go there and return here", &known);
+        let hedged = linguistic_confidence("maybe move a bit, I think", &none);
         assert_eq!(clear, 1.0);
         assert!(go_there < 0.7, "{go_there}");
         assert!(go_there_known > go_there);
         assert!(hedged < 0.3, "{hedged}");
-        assert!(LinguisticFeatures::of("move", false).underspecified);
+        assert!(f("move").underspecified);
         // Existential "there" and dummy "it" point at nothing.
-        assert_eq!(
-            LinguisticFeatures::of("Was there a cup in the kitchen?", false).deictic,
-            0
-        );
-        assert_eq!(
-            LinguisticFeatures::of("how long does it take to get there", false).deictic,
-            1
-        );
-        assert_eq!(LinguisticFeatures::of("go over there", false).deictic, 1);
-        assert!(!LinguisticFeatures::of("turn left", false).underspecified);
+        assert_eq!(f("Was there a cup in the kitchen?").deictic, 0);
+        assert_eq!(f("how long does it take to get there").deictic, 1);
+        assert_eq!(f("go over there").deictic, 1);
+        assert!(!f("turn left").underspecified);
+        // "turn around" is no vague amount; "around two meters" is.
+        assert_eq!(f("turn around").vague, 0);
+        assert_eq!(f("go forward around two meters").vague, 1);
+        // A place is specific only if the world (or the session) names it.
+        assert!(f("go to the loading bay").underspecified);
+        let names = ["loading bay".to_string()];
+        let world = LingContext {
+            known: &names,
+            ..none
+        };
+        assert!(!LinguisticFeatures::of("go to the loading bay", &world).underspecified);
+        assert!(f("go to the kitchen").underspecified);
+        // Words the interpretation left unread lower the confidence.
+        let unread = LingContext { unread: 2, ..none };
+        assert!(linguistic_confidence("move forward 2 m open the door", &unread) < 0.5);
     }
 
     #[test]

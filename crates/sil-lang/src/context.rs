@@ -134,6 +134,33 @@ impl Context {
     pub fn has_referent(&self) -> bool {
         !self.recent_places.is_empty() || self.last_plan.is_some()
     }
+
+    /// The words this world and session give names with, for C_ling: every
+    /// word of three letters or more of the places' keys, names, aliases and
+    /// room types, of the known objects and of the taught phrases (lower
+    /// case; "Ms. Ortiz's Office" gives "ortiz" and "office").
+    pub fn vocabulary(&self) -> Vec<String> {
+        const SKIP: &[&str] = &["the", "and", "for", "with", "from", "into", "near"];
+        let names = self
+            .places
+            .iter()
+            .flat_map(|p| p.names().chain(p.room_type.as_deref()))
+            .chain(self.objects.iter().map(String::as_str))
+            .chain(self.aliases.iter().map(|a| a.phrase.as_str()))
+            .chain(self.preferences.iter().map(|p| p.key.as_str()));
+        let mut out: Vec<String> = names
+            .flat_map(|n| {
+                n.to_lowercase()
+                    .split(|c: char| !c.is_alphanumeric())
+                    .filter(|w| w.len() >= 3 && !SKIP.contains(w))
+                    .map(str::to_string)
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        out.sort();
+        out.dedup();
+        out
+    }
 }
 
 /// How a member samples its answer.
@@ -157,6 +184,11 @@ pub struct Candidate {
     pub paraphrase: String,
     /// The interpreter's score.
     pub score: f32,
+    /// Content words of the utterance this reading leaves unread (the rules
+    /// interpreter's coverage accounting; empty where an interpreter does
+    /// not say).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unread: Vec<String>,
 }
 
 impl Candidate {
@@ -167,6 +199,7 @@ impl Candidate {
             plan,
             paraphrase,
             score,
+            unread: Vec::new(),
         }
     }
 }

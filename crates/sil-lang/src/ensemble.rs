@@ -19,7 +19,7 @@ use crate::{
 };
 use serde::{Deserialize, Serialize};
 use sil_core::plan::Plan;
-use sil_core::uncertainty::{self, Member};
+use sil_core::uncertainty::{self, LingContext, Member};
 use sil_core::{Embedder, UncertaintyConfig};
 use std::sync::Arc;
 
@@ -238,8 +238,14 @@ impl Ensemble {
         };
         let embeddings: Vec<&[f32]> = candidates.iter().map(embedding_of).collect();
         let d = uncertainty::dispersion(&embeddings)?;
-        let has_referent = ctx.has_referent();
-        let c_ling = uncertainty::linguistic_confidence(x.text(), has_referent);
+        let known = ctx.vocabulary();
+        let ling = LingContext {
+            has_referent: ctx.has_referent(),
+            known: &known,
+            // The most likely reading's coverage (the coldest member's).
+            unread: candidates.first().map_or(0, |c| c.unread.len() as u32),
+        };
+        let c_ling = uncertainty::linguistic_confidence(x.text(), &ling);
         let c_ctx = uncertainty::context_novelty(ctx.max_similarity);
         let u = uncertainty::overall_uncertainty(d, c_ling, c_ctx, &self.config.uncertainty);
         let members: Vec<Member<'_>> = candidates
@@ -249,7 +255,7 @@ impl Ensemble {
             .map(|((c, e), &t)| Member {
                 embedding: e,
                 temperature: t,
-                uncertainty: 1.0 - uncertainty::linguistic_confidence(&c.paraphrase, has_referent),
+                uncertainty: 1.0 - uncertainty::linguistic_confidence(&c.paraphrase, &ling),
             })
             .collect();
         let consensus = uncertainty::consensus(&members, &self.config.uncertainty)?;

@@ -29,7 +29,16 @@ const NAV_FILLERS: &[&str] = &[
 
 /// A clarification of what to do, quoting the words.
 pub(crate) fn clarify(slot: Slot, toks: &[Tok]) -> Vec<Step> {
-    let about: String = words(toks).chars().take(MAX_TEXT).collect();
+    clarify_text(slot, &words(toks))
+}
+
+/// A clarification naming the words that could not be read.
+pub(crate) fn clarify_words(slot: Slot, said: &[String]) -> Vec<Step> {
+    clarify_text(slot, &said.join(" "))
+}
+
+fn clarify_text(slot: Slot, text: &str) -> Vec<Step> {
+    let about: String = text.chars().take(MAX_TEXT).collect();
     vec![Step::Clarify {
         slot,
         about: if about.trim().is_empty() {

@@ -16,6 +16,7 @@
 mod alts;
 mod clause;
 mod conditions;
+mod coverage;
 mod lexer;
 mod motion;
 mod objects;
@@ -44,10 +45,72 @@ pub(crate) struct Parse<'a> {
 pub(crate) fn sequence_alts(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     let mut out = Alts::default();
     for c in sequence::split(toks) {
-        let a = clause::clause(c, p);
+        let (a, _) = read_clause(c, p);
         out = out.then(a);
     }
     out.normalized()
+}
+
+/// Longest clause (in tokens) searched for spoken run-ons.
+const MAX_RUN_ON: usize = 40;
+
+/// One clause's readings with coverage accounting (see [`coverage`]), and
+/// the content words its best reading leaves unread. A clause whose reading
+/// leaves words unread is tried as a spoken run-on: the longest first part
+/// that reads completely, then the rest as further clauses ("drive ahead
+/// two meters take a picture"). Words that still cannot be read make the
+/// reading doubtful: it shares its weight with a question naming them.
+fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
+    let before = p.refs.clone();
+    let whole = clause::clause(c, p);
+    let best = whole.best().unwrap_or(&[]);
+    let unreadable = best.is_empty() || is_unclear(best);
+    let left = if unreadable {
+        coverage::unread(c, &[], p.ctx)
+    } else {
+        coverage::unread(c, best, p.ctx)
+    };
+    if left.is_empty() || c.len() > MAX_RUN_ON {
+        return (whole, Vec::new());
+    }
+    let after = p.refs.clone();
+    for j in (1..c.len()).rev() {
+        if !matches!(c[j], Tok::Word(_) | Tok::Num(_)) {
+            continue;
+        }
+        p.refs = before.clone();
+        let head = clause::clause(&c[..j], p);
+        let head_best = head.best().unwrap_or(&[]);
+        let complete = !head_best.is_empty()
+            && !head_best.iter().any(|s| matches!(s, Step::Clarify { .. }))
+            && coverage::unread(&c[..j], head_best, p.ctx).is_empty();
+        if !complete {
+            continue;
+        }
+        let (rest, rest_left) = read_clause(&c[j..], p);
+        if rest_left.len() < left.len() || (unreadable && rest_left.len() <= left.len()) {
+            return (head.then(rest), rest_left);
+        }
+    }
+    p.refs = after;
+    if unreadable {
+        return (whole, left);
+    }
+    let question = Alts::one(clause::clarify_words(Slot::Intent, &left));
+    (whole.mix(question, 1.0), left)
+}
+
+/// Whether a reading is only a question about what to do.
+fn is_unclear(steps: &[Step]) -> bool {
+    steps.iter().all(|s| {
+        matches!(
+            s,
+            Step::Clarify {
+                slot: Slot::Intent,
+                ..
+            }
+        )
+    })
 }
 
 /// The readings of a whole utterance.
@@ -100,6 +163,7 @@ const PREFACES: &[&[&str]] = &[
 const GRAMMAR_SOURCES: &[&str] = &[
     include_str!("clause.rs"),
     include_str!("conditions.rs"),
+    include_str!("coverage.rs"),
     include_str!("lexer.rs"),
     include_str!("motion.rs"),
     include_str!("objects.rs"),
@@ -118,7 +182,13 @@ fn grammar_words() -> &'static [String] {
     WORDS.get_or_init(|| {
         let mut out = std::collections::BTreeSet::new();
         for src in GRAMMAR_SOURCES {
-            for (i, piece) in src.split('"').enumerate() {
+            // Literals of the code, not words quoted in its comments.
+            let code: String = src
+                .lines()
+                .filter(|l| !l.trim_start().starts_with("//"))
+                .collect::<Vec<_>>()
+                .join("\n");
+            for (i, piece) in code.split('"').enumerate() {
                 let word = i % 2 == 1
                     && !piece.is_empty()
                     && piece.len() <= 20
@@ -251,7 +321,9 @@ impl RulesInterpreter {
             .filter_map(|a| {
                 let plan = Plan::new(a.steps);
                 plan.validate().ok()?;
-                Some(Candidate::new(plan, a.weight.ln() as f32))
+                let mut c = Candidate::new(plan, a.weight.ln() as f32);
+                c.unread = coverage::unread(&toks, &c.plan.steps, ctx);
+                Some(c)
             })
             .collect();
         // A plan made only of questions about what to do is one question

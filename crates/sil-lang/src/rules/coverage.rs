@@ -1,0 +1,773 @@
+//! Coverage accounting: which words of a clause a reading explains.
+//!
+//! Every token of an utterance is either read by the plan — a number the
+//! plan uses, a word of a place or object it names, a verb or direction of
+//! one of its skills — or skippable: function words, fillers, politeness and
+//! the social frame around a request ("I was wondering if you could …").
+//! What is left are *unread* content words. They are first tried as further
+//! clauses of a spoken run-on ("drive ahead two meters take a picture");
+//! what still cannot be read makes the interpreter doubt its reading and
+//! names the part it could not read, so that a plan never silently covers
+//! only part of what was said.
+
+use super::lexer::{angle_unit, distance_unit, time_unit, Tok};
+use crate::Context;
+use sil_core::plan::{PlaceRef, Slot, Speed, Step};
+
+/// Words any reading may skip: articles, pronouns, auxiliaries and modals,
+/// prepositions, conjunctions, fillers and hesitations, politeness and the
+/// social frame of a request, discourse markers.
+const SKIPPABLE: &[&str] = &[
+    // articles, determiners, pronouns
+    "the",
+    "a",
+    "an",
+    "this",
+    "that",
+    "these",
+    "those",
+    "some",
+    "any",
+    "all",
+    "each",
+    "every",
+    "i",
+    "me",
+    "my",
+    "mine",
+    "myself",
+    "you",
+    "your",
+    "yours",
+    "yourself",
+    "we",
+    "us",
+    "our",
+    "it",
+    "its",
+    "he",
+    "she",
+    "they",
+    "them",
+    "one",
+    "ones",
+    "there",
+    "here",
+    // auxiliaries and modals
+    "is",
+    "are",
+    "am",
+    "be",
+    "been",
+    "being",
+    "was",
+    "were",
+    "do",
+    "does",
+    "did",
+    "done",
+    "doing",
+    "have",
+    "has",
+    "had",
+    "having",
+    "can",
+    "could",
+    "would",
+    "will",
+    "shall",
+    "should",
+    "must",
+    "may",
+    "might",
+    "want",
+    "wanna",
+    "gonna",
+    "need",
+    "needs",
+    "let",
+    "lets",
+    "try",
+    "please",
+    "going",
+    "got",
+    "gotta",
+    // prepositions and conjunctions
+    "to",
+    "of",
+    "in",
+    "on",
+    "at",
+    "into",
+    "onto",
+    "by",
+    "for",
+    "with",
+    "from",
+    "about",
+    "as",
+    "over",
+    "up",
+    "out",
+    "off",
+    "along",
+    "through",
+    "towards",
+    "toward",
+    "till",
+    "until",
+    "and",
+    "or",
+    "but",
+    "so",
+    "if",
+    "when",
+    "while",
+    "then",
+    "than",
+    "after",
+    "before",
+    "also",
+    "just",
+    "now",
+    "right",
+    "again",
+    "still",
+    "too",
+    "very",
+    "really",
+    "quite",
+    "exactly",
+    "approximately",
+    "roughly",
+    "around",
+    "about",
+    "like",
+    // fillers, hesitations, discourse markers
+    "um",
+    "uh",
+    "uhm",
+    "umm",
+    "uhh",
+    "ah",
+    "er",
+    "erm",
+    "hmm",
+    "mm",
+    "eh",
+    "oh",
+    "okay",
+    "ok",
+    "alright",
+    "yeah",
+    "yes",
+    "yep",
+    "well",
+    "hey",
+    "hi",
+    "hello",
+    "there",
+    "robot",
+    "buddy",
+    "mate",
+    "pls",
+    "plz",
+    "kindly",
+    "thanks",
+    "thank",
+    "thx",
+    "cheers",
+    "sorry",
+    "actually",
+    "basically",
+    "anyway",
+    "first",
+    "firstly",
+    "next",
+    "finally",
+    "lastly",
+    // the social frame of a request
+    "wondering",
+    "wonder",
+    "possibly",
+    "possible",
+    "chance",
+    "favour",
+    "favor",
+    "trouble",
+    "mind",
+    "moment",
+    "great",
+    "best",
+    "think",
+    "hoping",
+    "hope",
+    "love",
+    "wanted",
+    "maybe",
+    "perhaps",
+    "guess",
+    "suppose",
+    "sure",
+    "able",
+    "much",
+    "bit",
+    "little",
+    "few",
+    "tad",
+    "while",
+    "whenever",
+    "get",
+    "quick",
+    "quickly",
+    "mean",
+    "meant",
+    "kind",
+    "sort",
+    "appreciate",
+    "nice",
+    "good",
+    "fine",
+    "cool",
+    "awesome",
+    "ready",
+    "when",
+    "time",
+    "convenient",
+    "fast",
+    "somewhere",
+    "something",
+    "thing",
+    "way",
+    "side",
+    "part",
+    "spot",
+    // pointing back at the previous command ("do that again", "repeat that")
+    "repeat",
+    "same",
+    "last",
+    "command",
+    "task",
+];
+
+/// Verbs of motion, in the forms people say them.
+const MOTION: &[&str] = &[
+    "go",
+    "goes",
+    "going",
+    "went",
+    "gone",
+    "move",
+    "moving",
+    "moved",
+    "drive",
+    "driving",
+    "drove",
+    "head",
+    "heading",
+    "navigate",
+    "navigating",
+    "walk",
+    "walking",
+    "come",
+    "coming",
+    "came",
+    "return",
+    "returning",
+    "proceed",
+    "travel",
+    "visit",
+    "reach",
+    "bring",
+    "take",
+    "lead",
+    "run",
+    "roll",
+    "rolling",
+    "hurry",
+    "rush",
+    "patrol",
+    "pop",
+    "make",
+    "advance",
+    "step",
+    "steps",
+    "reverse",
+    "back",
+    "swing",
+    "drop",
+    "stop",
+    "trip",
+    "journey",
+    "pay",
+    "get",
+    "yourself",
+    "way",
+    "over",
+    "across",
+    "continue",
+    "keep",
+    "veer",
+    "scoot",
+    "inch",
+    "shift",
+    "nudge",
+    "slide",
+];
+const STRAIGHT: &[&str] = &[
+    "forward",
+    "forwards",
+    "ahead",
+    "straight",
+    "onward",
+    "onwards",
+    "backward",
+    "backwards",
+    "back",
+    "reverse",
+    "backup",
+    "up",
+    "further",
+    "farther",
+    "closer",
+    "distance",
+    "fwd",
+    "bwd",
+];
+const TURNING: &[&str] = &[
+    "turn",
+    "turns",
+    "turning",
+    "rotate",
+    "rotating",
+    "rotation",
+    "spin",
+    "spinning",
+    "pivot",
+    "face",
+    "left",
+    "right",
+    "around",
+    "clockwise",
+    "counterclockwise",
+    "anticlockwise",
+    "counter",
+    "anti",
+    "ccw",
+    "cw",
+    "u-turn",
+    "about",
+    "quarter",
+    "half",
+    "full",
+    "circle",
+    "side",
+    "direction",
+    "yourself",
+    "degree",
+    "degrees",
+    "deg",
+    "degs",
+    "lefthand",
+    "righthand",
+    "hand",
+];
+const ARC: &[&str] = &[
+    "arc",
+    "circle",
+    "circles",
+    "semicircle",
+    "radius",
+    "diameter",
+    "left",
+    "right",
+    "half",
+    "full",
+    "curve",
+];
+const IMAGE: &[&str] = &[
+    "take",
+    "send",
+    "snap",
+    "capture",
+    "photograph",
+    "picture",
+    "pictures",
+    "photo",
+    "photos",
+    "image",
+    "images",
+    "snapshot",
+    "pic",
+    "pics",
+    "shot",
+    "make",
+    "camera",
+    "show",
+];
+const DESCRIBE: &[&str] = &[
+    "describe",
+    "look",
+    "looking",
+    "around",
+    "see",
+    "what",
+    "surroundings",
+    "surrounding",
+    "tell",
+    "view",
+    "show",
+    "front",
+    "scene",
+    "environment",
+];
+const COORDINATES: &[&str] = &[
+    "report",
+    "tell",
+    "give",
+    "say",
+    "send",
+    "share",
+    "state",
+    "coordinates",
+    "coordinate",
+    "position",
+    "location",
+    "pose",
+    "current",
+    "what",
+    "where",
+    "x",
+    "y",
+    "z",
+    "point",
+];
+const HEADING: &[&str] = &[
+    "report",
+    "tell",
+    "give",
+    "say",
+    "orientation",
+    "heading",
+    "direction",
+    "yaw",
+    "bearing",
+    "facing",
+    "which",
+    "way",
+    "current",
+    "what",
+];
+const STOPPING: &[&str] = &[
+    "stop",
+    "halt",
+    "freeze",
+    "brake",
+    "emergency",
+    "stand",
+    "still",
+    "wait",
+    "stay",
+    "pause",
+    "hold",
+    "moving",
+];
+const SPEEDS: &[&str] = &[
+    "speed",
+    "fast",
+    "faster",
+    "quick",
+    "quicker",
+    "quickly",
+    "slowly",
+    "slow",
+    "slower",
+    "carefully",
+    "careful",
+    "gently",
+    "maximum",
+    "max",
+    "full",
+    "top",
+    "fastest",
+    "high",
+    "low",
+    "minimum",
+    "normal",
+    "default",
+    "regular",
+    "hurry",
+    "set",
+    "use",
+    "mps",
+    "m/s",
+    "per",
+    "second",
+    "sec",
+    "possible",
+    "down",
+    "mode",
+    "pace",
+    "m",
+    "s",
+];
+const REPEATING: &[&str] = &[
+    "times", "time", "twice", "thrice", "once", "again", "repeat", "more", "over",
+];
+const HERE_WORDS: &[&str] = &[
+    "here", "back", "where", "you", "are", "now", "standing", "current", "position", "spot",
+    "this", "place", "return", "come", "me", "i", "am",
+];
+const START_WORDS: &[&str] = &[
+    "home",
+    "start",
+    "starting",
+    "point",
+    "position",
+    "origin",
+    "base",
+    "where",
+    "started",
+    "began",
+    "beginning",
+    "initial",
+    "back",
+    "dock",
+    "charging",
+    "station",
+];
+const ALIAS_WORDS: &[&str] = &["do", "run", "perform", "execute", "routine", "your", "the"];
+
+/// The unread content words of `toks` under the reading `steps`, in order.
+pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String> {
+    let mut known = Known::default();
+    for s in steps {
+        known.add(s, ctx);
+    }
+    if known.everything {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for (i, t) in toks.iter().enumerate() {
+        match t {
+            Tok::Punct(_) | Tok::Quoted(_) => {}
+            Tok::Num(v) => {
+                let factor = toks
+                    .get(i + 1)
+                    .and_then(Tok::word)
+                    .and_then(|w| distance_unit(w).or_else(|| time_unit(w)))
+                    .unwrap_or(1.0);
+                let used = *v == 1.0
+                    || known.numbers.iter().any(|n| {
+                        [1.0, factor, 360.0]
+                            .iter()
+                            .any(|f| (n.abs() - (v * f).abs()).abs() <= 1e-6 * n.abs().max(1.0))
+                    });
+                if !used {
+                    out.push(t.text());
+                }
+            }
+            Tok::Word(w) => {
+                let unit = distance_unit(w).is_some() || angle_unit(w) || time_unit(w).is_some();
+                let read = SKIPPABLE.contains(&w.as_str())
+                    || known.words.iter().any(|k| k == w)
+                    || (unit && !known.numbers.is_empty());
+                if !read {
+                    out.push(w.clone());
+                }
+            }
+        }
+    }
+    out
+}
+
+/// What a reading explains.
+#[derive(Default)]
+struct Known {
+    words: Vec<String>,
+    numbers: Vec<f64>,
+    /// A reading that consumed the whole clause (teaching, a specific question back).
+    everything: bool,
+}
+
+impl Known {
+    fn list(&mut self, ws: &[&str]) {
+        self.words.extend(ws.iter().map(|w| (*w).to_string()));
+    }
+
+    fn phrase(&mut self, text: &str) {
+        self.words.extend(
+            text.to_lowercase()
+                .split(|c: char| !c.is_alphanumeric() && c != '-')
+                .filter(|w| !w.is_empty())
+                .map(str::to_string),
+        );
+    }
+
+    fn place(&mut self, p: &PlaceRef, ctx: &Context) {
+        match p {
+            PlaceRef::Named { name } => {
+                self.phrase(name);
+                self.phrase(&name.replace('_', " "));
+                if let Some(info) = ctx.places.iter().find(|i| i.key == *name) {
+                    for n in info.names() {
+                        self.phrase(n);
+                    }
+                    if let Some(t) = &info.room_type {
+                        self.phrase(t);
+                    }
+                }
+                // Titles of display names ("Prof.", "Ms.") and room words.
+                self.list(&[
+                    "room",
+                    "area",
+                    "place",
+                    "office",
+                    "mr",
+                    "ms",
+                    "mrs",
+                    "miss",
+                    "dr",
+                    "prof",
+                    "professor",
+                    "doctor",
+                    "s",
+                ]);
+            }
+            PlaceRef::TurnStart => self.list(HERE_WORDS),
+            PlaceRef::SessionStart => self.list(START_WORDS),
+            PlaceRef::Unresolved { phrase } => self.phrase(phrase),
+        }
+    }
+
+    fn speed(&mut self, s: &Speed) {
+        self.list(SPEEDS);
+        if let Speed::Value { m_s } = s {
+            self.numbers.push(*m_s);
+        }
+    }
+
+    fn add(&mut self, s: &Step, ctx: &Context) {
+        match s {
+            Step::Forward { distance_m } | Step::Backward { distance_m } => {
+                self.list(MOTION);
+                self.list(STRAIGHT);
+                self.numbers.push(*distance_m);
+            }
+            Step::Turn { angle_deg, .. } | Step::Rotate { angle_deg } => {
+                self.list(MOTION);
+                self.list(TURNING);
+                self.numbers.push(*angle_deg);
+            }
+            Step::Arc {
+                radius_m,
+                angle_deg,
+                ..
+            } => {
+                self.list(MOTION);
+                self.list(ARC);
+                self.list(TURNING);
+                self.numbers.extend([*radius_m, *angle_deg]);
+            }
+            Step::Navigate { to } => {
+                self.list(MOTION);
+                self.place(to, ctx);
+            }
+            Step::GoTo { x, y, z } => {
+                self.list(MOTION);
+                self.list(COORDINATES);
+                self.numbers.extend([*x, *y, *z]);
+            }
+            Step::MoveToObject { object } => {
+                self.list(MOTION);
+                self.list(&["approach", "find", "nearest", "closest"]);
+                self.phrase(object);
+                self.phrase(&object.replace('_', " "));
+            }
+            Step::SendImage => self.list(IMAGE),
+            Step::DescribeSurroundings => self.list(DESCRIBE),
+            Step::ReportCoordinates => self.list(COORDINATES),
+            Step::ReportOrientation => self.list(HEADING),
+            Step::Stop => self.list(STOPPING),
+            Step::SetSpeed { speed } => self.speed(speed),
+            Step::Repeat { times, steps } => {
+                self.list(REPEATING);
+                self.numbers.push(f64::from(*times));
+                for s in steps {
+                    self.add(s, ctx);
+                }
+            }
+            Step::RunAlias { phrase } => {
+                self.list(ALIAS_WORDS);
+                self.phrase(phrase);
+            }
+            Step::Clarify {
+                slot: Slot::Intent,
+                about,
+            } => self.phrase(about),
+            Step::Clarify { .. }
+            | Step::TeachAlias { .. }
+            | Step::TeachPreference { .. }
+            | Step::Forget { .. } => self.everything = true,
+            // Questions and conditions are read by their own modules, words
+            // and all.
+            Step::Answer { .. } | Step::If { .. } => self.everything = true,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lexer::{tokenize, Lexicon};
+    use super::*;
+    use crate::PlaceInfo;
+
+    fn ctx() -> Context {
+        Context::with_places(vec![PlaceInfo {
+            key: "loading_bay".into(),
+            display_name: "Loading Bay".into(),
+            aliases: vec!["dock".into()],
+            room_type: None,
+        }])
+    }
+
+    fn left(text: &str, steps: &[Step]) -> Vec<String> {
+        unread(&tokenize(text, &Lexicon::new([])), steps, &ctx())
+    }
+
+    #[test]
+    fn a_reading_explains_its_own_words_only() {
+        let fwd = [Step::Forward { distance_m: 2.0 }];
+        assert!(left("uh could you drive ahead two meters please", &fwd).is_empty());
+        assert_eq!(
+            left("drive ahead two meters take a picture", &[Step::SendImage]),
+            ["drive", "ahead", "2", "meters"]
+        );
+        assert_eq!(
+            left("drive forward two meters open the door", &fwd),
+            ["open", "door"]
+        );
+        let bay = [Step::Navigate {
+            to: PlaceRef::Named {
+                name: "loading_bay".into(),
+            },
+        }];
+        assert!(left("head over to the dock", &bay).is_empty());
+        assert_eq!(
+            left("go to the loading bay wave at the driver", &bay),
+            ["wave", "driver"]
+        );
+        // A number the plan does not use is unread.
+        assert_eq!(
+            left(
+                "go forward two or three meters",
+                &[Step::Forward { distance_m: 3.0 }]
+            ),
+            ["2"]
+        );
+        // Feet are metres to the plan.
+        assert!(left("back three feet", &[Step::Backward { distance_m: 0.9144 }]).is_empty());
+        // Negation is never skipped.
+        assert_eq!(left("do not go to the dock", &bay), ["not"]);
+    }
+}
