@@ -196,6 +196,17 @@ const MOTION_VERBS: &[&str] = &[
 const SPECIFIERS: &[&str] = &[
     "forward", "backward", "back", "left", "right", "ahead", "meter", "metre", "feet", "foot",
     "inch", "yard", "cm", "degree", "°", "home", "start", "origin", "circle", "around", "here",
+    "speed", "fast", "slow", "quick",
+];
+/// Hedges that are politeness in a request, not doubt about it
+/// ("could you possibly …", "I think it would be best if you …").
+const POLITE_HEDGES: &[&str] = &[
+    "could you possibly",
+    "can you possibly",
+    "would you possibly",
+    "if you could possibly",
+    "i think it would be",
+    "i think you should",
 ];
 /// Number words that make a motion specific.
 const NUMBER_WORDS: &[&str] = &[
@@ -259,7 +270,7 @@ impl LinguisticFeatures {
             })
             .count() as u32;
         Self {
-            hedges: count(HEDGES),
+            hedges: count(HEDGES).saturating_sub(count(POLITE_HEDGES)),
             vague: count(VAGUE) + around_vague,
             deictic: count_deictic(&bare),
             has_referent: ctx.has_referent,

@@ -97,12 +97,23 @@ fn is_again(toks: &[Tok]) -> bool {
             || (w.contains(&"once") && w.contains(&"more")))
 }
 
-/// A taught alias the clause says (exactly, or nearly), as alternatives.
+/// Words before a taught phrase that only say "do it" ("do your sweep",
+/// "run the patrol", "go to my corner").
+const ALIAS_LEADS: &[&str] = &[
+    "do", "run", "perform", "execute", "start", "begin", "your", "the", "a", "go", "head", "drive",
+    "to",
+];
+
+/// A taught alias the clause says (exactly, or nearly, or after words that
+/// only say "do it"), as alternatives.
 fn alias(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
-    let said = normalize_name(&words(toks));
+    let whole = normalize_name(&words(toks));
+    let bare = normalize_name(&words(trim_leading(toks, ALIAS_LEADS)));
     let mut best: Option<(f64, &str)> = None;
     for a in &p.ctx.aliases {
-        let s = strsim::normalized_levenshtein(&said, &normalize_name(&a.phrase));
+        let phrase = normalize_name(&a.phrase);
+        let s = strsim::normalized_levenshtein(&whole, &phrase)
+            .max(strsim::normalized_levenshtein(&bare, &phrase));
         if best.is_none_or(|(b, _)| s > b) {
             best = Some((s, a.phrase.as_str()));
         }
@@ -149,11 +160,21 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
     // Asked with a question mark, before politeness (and the mark) goes:
     // "can you see the lab from here?" — unless the clause opens with a
     // motion ("… and come back to where you are?" is a request).
-    let asked = matches!(raw.last(), Some(Tok::Punct('?')))
-        && !raw
-            .iter()
-            .find_map(Tok::word)
-            .is_some_and(|w| MOTION_STARTS.contains(&w));
+    // "can you see the lab from the corridor" asks, question mark or not.
+    let seeing = [
+        ["can", "you", "see"],
+        ["could", "you", "see"],
+        ["do", "you", "see"],
+    ]
+    .iter()
+    .any(|w| starts_with(raw, w))
+        && has_any(raw, &["from"]);
+    let asked = seeing
+        || matches!(raw.last(), Some(Tok::Punct('?')))
+            && !raw
+                .iter()
+                .find_map(Tok::word)
+                .is_some_and(|w| MOTION_STARTS.contains(&w));
     strip_politeness(&mut toks);
     if toks.iter().all(|t| matches!(t, Tok::Punct(_))) {
         return Alts::default();

@@ -537,6 +537,52 @@ const START_WORDS: &[&str] = &[
     "station",
 ];
 const ALIAS_WORDS: &[&str] = &["do", "run", "perform", "execute", "routine", "your", "the"];
+/// Verbs that each open an action: one step reads one of them, so a second
+/// "go" in a one-step reading is a clause the reading dropped.
+const ACTION_VERBS: &[&str] = &[
+    "go",
+    "move",
+    "drive",
+    "navigate",
+    "head",
+    "walk",
+    "come",
+    "return",
+    "turn",
+    "rotate",
+    "spin",
+    "pivot",
+    "take",
+    "send",
+    "describe",
+    "look",
+    "reverse",
+    "travel",
+    "proceed",
+    "visit",
+    "roll",
+    "advance",
+    "stop",
+    "halt",
+    "snap",
+    "capture",
+    "photograph",
+    "report",
+];
+/// Words after a number that make it a fraction of a turn ("a quarter turn").
+const TURN_NOUNS: &[&str] = &["turn", "turns", "rotation", "rotations", "circle"];
+
+/// Steps that each read one action verb.
+fn action_slots(steps: &[Step]) -> usize {
+    steps
+        .iter()
+        .map(|s| match s {
+            Step::Repeat { steps, .. } => action_slots(steps),
+            Step::SetSpeed { .. } => 0,
+            _ => 1,
+        })
+        .sum()
+}
 
 /// The unread content words of `toks` under the reading `steps`, in order.
 pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String> {
@@ -548,35 +594,55 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
         return Vec::new();
     }
     let mut out = Vec::new();
+    let mut slots = action_slots(steps);
+    let mut explained_number = false;
     for (i, t) in toks.iter().enumerate() {
+        let next = toks.get(i + 1).and_then(Tok::word);
         match t {
             Tok::Punct(_) | Tok::Quoted(_) => {}
             Tok::Num(v) => {
-                let factor = toks
-                    .get(i + 1)
-                    .and_then(Tok::word)
-                    .and_then(|w| distance_unit(w).or_else(|| time_unit(w)))
-                    .unwrap_or(1.0);
-                let used = *v == 1.0
+                let unit = next.and_then(|w| distance_unit(w).or_else(|| time_unit(w)));
+                let turn = next.is_some_and(|w| TURN_NOUNS.contains(&w));
+                let factors = [1.0, unit.unwrap_or(1.0), if turn { 360.0 } else { 1.0 }];
+                // "one" is also a determiner ("make one photo").
+                let determiner =
+                    *v == 1.0 && next.is_none_or(|w| !super::lexer::is_unit_word(w) && !turn);
+                explained_number = determiner
                     || known.numbers.iter().any(|n| {
-                        [1.0, factor, 360.0]
+                        factors
                             .iter()
                             .any(|f| (n.abs() - (v * f).abs()).abs() <= 1e-6 * n.abs().max(1.0))
                     });
-                if !used {
+                if !explained_number {
                     out.push(t.text());
                 }
+                continue;
             }
             Tok::Word(w) => {
+                let after_number = matches!(toks.get(i.wrapping_sub(1)), Some(Tok::Num(_)));
                 let unit = distance_unit(w).is_some() || angle_unit(w) || time_unit(w).is_some();
-                let read = SKIPPABLE.contains(&w.as_str())
-                    || known.words.iter().any(|k| k == w)
-                    || (unit && !known.numbers.is_empty());
+                let verb = ACTION_VERBS.contains(&w.as_str());
+                let read = if unit && after_number {
+                    explained_number
+                } else if after_number && TURN_NOUNS.contains(&w.as_str()) {
+                    // "a quarter turn": the turn is the number's unit.
+                    explained_number
+                } else if verb && known.words.iter().any(|k| k == w) {
+                    // Each step reads one action verb.
+                    let free = slots > 0;
+                    slots = slots.saturating_sub(1);
+                    free
+                } else {
+                    SKIPPABLE.contains(&w.as_str())
+                        || known.words.iter().any(|k| k == w)
+                        || (unit && !known.numbers.is_empty())
+                };
                 if !read {
                     out.push(w.clone());
                 }
             }
         }
+        explained_number = false;
     }
     out
 }
@@ -671,6 +737,7 @@ impl Known {
             }
             Step::Navigate { to } => {
                 self.list(MOTION);
+                self.list(&["back", "again"]);
                 self.place(to, ctx);
             }
             Step::GoTo { x, y, z } => {

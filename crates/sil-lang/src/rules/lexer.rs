@@ -127,6 +127,11 @@ pub(crate) const NUMBER_WORDS: &[&str] = &[
     "eighty",
     "ninety",
     "hundred",
+    "thousand",
+    "million",
+    "billion",
+    "minus",
+    "negative",
     "half",
     "quarter",
     "point",
@@ -173,9 +178,35 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
             {
                 i += 1;
             }
+            // Scientific notation: "1.5e1", "1e-9", "2E+3".
+            let exp_digits = |j: usize| chars.get(j).is_some_and(|d| d.is_ascii_digit());
+            if matches!(chars.get(i), Some('e' | 'E'))
+                && (exp_digits(i + 1)
+                    || (matches!(chars.get(i + 1), Some('-' | '+')) && exp_digits(i + 2)))
+            {
+                i += 2;
+                while exp_digits(i) {
+                    i += 1;
+                }
+            }
             let s: String = chars[start..i].iter().collect();
-            if let Ok(v) = s.parse::<f64>() {
-                out.push(Tok::Num(v));
+            let mut value = s.parse::<f64>().ok();
+            // A power: "10^9".
+            if chars.get(i) == Some(&'^') && exp_digits(i + 1) {
+                let from = i + 1;
+                i += 1;
+                while exp_digits(i) {
+                    i += 1;
+                }
+                let e: String = chars[from..i].iter().collect();
+                value = value.zip(e.parse::<i32>().ok()).map(|(b, e)| b.powi(e));
+            }
+            // A number that does not parse, or overflows, is said as a word
+            // that no grammar rule reads (so the clause is refused, never
+            // read as another number).
+            match value.filter(|v| v.is_finite()) {
+                Some(v) => out.push(Tok::Num(v)),
+                None => out.push(Tok::Word(s)),
             }
             continue;
         }
@@ -194,6 +225,10 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
                 i += 1;
             }
             let w: String = chars[start..i].iter().collect();
+            // "Ms. Ortiz", "Dr. Lang": a title's period ends no clause.
+            if TITLES.contains(&w.as_str()) && chars.get(i) == Some(&'.') {
+                i += 1;
+            }
             push_word(&mut out, &w);
             continue;
         }
@@ -204,6 +239,9 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
     }
     out
 }
+
+/// Titles written with a period ("Ms.", "Dr.").
+const TITLES: &[&str] = &["mr", "ms", "mrs", "dr", "prof", "st", "mx"];
 
 /// Pushes a word, expanding contractions and possessives the grammar reads.
 fn push_word(out: &mut Vec<Tok>, w: &str) {
@@ -225,6 +263,8 @@ fn push_word(out: &mut Vec<Tok>, w: &str) {
         "isn't" => &["is", "not"],
         "wasn't" => &["was", "not"],
         "u-turn" | "uturn" => &["u-turn"],
+        "fwd" => &["forward"],
+        "bwd" | "bkwd" => &["backward"],
         _ => &[],
     };
     if !expanded.is_empty() {
@@ -294,6 +334,19 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
         };
         let from_words = start_value.is_some();
         let mut j = i + 1;
+        // How angles are said: "one eighty", "three sixty", "two seventy five".
+        let digit = unit_value(w).filter(|u| (1.0..10.0).contains(u));
+        if let (Some(d), Some(tens)) = (digit, tens_value(word(j))) {
+            value = d * 100.0 + tens;
+            j += 1;
+            if let Some(u) = unit_value(word(j)).filter(|u| (1.0..10.0).contains(u)) {
+                value += u;
+                j += 1;
+            }
+            out.push(Tok::Num(value));
+            i = j;
+            continue;
+        }
         if from_words {
             if tens_value(w).is_some() {
                 if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
@@ -340,9 +393,16 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
             value += 0.5;
             j += 3;
         }
+        // "one thousand million": scales multiply.
+        while let Some(scale) = scale_value(word(j)) {
+            value *= scale;
+            j += 1;
+        }
         out.push(Tok::Num(value));
         i = j;
     }
+    let out = signed_numbers(out);
+    let mut out = compound_distances(out);
     // "a meter and a half": a unit after "a", then "and a half".
     let mut k = 0;
     while k + 4 < out.len() {
@@ -358,6 +418,59 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
             out.drain(k + 2..k + 5);
         }
         k += 1;
+    }
+    out
+}
+
+/// The factor of a scale word ("thousand").
+fn scale_value(w: &str) -> Option<f64> {
+    Some(match w {
+        "thousand" => 1e3,
+        "million" => 1e6,
+        "billion" => 1e9,
+        _ => return None,
+    })
+}
+
+/// "minus forty five" is −45.
+fn signed_numbers(toks: Vec<Tok>) -> Vec<Tok> {
+    let mut out: Vec<Tok> = Vec::with_capacity(toks.len());
+    for t in toks {
+        match (out.last(), &t) {
+            (Some(Tok::Word(w)), Tok::Num(v)) if matches!(w.as_str(), "minus" | "negative") => {
+                let v = -*v;
+                out.pop();
+                out.push(Tok::Num(v));
+            }
+            _ => out.push(t),
+        }
+    }
+    out
+}
+
+/// "two feet six inches", "1 m and 20 cm": one distance, in metres.
+fn compound_distances(toks: Vec<Tok>) -> Vec<Tok> {
+    let mut out: Vec<Tok> = Vec::with_capacity(toks.len());
+    let mut i = 0;
+    while i < toks.len() {
+        let unit_at = |k: usize| toks.get(k).and_then(Tok::word).and_then(distance_unit);
+        if let (Some(a), Some(ua)) = (toks[i].num(), unit_at(i + 1)) {
+            let k = if toks.get(i + 2).is_some_and(|t| t.is("and")) {
+                i + 3
+            } else {
+                i + 2
+            };
+            if let (Some(b), Some(ub)) = (toks.get(k).and_then(Tok::num), unit_at(k + 1)) {
+                if ub < ua && b >= 0.0 && a >= 0.0 {
+                    out.push(Tok::Num(a * ua + b * ub));
+                    out.push(Tok::Word("m".into()));
+                    i = k + 2;
+                    continue;
+                }
+            }
+        }
+        out.push(toks[i].clone());
+        i += 1;
     }
     out
 }
@@ -379,6 +492,7 @@ pub(crate) fn distance_unit(w: &str) -> Option<f64> {
         "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => 1000.0,
         "ft" | "foot" | "feet" => 0.3048,
         "in" | "inch" | "inches" => 0.0254,
+        "yd" | "yds" | "yard" | "yards" => 0.9144,
         "step" | "steps" => 0.5,
         _ => return None,
     })
@@ -402,7 +516,8 @@ pub(crate) fn time_unit(w: &str) -> Option<f64> {
 /// Words that carry no meaning for a robot command.
 const FILLERS: &[&str] = &[
     "please", "pls", "plz", "kindly", "thanks", "thx", "hey", "hi", "hello", "okay", "ok", "um",
-    "uh", "erm", "robot", "buddy",
+    "uh", "erm", "robot", "buddy", "ah", "er", "hmm", "mm", "uhm", "umm", "uhh", "eh", "yeah",
+    "alright",
 ];
 
 /// Multi-word openers dropped at the start of a clause.
@@ -417,6 +532,8 @@ const OPENERS: &[&[&str]] = &[
     &["will", "you"],
     &["go", "ahead", "and"],
     &["thank", "you"],
+    &["well"],
+    &["oh"],
     &["now"],
     &["just"],
     &["so"],
@@ -429,9 +546,21 @@ const OPENERS: &[&[&str]] = &[
     &["next"],
 ];
 
-/// Drops filler words anywhere and polite openers at the start.
+/// Drops filler words anywhere, "like" before an amount ("like three
+/// meters"), a word said twice in a row ("the the"), and polite openers at
+/// the start.
 pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
     toks.retain(|t| !t.word().is_some_and(|w| FILLERS.contains(&w)));
+    let mut i = 0;
+    while i < toks.len() {
+        let like_amount = toks[i].is("like") && toks.get(i + 1).is_some_and(|t| t.num().is_some());
+        let repeated = i > 0 && toks[i].word().is_some() && toks[i] == toks[i - 1];
+        if like_amount || repeated {
+            toks.remove(i);
+        } else {
+            i += 1;
+        }
+    }
     loop {
         let before = toks.len();
         while matches!(toks.first(), Some(Tok::Punct(_))) {
@@ -456,6 +585,8 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
             break;
         }
     }
+    strip_request_frame(toks);
+    normalize_nav_phrases(toks);
     // "… for me", "… thank you" at the end.
     while toks.last().is_some_and(|t| matches!(t, Tok::Punct(_))) && toks.len() > 1 {
         toks.pop();
@@ -471,6 +602,179 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
             toks.truncate(toks.len() - n);
         }
     }
+}
+
+/// Words of the social frame around a request ("I was wondering if you
+/// could possibly …", "would it be at all possible for you to …", "hey there,
+/// could you do me a favour and …"). Never "not", "say" or "mean": a
+/// negation or a definition is no frame.
+const FRAME_WORDS: &[&str] = &[
+    "i",
+    "you",
+    "we",
+    "it",
+    "me",
+    "us",
+    "would",
+    "could",
+    "can",
+    "will",
+    "should",
+    "must",
+    "be",
+    "is",
+    "was",
+    "were",
+    "if",
+    "to",
+    "that",
+    "for",
+    "possible",
+    "possibly",
+    "at",
+    "all",
+    "really",
+    "like",
+    "what",
+    "do",
+    "right",
+    "now",
+    "think",
+    "best",
+    "great",
+    "good",
+    "nice",
+    "wondering",
+    "wonder",
+    "hoping",
+    "hope",
+    "the",
+    "a",
+    "too",
+    "much",
+    "trouble",
+    "please",
+    "there",
+    "hey",
+    "favour",
+    "favor",
+    "and",
+    "so",
+    "just",
+    "mind",
+    "ok",
+    "okay",
+    "when",
+    "have",
+    "moment",
+    "second",
+    "need",
+    "want",
+    "wanted",
+    "love",
+    "appreciate",
+    "maybe",
+    "perhaps",
+    "kindly",
+    "able",
+    "ready",
+    "then",
+    "also",
+    "actually",
+    "thought",
+    "idea",
+];
+/// Verbs that open an action (what a frame leads up to).
+const FRAME_VERBS: &[&str] = &[
+    "go", "move", "drive", "navigate", "head", "walk", "come", "return", "turn", "rotate", "spin",
+    "pivot", "take", "send", "describe", "look", "reverse", "travel", "proceed", "visit", "roll",
+    "advance", "stop", "snap", "capture", "report", "tell", "show", "find", "approach", "went",
+    "going", "gone", "heading", "moving", "driving", "turning", "taking",
+];
+
+/// Drops the social frame before the first action verb of a request, when
+/// every word of it is a frame word and it speaks of "you" or "I"
+/// (a question, a condition or a definition has content words there).
+fn strip_request_frame(toks: &mut Vec<Tok>) {
+    let Some(k) = toks
+        .iter()
+        .position(|t| t.word().is_some_and(|w| FRAME_VERBS.contains(&w)))
+    else {
+        return;
+    };
+    let frame = &toks[..k];
+    let personal = frame.iter().any(|t| t.is("you") || t.is("i"));
+    let only_frame = frame.iter().all(|t| {
+        matches!(t, Tok::Punct(',')) || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
+    });
+    // "not" belongs to a frame only as "not too much trouble".
+    let trouble = crate::rules::words::find(frame, &["not", "too", "much", "trouble"]);
+    let only_frame = only_frame
+        || trouble.is_some_and(|i| {
+            frame.iter().enumerate().all(|(j, t)| {
+                (i..i + 4).contains(&j)
+                    || matches!(t, Tok::Punct(','))
+                    || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
+            })
+        });
+    if k == 0 || !personal || !only_frame {
+        return;
+    }
+    toks.drain(..k);
+    if let Some(Tok::Word(w)) = toks.first_mut() {
+        if let Some(base) = base_of_gerund(w).or_else(|| base_of_past(w)) {
+            *w = base.to_string();
+        }
+    }
+}
+
+/// Ways of saying "go to", as people do ("make a trip to the lab",
+/// "swing by the office", "pay a visit to the kitchen").
+const NAV_PHRASES: &[&[&str]] = &[
+    &["make", "a", "trip", "to"],
+    &["make", "your", "way", "over", "to"],
+    &["make", "your", "way", "to"],
+    &["make", "a", "run", "to"],
+    &["pay", "a", "visit", "to"],
+    &["get", "yourself", "over", "to"],
+    &["get", "yourself", "to"],
+    &["get", "over", "to"],
+    &["run", "over", "to"],
+    &["head", "on", "over", "to"],
+    &["pop", "over", "to"],
+    &["pop", "by"],
+    &["swing", "by"],
+    &["stop", "by"],
+    &["drop", "by"],
+    &["go", "until"],
+    &["go", "in"],
+    &["go", "inside"],
+];
+
+/// Rewrites the ways of saying "go to" into "go to".
+fn normalize_nav_phrases(toks: &mut Vec<Tok>) {
+    for phrase in NAV_PHRASES {
+        if let Some(i) = crate::rules::words::find(toks, phrase) {
+            toks.splice(
+                i..i + phrase.len(),
+                [Tok::Word("go".into()), Tok::Word("to".into())],
+            );
+        }
+    }
+}
+
+/// The base form of a motion verb's past form.
+fn base_of_past(w: &str) -> Option<&'static str> {
+    Some(match w {
+        "went" | "gone" => "go",
+        "moved" => "move",
+        "drove" => "drive",
+        "headed" => "head",
+        "turned" => "turn",
+        "came" => "come",
+        "took" => "take",
+        _ => return None,
+    })
 }
 
 /// The base form of a motion verb's -ing form.

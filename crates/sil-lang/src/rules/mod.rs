@@ -22,6 +22,7 @@ mod motion;
 mod objects;
 mod places;
 mod questions;
+mod repair;
 mod sequence;
 mod teach;
 mod words;
@@ -75,7 +76,13 @@ fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
     }
     let after = p.refs.clone();
     for j in (1..c.len()).rev() {
-        if !matches!(c[j], Tok::Word(_) | Tok::Num(_)) {
+        // Alternatives stay together ("the lab or the kitchen").
+        // A first part ends in a content word ("go to the lab or the | kitchen"
+        // is no run-on), and alternatives stay together.
+        let dangling = c[j - 1]
+            .word()
+            .is_some_and(|w| matches!(w, "or" | "and") || words::LEADERS.contains(&w));
+        if !matches!(c[j], Tok::Word(_) | Tok::Num(_)) || c[j].is("or") || dangling {
             continue;
         }
         p.refs = before.clone();
@@ -115,6 +122,12 @@ fn is_unclear(steps: &[Step]) -> bool {
 
 /// The readings of a whole utterance.
 fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
+    let toks = match repair::repair(toks) {
+        repair::Repaired::Said(t) => t,
+        // "go to the kitchen, no,": withdrawn, and nothing said instead.
+        repair::Repaired::Open(head) => return Alts::one(clause::clarify(Slot::Intent, &head)),
+    };
+    let toks = toks.as_slice();
     let mut t = toks.to_vec();
     lexer::strip_politeness(&mut t);
     // What to forget is taken as said (the politeness pass drops a final "now").
@@ -152,6 +165,14 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
 /// Openings of a question whose first comma ends a preface, not a clause.
 const PREFACES: &[&[&str]] = &[
     &["if", "you", "were"],
+    &["if", "you", "stood"],
+    &["imagine", "you"],
+    &["imagine", "yourself"],
+    &["suppose", "you"],
+    &["supposing", "you"],
+    &["pretend", "you"],
+    &["assume", "you"],
+    &["picture", "yourself"],
     &["based", "on"],
     &["base", "on"],
     &["judging", "by"],
@@ -169,6 +190,7 @@ const GRAMMAR_SOURCES: &[&str] = &[
     include_str!("objects.rs"),
     include_str!("places.rs"),
     include_str!("questions.rs"),
+    include_str!("repair.rs"),
     include_str!("sequence.rs"),
     include_str!("teach.rs"),
     include_str!("words.rs"),
@@ -314,6 +336,10 @@ impl RulesInterpreter {
             taught_speeds,
         };
         let alts = utterance(&toks, &mut parse).normalized();
+        // Coverage is of the words as repaired ("turn left, no, right").
+        let read = match repair::repair(&toks) {
+            repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
+        };
         let mut out: Vec<Candidate> = alts
             .0
             .into_iter()
@@ -322,7 +348,7 @@ impl RulesInterpreter {
                 let plan = Plan::new(a.steps);
                 plan.validate().ok()?;
                 let mut c = Candidate::new(plan, a.weight.ln() as f32);
-                c.unread = coverage::unread(&toks, &c.plan.steps, ctx);
+                c.unread = coverage::unread(&read, &c.plan.steps, ctx);
                 Some(c)
             })
             .collect();

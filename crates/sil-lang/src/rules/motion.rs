@@ -121,7 +121,11 @@ pub(crate) fn linear(toks: &[Tok]) -> Option<Alts> {
     ) || starts_with(toks, &["back", "up"])
         || starts_with(toks, &["reverse"])
         || starts_with(toks, &["forward"])
-        || starts_with(toks, &["straight"]);
+        || starts_with(toks, &["straight"])
+        // "back three feet", "ahead 2 m": a direction and a distance, no verb.
+        || (toks.first().and_then(Tok::word).is_some_and(|w| {
+            matches!(w, "back" | "backward" | "backwards" | "ahead" | "forwards")
+        }) && distance_of(toks).is_some());
     if !verb {
         return None;
     }
@@ -175,7 +179,34 @@ pub(crate) fn linear(toks: &[Tok]) -> Option<Alts> {
 /// A turn or rotation ("turn left 45 degrees", "rotate 90° clockwise",
 /// "turn around", "spin twice").
 pub(crate) fn turn(toks: &[Tok]) -> Option<Alts> {
-    let verb = has_any(toks, &["turn", "rotate", "spin", "pivot", "face", "u-turn"]);
+    let side = side_of(toks);
+    // "move forty five degrees to your right": an angle and a side make a
+    // turn whatever the verb; so does a terse "left 45" or "right".
+    let degrees = toks
+        .windows(2)
+        .any(|w| w[0].num().is_some() && w[1].word().is_some_and(angle_unit));
+    let terse = toks.first().is_some_and(|t| t.is("left") || t.is("right"))
+        && toks[1..]
+            .iter()
+            .all(|t| t.num().is_some() || t.word().is_some_and(angle_unit));
+    // "do a three sixty", "make a one eighty": half and full turns.
+    if let [Tok::Word(v), Tok::Word(a), Tok::Num(n), rest @ ..] = toks {
+        let whole_turn = (*n - 180.0).abs() < 1e-9 || (*n - 360.0).abs() < 1e-9;
+        let tail_ok = rest.iter().all(|t| {
+            t.word()
+                .is_some_and(|w| angle_unit(w) || matches!(w, "turn" | "spin"))
+        });
+        if matches!(v.as_str(), "do" | "make" | "pull" | "perform")
+            && matches!(a.as_str(), "a" | "an")
+            && whole_turn
+            && tail_ok
+        {
+            return Some(Alts::one(vec![Step::Rotate { angle_deg: *n }]));
+        }
+    }
+    let verb = has_any(toks, &["turn", "rotate", "spin", "pivot", "face", "u-turn"])
+        || (degrees && side.is_some())
+        || terse;
     if !verb || has_any(toks, &["arc", "circle"]) && !has(toks, &["full", "circle"]) {
         return None;
     }
@@ -183,7 +214,6 @@ pub(crate) fn turn(toks: &[Tok]) -> Option<Alts> {
     {
         return Some(Alts::one(vec![Step::Rotate { angle_deg: 180.0 }]));
     }
-    let side = side_of(toks);
     let angle = angle_of(toks).or_else(|| bare_number(toks));
     let spin = has_any(toks, &["spin"]);
     let rotate = has_any(toks, &["rotate", "spin"]);
@@ -228,10 +258,12 @@ pub(crate) fn turn(toks: &[Tok]) -> Option<Alts> {
             (vec![step(Side::Right, 45.0)], 0.1),
         ]),
         (Some(s), None) => Alts::one(vec![step(s, 90.0)]),
-        // Half a turn ends in the same heading either way.
-        (None, Some(a)) if rotate && (a.abs() - 180.0).abs() < 1e-9 => {
+        // Half a turn, or a full one, ends in the same heading either way.
+        (None, Some(a)) if (a.abs() - 180.0).abs() < 1e-9 || (a.abs() - 360.0).abs() < 1e-9 => {
             Alts::one(vec![Step::Rotate { angle_deg: a }])
         }
+        // A signed angle says its side ("rotate minus forty five degrees").
+        (None, Some(a)) if rotate && a < 0.0 => Alts::one(vec![Step::Rotate { angle_deg: a }]),
         (None, Some(a)) if rotate => Alts::weighted([
             (vec![Step::Rotate { angle_deg: a }], 0.7),
             (vec![Step::Rotate { angle_deg: -a }], 0.3),

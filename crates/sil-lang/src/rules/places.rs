@@ -39,6 +39,8 @@ const HERE: &[&[&str]] = &[
     &["your", "current", "position"],
     &["current", "position"],
     &["me"],
+    &["here", "to", "me"],
+    &["back", "to", "me"],
 ];
 /// Phrases that mean the session's start pose.
 const START: &[&[&str]] = &[
@@ -196,10 +198,19 @@ pub(crate) fn resolve(toks: &[Tok], ctx: &Context, refs: &Referents) -> Vec<(Pla
     if matches_exactly(p, HERE) || matches_exactly(toks, HERE) {
         return vec![(PlaceRef::TurnStart, 1.0)];
     }
+    let said = words(p);
     if matches_exactly(p, START) || matches_exactly(toks, START) {
+        // The world's own "home" or "charging station" comes first; "the
+        // start" is the fallback when the world has no place of that name.
+        if is_exact_place(&said, ctx) {
+            return named(&said, ctx);
+        }
         return vec![(PlaceRef::SessionStart, 1.0)];
     }
-    let said = words(p);
+    // "back home", "back to the lab": where to go back to.
+    if p.len() > 1 && p[0].is("back") && !is_deictic(toks) {
+        return resolve(&p[1..], ctx, refs);
+    }
     if matches_exactly(p, LAST_VISITED) || matches_exactly(toks, LAST_VISITED) {
         return match refs.visited.first().or(refs.recent.first()) {
             Some(k) => vec![(PlaceRef::Named { name: k.clone() }, 1.0)],

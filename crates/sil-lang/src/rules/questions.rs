@@ -22,6 +22,20 @@ const ASKING: &[&[&str]] = &[
     &["remind", "me"],
 ];
 
+/// Ways of putting the robot somewhere in thought.
+const SUPPOSING: &[&[&str]] = &[
+    &["if", "you", "were"],
+    &["if", "you", "stood"],
+    &["if", "you", "are"],
+    &["imagine", "you"],
+    &["imagine", "yourself"],
+    &["suppose", "you"],
+    &["supposing", "you"],
+    &["pretend", "you"],
+    &["assume", "you"],
+    &["picture", "yourself"],
+];
+
 /// Words that open a question.
 const QUESTION_WORDS: &[&str] = &[
     "what", "where", "which", "how", "was", "were", "is", "are", "did", "do", "does", "have",
@@ -316,7 +330,8 @@ pub(crate) fn question(
         })));
     }
     // Visibility from a place.
-    let supposed = has(q, &["if", "you", "were"]);
+    // "if you were in X", "imagine you stood in X", "suppose you were at X".
+    let supposed = SUPPOSING.iter().any(|s| has(q, s));
     let visible = has_any(q, &["visible"])
         || has(q, &["be", "seen", "from"])
         || (has_any(q, &["see"]) && (has_any(q, &["from"]) || supposed));

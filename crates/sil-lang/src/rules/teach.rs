@@ -42,6 +42,43 @@ const SETTING_FILLERS: &[&str] = &[
     "should", "to", "a", "be", "your", "set", "in",
 ];
 
+/// Openers of a new name for a place ("let's call the lab the workshop").
+const NAMING_OPENERS: &[&[&str]] = &[
+    &["let", "us", "call"],
+    &["we", "will", "call"],
+    &["we", "call"],
+    &["i", "will", "call"],
+    &["i", "call"],
+    &["call"],
+];
+
+/// "let's call the packing area the pack zone": a new name for a place,
+/// taught as an alias that goes there. The place must be a name the world
+/// knows exactly; the rest is the new name.
+fn naming(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    let o = NAMING_OPENERS.iter().find(|o| starts_with(toks, o))?;
+    let rest = trim_trailing(&toks[o.len()..], &["from", "now", "on"]);
+    for cut in (1..rest.len()).rev() {
+        let place = super::places::phrase(&rest[..cut]);
+        let name = trim_leading(&rest[cut..], &["the", "a", "an", "my", "our"]);
+        let name = trim_trailing(name, &["from", "now", "on"]);
+        if name.is_empty() || place.is_empty() {
+            continue;
+        }
+        let said = words(place);
+        if !super::places::is_exact_place(&said, p.ctx) {
+            continue;
+        }
+        let (to, _) = super::places::named(&said, p.ctx).into_iter().next()?;
+        let phrase: String = words(name).chars().take(MAX_TEXT).collect();
+        return Some(Alts::one(vec![Step::TeachAlias {
+            phrase,
+            plan: vec![Step::Navigate { to }],
+        }]));
+    }
+    None
+}
+
 /// Openers that announce a definition without "when I say".
 const LEARN_OPENERS: &[&[&str]] = &[
     &["learn", "that"],
@@ -79,6 +116,9 @@ fn split_at<'a>(toks: &'a [Tok], connectors: &[&[&str]]) -> Option<(&'a [Tok], &
 
 /// A teaching utterance's readings, or `None` when it teaches nothing.
 pub(crate) fn teaching(toks: &[Tok], p: &mut Parse<'_>) -> Option<Alts> {
+    if let Some(a) = naming(toks, p) {
+        return Some(a);
+    }
     // "From now on, when I say …": the learn opener only announces the definition.
     for o in LEARN_OPENERS {
         if starts_with(toks, o) {

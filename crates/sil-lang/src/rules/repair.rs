@@ -1,0 +1,230 @@
+//! Self-repairs of spoken commands: "turn left, no, right", "go to the
+//! kitchen no sorry the workshop", "drive forward three no two meters",
+//! "move back one meter, actually make that two meters".
+//!
+//! The words after a repair marker replace the part of what came before
+//! that is of the same kind: a side replaces the last side, a number the
+//! last number (keeping its unit if the repair names none), a place phrase
+//! the destination after the last "to", a new verb the whole command. A
+//! repair with nothing after it ("go to the kitchen, no,") leaves the
+//! command open: it becomes a question.
+
+use super::lexer::{is_unit_word, Tok};
+use super::sequence::CLAUSE_STARTS;
+use super::words::{find, starts_with};
+
+/// Markers of a repair, longest first.
+const MARKERS: &[&[&str]] = &[
+    &["no", "sorry", "i", "mean"],
+    &["sorry", "i", "mean"],
+    &["sorry", "i", "meant"],
+    &["no", "i", "mean"],
+    &["actually", "make", "that"],
+    &["no", "make", "that"],
+    &["or", "rather"],
+    &["no", "sorry"],
+    &["no", "wait"],
+    &["wait", "no"],
+    &["i", "mean"],
+    &["i", "meant"],
+    &["make", "that"],
+    &["actually"],
+    &["sorry"],
+    &["no"],
+];
+/// Words that may follow a marker before the repair proper.
+const MARKER_TAIL: &[&str] = &[
+    "no", "sorry", "wait", "i", "mean", "meant", "actually", "rather",
+];
+/// Words before "no" that make it a determiner, not a repair ("there is no cup").
+const NOT_REPAIR_BEFORE: &[&str] = &[
+    "is", "are", "was", "were", "there", "see", "saw", "with", "have", "has", "if", "say", "said",
+];
+const SIDES: &[&str] = &["left", "right"];
+const DIRECTIONS: &[&str] = &[
+    "forward",
+    "forwards",
+    "ahead",
+    "back",
+    "backward",
+    "backwards",
+    "straight",
+];
+const PREPOSITIONS: &[&str] = &["to", "into", "towards", "toward", "till", "until", "by"];
+
+/// What a repair left.
+#[derive(Debug, PartialEq)]
+pub(crate) enum Repaired {
+    /// No repair, or the command as repaired.
+    Said(Vec<Tok>),
+    /// A repair with nothing after it: what was said before it is withdrawn.
+    Open(Vec<Tok>),
+}
+
+/// `toks` with every self-repair applied.
+pub(crate) fn repair(toks: &[Tok]) -> Repaired {
+    // Teaching says "I mean" on purpose ("when I say X, I mean Y").
+    if find(toks, &["say"]).is_some() || find(toks, &["means"]).is_some() {
+        return Repaired::Said(toks.to_vec());
+    }
+    let mut cur = toks.to_vec();
+    for _ in 0..4 {
+        let Some((at, len)) = marker(&cur) else {
+            break;
+        };
+        let head: Vec<Tok> = trim_punct_end(&cur[..at]).to_vec();
+        let mut rest = &cur[at + len..];
+        while let Some(t) = rest.first() {
+            if matches!(t, Tok::Punct(_)) || t.word().is_some_and(|w| MARKER_TAIL.contains(&w)) {
+                rest = &rest[1..];
+            } else {
+                break;
+            }
+        }
+        if rest.iter().all(|t| matches!(t, Tok::Punct(_))) {
+            return Repaired::Open(head);
+        }
+        cur = replace(&head, rest);
+    }
+    Repaired::Said(cur)
+}
+
+fn trim_punct_end(toks: &[Tok]) -> &[Tok] {
+    let mut t = toks;
+    while let Some(Tok::Punct(_)) = t.last() {
+        t = &t[..t.len() - 1];
+    }
+    t
+}
+
+/// The first repair marker after some content: (position, length).
+fn marker(toks: &[Tok]) -> Option<(usize, usize)> {
+    for i in 1..toks.len() {
+        let prev = toks[..i].iter().rev().find(|t| !matches!(t, Tok::Punct(_)));
+        let Some(prev) = prev else { continue };
+        for m in MARKERS {
+            if !starts_with(&toks[i..], m) {
+                continue;
+            }
+            if *m == ["no"] && prev.word().is_some_and(|w| NOT_REPAIR_BEFORE.contains(&w)) {
+                continue;
+            }
+            if *m == ["actually"] && toks[..i].iter().all(|t| matches!(t, Tok::Punct(_))) {
+                continue;
+            }
+            return Some((i, m.len()));
+        }
+    }
+    None
+}
+
+/// The command `head` with the repair `fix` in place of its part of the same kind.
+fn replace(head: &[Tok], fix: &[Tok]) -> Vec<Tok> {
+    let first = &fix[0];
+    let last_of = |pred: &dyn Fn(&Tok) -> bool| head.iter().rposition(pred);
+    let join = |keep: &[Tok], tail: &[Tok]| {
+        let mut v = keep.to_vec();
+        v.extend_from_slice(tail);
+        v
+    };
+    if first.word().is_some_and(|w| CLAUSE_STARTS.contains(&w)) {
+        return fix.to_vec();
+    }
+    if first.word().is_some_and(|w| SIDES.contains(&w)) {
+        if let Some(i) = last_of(&|t: &Tok| t.word().is_some_and(|w| SIDES.contains(&w))) {
+            // "turn left 30 degrees, no, right": the side alone changes.
+            let after: Vec<Tok> = if fix.len() == 1 {
+                head[i + 1..].to_vec()
+            } else {
+                Vec::new()
+            };
+            return join(&join(&head[..i], fix), &after);
+        }
+        return join(head, fix);
+    }
+    if first.word().is_some_and(|w| DIRECTIONS.contains(&w)) {
+        if let Some(i) = last_of(&|t: &Tok| t.word().is_some_and(|w| DIRECTIONS.contains(&w))) {
+            return join(&head[..i], fix);
+        }
+    }
+    if first.num().is_some() {
+        if let Some(i) = last_of(&|t: &Tok| t.num().is_some()) {
+            let fix_has_unit = fix.iter().any(|t| t.word().is_some_and(is_unit_word));
+            let unit: Vec<Tok> = match head.get(i + 1) {
+                Some(t) if !fix_has_unit && t.word().is_some_and(is_unit_word) => vec![t.clone()],
+                _ => Vec::new(),
+            };
+            return join(&join(&head[..i], fix), &unit);
+        }
+    }
+    // A place or object: the destination after the last preposition.
+    if let Some(i) = last_of(&|t: &Tok| t.word().is_some_and(|w| PREPOSITIONS.contains(&w))) {
+        return join(&head[..=i], fix);
+    }
+    match head.first() {
+        Some(v) if v.word().is_some_and(|w| CLAUSE_STARTS.contains(&w)) => join(&head[..1], fix),
+        _ => fix.to_vec(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lexer::{tokenize, words, Lexicon};
+    use super::*;
+
+    fn fixed(s: &str) -> String {
+        match repair(&tokenize(s, &Lexicon::new([]))) {
+            Repaired::Said(t) => words(&t),
+            Repaired::Open(t) => format!("open: {}", words(&t)),
+        }
+    }
+
+    #[test]
+    fn repairs_replace_their_kind() {
+        assert_eq!(fixed("turn left, no, right"), "turn right");
+        assert_eq!(
+            fixed("turn right uh I mean left 30 degrees"),
+            "turn left 30 degrees"
+        );
+        assert_eq!(
+            fixed("go to the kitchen no sorry the workshop"),
+            "go to the workshop"
+        );
+        assert_eq!(
+            fixed("drive forward three no two meters"),
+            "drive forward 2 meters"
+        );
+        assert_eq!(
+            fixed("turn left sixty, no, ninety degrees"),
+            "turn left 90 degrees"
+        );
+        assert_eq!(
+            fixed("move back one meter, actually make that two meters"),
+            "move back 2 meters"
+        );
+        assert_eq!(
+            fixed("go to the lab, I mean the meeting room"),
+            "go to the meeting room"
+        );
+        assert_eq!(
+            fixed("go to the toilet, wait, no, the elevator"),
+            "go to the elevator"
+        );
+        assert_eq!(fixed("go to aisle a no aisle b"), "go to aisle b");
+        assert_eq!(fixed("go to the kitchen, no, turn left"), "turn left");
+        assert_eq!(fixed("go to the kitchen, no,"), "open: go to the kitchen");
+    }
+
+    #[test]
+    fn no_that_is_no_repair_stays() {
+        assert_eq!(
+            fixed("if there is no cup go to the kitchen"),
+            "if there is no cup go to the kitchen"
+        );
+        assert_eq!(
+            fixed("when I say patrol, I mean go to the corridor"),
+            "when i say patrol i mean go to the corridor"
+        );
+        assert_eq!(fixed("actually, go to the lab"), "actually go to the lab");
+    }
+}
