@@ -290,10 +290,11 @@ impl ItemResult {
         got.iter().all(|g| w.any(|x| x == g))
     }
 
-    /// U for the ROC: the turn's U, or 1 when nothing was interpreted (the
-    /// agent found no command at all).
+    /// U for the ROC: the turn's U; where the agent interpreted nothing, 0
+    /// when it acted all the same (a stop word) and 1 when it found no
+    /// command at all.
     pub fn u_or_max(&self) -> f32 {
-        self.u.unwrap_or(1.0)
+        self.u.unwrap_or(if self.executed { 0.0 } else { 1.0 })
     }
 }
 

@@ -3,10 +3,14 @@
 //!
 //! Names compare after normalisation: lower case, possessive `'s` dropped,
 //! punctuation and `_` turned into spaces, articles ("the", "a", "an")
-//! dropped — so "the Professor's office" = "professor office" =
-//! `professor_office`. Anything else is scored by string similarity and
+//! dropped (a last "a" is a letter: "Aisle A"), a title before a name and a
+//! noun dropped ("Ms. Ortiz's Office" = "Ortiz office") — so "the
+//! Professor's office" = "professor office" = `professor_office`. Anything else is scored by string similarity and
 //! returned as ranked candidates: ambiguity is information for a
 //! clarification question, not an error.
+
+/// Titles written before a person's name.
+const TITLES: &[&str] = &["mr", "ms", "mrs", "miss", "dr", "prof", "mx"];
 
 /// Normalises a spoken or written name (see the module docs).
 pub fn normalize_name(name: &str) -> String {
@@ -21,10 +25,19 @@ pub fn normalize_name(name: &str) -> String {
         })
         .filter(|w| !w.is_empty())
         .collect();
+    let n = words.len();
     let content: Vec<&str> = words
         .iter()
-        .map(String::as_str)
-        .filter(|w| !matches!(*w, "the" | "a" | "an"))
+        .enumerate()
+        // A last "a" is a letter ("Aisle A"), not an article; a title
+        // before a name and a noun is how the name is written, not said
+        // ("Ms. Ortiz's Office" is "Ortiz's office"; "prof office" keeps it).
+        .filter(|(i, w)| {
+            let article = matches!(w.as_str(), "the" | "a" | "an") && *i + 1 < n;
+            let title = TITLES.contains(&w.as_str()) && *i + 2 < n;
+            !article && !title
+        })
+        .map(|(_, w)| w.as_str())
         .collect();
     // A name made only of articles ("a") keeps them.
     if content.is_empty() {
@@ -105,6 +118,10 @@ mod tests {
             "professor office"
         );
         assert_eq!(normalize_name("a"), "a");
+        assert_eq!(normalize_name("Aisle A"), "aisle a");
+        assert_eq!(normalize_name("go to the aisle"), "go to aisle");
+        assert_eq!(normalize_name("Ms. Ortiz's Office"), "ortiz office");
+        assert_eq!(normalize_name("prof office"), "prof office");
         let entries = [
             ("kitchen", vec!["kitchen", "coffee room"]),
             ("robotics_lab", vec!["robotics_lab", "Robotics Lab", "lab"]),

@@ -54,7 +54,7 @@ pub fn overall_uncertainty(d: f32, c_ling: f32, c_ctx: f32, cfg: &UncertaintyCon
 /// vocabulary of the world and the session. Nothing about one building is
 /// built in: the names come from the world's places (names, aliases, room
 /// types), the objects the robot knows of and the user's taught words.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct LingContext<'a> {
     /// Whether the dialogue holds something a deictic word could refer to.
     pub has_referent: bool,
@@ -64,6 +64,19 @@ pub struct LingContext<'a> {
     /// Content words the interpretation read nothing into (coverage
     /// accounting of the interpreter; 0 when it does not say).
     pub unread: u32,
+    /// The interpreter's own probability of its best reading (1 when it
+    /// gives none, as an LLM without log-probabilities).
+    pub reading_p: f32,
+}
+
+impl LingContext<'_> {
+    /// No dialogue, no names, nothing unread, a certain reading.
+    pub const NONE: LingContext<'static> = LingContext {
+        has_referent: false,
+        known: &[],
+        unread: 0,
+        reading_p: 1.0,
+    };
 }
 
 /// What the rule-based linguistic classifier found in a text.
@@ -86,6 +99,9 @@ pub struct LinguisticFeatures {
     /// Content words the interpretation did not read.
     #[serde(default)]
     pub unread: u32,
+    /// 1 − the interpreter's probability of its best reading.
+    #[serde(default)]
+    pub reading_doubt: f32,
 }
 
 const HEDGES: &[&str] = &[
@@ -121,6 +137,10 @@ const VAGUE_AROUND_AFTER: &[&str] = &["turn", "spin", "look", "swing", "come", "
 /// Deictic phrases, longest first (a longer one consumes its words, so
 /// "over there" counts once).
 const DEICTIC: &[&[&str]] = &[
+    &["do", "that", "again"],
+    &["do", "it", "again"],
+    &["that", "again"],
+    &["it", "again"],
     &["same", "place"],
     &["back", "there"],
     &["over", "there"],
@@ -138,6 +158,8 @@ const DEICTIC: &[&[&str]] = &[
     &["again"],
 ];
 
+/// Greetings before "there" ("hey there") point at nothing.
+const GREETINGS: &[&str] = &["hey", "hi", "hello", "ok", "okay"];
 /// Words before "there" that make it existential ("is there a cup").
 const EXISTENTIAL_BEFORE_THERE: &[&str] = &["is", "was", "are", "were", "be", "been"];
 /// Words around "it" that make it a dummy subject ("does it take", "it takes").
@@ -157,8 +179,9 @@ fn count_deictic(words: &[&str]) -> u32 {
                 let next = words.get(i + k).copied();
                 let expletive = match *phrase {
                     ["there"] => {
-                        prev.is_some_and(|p| EXISTENTIAL_BEFORE_THERE.contains(&p))
-                            || next.is_some_and(|w| matches!(w, "is" | "are" | "was" | "were"))
+                        prev.is_some_and(|p| {
+                            EXISTENTIAL_BEFORE_THERE.contains(&p) || GREETINGS.contains(&p)
+                        }) || next.is_some_and(|w| matches!(w, "is" | "are" | "was" | "were"))
                     }
                     ["it"] => {
                         prev.is_some_and(|p| DUMMY_IT_BEFORE.contains(&p))
@@ -222,6 +245,7 @@ const W_DEICTIC_RESOLVED: f32 = 0.1;
 const W_COMPLEX: f32 = 0.15;
 const W_UNDERSPECIFIED: f32 = 0.25;
 const W_UNREAD: f32 = 0.3;
+const W_DOUBT: f32 = 0.5;
 
 /// Whether the word sequence `phrase` occurs in `words`.
 fn contains_words(words: &[&str], phrase: &str) -> bool {
@@ -278,6 +302,11 @@ impl LinguisticFeatures {
             words: words.len() as u32,
             underspecified: motion && !numbers && !specific,
             unread: ctx.unread,
+            reading_doubt: if ctx.reading_p.is_finite() {
+                1.0 - ctx.reading_p.clamp(0.0, 1.0)
+            } else {
+                0.0
+            },
         }
     }
 
@@ -285,8 +314,10 @@ impl LinguisticFeatures {
     /// hedging 0.3 each, vague quantities 0.25 each, deictic references 0.35
     /// each without a referent in context (0.1 with one), structural complexity
     /// 0.15 × (0.5 per clause beyond two + words beyond 30 / 30), an
-    /// underspecified motion command 0.25, and 0.3 for each content word the
-    /// interpretation read nothing into.
+    /// underspecified motion command 0.25, 0.3 for each content word the
+    /// interpretation read nothing into, and 0.5 × (1 − p) where p is the
+    /// interpreter's own probability of its best reading (a name two places
+    /// share, a side not said).
     pub fn confidence(&self) -> f32 {
         let deictic_w = if self.has_referent {
             W_DEICTIC_RESOLVED
@@ -304,7 +335,8 @@ impl LinguisticFeatures {
             } else {
                 0.0
             }
-            + W_UNREAD * self.unread as f32;
+            + W_UNREAD * self.unread as f32
+            + W_DOUBT * self.reading_doubt;
         (1.0 - penalty).clamp(0.0, 1.0)
     }
 }
@@ -401,7 +433,7 @@ mod tests {
 
     #[test]
     fn clear_and_ambiguous_commands_differ_in_linguistic_confidence() {
-        let none = LingContext::default();
+        let none = LingContext::NONE;
         let known = LingContext {
             has_referent: true,
             ..none
@@ -436,6 +468,11 @@ mod tests {
         // Words the interpretation left unread lower the confidence.
         let unread = LingContext { unread: 2, ..none };
         assert!(linguistic_confidence("move forward 2 m open the door", &unread) < 0.5);
+        let doubt = LingContext {
+            reading_p: 0.5,
+            ..none
+        };
+        assert!((linguistic_confidence("go to the aisle", &doubt) - 0.5).abs() < 1e-6);
     }
 
     #[test]

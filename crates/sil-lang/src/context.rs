@@ -189,6 +189,11 @@ pub struct Candidate {
     /// not say).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub unread: Vec<String>,
+    /// The interpreter's probability of this reading among all it found
+    /// (the rules interpreter's n-best; none for an LLM, whose token
+    /// log-probabilities say nothing about other readings).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub probability: Option<f32>,
 }
 
 impl Candidate {
@@ -200,6 +205,7 @@ impl Candidate {
             paraphrase,
             score,
             unread: Vec::new(),
+            probability: None,
         }
     }
 }

@@ -242,8 +242,13 @@ impl Ensemble {
         let ling = LingContext {
             has_referent: ctx.has_referent(),
             known: &known,
-            // The most likely reading's coverage (the coldest member's).
+            // The most likely reading's coverage and probability (the
+            // coldest member's; an LLM's score is no probability).
             unread: candidates.first().map_or(0, |c| c.unread.len() as u32),
+            reading_p: candidates
+                .first()
+                .and_then(|c| c.probability)
+                .unwrap_or(1.0),
         };
         let c_ling = uncertainty::linguistic_confidence(x.text(), &ling);
         let c_ctx = uncertainty::context_novelty(ctx.max_similarity);

@@ -161,13 +161,14 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
     // "can you see the lab from here?" — unless the clause opens with a
     // motion ("… and come back to where you are?" is a request).
     // "can you see the lab from the corridor" asks, question mark or not.
-    let seeing = [
-        ["can", "you", "see"],
-        ["could", "you", "see"],
-        ["do", "you", "see"],
-    ]
-    .iter()
-    .any(|w| starts_with(raw, w))
+    let seeing = (starts_with(raw, &["see"])
+        || [
+            ["can", "you", "see"],
+            ["could", "you", "see"],
+            ["do", "you", "see"],
+        ]
+        .iter()
+        .any(|w| starts_with(raw, w)))
         && has_any(raw, &["from"]);
     let asked = seeing
         || matches!(raw.last(), Some(Tok::Punct('?')))

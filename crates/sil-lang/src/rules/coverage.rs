@@ -292,11 +292,8 @@ const MOTION: &[&str] = &[
     "advance",
     "step",
     "steps",
-    "reverse",
-    "back",
     "swing",
     "drop",
-    "stop",
     "trip",
     "journey",
     "pay",
@@ -313,6 +310,7 @@ const MOTION: &[&str] = &[
     "shift",
     "nudge",
     "slide",
+    "between",
 ];
 const STRAIGHT: &[&str] = &[
     "forward",
@@ -404,6 +402,9 @@ const IMAGE: &[&str] = &[
     "make",
     "camera",
     "show",
+    "front",
+    "whatever",
+    "view",
 ];
 const DESCRIBE: &[&str] = &[
     "describe",
@@ -643,6 +644,36 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
             }
         }
         explained_number = false;
+    }
+    out
+}
+
+/// The words a reading could not resolve: the phrase of every unresolved
+/// place and the words of every question back (at least one word each), so
+/// that C_ling counts them as unread.
+pub(crate) fn unresolved(steps: &[Step]) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut add = |text: &str| {
+        let words: Vec<String> = text
+            .split_whitespace()
+            .filter(|w| !SKIPPABLE.contains(w) && !MOTION.contains(w))
+            .map(str::to_string)
+            .collect();
+        if words.is_empty() {
+            out.push(text.to_string());
+        } else {
+            out.extend(words);
+        }
+    };
+    for p in sil_core::plan::places(steps) {
+        if let PlaceRef::Unresolved { phrase } = p {
+            add(&phrase);
+        }
+    }
+    for s in steps {
+        if let Step::Clarify { about, .. } = s {
+            add(about);
+        }
     }
     out
 }

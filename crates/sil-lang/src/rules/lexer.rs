@@ -703,7 +703,8 @@ fn strip_request_frame(toks: &mut Vec<Tok>) {
         return;
     };
     let frame = &toks[..k];
-    let personal = frame.iter().any(|t| t.is("you") || t.is("i"));
+    let personal = frame.iter().any(|t| t.is("you") || t.is("i"))
+        || crate::rules::words::has(frame, &["too", "much", "trouble"]);
     let only_frame = frame.iter().all(|t| {
         matches!(t, Tok::Punct(',')) || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
     });

@@ -349,6 +349,8 @@ impl RulesInterpreter {
                 plan.validate().ok()?;
                 let mut c = Candidate::new(plan, a.weight.ln() as f32);
                 c.unread = coverage::unread(&read, &c.plan.steps, ctx);
+                c.unread.extend(coverage::unresolved(&c.plan.steps));
+                c.probability = Some(a.weight as f32);
                 Some(c)
             })
             .collect();
