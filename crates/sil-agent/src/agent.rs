@@ -137,6 +137,9 @@ pub struct Agent {
     u_cache: HashMap<String, Vec<f32>>,
     last_episode: Option<EpisodeId>,
     turns: u64,
+    /// The last question asked and how often in a row (a question that did
+    /// not help is narrowed, never repeated word for word).
+    last_question: Option<(String, usize)>,
 }
 
 impl Agent {
@@ -202,6 +205,7 @@ impl Agent {
             u_cache: HashMap::new(),
             last_episode: None,
             turns: 0,
+            last_question: None,
         })
     }
 
@@ -681,31 +685,68 @@ impl Agent {
         let in_doubt = disagreement >= self.config.place_disagreement || doubtful_reading;
         let place_doubt = in_doubt && (disagreement > 0.0 || has_places);
         if self.config.clarify && (unclear || misaligned || in_doubt) {
-            if attempts >= self.config.max_clarifications {
+            let unread = understood
+                .interp
+                .members
+                .get(understood.interp.consensus_index)
+                .map(|m| m.unread.join(" "))
+                .unwrap_or_default();
+            let about = match &verdict {
+                Verdict::Clarify { about, .. } => about.clone(),
+                _ if !unread.is_empty() => unread.clone(),
+                _ => understood.text.clone(),
+            };
+            let options = self.ranked_options(&understood, &verdict, place_doubt)?;
+            let source = if place_doubt {
+                "destination"
+            } else {
+                source.as_str()
+            };
+            let lead = if !unread.is_empty() && !unclear {
+                format!("I understood \"{}\" but not \"{unread}\".", consensus.label)
+            } else if options.len() == 1 && !unclear {
+                "Just to be sure.".to_string()
+            } else {
+                clarification_lead(&verdict, source)
+            };
+            let labels: Vec<String> = options.iter().map(|o| o.label.clone()).collect();
+            let first = if labels.is_empty() {
+                format!("{lead} Could you say it another way?")
+            } else {
+                options_question(&lead, &labels)
+            };
+            // The same question again means it did not help: narrower the
+            // second time, and past the limit say what was not understood.
+            let times = match &self.last_question {
+                Some((q, n)) if *q == first => *n,
+                _ => 0,
+            };
+            if attempts.max(times) >= self.config.max_clarifications {
+                self.last_question = None;
                 let mut r = TurnReport::new(OutcomeStatus::Failed);
                 r.rho = Some(rho);
                 r.reading = Some(consensus.plan.clone());
                 Self::say(
                     sink,
                     &mut r,
-                    "I still can't tell what you mean; could you say it another way?",
+                    format!(
+                        "I'm sorry, I still don't understand \"{about}\". Could you say the whole command another way?"
+                    ),
                 );
                 return Ok(r);
             }
-            let options = self.ranked_options(&understood, &verdict, place_doubt)?;
+            self.last_question = Some((first.clone(), times + 1));
+            let question = if times == 0 {
+                first
+            } else {
+                let narrower = self.narrower_lead(&about);
+                if labels.is_empty() {
+                    narrower
+                } else {
+                    options_question(&narrower, &labels)
+                }
+            };
             if !options.is_empty() {
-                let source = if place_doubt {
-                    "destination"
-                } else {
-                    source.as_str()
-                };
-                let lead = if options.len() == 1 && !unclear {
-                    "Just to be sure.".to_string()
-                } else {
-                    clarification_lead(&verdict, source)
-                };
-                let labels: Vec<String> = options.iter().map(|o| o.label.clone()).collect();
-                let question = options_question(&lead, &labels);
                 sink.emit(Event::Clarification {
                     question: question.clone(),
                     options: labels,
@@ -723,13 +764,6 @@ impl Agent {
                 r.rho = Some(rho);
                 r.asked = true;
                 r.reading = Some(consensus.plan.clone());
-                let about = match &verdict {
-                    Verdict::Clarify { about, .. } => about.clone(),
-                    _ => understood.text.clone(),
-                };
-                let question = format!(
-                    "I'm not sure what you mean by \"{about}\". Could you say it another way?"
-                );
                 sink.emit(Event::Clarification {
                     question: question.clone(),
                     options: Vec::new(),
@@ -756,6 +790,37 @@ impl Agent {
         let mut r = self.act(&p, consensus, false, sink, times)?;
         r.rho = Some(rho);
         Ok(r)
+    }
+
+    /// A second question about words that the first did not clear up: it
+    /// names them and lists the world's names closest to them (or, with
+    /// none close, what the robot can do).
+    fn narrower_lead(&self, about: &str) -> String {
+        let near: Vec<String> = self
+            .world
+            .find_places(about, 0.3)
+            .into_iter()
+            .take(3)
+            .filter_map(|m| self.world.place(&m.key).map(|p| p.display_name.clone()))
+            .collect();
+        if near.is_empty() {
+            let examples: Vec<String> = self
+                .world
+                .places()
+                .iter()
+                .take(2)
+                .map(|p| p.display_name.clone())
+                .collect();
+            format!(
+                "I still don't know what \"{about}\" means. I can go to a place (like {}), drive or turn by an amount, take a picture, or tell you what I saw.",
+                examples.join(" or ")
+            )
+        } else {
+            format!(
+                "I still don't know what \"{about}\" means. The names I know closest to it are {}.",
+                near.join(", ")
+            )
+        }
     }
 
     /// Options for a question, best first: executable candidates, or for an
@@ -924,6 +989,7 @@ impl Agent {
         times: &mut StageTimes,
     ) -> Result<TurnReport> {
         self.with_latents(std::slice::from_mut(&mut option))?;
+        self.last_question = None;
         let t = Instant::now();
         let style = self.style();
         let start_pose = self.robot.pose();
@@ -1015,13 +1081,24 @@ impl Agent {
         start_area: Option<String>,
     ) -> Result<Option<String>> {
         let success = outcome == OutcomeStatus::Succeeded;
-        let s = if success { 1.0 } else { 0.0 };
+        // The beliefs learn whether the command was understood. A plan the
+        // world stopped (an obstacle, no path, an object not seen) is still
+        // the plan that was meant as far as anyone said — a correction ("no,
+        // I meant …") or a stop says otherwise, and they are learned as
+        // failures. Counting the world's refusals as misunderstandings made
+        // one failed navigation lower k^H below τ_mis, and every following
+        // command was asked back instead of run.
+        let understood = if outcome == OutcomeStatus::Interrupted {
+            0.0
+        } else {
+            1.0
+        };
         let task_type = task_type(&option.plan);
         let mut rho = 0.0;
         if let Some(b) = self.state.beliefs.as_mut() {
             if self.config.adapt {
-                b.update(&p.z, &option.z, s)?;
-                b.record_outcome(s, p.uncertainty);
+                b.update(&p.z, &option.z, understood)?;
+                b.record_outcome(understood, p.uncertainty);
                 if let Some(m) = b.human_model_mut() {
                     m.observe(&p.utterance);
                 }

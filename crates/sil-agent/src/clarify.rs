@@ -84,6 +84,13 @@ const FILLER: [&str; 14] = [
     "with", "a",
 ];
 
+/// Words an answer to a question is made of, besides the choice itself.
+const ANSWER_WORDS: [&str; 28] = [
+    "the", "one", "option", "number", "please", "that", "this", "i", "mean", "meant", "want", "go",
+    "with", "a", "choice", "pick", "take", "choose", "do", "let's", "lets", "us", "it", "is",
+    "for", "just", "thanks", "thank",
+];
+
 fn words(text: &str) -> Vec<String> {
     text.split(|c: char| !(c.is_alphanumeric() || c == '\''))
         .filter(|w| !w.is_empty())
@@ -110,8 +117,18 @@ pub fn read_answer(reply: &str, labels: &[String]) -> Answer {
     if w.is_empty() || n == 0 {
         return Answer::NewInstruction;
     }
-    // A bare number or an ordinal, within the first few words.
-    if w.len() <= 4 {
+    // A bare number or an ordinal, within the first few words — when the
+    // rest reads as an answer ("option 2", "the second one"), not as a new
+    // command with a number in it ("drive forward 2 meters").
+    let reads_as_answer = w.iter().all(|x| {
+        ANSWER_WORDS.contains(&x.as_str())
+            || x.trim_end_matches(')').parse::<usize>().is_ok()
+            || x == "last"
+            || ORDINALS.iter().any(|(o, _)| o == x)
+            || YES.contains(&x.as_str())
+            || NO.contains(&x.as_str())
+    });
+    if w.len() <= 4 && reads_as_answer {
         for word in &w {
             if let Ok(k) = word.trim_end_matches(')').parse::<usize>() {
                 if (1..=n).contains(&k) {
@@ -229,6 +246,22 @@ mod tests {
             read_answer("return to where I was", &l),
             Answer::NewInstruction
         );
+    }
+
+    #[test]
+    fn a_new_command_with_a_number_is_no_option_number() {
+        let l = labels();
+        assert_eq!(
+            read_answer("drive forward 2 meters", &l),
+            Answer::NewInstruction
+        );
+        assert_eq!(
+            read_answer("go to the second aisle", &l),
+            Answer::NewInstruction
+        );
+        assert_eq!(read_answer("turn 1 time", &l), Answer::NewInstruction);
+        assert_eq!(read_answer("take 2", &l), Answer::Choose(1));
+        assert_eq!(read_answer("yes, the first", &l), Answer::Choose(0));
     }
 
     #[test]

@@ -58,6 +58,10 @@ pub struct MemberAnswer {
     pub score: f32,
     /// Its consensus score Σ_k w_k K(y_k, y_j)(1 − U_k).
     pub support: f32,
+    /// Words of the utterance this reading leaves unread (the rules
+    /// interpreter's coverage accounting).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unread: Vec<String>,
 }
 
 /// What the ensemble made of one utterance.
@@ -283,6 +287,7 @@ impl Ensemble {
                     paraphrase: c.paraphrase.clone(),
                     score: c.score,
                     support,
+                    unread: c.unread.clone(),
                 })
                 .collect(),
             backend,

@@ -1,0 +1,169 @@
+//! The dialogue around a clarification and a failure (issue 17): a number
+//! inside a new instruction is no option number, the world's own "home" or
+//! "dock" comes before the start, a failed navigation does not stop the
+//! agent from acting, a question that did not help is narrowed and then
+//! given up on, and a command with a part the robot cannot read names it.
+//! Motion is checked on the simulator's pose, never on what the agent says.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::{agent, said, say};
+use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot};
+use sil_core::OutcomeStatus;
+use std::sync::Arc;
+
+/// An agent in the warehouse test world (testdata/lang/worlds/warehouse).
+fn warehouse_agent() -> Agent {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../testdata/lang/worlds/warehouse"
+    );
+    let world = Arc::new(sil_world::World::load(std::path::Path::new(dir)).unwrap());
+    let (mpnet, minilm) = common::models();
+    Agent::new(AgentParts {
+        robot: Box::new(SimulatedRobot::new(world.clone(), 7)),
+        world,
+        interpreter: Arc::new(sil_lang::RulesInterpreter::new()),
+        mpnet,
+        minilm,
+        store: Box::new(sil_memory::InMemoryStore::new()),
+        user: "tester".into(),
+        state_dir: None,
+        config: AgentConfig::default(),
+    })
+    .unwrap()
+}
+
+fn question_of(events: &[Event]) -> Option<String> {
+    events.iter().find_map(|e| match e {
+        Event::Clarification { question, .. } => Some(question.clone()),
+        _ => None,
+    })
+}
+
+#[test]
+fn a_number_in_a_new_instruction_is_no_option_number() {
+    let mut a = agent();
+    let (r, _) = say(&mut a, "go to the office");
+    assert!(r.asked, "several offices: it asks");
+    let before = a.robot().pose();
+    let (r, _) = say(&mut a, "drive forward 2 meters");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    let moved = a.robot().pose().point().distance(before.point());
+    assert!(
+        (moved - 2.0).abs() < 0.1,
+        "drove {moved} m, not to option 2"
+    );
+    assert!(!a.is_waiting());
+}
+
+#[test]
+fn the_worlds_own_home_and_dock_come_before_the_start() {
+    let mut a = warehouse_agent();
+    let (r, _) = say(&mut a, "go home");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    let home = a.world().place("charging_station").unwrap().position;
+    assert!(
+        a.robot().pose().point().distance(home) < 2.0,
+        "{:?}",
+        r.said
+    );
+    let (r, _) = say(&mut a, "return to the dock");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    let bay = a.world().place("loading_bay").unwrap().position;
+    assert!(a.robot().pose().point().distance(bay) < 3.5, "{:?}", r.said);
+    // A world without such a place: "home" is where the robot started.
+    let mut office = agent();
+    say(&mut office, "go to the kitchen");
+    let (r, _) = say(&mut office, "go home");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    assert!(
+        office
+            .robot()
+            .pose()
+            .point()
+            .distance(sil_world::Point::new(0.0, 0.0))
+            < 0.3
+    );
+}
+
+#[test]
+fn a_failed_navigation_does_not_stop_the_agent_from_acting() {
+    let mut a = agent();
+    let (r, _) = say(&mut a, "go to x 12 y 8.7");
+    assert_eq!(r.outcome, OutcomeStatus::Failed, "inside an obstacle");
+    for (command, key) in [
+        ("go to the kitchen", Some("kitchen")),
+        ("turn left", None),
+        ("go to the toilet", Some("toilet")),
+        ("drive forward 1 meter", None),
+    ] {
+        let before = a.robot().pose();
+        let (r, _) = say(&mut a, command);
+        assert!(!r.asked, "{command}: asked {:?}", r.said);
+        assert_eq!(
+            r.outcome,
+            OutcomeStatus::Succeeded,
+            "{command}: {:?}",
+            r.said
+        );
+        let after = a.robot().pose();
+        match key {
+            Some(k) => assert!(common::distance_to(&a, k) < 2.5, "{command}"),
+            None => assert!(
+                after.point().distance(before.point()) > 0.5
+                    || (after.yaw - before.yaw).abs() > 1.0,
+                "{command}: did not move"
+            ),
+        }
+    }
+}
+
+#[test]
+fn a_question_that_did_not_help_is_narrowed_then_given_up() {
+    let mut a = agent();
+    let (r1, e1) = say(&mut a, "go to the library");
+    assert!(r1.asked);
+    let q1 = question_of(&e1).unwrap();
+    let (r2, e2) = say(&mut a, "go to the library");
+    assert!(r2.asked, "{:?}", r2.said);
+    let q2 = question_of(&e2).unwrap();
+    assert_ne!(q1, q2, "the same question twice");
+    assert!(q2.contains("library"), "{q2}");
+    let (r3, _) = say(&mut a, "go to the library");
+    assert!(!r3.asked);
+    assert_eq!(r3.outcome, OutcomeStatus::Failed);
+    assert!(said(&r3).contains("library"), "{:?}", r3.said);
+    assert!(
+        a.robot()
+            .pose()
+            .point()
+            .distance(sil_world::Point::new(0.0, 0.0))
+            < 0.05
+    );
+    // An answer that works clears the count.
+    let (r, _) = say(&mut a, "go to the kitchen");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+}
+
+#[test]
+fn a_part_the_robot_cannot_read_is_named_and_nothing_moves() {
+    let mut a = agent();
+    let before = a.robot().pose();
+    let (r, e) = say(&mut a, "drive forward two meters open the door");
+    assert!(r.asked, "{:?}", r.said);
+    let q = question_of(&e).unwrap();
+    assert!(q.contains("open") && q.contains("door"), "{q}");
+    assert!(a.robot().pose().point().distance(before.point()) < 0.05);
+    // Spoken run-ons are read whole.
+    let (r, _) = say(&mut a, "uh drive ahead two meters turn around");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    let p = a.robot().pose();
+    assert!((p.point().distance(before.point()) - 2.0).abs() < 0.1);
+    assert!(
+        (p.yaw.abs() - std::f64::consts::PI).abs() < 0.1,
+        "yaw {}",
+        p.yaw
+    );
+}
