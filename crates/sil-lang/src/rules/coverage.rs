@@ -382,6 +382,14 @@ const ARC: &[&str] = &[
     "half",
     "full",
     "curve",
+    "draw",
+    "trace",
+    "make",
+    "perform",
+    "do",
+    "drive",
+    "in",
+    "loop",
 ];
 const IMAGE: &[&str] = &[
     "take",
@@ -737,8 +745,14 @@ impl Known {
         }
     }
 
-    fn speed(&mut self, s: &Speed) {
+    fn speed(&mut self, s: &Speed, ctx: &Context) {
         self.list(SPEEDS);
+        // Taught speed words ("rush" means the fastest speed).
+        for p in &ctx.preferences {
+            if matches!(p.setting, sil_core::plan::Setting::Speed { .. }) {
+                self.phrase(&p.key);
+            }
+        }
         if let Speed::Value { m_s } = s {
             self.numbers.push(*m_s);
         }
@@ -787,7 +801,7 @@ impl Known {
             Step::ReportCoordinates => self.list(COORDINATES),
             Step::ReportOrientation => self.list(HEADING),
             Step::Stop => self.list(STOPPING),
-            Step::SetSpeed { speed } => self.speed(speed),
+            Step::SetSpeed { speed } => self.speed(speed, ctx),
             Step::Repeat { times, steps } => {
                 self.list(REPEATING);
                 self.numbers.push(f64::from(*times));
