@@ -467,7 +467,7 @@ impl Agent {
         // go through MPNet in one batch, and C_ctx joins U once φ's latent
         // is known.
         let t = Instant::now();
-        let ctx = build_context(ContextInputs {
+        let mut ctx = build_context(ContextInputs {
             world: &self.world,
             seen: &self.seen,
             memory: &self.memory,
@@ -479,6 +479,7 @@ impl Agent {
             preferences: self.config.core.ablation.preference_model,
             max_similarity: None,
         });
+        ctx.ask_missing_angle = self.config.ask_missing_angle;
         let x = Utterance::new(text)?;
         let mut interp = self.ensemble.interpret(&x, &ctx)?;
         times.add(Stage::Interpret, t.elapsed());

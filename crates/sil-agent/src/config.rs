@@ -113,6 +113,9 @@ pub struct AgentConfig {
     /// (e^score, for interpreters that report ln p) is below this: "turn"
     /// (left or right), "go to the office" (which of four).
     pub min_reading_probability: f32,
+    /// Ask for the angle of a turn that names none ("turn left") instead
+    /// of turning the documented default of 90°.
+    pub ask_missing_angle: bool,
     /// Seed of φ's initialisation, the beliefs' noise and the ensemble.
     pub seed: u64,
     /// Past commands considered when picking φ's triplets (the newest ones).
@@ -138,6 +141,7 @@ impl AgentConfig {
             risky_speed_mps: 1.0,
             place_disagreement: 0.4,
             min_reading_probability: 0.6,
+            ask_missing_angle: false,
             seed: 0,
             triplet_window: 200,
         };

@@ -167,3 +167,62 @@ fn a_part_the_robot_cannot_read_is_named_and_nothing_moves() {
         p.yaw
     );
 }
+
+#[test]
+fn numbers_are_read_exactly_or_refused_and_bad_input_never_moves() {
+    use sil_core::plan::Step;
+    let mut a = agent();
+    let (r, _) = say(&mut a, "drive forward 1.5e1 meters");
+    let first = r.reading.as_ref().map(|p| p.steps[0].clone());
+    assert_eq!(
+        first,
+        Some(Step::Forward { distance_m: 15.0 }),
+        "{:?}",
+        r.said
+    );
+    let mut a = agent();
+    let long_name = format!("go to the {}", "x".repeat(10_000));
+    for bad in [
+        "turn left 1e9 degrees",
+        "turn 10^9 degrees",
+        "drive one thousand million feet",
+        "go to (1e9, 1e9)",
+        "drive forward 2 meters 3 feet",
+        "uh um",
+        "okay so",
+        "?!...",
+        "turn left, no,",
+        long_name.as_str(),
+    ] {
+        let before = a.robot().pose();
+        let (r, _) = say(&mut a, bad);
+        assert!(!r.said.is_empty(), "{bad}: said nothing");
+        let after = a.robot().pose();
+        assert!(
+            after.point().distance(before.point()) < 0.01 && (after.yaw - before.yaw).abs() < 0.01,
+            "{bad}: moved ({:?})",
+            r.said
+        );
+        // Nothing stays open that a later "yes" could turn into motion.
+        if a.is_waiting() {
+            say(&mut a, "cancel");
+        }
+    }
+}
+
+#[test]
+fn a_turn_without_an_angle_takes_the_default_or_asks_as_set() {
+    let mut a = agent();
+    let (r, _) = say(&mut a, "turn left");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    assert!((a.robot().pose().yaw - std::f64::consts::FRAC_PI_2).abs() < 0.05);
+    let mut a = common::agent_configured(AgentConfig {
+        ask_missing_angle: true,
+        ..AgentConfig::default()
+    });
+    let (r, _) = say(&mut a, "turn left");
+    assert!(r.asked, "{:?}", r.said);
+    assert!(a.robot().pose().yaw.abs() < 0.01);
+    let (r, _) = say(&mut a, "turn left 30 degrees");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+}

@@ -119,6 +119,10 @@ pub struct Context {
     /// (`None` with an empty memory).
     #[serde(default)]
     pub max_similarity: Option<f32>,
+    /// Ask for the angle of a turn that names a side but no angle ("turn
+    /// left") instead of taking the documented default of 90°.
+    #[serde(default)]
+    pub ask_missing_angle: bool,
 }
 
 impl Context {

@@ -307,7 +307,7 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     if let Some(a) = motion::arc(toks) {
         return Some(a);
     }
-    if let Some(a) = motion::turn(toks) {
+    if let Some(a) = motion::turn(toks, p.ctx.ask_missing_angle) {
         return Some(a);
     }
     if let Some(a) = coordinates(toks) {

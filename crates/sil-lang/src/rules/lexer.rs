@@ -461,7 +461,7 @@ fn compound_distances(toks: Vec<Tok>) -> Vec<Tok> {
                 i + 2
             };
             if let (Some(b), Some(ub)) = (toks.get(k).and_then(Tok::num), unit_at(k + 1)) {
-                if ub < ua && b >= 0.0 && a >= 0.0 {
+                if same_system(ua, ub) && ub < ua && b >= 0.0 && a >= 0.0 {
                     out.push(Tok::Num(a * ua + b * ub));
                     out.push(Tok::Word("m".into()));
                     i = k + 2;
@@ -473,6 +473,17 @@ fn compound_distances(toks: Vec<Tok>) -> Vec<Tok> {
         i += 1;
     }
     out
+}
+
+/// Whether two distance units (metres per unit) belong to one system: feet
+/// and inches add up, metres and feet are two amounts.
+fn same_system(a: f64, b: f64) -> bool {
+    let imperial = |u: f64| {
+        [0.0254, 0.3048, 0.9144]
+            .iter()
+            .any(|x| (x - u).abs() < 1e-12)
+    };
+    imperial(a) == imperial(b)
 }
 
 /// Whether `w` is a unit of distance, angle, time or speed.

@@ -340,13 +340,19 @@ impl RulesInterpreter {
         let read = match repair::repair(&toks) {
             repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
         };
+        // Why a reading was refused ("an angle (°) must be a number in
+        // [0, 3600], got 1000000000"): said back if no reading is left.
+        let mut refused: Option<sil_core::plan::PlanError> = None;
         let mut out: Vec<Candidate> = alts
             .0
             .into_iter()
             .filter(|a| !a.steps.is_empty())
             .filter_map(|a| {
                 let plan = Plan::new(a.steps);
-                plan.validate().ok()?;
+                if let Err(e) = plan.validate() {
+                    refused.get_or_insert(e);
+                    return None;
+                }
                 let mut c = Candidate::new(plan, a.weight.ln() as f32);
                 c.unread = coverage::unread(&read, &c.plan.steps, ctx);
                 c.unread.extend(coverage::unresolved(&c.plan.steps));
@@ -372,7 +378,16 @@ impl RulesInterpreter {
             }
         }
         if out.is_empty() {
-            let plan = Plan::new(clause::clarify(Slot::Intent, &toks));
+            let plan = match refused {
+                Some(sil_core::plan::PlanError::Invalid(why)) => Plan::new(vec![Step::Clarify {
+                    slot: Slot::Parameters,
+                    about: format!("{}: {why}", lexer::words(&toks))
+                        .chars()
+                        .take(sil_core::plan::MAX_TEXT)
+                        .collect(),
+                }]),
+                _ => Plan::new(clause::clarify(Slot::Intent, &toks)),
+            };
             out.push(Candidate::new(plan, 0.0));
         }
         Ok(out)

@@ -176,9 +176,14 @@ pub(crate) fn linear(toks: &[Tok]) -> Option<Alts> {
     }
 }
 
+/// Degrees of a turn that names a side but no angle ("turn left"), unless
+/// the context asks for the angle instead.
+pub(crate) const DEFAULT_TURN_DEG: f64 = 90.0;
+
 /// A turn or rotation ("turn left 45 degrees", "rotate 90° clockwise",
-/// "turn around", "spin twice").
-pub(crate) fn turn(toks: &[Tok]) -> Option<Alts> {
+/// "turn around", "spin twice"); with `ask_angle`, a side without an angle
+/// is a question instead of [`DEFAULT_TURN_DEG`].
+pub(crate) fn turn(toks: &[Tok], ask_angle: bool) -> Option<Alts> {
     let side = side_of(toks);
     // "move forty five degrees to your right": an angle and a side make a
     // turn whatever the verb; so does a terse "left 45" or "right".
@@ -257,7 +262,8 @@ pub(crate) fn turn(toks: &[Tok]) -> Option<Alts> {
             (vec![step(Side::Left, 45.0)], 0.1),
             (vec![step(Side::Right, 45.0)], 0.1),
         ]),
-        (Some(s), None) => Alts::one(vec![step(s, 90.0)]),
+        (Some(_), None) if ask_angle => Alts::one(clarify_parameters(toks)),
+        (Some(s), None) => Alts::one(vec![step(s, DEFAULT_TURN_DEG)]),
         // Half a turn, or a full one, ends in the same heading either way.
         (None, Some(a)) if (a.abs() - 180.0).abs() < 1e-9 || (a.abs() - 360.0).abs() < 1e-9 => {
             Alts::one(vec![Step::Rotate { angle_deg: a }])
