@@ -9,7 +9,7 @@
 mod common;
 
 use common::{agent, said, say};
-use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot};
+use sil_agent::{Agent, AgentConfig, Event};
 use sil_core::OutcomeStatus;
 use std::sync::Arc;
 
@@ -19,20 +19,9 @@ fn warehouse_agent() -> Agent {
         env!("CARGO_MANIFEST_DIR"),
         "/../../testdata/lang/worlds/warehouse"
     );
-    let world = Arc::new(sil_world::World::load(std::path::Path::new(dir)).unwrap());
-    let (mpnet, minilm) = common::models();
-    Agent::new(AgentParts {
-        robot: Box::new(SimulatedRobot::new(world.clone(), 7)),
-        world,
-        interpreter: Arc::new(sil_lang::RulesInterpreter::new()),
-        mpnet,
-        minilm,
-        store: Box::new(sil_memory::InMemoryStore::new()),
-        user: "tester".into(),
-        state_dir: None,
-        config: AgentConfig::default(),
-    })
-    .unwrap()
+    common::agent_in(Arc::new(
+        sil_world::World::load(std::path::Path::new(dir)).unwrap(),
+    ))
 }
 
 fn question_of(events: &[Event]) -> Option<String> {

@@ -59,7 +59,29 @@ fn build(
     state_dir: Option<&Path>,
     user: &str,
 ) -> sil_agent::Result<Agent> {
-    let world = office();
+    build_in(office(), config, store, state_dir, user)
+}
+
+/// An agent in `world` with memory in the process only.
+pub fn agent_in(world: Arc<sil_world::World>) -> Agent {
+    build_in(
+        world,
+        AgentConfig::default(),
+        Box::new(InMemoryStore::new()),
+        None,
+        "tester",
+    )
+    .unwrap()
+}
+
+/// An agent in `world` with the real embedders and the rules interpreter.
+fn build_in(
+    world: Arc<sil_world::World>,
+    config: AgentConfig,
+    store: Box<dyn MemoryStore + Send>,
+    state_dir: Option<&Path>,
+    user: &str,
+) -> sil_agent::Result<Agent> {
     let (mpnet, minilm) = models();
     Agent::new(AgentParts {
         robot: Box::new(SimulatedRobot::new(world.clone(), 7)),

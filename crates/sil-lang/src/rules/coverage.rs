@@ -11,6 +11,7 @@
 //! only part of what was said.
 
 use super::lexer::{angle_unit, distance_unit, time_unit, Tok};
+use super::words::ACTION_VERBS;
 use crate::Context;
 use sil_core::plan::{PlaceRef, Slot, Speed, Step};
 
@@ -546,38 +547,6 @@ const START_WORDS: &[&str] = &[
     "station",
 ];
 const ALIAS_WORDS: &[&str] = &["do", "run", "perform", "execute", "routine", "your", "the"];
-/// Verbs that each open an action: one step reads one of them, so a second
-/// "go" in a one-step reading is a clause the reading dropped.
-const ACTION_VERBS: &[&str] = &[
-    "go",
-    "move",
-    "drive",
-    "navigate",
-    "head",
-    "walk",
-    "come",
-    "return",
-    "turn",
-    "rotate",
-    "spin",
-    "pivot",
-    "take",
-    "send",
-    "describe",
-    "look",
-    "reverse",
-    "travel",
-    "proceed",
-    "visit",
-    "roll",
-    "advance",
-    "stop",
-    "halt",
-    "snap",
-    "capture",
-    "photograph",
-    "report",
-];
 /// Words after a number that make it a fraction of a turn ("a quarter turn").
 const TURN_NOUNS: &[&str] = &["turn", "turns", "rotation", "rotations", "circle"];
 
@@ -630,6 +599,8 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
             Tok::Word(w) => {
                 let after_number = matches!(toks.get(i.wrapping_sub(1)), Some(Tok::Num(_)));
                 let unit = distance_unit(w).is_some() || angle_unit(w) || time_unit(w).is_some();
+                // One step reads one action verb: a second "go" in a one-step
+                // reading is a clause the reading dropped.
                 let verb = ACTION_VERBS.contains(&w.as_str());
                 let read = if unit && after_number {
                     explained_number

@@ -695,22 +695,17 @@ const FRAME_WORDS: &[&str] = &[
     "thought",
     "idea",
 ];
-/// Verbs that open an action (what a frame leads up to).
-const FRAME_VERBS: &[&str] = &[
-    "go", "move", "drive", "navigate", "head", "walk", "come", "return", "turn", "rotate", "spin",
-    "pivot", "take", "send", "describe", "look", "reverse", "travel", "proceed", "visit", "roll",
-    "advance", "stop", "snap", "capture", "report", "tell", "show", "find", "approach", "went",
-    "going", "gone", "heading", "moving", "driving", "turning", "taking",
-];
 
 /// Drops the social frame before the first action verb of a request, when
 /// every word of it is a frame word and it speaks of "you" or "I"
 /// (a question, a condition or a definition has content words there).
 fn strip_request_frame(toks: &mut Vec<Tok>) {
-    let Some(k) = toks
-        .iter()
-        .position(|t| t.word().is_some_and(|w| FRAME_VERBS.contains(&w)))
-    else {
+    let Some(k) = toks.iter().position(|t| {
+        t.word().is_some_and(|w| {
+            crate::rules::words::ACTION_VERBS.contains(&w)
+                || base_of_gerund(w).or_else(|| base_of_past(w)).is_some()
+        })
+    }) else {
         return;
     };
     let frame = &toks[..k];

@@ -148,7 +148,11 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     }
     // A question with a preface ("if you were in X, which …", "based on
     // the offices you saw, what …") is one clause, asked first.
-    if PREFACES.iter().any(|p| words::starts_with(&t, p)) {
+    if PREFACES
+        .iter()
+        .chain(questions::SUPPOSING)
+        .any(|p| words::starts_with(&t, p))
+    {
         if let Some(i) = t.iter().position(|x| matches!(x, Tok::Punct(','))) {
             let preface: Vec<Tok> = t.drain(..=i).take(i).collect();
             t.extend(preface);
@@ -163,16 +167,8 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
 }
 
 /// Openings of a question whose first comma ends a preface, not a clause.
+/// (besides the supposing openers of [`questions::SUPPOSING`]).
 const PREFACES: &[&[&str]] = &[
-    &["if", "you", "were"],
-    &["if", "you", "stood"],
-    &["imagine", "you"],
-    &["imagine", "yourself"],
-    &["suppose", "you"],
-    &["supposing", "you"],
-    &["pretend", "you"],
-    &["assume", "you"],
-    &["picture", "yourself"],
     &["based", "on"],
     &["base", "on"],
     &["judging", "by"],

@@ -23,7 +23,7 @@ const ASKING: &[&[&str]] = &[
 ];
 
 /// Ways of putting the robot somewhere in thought.
-const SUPPOSING: &[&[&str]] = &[
+pub(crate) const SUPPOSING: &[&[&str]] = &[
     &["if", "you", "were"],
     &["if", "you", "stood"],
     &["if", "you", "are"],
