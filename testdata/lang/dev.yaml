@@ -239,3 +239,10 @@ items:
   - {id: d200, world: office, style: spoken, label: clear, before: ["go to the workshop", "go to the corridor"], say: "okay now go back there", expect: "go to the workshop"}
   - {id: d201, world: warehouse, style: plain, label: clear, before: ["go to the loading bay"], say: "go to the cold storage and then come back here", expect: "go to the cold storage, then go to where I am now"}
   - {id: d202, world: warehouse, style: spoken, label: clear, before: ["turn left 30 degrees"], say: "uh do that again", expect: "turn left 30°"}
+  # --- Added after the frozen part was measured: more request frames ---
+  - {id: d203, world: office, style: wordy, label: clear, say: "could you maybe head to the workshop", expect: "go to the workshop"}
+  - {id: d204, world: warehouse, style: wordy, label: clear, say: "if you wouldn't mind, I'd like you to go to the canteen", expect: "go to the break room"}
+  - {id: d205, world: office, style: wordy, label: clear, say: "do me a quick favour and turn right", expect: "turn right 90°"}
+  - {id: d206, world: warehouse, style: wordy, label: clear, say: "can you perhaps drive forward about two meters for me", expect: "drive forward 2 m"}
+  - {id: d207, world: office, style: wordy, label: clear, say: "I'd really appreciate it if you could go to the elevator", expect: "go to the elevator"}
+  - {id: d208, world: warehouse, style: wordy, label: ambiguous, say: "could you maybe go to the cold storage or the garage", expect: ""}

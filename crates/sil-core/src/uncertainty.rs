@@ -163,7 +163,19 @@ const GREETINGS: &[&str] = &["hey", "hi", "hello", "ok", "okay"];
 /// Words before "there" that make it existential ("is there a cup").
 const EXISTENTIAL_BEFORE_THERE: &[&str] = &["is", "was", "are", "were", "be", "been"];
 /// Words around "it" that make it a dummy subject ("does it take", "it takes").
-const DUMMY_IT_BEFORE: &[&str] = &["does", "do", "did", "would", "will", "is", "was", "make"];
+const DUMMY_IT_BEFORE: &[&str] = &[
+    "does",
+    "do",
+    "did",
+    "would",
+    "will",
+    "is",
+    "was",
+    "make",
+    "appreciate",
+    "love",
+    "like",
+];
 const DUMMY_IT_AFTER: &[&str] = &["takes", "take", "is", "was", "would", "will"];
 
 /// Deictic references among `words` (lower case, punctuation stripped),
@@ -230,6 +242,14 @@ const POLITE_HEDGES: &[&str] = &[
     "if you could possibly",
     "i think it would be",
     "i think you should",
+    "could you maybe",
+    "can you maybe",
+    "would you maybe",
+    "you could maybe",
+    "could you perhaps",
+    "can you perhaps",
+    "would you perhaps",
+    "you could perhaps",
 ];
 /// Number words that make a motion specific.
 const NUMBER_WORDS: &[&str] = &[

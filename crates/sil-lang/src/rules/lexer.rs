@@ -262,6 +262,17 @@ fn push_word(out: &mut Vec<Tok>, w: &str) {
         "won't" => &["will", "not"],
         "isn't" => &["is", "not"],
         "wasn't" => &["was", "not"],
+        "wouldn't" => &["would", "not"],
+        "couldn't" => &["could", "not"],
+        "shouldn't" => &["should", "not"],
+        "doesn't" => &["does", "not"],
+        "aren't" => &["are", "not"],
+        "weren't" => &["were", "not"],
+        "haven't" => &["have", "not"],
+        "i'll" => &["i", "will"],
+        "you'll" => &["you", "will"],
+        "i've" => &["i", "have"],
+        "we're" => &["we", "are"],
         "u-turn" | "uturn" => &["u-turn"],
         "fwd" => &["forward"],
         "bwd" | "bkwd" => &["backward"],
@@ -694,6 +705,7 @@ const FRAME_WORDS: &[&str] = &[
     "actually",
     "thought",
     "idea",
+    "quick",
 ];
 
 /// Drops the social frame before the first action verb of a request, when
@@ -709,20 +721,22 @@ fn strip_request_frame(toks: &mut Vec<Tok>) {
         return;
     };
     let frame = &toks[..k];
-    let personal = frame.iter().any(|t| t.is("you") || t.is("i"))
+    let personal = frame.iter().any(|t| t.is("you") || t.is("i") || t.is("me"))
         || crate::rules::words::has(frame, &["too", "much", "trouble"]);
     let only_frame = frame.iter().all(|t| {
         matches!(t, Tok::Punct(',')) || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
     });
-    // "not" belongs to a frame only as "not too much trouble".
-    let trouble = crate::rules::words::find(frame, &["not", "too", "much", "trouble"]);
+    // "not" belongs to a frame only as "not too much trouble" or "not mind".
+    let polite_not = |j: usize| {
+        frame[j].is("not")
+            && (crate::rules::words::starts_with(&frame[j + 1..], &["too", "much", "trouble"])
+                || frame.get(j + 1).is_some_and(|t| t.is("mind")))
+    };
     let only_frame = only_frame
-        || trouble.is_some_and(|i| {
-            frame.iter().enumerate().all(|(j, t)| {
-                (i..i + 4).contains(&j)
-                    || matches!(t, Tok::Punct(','))
-                    || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
-            })
+        || frame.iter().enumerate().all(|(j, t)| {
+            polite_not(j)
+                || matches!(t, Tok::Punct(','))
+                || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
         });
     if k == 0 || !personal || !only_frame {
         return;

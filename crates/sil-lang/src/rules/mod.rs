@@ -332,10 +332,13 @@ impl RulesInterpreter {
             taught_speeds,
         };
         let alts = utterance(&toks, &mut parse).normalized();
-        // Coverage is of the words as repaired ("turn left, no, right").
-        let read = match repair::repair(&toks) {
+        // Coverage is of the words as read: repaired ("turn left, no,
+        // right") and without the frame of the request ("if you wouldn't
+        // mind, …").
+        let mut read = match repair::repair(&toks) {
             repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
         };
+        lexer::strip_politeness(&mut read);
         // Why a reading was refused ("an angle (°) must be a number in
         // [0, 3600], got 1000000000"): said back if no reading is left.
         let mut refused: Option<sil_core::plan::PlanError> = None;
