@@ -53,6 +53,10 @@ pub struct SessionArgs {
     /// Seed of φ, the beliefs and the ensemble.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Ask for the angle of a turn that names none ("turn left") instead of
+    /// turning the default 90°.
+    #[arg(long)]
+    pub ask_missing_angle: bool,
 }
 
 /// Where a session keeps its memory and state.
@@ -95,6 +99,7 @@ pub fn open_with(
     };
     let mut config = AgentConfig::for_variant(args.variant);
     config.seed = args.seed;
+    config.ask_missing_angle = args.ask_missing_angle;
     Ok(Agent::new(AgentParts {
         robot: Box::new(SimulatedRobot::new(world.clone(), args.seed)),
         world,
