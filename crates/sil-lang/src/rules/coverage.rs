@@ -19,7 +19,6 @@ use sil_core::plan::{PlaceRef, Slot, Speed, Step};
 /// prepositions, conjunctions, fillers and hesitations, politeness and the
 /// social frame of a request, discourse markers.
 const SKIPPABLE: &[&str] = &[
-    // articles, determiners, pronouns
     "the",
     "a",
     "an",
@@ -54,7 +53,6 @@ const SKIPPABLE: &[&str] = &[
     "ones",
     "there",
     "here",
-    // auxiliaries and modals
     "is",
     "are",
     "am",
@@ -93,7 +91,6 @@ const SKIPPABLE: &[&str] = &[
     "going",
     "got",
     "gotta",
-    // prepositions and conjunctions
     "to",
     "of",
     "in",
@@ -144,7 +141,6 @@ const SKIPPABLE: &[&str] = &[
     "around",
     "about",
     "like",
-    // fillers, hesitations, discourse markers
     "um",
     "uh",
     "uhm",
@@ -187,7 +183,6 @@ const SKIPPABLE: &[&str] = &[
     "next",
     "finally",
     "lastly",
-    // the social frame of a request
     "wondering",
     "wonder",
     "possibly",
@@ -243,12 +238,19 @@ const SKIPPABLE: &[&str] = &[
     "side",
     "part",
     "spot",
-    // pointing back at the previous command ("do that again", "repeat that")
+    "do that again",
+    "repeat that",
     "repeat",
     "same",
     "last",
     "command",
     "task",
+    "slightly",
+    "asap",
+    "immediately",
+    "soon",
+    "away",
+    "directly",
 ];
 
 /// Verbs of motion, in the forms people say them.
@@ -312,6 +314,14 @@ const MOTION: &[&str] = &[
     "nudge",
     "slide",
     "between",
+    "straight",
+    "down",
+    "past",
+    "through",
+    "along",
+    "on",
+    "ahead",
+    "onward",
 ];
 const STRAIGHT: &[&str] = &[
     "forward",
@@ -764,6 +774,7 @@ impl Known {
             Step::MoveToObject { object } => {
                 self.list(MOTION);
                 self.list(&["approach", "find", "nearest", "closest"]);
+                self.list(super::objects::ADJECTIVES);
                 self.phrase(object);
                 self.phrase(&object.replace('_', " "));
             }

@@ -60,7 +60,7 @@ pub(crate) const COMMON_OBJECTS: &[&str] = &[
 ];
 
 /// Adjectives dropped from object phrases.
-const ADJECTIVES: &[&str] = &[
+pub(crate) const ADJECTIVES: &[&str] = &[
     "red", "blue", "green", "yellow", "black", "white", "big", "small", "large", "little",
     "nearest", "closest", "any", "some", "other", "same",
 ];
