@@ -99,7 +99,8 @@ pub struct LinguisticFeatures {
     /// Content words the interpretation did not read.
     #[serde(default)]
     pub unread: u32,
-    /// 1 − the interpreter's probability of its best reading.
+    /// How far the interpreter's probability p of its best reading falls
+    /// short of a sure reading: max(0, 0.7 − p) / 0.7.
     #[serde(default)]
     pub reading_doubt: f32,
 }
@@ -265,7 +266,9 @@ const W_DEICTIC_RESOLVED: f32 = 0.1;
 const W_COMPLEX: f32 = 0.15;
 const W_UNDERSPECIFIED: f32 = 0.25;
 const W_UNREAD: f32 = 0.3;
-const W_DOUBT: f32 = 0.5;
+const W_DOUBT: f32 = 0.6;
+/// The reading probability from which the interpreter counts as sure.
+const CONFIDENT_READING: f32 = 0.7;
 
 /// Whether the word sequence `phrase` occurs in `words`.
 fn contains_words(words: &[&str], phrase: &str) -> bool {
@@ -322,8 +325,10 @@ impl LinguisticFeatures {
             words: words.len() as u32,
             underspecified: motion && !numbers && !specific,
             unread: ctx.unread,
+            // A documented default the reading weighs above its rivals (a
+            // circle to the left, 0.7) is no doubt; a reading below that is.
             reading_doubt: if ctx.reading_p.is_finite() {
-                1.0 - ctx.reading_p.clamp(0.0, 1.0)
+                ((CONFIDENT_READING - ctx.reading_p.clamp(0.0, 1.0)) / CONFIDENT_READING).max(0.0)
             } else {
                 0.0
             },
@@ -335,9 +340,10 @@ impl LinguisticFeatures {
     /// each without a referent in context (0.1 with one), structural complexity
     /// 0.15 × (0.5 per clause beyond two + words beyond 30 / 30), an
     /// underspecified motion command 0.25, 0.3 for each content word the
-    /// interpretation read nothing into, and 0.5 × (1 − p) where p is the
-    /// interpreter's own probability of its best reading (a name two places
-    /// share, a side not said).
+    /// interpretation read nothing into, and 0.6 × max(0, 0.7 − p) / 0.7
+    /// where p is the interpreter's own probability of its best reading (a
+    /// name two places share, a side not said; a default it weighs at 0.7
+    /// or more is no doubt).
     pub fn confidence(&self) -> f32 {
         let deictic_w = if self.has_referent {
             W_DEICTIC_RESOLVED
@@ -492,7 +498,9 @@ mod tests {
             reading_p: 0.5,
             ..none
         };
-        assert!((linguistic_confidence("go to the aisle", &doubt) - 0.5).abs() < 1e-6);
+        // 1 − 0.6 × (0.7 − 0.5) / 0.7
+        let want = 1.0 - 0.6 * 0.2 / 0.7;
+        assert!((linguistic_confidence("go to the aisle", &doubt) - want).abs() < 1e-6);
     }
 
     #[test]
