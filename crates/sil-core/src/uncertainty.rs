@@ -500,7 +500,7 @@ mod tests {
         };
         // 1 − 0.6 × (0.7 − 0.5) / 0.7
         let want = 1.0 - 0.6 * 0.2 / 0.7;
-        assert!((linguistic_confidence("go to the aisle", &doubt) - want).abs() < 1e-6);
+        assert!((linguistic_confidence("turn left", &doubt) - want).abs() < 1e-6);
     }
 
     #[test]
