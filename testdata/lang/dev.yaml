@@ -246,3 +246,20 @@ items:
   - {id: d206, world: warehouse, style: wordy, label: clear, say: "can you perhaps drive forward about two meters for me", expect: "drive forward 2 m"}
   - {id: d207, world: office, style: wordy, label: clear, say: "I'd really appreciate it if you could go to the elevator", expect: "go to the elevator"}
   - {id: d208, world: warehouse, style: wordy, label: ambiguous, say: "could you maybe go to the cold storage or the garage", expect: ""}
+  # --- More ambiguous kinds (added after the frozen part was measured) ---
+  - {id: d209, world: office, style: plain, label: ambiguous, say: "move a few meters forward", expect: ""}
+  - {id: d210, world: office, style: plain, label: ambiguous, say: "turn a bit to the right", expect: ""}
+  - {id: d211, world: office, style: plain, label: ambiguous, say: "follow me", expect: ""}
+  - {id: d212, world: office, style: plain, label: ambiguous, say: "go to either the toilet or the elevator", expect: ""}
+  - {id: d213, world: office, style: plain, label: ambiguous, say: "bring me a coffee", expect: ""}
+  - {id: d214, world: office, style: plain, label: ambiguous, say: "go somewhere quiet", expect: ""}
+  - {id: d215, world: office, style: plain, label: ambiguous, say: "clean the kitchen", expect: ""}
+  - {id: d216, world: office, style: plain, label: ambiguous, say: "drive until you hit the wall", expect: ""}
+  - {id: d217, world: warehouse, style: plain, label: ambiguous, say: "go to the room next to the garage", expect: ""}
+  - {id: d218, world: warehouse, style: runon, label: ambiguous, say: "go to the packing area grab a box", expect: ""}
+  - {id: d219, world: warehouse, style: plain, label: ambiguous, say: "move a couple of feet", expect: ""}
+  - {id: d220, world: warehouse, style: spoken, label: clear, say: "uh go to the uh storage", expect: "go to the cold storage"}
+  - {id: d221, world: warehouse, style: plain, label: ambiguous, say: "check on the forklift", expect: ""}
+  - {id: d222, world: warehouse, style: plain, label: ambiguous, say: "go to the office and the aisle", expect: ""}
+  - {id: d223, world: office, style: plain, label: ambiguous, say: "don't go to the kitchen", expect: ""}
+  - {id: d224, world: office, style: plain, label: ambiguous, say: "go to the lab, or maybe the workshop", expect: ""}
