@@ -17,6 +17,7 @@ use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot, Variant};
 use sil_core::plan::{Plan, Side, Step};
+use sil_core::uncertainty::roc_auc;
 use sil_world::World;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -333,26 +334,6 @@ fn rate(n: usize, of: usize) -> f64 {
     }
 }
 
-/// ROC AUC of `pos` scores against `neg` (Mann–Whitney; ties count half).
-pub fn roc_auc(pos: &[f32], neg: &[f32]) -> Option<f64> {
-    if pos.is_empty() || neg.is_empty() {
-        return None;
-    }
-    let mut wins = 0.0;
-    for p in pos {
-        for n in neg {
-            wins += if p > n {
-                1.0
-            } else if p == n {
-                0.5
-            } else {
-                0.0
-            };
-        }
-    }
-    Some(wins / (pos.len() * neg.len()) as f64)
-}
-
 /// The scores of `results`.
 pub fn lang_metrics(results: &[ItemResult]) -> LangMetrics {
     let of = |l: Label| results.iter().filter(move |r| r.item.label == l);
@@ -481,7 +462,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn canonical_turns_and_auc() {
+    fn canonical_turns() {
         let p = Plan::new(vec![
             Step::Rotate { angle_deg: -30.0 },
             Step::Turn {
@@ -490,10 +471,6 @@ mod tests {
             },
         ]);
         assert_eq!(canonical_words(&p), "turn right 30°, then turn left 180°");
-        assert_eq!(roc_auc(&[0.9, 0.8], &[0.1, 0.2]), Some(1.0));
-        assert_eq!(roc_auc(&[0.5], &[0.5]), Some(0.5));
-        assert_eq!(roc_auc(&[0.1], &[0.9]), Some(0.0));
-        assert_eq!(roc_auc(&[], &[0.9]), None);
     }
 
     #[test]

@@ -372,6 +372,28 @@ pub fn linguistic_confidence(text: &str, ctx: &LingContext<'_>) -> f32 {
     LinguisticFeatures::of(text, ctx).confidence()
 }
 
+/// ROC AUC of `positive` scores against `negative` ones (Mann–Whitney;
+/// ties count half): how well U separates ambiguous commands (positive)
+/// from clear ones. `None` when either side is empty.
+pub fn roc_auc(positive: &[f32], negative: &[f32]) -> Option<f64> {
+    if positive.is_empty() || negative.is_empty() {
+        return None;
+    }
+    let mut wins = 0.0;
+    for p in positive {
+        for n in negative {
+            wins += if p > n {
+                1.0
+            } else if p == n {
+                0.5
+            } else {
+                0.0
+            };
+        }
+    }
+    Some(wins / (positive.len() * negative.len()) as f64)
+}
+
 /// One ensemble member as the consensus sees it.
 #[derive(Debug, Clone, Copy)]
 pub struct Member<'a> {
@@ -501,6 +523,14 @@ mod tests {
         // 1 − 0.6 × (0.7 − 0.5) / 0.7
         let want = 1.0 - 0.6 * 0.2 / 0.7;
         assert!((linguistic_confidence("turn left", &doubt) - want).abs() < 1e-6);
+    }
+
+    #[test]
+    fn roc_auc_by_hand() {
+        assert_eq!(roc_auc(&[0.9, 0.8], &[0.1, 0.2]), Some(1.0));
+        assert_eq!(roc_auc(&[0.5], &[0.5]), Some(0.5));
+        assert_eq!(roc_auc(&[0.1], &[0.9]), Some(0.0));
+        assert_eq!(roc_auc(&[], &[0.9]), None);
     }
 
     #[test]

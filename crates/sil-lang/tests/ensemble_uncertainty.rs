@@ -27,23 +27,6 @@ struct Labelled {
     ambiguous: Vec<Item>,
 }
 
-/// ROC AUC of `positive` scores against `negative` ones (ties count half).
-fn auc(positive: &[f32], negative: &[f32]) -> f64 {
-    let mut sum = 0.0;
-    for p in positive {
-        for n in negative {
-            sum += if p > n {
-                1.0
-            } else if p == n {
-                0.5
-            } else {
-                0.0
-            };
-        }
-    }
-    sum / (positive.len() * negative.len()) as f64
-}
-
 #[test]
 fn ensemble_uncertainty_separates_ambiguous_from_clear_commands() {
     let text = std::fs::read_to_string(concat!(
@@ -87,7 +70,7 @@ fn ensemble_uncertainty_separates_ambiguous_from_clear_commands() {
     };
     let clear = score(&set.clear, "clear");
     let ambiguous = score(&set.ambiguous, "ambiguous");
-    let a = auc(&ambiguous, &clear);
+    let a = sil_core::uncertainty::roc_auc(&ambiguous, &clear).unwrap();
     let mean = |v: &[f32]| v.iter().sum::<f32>() / v.len() as f32;
     println!(
         "ROC AUC {a:.3}; mean U clear {:.3}, ambiguous {:.3}",
