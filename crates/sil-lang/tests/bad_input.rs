@@ -83,3 +83,23 @@ fn unknown_places_are_unresolved_never_invented() {
         );
     }
 }
+
+#[test]
+fn long_run_ons_are_read_whole_or_asked_never_cut_short() {
+    let ctx = common::in_office(Context::default());
+    let rules = RulesInterpreter::new();
+    // 52 tokens of spoken run-on, no conjunction: every step is read.
+    let long = ["go to the kitchen take a picture turn left drive forward 2 meters"; 4].join(" ");
+    let best = &rules.n_best(&Utterance::new(long).unwrap(), &ctx).unwrap()[0];
+    assert_eq!(best.plan.steps.len(), 16, "{}", best.paraphrase);
+    assert!(best.unread.is_empty(), "{:?}", best.unread);
+    // Unreadable words among readable ones: the best reading asks, and the
+    // search for run-ons stays bounded however long the words run.
+    let noise = ["xyz go to the kitchen"; 20].join(" ");
+    let best = &rules.n_best(&Utterance::new(noise).unwrap(), &ctx).unwrap()[0];
+    assert!(
+        best.plan.needs_clarification() || !best.unread.is_empty(),
+        "{}",
+        best.paraphrase
+    );
+}

@@ -40,7 +40,14 @@ pub(crate) struct Parse<'a> {
     refs: Referents,
     /// Taught speed words (split into words) and their speeds.
     taught_speeds: Vec<(Vec<String>, Speed)>,
+    /// Clause readings the run-on search may still try for this utterance
+    /// (it stops there and keeps the doubtful reading: a bound on work,
+    /// however long and unreadable the words).
+    run_on_budget: usize,
 }
+
+/// Clause readings the run-on search may try for one utterance.
+const RUN_ON_BUDGET: usize = 400;
 
 /// The readings of a sequence of clauses.
 pub(crate) fn sequence_alts(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
@@ -53,7 +60,7 @@ pub(crate) fn sequence_alts(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
 }
 
 /// Longest clause (in tokens) searched for spoken run-ons.
-const MAX_RUN_ON: usize = 40;
+const MAX_RUN_ON: usize = 120;
 
 /// One clause's readings with coverage accounting (see [`coverage`]), and
 /// the content words its best reading leaves unread. A clause whose reading
@@ -85,6 +92,10 @@ fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
         if !matches!(c[j], Tok::Word(_) | Tok::Num(_)) || c[j].is("or") || dangling {
             continue;
         }
+        if p.run_on_budget == 0 {
+            break;
+        }
+        p.run_on_budget -= 1;
         p.refs = before.clone();
         let head = clause::clause(&c[..j], p);
         let head_best = head.best().unwrap_or(&[]);
@@ -330,6 +341,7 @@ impl RulesInterpreter {
             ctx,
             refs: Referents::of(ctx),
             taught_speeds,
+            run_on_budget: RUN_ON_BUDGET,
         };
         let alts = utterance(&toks, &mut parse).normalized();
         // Coverage is of the words as read: repaired ("turn left, no,
