@@ -586,3 +586,62 @@ fn precision_is_a_setting_with_clear_refusals() {
         assert!(err.contains("AMX"), "{err}");
     }
 }
+
+#[test]
+fn bench_lang_scores_a_labelled_set_and_refuses_a_bad_one_by_item() {
+    let home = home_with_models();
+    let set = home.path().join("set.yaml");
+    let warehouse = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../testdata/lang/worlds/warehouse"
+    );
+    std::fs::write(
+        &set,
+        format!(
+            "worlds: {{warehouse: {warehouse}}}\nitems:\n\
+             - {{id: a, world: warehouse, label: clear, say: \"uh go to the loading dock take a picture\", expect: \"go to the loading bay, then send you a camera image\"}}\n\
+             - {{id: b, label: clear, say: \"turn left, no, right\", expect: \"turn right 90°\"}}\n\
+             - {{id: c, label: ambiguous, say: \"go to the office\"}}\n"
+        ),
+    )
+    .unwrap();
+    let out_dir = home.path().join("lang");
+    let out = sil(
+        &[
+            "bench",
+            "lang",
+            "--file",
+            set.to_str().unwrap(),
+            "--jobs",
+            "1",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("lang.json")).unwrap()).unwrap();
+    let m = &report["sets"][0]["metrics"];
+    assert_eq!(m["clear"], 2);
+    assert_eq!(m["ambiguous"], 1);
+    assert_eq!(m["clear_executed"], 1.0, "{report}");
+    assert_eq!(m["ambiguous_asked"], 1.0, "{report}");
+    let md = std::fs::read_to_string(out_dir.join("lang.md")).unwrap();
+    assert!(md.contains("ROC AUC of U") && md.contains("None."), "{md}");
+    // A misspelt key is an error naming the item.
+    std::fs::write(
+        &set,
+        "items:\n- {id: x, label: clear, say: go, expct: stop}\n",
+    )
+    .unwrap();
+    let out = sil(
+        &["bench", "lang", "--file", set.to_str().unwrap()],
+        b"",
+        home.path(),
+    );
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("expct"), "{err}");
+}
