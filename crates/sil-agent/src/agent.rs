@@ -751,6 +751,7 @@ impl Agent {
                 sink.emit(Event::Clarification {
                     question: question.clone(),
                     options: labels,
+                    plans: options.iter().map(|o| o.plan.clone()).collect(),
                 });
                 let mut r = TurnReport::new(OutcomeStatus::Clarified);
                 r.said.push(question);
@@ -768,6 +769,7 @@ impl Agent {
                 sink.emit(Event::Clarification {
                     question: question.clone(),
                     options: Vec::new(),
+                    plans: Vec::new(),
                 });
                 r.said.push(question);
                 return Ok(r);
@@ -778,6 +780,7 @@ impl Agent {
             sink.emit(Event::Clarification {
                 question: question.clone(),
                 options: vec![consensus.label.clone()],
+                plans: vec![consensus.plan.clone()],
             });
             let mut r = TurnReport::new(OutcomeStatus::Clarified);
             r.said.push(question);

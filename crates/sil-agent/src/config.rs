@@ -149,6 +149,7 @@ impl AgentConfig {
             Variant::Full => {}
             Variant::Static => {
                 c.ensemble.temperatures = vec![0.0];
+                c.ensemble.retrieval = None;
                 c.core.ablation.uncertainty = false;
                 c.core.ablation.coadaptation = false;
                 c.core.ablation.preference_model = false;
@@ -162,6 +163,7 @@ impl AgentConfig {
             Variant::NoUncertainty => {
                 c.core.ablation.uncertainty = false;
                 c.ensemble.temperatures = vec![0.0];
+                c.ensemble.retrieval = None;
             }
             Variant::NoPreference => c.core.ablation.preference_model = false,
         }

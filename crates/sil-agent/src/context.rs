@@ -5,13 +5,15 @@
 
 use crate::store::AnyStore;
 use sil_core::plan::{Plan, Setting, Step};
-use sil_lang::{Context, PlaceInfo, TaughtAlias, TaughtPreference};
+use sil_lang::{Context, PastCommand, PlaceInfo, TaughtAlias, TaughtPreference};
 use sil_memory::Memory;
 use sil_world::perception::SemanticMap;
 use sil_world::World;
 
 /// Recent episodes quoted to LLM interpreters.
 const MEMORY_LINES: usize = 5;
+/// Newest successful commands given to the retrieval parser.
+const PAST_COMMANDS: usize = 200;
 
 /// The interpreter's view of a world's places (the one conversion).
 pub fn places_of(world: &World) -> Vec<PlaceInfo> {
@@ -102,6 +104,35 @@ pub fn build_context(i: ContextInputs<'_>) -> Context {
             })
             .collect();
         ctx.max_similarity = i.max_similarity;
+        ctx.past_commands = past_commands(i.memory);
     }
     ctx
+}
+
+/// The user's commands that worked and were not corrected, newest first,
+/// with the plans they meant (a clarified command with the option chosen):
+/// the retrieval parser's own exemplars.
+fn past_commands(memory: &Memory<AnyStore>) -> Vec<PastCommand> {
+    memory
+        .episodes()
+        .rev()
+        .filter(|(_, e)| e.success)
+        .filter_map(|(_, e)| {
+            let Plan { steps } = serde_json::from_value(e.context.plan.clone()?).ok()?;
+            let teaches = steps.iter().any(|s| {
+                matches!(
+                    s,
+                    Step::Clarify { .. }
+                        | Step::TeachAlias { .. }
+                        | Step::TeachPreference { .. }
+                        | Step::Forget { .. }
+                )
+            });
+            (!teaches && !steps.is_empty()).then(|| PastCommand {
+                said: e.input.clone(),
+                plan: Plan { steps },
+            })
+        })
+        .take(PAST_COMMANDS)
+        .collect()
 }

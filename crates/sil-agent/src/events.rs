@@ -39,6 +39,8 @@ pub enum Event {
         question: String,
         /// The options, in the order offered.
         options: Vec<String>,
+        /// The plan of each option (what answering with it would do).
+        plans: Vec<sil_core::plan::Plan>,
     },
     /// Progress during a long motion.
     Progress {

@@ -279,7 +279,9 @@ fn pds_go_there_and_return_here_asks_with_options_and_executes_the_choice() {
     let (question, options) = events
         .iter()
         .find_map(|e| match e {
-            Event::Clarification { question, options } => Some((question.clone(), options.clone())),
+            Event::Clarification {
+                question, options, ..
+            } => Some((question.clone(), options.clone())),
             _ => None,
         })
         .unwrap();

@@ -15,7 +15,7 @@
 use crate::runner::Models;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
-use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot, Variant};
+use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot};
 use sil_core::plan::{Plan, Side, Step};
 use sil_core::uncertainty::roc_auc;
 use sil_world::World;
@@ -258,6 +258,11 @@ pub struct ItemResult {
     pub asked: bool,
     /// Whether it executed a plan (without asking).
     pub executed: bool,
+    /// Whether its question offered the expected plan as an option.
+    pub offered: bool,
+    /// Whether it did the expected plan after one answer: the option's
+    /// number, said back when the question offered the expected plan.
+    pub resolved: bool,
     /// U of the turn (the agent's effective uncertainty), if it interpreted.
     pub u: Option<f32>,
     /// Everything the agent said.
@@ -318,6 +323,13 @@ pub struct LangMetrics {
     pub auc: Option<f64>,
     /// Clear multi-step commands executed with a step missing, no question.
     pub silent_truncations: usize,
+    /// Clear items the agent asked about.
+    pub clear_asked: usize,
+    /// Of those, the share whose question offered the expected plan.
+    pub clear_asked_offered: f64,
+    /// Clear items done as expected with at most one answer (directly, or
+    /// by choosing the offered option).
+    pub clear_within_one_answer: f64,
     /// Turns with no angle.
     pub default_turn: usize,
     /// Of those, executed with the default angle.
@@ -356,19 +368,29 @@ pub fn lang_metrics(results: &[ItemResult]) -> LangMetrics {
         ambiguous_asked: rate(count(&amb, &ItemResult::held), amb.len()),
         auc: roc_auc(&pos, &neg),
         silent_truncations: count(&clear, &ItemResult::truncated),
+        clear_asked: count(&clear, &|r| r.asked),
+        clear_asked_offered: rate(
+            count(&clear, &|r| r.asked && r.offered),
+            count(&clear, &|r| r.asked),
+        ),
+        clear_within_one_answer: rate(
+            count(&clear, &|r| {
+                (r.exact && r.executed && !r.asked) || r.resolved
+            }),
+            clear.len(),
+        ),
         default_turn: turns.len(),
         default_turn_executed: count(&turns, &|r| r.exact && r.executed && !r.asked),
         errors: results.iter().filter(|r| r.error.is_some()).count(),
     }
 }
 
-/// Runs every item of `set` on a fresh agent of `variant`, `jobs` at a
+/// Runs every item of `set` on a fresh agent with `config`, `jobs` at a
 /// time; `progress` is called after each item.
 pub fn run_set(
     set: &LangSet,
     models: &Models,
-    variant: Variant,
-    seed: u64,
+    config: &AgentConfig,
     jobs: usize,
     progress: &(dyn Fn(&ItemResult) + Sync),
 ) -> Vec<ItemResult> {
@@ -382,7 +404,7 @@ pub fn run_set(
                     break;
                 };
                 let world = set.worlds[&item.world].clone();
-                let r = run_item(item, world, models, variant, seed);
+                let r = run_item(item, world, models, config.clone());
                 progress(&r);
                 out.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(r);
             });
@@ -395,26 +417,26 @@ pub fn run_set(
         .collect()
 }
 
-/// One item on a fresh agent.
+/// One item on a fresh agent with `config`.
 pub fn run_item(
     item: &LangItem,
     world: Arc<World>,
     models: &Models,
-    variant: Variant,
-    seed: u64,
+    config: AgentConfig,
 ) -> ItemResult {
+    let seed = config.seed;
     let mut result = ItemResult {
         item: item.clone(),
         got: None,
         exact: false,
         asked: false,
         executed: false,
+        offered: false,
+        resolved: false,
         u: None,
         said: Vec::new(),
         error: None,
     };
-    let mut config = AgentConfig::for_variant(variant);
-    config.seed = seed;
     let agent = Agent::new(AgentParts {
         world: world.clone(),
         robot: Box::new(SimulatedRobot::new(world, seed)),
@@ -437,10 +459,11 @@ pub fn run_item(
         agent.turn(line, &mut |_: Event| {});
     }
     let mut u = None;
-    let r = agent.turn(&item.say, &mut |e: Event| {
-        if let Event::Belief(b) = e {
-            u = Some(b.u);
-        }
+    let mut plans: Vec<Plan> = Vec::new();
+    let r = agent.turn(&item.say, &mut |e: Event| match e {
+        Event::Belief(b) => u = Some(b.u),
+        Event::Clarification { plans: p, .. } => plans = p,
+        _ => {}
     });
     result.u = u;
     result.asked = r.asked;
@@ -448,6 +471,18 @@ pub fn run_item(
     result.got = r.reading.as_ref().map(canonical_words);
     result.exact = result.got.is_some() && result.got == item.expect;
     result.said = r.said;
+    let offered = plans
+        .iter()
+        .position(|p| Some(canonical_words(p)) == item.expect)
+        .filter(|_| r.asked);
+    result.offered = offered.is_some();
+    if let Some(i) = offered {
+        // The person picks the option by its number.
+        let answer = agent.turn(&(i + 1).to_string(), &mut |_: Event| {});
+        result.resolved = !answer.asked
+            && answer.plan.is_some()
+            && answer.reading.as_ref().map(canonical_words) == item.expect;
+    }
     // The agent's own "something went wrong on my side" is an internal error.
     result.error = result
         .said

@@ -123,6 +123,19 @@ pub struct Context {
     /// left") instead of taking the documented default of 90°.
     #[serde(default)]
     pub ask_missing_angle: bool,
+    /// This user's commands that worked, newest first, with the plans they
+    /// meant (the retrieval parser's own exemplars).
+    #[serde(default)]
+    pub past_commands: Vec<PastCommand>,
+}
+
+/// A command the user gave that worked, with the plan it meant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PastCommand {
+    /// The words.
+    pub said: String,
+    /// The plan.
+    pub plan: Plan,
 }
 
 impl Context {

@@ -13,7 +13,15 @@
 //! its paraphrase. Network members run
 //! concurrently; a network backend that fails falls back to the rules
 //! interpreter and the result says so.
+//!
+//! A second, structurally different interpreter joins them: the
+//! retrieval parser ([`crate::retrieval`]) reads the command by analogy
+//! with exemplars and, when it has a reading, adds one member (weighted at
+//! its own temperature, default 0.3). Where it reads the command otherwise
+//! than the interpreter, D rises; where the interpreter has no reading, its
+//! reading is one the agent can offer.
 
+use crate::retrieval::{RetrievalConfig, RetrievalParser};
 use crate::{
     Candidate, Context, Error, Interpreter, Result, RulesInterpreter, Sampling, Utterance,
 };
@@ -33,6 +41,8 @@ pub struct EnsembleConfig {
     pub seed: u64,
     /// α_u, β_u and the member-weight temperature.
     pub uncertainty: UncertaintyConfig,
+    /// The retrieval parser's member (`None`: the interpreter's members only).
+    pub retrieval: Option<RetrievalConfig>,
 }
 
 impl Default for EnsembleConfig {
@@ -41,6 +51,7 @@ impl Default for EnsembleConfig {
             temperatures: vec![0.0, 0.3, 0.6, 0.9, 1.2],
             seed: 0x5117_1a9e,
             uncertainty: UncertaintyConfig::default(),
+            retrieval: Some(RetrievalConfig::default()),
         }
     }
 }
@@ -62,6 +73,9 @@ pub struct MemberAnswer {
     /// interpreter's coverage accounting).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub unread: Vec<String>,
+    /// The interpreter that gave it ("rules", "retrieval", …).
+    #[serde(default)]
+    pub by: String,
 }
 
 /// What the ensemble made of one utterance.
@@ -81,7 +95,8 @@ pub struct Interpretation {
     pub consensus_paraphrase: String,
     /// Which member gave it.
     pub consensus_index: usize,
-    /// Every member, in temperature order.
+    /// Every member: the interpreter's in temperature order, then the
+    /// retrieval parser's when it gave a reading.
     pub members: Vec<MemberAnswer>,
     /// The interpreter that answered.
     pub backend: String,
@@ -94,6 +109,7 @@ pub struct Interpretation {
 /// The ensemble over one interpreter.
 pub struct Ensemble {
     interpreter: Arc<dyn Interpreter>,
+    retrieval: Option<RetrievalParser>,
     fallback: RulesInterpreter,
     embedder: Arc<dyn Embedder>,
     config: EnsembleConfig,
@@ -131,8 +147,13 @@ impl Ensemble {
                 "the ensemble needs at least one finite temperature ≥ 0".into(),
             ));
         }
+        let retrieval = match &config.retrieval {
+            Some(r) => Some(RetrievalParser::new(embedder.clone(), r.clone())?),
+            None => None,
+        };
         Ok(Self {
             interpreter,
+            retrieval,
             fallback: RulesInterpreter::new(),
             embedder,
             config,
@@ -200,7 +221,17 @@ impl Ensemble {
                 }
                 Err(e) => return Err(e),
             };
-        self.score(x, ctx, candidates, backend, fallback)
+        let mut members: Vec<(Candidate, f32, String)> = candidates
+            .into_iter()
+            .zip(&self.config.temperatures)
+            .map(|(c, &t)| (c, t, backend.clone()))
+            .collect();
+        if let Some(r) = &self.retrieval {
+            if let Some(c) = r.read(x, ctx)? {
+                members.push((c, r.config().temperature, "retrieval".into()));
+            }
+        }
+        self.score(x, ctx, members, backend, fallback)
     }
 
     /// Sets C_ctx from `max_similarity` (max_i S_s of the command's latent
@@ -217,17 +248,20 @@ impl Ensemble {
         );
     }
 
+    /// Scores the members: (candidate, temperature, interpreter), the
+    /// interpreter's members first.
     fn score(
         &self,
         x: &Utterance,
         ctx: &Context,
-        candidates: Vec<Candidate>,
+        members: Vec<(Candidate, f32, String)>,
         backend: String,
         fallback: Option<String>,
     ) -> Result<Interpretation> {
+        let candidates: Vec<&Candidate> = members.iter().map(|(c, _, _)| c).collect();
         // Embed each distinct paraphrase once.
         let mut distinct: Vec<&str> = Vec::new();
-        for c in &candidates {
+        for c in candidates.iter() {
             if !distinct.contains(&c.paraphrase.as_str()) {
                 distinct.push(&c.paraphrase);
             }
@@ -240,7 +274,7 @@ impl Ensemble {
                 .unwrap_or(0);
             vectors[i].as_slice()
         };
-        let embeddings: Vec<&[f32]> = candidates.iter().map(embedding_of).collect();
+        let embeddings: Vec<&[f32]> = candidates.iter().map(|c| embedding_of(c)).collect();
         let d = uncertainty::dispersion(&embeddings)?;
         let known = ctx.vocabulary();
         let ling = LingContext {
@@ -257,17 +291,16 @@ impl Ensemble {
         let c_ling = uncertainty::linguistic_confidence(x.text(), &ling);
         let c_ctx = uncertainty::context_novelty(ctx.max_similarity);
         let u = uncertainty::overall_uncertainty(d, c_ling, c_ctx, &self.config.uncertainty);
-        let members: Vec<Member<'_>> = candidates
+        let weighted: Vec<Member<'_>> = members
             .iter()
             .zip(&embeddings)
-            .zip(&self.config.temperatures)
-            .map(|((c, e), &t)| Member {
+            .map(|((c, t, _), e)| Member {
                 embedding: e,
-                temperature: t,
+                temperature: *t,
                 uncertainty: 1.0 - uncertainty::linguistic_confidence(&c.paraphrase, &ling),
             })
             .collect();
-        let consensus = uncertainty::consensus(&members, &self.config.uncertainty)?;
+        let consensus = uncertainty::consensus(&weighted, &self.config.uncertainty)?;
         let chosen = &candidates[consensus.index];
         Ok(Interpretation {
             u,
@@ -277,17 +310,17 @@ impl Ensemble {
             consensus: chosen.plan.clone(),
             consensus_paraphrase: chosen.paraphrase.clone(),
             consensus_index: consensus.index,
-            members: candidates
+            members: members
                 .iter()
-                .zip(&self.config.temperatures)
                 .zip(&consensus.scores)
-                .map(|((c, &temperature), &support)| MemberAnswer {
-                    temperature,
+                .map(|((c, temperature, by), &support)| MemberAnswer {
+                    temperature: *temperature,
                     plan: c.plan.clone(),
                     paraphrase: c.paraphrase.clone(),
                     score: c.score,
                     support,
                     unread: c.unread.clone(),
+                    by: by.clone(),
                 })
                 .collect(),
             backend,

@@ -24,10 +24,11 @@ mod ensemble;
 mod error;
 mod interpreter;
 pub mod providers;
+pub mod retrieval;
 pub mod rules;
 
 pub use context::{
-    Candidate, Context, PlaceInfo, Sampling, TaughtAlias, TaughtPreference, Utterance,
+    Candidate, Context, PastCommand, PlaceInfo, Sampling, TaughtAlias, TaughtPreference, Utterance,
     MAX_UTTERANCE,
 };
 pub use ensemble::{Ensemble, EnsembleConfig, Interpretation, MemberAnswer};
@@ -36,4 +37,5 @@ pub use interpreter::Interpreter;
 #[cfg(feature = "local-llm")]
 pub use providers::local::LocalInterpreter;
 pub use providers::openai::{OpenAiConfig, OpenAiInterpreter};
+pub use retrieval::{RetrievalConfig, RetrievalParser};
 pub use rules::RulesInterpreter;

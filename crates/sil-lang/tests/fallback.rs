@@ -65,5 +65,5 @@ fn a_server_that_is_down_falls_back_to_the_rules_interpreter() {
         r.fallback
     );
     assert_eq!(r.consensus_paraphrase, "go to the kitchen");
-    assert_eq!(r.members.len(), 5);
+    assert_eq!(r.members.iter().filter(|m| m.by == "rules").count(), 5);
 }

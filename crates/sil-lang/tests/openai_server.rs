@@ -183,7 +183,7 @@ fn the_openai_backend_speaks_to_a_real_server() {
         r.backend,
         r.fallback
     );
-    assert_eq!(r.members.len(), 5);
+    assert_eq!(r.members.iter().filter(|m| m.by != "retrieval").count(), 5);
     if r.fallback.is_none() {
         assert_eq!(r.backend, "openai:smollm2");
     } else {

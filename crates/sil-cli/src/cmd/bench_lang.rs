@@ -32,6 +32,9 @@ pub struct LangBenchArgs {
     /// Seed of the agents.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Leave the retrieval parser out of the ensemble (its ablation).
+    #[arg(long)]
+    pub no_retrieval: bool,
     /// Items run at once (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -58,11 +61,21 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
     });
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
+    let mut config = sil_agent::AgentConfig::for_variant(args.variant);
+    config.seed = args.seed;
+    if args.no_retrieval {
+        config.ensemble.retrieval = None;
+    }
+    let retrieval = if config.ensemble.retrieval.is_some() {
+        "with"
+    } else {
+        "without"
+    };
     let mut json = Vec::new();
     let mut md = String::from("# Language sets\n\n");
     let _ = writeln!(
         md,
-        "Variant `{}`, interpreter `{}`, seed {}, {jobs} item(s) at a time, {threads} compute thread(s), {} linear layers. \
+        "Variant `{}`, interpreter `{}` {retrieval} the retrieval parser, seed {}, {jobs} item(s) at a time, {threads} compute thread(s), {} linear layers. \
          Each item is said to a fresh agent; \"held\" = the agent asked or acted on nothing.\n",
         args.variant.name(),
         models.interpreter.name(),
@@ -76,7 +89,7 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
                 .progress_chars("=> "),
         );
         let started = Instant::now();
-        let results = run_set(set, &models, args.variant, args.seed, jobs, &|r| {
+        let results = run_set(set, &models, &config, jobs, &|r| {
             bar.set_message(r.item.id.clone());
             bar.inc(1);
         });
@@ -96,6 +109,7 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
     let report = serde_json::json!({
         "variant": args.variant.name(),
         "interpreter": models.interpreter.name(),
+        "retrieval": config.ensemble.retrieval.is_some(),
         "seed": args.seed,
         "sets": json,
     });
@@ -118,11 +132,14 @@ fn pct(v: f64) -> String {
 
 fn summary(m: &LangMetrics) -> String {
     format!(
-        "clear {}: exact {}, executed {}, false alarms {}; ambiguous {}: asked {}; AUC(U) {}; silent truncations {}{}",
+        "clear {}: exact {}, executed {}, false alarms {}, asked {} (right option offered {}), done within one answer {}; ambiguous {}: asked {}; AUC(U) {}; silent truncations {}{}",
         m.clear,
         pct(m.clear_exact),
         pct(m.clear_executed),
         pct(m.false_alarms),
+        m.clear_asked,
+        pct(m.clear_asked_offered),
+        pct(m.clear_within_one_answer),
         m.ambiguous,
         pct(m.ambiguous_asked),
         m.auc.map_or("–".into(), |a| format!("{a:.3}")),
@@ -174,6 +191,15 @@ fn write_markdown(
         ("clear: exact plan", pct(m.clear_exact)),
         ("clear: executed without a question", pct(m.clear_executed)),
         ("clear: false alarms (held)", pct(m.false_alarms)),
+        ("clear: asked about", m.clear_asked.to_string()),
+        (
+            "clear asked about: the question offered the expected plan",
+            pct(m.clear_asked_offered),
+        ),
+        (
+            "clear: done as expected within one answer",
+            pct(m.clear_within_one_answer),
+        ),
         ("ambiguous commands", m.ambiguous.to_string()),
         ("ambiguous: asked (held)", pct(m.ambiguous_asked)),
         (

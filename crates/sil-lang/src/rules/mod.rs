@@ -17,13 +17,13 @@ mod alts;
 mod clause;
 mod conditions;
 mod coverage;
-mod lexer;
+pub(crate) mod lexer;
 mod motion;
-mod objects;
+pub(crate) mod objects;
 mod places;
 mod questions;
 mod repair;
-mod sequence;
+pub(crate) mod sequence;
 mod teach;
 mod words;
 
@@ -206,7 +206,7 @@ const GRAMMAR_SOURCES: &[&str] = &[
 /// Every word the grammar matches (typo correction maps unknown words onto
 /// these and onto the context's names, never onto anything else). Taken
 /// from the grammar's own string literals so that no table can be missed.
-fn grammar_words() -> &'static [String] {
+pub(crate) fn grammar_words() -> &'static [String] {
     static WORDS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
     WORDS.get_or_init(|| {
         let mut out = std::collections::BTreeSet::new();
@@ -310,19 +310,7 @@ impl RulesInterpreter {
     /// ln p (they sum to 1 in probability). Never empty: what cannot be read
     /// is a clarification of intent.
     pub fn n_best(&self, x: &Utterance, ctx: &Context) -> Result<Vec<Candidate>> {
-        let lexicon = Lexicon::new(
-            grammar_words()
-                .iter()
-                .map(String::as_str)
-                .chain(ENGLISH.iter().copied())
-                .chain(ctx.places.iter().flat_map(|p| p.names()))
-                .chain(ctx.places.iter().filter_map(|p| p.room_type.as_deref()))
-                .chain(ctx.objects.iter().map(String::as_str))
-                .chain(objects::COMMON_OBJECTS.iter().copied())
-                .chain(ctx.aliases.iter().map(|a| a.phrase.as_str()))
-                .chain(ctx.preferences.iter().map(|p| p.key.as_str())),
-        );
-        let toks = lexer::tokenize(x.text(), &lexicon);
+        let toks = lexer::tokenize(x.text(), &lexicon(ctx));
         let taught_speeds = ctx
             .preferences
             .iter()
@@ -344,13 +332,8 @@ impl RulesInterpreter {
             run_on_budget: RUN_ON_BUDGET,
         };
         let alts = utterance(&toks, &mut parse).normalized();
-        // Coverage is of the words as read: repaired ("turn left, no,
-        // right") and without the frame of the request ("if you wouldn't
-        // mind, …").
-        let mut read = match repair::repair(&toks) {
-            repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
-        };
-        lexer::strip_politeness(&mut read);
+        // Coverage is of the words as read.
+        let read = as_read(&toks);
         // Why a reading was refused ("an angle (°) must be a number in
         // [0, 3600], got 1000000000"): said back if no reading is left.
         let mut refused: Option<sil_core::plan::PlanError> = None;
@@ -403,6 +386,34 @@ impl RulesInterpreter {
         }
         Ok(out)
     }
+}
+
+/// The lexicon typo correction uses in `ctx`: the grammar's words, common
+/// English and the world's and the session's names.
+pub(crate) fn lexicon(ctx: &Context) -> Lexicon {
+    Lexicon::new(
+        grammar_words()
+            .iter()
+            .map(String::as_str)
+            .chain(ENGLISH.iter().copied())
+            .chain(ctx.places.iter().flat_map(|p| p.names()))
+            .chain(ctx.places.iter().filter_map(|p| p.room_type.as_deref()))
+            .chain(ctx.objects.iter().map(String::as_str))
+            .chain(objects::COMMON_OBJECTS.iter().copied())
+            .chain(ctx.aliases.iter().map(|a| a.phrase.as_str()))
+            .chain(ctx.preferences.iter().map(|p| p.key.as_str())),
+    )
+}
+
+/// The words as read: self-repairs applied ("turn left, no, right"),
+/// fillers, politeness and the frame of the request ("if you wouldn't
+/// mind, …") dropped. A repair left open keeps the words before it.
+pub(crate) fn as_read(toks: &[Tok]) -> Vec<Tok> {
+    let mut read = match repair::repair(toks) {
+        repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
+    };
+    lexer::strip_politeness(&mut read);
+    read
 }
 
 /// The numbers said in `text` (digits or words: "three point five" → 3.5).

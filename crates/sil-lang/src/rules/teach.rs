@@ -246,6 +246,10 @@ pub(crate) fn forgetting(toks: &[Tok]) -> Option<Alts> {
     if !matches!(first, "forget" | "unlearn" | "delete" | "remove" | "drop") {
         return None;
     }
+    // "drop by the kitchen" is a visit.
+    if first == "drop" && toks.get(1).is_some_and(|t| t.is("by")) {
+        return None;
+    }
     let quoted = toks.iter().find_map(|t| match t {
         Tok::Quoted(q) => Some(q.clone()),
         _ => None,

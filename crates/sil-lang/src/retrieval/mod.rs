@@ -1,0 +1,430 @@
+//! The retrieval-based semantic parser: the ensemble's second,
+//! structurally different interpreter (ARCHITECTURE.md, "Two interpreters").
+//!
+//! It reads a command by analogy instead of by grammar:
+//!
+//! 1. the words are lexed and read as the rules interpreter reads them
+//!    (numbers, units, repairs, fillers) and split into clauses;
+//! 2. each clause is *delexicalised* ([`slots`]): places, objects and taught
+//!    phrases found through the world's and the session's names, numbers with
+//!    their units and sides are written as fixed fillers ("head over to the
+//!    loading bay" → "head over to the room");
+//! 3. the delexicalised clause is embedded (MiniLM) and compared with every
+//!    exemplar ([`bank`]) that takes exactly the clause's slots — the
+//!    shipped bank and the user's own successful commands;
+//! 4. the nearest one's skeleton is filled with the clause's values.
+//!
+//! A clause no exemplar matches well enough, a slot no skeleton takes (a
+//! duration, a second place), or any clause left unread makes the parser
+//! abstain: it gives no reading rather than part of one. Its reading joins
+//! the ensemble as one more member, so where the two interpreters disagree
+//! the dispersion D rises and the agent asks, and a paraphrase the grammar
+//! has no reading for is offered as an option.
+
+pub(crate) mod bank;
+pub(crate) mod slots;
+
+use crate::rules::{self, lexer, sequence};
+use crate::{Candidate, Context, Result, Utterance};
+use bank::Exemplar;
+use serde::{Deserialize, Serialize};
+use sil_core::plan::Plan;
+use sil_core::{Embedder, Embedding};
+use slots::{Delexicalised, Names, SlotKind};
+use std::collections::{BTreeMap, HashMap};
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// Embeddings of delexicalised texts kept per parser (past commands and
+/// queries); cleared when full.
+const CACHE_CAPACITY: usize = 4096;
+
+/// How the retrieval parser decides.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RetrievalConfig {
+    /// Cosine similarity a clause needs to its nearest exemplar for a reading.
+    pub min_similarity: f32,
+    /// The temperature its member is weighted at in the consensus
+    /// (w = softmax(−T / τ) with the rules members').
+    pub temperature: f32,
+    /// The newest successful commands of the user that join the bank.
+    pub past_commands: usize,
+}
+
+impl Default for RetrievalConfig {
+    fn default() -> Self {
+        Self {
+            min_similarity: 0.6,
+            temperature: 0.3,
+            past_commands: 200,
+        }
+    }
+}
+
+/// The retrieval parser (see the module docs).
+pub struct RetrievalParser {
+    embedder: Arc<dyn Embedder>,
+    bank: Arc<Vec<Exemplar>>,
+    bank_vectors: OnceLock<Arc<Vec<Embedding>>>,
+    cache: Mutex<HashMap<String, Embedding>>,
+    config: RetrievalConfig,
+}
+
+/// The shipped bank's embeddings per embedder, shared by every parser of the
+/// process (a benchmark builds a fresh agent per command): keyed by the
+/// embedder's fingerprint, its embedding of a fixed probe.
+type SharedVectors = Mutex<Vec<(Vec<u32>, Arc<Vec<Embedding>>)>>;
+static BANK_VECTORS: OnceLock<SharedVectors> = OnceLock::new();
+static SHIPPED: OnceLock<std::result::Result<Arc<Vec<Exemplar>>, String>> = OnceLock::new();
+
+/// A clause's best match.
+struct Match {
+    plan: Plan,
+    similarity: f32,
+}
+
+impl RetrievalParser {
+    /// A parser over the shipped bank, embedding with `embedder`.
+    pub fn new(embedder: Arc<dyn Embedder>, config: RetrievalConfig) -> Result<Self> {
+        let bank = SHIPPED
+            .get_or_init(|| Exemplar::shipped().map(Arc::new).map_err(|e| e.to_string()))
+            .clone()
+            .map_err(crate::Error::Config)?;
+        Ok(Self::with_bank(embedder, bank, config))
+    }
+
+    /// A parser over `bank`.
+    pub(crate) fn with_bank(
+        embedder: Arc<dyn Embedder>,
+        bank: Arc<Vec<Exemplar>>,
+        config: RetrievalConfig,
+    ) -> Self {
+        Self {
+            embedder,
+            bank,
+            bank_vectors: OnceLock::new(),
+            cache: Mutex::new(HashMap::new()),
+            config,
+        }
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &RetrievalConfig {
+        &self.config
+    }
+
+    fn bank_vectors(&self) -> Result<Arc<Vec<Embedding>>> {
+        if let Some(v) = self.bank_vectors.get() {
+            return Ok(v.clone());
+        }
+        let probe: Vec<u32> = self
+            .embedder
+            .embed_one("a fixed probe of the exemplar bank")?
+            .as_slice()
+            .iter()
+            .map(|x| x.to_bits())
+            .collect();
+        let shared = BANK_VECTORS.get_or_init(|| Mutex::new(Vec::new()));
+        let found = shared
+            .lock()
+            .ok()
+            .and_then(|s| s.iter().find(|(p, _)| *p == probe).map(|(_, v)| v.clone()));
+        let vectors = match found {
+            Some(v) if v.len() == self.bank.len() => v,
+            _ => {
+                let texts: Vec<&str> = self.bank.iter().map(|e| e.text.as_str()).collect();
+                let mut all = Vec::with_capacity(texts.len());
+                for chunk in texts.chunks(64) {
+                    all.extend(self.embedder.embed(chunk)?);
+                }
+                let v = Arc::new(all);
+                if let Ok(mut s) = shared.lock() {
+                    s.push((probe, v.clone()));
+                }
+                v
+            }
+        };
+        Ok(self.bank_vectors.get_or_init(|| vectors).clone())
+    }
+
+    /// Embeds `texts`, from the cache where it can.
+    fn embed_cached(&self, texts: &[&str]) -> Result<Vec<Embedding>> {
+        let mut cache = self
+            .cache
+            .lock()
+            .map_err(|_| crate::Error::Model("the retrieval cache was poisoned".into()))?;
+        let missing: Vec<&str> = texts
+            .iter()
+            .copied()
+            .filter(|t| !cache.contains_key(*t))
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect();
+        if !missing.is_empty() {
+            if cache.len() + missing.len() > CACHE_CAPACITY {
+                cache.clear();
+            }
+            for (t, e) in missing.iter().zip(self.embedder.embed(&missing)?) {
+                cache.insert((*t).to_string(), e);
+            }
+        }
+        Ok(texts.iter().map(|t| cache[*t].clone()).collect())
+    }
+
+    /// The user's past commands as exemplars.
+    fn past_exemplars(&self, ctx: &Context, names: &Names<'_>) -> Vec<Exemplar> {
+        let lexicon = rules::lexicon(ctx);
+        ctx.past_commands
+            .iter()
+            .take(self.config.past_commands)
+            .filter_map(|p| {
+                let toks = rules::as_read(&lexer::tokenize(&p.said, &lexicon));
+                Exemplar::from_episode(&slots::delexicalise(&toks, names), &p.plan)
+            })
+            .collect()
+    }
+
+    /// The reading of `x`, or `None` when the parser abstains (see the
+    /// module docs). Its score is ln of the weakest clause's similarity.
+    pub fn read(&self, x: &Utterance, ctx: &Context) -> Result<Option<Candidate>> {
+        let names = Names::of(ctx);
+        let toks = rules::as_read(&lexer::tokenize(x.text(), &rules::lexicon(ctx)));
+        let past = self.past_exemplars(ctx, &names);
+        // The whole command first (a past command may be a whole sequence),
+        // then clause by clause.
+        let whole = slots::delexicalise(&toks, &names);
+        if !past.is_empty() {
+            if let Some(m) = self.best_match(&whole, &past, &[], ctx)? {
+                return Ok(Some(self.candidate(vec![m])));
+            }
+        }
+        if whole.words().any(|w| NEGATIONS.contains(&w)) {
+            return Ok(None);
+        }
+        let clauses: Vec<Delexicalised> = sequence::split(&toks)
+            .into_iter()
+            .map(|c| slots::delexicalise(c, &names))
+            .filter(|d| d.has_words || !d.slots.is_empty())
+            .collect();
+        if clauses.is_empty() {
+            return Ok(None);
+        }
+        let bank_vectors = self.bank_vectors()?;
+        let mut matches = Vec::with_capacity(clauses.len());
+        for c in &clauses {
+            if let Some(m) = self.best_match(c, &past, &bank_vectors, ctx)? {
+                matches.push(m);
+                continue;
+            }
+            // A spoken run-on ("go to the kitchen take a picture"): each
+            // part from a verb on must read.
+            let parts = run_on_parts(c);
+            if parts.len() < 2 {
+                return Ok(None);
+            }
+            for part in &parts {
+                match self.best_match(part, &past, &bank_vectors, ctx)? {
+                    Some(m) => matches.push(m),
+                    None => return Ok(None),
+                }
+            }
+        }
+        Ok(Some(self.candidate(matches)))
+    }
+
+    fn candidate(&self, matches: Vec<Match>) -> Candidate {
+        let weakest = matches.iter().map(|m| m.similarity).fold(1.0f32, f32::min);
+        let steps = matches.into_iter().flat_map(|m| m.plan.steps).collect();
+        Candidate::new(Plan::new(steps), weakest.max(1e-6).ln())
+    }
+
+    /// The nearest exemplar of `past` and the shipped bank (with its
+    /// `bank_vectors`; empty to leave the bank out) that takes exactly the
+    /// clause's slots, filled — if it is near enough.
+    fn best_match(
+        &self,
+        clause: &Delexicalised,
+        past: &[Exemplar],
+        bank_vectors: &[Embedding],
+        ctx: &Context,
+    ) -> Result<Option<Match>> {
+        if !clause.has_words || clause.slots.iter().any(|s| s.kind == SlotKind::Duration) {
+            return Ok(None);
+        }
+        let bank: &[Exemplar] = if bank_vectors.is_empty() {
+            &[]
+        } else {
+            &self.bank
+        };
+        let grammar = rules::grammar_words();
+        // Words the grammar gives a meaning to must be in the exemplar too:
+        // an exemplar that ignores "twice", "slowly" or "picture" would drop
+        // part of the command. Words the grammar does not know ("trundle")
+        // are what analogy is for.
+        let unaccounted: Vec<&str> = clause
+            .words()
+            .filter(|w| {
+                !FUNCTION_WORDS.contains(w)
+                    && grammar.binary_search_by(|g| g.as_str().cmp(w)).is_ok()
+            })
+            .collect();
+        // And the exemplar's own content words (besides its verb) must be
+        // said, or stand for a word the grammar does not know ("grab a pic"
+        // for "take a picture"): "turn" is not "turn around".
+        let unknown = clause
+            .words()
+            .filter(|w| grammar.binary_search_by(|g| g.as_str().cmp(w)).is_err())
+            .count();
+        let fits = |e: &Exemplar| {
+            let unsaid = e
+                .words
+                .iter()
+                .filter(|w| {
+                    let w = w.as_str();
+                    !FUNCTION_WORDS.contains(&w)
+                        && !sequence::CLAUSE_STARTS.contains(&w)
+                        && grammar.binary_search_by(|g| g.as_str().cmp(w)).is_ok()
+                        && !clause.words().any(|x| x == w)
+                })
+                .count();
+            !(e.default_angle && ctx.ask_missing_angle)
+                && assign(clause, &e.needs).is_some()
+                && unaccounted.iter().all(|w| e.words.iter().any(|x| x == w))
+                && unsaid <= unknown
+        };
+        let past_fitting: Vec<&Exemplar> = past.iter().filter(|e| fits(e)).collect();
+        let bank_fitting: Vec<usize> = (0..bank.len()).filter(|&i| fits(&bank[i])).collect();
+        if past_fitting.is_empty() && bank_fitting.is_empty() {
+            return Ok(None);
+        }
+        let mut texts: Vec<&str> = vec![clause.text.as_str()];
+        texts.extend(past_fitting.iter().map(|e| e.text.as_str()));
+        let vectors = self.embed_cached(&texts)?;
+        let query = &vectors[0];
+        let mut best: Option<(f32, &Exemplar)> = None;
+        let candidates = past_fitting
+            .iter()
+            .zip(&vectors[1..])
+            .map(|(e, v)| (*e, v))
+            .chain(bank_fitting.iter().map(|&i| (&bank[i], &bank_vectors[i])));
+        for (e, v) in candidates {
+            let s = query.cosine(v).unwrap_or(0.0);
+            if best.is_none_or(|(b, _)| s > b) {
+                best = Some((s, e));
+            }
+        }
+        let Some((similarity, e)) = best else {
+            return Ok(None);
+        };
+        if similarity < self.config.min_similarity {
+            return Ok(None);
+        }
+        let Some(slots) = assign(clause, &e.needs) else {
+            return Ok(None);
+        };
+        Ok(e.fill(&slots).ok().map(|plan| Match { plan, similarity }))
+    }
+}
+
+/// Words that may be said or left out without changing the command.
+const FUNCTION_WORDS: &[&str] = &[
+    "the", "a", "an", "to", "of", "in", "on", "at", "into", "onto", "for", "from", "by", "with",
+    "me", "you", "your", "yourself", "my", "i", "it", "its", "we", "us", "our", "this", "that",
+    "please", "is", "are", "be", "can", "could", "would", "will", "should", "just", "so", "now",
+    "and", "then", "also", "over", "there", "here", "some", "quickly", "okay", "ok", "robot",
+];
+
+/// Words that negate a command: the parser gives such a command no reading.
+const NEGATIONS: &[&str] = &["not", "never", "no", "dont", "don't", "nothing", "without"];
+
+/// A clause split before each verb that starts a new command (not one
+/// right after another verb: "go take a picture" is one part).
+fn run_on_parts(c: &Delexicalised) -> Vec<Delexicalised> {
+    use slots::Piece;
+    let verb =
+        |p: &Piece| matches!(p, Piece::Word(w) if sequence::CLAUSE_STARTS.contains(&w.as_str()));
+    let mut parts: Vec<Vec<Piece>> = vec![Vec::new()];
+    for (i, p) in c.pieces.iter().enumerate() {
+        let after_verb_or_to = i > 0
+            && (verb(&c.pieces[i - 1]) || matches!(&c.pieces[i - 1], Piece::Word(w) if w == "to"));
+        if i > 0 && verb(p) && !after_verb_or_to {
+            parts.push(Vec::new());
+        }
+        if let Some(last) = parts.last_mut() {
+            last.push(p.clone());
+        }
+    }
+    parts.into_iter().map(Delexicalised::of).collect()
+}
+
+/// The clause's slots as the exemplar takes them, or `None` when they do
+/// not fit: every slot must be used, and a bare number may stand for a
+/// distance (metres) or an angle (degrees) the exemplar wants and the
+/// clause does not give with a unit.
+fn assign(clause: &Delexicalised, needs: &BTreeMap<SlotKind, usize>) -> Option<Vec<slots::Slot>> {
+    let mut have: BTreeMap<SlotKind, usize> = BTreeMap::new();
+    for s in &clause.slots {
+        *have.entry(s.kind).or_insert(0) += 1;
+    }
+    let need = |k: SlotKind| needs.get(&k).copied().unwrap_or(0);
+    let got = |k: SlotKind| have.get(&k).copied().unwrap_or(0);
+    // Bare numbers fill what the typed ones leave of distances, then angles.
+    let mut numbers = got(SlotKind::Number);
+    let mut as_kind: Vec<SlotKind> = Vec::new();
+    for k in [SlotKind::Distance, SlotKind::Angle] {
+        if got(k) > need(k) {
+            return None;
+        }
+        let gap = need(k) - got(k);
+        if gap > 0 && need(SlotKind::Number) == 0 {
+            // A fraction is no angle anyone says in degrees ("a quarter turn").
+            let fraction = k == SlotKind::Angle
+                && clause.slots.iter().any(|s| {
+                    s.kind == SlotKind::Number
+                        && matches!(s.value, slots::SlotValue::Number(v) if v.abs() < 1.0)
+                });
+            if numbers < gap || fraction {
+                return None;
+            }
+            numbers -= gap;
+            as_kind.extend(std::iter::repeat_n(k, gap));
+        }
+    }
+    if numbers != need(SlotKind::Number) {
+        return None;
+    }
+    for (k, n) in needs {
+        if !matches!(k, SlotKind::Distance | SlotKind::Angle | SlotKind::Number) && got(*k) != *n {
+            return None;
+        }
+    }
+    if have
+        .keys()
+        .any(|k| !needs.contains_key(k) && *k != SlotKind::Number)
+    {
+        return None;
+    }
+    // Re-kind the bare numbers, in the order said.
+    let mut rekind = as_kind.into_iter();
+    let mut spare = need(SlotKind::Number);
+    Some(
+        clause
+            .slots
+            .iter()
+            .map(|s| {
+                let mut s = s.clone();
+                if s.kind == SlotKind::Number {
+                    if spare > 0 {
+                        spare -= 1;
+                    } else if let Some(k) = rekind.next() {
+                        s.kind = k;
+                    }
+                }
+                s
+            })
+            .collect(),
+    )
+}
+
+#[cfg(test)]
+mod tests;
