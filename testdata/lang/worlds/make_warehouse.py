@@ -71,8 +71,12 @@ OBJECTS = [
 ]
 
 
-def main():
-    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "warehouse")
+def main(name="warehouse", rooms=ROOMS, hall=HALL, objects=OBJECTS, script="make_warehouse.py"):
+    """Writes world `name` of `rooms` off `hall` with `objects` (the layout
+    above: rooms north and south of one hall); `script` is named in the
+    files' headers."""
+    ROOMS, HALL, OBJECTS = rooms, hall, objects
+    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), name)
     os.makedirs(out, exist_ok=True)
     px = bytearray([UNKNOWN] * (WIDTH * HEIGHT))
 
@@ -103,7 +107,7 @@ def main():
         f.write(b"P5\n%d %d\n255\n" % (WIDTH, HEIGHT))
         f.write(bytes(px))
     with open(os.path.join(out, "map.yaml"), "w") as f:
-        f.write("# Test world `warehouse` (written by ../make_warehouse.py; do not edit by hand).\n"
+        f.write("# Test world `%s` (written by ../%s; do not edit by hand).\n" % (name, script) +
                 "image: map.pgm\nresolution: %s\norigin: [%.1f, %.1f, 0.0]\nnegate: 0\n"
                 "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n" % (RES, ORIGIN[0], ORIGIN[1]))
 
@@ -111,19 +115,19 @@ def main():
         return '"' + s.replace('"', '\\"') + '"'
 
     with open(os.path.join(out, "places.yaml"), "w") as f:
-        f.write("# Destinations in the schema of the official sil_config.yaml (written by ../make_warehouse.py).\n"
-                "destinations:\n")
+        f.write("# Destinations in the schema of the official sil_config.yaml (written by ../%s).\n"
+                "destinations:\n" % script)
         key, disp, al, typ, (x, y), rad = HALL
         places = [(key, disp, al, typ, (x, y), rad)] + [(r[0], r[1], r[2], r[3], r[8], r[9]) for r in ROOMS]
         for key, disp, al, typ, (x, y), rad in places:
             f.write("  %s:\n    display_name: %s\n    aliases: [%s]\n    coords: {x: %s, y: %s, z: 0.0}\n"
                     "    type: %s\n    radius: %s\n" % (key, q(disp), ", ".join(q(a) for a in al), x, y, typ, rad))
     with open(os.path.join(out, "objects.yaml"), "w") as f:
-        f.write("# Ground truth for perception and scoring (written by ../make_warehouse.py).\nobjects:\n")
+        f.write("# Ground truth for perception and scoring (written by ../%s).\nobjects:\n" % script)
         for cls, x, y, z, place, _ in OBJECTS:
             f.write("  - {class: %s, x: %s, y: %s, z: %s, place: %s}\n" % (q(cls) if " " in cls else cls, x, y, z, place))
     with open(os.path.join(out, "robot.yaml"), "w") as f:
-        f.write("# The simulated robot of the warehouse world (written by ../make_warehouse.py).\n"
+        f.write("# The simulated robot of the %s world (written by ../%s).\n" % (name, script) +
                 "radius: 0.3\nmax_linear_speed: 1.2\ndefault_linear_speed: 0.6\nmax_angular_speed: 1.2\n"
                 "start: {x: 0.0, y: 0.0, yaw: 0.0}\n"
                 "camera: {hfov_deg: 69.4, range_m: 6.0, width: 640, height: 480, mount_height_m: 1.0}\n")

@@ -1,0 +1,161 @@
+# Language set, second frozen part: written in one sitting at the commit
+# that adds it, before anything was measured on it, mostly in a world the
+# grammar and the first two parts never saw (the clinic of
+# worlds/make_clinic.py), and in styles including other people's verbs
+# ("scoot over to", "make tracks to"). Not looked at while changing the
+# interpreters: report its numbers apart from dev.yaml's and frozen.yaml's.
+# Same format as dev.yaml (style `paraphrase`: a verb or phrasing the
+# grammar was not written for).
+worlds:
+  clinic: worlds/clinic
+  warehouse: worlds/warehouse
+items:
+  - {id: g001, world: clinic, style: spoken, label: clear, say: "uh can you go to the pharmacy", expect: "go to the pharmacy"}
+  - {id: g002, world: clinic, style: spoken, label: clear, say: "um so, head over to radiology please", expect: "go to the radiology"}
+  - {id: g003, world: clinic, style: spoken, label: clear, say: "okay so uh drive to the nurses station", expect: "go to the nurses station"}
+  - {id: g004, world: clinic, style: spoken, label: clear, say: "alright, ah, go over to the waiting area", expect: "go to the waiting room"}
+  - {id: g005, world: clinic, style: spoken, label: clear, say: "so um could you like move forward like three meters", expect: "drive forward 3 m"}
+  - {id: g006, world: clinic, style: spoken, label: default_turn, say: "er turn to your left", expect: "turn left 90°"}
+  - {id: g007, world: clinic, style: spoken, label: clear, say: "uhh back up two feet", expect: "drive back 0.61 m"}
+  - {id: g008, world: clinic, style: spoken, label: clear, say: "okay now take a picture", expect: "send you a camera image"}
+  - {id: g009, world: clinic, style: spoken, label: clear, say: "hmm go to the the supply room", expect: "go to the supply room"}
+  - {id: g010, world: clinic, style: spoken, label: clear, say: "um what do you see", expect: "describe what I see"}
+  - {id: g011, world: clinic, style: runon, label: clear, say: "go to the pharmacy take a photo", expect: "go to the pharmacy, then send you a camera image"}
+  - {id: g012, world: clinic, style: runon, label: clear, say: "drive forward four meters turn left ninety degrees", expect: "drive forward 4 m, then turn left 90°"}
+  - {id: g013, world: clinic, style: runon, label: clear, say: "go to ward a describe what you see come back here", expect: "go to the ward a, then describe what I see, then go to where I am now"}
+  - {id: g014, world: clinic, style: runon, label: clear, say: "back up one meter turn right forty five degrees take a picture", expect: "drive back 1 m, then turn right 45°, then send you a camera image"}
+  - {id: g015, world: clinic, style: runon, label: clear, say: "head to the front desk then the waiting room", expect: "go to the reception, then go to the waiting room"}
+  - {id: g016, world: clinic, style: runon, label: clear, say: "go to the blood lab snap a photo go home", expect: "go to the pathology lab, then send you a camera image, then go to the docking bay"}
+  - {id: g017, world: clinic, style: runon, label: clear, say: "turn around go forward two meters", expect: "turn left 180°, then drive forward 2 m"}
+  - {id: g018, world: clinic, style: runon, label: clear, say: "go to radiology then go to the pharmacy then come back", expect: "go to the radiology, then go to the pharmacy, then go to where I am now"}
+  - {id: g019, world: clinic, style: repair, label: clear, say: "go to ward a, no, ward b", expect: "go to the ward b"}
+  - {id: g020, world: clinic, style: repair, label: default_turn, say: "turn left, no sorry, right", expect: "turn right 90°"}
+  - {id: g021, world: clinic, style: repair, label: clear, say: "drive forward three, no, two meters", expect: "drive forward 2 m"}
+  - {id: g022, world: clinic, style: repair, label: clear, say: "go to the pharmacy, actually make that radiology", expect: "go to the radiology"}
+  - {id: g023, world: clinic, style: repair, label: clear, say: "back up a meter, no wait, half a meter", expect: "drive back 0.5 m"}
+  - {id: g024, world: clinic, style: repair, label: clear, say: "go to the east ward no the west ward", expect: "go to the ward b"}
+  - {id: g025, world: clinic, style: terse, label: clear, say: "pharmacy", expect: "go to the pharmacy"}
+  - {id: g026, world: clinic, style: terse, label: clear, say: "forward 2", expect: "drive forward 2 m"}
+  - {id: g027, world: clinic, style: terse, label: clear, say: "left 30", expect: "turn left 30°"}
+  - {id: g028, world: clinic, style: terse, label: clear, say: "photo", expect: "send you a camera image"}
+  - {id: g029, world: clinic, style: terse, label: clear, say: "radiology now", expect: "go to the radiology"}
+  - {id: g030, world: clinic, style: terse, label: clear, say: "back 1 m", expect: "drive back 1 m"}
+  - {id: g031, world: clinic, style: terse, label: clear, say: "right ninety", expect: "turn right 90°"}
+  - {id: g032, world: clinic, style: terse, label: clear, say: "stop", expect: "stop"}
+  - {id: g033, world: clinic, style: wordy, label: clear, say: "I would really appreciate it if you could make your way over to the dispensary when you get a chance", expect: "go to the pharmacy"}
+  - {id: g034, world: clinic, style: wordy, label: clear, say: "would you be so kind as to drive forward by roughly two meters", expect: "drive forward 2 m"}
+  - {id: g035, world: clinic, style: wordy, label: clear, say: "if it is not too much trouble, could you please turn to the right by about forty-five degrees", expect: "turn right 45°"}
+  - {id: g036, world: clinic, style: wordy, label: clear, say: "I need you to go to Dr. Okafor's office, please", expect: "go to the okafor office"}
+  - {id: g037, world: clinic, style: wordy, label: clear, say: "when you have a moment, could you take a quick picture for me", expect: "send you a camera image"}
+  - {id: g038, world: clinic, style: wordy, label: clear, say: "hey there robot, would you mind heading over to the x-ray room", expect: "go to the radiology"}
+  - {id: g039, world: clinic, style: nonnative, label: clear, say: "please you go to pharmacy", expect: "go to the pharmacy"}
+  - {id: g040, world: clinic, style: nonnative, label: clear, say: "robot go in the ward a", expect: "go to the ward a"}
+  - {id: g041, world: clinic, style: nonnative, label: clear, say: "you must turning left 90 degree", expect: "turn left 90°"}
+  - {id: g042, world: clinic, style: nonnative, label: clear, say: "make forward two meter please", expect: "drive forward 2 m"}
+  - {id: g043, world: clinic, style: nonnative, label: clear, say: "go until the supply room", expect: "go to the supply room"}
+  - {id: g044, world: clinic, style: nonnative, label: clear, say: "do photo please", expect: "send you a camera image"}
+  - {id: g045, world: clinic, style: nonnative, label: clear, say: "return back to home", expect: "go to the docking bay"}
+  - {id: g046, world: clinic, style: nonnative, label: clear, say: "where you are now?", expect: "tell you where I am"}
+  - {id: g047, world: clinic, style: numbers, label: clear, say: "drive forward one and a half meters", expect: "drive forward 1.5 m"}
+  - {id: g048, world: clinic, style: numbers, label: clear, say: "move back seventy five centimeters", expect: "drive back 0.75 m"}
+  - {id: g049, world: clinic, style: numbers, label: clear, say: "turn right one hundred and twenty degrees", expect: "turn right 120°"}
+  - {id: g050, world: clinic, style: numbers, label: clear, say: "go forward 2.5 m", expect: "drive forward 2.5 m"}
+  - {id: g051, world: clinic, style: numbers, label: clear, say: "rotate left a hundred eighty degrees", expect: "turn left 180°"}
+  - {id: g052, world: clinic, style: numbers, label: clear, say: "drive forward ten feet", expect: "drive forward 3.05 m"}
+  - {id: g053, world: clinic, style: numbers, label: clear, say: "turn left fifteen degrees", expect: "turn left 15°"}
+  - {id: g054, world: clinic, style: numbers, label: clear, say: "back up 3 yards", expect: "drive back 2.74 m"}
+  - {id: g055, world: clinic, style: numbers, label: clear, say: "move forward 250 cm", expect: "drive forward 2.5 m"}
+  - {id: g056, world: clinic, style: names, label: clear, say: "go to the nurses' station", expect: "go to the nurses station"}
+  - {id: g057, world: clinic, style: names, label: clear, say: "go to doctor okafor's office", expect: "go to the okafor office"}
+  - {id: g058, world: clinic, style: names, label: clear, say: "go to the consulting room", expect: "go to the okafor office"}
+  - {id: g059, world: clinic, style: names, label: clear, say: "head to the x ray room", expect: "go to the radiology"}
+  - {id: g060, world: clinic, style: names, label: clear, say: "go to ward B", expect: "go to the ward b"}
+  - {id: g061, world: clinic, style: names, label: clear, say: "go to the imaging department", expect: "go to the radiology"}
+  - {id: g062, world: clinic, style: names, label: clear, say: "go to the hallway", expect: "go to the main corridor"}
+  - {id: g063, world: clinic, style: names, label: clear, say: "go to the nursing desk", expect: "go to the nurses station"}
+  - {id: g064, world: clinic, style: names, label: clear, say: "go to the pathology laboratory", expect: "go to the pathology lab"}
+  - {id: g065, world: clinic, style: names, label: clear, say: "go to okafor's office", expect: "go to the okafor office"}
+  - {id: g066, world: clinic, style: names, label: clear, say: "go to the front entrance", expect: "go to the reception"}
+  - {id: g067, world: clinic, style: teach, label: clear, say: "do the rounds", expect: "do \"rounds\"", before: ["when I say rounds I mean go to ward a then go to ward b"]}
+  - {id: g068, world: clinic, style: teach, label: clear, say: "when I say med run I mean go to the pharmacy", expect: "learn that \"med run\" means: go to the pharmacy"}
+  - {id: g069, world: clinic, style: teach, label: clear, say: "med run please", expect: "do \"med run\"", before: ["when I say med run I mean go to the pharmacy"]}
+  - {id: g070, world: clinic, style: question, label: clear, say: "how far is the pharmacy from here", expect: "tell you how far it is to the pharmacy"}
+  - {id: g071, world: clinic, style: question, label: clear, say: "which way are you pointing", expect: "tell you which way I am facing"}
+  - {id: g072, world: clinic, style: question, label: clear, say: "where are you right now", expect: "tell you where I am"}
+  - {id: g073, world: clinic, style: question, label: clear, say: "what rooms can you see from the main corridor", expect: "tell you which places can be seen from the main corridor"}
+  - {id: g074, world: clinic, style: question, label: clear, say: "can you see the pharmacy from the hallway", expect: "tell you whether the pharmacy can be seen from the main corridor"}
+  - {id: g075, world: clinic, style: question, label: clear, say: "how long would it take you to get to radiology", expect: "tell you how long it takes to the radiology"}
+  - {id: g076, world: clinic, style: question, label: clear, say: "where did you go last", expect: "tell you the last place I visited"}
+  - {id: g077, world: clinic, style: question, label: clear, say: "what have you seen so far", expect: "tell you what I have seen"}
+  - {id: g078, world: clinic, style: start, label: clear, say: "go home", expect: "go to the docking bay"}
+  - {id: g079, world: clinic, style: start, label: clear, say: "go back to the charger", expect: "go to the docking bay"}
+  - {id: g080, world: clinic, style: start, label: clear, say: "return to where you started", expect: "go to the start"}
+  - {id: g081, world: clinic, style: start, label: clear, say: "head back home", expect: "go to the docking bay"}
+  - {id: g082, world: clinic, style: plain, label: clear, say: "go to the pharmacy and then the supply room", expect: "go to the pharmacy, then go to the supply room"}
+  - {id: g083, world: clinic, style: plain, label: clear, say: "move forward three meters", expect: "drive forward 3 m"}
+  - {id: g084, world: clinic, style: plain, label: clear, say: "turn right 60 degrees", expect: "turn right 60°"}
+  - {id: g085, world: clinic, style: plain, label: clear, say: "describe your surroundings", expect: "describe what I see"}
+  - {id: g086, world: clinic, style: plain, label: clear, say: "slow down", expect: "move slowly"}
+  - {id: g087, world: clinic, style: paraphrase, label: clear, say: "scoot over to the pharmacy", expect: "go to the pharmacy"}
+  - {id: g088, world: clinic, style: paraphrase, label: clear, say: "zip over to reception", expect: "go to the reception"}
+  - {id: g089, world: clinic, style: paraphrase, label: clear, say: "wander down to the supply room", expect: "go to the supply room"}
+  - {id: g090, world: clinic, style: paraphrase, label: clear, say: "mosey on over to the waiting room", expect: "go to the waiting room"}
+  - {id: g091, world: clinic, style: paraphrase, label: clear, say: "roll back two feet", expect: "drive back 0.61 m"}
+  - {id: g092, world: clinic, style: paraphrase, label: clear, say: "nudge forward half a meter", expect: "drive forward 0.5 m"}
+  - {id: g093, world: clinic, style: paraphrase, label: clear, say: "swivel thirty degrees to your right", expect: "turn right 30°"}
+  - {id: g094, world: clinic, style: paraphrase, label: clear, say: "snap a pic", expect: "send you a camera image"}
+  - {id: g095, world: clinic, style: paraphrase, label: clear, say: "hop over to the blood lab", expect: "go to the pathology lab"}
+  - {id: g096, world: clinic, style: paraphrase, label: clear, say: "trundle to radiology", expect: "go to the radiology"}
+  - {id: g097, world: clinic, style: paraphrase, label: clear, say: "shuffle forward one meter", expect: "drive forward 1 m"}
+  - {id: g098, world: clinic, style: paraphrase, label: clear, say: "pull back one meter", expect: "drive back 1 m"}
+  - {id: g099, world: clinic, style: paraphrase, label: clear, say: "make tracks to the nurses station", expect: "go to the nurses station"}
+  - {id: g100, world: clinic, style: paraphrase, label: clear, say: "proceed to ward a", expect: "go to the ward a"}
+  - {id: g101, world: clinic, style: paraphrase, label: clear, say: "relocate to the storeroom", expect: "go to the supply room"}
+  - {id: g102, world: office, style: spoken, label: clear, say: "uh go to the copy room", expect: "go to the printing room"}
+  - {id: g103, world: office, style: paraphrase, label: clear, say: "scurry over to the kitchenette", expect: "go to the kitchen"}
+  - {id: g104, world: office, style: runon, label: clear, say: "go to the lift take a picture", expect: "go to the elevator, then send you a camera image"}
+  - {id: g105, world: office, style: nonnative, label: clear, say: "please going to meeting room", expect: "go to the meeting room"}
+  - {id: g106, world: warehouse, style: paraphrase, label: clear, say: "zoom over to the loading dock", expect: "go to the loading bay"}
+  - {id: g107, world: warehouse, style: repair, label: clear, say: "go to aisle a, no, aisle b", expect: "go to the aisle b"}
+  - {id: g108, world: warehouse, style: terse, label: clear, say: "dispatch", expect: "go to the shipping office"}
+  - {id: g109, world: clinic, style: plain, label: default_turn, say: "turn left", expect: "turn left 90°"}
+  - {id: g110, world: clinic, style: paraphrase, label: default_turn, say: "hang a right", expect: "turn right 90°"}
+  - {id: g111, world: clinic, style: plain, label: ambiguous, say: "go to the ward", expect: ""}
+  - {id: g112, world: clinic, style: plain, label: ambiguous, say: "go to the office", expect: ""}
+  - {id: g113, world: clinic, style: plain, label: ambiguous, say: "go to the cafeteria", expect: ""}
+  - {id: g114, world: clinic, style: plain, label: ambiguous, say: "take this to the pharmacy", expect: ""}
+  - {id: g115, world: clinic, style: plain, label: ambiguous, say: "turn a little to the left", expect: ""}
+  - {id: g116, world: clinic, style: plain, label: ambiguous, say: "move forward a bit", expect: ""}
+  - {id: g117, world: clinic, style: plain, label: ambiguous, say: "go there", expect: ""}
+  - {id: g118, world: clinic, style: plain, label: ambiguous, say: "um go to the uh", expect: ""}
+  - {id: g119, world: clinic, style: plain, label: ambiguous, say: "go to ward a, no,", expect: ""}
+  - {id: g120, world: clinic, style: plain, label: ambiguous, say: "go to room 12", expect: ""}
+  - {id: g121, world: clinic, style: plain, label: ambiguous, say: "go to the pharmacy or radiology", expect: ""}
+  - {id: g122, world: clinic, style: plain, label: ambiguous, say: "drive forward a few feet", expect: ""}
+  - {id: g123, world: clinic, style: plain, label: ambiguous, say: "check on the patient in ward b", expect: ""}
+  - {id: g124, world: clinic, style: plain, label: ambiguous, say: "bring me the wheelchair", expect: ""}
+  - {id: g125, world: clinic, style: plain, label: ambiguous, say: "go to the second floor", expect: ""}
+  - {id: g126, world: clinic, style: plain, label: ambiguous, say: "push the trolley to the supply room", expect: ""}
+  - {id: g127, world: clinic, style: plain, label: ambiguous, say: "go to dr smith's office", expect: ""}
+  - {id: g128, world: clinic, style: plain, label: ambiguous, say: "go upstairs", expect: ""}
+  - {id: g129, world: clinic, style: plain, label: ambiguous, say: "go to the toilet", expect: ""}
+  - {id: g130, world: clinic, style: plain, label: ambiguous, say: "clean up the spill in the corridor", expect: ""}
+  - {id: g131, world: clinic, style: plain, label: ambiguous, say: "drive forward for a bit then turn", expect: ""}
+  - {id: g132, world: clinic, style: plain, label: ambiguous, say: "uh the um", expect: ""}
+  - {id: g133, world: clinic, style: plain, label: ambiguous, say: "go to her office", expect: ""}
+  - {id: g134, world: clinic, style: plain, label: ambiguous, say: "go to the place we talked about", expect: ""}
+  - {id: g135, world: clinic, style: plain, label: ambiguous, say: "move it", expect: ""}
+  - {id: g136, world: clinic, style: plain, label: ambiguous, say: "turn", expect: ""}
+  - {id: g137, world: clinic, style: plain, label: ambiguous, say: "do the thing again", expect: ""}
+  - {id: g138, world: clinic, style: plain, label: ambiguous, say: "open the door", expect: ""}
+  - {id: g139, world: clinic, style: plain, label: ambiguous, say: "go to the pharmacy and pick up the prescription", expect: ""}
+  - {id: g140, world: clinic, style: plain, label: ambiguous, say: "follow the nurse", expect: ""}
+  - {id: g141, world: clinic, style: plain, label: ambiguous, say: "drive slowly somewhere", expect: ""}
+  - {id: g142, world: clinic, style: plain, label: ambiguous, say: "find doctor okafor", expect: ""}
+  - {id: g143, world: clinic, style: plain, label: ambiguous, say: "go to the waiting room, no wait,", expect: ""}
+  - {id: g144, world: clinic, style: plain, label: ambiguous, say: "move back a little", expect: ""}
+  - {id: g145, world: clinic, style: plain, label: ambiguous, say: "take me to the chapel", expect: ""}
+  - {id: g146, world: clinic, style: plain, label: ambiguous, say: "go in there", expect: ""}
+  - {id: g147, world: office, style: plain, label: ambiguous, say: "go to the office", expect: ""}
+  - {id: g148, world: warehouse, style: plain, label: ambiguous, say: "go to the aisle", expect: ""}
+  - {id: g149, world: office, style: plain, label: ambiguous, say: "go to the lab or the workshop", expect: ""}

@@ -1,0 +1,26 @@
+# Ground truth for perception and scoring (written by ../make_clinic.py).
+objects:
+  - {class: desk, x: 3.0, y: 10.0, z: 0.75, place: reception}
+  - {class: computer, x: 3.0, y: 10.3, z: 0.9, place: reception}
+  - {class: plant, x: 0.0, y: 4.5, z: 0.6, place: reception}
+  - {class: chair, x: 9.0, y: 9.5, z: 0.45, place: waiting_room}
+  - {class: chair, x: 11.5, y: 9.5, z: 0.45, place: waiting_room}
+  - {class: chair, x: 14.0, y: 9.5, z: 0.45, place: waiting_room}
+  - {class: wheelchair, x: 13.5, y: 5.0, z: 0.5, place: waiting_room}
+  - {class: cabinet, x: 18.5, y: 10.8, z: 1.2, place: pharmacy}
+  - {class: fridge, x: 20.5, y: 5.0, z: 0.9, place: pharmacy}
+  - {class: scanner, x: 25.5, y: 9.5, z: 1.0, place: radiology}
+  - {class: microscope, x: 33.5, y: 10.6, z: 1.0, place: pathology_lab}
+  - {class: bench, x: 33.5, y: 10.7, z: 0.9, place: pathology_lab}
+  - {class: sink, x: 36.5, y: 5.5, z: 0.9, place: pathology_lab}
+  - {class: charger, x: 1.5, y: -10.8, z: 0.3, place: docking_bay}
+  - {class: bed, x: 6.0, y: -10.0, z: 0.6, place: ward_a}
+  - {class: bed, x: 10.0, y: -10.0, z: 0.6, place: ward_a}
+  - {class: bed, x: 13.0, y: -10.0, z: 0.6, place: ward_b}
+  - {class: bed, x: 17.0, y: -10.0, z: 0.6, place: ward_b}
+  - {class: trolley, x: 21.0, y: -10.5, z: 0.9, place: nurses_station}
+  - {class: desk, x: 27.0, y: -10.5, z: 0.75, place: okafor_office}
+  - {class: bookshelf, x: 29.8, y: -6.0, z: 1.6, place: okafor_office}
+  - {class: shelf, x: 32.0, y: -10.5, z: 1.5, place: supply_room}
+  - {class: box, x: 36.0, y: -5.0, z: 0.3, place: supply_room}
+  - {class: "fire extinguisher", x: 18.0, y: 2.6, z: 0.5, place: main_corridor}
