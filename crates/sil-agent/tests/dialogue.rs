@@ -2,7 +2,8 @@
 //! inside a new instruction is no option number, the world's own "home" or
 //! "dock" comes before the start, a failed navigation does not stop the
 //! agent from acting, a question that did not help is narrowed and then
-//! given up on, and a command with a part the robot cannot read names it.
+//! given up on, a command with a part the robot cannot read names it, and a
+//! command understood through a question is understood the next time.
 //! Motion is checked on the simulator's pose, never on what the agent says.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -214,4 +215,39 @@ fn a_turn_without_an_angle_takes_the_default_or_asks_as_set() {
     assert!(a.robot().pose().yaw.abs() < 0.01);
     let (r, _) = say(&mut a, "turn left 30 degrees");
     assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+}
+
+#[test]
+fn a_command_understood_through_a_question_is_done_the_next_time() {
+    // An unknown verb: the grammar has no reading, the retrieval parser
+    // offers one; once chosen, the same way of speaking is understood, with
+    // other values too.
+    let mut a = agent();
+    let (r, events) = say(&mut a, "scoot over to the kitchen");
+    assert!(r.asked, "{:?}", r.said);
+    let offered = events.iter().find_map(|e| match e {
+        Event::Clarification { options, .. } => {
+            options.iter().position(|o| o == "go to the kitchen")
+        }
+        _ => None,
+    });
+    let Some(i) = offered else {
+        panic!("the question does not offer the kitchen: {:?}", r.said);
+    };
+    let (r, _) = say(&mut a, &(i + 1).to_string());
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    assert!(common::distance_to(&a, "kitchen") < 1.5);
+    let (r, _) = say(&mut a, "scoot over to the workshop");
+    assert!(!r.asked, "asked again: {:?}", r.said);
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    assert!(common::distance_to(&a, "workshop") < 1.5, "{:?}", r.said);
+    // A nickname resolved through a question.
+    let (r, _) = say(&mut a, "go to my hideout");
+    assert!(r.asked, "{:?}", r.said);
+    let (r, _) = say(&mut a, "the kitchen");
+    assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+    say(&mut a, "go to the workshop");
+    let (r, _) = say(&mut a, "go to my hideout");
+    assert!(!r.asked, "asked again: {:?}", r.said);
+    assert!(common::distance_to(&a, "kitchen") < 1.5, "{:?}", r.said);
 }

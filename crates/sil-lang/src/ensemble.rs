@@ -115,6 +115,17 @@ pub struct Ensemble {
     config: EnsembleConfig,
 }
 
+/// Whether a plan is no complete reading: only questions, or a place left
+/// unresolved.
+fn has_no_reading(plan: &Plan) -> bool {
+    plan.steps
+        .iter()
+        .all(|s| matches!(s, sil_core::plan::Step::Clarify { .. }))
+        || sil_core::plan::places(&plan.steps)
+            .iter()
+            .any(|p| matches!(p, sil_core::plan::PlaceRef::Unresolved { .. }))
+}
+
 /// SplitMix64: well-spread per-member seeds from one seed.
 fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -227,8 +238,15 @@ impl Ensemble {
             .map(|(c, &t)| (c, t, backend.clone()))
             .collect();
         if let Some(r) = &self.retrieval {
-            if let Some(c) = r.read(x, ctx)? {
-                members.push((c, r.config().temperature, "retrieval".into()));
+            if let Some(reading) = r.read(x, ctx)? {
+                // The user's own command, understood before (through a
+                // question), where the interpreter has no complete reading:
+                // it stands alone.
+                let trusted = reading.from_past && reading.similarity >= r.config().trust_past;
+                if trusted && members.iter().all(|(c, _, _)| has_no_reading(&c.plan)) {
+                    members.clear();
+                }
+                members.push((reading.candidate, r.config().temperature, "retrieval".into()));
             }
         }
         self.score(x, ctx, members, backend, fallback)

@@ -37,5 +37,5 @@ pub use interpreter::Interpreter;
 #[cfg(feature = "local-llm")]
 pub use providers::local::LocalInterpreter;
 pub use providers::openai::{OpenAiConfig, OpenAiInterpreter};
-pub use retrieval::{RetrievalConfig, RetrievalParser};
+pub use retrieval::{Reading, RetrievalConfig, RetrievalParser};
 pub use rules::RulesInterpreter;

@@ -43,7 +43,7 @@ fn paraphrases_read_by_analogy_with_their_own_values() {
         parser
             .read(&Utterance::new(s).unwrap(), &ctx)
             .unwrap()
-            .map(|c| c.plan.steps)
+            .map(|r| r.candidate.plan.steps)
     };
     assert_eq!(
         read("would you scurry over to the glass house"),

@@ -49,6 +49,10 @@ pub struct RetrievalConfig {
     pub temperature: f32,
     /// The newest successful commands of the user that join the bank.
     pub past_commands: usize,
+    /// Similarity to one of the user's own past commands at which the
+    /// reading stands alone where the interpreter has no complete reading
+    /// (the command was understood before, through a question).
+    pub trust_past: f32,
 }
 
 impl Default for RetrievalConfig {
@@ -57,6 +61,7 @@ impl Default for RetrievalConfig {
             min_similarity: 0.6,
             temperature: 0.3,
             past_commands: 200,
+            trust_past: 0.95,
         }
     }
 }
@@ -81,6 +86,18 @@ static SHIPPED: OnceLock<std::result::Result<Arc<Vec<Exemplar>>, String>> = Once
 struct Match {
     plan: Plan,
     similarity: f32,
+    from_past: bool,
+}
+
+/// The parser's reading of a command.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reading {
+    /// The plan, its paraphrase, and ln of the weakest clause's similarity.
+    pub candidate: Candidate,
+    /// The weakest clause's similarity to its exemplar.
+    pub similarity: f32,
+    /// Whether every clause was read from the user's own past commands.
+    pub from_past: bool,
 }
 
 impl RetrievalParser {
@@ -185,8 +202,8 @@ impl RetrievalParser {
     }
 
     /// The reading of `x`, or `None` when the parser abstains (see the
-    /// module docs). Its score is ln of the weakest clause's similarity.
-    pub fn read(&self, x: &Utterance, ctx: &Context) -> Result<Option<Candidate>> {
+    /// module docs).
+    pub fn read(&self, x: &Utterance, ctx: &Context) -> Result<Option<Reading>> {
         let names = Names::of(ctx);
         let toks = rules::as_read(&lexer::tokenize(x.text(), &rules::lexicon(ctx)));
         let past = self.past_exemplars(ctx, &names);
@@ -232,10 +249,15 @@ impl RetrievalParser {
         Ok(Some(self.candidate(matches)))
     }
 
-    fn candidate(&self, matches: Vec<Match>) -> Candidate {
-        let weakest = matches.iter().map(|m| m.similarity).fold(1.0f32, f32::min);
+    fn candidate(&self, matches: Vec<Match>) -> Reading {
+        let similarity = matches.iter().map(|m| m.similarity).fold(1.0f32, f32::min);
+        let from_past = matches.iter().all(|m| m.from_past);
         let steps = matches.into_iter().flat_map(|m| m.plan.steps).collect();
-        Candidate::new(Plan::new(steps), weakest.max(1e-6).ln())
+        Reading {
+            candidate: Candidate::new(Plan::new(steps), similarity.max(1e-6).ln()),
+            similarity,
+            from_past,
+        }
     }
 
     /// The nearest exemplar of `past` and the shipped bank (with its
@@ -301,19 +323,23 @@ impl RetrievalParser {
         texts.extend(past_fitting.iter().map(|e| e.text.as_str()));
         let vectors = self.embed_cached(&texts)?;
         let query = &vectors[0];
-        let mut best: Option<(f32, &Exemplar)> = None;
+        let mut best: Option<(f32, &Exemplar, bool)> = None;
         let candidates = past_fitting
             .iter()
             .zip(&vectors[1..])
-            .map(|(e, v)| (*e, v))
-            .chain(bank_fitting.iter().map(|&i| (&bank[i], &bank_vectors[i])));
-        for (e, v) in candidates {
+            .map(|(e, v)| (*e, v, true))
+            .chain(
+                bank_fitting
+                    .iter()
+                    .map(|&i| (&bank[i], &bank_vectors[i], false)),
+            );
+        for (e, v, from_past) in candidates {
             let s = query.cosine(v).unwrap_or(0.0);
-            if best.is_none_or(|(b, _)| s > b) {
-                best = Some((s, e));
+            if best.is_none_or(|(b, _, _)| s > b) {
+                best = Some((s, e, from_past));
             }
         }
-        let Some((similarity, e)) = best else {
+        let Some((similarity, e, from_past)) = best else {
             return Ok(None);
         };
         if similarity < self.config.min_similarity {
@@ -322,7 +348,11 @@ impl RetrievalParser {
         let Some(slots) = assign(clause, &e.needs) else {
             return Ok(None);
         };
-        Ok(e.fill(&slots).ok().map(|plan| Match { plan, similarity }))
+        Ok(e.fill(&slots).ok().map(|plan| Match {
+            plan,
+            similarity,
+            from_past,
+        }))
     }
 }
 

@@ -25,7 +25,7 @@ fn ctx() -> Context {
 fn read(p: &RetrievalParser, ctx: &Context, s: &str) -> Option<Vec<Step>> {
     p.read(&Utterance::new(s).unwrap(), ctx)
         .unwrap()
-        .map(|c| c.plan.steps)
+        .map(|r| r.candidate.plan.steps)
 }
 
 #[test]
