@@ -263,3 +263,16 @@ items:
   - {id: d222, world: warehouse, style: plain, label: ambiguous, say: "go to the office and the aisle", expect: ""}
   - {id: d223, world: office, style: plain, label: ambiguous, say: "don't go to the kitchen", expect: ""}
   - {id: d224, world: office, style: plain, label: ambiguous, say: "go to the lab, or maybe the workshop", expect: ""}
+  # --- Other people's verbs (added with the retrieval parser; not from either frozen part) ---
+  - {id: d225, world: office, style: paraphrase, label: clear, say: "skedaddle over to the workshop", expect: "go to the workshop"}
+  - {id: d226, world: office, style: paraphrase, label: clear, say: "could you stroll over to the printing room", expect: "go to the printing room"}
+  - {id: d227, world: warehouse, style: paraphrase, label: clear, say: "dash over to the packing area", expect: "go to the packing area"}
+  - {id: d228, world: warehouse, style: paraphrase, label: clear, say: "glide forward two meters", expect: "drive forward 2 m"}
+  - {id: d229, world: office, style: paraphrase, label: clear, say: "sidle back one meter", expect: "drive back 1 m"}
+  - {id: d230, world: warehouse, style: paraphrase, label: clear, say: "rotate yourself 45 degrees to the left", expect: "turn left 45°"}
+  - {id: d231, world: office, style: paraphrase, label: clear, say: "toddle off to the kitchen", expect: "go to the kitchen"}
+  - {id: d232, world: warehouse, style: paraphrase, label: clear, say: "hurry over to the shipping office", expect: "move at maximum speed, then go to the shipping office"}
+  - {id: d233, world: office, style: paraphrase, label: ambiguous, say: "wipe the kitchen", expect: ""}
+  - {id: d234, world: warehouse, style: paraphrase, label: ambiguous, say: "lock the cold storage", expect: ""}
+  - {id: d235, world: office, style: paraphrase, label: ambiguous, say: "carry this to the meeting room", expect: ""}
+  - {id: d236, world: warehouse, style: paraphrase, label: ambiguous, say: "inspect the forklift garage", expect: ""}

@@ -902,11 +902,18 @@ impl Agent {
             }
             None => read,
         };
-        out.extend(substitutes.into_iter().map(|o| ClarOption {
-            score: W_ALIGN * 0.5 + (1.0 - W_ALIGN) * o.score.clamp(0.0, 1.0),
-            ..o
-        }));
+        // Readings an interpreter made of the words come before the places
+        // the agent substitutes for an unclear one.
         out.sort_by(|a, b| b.score.total_cmp(&a.score));
+        let mut substitutes: Vec<ClarOption> = substitutes
+            .into_iter()
+            .map(|o| ClarOption {
+                score: W_ALIGN * 0.5 + (1.0 - W_ALIGN) * o.score.clamp(0.0, 1.0),
+                ..o
+            })
+            .collect();
+        substitutes.sort_by(|a, b| b.score.total_cmp(&a.score));
+        out.extend(substitutes);
         out.truncate(self.config.max_options.max(1));
         Ok(out)
     }

@@ -223,7 +223,7 @@ fn a_command_understood_through_a_question_is_done_the_next_time() {
     // offers one; once chosen, the same way of speaking is understood, with
     // other values too.
     let mut a = agent();
-    let (r, events) = say(&mut a, "scoot over to the kitchen");
+    let (r, events) = say(&mut a, "hightail it to the kitchen");
     assert!(r.asked, "{:?}", r.said);
     let offered = events.iter().find_map(|e| match e {
         Event::Clarification { options, .. } => {
@@ -237,7 +237,7 @@ fn a_command_understood_through_a_question_is_done_the_next_time() {
     let (r, _) = say(&mut a, &(i + 1).to_string());
     assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
     assert!(common::distance_to(&a, "kitchen") < 1.5);
-    let (r, _) = say(&mut a, "scoot over to the workshop");
+    let (r, _) = say(&mut a, "hightail it to the workshop");
     assert!(!r.asked, "asked again: {:?}", r.said);
     assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
     assert!(common::distance_to(&a, "workshop") < 1.5, "{:?}", r.said);

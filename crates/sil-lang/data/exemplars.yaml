@@ -46,6 +46,10 @@
     - take a trip to {place}
     - set off for {place}
     - head for {place}
+    - head off to {place}
+    - go off to {place}
+    - set off to {place}
+    - run off to {place}
     - head towards {place}
     - go towards {place}
     - relocate to {place}

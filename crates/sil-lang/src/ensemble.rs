@@ -239,14 +239,18 @@ impl Ensemble {
             .collect();
         if let Some(r) = &self.retrieval {
             if let Some(reading) = r.read(x, ctx)? {
-                // The user's own command, understood before (through a
-                // question), where the interpreter has no complete reading:
-                // it stands alone.
-                let trusted = reading.from_past && reading.similarity >= r.config().trust_past;
-                if trusted && members.iter().all(|(c, _, _)| has_no_reading(&c.plan)) {
+                // Where the interpreter has no complete reading, a trusted
+                // one stands alone: the user's own command, understood
+                // before (through a question), or a bank exemplar but for a
+                // verb the grammar does not know.
+                if reading.trusted && members.iter().all(|(c, _, _)| has_no_reading(&c.plan)) {
                     members.clear();
                 }
-                members.push((reading.candidate, r.config().temperature, "retrieval".into()));
+                members.push((
+                    reading.candidate,
+                    r.config().temperature,
+                    "retrieval".into(),
+                ));
             }
         }
         self.score(x, ctx, members, backend, fallback)

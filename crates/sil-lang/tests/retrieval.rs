@@ -1,8 +1,9 @@
 //! The retrieval parser with the real MiniLM, in a world of its own: a
 //! paraphrase no exemplar holds word for word gets the exemplars' reading
 //! with the values of its own words; words near no exemplar get none; and in
-//! the ensemble, its reading lowers D where it agrees with the grammar and
-//! raises it where it does not.
+//! the ensemble, its reading lowers D where it agrees with the grammar,
+//! raises it where it does not, and stands alone for a verb the grammar
+//! does not know in a frame of motion.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use sil_core::plan::{PlaceRef, Side, Step};
@@ -100,9 +101,35 @@ fn in_the_ensemble_agreement_lowers_d_and_disagreement_raises_it() {
     let (d_without, _) = d(&without, "go to the archive");
     assert!(joined);
     assert!(d_with <= d_without + 1e-6, "{d_with} > {d_without}");
-    // A verb the grammar does not know: it has no reading, retrieval has one.
-    let (d_with, joined) = d(&with, "scurry over to the stacks");
-    let (d_without, _) = d(&without, "scurry over to the stacks");
+    // A verb the grammar does not know, in a frame of motion: the grammar
+    // has no reading, the exemplar but for its verb stands alone.
+    let r = with
+        .interpret(&Utterance::new("scurry over to the stacks").unwrap(), &ctx)
+        .unwrap();
+    assert!(
+        r.members.iter().all(|m| m.by == "retrieval"),
+        "{:?}",
+        r.members
+    );
+    assert_eq!(
+        r.consensus.steps,
+        vec![Step::Navigate {
+            to: named("archive")
+        }]
+    );
+    // An unknown verb without one ("wipe the stacks" is no "visit the
+    // stacks"): the retrieval reading only joins, D rises, and the
+    // consensus stays a question.
+    let (d_with, joined) = d(&with, "wipe the stacks");
+    let (d_without, _) = d(&without, "wipe the stacks");
     assert!(joined);
     assert!(d_with > d_without, "{d_with} ≤ {d_without}");
+    let r = with
+        .interpret(&Utterance::new("wipe the stacks").unwrap(), &ctx)
+        .unwrap();
+    assert!(
+        matches!(r.consensus.steps[..], [Step::Clarify { .. }]),
+        "{:?}",
+        r.consensus
+    );
 }

@@ -15,8 +15,8 @@
 //! 4. the nearest one's skeleton is filled with the clause's values.
 //!
 //! A clause no exemplar matches well enough, a slot no skeleton takes (a
-//! duration, a second place), or any clause left unread makes the parser
-//! abstain: it gives no reading rather than part of one. Its reading joins
+//! duration, a second place), a negation, a repair left open ("turn left,
+//! no,"), or any clause left unread makes the parser abstain: it gives no reading rather than part of one. Its reading joins
 //! the ensemble as one more member, so where the two interpreters disagree
 //! the dispersion D rises and the agent asks, and a paraphrase the grammar
 //! has no reading for is offered as an option.
@@ -49,10 +49,11 @@ pub struct RetrievalConfig {
     pub temperature: f32,
     /// The newest successful commands of the user that join the bank.
     pub past_commands: usize,
-    /// Similarity to one of the user's own past commands at which the
-    /// reading stands alone where the interpreter has no complete reading
-    /// (the command was understood before, through a question).
-    pub trust_past: f32,
+    /// Similarity to an exemplar at which its reading stands alone where
+    /// the interpreter has no complete reading: a saying of the bank or one
+    /// of the user's own past commands (understood before, through a
+    /// question), word for word but for the values.
+    pub trust_similarity: f32,
 }
 
 impl Default for RetrievalConfig {
@@ -61,7 +62,7 @@ impl Default for RetrievalConfig {
             min_similarity: 0.6,
             temperature: 0.3,
             past_commands: 200,
-            trust_past: 0.95,
+            trust_similarity: 0.95,
         }
     }
 }
@@ -72,6 +73,9 @@ pub struct RetrievalParser {
     bank: Arc<Vec<Exemplar>>,
     bank_vectors: OnceLock<Arc<Vec<Embedding>>>,
     cache: Mutex<HashMap<String, Embedding>>,
+    /// Past commands as exemplars, by their words and plan, for the names
+    /// they were read with (a fingerprint of the context's names).
+    past_cache: Mutex<(u64, HashMap<String, Option<Exemplar>>)>,
     config: RetrievalConfig,
 }
 
@@ -87,6 +91,8 @@ struct Match {
     plan: Plan,
     similarity: f32,
     from_past: bool,
+    /// The clause is the exemplar but for its verb, one the grammar does not know.
+    by_analogy: bool,
 }
 
 /// The parser's reading of a command.
@@ -98,6 +104,13 @@ pub struct Reading {
     pub similarity: f32,
     /// Whether every clause was read from the user's own past commands.
     pub from_past: bool,
+    /// Whether the reading may stand alone where the interpreter has no
+    /// complete one: every clause is an exemplar word for word but for the
+    /// values (similarity ≥ `trust_similarity`; a saying of the bank or the
+    /// user's own past command) or an exemplar but for a verb the grammar
+    /// does not know, in a frame of motion ("scoot over to the kitchen" as
+    /// "pop over to the kitchen"; never "wipe the kitchen").
+    pub trusted: bool,
 }
 
 impl RetrievalParser {
@@ -121,6 +134,7 @@ impl RetrievalParser {
             bank,
             bank_vectors: OnceLock::new(),
             cache: Mutex::new(HashMap::new()),
+            past_cache: Mutex::new((0, HashMap::new())),
             config,
         }
     }
@@ -190,13 +204,30 @@ impl RetrievalParser {
 
     /// The user's past commands as exemplars.
     fn past_exemplars(&self, ctx: &Context, names: &Names<'_>) -> Vec<Exemplar> {
-        let lexicon = rules::lexicon(ctx);
+        if ctx.past_commands.is_empty() {
+            return Vec::new();
+        }
+        let fingerprint = names_fingerprint(ctx);
+        let mut guard = self.past_cache.lock().unwrap_or_else(|p| p.into_inner());
+        let (seen_with, cache) = &mut *guard;
+        if *seen_with != fingerprint || cache.len() > CACHE_CAPACITY {
+            cache.clear();
+            *seen_with = fingerprint;
+        }
+        let mut lexicon = None;
         ctx.past_commands
             .iter()
             .take(self.config.past_commands)
             .filter_map(|p| {
-                let toks = rules::as_read(&lexer::tokenize(&p.said, &lexicon));
-                Exemplar::from_episode(&slots::delexicalise(&toks, names), &p.plan)
+                let key = format!("{}\u{1f}{}", p.said, p.plan.paraphrase());
+                cache
+                    .entry(key)
+                    .or_insert_with(|| {
+                        let lexicon = lexicon.get_or_insert_with(|| rules::lexicon(ctx));
+                        let toks = rules::as_read(&lexer::tokenize(&p.said, lexicon));
+                        Exemplar::from_episode(&slots::delexicalise(&toks, names), &p.plan)
+                    })
+                    .clone()
             })
             .collect()
     }
@@ -205,16 +236,12 @@ impl RetrievalParser {
     /// module docs).
     pub fn read(&self, x: &Utterance, ctx: &Context) -> Result<Option<Reading>> {
         let names = Names::of(ctx);
-        let toks = rules::as_read(&lexer::tokenize(x.text(), &rules::lexicon(ctx)));
-        let past = self.past_exemplars(ctx, &names);
-        // The whole command first (a past command may be a whole sequence),
-        // then clause by clause.
-        let whole = slots::delexicalise(&toks, &names);
-        if !past.is_empty() {
-            if let Some(m) = self.best_match(&whole, &past, &[], ctx)? {
-                return Ok(Some(self.candidate(vec![m])));
-            }
+        let said = lexer::tokenize(x.text(), &rules::lexicon(ctx));
+        if rules::repair_left_open(&said) {
+            return Ok(None);
         }
+        let toks = rules::as_read(&said);
+        let whole = slots::delexicalise(&toks, &names);
         if whole.words().any(|w| NEGATIONS.contains(&w)) {
             return Ok(None);
         }
@@ -225,6 +252,21 @@ impl RetrievalParser {
             .collect();
         if clauses.is_empty() {
             return Ok(None);
+        }
+        let past = self.past_exemplars(ctx, &names);
+        // One batch for every text to match (the model's cost is per call
+        // as much as per word).
+        let mut queries: Vec<&str> = clauses.iter().map(|c| c.text.as_str()).collect();
+        if !past.is_empty() {
+            queries.push(&whole.text);
+        }
+        self.embed_cached(&queries)?;
+        // The whole command first (a past command may be a whole sequence),
+        // then clause by clause.
+        if !past.is_empty() {
+            if let Some(m) = self.best_match(&whole, &past, &[], ctx)? {
+                return Ok(Some(self.candidate(vec![m])));
+            }
         }
         let bank_vectors = self.bank_vectors()?;
         let mut matches = Vec::with_capacity(clauses.len());
@@ -252,11 +294,15 @@ impl RetrievalParser {
     fn candidate(&self, matches: Vec<Match>) -> Reading {
         let similarity = matches.iter().map(|m| m.similarity).fold(1.0f32, f32::min);
         let from_past = matches.iter().all(|m| m.from_past);
+        let trusted = matches
+            .iter()
+            .all(|m| m.similarity >= self.config.trust_similarity || m.by_analogy);
         let steps = matches.into_iter().flat_map(|m| m.plan.steps).collect();
         Reading {
             candidate: Candidate::new(Plan::new(steps), similarity.max(1e-6).ln()),
             similarity,
             from_past,
+            trusted,
         }
     }
 
@@ -348,12 +394,95 @@ impl RetrievalParser {
         let Some(slots) = assign(clause, &e.needs) else {
             return Ok(None);
         };
+        // By analogy: some exemplar of the same skeleton is the clause but
+        // for its verb (the nearest one may be another saying of it).
+        let by_analogy = !from_past
+            && bank_fitting
+                .iter()
+                .map(|&i| &bank[i])
+                .any(|x| x.skeleton == e.skeleton && analogous(clause, x, grammar));
         Ok(e.fill(&slots).ok().map(|plan| Match {
             plan,
             similarity,
             from_past,
+            by_analogy,
         }))
     }
+}
+
+/// Words that give a clause a frame of motion.
+const MOTION_FRAME: &[&str] = &[
+    "to",
+    "towards",
+    "toward",
+    "into",
+    "onto",
+    "over",
+    "down",
+    "up",
+    "back",
+    "backward",
+    "backwards",
+    "forward",
+    "forwards",
+    "ahead",
+    "around",
+    "across",
+    "along",
+    "through",
+    "off",
+];
+
+/// Whether `clause` is `exemplar` but for its first word, a word the
+/// grammar does not know, and the rest frames a motion (a direction word,
+/// a distance, an angle or a side) or names something besides a place or
+/// object ("a pic"): "scoot over to the room" is "pop over to the room",
+/// but "wipe the room" is not "enter the room".
+fn analogous(clause: &Delexicalised, exemplar: &Exemplar, grammar: &[String]) -> bool {
+    let Some(slots::Piece::Word(verb)) = clause.pieces.first() else {
+        return false;
+    };
+    let known = grammar.binary_search_by(|g| g.as_str().cmp(verb)).is_ok();
+    if known || !verb.chars().all(char::is_alphabetic) {
+        return false;
+    }
+    let rest = |t: &str| t.split_once(' ').map(|(_, r)| r.to_string());
+    let (Some(mine), Some(theirs)) = (rest(&clause.text), rest(&exemplar.text)) else {
+        return false;
+    };
+    if mine != theirs
+        || exemplar
+            .words
+            .first()
+            .is_none_or(|w| !exemplar.text.starts_with(w.as_str()))
+    {
+        return false;
+    }
+    let framed = clause.slots.iter().any(|s| {
+        matches!(
+            s.kind,
+            SlotKind::Distance | SlotKind::Angle | SlotKind::Side
+        )
+    });
+    let words: Vec<&str> = clause.words().skip(1).collect();
+    framed
+        || words.iter().any(|w| MOTION_FRAME.contains(w))
+        || words.iter().any(|w| !FUNCTION_WORDS.contains(w))
+}
+
+/// A fingerprint of the names past commands are read with.
+fn names_fingerprint(ctx: &Context) -> u64 {
+    let names = ctx
+        .places
+        .iter()
+        .flat_map(|p| p.names().chain(p.room_type.as_deref()))
+        .chain(ctx.objects.iter().map(String::as_str))
+        .chain(ctx.aliases.iter().map(|a| a.phrase.as_str()));
+    names.fold(0xcbf2_9ce4_8422_2325, |h, n| {
+        n.bytes()
+            .chain([0x1f])
+            .fold(h, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+    })
 }
 
 /// Words that may be said or left out without changing the command.

@@ -12,6 +12,7 @@ use crate::Context;
 use serde::{Deserialize, Serialize};
 use sil_core::names::normalize_name;
 use sil_core::plan::{PlaceRef, Side};
+use std::collections::{HashMap, HashSet};
 
 /// Longest name, in tokens, looked for.
 const MAX_NAME_TOKENS: usize = 6;
@@ -168,31 +169,31 @@ impl Delexicalised {
 /// The names slots are found by: the world's places, the known objects,
 /// the taught phrases.
 pub struct Names<'a> {
-    places: Vec<(String, Vec<&'a str>)>,
-    objects: Vec<String>,
+    /// Every normalised place name with the keys of the places it names.
+    places: HashMap<String, Vec<&'a str>>,
+    objects: HashSet<String>,
     aliases: Vec<(Vec<String>, &'a str)>,
 }
 
 impl<'a> Names<'a> {
     /// The names of `ctx`.
     pub fn of(ctx: &'a Context) -> Self {
-        let places = ctx
-            .places
-            .iter()
-            .map(|p| {
-                let names: Vec<&str> = p.names().chain(p.room_type.as_deref()).collect();
-                (p.key.clone(), names)
-            })
-            .collect();
-        let mut objects: Vec<String> = ctx
+        let mut places: HashMap<String, Vec<&str>> = HashMap::new();
+        for p in &ctx.places {
+            for n in p.names().chain(p.room_type.as_deref()) {
+                let keys = places.entry(normalize_name(n)).or_default();
+                if !keys.contains(&p.key.as_str()) {
+                    keys.push(&p.key);
+                }
+            }
+        }
+        let objects = ctx
             .objects
             .iter()
             .map(String::as_str)
             .chain(COMMON_OBJECTS.iter().copied())
             .map(normalize_name)
             .collect();
-        objects.sort();
-        objects.dedup();
         let aliases = ctx
             .aliases
             .iter()
@@ -213,13 +214,7 @@ impl<'a> Names<'a> {
         if q.is_empty() {
             return None;
         }
-        let hits: Vec<&str> = self
-            .places
-            .iter()
-            .filter(|(_, names)| names.iter().any(|n| normalize_name(n) == q))
-            .map(|(k, _)| k.as_str())
-            .collect();
-        match hits.as_slice() {
+        match self.places.get(&q).map(Vec::as_slice).unwrap_or_default() {
             [] => None,
             [one] => Some(PlaceRef::Named {
                 name: (*one).to_string(),
@@ -233,10 +228,11 @@ impl<'a> Names<'a> {
     fn object(&self, said: &str) -> Option<String> {
         let q = normalize_name(said);
         let singular = q.strip_suffix('s').unwrap_or(&q);
-        self.objects
-            .iter()
-            .find(|o| **o == q || o.as_str() == singular)
-            .cloned()
+        let found = [q.as_str(), singular]
+            .into_iter()
+            .find(|o| self.objects.contains(*o))
+            .map(str::to_string);
+        found
     }
 }
 

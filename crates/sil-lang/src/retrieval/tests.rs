@@ -155,3 +155,23 @@ fn the_bank_means_what_the_grammar_means_where_the_grammar_is_sure() {
         differ.join("\n")
     );
 }
+
+#[test]
+fn an_unknown_verb_is_trusted_only_in_a_frame_of_motion() {
+    let p = parser();
+    let c = ctx();
+    let reading = |s: &str| p.read(&Utterance::new(s).unwrap(), &c).unwrap();
+    let r = reading("skedaddle over to the loading bay").unwrap();
+    assert!(r.trusted && !r.from_past, "{r:?}");
+    let r = reading("zoop forward 2 meters").unwrap();
+    assert!(r.trusted, "{r:?}");
+    // "wipe the loading bay" is read like "enter the loading bay", but
+    // nothing in its words says the robot should move.
+    if let Some(r) = reading("wipe the loading bay") {
+        assert!(!r.trusted, "{r:?}");
+    }
+    // A verb the grammar knows is no analogy.
+    if let Some(r) = reading("drop over to the loading bay") {
+        assert!(!r.trusted, "{r:?}");
+    }
+}

@@ -416,6 +416,12 @@ pub(crate) fn as_read(toks: &[Tok]) -> Vec<Tok> {
     read
 }
 
+/// Whether a self-repair is left open ("go to the kitchen, no,"): what
+/// was said is withdrawn and nothing replaces it.
+pub(crate) fn repair_left_open(toks: &[Tok]) -> bool {
+    matches!(repair::repair(toks), repair::Repaired::Open(_))
+}
+
 /// The numbers said in `text` (digits or words: "three point five" → 3.5).
 pub(crate) fn numbers_in(text: &str) -> Vec<f64> {
     lexer::tokenize(text, &Lexicon::new([]))
