@@ -197,10 +197,7 @@ impl Ensemble {
     ) -> Result<Vec<Candidate>> {
         let samplings = self.samplings(x);
         if !interpreter.is_remote() {
-            return samplings
-                .into_iter()
-                .map(|s| interpreter.interpret(x, ctx, s))
-                .collect();
+            return interpreter.interpret_each(x, ctx, &samplings);
         }
         std::thread::scope(|scope| {
             let handles: Vec<_> = samplings

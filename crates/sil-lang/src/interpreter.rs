@@ -15,6 +15,22 @@ pub trait Interpreter: Send + Sync {
     /// One interpretation of `x` sampled at `sampling.temperature`.
     fn interpret(&self, x: &Utterance, ctx: &Context, sampling: Sampling) -> Result<Candidate>;
 
+    /// One interpretation per sampling, in order (the ensemble's members).
+    /// The default calls [`Interpreter::interpret`] for each; an
+    /// interpreter whose readings do not depend on the sampling (the rules
+    /// interpreter's n-best list) reads the words once.
+    fn interpret_each(
+        &self,
+        x: &Utterance,
+        ctx: &Context,
+        samplings: &[Sampling],
+    ) -> Result<Vec<Candidate>> {
+        samplings
+            .iter()
+            .map(|s| self.interpret(x, ctx, *s))
+            .collect()
+    }
+
     /// Whether calls wait on a network (the ensemble runs those concurrently).
     fn is_remote(&self) -> bool {
         false

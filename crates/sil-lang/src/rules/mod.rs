@@ -458,15 +458,30 @@ pub fn sample(candidates: &[Candidate], sampling: Sampling) -> Option<&Candidate
     candidates.last()
 }
 
+/// One member's draw from the n-best list (never empty; a stop otherwise).
+fn draw(best: &[Candidate], sampling: Sampling) -> Candidate {
+    sample(best, sampling)
+        .cloned()
+        .unwrap_or_else(|| Candidate::new(Plan::new(vec![Step::Stop]), 0.0))
+}
+
 impl Interpreter for RulesInterpreter {
     fn name(&self) -> String {
         "rules".into()
     }
 
     fn interpret(&self, x: &Utterance, ctx: &Context, sampling: Sampling) -> Result<Candidate> {
+        Ok(draw(&self.n_best(x, ctx)?, sampling))
+    }
+
+    /// The n-best list is read once; each member draws from it.
+    fn interpret_each(
+        &self,
+        x: &Utterance,
+        ctx: &Context,
+        samplings: &[Sampling],
+    ) -> Result<Vec<Candidate>> {
         let best = self.n_best(x, ctx)?;
-        Ok(sample(&best, sampling)
-            .cloned()
-            .unwrap_or_else(|| Candidate::new(Plan::new(vec![Step::Stop]), 0.0)))
+        Ok(samplings.iter().map(|s| draw(&best, *s)).collect())
     }
 }
