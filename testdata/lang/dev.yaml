@@ -276,3 +276,24 @@ items:
   - {id: d234, world: warehouse, style: paraphrase, label: ambiguous, say: "lock the cold storage", expect: ""}
   - {id: d235, world: office, style: paraphrase, label: ambiguous, say: "carry this to the meeting room", expect: ""}
   - {id: d236, world: warehouse, style: paraphrase, label: ambiguous, say: "inspect the forklift garage", expect: ""}
+  # --- More kinds of ambiguity: comparatives, unsupported actions and constraints, vague amounts, either side ---
+  - {id: d237, world: office, style: plain, label: ambiguous, say: "go a bit further", expect: ""}
+  - {id: d238, world: office, style: plain, label: ambiguous, say: "get closer", expect: ""}
+  - {id: d239, world: office, style: plain, label: ambiguous, say: "keep going", expect: ""}
+  - {id: d240, world: office, style: plain, label: ambiguous, say: "put it down", expect: ""}
+  - {id: d241, world: warehouse, style: plain, label: ambiguous, say: "pick up the box", expect: ""}
+  - {id: d242, world: office, style: plain, label: ambiguous, say: "wait here for a minute", expect: ""}
+  - {id: d243, world: office, style: plain, label: ambiguous, say: "go halfway to the kitchen", expect: ""}
+  - {id: d244, world: office, style: plain, label: ambiguous, say: "go to the kitchen but avoid the corridor", expect: ""}
+  - {id: d245, world: warehouse, style: plain, label: ambiguous, say: "go to the usual place", expect: ""}
+  - {id: d246, world: office, style: plain, label: ambiguous, say: "show me around", expect: ""}
+  - {id: d247, world: office, style: plain, label: ambiguous, say: "do something useful", expect: ""}
+  - {id: d248, world: office, style: plain, label: ambiguous, say: "turn slightly left", expect: ""}
+  - {id: d249, world: warehouse, style: plain, label: ambiguous, say: "drive a short distance", expect: ""}
+  - {id: d250, world: office, style: plain, label: ambiguous, say: "come here", expect: ""}
+  - {id: d251, world: warehouse, style: plain, label: ambiguous, say: "head that way", expect: ""}
+  - {id: d252, world: office, style: plain, label: ambiguous, say: "go near the window", expect: ""}
+  - {id: d253, world: warehouse, style: plain, label: ambiguous, say: "go back", expect: ""}
+  - {id: d254, world: office, style: plain, label: ambiguous, say: "speed up a little and go", expect: ""}
+  - {id: d255, world: warehouse, style: plain, label: ambiguous, say: "go to the aisle with the ladder or the one with the box", expect: ""}
+  - {id: d256, world: office, style: plain, label: ambiguous, say: "turn left or right", expect: ""}

@@ -184,6 +184,26 @@ pub(crate) const DEFAULT_TURN_DEG: f64 = 90.0;
 /// "turn around", "spin twice"); with `ask_angle`, a side without an angle
 /// is a question instead of [`DEFAULT_TURN_DEG`].
 pub(crate) fn turn(toks: &[Tok], ask_angle: bool) -> Option<Alts> {
+    // "turn left or right": both sides named in one clause are either.
+    let lefts = ["left", "counterclockwise", "anticlockwise", "ccw"];
+    let rights = ["right", "clockwise", "cw"];
+    if has_any(toks, &lefts) && has_any(toks, &rights) {
+        let without = |ws: &[&str]| -> Vec<Tok> {
+            toks.iter()
+                .filter(|t| !t.word().is_some_and(|w| ws.contains(&w)))
+                .cloned()
+                .collect()
+        };
+        let a = turn(&without(&rights), ask_angle)?;
+        let b = turn(&without(&lefts), ask_angle)?;
+        return Some(Alts(
+            a.normalized()
+                .0
+                .into_iter()
+                .chain(b.normalized().0)
+                .collect(),
+        ));
+    }
     let side = side_of(toks);
     // "move forty five degrees to your right": an angle and a side make a
     // turn whatever the verb; so does a terse "left 45" or "right".
@@ -492,4 +512,31 @@ pub(crate) fn speed_only(toks: &[Tok], speed: Option<Speed>) -> Option<Alts> {
         ]));
     }
     None
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use crate::{Context, RulesInterpreter, Utterance};
+
+    #[test]
+    fn both_sides_in_one_clause_are_either() {
+        let best = RulesInterpreter::new()
+            .n_best(
+                &Utterance::new("turn left or right").unwrap(),
+                &Context::default(),
+            )
+            .unwrap();
+        let words: Vec<(String, f32)> = best
+            .iter()
+            .map(|c| (c.paraphrase.clone(), c.probability.unwrap_or(0.0)))
+            .collect();
+        assert_eq!(words.len(), 2, "{words:?}");
+        assert!(
+            words.iter().all(|(_, p)| (p - 0.5).abs() < 1e-3),
+            "{words:?}"
+        );
+        assert!(words.iter().any(|(w, _)| w == "turn left 90°"));
+        assert!(words.iter().any(|(w, _)| w == "turn right 90°"));
+    }
 }
