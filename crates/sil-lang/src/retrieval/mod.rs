@@ -1,5 +1,5 @@
 //! The retrieval-based semantic parser: the ensemble's second,
-//! structurally different interpreter (ARCHITECTURE.md, "Two interpreters").
+//! structurally different interpreter (ARCHITECTURE.md, `crates/sil-lang`).
 //!
 //! It reads a command by analogy instead of by grammar:
 //!
@@ -16,10 +16,12 @@
 //!
 //! A clause no exemplar matches well enough, a slot no skeleton takes (a
 //! duration, a second place), a negation, a repair left open ("turn left,
-//! no,"), or any clause left unread makes the parser abstain: it gives no reading rather than part of one. Its reading joins
-//! the ensemble as one more member, so where the two interpreters disagree
-//! the dispersion D rises and the agent asks, and a paraphrase the grammar
-//! has no reading for is offered as an option.
+//! no,"), or any clause left unread makes the parser abstain: it gives no
+//! reading rather than part of one. Its reading joins the ensemble as one
+//! more member, so where the two interpreters disagree the dispersion D
+//! rises and the agent asks, and a paraphrase the grammar has no reading
+//! for is offered as an option; a [`Reading::trusted`] one stands alone
+//! where the grammar has no complete reading.
 
 pub(crate) mod bank;
 pub(crate) mod slots;
@@ -199,7 +201,14 @@ impl RetrievalParser {
                 cache.insert((*t).to_string(), e);
             }
         }
-        Ok(texts.iter().map(|t| cache[*t].clone()).collect())
+        texts
+            .iter()
+            .map(|t| {
+                cache.get(*t).cloned().ok_or_else(|| {
+                    crate::Error::Model("the embedder returned too few embeddings".into())
+                })
+            })
+            .collect()
     }
 
     /// The user's past commands as exemplars.
