@@ -379,6 +379,19 @@ fn chat_answers_piped_lines_as_json_events_and_remembers_across_runs() {
     let out = sil(&["chat", "--variant", "nonsense"], b"", home.path());
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown variant"));
+
+    // A line that is not UTF-8 is answered and skipped; the lines after it
+    // are still read.
+    let out = sil(
+        &["chat", "--ephemeral"],
+        b"go to the kitch\xffen\r\nwhere are you?\n",
+        home.path(),
+    );
+    assert_ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("not UTF-8 text. Nothing was done"), "{text}");
+    assert!(text.matches("robot:").count() >= 2, "{text}");
+    assert!(!text.contains("Kitchen"), "{text}");
 }
 
 #[test]

@@ -63,14 +63,7 @@ impl Chat {
         let json = self.json;
         let mut write_err = None;
         let report = self.agent.turn(line, &mut |e: Event| {
-            let r = if json {
-                serde_json::to_string(&e)
-                    .map_err(std::io::Error::other)
-                    .and_then(|s| writeln!(out, "{s}"))
-            } else {
-                show(&e, out)
-            };
-            if let Err(e) = r {
+            if let Err(e) = write_event(json, &e, out) {
                 write_err.get_or_insert(e);
             }
         });
@@ -80,6 +73,17 @@ impl Chat {
         self.path.extend(report.path);
         out.flush()?;
         Ok(true)
+    }
+
+    /// Says that a line was no text (not UTF-8) and was not read; the
+    /// chat goes on with the next line.
+    fn unreadable(&self, out: &mut dyn Write) -> Result<()> {
+        let e = Event::Reply {
+            text: "I could not read that line: it is not UTF-8 text. Nothing was done.".into(),
+        };
+        write_event(self.json, &e, out)?;
+        out.flush()?;
+        Ok(())
     }
 
     fn beliefs(&self, out: &mut dyn Write) -> Result<()> {
@@ -161,9 +165,16 @@ pub fn run(args: ChatArgs) -> Result<()> {
         let stdin = std::io::stdin().lock();
         let mut out = stdout.lock();
         let mut go = Ok(());
-        for line in stdin.lines() {
-            let line = line.context("reading standard input")?;
-            match chat.line(&line, &mut out) {
+        // Lines as bytes: one that is not UTF-8 is answered and skipped,
+        // never the end of the chat.
+        for line in stdin.split(b'\n') {
+            let bytes = line.context("reading standard input")?;
+            let bytes = bytes.strip_suffix(b"\r").unwrap_or(&bytes);
+            let said = match std::str::from_utf8(bytes) {
+                Ok(text) => chat.line(text, &mut out),
+                Err(_) => chat.unreadable(&mut out).map(|()| true),
+            };
+            match said {
                 Ok(true) => {}
                 Ok(false) => break,
                 Err(e) => {
@@ -176,6 +187,16 @@ pub fn run(args: ChatArgs) -> Result<()> {
     };
     chat.agent.save().context("saving the session")?;
     result
+}
+
+/// One event as a JSON line (`--json`) or as the terminal shows it.
+fn write_event(json: bool, e: &Event, out: &mut dyn Write) -> std::io::Result<()> {
+    if json {
+        let s = serde_json::to_string(e).map_err(std::io::Error::other)?;
+        writeln!(out, "{s}")
+    } else {
+        show(e, out)
+    }
 }
 
 fn repl(chat: &mut Chat) -> Result<()> {
