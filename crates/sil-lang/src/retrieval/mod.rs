@@ -333,24 +333,20 @@ impl RetrievalParser {
         } else {
             &self.bank
         };
-        let grammar = rules::grammar_words();
         // Words the grammar gives a meaning to must be in the exemplar too:
         // an exemplar that ignores "twice", "slowly" or "picture" would drop
         // part of the command. Words the grammar does not know ("trundle")
         // are what analogy is for.
         let unaccounted: Vec<&str> = clause
             .words()
-            .filter(|w| {
-                !FUNCTION_WORDS.contains(w)
-                    && grammar.binary_search_by(|g| g.as_str().cmp(w)).is_ok()
-            })
+            .filter(|w| !FUNCTION_WORDS.contains(w) && rules::is_grammar_word(w))
             .collect();
         // And the exemplar's own content words (besides its verb) must be
         // said, or stand for a word the grammar does not know ("grab a pic"
         // for "take a picture"): "turn" is not "turn around".
         let unknown = clause
             .words()
-            .filter(|w| grammar.binary_search_by(|g| g.as_str().cmp(w)).is_err())
+            .filter(|w| !rules::is_grammar_word(w))
             .count();
         let fits = |e: &Exemplar| {
             let unsaid = e
@@ -360,7 +356,7 @@ impl RetrievalParser {
                     let w = w.as_str();
                     !FUNCTION_WORDS.contains(&w)
                         && !sequence::CLAUSE_STARTS.contains(&w)
-                        && grammar.binary_search_by(|g| g.as_str().cmp(w)).is_ok()
+                        && rules::is_grammar_word(w)
                         && !clause.words().any(|x| x == w)
                 })
                 .count();
@@ -409,7 +405,7 @@ impl RetrievalParser {
             && bank_fitting
                 .iter()
                 .map(|&i| &bank[i])
-                .any(|x| x.skeleton == e.skeleton && analogous(clause, x, grammar));
+                .any(|x| x.skeleton == e.skeleton && analogous(clause, x));
         Ok(e.fill(&slots).ok().map(|plan| Match {
             plan,
             similarity,
@@ -447,11 +443,11 @@ const MOTION_FRAME: &[&str] = &[
 /// a distance, an angle or a side) or names something besides a place or
 /// object ("a pic"): "scoot over to the room" is "pop over to the room",
 /// but "wipe the room" is not "enter the room".
-fn analogous(clause: &Delexicalised, exemplar: &Exemplar, grammar: &[String]) -> bool {
+fn analogous(clause: &Delexicalised, exemplar: &Exemplar) -> bool {
     let Some(slots::Piece::Word(verb)) = clause.pieces.first() else {
         return false;
     };
-    let known = grammar.binary_search_by(|g| g.as_str().cmp(verb)).is_ok();
+    let known = rules::is_grammar_word(verb);
     if known || !verb.chars().all(char::is_alphabetic) {
         return false;
     }

@@ -231,6 +231,13 @@ pub(crate) fn grammar_words() -> &'static [String] {
     })
 }
 
+/// Whether the grammar matches `word` (see [`grammar_words`]).
+pub(crate) fn is_grammar_word(word: &str) -> bool {
+    grammar_words()
+        .binary_search_by(|g| g.as_str().cmp(word))
+        .is_ok()
+}
+
 /// Common English words typo correction leaves alone.
 const ENGLISH: &[&str] = &[
     "when",
