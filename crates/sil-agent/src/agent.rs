@@ -8,6 +8,7 @@ use crate::context::{build_context, ContextInputs};
 use crate::events::{BeliefMetrics, Event, EventSink};
 use crate::execute::{area_of, Execution, Executor, StopHandle};
 use crate::feedback::{correction, Correction};
+use crate::lock::PersonLock;
 use crate::reply::{options_question, Style};
 use crate::robot::Robot;
 use crate::safety::{self, Verdict};
@@ -140,6 +141,8 @@ pub struct Agent {
     /// The last question asked and how often in a row (a question that did
     /// not help is narrowed, never repeated word for word).
     last_question: Option<(String, usize)>,
+    /// This process's hold on the person's state folder.
+    _lock: Option<PersonLock>,
 }
 
 impl Agent {
@@ -170,6 +173,10 @@ impl Agent {
                 "a user name must be 1 to 64 printable characters".into(),
             ));
         }
+        let lock = match &state_dir {
+            Some(d) => Some(PersonLock::acquire(d, &user)?),
+            None => None,
+        };
         let memory = Memory::open(AnyStore(store), &user, config.memory.clone())?;
         let mut learner_config = LearnerConfig {
             seed: config.seed,
@@ -206,6 +213,7 @@ impl Agent {
             last_episode: None,
             turns: 0,
             last_question: None,
+            _lock: lock,
         })
     }
 
@@ -313,7 +321,7 @@ impl Agent {
             outcome: outcome_name(report.outcome).into(),
         });
         self.turns += 1;
-        if self.turns % SAVE_EVERY == 0 {
+        if self.turns.is_multiple_of(SAVE_EVERY) {
             if let Err(e) = self.save() {
                 tracing::warn!("could not save the session: {e}");
             }
@@ -388,7 +396,21 @@ impl Agent {
             }
         }
         let understood = self.understand(&text, times)?;
-        decision_time(times, |times| self.decide(understood, 0, sink, times))
+        // Say when the configured interpreter did not answer, and why.
+        let note = understood.interp.fallback.as_ref().map(|why| {
+            format!(
+                "(The {} interpreter answered instead: {why}.)",
+                understood.interp.backend
+            )
+        });
+        if let Some(n) = &note {
+            sink.emit(Event::Reply { text: n.clone() });
+        }
+        let mut report = decision_time(times, |times| self.decide(understood, 0, sink, times))?;
+        if let Some(n) = note {
+            report.said.insert(0, n);
+        }
+        Ok(report)
     }
 
     /// The human's reply to an open question; `None` when it is a new instruction.
@@ -1198,7 +1220,11 @@ impl Agent {
         }
         if let Some(dir) = &self.state_dir {
             self.state.seen = self.seen.tracks().to_vec();
-            self.state.save(dir)?;
+            // The turn is stored: a state file that cannot be written (a full
+            // disk) is said in the log, and the turn keeps its outcome.
+            if let Err(e) = self.state.save(dir) {
+                tracing::warn!("could not save the session state: {e}");
+            }
         }
         Ok(self.suggestion(&task_type, &option.plan, success))
     }

@@ -18,6 +18,9 @@ pub enum Error {
     /// The interpreters.
     #[error(transparent)]
     Lang(#[from] sil_lang::Error),
+    /// Another process serves this person.
+    #[error("{0}")]
+    Busy(String),
     /// The session state file.
     #[error("session state {path}: {detail}")]
     State {

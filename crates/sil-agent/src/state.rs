@@ -77,9 +77,13 @@ impl SessionState {
             path: path.clone(),
             detail: e.to_string(),
         })?;
-        let tmp = dir.join(format!(".{STATE_FILE}.tmp"));
-        std::fs::write(&tmp, text).map_err(err)?;
-        std::fs::rename(&tmp, &path).map_err(err)?;
+        // A temporary file of this writer's own; removed when it cannot be
+        // completed (a full disk), so nothing is left behind.
+        let tmp = dir.join(format!(".{STATE_FILE}.{}.tmp", std::process::id()));
+        if let Err(e) = std::fs::write(&tmp, text).and_then(|()| std::fs::rename(&tmp, &path)) {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(err(e));
+        }
         Ok(())
     }
 }

@@ -21,12 +21,13 @@
 //! than the interpreter, D rises; where the interpreter has no reading, its
 //! reading is one the agent can offer.
 
+use crate::grounding;
 use crate::retrieval::{RetrievalConfig, RetrievalParser};
 use crate::{
     Candidate, Context, Error, Interpreter, Result, RulesInterpreter, Sampling, Utterance,
 };
 use serde::{Deserialize, Serialize};
-use sil_core::plan::Plan;
+use sil_core::plan::{Plan, Slot, Step};
 use sil_core::uncertainty::{self, LingContext, Member};
 use sil_core::{Embedder, UncertaintyConfig};
 use std::sync::Arc;
@@ -104,6 +105,10 @@ pub struct Interpretation {
     /// interpreter stood in for it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fallback: Option<String>,
+    /// Readings left out because the words do not support them
+    /// ([`crate::grounding`]): "interpreter: reason".
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ungrounded: Vec<String>,
 }
 
 /// The ensemble over one interpreter.
@@ -124,6 +129,21 @@ fn has_no_reading(plan: &Plan) -> bool {
         || sil_core::plan::places(&plan.steps)
             .iter()
             .any(|p| matches!(p, sil_core::plan::PlaceRef::Unresolved { .. }))
+}
+
+/// Whether the words support `c` ([`grounding::check`]); when they do
+/// not, "by: why" joins `log`.
+fn grounded(c: &Candidate, by: &str, x: &Utterance, ctx: &Context, log: &mut Vec<String>) -> bool {
+    match grounding::check(&c.plan, x.text(), ctx) {
+        Ok(()) => true,
+        Err(why) => {
+            let line = format!("{by}: {why}");
+            if !log.contains(&line) {
+                log.push(line);
+            }
+            false
+        }
+    }
 }
 
 /// SplitMix64: well-spread per-member seeds from one seed.
@@ -229,13 +249,52 @@ impl Ensemble {
                 }
                 Err(e) => return Err(e),
             };
+        let mut ungrounded = Vec::new();
         let mut members: Vec<(Candidate, f32, String)> = candidates
             .into_iter()
             .zip(&self.config.temperatures)
+            .filter(|(c, _)| grounded(c, &backend, x, ctx, &mut ungrounded))
             .map(|(c, &t)| (c, t, backend.clone()))
             .collect();
+        let (mut backend, mut fallback) = (backend, fallback);
+        if backend != self.fallback.name() {
+            // An LLM's members are samples of one model, not independent
+            // opinions: the rules parser always reads the words too, so that a
+            // confident error shows up as disagreement. Where none of the
+            // model's readings is grounded, the rules parser answers alone.
+            let rules = if members.is_empty() {
+                fallback = Some(format!(
+                    "{backend} gave no reading the words support ({})",
+                    ungrounded.first().map_or("", String::as_str)
+                ));
+                backend = self.fallback.name();
+                self.sample_all(&self.fallback, x, ctx)?
+            } else {
+                let greedy = Sampling {
+                    temperature: 0.0,
+                    seed: self.config.seed,
+                };
+                self.fallback.interpret_each(x, ctx, &[greedy])?
+            };
+            let name = self.fallback.name();
+            let ts: Vec<f32> = if rules.len() == 1 {
+                vec![0.0]
+            } else {
+                self.config.temperatures.clone()
+            };
+            members.extend(
+                rules
+                    .into_iter()
+                    .zip(ts)
+                    .filter(|(c, _)| grounded(c, &name, x, ctx, &mut ungrounded))
+                    .map(|(c, t)| (c, t, name.clone())),
+            );
+        }
         if let Some(r) = &self.retrieval {
-            if let Some(reading) = r.read(x, ctx)? {
+            if let Some(reading) = r
+                .read(x, ctx)?
+                .filter(|r| grounded(&r.candidate, "retrieval", x, ctx, &mut ungrounded))
+            {
                 // Where the interpreter has no complete reading, a trusted
                 // one stands alone: the user's own command, understood
                 // before (through a question), or a bank exemplar but for a
@@ -250,7 +309,18 @@ impl Ensemble {
                 ));
             }
         }
-        self.score(x, ctx, members, backend, fallback)
+        if members.is_empty() {
+            // Nothing the words support: ask what was meant, and say why.
+            let about = ungrounded.first().cloned().unwrap_or_default();
+            let ask = Plan::new(vec![Step::Clarify {
+                slot: Slot::Intent,
+                about: about.chars().take(sil_core::plan::MAX_TEXT).collect(),
+            }]);
+            members.push((Candidate::new(ask, 0.0), 0.0, self.fallback.name()));
+        }
+        let mut interp = self.score(x, ctx, members, backend, fallback)?;
+        interp.ungrounded = ungrounded;
+        Ok(interp)
     }
 
     /// Sets C_ctx from `max_similarity` (max_i S_s of the command's latent
@@ -344,6 +414,7 @@ impl Ensemble {
                 .collect(),
             backend,
             fallback,
+            ungrounded: Vec::new(),
         })
     }
 }

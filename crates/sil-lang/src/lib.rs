@@ -22,6 +22,7 @@
 mod context;
 mod ensemble;
 mod error;
+pub mod grounding;
 mod interpreter;
 pub mod providers;
 pub mod retrieval;

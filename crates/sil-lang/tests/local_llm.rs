@@ -54,6 +54,11 @@ fn the_local_backend_gives_schema_valid_plans() {
                 c.plan.validate().unwrap();
                 println!("{say:?} → {}", c.paraphrase);
             }
+            // The 135M model's content is often wrong: a plan the words do
+            // not support is refused (grounding), twice, and that is right.
+            Err(e) if e.to_string().contains("not grounded") => {
+                println!("{say:?} → refused: {e}")
+            }
             Err(e) => invalid.push(format!("{say:?}: {e}")),
         }
     }
@@ -71,7 +76,8 @@ fn the_local_backend_gives_schema_valid_plans() {
                 seed: 5,
             },
         )
-        .unwrap();
+        .map(|c| c.plan)
+        .map_err(|e| e.to_string());
     let b = local
         .interpret(
             &x,
@@ -81,6 +87,7 @@ fn the_local_backend_gives_schema_valid_plans() {
                 seed: 5,
             },
         )
-        .unwrap();
-    assert_eq!(a.plan, b.plan);
+        .map(|c| c.plan)
+        .map_err(|e| e.to_string());
+    assert_eq!(a, b);
 }

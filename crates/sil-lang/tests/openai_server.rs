@@ -87,7 +87,9 @@ fn config(url: &str) -> OpenAiConfig {
         model: "smollm2".into(),
         api_key: None,
         timeout: Duration::from_secs(120),
+        connect_timeout: Duration::from_secs(5),
         retries: 1,
+        cooldown: Duration::from_secs(30),
         backoff: Duration::from_millis(200),
         max_tokens: 256,
     }
@@ -183,15 +185,24 @@ fn the_openai_backend_speaks_to_a_real_server() {
         r.backend,
         r.fallback
     );
-    assert_eq!(r.members.iter().filter(|m| m.by != "retrieval").count(), 5);
+    println!("left out as ungrounded: {:?}", r.ungrounded);
     if r.fallback.is_none() {
         assert_eq!(r.backend, "openai:smollm2");
+        // The model's grounded readings, and the rules parser's beside them.
+        let by_model = r
+            .members
+            .iter()
+            .filter(|m| m.by == "openai:smollm2")
+            .count();
+        assert!((1..=5).contains(&by_model), "{by_model}");
+        assert_eq!(r.members.iter().filter(|m| m.by == "rules").count(), 1);
     } else {
-        // Only an invalid answer may make it fall back here, never the connection.
+        // Only an invalid or ungrounded answer may make it fall back here,
+        // never the connection.
         assert!(
-            r.fallback
-                .as_deref()
-                .is_some_and(|f| f.contains("no valid plan")),
+            r.fallback.as_deref().is_some_and(
+                |f| f.contains("no valid plan") || f.contains("no reading the words support")
+            ),
             "{:?}",
             r.fallback
         );

@@ -226,7 +226,7 @@ fn code_dots(codes: &[i8], dim: usize, a: &[i16], b: &[i16], out_a: &mut [i32], 
         out_b,
     };
     #[cfg(target_arch = "x86_64")]
-    if dim % avx2::STEP == 0 {
+    if dim.is_multiple_of(avx2::STEP) {
         if let Some(v3) = pulp::x86::V3::try_new() {
             return <pulp::x86::V3 as Simd>::vectorize(v3, avx2::MaddScan { v3, scan });
         }

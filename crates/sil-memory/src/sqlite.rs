@@ -110,7 +110,7 @@ fn latent_blob(v: &[f32]) -> Vec<u8> {
 }
 
 fn latent_of(blob: &[u8]) -> Result<Vec<f32>> {
-    if blob.len() % 4 != 0 {
+    if !blob.len().is_multiple_of(4) {
         return Err(Error::BadRecord {
             line: None,
             detail: format!("latent blob of {} bytes", blob.len()),

@@ -52,7 +52,7 @@ impl PackedWeight {
     /// Packs a row-major weight of `out` rows and `inp` columns; `None` when a
     /// dimension is not a multiple of 32 or the lengths disagree.
     pub fn pack(weight: &[f32], out: usize, inp: usize) -> Option<Self> {
-        if out == 0 || inp == 0 || out % BLOCK != 0 || inp % STEP != 0 {
+        if out == 0 || inp == 0 || !out.is_multiple_of(BLOCK) || !inp.is_multiple_of(STEP) {
             return None;
         }
         if weight.len() != out.checked_mul(inp)? {
@@ -156,7 +156,7 @@ fn product(
     w: &PackedWeight,
     bias: Option<&[f32]>,
 ) -> Vec<f32> {
-    debug_assert!(available() && a.len() == padded * w.inp && padded % TILE == 0);
+    debug_assert!(available() && a.len() == padded * w.inp && padded.is_multiple_of(TILE));
     let mut y: Vec<f32> = Vec::with_capacity(padded * w.out);
     let blocks = w.out / BLOCK;
     let tasks = rayon::current_num_threads().clamp(1, blocks);
@@ -270,7 +270,7 @@ mod tiles {
         range: Range<usize>,
         y: *mut f32,
     ) {
-        debug_assert!(a.len() == padded * w.inp && padded % TILE == 0);
+        debug_assert!(a.len() == padded * w.inp && padded.is_multiple_of(TILE));
         debug_assert!(range.end * BLOCK <= w.out);
         let steps = w.inp / STEP;
         let a_stride = w.inp * 2;

@@ -82,11 +82,42 @@ fn build_in(
     state_dir: Option<&Path>,
     user: &str,
 ) -> sil_agent::Result<Agent> {
+    build_full(
+        world,
+        Arc::new(sil_lang::RulesInterpreter::new()),
+        config,
+        store,
+        state_dir,
+        user,
+    )
+}
+
+/// A full agent in the office world behind `interpreter`, memory in the process only.
+pub fn agent_behind(interpreter: Arc<dyn sil_lang::Interpreter>) -> Agent {
+    build_full(
+        office(),
+        interpreter,
+        AgentConfig::default(),
+        Box::new(InMemoryStore::new()),
+        None,
+        "tester",
+    )
+    .unwrap()
+}
+
+fn build_full(
+    world: Arc<sil_world::World>,
+    interpreter: Arc<dyn sil_lang::Interpreter>,
+    config: AgentConfig,
+    store: Box<dyn MemoryStore + Send>,
+    state_dir: Option<&Path>,
+    user: &str,
+) -> sil_agent::Result<Agent> {
     let (mpnet, minilm) = models();
     Agent::new(AgentParts {
         robot: Box::new(SimulatedRobot::new(world.clone(), 7)),
         world,
-        interpreter: Arc::new(sil_lang::RulesInterpreter::new()),
+        interpreter,
         mpnet,
         minilm,
         store,

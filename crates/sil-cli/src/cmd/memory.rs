@@ -143,8 +143,17 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             db,
         } => {
             let mut store = open(&db)?;
+            // Not while a chat serves this person: it would write back what
+            // is forgotten.
+            let state = super::session::state_dir(&sil_models::sil_home()?, &user);
+            let _lock = sil_agent::PersonLock::acquire(&state, &user)?;
             if all {
+                if !store.users()?.contains(&user) && !has_state(&state) {
+                    bail!("there is no memory of {user:?} to forget");
+                }
                 store.delete_user(&user)?;
+                // Beliefs, recent places and φ are memory too.
+                forget_state(&state)?;
                 writeln!(out, "forgot all memory of {user}")?;
                 return Ok(());
             }
@@ -167,6 +176,35 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             }])?;
             writeln!(out, "forgot the {} {phrase:?} of {user}", kind.as_str())?;
         }
+    }
+    Ok(())
+}
+
+/// Whether `state` holds anything besides its lock.
+fn has_state(state: &std::path::Path) -> bool {
+    std::fs::read_dir(state).is_ok_and(|entries| {
+        entries
+            .flatten()
+            .any(|e| e.file_name() != sil_agent::lock::LOCK_FILE)
+    })
+}
+
+/// Removes everything in a person's state folder but its lock.
+fn forget_state(state: &std::path::Path) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(state) else {
+        return Ok(());
+    };
+    for e in entries.flatten() {
+        if e.file_name() == sil_agent::lock::LOCK_FILE {
+            continue;
+        }
+        let path = e.path();
+        let removed = if path.is_dir() {
+            std::fs::remove_dir_all(&path)
+        } else {
+            std::fs::remove_file(&path)
+        };
+        removed.with_context(|| format!("removing {}", path.display()))?;
     }
     Ok(())
 }

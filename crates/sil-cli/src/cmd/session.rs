@@ -92,8 +92,7 @@ pub fn open_with(
                 .unwrap_or_else(|| home.join("memory.sqlite"));
             let sqlite = sil_memory::SqliteStore::open(&db)
                 .with_context(|| format!("opening the memory database {}", db.display()))?;
-            let state = home.join("state").join(state_folder(&args.user));
-            (Box::new(sqlite), Some(state))
+            (Box::new(sqlite), Some(state_dir(&home, &args.user)))
         }
         Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
     };
@@ -111,6 +110,11 @@ pub fn open_with(
         state_dir,
         config,
     })?)
+}
+
+/// The folder of `user`'s φ checkpoints and session state under `home`.
+pub fn state_dir(home: &std::path::Path, user: &str) -> std::path::PathBuf {
+    home.join("state").join(state_folder(user))
 }
 
 /// A file-system-safe folder name for a user (any user name is allowed).

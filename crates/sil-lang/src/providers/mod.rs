@@ -3,8 +3,9 @@
 //!   environment overrides, and never log the credentials;
 //! - build its prompt with [`prompt`] (world, memory context, schema), so
 //!   every provider asks the same question;
-//! - parse the answer with [`sil_core::Plan::from_json`] and re-ask once
-//!   with the reason when it is not a valid plan, then return
+//! - parse the answer with [`sil_core::Plan::from_json`], take it through
+//!   [`accept`] (places onto the world, grounding in the words) and re-ask
+//!   once with the reason when it is not a valid, grounded plan, then return
 //!   [`crate::Error::InvalidAnswer`];
 //! - return [`crate::Error::Backend`] when the server cannot be reached or
 //!   fails, so the ensemble can fall back to the rules interpreter;
@@ -17,7 +18,7 @@ pub mod prompt;
 
 use crate::Context;
 use sil_core::names::{normalize_name, rank_names};
-use sil_core::plan::{for_each_place_mut, PlaceRef, Plan, Step};
+use sil_core::plan::{for_each_place_mut, PlaceRef, Plan};
 
 /// Maps every named place of an LLM's plan onto the world: a key stays, a
 /// name or alias of a place becomes its key, anything else becomes
@@ -49,34 +50,11 @@ pub(crate) fn ground_places(mut plan: Plan, ctx: &Context) -> Plan {
     plan
 }
 
-/// Refuses coordinates the person did not say: an LLM's `go_to` whose x or
-/// y is not among the utterance's numbers is an invented place (a place
-/// the model could not resolve must be `unresolved`, never a coordinate).
-pub(crate) fn check_grounded(plan: &Plan, utterance: &str) -> Result<(), String> {
-    let said = crate::rules::numbers_in(utterance);
-    fn walk(steps: &[Step], said: &[f64]) -> Result<(), String> {
-        for s in steps {
-            match s {
-                Step::GoTo { x, y, .. } => {
-                    for v in [x, y] {
-                        if !said.iter().any(|n| (n - v).abs() < 1e-6) {
-                            return Err(format!("go_to coordinate {v} was not said; an unknown place is {{\"ref\": \"unresolved\"}}"));
-                        }
-                    }
-                }
-                Step::If {
-                    then, otherwise, ..
-                } => {
-                    walk(then, said)?;
-                    walk(otherwise, said)?;
-                }
-                Step::Repeat { steps, .. } | Step::TeachAlias { plan: steps, .. } => {
-                    walk(steps, said)?
-                }
-                _ => {}
-            }
-        }
-        Ok(())
-    }
-    walk(&plan.steps, &said)
+/// An LLM's plan as the project takes it: its places mapped onto the world
+/// ([`ground_places`]) and every part supported by the words and the
+/// context ([`crate::grounding`]); the error is the reason, for re-asking.
+pub(crate) fn accept(plan: Plan, utterance: &str, ctx: &Context) -> Result<Plan, String> {
+    let plan = ground_places(plan, ctx);
+    crate::grounding::check(&plan, utterance, ctx).map_err(|e| e.to_string())?;
+    Ok(plan)
 }

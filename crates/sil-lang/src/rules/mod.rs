@@ -24,7 +24,7 @@ mod places;
 mod questions;
 mod repair;
 pub(crate) mod sequence;
-mod teach;
+pub(crate) mod teach;
 mod words;
 
 use crate::{Candidate, Context, Interpreter, Result, Sampling, Utterance};
@@ -429,7 +429,9 @@ pub(crate) fn repair_left_open(toks: &[Tok]) -> bool {
     matches!(repair::repair(toks), repair::Repaired::Open(_))
 }
 
-/// The numbers said in `text` (digits or words: "three point five" → 3.5).
+/// The numbers said in `text` (digits or words: "three point five" → 3.5),
+/// which the local model's constrained decoder may write.
+#[cfg(feature = "local-llm")]
 pub(crate) fn numbers_in(text: &str) -> Vec<f64> {
     lexer::tokenize(text, &Lexicon::new([]))
         .iter()

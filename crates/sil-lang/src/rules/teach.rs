@@ -240,6 +240,28 @@ fn setting(toks: &[Tok]) -> Option<Setting> {
     None
 }
 
+/// Whether the words read as teaching: an opener ("when I say", "from
+/// now on", "let's call") or a connector ("means", "stands for") anywhere.
+pub(crate) fn reads_as_teaching(toks: &[Tok]) -> bool {
+    [
+        TEACH_OPENERS,
+        LEARN_OPENERS,
+        NAMING_OPENERS,
+        CONNECTORS,
+        DEFINING,
+    ]
+    .iter()
+    .any(|list| list.iter().any(|seq| find(toks, seq).is_some()))
+}
+
+/// Whether the words ask to forget something taught.
+pub(crate) fn reads_as_forgetting(toks: &[Tok]) -> bool {
+    toks.iter().enumerate().any(|(i, t)| {
+        matches!(t.word(), Some("forget" | "unlearn" | "delete" | "remove"))
+            || (t.is("drop") && !toks.get(i + 1).is_some_and(|n| n.is("by")))
+    })
+}
+
 /// "forget patrol now", "forget what 'quick' means", "unlearn the alias X".
 pub(crate) fn forgetting(toks: &[Tok]) -> Option<Alts> {
     let first = toks.first()?.word()?;

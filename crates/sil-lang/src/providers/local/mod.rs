@@ -194,9 +194,9 @@ impl Interpreter for LocalInterpreter {
             let (json, score) = self.generate(x, ctx, s)?;
             let checked = Plan::from_json(&json)
                 .map_err(|e| e.to_string())
-                .and_then(|plan| super::check_grounded(&plan, x.text()).map(|()| plan));
+                .and_then(|plan| super::accept(plan, x.text(), ctx));
             match checked {
-                Ok(plan) => return Ok(Candidate::new(super::ground_places(plan, ctx), score)),
+                Ok(plan) => return Ok(Candidate::new(plan, score)),
                 Err(e) => reason = format!("{e} in {json}"),
             }
         }

@@ -1,8 +1,9 @@
 //! The chat-completions client and its `Interpreter`.
 
+use super::breaker::Breaker;
 use super::OpenAiConfig;
+use crate::providers::accept;
 use crate::providers::prompt::{extract_json, reask_message, system_prompt, user_message};
-use crate::providers::{check_grounded, ground_places};
 use crate::{Candidate, Context, Error, Interpreter, Result, Sampling, Utterance};
 use serde_json::{json, Value};
 use sil_core::plan::{plan_schema, Plan};
@@ -59,6 +60,7 @@ pub struct OpenAiInterpreter {
     agent: ureq::Agent,
     schema: Value,
     dialect: AtomicU8,
+    breaker: Breaker,
 }
 
 impl std::fmt::Debug for OpenAiInterpreter {
@@ -87,12 +89,14 @@ impl OpenAiInterpreter {
             .root_certs(ureq::tls::RootCerts::WebPki)
             .build();
         let agent: ureq::Agent = ureq::Agent::config_builder()
-            .timeout_global(Some(config.timeout))
+            .timeout_connect(Some(config.connect_timeout))
+            .timeout_global(Some(config.timeout + config.connect_timeout))
             .http_status_as_error(false)
             .tls_config(tls)
             .build()
             .into();
         Ok(Self {
+            breaker: Breaker::new(config.cooldown, config.cooldown.saturating_mul(10)),
             config,
             agent,
             schema: plan_schema(),
@@ -128,13 +132,16 @@ impl OpenAiInterpreter {
             if let Some(key) = &self.config.api_key {
                 req = req.header("Authorization", &format!("Bearer {key}"));
             }
-            let outcome = req.send_json(body).map(|mut r| {
+            let outcome = req.send_json(body).and_then(|mut r| {
                 let status = r.status().as_u16();
-                let text = r.body_mut().read_to_string().unwrap_or_default();
-                (status, text)
+                // A body cut short (a timeout while it trickles) is a failure.
+                let text = r.body_mut().read_to_string()?;
+                Ok((status, text))
             });
             let transient = match &outcome {
                 Ok((status, _)) => matches!(status, 429 | 502 | 503 | 504),
+                // A timeout would cost the turn its time again.
+                Err(ureq::Error::Timeout(_)) => false,
                 Err(_) => true,
             };
             if !transient || attempt >= self.config.retries {
@@ -214,6 +221,24 @@ impl Interpreter for OpenAiInterpreter {
     }
 
     fn interpret(&self, x: &Utterance, ctx: &Context, sampling: Sampling) -> Result<Candidate> {
+        self.breaker.admit().map_err(|why| self.backend(why))?;
+        let answer = self.ask(x, ctx, sampling);
+        match &answer {
+            Err(Error::Backend { detail, .. }) => self.breaker.failure(detail),
+            _ => self.breaker.success(),
+        }
+        answer
+    }
+
+    fn is_remote(&self) -> bool {
+        true
+    }
+}
+
+impl OpenAiInterpreter {
+    /// Asks for a plan, and once more with the reason when the answer is
+    /// not a valid, grounded plan.
+    fn ask(&self, x: &Utterance, ctx: &Context, sampling: Sampling) -> Result<Candidate> {
         let mut messages = vec![
             json!({"role": "system", "content": system_prompt(ctx, &self.schema)}),
             json!({"role": "user", "content": user_message(x.text())}),
@@ -223,9 +248,9 @@ impl Interpreter for OpenAiInterpreter {
             let answer = self.chat(&messages, sampling)?;
             let checked = Plan::from_json(extract_json(&answer))
                 .map_err(|e| e.to_string())
-                .and_then(|plan| check_grounded(&plan, x.text()).map(|()| plan));
+                .and_then(|plan| accept(plan, x.text(), ctx));
             match checked {
-                Ok(plan) => return Ok(Candidate::new(ground_places(plan, ctx), 0.0)),
+                Ok(plan) => return Ok(Candidate::new(plan, 0.0)),
                 Err(e) => {
                     reason = e;
                     tracing::debug!("invalid plan from the LLM (attempt {attempt}): {reason}");
@@ -239,9 +264,5 @@ impl Interpreter for OpenAiInterpreter {
             attempts: 2,
             detail: reason,
         })
-    }
-
-    fn is_remote(&self) -> bool {
-        true
     }
 }

@@ -3,8 +3,17 @@
 //!
 //! Settings come from [`OpenAiConfig`], with environment overrides
 //! [`SIL_LLM_URL`], [`SIL_LLM_MODEL`], [`SIL_LLM_API_KEY`] (or
-//! `OPENAI_API_KEY`) and [`SIL_LLM_TIMEOUT_S`]. The API key is sent as a
-//! bearer token and never printed (`Debug` shows `***`).
+//! `OPENAI_API_KEY`), [`SIL_LLM_TIMEOUT_S`] and [`SIL_LLM_COOLDOWN_S`]. The
+//! API key is sent as a bearer token and never printed (`Debug` shows `***`).
+//!
+//! Sized for a turn: connecting may take 3 s and an answer 20 s (an 8B model
+//! on a laptop GPU answers a plan in a few seconds). Only failures that may
+//! pass at once are retried (a refused or reset connection, HTTP 429, 502,
+//! 503, 504) — never a timeout, which would cost the turn its time again.
+//! A server that failed is skipped for 30 s, doubled for each further
+//! failure up to 5 min, and then probed by one request (a circuit breaker):
+//! meanwhile the rules interpreter answers at once, and the interpretation
+//! says so.
 //!
 //! Structured output: servers speak different dialects, tried in this
 //! order and remembered once one works — OpenAI's
@@ -14,6 +23,7 @@
 //! the answer is validated against the schema; an invalid one is re-asked
 //! once, then it is an error.
 
+mod breaker;
 mod client;
 
 pub use client::OpenAiInterpreter;
@@ -26,8 +36,10 @@ pub const SIL_LLM_URL: &str = "SIL_LLM_URL";
 pub const SIL_LLM_MODEL: &str = "SIL_LLM_MODEL";
 /// API key (falls back to `OPENAI_API_KEY`).
 pub const SIL_LLM_API_KEY: &str = "SIL_LLM_API_KEY";
-/// Request timeout in seconds.
+/// Timeout of an answer in seconds.
 pub const SIL_LLM_TIMEOUT_S: &str = "SIL_LLM_TIMEOUT_S";
+/// Seconds a server that failed is skipped before it is asked again.
+pub const SIL_LLM_COOLDOWN_S: &str = "SIL_LLM_COOLDOWN_S";
 
 /// How to reach the server.
 #[derive(Clone)]
@@ -38,10 +50,16 @@ pub struct OpenAiConfig {
     pub model: String,
     /// Bearer token, if the server needs one.
     pub api_key: Option<String>,
-    /// Timeout of one request.
+    /// Timeout of one answer, from sending the request to its last byte.
     pub timeout: Duration,
-    /// Attempts after the first for connection failures, timeouts, 429 and 5xx.
+    /// Timeout of connecting to the server.
+    pub connect_timeout: Duration,
+    /// Attempts after the first for refused or reset connections, 429,
+    /// 502, 503 and 504 (never for a timeout).
     pub retries: u32,
+    /// How long a server that failed is skipped (doubled for each further
+    /// failure, at most 10×).
+    pub cooldown: Duration,
     /// Wait before the first retry; doubled for each further one.
     pub backoff: Duration,
     /// Most tokens in an answer.
@@ -55,7 +73,9 @@ impl std::fmt::Debug for OpenAiConfig {
             .field("model", &self.model)
             .field("api_key", &self.api_key.as_ref().map(|_| "***"))
             .field("timeout", &self.timeout)
+            .field("connect_timeout", &self.connect_timeout)
             .field("retries", &self.retries)
+            .field("cooldown", &self.cooldown)
             .field("backoff", &self.backoff)
             .field("max_tokens", &self.max_tokens)
             .finish()
@@ -68,8 +88,10 @@ impl Default for OpenAiConfig {
             base_url: "https://api.openai.com/v1".into(),
             model: "gpt-4o".into(),
             api_key: None,
-            timeout: Duration::from_secs(30),
+            timeout: Duration::from_secs(20),
+            connect_timeout: Duration::from_secs(3),
             retries: 2,
+            cooldown: Duration::from_secs(30),
             backoff: Duration::from_millis(500),
             max_tokens: 512,
         }
@@ -88,10 +110,17 @@ impl OpenAiConfig {
             c.model = m;
         }
         c.api_key = var(SIL_LLM_API_KEY).or_else(|| var("OPENAI_API_KEY"));
-        if let Some(t) = var(SIL_LLM_TIMEOUT_S).and_then(|t| t.parse::<f64>().ok()) {
-            if t.is_finite() && t > 0.0 {
-                c.timeout = Duration::from_secs_f64(t);
-            }
+        let seconds = |k: &str| {
+            var(k)
+                .and_then(|t| t.parse::<f64>().ok())
+                .filter(|t| t.is_finite() && *t > 0.0 && *t < 1e6)
+                .map(Duration::from_secs_f64)
+        };
+        if let Some(t) = seconds(SIL_LLM_TIMEOUT_S) {
+            c.timeout = t;
+        }
+        if let Some(t) = seconds(SIL_LLM_COOLDOWN_S) {
+            c.cooldown = t;
         }
         c
     }

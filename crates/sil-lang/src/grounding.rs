@@ -1,0 +1,668 @@
+//! Grounding: whether a plan is supported by what was said and by the
+//! context, checked for every interpreter's plan before it may move the
+//! robot (an LLM's confident answer is one opinion, not evidence).
+//!
+//! A plan is grounded when each of its parts is:
+//!
+//! - **numbers** — a distance, angle, speed, radius, repetition count,
+//!   compared value or coordinate is a number said (in any unit the parser
+//!   knows, converted), a number of the context (the previous plan, a
+//!   taught alias or preference), or one of the documented defaults
+//!   ([`DEFAULT_DISTANCES_M`], [`DEFAULT_ANGLES_DEG`]) — and a default
+//!   only where the words ask for that kind of motion (a direction, a turn,
+//!   a verb of motion);
+//! - **directions** — a side or a way (forward, back) the plan takes is one
+//!   the words name, when they name any;
+//! - **places** — a named place is named in the words (typos allowed), or
+//!   referred to ("there", "back", "the previous room") and among the
+//!   dialogue's places, or named by a taught alias or a past command of
+//!   the user's (one understood through a question) that was said;
+//! - **objects** — an object is said, or referred to ("it") and known;
+//! - **skills** — teaching and forgetting only from words that read as
+//!   teaching or forgetting; a taught alias only when its phrase is said; a
+//!   speed only when a word of speed (or a taught preference) is said.
+//!
+//! Questions, reports, images, stop and clarification move nothing and are
+//! grounded whatever their numbers.
+
+use crate::rules::lexer::{angle_unit, distance_unit, time_unit, tokenize, Tok};
+use crate::rules::{lexicon, teach};
+use crate::Context;
+use sil_core::names::{normalize_name, rank_names};
+use sil_core::plan::{
+    named_places, Condition, PlaceRef, Plan, Quantity, Setting, Side, Speed, Step,
+};
+use std::collections::HashSet;
+
+/// Distances a motion may take when none was said: the rules parser's
+/// readings of "move forward" (1 m, or 0.5 m or 2 m), "a bit" (0.3 m,
+/// 0.5 m, 1 m) and "go back" (1 m).
+pub const DEFAULT_DISTANCES_M: &[f64] = &[0.3, 0.5, 1.0, 2.0];
+/// Angles a turn may take when none was said: "turn left" (90°), "a bit"
+/// (15°, 30°, 45°), "turn around" (180°), "spin" (360°).
+pub const DEFAULT_ANGLES_DEG: &[f64] = &[15.0, 30.0, 45.0, 90.0, 180.0, 360.0];
+
+/// How close words must come to a place's name to name it (a typo or two).
+const NAME_SCORE: f64 = 0.8;
+
+/// Words that name the way forward.
+const FORWARD: &[&str] = &[
+    "forward", "forwards", "ahead", "straight", "onward", "onwards", "further", "farther", "closer",
+];
+/// Words that name the way back.
+const BACKWARD: &[&str] = &["backward", "backwards", "back", "reverse", "backup"];
+/// Words that name the left side.
+const LEFT: &[&str] = &["left", "counterclockwise", "anticlockwise", "ccw"];
+/// Words that name the right side.
+const RIGHT: &[&str] = &["right", "clockwise", "cw"];
+/// Words that ask for a turn without an angle.
+const TURNING: &[&str] = &[
+    "turn", "turns", "rotate", "rotation", "spin", "pivot", "face", "around", "u-turn", "circle",
+    "about",
+];
+/// Verbs of motion that ask for a drive without a distance.
+const MOVING: &[&str] = &[
+    "move", "go", "drive", "head", "roll", "walk", "travel", "advance", "proceed", "step", "come",
+    "get", "back", "reverse", "bit", "little", "slightly", "tad", "some",
+];
+/// Words that refer to something said or done before.
+const REFERRING: &[&str] = &[
+    "there", "it", "that", "same", "previous", "last", "other", "back", "again", "return",
+    "before", "came", "were", "place", "room", "location", "spot", "visited", "this", "one",
+    "them", "those", "these",
+];
+/// Words that ask for a speed.
+const FAST: &[&str] = &[
+    "fast", "faster", "fastest", "max", "maximum", "top", "full", "quick", "quickly", "quicker",
+    "hurry", "rush", "rapid", "rapidly", "speed", "high", "swift", "swiftly", "asap",
+];
+/// Words that ask for a slow speed.
+const SLOW: &[&str] = &[
+    "slow",
+    "slowly",
+    "slower",
+    "slowest",
+    "careful",
+    "carefully",
+    "gently",
+    "gentle",
+    "low",
+    "creep",
+    "cautious",
+    "cautiously",
+    "speed",
+    "steady",
+];
+/// Words of a repetition without a number.
+const REPEATING: &[(&str, f64)] = &[("twice", 2.0), ("again", 2.0), ("thrice", 3.0)];
+
+/// Why a plan is not grounded in what was said.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("not grounded in the words: {0}")]
+pub struct Ungrounded(pub String);
+
+/// What the words and the context give a plan to stand on.
+struct Evidence<'a> {
+    ctx: &'a Context,
+    toks: Vec<Tok>,
+    words: HashSet<String>,
+    /// Numbers said, as said, each with the unit word after it, if any.
+    said: Vec<(f64, Option<String>)>,
+    /// Numbers of the context's plans and settings.
+    known: Vec<f64>,
+    named: Option<HashSet<String>>,
+    /// Distances and angles said with their units.
+    said_distances: usize,
+    said_angles: usize,
+    /// Words naming a side, and a way (forward, back).
+    side_words: usize,
+    way_words: usize,
+    /// Straight drives and turns of the plan (a default may stand only for
+    /// a motion whose number was not said).
+    drives: usize,
+    turns: usize,
+}
+
+fn count_motions(steps: &[Step], drives: &mut usize, turns: &mut usize) {
+    for s in steps {
+        match s {
+            Step::Forward { .. } | Step::Backward { .. } => *drives += 1,
+            Step::Turn { .. } | Step::Rotate { .. } | Step::Arc { .. } => *turns += 1,
+            Step::If {
+                then, otherwise, ..
+            } => {
+                count_motions(then, drives, turns);
+                count_motions(otherwise, drives, turns);
+            }
+            Step::Repeat { steps, .. } | Step::TeachAlias { plan: steps, .. } => {
+                count_motions(steps, drives, turns)
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Whether `w` counts whole turns ("a quarter turn", "two rotations").
+fn is_turn_unit(w: &str) -> bool {
+    matches!(
+        w,
+        "turn" | "turns" | "rotation" | "rotations" | "circle" | "circles"
+    )
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a.abs() - b.abs()).abs() <= 0.005 + 0.01 * b.abs()
+}
+
+fn numbers_of(steps: &[Step], out: &mut Vec<f64>) {
+    for s in steps {
+        match s {
+            Step::Forward { distance_m } | Step::Backward { distance_m } => out.push(*distance_m),
+            Step::Turn { angle_deg, .. } | Step::Rotate { angle_deg } => out.push(*angle_deg),
+            Step::Arc {
+                radius_m,
+                angle_deg,
+                ..
+            } => out.extend([*radius_m, *angle_deg]),
+            Step::GoTo { x, y, .. } => out.extend([*x, *y]),
+            Step::SetSpeed {
+                speed: Speed::Value { m_s },
+            } => out.push(*m_s),
+            Step::If {
+                condition,
+                then,
+                otherwise,
+            } => {
+                if let Condition::Compare { value, .. } = condition {
+                    out.push(*value);
+                }
+                numbers_of(then, out);
+                numbers_of(otherwise, out);
+            }
+            Step::Repeat { times, steps } => {
+                out.push(*times as f64);
+                numbers_of(steps, out);
+            }
+            Step::TeachAlias { plan, .. } => numbers_of(plan, out),
+            _ => {}
+        }
+    }
+}
+
+impl<'a> Evidence<'a> {
+    fn new(utterance: &str, ctx: &'a Context, plan: &Plan) -> Self {
+        let toks = tokenize(utterance, &lexicon(ctx));
+        let unit_after = |f: fn(&str) -> bool| {
+            toks.windows(2)
+                .filter(|w| {
+                    (w[0].num().is_some() || matches!(w[0].word(), Some("a" | "an")))
+                        && w[1].word().is_some_and(f)
+                })
+                .count()
+        };
+        let said_distances = unit_after(|w| distance_unit(w).is_some());
+        let said_angles = unit_after(|w| angle_unit(w) || is_turn_unit(w));
+        let (mut drives, mut turns) = (0, 0);
+        count_motions(&plan.steps, &mut drives, &mut turns);
+        let words = toks
+            .iter()
+            .filter_map(|t| match t {
+                Tok::Word(w) => Some(w.clone()),
+                _ => None,
+            })
+            .collect();
+        let said = toks
+            .iter()
+            .enumerate()
+            .filter_map(|(i, t)| {
+                let unit = toks
+                    .get(i + 1)
+                    .and_then(Tok::word)
+                    .filter(|w| crate::rules::lexer::is_unit_word(w) || is_turn_unit(w))
+                    .map(str::to_string);
+                t.num().map(|n| (n, unit))
+            })
+            .collect();
+        let count = |ws: &[&str]| {
+            toks.iter()
+                .filter(|t| t.word().is_some_and(|w| ws.contains(&w)))
+                .count()
+        };
+        let side_words = count(LEFT) + count(RIGHT);
+        let way_words = count(FORWARD) + count(BACKWARD);
+        let mut known = Vec::new();
+        if let Some(p) = &ctx.last_plan {
+            numbers_of(&p.steps, &mut known);
+        }
+        for a in &ctx.aliases {
+            numbers_of(&a.plan.steps, &mut known);
+        }
+        for p in &ctx.preferences {
+            if let Setting::Speed {
+                speed: Speed::Value { m_s },
+            } = p.setting
+            {
+                known.push(m_s);
+            }
+        }
+        Self {
+            ctx,
+            toks,
+            words,
+            said,
+            known,
+            named: None,
+            said_distances,
+            said_angles,
+            side_words,
+            way_words,
+            drives,
+            turns,
+        }
+    }
+
+    fn has(&self, ws: &[&str]) -> bool {
+        ws.iter().any(|w| self.words.contains(*w))
+    }
+
+    /// Whether `phrase` (a taught alias or preference key) is said: every
+    /// word of it, or at least half of them for longer phrases.
+    fn says_phrase(&self, phrase: &str) -> bool {
+        let norm = normalize_name(phrase);
+        let ws: Vec<&str> = norm.split_whitespace().collect();
+        if ws.is_empty() {
+            return false;
+        }
+        let quoted = self.toks.iter().any(|t| match t {
+            Tok::Quoted(q) => normalize_name(q) == norm,
+            _ => false,
+        });
+        let hits = ws.iter().filter(|w| self.words.contains(**w)).count();
+        quoted || hits * 2 >= ws.len().max(2)
+    }
+
+    /// Whether every content word of `said` (a word the grammar gives no
+    /// meaning to) is said now, and it has one.
+    fn says_content(&self, said: &str) -> bool {
+        let norm = normalize_name(said);
+        let content: Vec<&str> = norm
+            .split_whitespace()
+            .filter(|w| !crate::rules::is_grammar_word(w) && w.parse::<f64>().is_err())
+            .collect();
+        !content.is_empty() && content.iter().all(|w| self.words.contains(*w))
+    }
+
+    /// Whether `v` is a number said, converted by `unit` (the factor of
+    /// the unit word after it, `Some(1)` for a bare number, `None` for a
+    /// unit of another kind), one unit alone ("a foot"), or a known number.
+    fn supports(&self, v: f64, unit: &dyn Fn(Option<&str>) -> Option<f64>) -> bool {
+        self.said
+            .iter()
+            .any(|(n, u)| unit(u.as_deref()).is_some_and(|f| close(v, n * f)))
+            || self
+                .words
+                .iter()
+                .any(|w| unit(Some(w)).is_some_and(|f| close(v, f)))
+            || self.known.iter().any(|n| close(v, *n))
+    }
+
+    fn distance(&self, v: f64, what: &str) -> Result<(), Ungrounded> {
+        if self.supports(v, &|u| match u {
+            None => Some(1.0),
+            Some(w) => distance_unit(w),
+        }) {
+            return Ok(());
+        }
+        if DEFAULT_DISTANCES_M.iter().any(|d| close(v, *d))
+            && self.drives > self.said_distances
+            && (self.has(MOVING) || self.has(FORWARD))
+        {
+            return Ok(());
+        }
+        Err(Ungrounded(format!(
+            "{what} {v} m, a distance that was not said"
+        )))
+    }
+
+    fn angle(&self, v: f64, what: &str) -> Result<(), Ungrounded> {
+        let said = self.said.iter().any(|(n, u)| {
+            let f = match u.as_deref() {
+                None => 1.0,
+                Some(w) if angle_unit(w) => 1.0,
+                Some(w) if is_turn_unit(w) => 360.0,
+                Some(_) => return false,
+            };
+            close(v, n * f)
+        }) || (close(v, 360.0) && self.words.iter().any(|w| is_turn_unit(w)))
+            || self.known.iter().any(|n| close(v, *n));
+        if said
+            || self.turns > self.said_angles
+                && DEFAULT_ANGLES_DEG.iter().any(|d| close(v, *d))
+                && (self.has(TURNING) || self.has(LEFT) || self.has(RIGHT))
+        {
+            return Ok(());
+        }
+        Err(Ungrounded(format!(
+            "{what} {v}°, an angle that was not said"
+        )))
+    }
+
+    fn side(&self, side: Side, what: &str) -> Result<(), Ungrounded> {
+        let (left, right) = (self.has(LEFT), self.has(RIGHT));
+        // Fewer sides said than turns: some turn's side was not said.
+        let ok = self.side_words < self.turns
+            || match side {
+                Side::Left => left || !right,
+                Side::Right => right || !left,
+            };
+        if ok {
+            return Ok(());
+        }
+        let name = match side {
+            Side::Left => "left",
+            Side::Right => "right",
+        };
+        Err(Ungrounded(format!(
+            "{what} {name}, a side that was not said"
+        )))
+    }
+
+    fn way(&self, back: bool) -> Result<(), Ungrounded> {
+        let (forward, backward) = (self.has(FORWARD), self.has(BACKWARD));
+        let ok = self.way_words < self.drives
+            || if back {
+                backward || !forward
+            } else {
+                forward || !backward
+            };
+        if ok {
+            return Ok(());
+        }
+        let name = if back { "backward" } else { "forward" };
+        Err(Ungrounded(format!(
+            "drives {name}, a way that was not said"
+        )))
+    }
+
+    fn speed(&self, speed: &Speed) -> Result<(), Ungrounded> {
+        let taught = self
+            .ctx
+            .preferences
+            .iter()
+            .any(|p| self.says_phrase(&p.key));
+        let ok = match speed {
+            Speed::Normal => true,
+            Speed::Max => self.has(FAST) || taught,
+            Speed::Slow => self.has(SLOW) || taught,
+            Speed::Value { m_s } => {
+                let said = self.said.iter().any(|(n, _)| {
+                    [1.0, 0.01, 1.0 / 3.6, 0.447_04]
+                        .iter()
+                        .any(|f| close(*m_s, n * f))
+                });
+                said || self.known.iter().any(|n| close(*m_s, *n)) || taught
+            }
+        };
+        if ok {
+            return Ok(());
+        }
+        let asked = match speed {
+            Speed::Max => "the maximum speed".to_string(),
+            Speed::Slow => "a slow speed".to_string(),
+            Speed::Normal => "the normal speed".to_string(),
+            Speed::Value { m_s } => format!("{m_s} m/s"),
+        };
+        Err(Ungrounded(format!(
+            "sets {asked}, a speed that was not asked for"
+        )))
+    }
+
+    /// The places the words name, typos allowed.
+    fn named(&mut self) -> &HashSet<String> {
+        if self.named.is_none() {
+            let words: Vec<String> = self
+                .toks
+                .iter()
+                .filter(|t| !matches!(t, Tok::Punct(_)))
+                .map(Tok::text)
+                .collect();
+            let mut found = HashSet::new();
+            for n in 1..=6.min(words.len()) {
+                for w in words.windows(n) {
+                    let entries = self.ctx.places.iter().map(|p| {
+                        let names: Vec<&str> = p.names().chain(p.room_type.as_deref()).collect();
+                        (p.key.as_str(), names)
+                    });
+                    found.extend(
+                        rank_names(entries, &w.join(" "), NAME_SCORE)
+                            .into_iter()
+                            .map(|m| m.key),
+                    );
+                }
+            }
+            for a in &self.ctx.aliases {
+                if self.says_phrase(&a.phrase) {
+                    found.extend(named_places(&a.plan.steps));
+                }
+            }
+            // The user's own words of before, understood then (through a
+            // question): "my hideout" names the place it meant.
+            for past in &self.ctx.past_commands {
+                if self.says_content(&past.said) {
+                    found.extend(named_places(&past.plan.steps));
+                }
+            }
+            self.named = Some(found);
+        }
+        self.named.get_or_insert_with(HashSet::new)
+    }
+
+    fn place(&mut self, key: &str) -> Result<(), Ungrounded> {
+        if self.named().contains(key) {
+            return Ok(());
+        }
+        let ctx = self.ctx;
+        let in_dialogue = ctx.recent_places.iter().any(|k| k == key)
+            || ctx.visited_places.iter().any(|k| k == key)
+            || ctx.current_place.as_deref() == Some(key)
+            || ctx
+                .last_plan
+                .as_ref()
+                .is_some_and(|p| named_places(&p.steps).iter().any(|k| k == key));
+        if in_dialogue && self.has(REFERRING) {
+            return Ok(());
+        }
+        Err(Ungrounded(format!(
+            "goes to {key}, a place that was not named or referred to"
+        )))
+    }
+
+    fn object(&self, object: &str, what: &str) -> Result<(), Ungrounded> {
+        let norm = normalize_name(object);
+        let said = norm.split_whitespace().any(|w| {
+            let one = crate::rules::objects::singular(w);
+            self.words
+                .iter()
+                .any(|s| *s == w || crate::rules::objects::singular(s) == one)
+        });
+        let known = self.ctx.objects.iter().any(|o| normalize_name(o) == norm);
+        if said || (known && self.has(REFERRING)) {
+            return Ok(());
+        }
+        Err(Ungrounded(format!(
+            "{what} {object}, an object that was not named"
+        )))
+    }
+
+    fn steps(&mut self, steps: &[Step]) -> Result<(), Ungrounded> {
+        for s in steps {
+            self.step(s)?;
+        }
+        Ok(())
+    }
+
+    fn step(&mut self, s: &Step) -> Result<(), Ungrounded> {
+        match s {
+            Step::Forward { distance_m } => {
+                self.way(false)?;
+                self.distance(*distance_m, "drives forward")
+            }
+            Step::Backward { distance_m } => {
+                self.way(true)?;
+                self.distance(*distance_m, "drives back")
+            }
+            Step::Turn { side, angle_deg } => {
+                self.side(*side, "turns")?;
+                self.angle(*angle_deg, "turns")
+            }
+            Step::Rotate { angle_deg } => {
+                // Half and full turns end in the same heading either way.
+                if angle_deg.abs() % 180.0 != 0.0 {
+                    let side = if *angle_deg >= 0.0 {
+                        Side::Left
+                    } else {
+                        Side::Right
+                    };
+                    self.side(side, "rotates")?;
+                }
+                self.angle(*angle_deg, "rotates")
+            }
+            Step::Arc {
+                radius_m,
+                angle_deg,
+                side,
+            } => {
+                self.side(*side, "curves")?;
+                self.distance(*radius_m, "curves with a radius of")?;
+                self.angle(*angle_deg, "curves by")
+            }
+            Step::GoTo { x, y, .. } => {
+                for v in [x, y] {
+                    if !self.said.iter().any(|(n, _)| close(*v, *n)) {
+                        return Err(Ungrounded(format!(
+                            "drives to the coordinate {v}, which was not said (a place that is not known is {{\"ref\": \"unresolved\"}})"
+                        )));
+                    }
+                }
+                Ok(())
+            }
+            Step::Navigate { to } => match to {
+                PlaceRef::Named { name } => self.place(name),
+                _ => Ok(()),
+            },
+            Step::MoveToObject { object } => self.object(object, "drives to the"),
+            Step::SetSpeed { speed } => self.speed(speed),
+            Step::If {
+                condition,
+                then,
+                otherwise,
+            } => {
+                match condition {
+                    Condition::Compare {
+                        quantity, value, ..
+                    } => {
+                        let unit = |u: Option<&str>| match u {
+                            None => Some(1.0),
+                            Some(w) => distance_unit(w).or_else(|| time_unit(w)),
+                        };
+                        if !self.supports(*value, &unit) {
+                            return Err(Ungrounded(format!(
+                                "compares with {value}, a number that was not said"
+                            )));
+                        }
+                        if let Quantity::TravelTime { speed, .. }
+                        | Quantity::RouteTime { speed, .. } = quantity
+                        {
+                            if !matches!(speed, Speed::Normal) {
+                                self.speed(speed)?;
+                            }
+                        }
+                    }
+                    Condition::Seen { object, .. } => self.object(object, "looks for the")?,
+                }
+                let places = sil_core::plan::places(std::slice::from_ref(s));
+                for p in places {
+                    if let PlaceRef::Named { name } = p {
+                        self.place(&name)?;
+                    }
+                }
+                self.steps(then)?;
+                self.steps(otherwise)
+            }
+            Step::Repeat { times, steps } => {
+                let t = *times as f64;
+                let counted = t == 1.0
+                    || self.said.iter().any(|(n, _)| *n == t)
+                    || self.known.contains(&t)
+                    || REPEATING
+                        .iter()
+                        .any(|(w, n)| *n == t && self.words.contains(*w));
+                if !counted {
+                    return Err(Ungrounded(format!(
+                        "repeats {times} times, a count that was not said"
+                    )));
+                }
+                self.steps(steps)
+            }
+            Step::TeachAlias { phrase, plan } => {
+                if !teach::reads_as_teaching(&self.toks) {
+                    return Err(Ungrounded(format!(
+                        "learns \"{phrase}\", but the words do not teach anything"
+                    )));
+                }
+                self.steps(plan)
+            }
+            Step::TeachPreference { key, .. } => {
+                if !teach::reads_as_teaching(&self.toks) {
+                    return Err(Ungrounded(format!(
+                        "learns what \"{key}\" means, but the words do not teach anything"
+                    )));
+                }
+                Ok(())
+            }
+            Step::Forget { phrase } => {
+                if !teach::reads_as_forgetting(&self.toks) {
+                    return Err(Ungrounded(format!(
+                        "forgets \"{phrase}\", but the words do not ask to forget"
+                    )));
+                }
+                Ok(())
+            }
+            Step::RunAlias { phrase } => {
+                let taught = self
+                    .ctx
+                    .aliases
+                    .iter()
+                    .any(|a| normalize_name(&a.phrase) == normalize_name(phrase));
+                let referred = self
+                    .ctx
+                    .last_plan
+                    .as_ref()
+                    .is_some_and(|p| p.steps.contains(s))
+                    && self.has(REFERRING);
+                if (taught && self.says_phrase(phrase)) || referred {
+                    return Ok(());
+                }
+                Err(Ungrounded(format!(
+                    "runs \"{phrase}\", a taught command that was not said"
+                )))
+            }
+            Step::Answer { .. }
+            | Step::SendImage
+            | Step::DescribeSurroundings
+            | Step::ReportCoordinates
+            | Step::ReportOrientation
+            | Step::Stop
+            | Step::Clarify { .. } => Ok(()),
+        }
+    }
+}
+
+/// Checks that `plan` is supported by `utterance` and `ctx` (see the
+/// module docs); the error says which part is not.
+pub fn check(plan: &Plan, utterance: &str, ctx: &Context) -> Result<(), Ungrounded> {
+    Evidence::new(utterance, ctx, plan).steps(&plan.steps)
+}
+
+#[cfg(test)]
+mod tests;
