@@ -20,7 +20,7 @@ use sil_core::clarify::{rank_candidates, Candidate as RankCandidate};
 use sil_core::plan::{PlaceRef, Plan, Setting, Slot, Step};
 use sil_core::{Embedder, EpisodeId, OutcomeStatus, SharedBeliefs};
 use sil_lang::{Ensemble, Interpretation, Interpreter, Utterance};
-use sil_memory::{Memory, MemoryStore, Query};
+use sil_memory::{Memory, MemoryStore, Origin, Query, Teach};
 use sil_models::phi::{attn_pool, AttnPoolConfig, LearnerConfig, OnlineLearner};
 use sil_world::perception::{SemanticMap, TrackerConfig};
 use sil_world::World;
@@ -168,11 +168,7 @@ impl Agent {
             )));
         }
         let user = user.trim().to_string();
-        if user.is_empty() || user.len() > 64 || user.chars().any(char::is_control) {
-            return Err(Error::Config(
-                "a user name must be 1 to 64 printable characters".into(),
-            ));
-        }
+        sil_memory::check_user(&user).map_err(Error::Config)?;
         let lock = match &state_dir {
             Some(d) => Some(PersonLock::acquire(d, &user)?),
             None => None,
@@ -562,10 +558,10 @@ impl Agent {
         interp: &Interpretation,
         z: &[f32],
     ) -> Result<(Vec<ClarOption>, usize)> {
-        let mut plans: Vec<(Plan, String, f32)> = Vec::new();
+        let mut plans: Vec<(Plan, String, f32, String)> = Vec::new();
         let mut consensus = 0;
         for (i, m) in interp.members.iter().enumerate() {
-            match plans.iter_mut().position(|(p, _, _)| *p == m.plan) {
+            match plans.iter_mut().position(|(p, _, _, _)| *p == m.plan) {
                 Some(k) => {
                     plans[k].2 += m.support;
                     if i == interp.consensus_index {
@@ -576,7 +572,12 @@ impl Agent {
                     if i == interp.consensus_index {
                         consensus = plans.len();
                     }
-                    plans.push((m.plan.clone(), m.paraphrase.clone(), m.support));
+                    plans.push((
+                        m.plan.clone(),
+                        m.paraphrase.clone(),
+                        m.support,
+                        m.by.clone(),
+                    ));
                 }
             }
         }
@@ -603,21 +604,22 @@ impl Agent {
                     if sil_core::vector::dot(&said, &past) < RETRIEVED_SIMILARITY {
                         continue;
                     }
-                    if !plans.iter().any(|(p, _, _)| *p == plan) {
+                    if !plans.iter().any(|(p, _, _, _)| *p == plan) {
                         let words = plan.paraphrase();
-                        plans.push((plan, words, probability * 0.5));
+                        plans.push((plan, words, probability * 0.5, "memory".into()));
                     }
                 }
             }
         }
         let options = plans
             .into_iter()
-            .map(|(plan, label, score)| ClarOption {
+            .map(|(plan, label, score, by)| ClarOption {
                 plan,
                 label,
                 z: Vec::new(),
                 score,
                 from_interpreter: true,
+                by,
             })
             .collect();
         Ok((options, consensus))
@@ -1008,6 +1010,7 @@ impl Agent {
                 z: Vec::new(),
                 score: 1.0 - i as f32 / n,
                 from_interpreter: false,
+                by: "clarification".into(),
             })
             .collect())
     }
@@ -1196,13 +1199,28 @@ impl Agent {
             rho,
             success,
         };
+        // What is taught remembers who read the words so, and the words.
+        let teach: Vec<Teach> = exec
+            .teach
+            .iter()
+            .cloned()
+            .map(|mut t| {
+                if let Teach::Define { origin, .. } = &mut t {
+                    *origin = Some(Origin {
+                        by: option.by.clone(),
+                        said: p.utterance.clone(),
+                    });
+                }
+                t
+            })
+            .collect();
         if self.config.episodic {
             let triplet = if self.config.adapt {
                 self.triplet(&p.utterance, &p.u)?
             } else {
                 None
             };
-            let id = self.memory.record(episode, &exec.teach)?;
+            let id = self.memory.record(episode, &teach)?;
             self.last_episode = Some(id);
             self.u_cache.insert(p.utterance.clone(), p.u.clone());
             if self.config.adapt {
@@ -1210,7 +1228,7 @@ impl Agent {
                     .record(sil_models::phi::Interaction { success, triplet })?;
             }
         } else {
-            self.memory.teach(&exec.teach)?;
+            self.memory.teach(&teach)?;
             if self.config.adapt {
                 self.learner.record(sil_models::phi::Interaction {
                     success,

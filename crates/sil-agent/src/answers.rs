@@ -10,7 +10,8 @@ use sil_world::perception::Track;
 use sil_world::Point;
 use std::collections::BTreeMap;
 
-/// Objects within this distance of the robot count as "around me", metres.
+/// Objects within this distance of the robot count as "around me", and a
+/// place whose edge is within it as "near", metres.
 const NEARBY_M: f64 = 3.5;
 
 fn matches_class(track: &Track, object: &str) -> bool {
@@ -182,11 +183,19 @@ impl Executor<'_> {
                         metres(p.x),
                         metres(p.y)
                     ),
-                    Some(pl) => format!(
+                    Some(pl) if pl.position.distance(p.point()) <= pl.radius + NEARBY_M => format!(
                         "I'm near {} (x = {:.2} m, y = {:.2} m).",
                         place_name(pl),
                         metres(p.x),
                         metres(p.y)
+                    ),
+                    // Far from every place: "near" would mislead.
+                    Some(pl) => format!(
+                        "I'm at x = {:.2} m, y = {:.2} m, {:.1} m from {}, the closest place I know.",
+                        metres(p.x),
+                        metres(p.y),
+                        pl.position.distance(p.point()),
+                        place_name(pl)
                     ),
                     None => format!("I'm at x = {:.2} m, y = {:.2} m.", metres(p.x), metres(p.y)),
                 }
@@ -287,6 +296,7 @@ impl Executor<'_> {
         let place = self
             .world
             .place_of(here)
+            .filter(|pl| pl.position.distance(here) <= pl.radius + NEARBY_M)
             .map(|pl| format!("I'm near {}. ", place_name(pl)))
             .unwrap_or_default();
         let objects = if near.is_empty() {

@@ -19,6 +19,10 @@ pub struct ClarOption {
     /// Whether an interpreter (or a retrieved episode) proposed it, rather
     /// than the dialogue's places filling an unclear one.
     pub from_interpreter: bool,
+    /// Who proposed it: the interpreter ("rules", "retrieval",
+    /// "openai:…"), "memory" for a retrieved episode, "clarification" for a
+    /// place the agent substituted.
+    pub by: String,
 }
 
 /// What the agent is waiting for.

@@ -285,6 +285,8 @@ impl<'a> Executor<'a> {
                     kind: TaughtKind::Procedure,
                     phrase: phrase.clone(),
                     value,
+                    // The agent knows who read the words so.
+                    origin: None,
                 });
                 self.say(format!("Got it: \"{phrase}\" means {meaning}."));
             }
@@ -293,6 +295,7 @@ impl<'a> Executor<'a> {
                     kind: TaughtKind::Preference,
                     phrase: key.clone(),
                     value: serde_json::to_value(setting).unwrap_or_default(),
+                    origin: None,
                 });
                 self.out.settings.push((key.clone(), setting.clone()));
                 self.say(format!(

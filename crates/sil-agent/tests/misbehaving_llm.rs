@@ -191,6 +191,25 @@ fn nothing_is_learned_from_words_that_do_not_teach() {
     let (_, _, said) = motion_of(&mut agent, "go to the kitchen");
     assert!(common::distance_to(&agent, "kitchen") < 1.5, "{said}");
     assert!(agent.memory().procedures().current.is_empty());
+    // Words that do teach are learned as the rules parser read them, and
+    // the definition says who read which words.
+    let teach = "when I say patrol now, go to the corridor";
+    let (_, _, said) = motion_of(&mut agent, teach);
+    let taught = agent.memory().procedures().get("patrol now");
+    let origin = taught.and_then(|t| t.origin.clone());
+    assert_eq!(
+        origin,
+        Some(sil_memory::Origin {
+            by: "rules".into(),
+            said: teach.into()
+        }),
+        "{said}"
+    );
+    assert!(agent
+        .memory()
+        .procedures()
+        .get("go to the kitchen")
+        .is_none());
 }
 
 #[test]

@@ -490,3 +490,48 @@ fn the_last_visited_area_is_where_the_robot_went_not_the_last_place_talked_about
         "{words}"
     );
 }
+
+/// Far from every place the robot gives its coordinates and the closest
+/// place with its distance, never "near" a place metres away.
+#[test]
+fn where_am_i_far_from_every_place_is_not_near_one() {
+    let world = common::office();
+    let (lo, hi) = world.map().bounds();
+    // The free point farthest from every place's edge.
+    let mut best: Option<(f64, sil_world::Pose)> = None;
+    let probe = sil_agent::SimulatedRobot::new(world.clone(), 1);
+    let mut probe = probe;
+    let mut x = lo.x + 0.25;
+    while x < hi.x {
+        let mut y = lo.y + 0.25;
+        while y < hi.y {
+            let pose = sil_world::Pose::new(x, y, 0.0);
+            if probe.teleport(pose) {
+                let gap = world
+                    .places()
+                    .iter()
+                    .map(|p| p.position.distance(pose.point()) - p.radius)
+                    .fold(f64::INFINITY, f64::min);
+                if best.is_none_or(|(g, _)| gap > g) {
+                    best = Some((gap, pose));
+                }
+            }
+            y += 0.5;
+        }
+        x += 0.5;
+    }
+    let (gap, pose) = best.unwrap();
+    assert!(
+        gap > 3.6,
+        "the office has a free point {gap} m from every place"
+    );
+    let mut robot = sil_agent::SimulatedRobot::new(world, 7);
+    assert!(robot.teleport(pose));
+    let mut agent = common::agent_driving(robot);
+    let (r, _) = say(&mut agent, "where are you?");
+    let words = said(&r);
+    assert!(!words.contains("near"), "{words}");
+    assert!(words.contains("the closest place i know"), "{words}");
+    let (r, _) = say(&mut agent, "describe what you see");
+    assert!(!said(&r).contains("near"), "{}", said(&r));
+}

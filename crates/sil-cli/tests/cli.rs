@@ -146,8 +146,20 @@ fn memory_commands_show_export_import_forget_and_refuse_bad_databases() {
     let home = tempfile::tempdir().unwrap();
     let db = home.path().join("memory.sqlite");
     let db_arg = db.to_str().unwrap();
-    // An empty memory.
-    let out = sil(&["memory", "show", "--db", db_arg], b"", home.path());
+    // No database yet: showing it, or forgetting in it, is an error that
+    // names the path, and creates nothing.
+    for args in [
+        vec!["memory", "show", "--db", db_arg],
+        vec!["memory", "forget", "--user", "ann", "--all", "--db", db_arg],
+    ] {
+        let out = sil(&args, b"", home.path());
+        assert!(!out.status.success());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("no memory database at"), "{err}");
+        assert!(!db.exists());
+    }
+    // The default home's empty memory is no error.
+    let out = sil(&["memory", "show"], b"", home.path());
     assert_ok(&out);
     assert!(String::from_utf8_lossy(&out.stdout).contains("no memory"));
     // Import a hand-written export: one user, one episode, one alias.
@@ -190,6 +202,22 @@ fn memory_commands_show_export_import_forget_and_refuse_bad_databases() {
         text.contains("1 episodes") && text.contains("procedure \"patrol now\""),
         "{text}"
     );
+    // A read-only database is shown, and left as it was.
+    let mut perms = std::fs::metadata(&db).unwrap().permissions();
+    perms.set_readonly(true);
+    std::fs::set_permissions(&db, perms.clone()).unwrap();
+    let before = std::fs::read(&db).unwrap();
+    let out = sil(
+        &["memory", "show", "--user", "ann", "--db", db_arg],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("1 episodes"));
+    assert_eq!(std::fs::read(&db).unwrap(), before);
+    #[allow(clippy::permissions_set_readonly_false)]
+    perms.set_readonly(false);
+    std::fs::set_permissions(&db, perms).unwrap();
     // Export reproduces it; importing it again is refused.
     let out = sil(&["memory", "export", "--db", db_arg], b"", home.path());
     assert_ok(&out);

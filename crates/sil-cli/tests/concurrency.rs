@@ -118,6 +118,13 @@ fn one_process_per_person_two_people_side_by_side_and_locks_survive_sigkill() {
     let forget = run(&["memory", "forget", "--user", "erin", "--all"], b"", home);
     assert!(!forget.status.success());
     assert!(String::from_utf8_lossy(&forget.stderr).contains("is serving"));
+    let import = run(
+        &["memory", "import", "-"],
+        br#"{"format": 1, "user": "erin", "memory": {}}"#,
+        home,
+    );
+    assert!(!import.status.success());
+    assert!(String::from_utf8_lossy(&import.stderr).contains("is serving"));
 
     // Finn is served beside her: 100 turns each, at the same time.
     let mut finn = spawn(&["chat", "--json", "--user", "finn"], home);

@@ -34,6 +34,22 @@ pub enum Error {
         /// The newest this build knows.
         supported: i64,
     },
+    /// No database at the path given.
+    #[error("there is no memory database at {path} (check the path; nothing was created)")]
+    Missing {
+        /// The path.
+        path: PathBuf,
+    },
+    /// A database of an older schema opened only to read.
+    #[error("memory database {path} has schema version {found}; reading it needs {supported} — open it for writing once (e.g. `sil chat`) to migrate it")]
+    OlderSchema {
+        /// The file.
+        path: PathBuf,
+        /// Its schema version.
+        found: i64,
+        /// The one this build reads.
+        supported: i64,
+    },
     /// The database (or its directory) cannot be written.
     #[error("memory database {path} is not writable: {detail}")]
     NotWritable {

@@ -28,11 +28,11 @@ mod store;
 mod taught;
 
 pub use error::{Error, Result};
-pub use jsonl::{export, import, ImportReport};
+pub use jsonl::{check_user, export, import, ImportOptions, ImportReport, MAX_FIELD, MAX_INPUT};
 pub use matrix::LatentMatrix;
 pub use memory::{Memory, MemoryConfig, Teach, TripletIds};
 pub use retrieval::{Query, RetrievalConfig, Retrieved};
 pub use semantic::{ConvergencePeriod, Pattern, SemanticConfig, TaskPatterns};
 pub use sqlite::{SqliteStore, SCHEMA_VERSION};
 pub use store::{InMemoryStore, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN};
-pub use taught::{normalize_key, Ended, PastDefinition, Taught, TaughtKind, TaughtTable};
+pub use taught::{normalize_key, Ended, Origin, PastDefinition, Taught, TaughtKind, TaughtTable};

@@ -15,7 +15,7 @@ use crate::matrix::LatentMatrix;
 use crate::retrieval::{Query, RetrievalConfig, Retrieved};
 use crate::semantic::{SemanticConfig, TaskPatterns};
 use crate::store::{apply, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN};
-use crate::taught::{normalize_key, Taught, TaughtKind, TaughtTable};
+use crate::taught::{normalize_key, Origin, Taught, TaughtKind, TaughtTable};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use sil_core::{Episode, EpisodeId};
@@ -56,6 +56,8 @@ pub enum Teach {
         phrase: String,
         /// The plan or setting, as JSON.
         value: serde_json::Value,
+        /// Who made it.
+        origin: Option<Origin>,
     },
     /// Forget `phrase`.
     Forget {
@@ -235,12 +237,14 @@ impl<S: MemoryStore> Memory<S> {
                     kind,
                     phrase,
                     value,
+                    origin,
                 } => {
                     let taught = Taught {
                         key: normalize_key(phrase),
                         value: value.clone(),
                         source_episode: None,
                         defined_ms: at,
+                        origin: origin.clone(),
                     };
                     let replaced = table.define(taught.clone());
                     writes.push(TaughtWrite::Define {

@@ -21,10 +21,11 @@ use sil_core::{Episode, EpisodeId};
 use std::path::{Path, PathBuf};
 
 /// The newest schema this build writes.
-pub const SCHEMA_VERSION: i64 = 1;
+pub const SCHEMA_VERSION: i64 = 2;
 
 /// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
-const MIGRATIONS: &[&str] = &[r#"
+const MIGRATIONS: &[&str] = &[
+    r#"
 CREATE TABLE schema_version (version INTEGER NOT NULL);
 INSERT INTO schema_version (version) VALUES (0);
 CREATE TABLE episodes (
@@ -65,7 +66,13 @@ CREATE TABLE taught_history (
     ended          TEXT    NOT NULL
 );
 CREATE INDEX taught_history_by_user ON taught_history (user, kind, id);
-"#];
+"#,
+    r#"
+-- Schema 2: who made a definition, as JSON {"by": …, "said": …}.
+ALTER TABLE taught ADD COLUMN origin TEXT;
+ALTER TABLE taught_history ADD COLUMN origin TEXT;
+"#,
+];
 
 /// Memory persisted in a SQLite file.
 #[derive(Debug)]
@@ -132,12 +139,65 @@ impl SqliteStore {
                 detail: format!("cannot create {}: {e}", dir.display()),
             })?;
         }
+        Self::open_with(path, OpenFlags::SQLITE_OPEN_CREATE)
+    }
+
+    /// Opens the memory database at `path` for writing, refusing to create
+    /// one (a mistyped path is an error, not a new empty memory).
+    pub fn open_existing(path: &Path) -> Result<Self> {
+        Self::must_exist(path)?;
+        Self::open_with(path, OpenFlags::empty())
+    }
+
+    /// Opens the memory database at `path` only to read it: nothing is
+    /// written, not even the journal mode, so a read-only file can be shown.
+    /// A database of an older schema must be opened for writing once.
+    pub fn open_read_only(path: &Path) -> Result<Self> {
+        Self::must_exist(path)?;
         let bad = |e| classify(path, e);
         let conn = Connection::open_with_flags(
             path,
-            OpenFlags::SQLITE_OPEN_READ_WRITE
-                | OpenFlags::SQLITE_OPEN_CREATE
-                | OpenFlags::SQLITE_OPEN_NO_MUTEX,
+            OpenFlags::SQLITE_OPEN_READ_ONLY | OpenFlags::SQLITE_OPEN_NO_MUTEX,
+        )
+        .map_err(bad)?;
+        conn.busy_timeout(std::time::Duration::from_secs(5))
+            .map_err(bad)?;
+        let store = Self {
+            conn,
+            path: path.to_path_buf(),
+        };
+        store.check_integrity()?;
+        let found = store.schema_version()?;
+        let path = path.to_path_buf();
+        match found.cmp(&SCHEMA_VERSION) {
+            std::cmp::Ordering::Equal => Ok(store),
+            std::cmp::Ordering::Greater => Err(Error::NewerSchema {
+                path,
+                found,
+                supported: SCHEMA_VERSION,
+            }),
+            std::cmp::Ordering::Less => Err(Error::OlderSchema {
+                path,
+                found,
+                supported: SCHEMA_VERSION,
+            }),
+        }
+    }
+
+    fn must_exist(path: &Path) -> Result<()> {
+        if !path.is_file() {
+            return Err(Error::Missing {
+                path: path.to_path_buf(),
+            });
+        }
+        Ok(())
+    }
+
+    fn open_with(path: &Path, create: OpenFlags) -> Result<Self> {
+        let bad = |e| classify(path, e);
+        let conn = Connection::open_with_flags(
+            path,
+            OpenFlags::SQLITE_OPEN_READ_WRITE | create | OpenFlags::SQLITE_OPEN_NO_MUTEX,
         )
         .map_err(bad)?;
         if conn.is_readonly(rusqlite::MAIN_DB).map_err(bad)? {
@@ -148,7 +208,16 @@ impl SqliteStore {
         }
         conn.busy_timeout(std::time::Duration::from_secs(5))
             .map_err(bad)?;
-        let mode: String = conn
+        let mut store = Self {
+            conn,
+            path: path.to_path_buf(),
+        };
+        // A file that is corrupt or another program's database is refused
+        // before anything is written to it (the journal mode included).
+        store.check_integrity()?;
+        store.schema_version()?;
+        let mode: String = store
+            .conn
             .query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0))
             .map_err(bad)?;
         if !mode.eq_ignore_ascii_case("wal") {
@@ -157,23 +226,26 @@ impl SqliteStore {
                 detail: format!("cannot switch to WAL (journal mode {mode})"),
             });
         }
-        conn.pragma_update(None, "synchronous", "NORMAL")
+        store
+            .conn
+            .pragma_update(None, "synchronous", "NORMAL")
             .map_err(bad)?;
-        let check: String = conn
+        store.migrate()?;
+        Ok(store)
+    }
+
+    fn check_integrity(&self) -> Result<()> {
+        let check: String = self
+            .conn
             .query_row("PRAGMA quick_check", [], |r| r.get(0))
-            .map_err(bad)?;
+            .map_err(|e| classify(&self.path, e))?;
         if check != "ok" {
             return Err(Error::Corrupt {
-                path: path.to_path_buf(),
+                path: self.path.clone(),
                 detail: check,
             });
         }
-        let mut store = Self {
-            conn,
-            path: path.to_path_buf(),
-        };
-        store.migrate()?;
-        Ok(store)
+        Ok(())
     }
 
     /// The database file.
@@ -277,21 +349,32 @@ fn insert_episode(tx: &Transaction<'_>, user: &str, e: &Episode) -> rusqlite::Re
     Ok(tx.last_insert_rowid())
 }
 
-/// The columns (kind, key, value, source_episode, defined_ms) of a taught row.
-type TaughtRow = (String, String, String, Option<i64>, i64);
+/// The columns (kind, key, value, source_episode, defined_ms, origin) of a taught row.
+type TaughtRow = (String, String, String, Option<i64>, i64, Option<String>);
 
 fn taught_row(r: &rusqlite::Row<'_>) -> rusqlite::Result<TaughtRow> {
-    Ok((r.get(0)?, r.get(1)?, r.get(2)?, r.get(3)?, r.get(4)?))
+    Ok((
+        r.get(0)?,
+        r.get(1)?,
+        r.get(2)?,
+        r.get(3)?,
+        r.get(4)?,
+        r.get(5)?,
+    ))
 }
 
 fn taught_of(
-    (kind, key, value, source_episode, defined_ms): TaughtRow,
+    (kind, key, value, source_episode, defined_ms, origin): TaughtRow,
 ) -> Result<(TaughtKind, Taught)> {
     let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
         line: None,
         detail: format!("taught kind {kind:?}"),
     })?;
     let value = parse(&value, &format!("taught {key:?}"))?;
+    let origin = match origin {
+        Some(o) => Some(parse(&o, &format!("the origin of {key:?}"))?),
+        None => None,
+    };
     Ok((
         kind,
         Taught {
@@ -299,8 +382,13 @@ fn taught_of(
             value,
             source_episode,
             defined_ms,
+            origin,
         },
     ))
+}
+
+fn origin_json(t: &Taught) -> Result<Option<String>> {
+    t.origin.as_ref().map(json).transpose()
 }
 
 fn insert_history(
@@ -310,8 +398,8 @@ fn insert_history(
     p: &PastDefinition,
 ) -> Result<()> {
     tx.execute(
-        "INSERT INTO taught_history (user, kind, key, value, source_episode, defined_ms, ended_ms, ended)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+        "INSERT INTO taught_history (user, kind, key, value, source_episode, defined_ms, ended_ms, ended, origin)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
         params![
             user,
             kind.as_str(),
@@ -323,7 +411,8 @@ fn insert_history(
             match p.ended {
                 Ended::Redefined => "redefined",
                 Ended::Forgotten => "forgotten",
-            }
+            },
+            origin_json(&p.taught)?
         ],
     )?;
     Ok(())
@@ -331,15 +420,16 @@ fn insert_history(
 
 fn insert_current(tx: &Transaction<'_>, user: &str, kind: TaughtKind, t: &Taught) -> Result<()> {
     tx.execute(
-        "INSERT OR REPLACE INTO taught (user, kind, key, value, source_episode, defined_ms)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+        "INSERT OR REPLACE INTO taught (user, kind, key, value, source_episode, defined_ms, origin)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
         params![
             user,
             kind.as_str(),
             t.key,
             json(&t.value)?,
             t.source_episode,
-            t.defined_ms
+            t.defined_ms,
+            origin_json(t)?
         ],
     )?;
     Ok(())
@@ -442,7 +532,7 @@ impl MemoryStore for SqliteStore {
         let mut q = self
             .conn
             .prepare(
-                "SELECT kind, key, value, source_episode, defined_ms FROM taught
+                "SELECT kind, key, value, source_episode, defined_ms, origin FROM taught
                  WHERE user = ?1 ORDER BY kind, key",
             )
             .map_err(bad)?;
@@ -456,13 +546,13 @@ impl MemoryStore for SqliteStore {
         let mut q = self
             .conn
             .prepare(
-                "SELECT kind, key, value, source_episode, defined_ms, ended_ms, ended
+                "SELECT kind, key, value, source_episode, defined_ms, origin, ended_ms, ended
                  FROM taught_history WHERE user = ?1 ORDER BY id",
             )
             .map_err(bad)?;
         let rows = q
             .query_map(params![user], |r| {
-                Ok((taught_row(r)?, r.get::<_, i64>(5)?, r.get::<_, String>(6)?))
+                Ok((taught_row(r)?, r.get::<_, i64>(6)?, r.get::<_, String>(7)?))
             })
             .map_err(bad)?;
         for row in rows {

@@ -36,6 +36,18 @@ impl TaughtKind {
     }
 }
 
+/// Who made a definition: the interpreter that read the words as
+/// teaching, and the words.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Origin {
+    /// The interpreter ("rules", "retrieval", "openai:gpt-4o", or
+    /// "clarification" for an option the agent built).
+    pub by: String,
+    /// The utterance.
+    pub said: String,
+}
+
 /// One current definition.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Taught {
@@ -47,6 +59,9 @@ pub struct Taught {
     pub source_episode: Option<EpisodeId>,
     /// When, Unix ms.
     pub defined_ms: i64,
+    /// Who made it (absent for definitions older than schema 2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<Origin>,
 }
 
 /// Why a definition ended.
@@ -141,6 +156,7 @@ mod tests {
             value: serde_json::json!(v),
             source_episode: Some(v),
             defined_ms: at,
+            origin: None,
         }
     }
 

@@ -8,8 +8,8 @@ mod common;
 use common::{episode, latent};
 use sil_core::OutcomeStatus;
 use sil_memory::{
-    export, import, Error, InMemoryStore, Memory, MemoryConfig, MemoryStore, Query, SqliteStore,
-    TaughtKind, Teach, SCHEMA_VERSION,
+    export, import, Error, ImportOptions, InMemoryStore, Memory, MemoryConfig, MemoryStore, Origin,
+    Query, SqliteStore, TaughtKind, Teach, SCHEMA_VERSION,
 };
 use std::path::Path;
 
@@ -115,11 +115,13 @@ fn taught_aliases_and_preferences_survive_restarts_redefinition_keeps_history() 
                         kind: TaughtKind::Procedure,
                         phrase: "Patrol now".into(),
                         value: patrol.clone(),
+                        origin: None,
                     },
                     Teach::Define {
                         kind: TaughtKind::Preference,
                         phrase: "quick".into(),
                         value: serde_json::json!({"speed": "max"}),
+                        origin: None,
                     },
                 ],
             )
@@ -160,6 +162,7 @@ fn taught_aliases_and_preferences_survive_restarts_redefinition_keeps_history() 
             kind: TaughtKind::Procedure,
             phrase: "patrol now".into(),
             value: lab_loop.clone(),
+            origin: None,
         }],
     )
     .unwrap();
@@ -253,6 +256,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
             kind: TaughtKind::Procedure,
             phrase: "patrol now".into(),
             value: serde_json::json!(["corridor", "kitchen"]),
+            origin: None,
         }],
     )
     .unwrap();
@@ -261,7 +265,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
     let mut out = Vec::new();
     assert_eq!(export(m.store(), None, &mut out).unwrap(), 1);
     let mut target = SqliteStore::open(&b).unwrap();
-    let report = import(&mut target, out.as_slice()).unwrap();
+    let report = import(&mut target, out.as_slice(), &ImportOptions::default()).unwrap();
     assert_eq!((report.users.len(), report.episodes), (1, 2));
     let copy = Memory::open(
         target,
@@ -288,7 +292,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
     assert_eq!(copy.semantic_all(), m.semantic_all());
     // Importing onto a user that has memory is refused, and changes nothing.
     let mut target = SqliteStore::open(&b).unwrap();
-    assert!(import(&mut target, out.as_slice()).is_err());
+    assert!(import(&mut target, out.as_slice(), &ImportOptions::default()).is_err());
     assert_eq!(target.load("alice").unwrap().episodes.len(), 2);
     // A bad line names its number; nothing is written.
     let bad = format!(
@@ -298,7 +302,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
             .replace("alice", "carol")
             .trim()
     );
-    let err = import(&mut target, bad.as_bytes()).unwrap_err();
+    let err = import(&mut target, bad.as_bytes(), &ImportOptions::default()).unwrap_err();
     assert!(err.to_string().contains("line 2"), "{err}");
     assert!(target.load("carol").unwrap().is_empty());
 }
@@ -351,10 +355,27 @@ fn bad_inputs_are_clear_errors_and_never_overwrite() {
         .unwrap()
         .execute_batch("CREATE TABLE notes (t TEXT); INSERT INTO notes VALUES ('keep me');")
         .unwrap();
+    let before = std::fs::read(&other).unwrap();
     assert!(matches!(
         SqliteStore::open(&other),
         Err(Error::Corrupt { .. })
     ));
+    // Left untouched: not even switched to WAL (header bytes 18–19 stay 1).
+    let after = std::fs::read(&other).unwrap();
+    assert_eq!(after[18..20], [1, 1]);
+    assert_eq!(after, before);
+    assert!(!dir.path().join("other.sqlite-wal").exists());
+    // A mistyped path creates nothing.
+    let typo = dir.path().join("memroy.sqlite");
+    assert!(matches!(
+        SqliteStore::open_existing(&typo),
+        Err(Error::Missing { .. })
+    ));
+    assert!(matches!(
+        SqliteStore::open_read_only(&typo),
+        Err(Error::Missing { .. })
+    ));
+    assert!(!typo.exists());
 
     // A newer schema.
     let newer = dir.path().join("newer.sqlite");
@@ -428,4 +449,129 @@ fn a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched() {
     // An id no longer held is no error.
     let mut m = m;
     assert!(!m.mark_failed(9_999, "x").unwrap());
+}
+
+/// One export line of `user` with `episodes`.
+fn export_line(user: &str, episodes: Vec<sil_core::Episode>) -> String {
+    let mut m = Memory::open(
+        InMemoryStore::new(),
+        user,
+        MemoryConfig {
+            capacity: episodes.len().max(1),
+            ..MemoryConfig::default()
+        },
+    )
+    .unwrap();
+    for e in episodes {
+        m.record(e, &[]).unwrap();
+    }
+    let mut out = Vec::new();
+    export(m.store(), None, &mut out).unwrap();
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn imports_are_checked_like_the_database_and_all_or_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let mut store = SqliteStore::open(&db).unwrap();
+    let small = ImportOptions {
+        memory: MemoryConfig {
+            capacity: 20,
+            ..MemoryConfig::default()
+        },
+        newest: false,
+    };
+    let many: Vec<_> = (0..60)
+        .map(|i| {
+            let mut e = episode("ann", &format!("go {i}"), latent(i, 0.0), 0.5, true);
+            e.timestamp_ms += i as i64;
+            e
+        })
+        .collect();
+    let line = export_line("ann", many);
+    // More episodes than a memory keeps: refused by default, never lost later.
+    let err = import(&mut store, line.as_bytes(), &small).unwrap_err();
+    assert!(err.to_string().contains("--newest"), "{err}");
+    assert!(store.load("ann").unwrap().is_empty());
+    let newest = ImportOptions {
+        newest: true,
+        ..small.clone()
+    };
+    let report = import(&mut store, line.as_bytes(), &newest).unwrap();
+    assert_eq!(report.episodes, 20);
+    assert_eq!(report.left_out, vec![("ann".to_string(), 40)]);
+    let m = Memory::open(SqliteStore::open(&db).unwrap(), "ann", small.memory.clone()).unwrap();
+    assert_eq!(m.len(), 20);
+    assert_eq!(
+        m.episodes().next().unwrap().1.input,
+        "go 40",
+        "the newest kept"
+    );
+
+    // A latent of another length, an utterance too long, a bad name: refused
+    // naming what, and nothing of the file is written.
+    let e = episode("bob", "go", latent(1, 0.0), 0.5, true);
+    let mut v: serde_json::Value = serde_json::from_str(&export_line("bob", vec![e])).unwrap();
+    v["memory"]["episodes"][0][1]["latent"] = serde_json::json!(vec![0.1f32; 100]);
+    let err = import(&mut store, v.to_string().as_bytes(), &small).unwrap_err();
+    assert!(err.to_string().contains("latent of 100 values"), "{err}");
+    let e = episode("bob", &"x".repeat(3000), latent(1, 0.0), 0.5, true);
+    let err = import(&mut store, export_line("bob", vec![e]).as_bytes(), &small).unwrap_err();
+    assert!(err.to_string().contains("3000 bytes"), "{err}");
+    for name in ["b".repeat(65), "bo\u{7}b".to_string(), " bob".to_string()] {
+        let e = episode(&name, "go", latent(1, 0.0), 0.5, true);
+        let err = import(&mut store, export_line(&name, vec![e]).as_bytes(), &small).unwrap_err();
+        assert!(err.to_string().contains("name"), "{err}");
+    }
+    // A file whose second person has memory already writes nobody.
+    let two = format!(
+        "{}{}",
+        export_line(
+            "carl",
+            vec![episode("carl", "go", latent(2, 0.0), 0.5, true)]
+        ),
+        export_line("ann", vec![episode("ann", "go", latent(2, 0.0), 0.5, true)])
+    );
+    let err = import(&mut store, two.as_bytes(), &small).unwrap_err();
+    assert!(err.to_string().contains("already has memory"), "{err}");
+    assert!(store.load("carl").unwrap().is_empty());
+    assert!(store.users().unwrap().iter().all(|u| u != "carl"));
+}
+
+#[test]
+fn a_schema_1_database_gains_origins_and_keeps_its_definitions() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let mut m = open(&db, "alice", 10);
+    let define = |phrase: &str, origin| Teach::Define {
+        kind: TaughtKind::Procedure,
+        phrase: phrase.into(),
+        value: serde_json::json!(["kitchen"]),
+        origin,
+    };
+    m.teach(&[define("old one", None)]).unwrap();
+    drop(m);
+    // Back to schema 1, as a database of the previous release was.
+    {
+        let conn = rusqlite::Connection::open(&db).unwrap();
+        conn.execute_batch(
+            "ALTER TABLE taught DROP COLUMN origin;
+             ALTER TABLE taught_history DROP COLUMN origin;
+             UPDATE schema_version SET version = 1;",
+        )
+        .unwrap();
+    }
+    let mut m = open(&db, "alice", 10);
+    assert_eq!(m.store().schema_version().unwrap(), SCHEMA_VERSION);
+    let old = m.procedures().get("old one").unwrap();
+    assert_eq!(old.origin, None);
+    let origin = Origin {
+        by: "rules".into(),
+        said: "when I say new one, go to the kitchen".into(),
+    };
+    m.teach(&[define("new one", Some(origin.clone()))]).unwrap();
+    drop(m);
+    let m = open(&db, "alice", 10);
+    assert_eq!(m.procedures().get("new one").unwrap().origin, Some(origin));
 }

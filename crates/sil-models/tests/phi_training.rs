@@ -166,6 +166,41 @@ fn checkpoints_resume_exactly_and_fall_back_past_a_corrupt_one() {
     assert_eq!(size(&third), size(&second));
     assert_eq!(resumed.phi().batch_norm_stats(), t.phi().batch_norm_stats());
 
+    // A NaN weight under a matching hash: skipped, the previous one resumes.
+    {
+        let tensors = second.with_extension("safetensors");
+        let mut map = candle_core::safetensors::load(&tensors, &candle_core::Device::Cpu).unwrap();
+        let key = map
+            .keys()
+            .find(|k| k.starts_with("param/"))
+            .unwrap()
+            .clone();
+        let t = &map[&key];
+        let mut values = t.flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        values[0] = f32::NAN;
+        let nan =
+            candle_core::Tensor::from_vec(values, t.shape(), &candle_core::Device::Cpu).unwrap();
+        map.insert(key, nan);
+        let good = std::fs::read(&tensors).unwrap();
+        candle_core::safetensors::save(&map, &tensors).unwrap();
+        use sha2::Digest;
+        let sha: String = sha2::Sha256::digest(std::fs::read(&tensors).unwrap())
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect();
+        let manifest_text = std::fs::read_to_string(&second).unwrap();
+        let mut manifest: serde_json::Value = serde_json::from_str(&manifest_text).unwrap();
+        manifest["sha256"] = serde_json::json!(sha);
+        std::fs::write(&second, manifest.to_string()).unwrap();
+        let (fallback, from) = Trainer::resume(dir.path(), 5, TrainConfig::default())
+            .unwrap()
+            .unwrap();
+        assert_eq!(from, first);
+        assert_eq!(fallback.phi().encode(&probe).unwrap(), z_first);
+        std::fs::write(&tensors, good).unwrap();
+        std::fs::write(&second, manifest_text).unwrap();
+    }
+
     // Truncate the newest tensor file: resume falls back to the previous checkpoint.
     let tensors = second.with_extension("safetensors");
     let bytes = std::fs::read(&tensors).unwrap();

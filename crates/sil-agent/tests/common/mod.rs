@@ -105,6 +105,24 @@ pub fn agent_behind(interpreter: Arc<dyn sil_lang::Interpreter>) -> Agent {
     .unwrap()
 }
 
+/// A full agent in the office world driving `robot`, memory in the process only.
+pub fn agent_driving(robot: SimulatedRobot) -> Agent {
+    let world = office();
+    let (mpnet, minilm) = models();
+    Agent::new(AgentParts {
+        robot: Box::new(robot),
+        world,
+        interpreter: Arc::new(sil_lang::RulesInterpreter::new()),
+        mpnet,
+        minilm,
+        store: Box::new(InMemoryStore::new()),
+        user: "tester".into(),
+        state_dir: None,
+        config: AgentConfig::default(),
+    })
+    .unwrap()
+}
+
 fn build_full(
     world: Arc<sil_world::World>,
     interpreter: Arc<dyn sil_lang::Interpreter>,

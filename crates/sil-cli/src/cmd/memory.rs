@@ -4,9 +4,10 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use sil_memory::{
-    export, import, Memory, MemoryConfig, MemoryStore, SqliteStore, TaughtKind, Teach,
+    export, import, ImportOptions, Memory, MemoryConfig, MemoryStore, SqliteStore, TaughtKind,
+    Teach,
 };
-use std::io::{BufReader, Write};
+use std::io::{BufReader, Read, Write};
 use std::path::PathBuf;
 
 /// The database to use.
@@ -46,6 +47,10 @@ pub enum MemoryCommand {
     Import {
         /// The export.
         file: PathBuf,
+        /// A person with more episodes than a memory keeps (2000): import
+        /// the newest ones instead of refusing.
+        #[arg(long)]
+        newest: bool,
         #[command(flatten)]
         db: DbArg,
     },
@@ -68,12 +73,26 @@ pub enum MemoryCommand {
     },
 }
 
-fn open(db: &DbArg) -> Result<SqliteStore> {
-    let path = match &db.db {
+fn path_of(db: &DbArg) -> Result<PathBuf> {
+    Ok(match &db.db {
         Some(p) => p.clone(),
         None => sil_models::sil_home()?.join("memory.sqlite"),
-    };
-    Ok(SqliteStore::open(&path)?)
+    })
+}
+
+/// The database to write into (import creates it where none is).
+fn open(db: &DbArg) -> Result<SqliteStore> {
+    Ok(SqliteStore::open(&path_of(db)?)?)
+}
+
+/// The database to change, which must exist (a mistyped path is an error).
+fn open_existing(db: &DbArg) -> Result<SqliteStore> {
+    Ok(SqliteStore::open_existing(&path_of(db)?)?)
+}
+
+/// The database to read, which must exist; a read-only file is fine.
+fn open_to_read(db: &DbArg) -> Result<SqliteStore> {
+    Ok(SqliteStore::open_read_only(&path_of(db)?)?)
 }
 
 /// Runs `sil memory …`.
@@ -81,7 +100,11 @@ pub fn run(command: MemoryCommand) -> Result<()> {
     let mut out = std::io::stdout().lock();
     match command {
         MemoryCommand::Show { user, episodes, db } => {
-            let store = open(&db)?;
+            if !path_of(&db)?.exists() && db.db.is_none() {
+                writeln!(out, "no memory yet")?;
+                return Ok(());
+            }
+            let store = open_to_read(&db)?;
             match user {
                 None => {
                     let users = store.users()?;
@@ -107,7 +130,7 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             out: file,
             db,
         } => {
-            let store = open(&db)?;
+            let store = open_to_read(&db)?;
             let users = (!user.is_empty()).then_some(user.as_slice());
             let n = match file {
                 Some(path) => {
@@ -119,15 +142,34 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             };
             eprintln!("exported {n} user(s)");
         }
-        MemoryCommand::Import { file, db } => {
+        MemoryCommand::Import { file, newest, db } => {
             let mut store = open(&db)?;
-            let report = if file.as_os_str() == "-" {
-                import(&mut store, std::io::stdin().lock())?
-            } else {
-                let f = std::fs::File::open(&file)
-                    .with_context(|| format!("opening {}", file.display()))?;
-                import(&mut store, BufReader::new(f))?
+            let options = ImportOptions {
+                newest,
+                ..ImportOptions::default()
             };
+            let mut text = Vec::new();
+            if file.as_os_str() == "-" {
+                std::io::stdin().lock().read_to_end(&mut text)?;
+            } else {
+                std::fs::File::open(&file)
+                    .and_then(|mut f| f.read_to_end(&mut text))
+                    .with_context(|| format!("reading {}", file.display()))?;
+            }
+            // Not while a chat serves one of the people in the file.
+            let home = sil_models::sil_home()?;
+            let _locks = people_in(&text)
+                .iter()
+                .map(|u| sil_agent::PersonLock::acquire(&super::session::state_dir(&home, u), u))
+                .collect::<std::result::Result<Vec<_>, _>>()?;
+            let report = import(&mut store, BufReader::new(text.as_slice()), &options)?;
+            for (user, n) in &report.left_out {
+                writeln!(
+                    out,
+                    "left out the {n} oldest episode(s) of {user}: a memory keeps {}",
+                    options.memory.capacity
+                )?;
+            }
             writeln!(
                 out,
                 "imported {} episode(s) of {}",
@@ -142,7 +184,7 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             all,
             db,
         } => {
-            let mut store = open(&db)?;
+            let mut store = open_existing(&db)?;
             // Not while a chat serves this person: it would write back what
             // is forgotten.
             let state = super::session::state_dir(&sil_models::sil_home()?, &user);
@@ -178,6 +220,20 @@ pub fn run(command: MemoryCommand) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The people an export names, line by line (lines that do not parse are
+/// left to the import, which names them).
+fn people_in(text: &[u8]) -> Vec<String> {
+    #[derive(serde::Deserialize)]
+    struct Person {
+        user: String,
+    }
+    text.split(|b| *b == b'\n')
+        .filter_map(|line| serde_json::from_slice::<Person>(line).ok())
+        .map(|p| p.user)
+        .filter(|u| sil_memory::check_user(u).is_ok())
+        .collect()
 }
 
 /// Whether `state` holds anything besides its lock.
@@ -266,9 +322,12 @@ fn show_user(out: &mut impl Write, store: SqliteStore, user: &str, recent: usize
             let source = t
                 .source_episode
                 .map_or_else(|| "-".to_string(), |s| format!("#{s}"));
+            let by = t.origin.as_ref().map_or_else(String::new, |o| {
+                format!(", read by {} from {:?}", o.by, o.said)
+            });
             writeln!(
                 out,
-                "  {label} {:?} = {} (taught in {source})",
+                "  {label} {:?} = {} (taught in {source}{by})",
                 t.key, t.value
             )?;
         }

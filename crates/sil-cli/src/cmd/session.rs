@@ -90,6 +90,9 @@ pub fn open_with(
                 .db
                 .clone()
                 .unwrap_or_else(|| home.join("memory.sqlite"));
+            if !db.exists() {
+                eprintln!("creating a new memory database at {}", db.display());
+            }
             let sqlite = sil_memory::SqliteStore::open(&db)
                 .with_context(|| format!("opening the memory database {}", db.display()))?;
             (Box::new(sqlite), Some(state_dir(&home, &args.user)))

@@ -150,12 +150,19 @@ impl Trainer {
             )));
         }
         let map = crate::weights::load_f32_tensors(&tensors_path, &Device::Cpu)?;
+        // A checkpoint whose hash matches can still hold NaN (written after
+        // a step that diverged): it is skipped like a damaged one.
         let get = |key: &str| -> Result<Vec<f32>> {
-            map.get(key)
+            let values = map
+                .get(key)
                 .ok_or_else(|| bad(format!("missing tensor {key}")))?
                 .flatten_all()
                 .and_then(|t| t.to_vec1::<f32>())
-                .map_err(Error::from)
+                .map_err(Error::from)?;
+            if values.iter().any(|v| !v.is_finite()) {
+                return Err(bad(format!("tensor {key} holds NaN or infinity")));
+            }
+            Ok(values)
         };
         // A tensor that must hold `n` values (one of φ's parameter shapes).
         let sized = |key: String, n: usize| -> Result<Vec<f32>> {
