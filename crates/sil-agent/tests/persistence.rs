@@ -133,3 +133,29 @@ fn a_corrupt_session_state_is_a_clear_error_and_is_left_alone() {
     .unwrap();
     assert!(err.to_string().contains("user name"));
 }
+
+/// A state file that cannot be written (here its path is taken by a
+/// folder, as a full disk would refuse it): the turn, already stored, keeps
+/// its outcome, and no temporary file is left behind.
+#[test]
+fn a_state_save_that_fails_keeps_the_stored_turn_and_leaves_no_temp_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("state").join("dana");
+    let mut agent = open(dir.path(), "dana");
+    std::fs::create_dir_all(state.join("session.json").join("blocked")).unwrap();
+    let (r, _) = say(&mut agent, "go to the kitchen");
+    assert!(r.success(), "{}", said(&r));
+    assert_eq!(agent.memory().len(), 1, "the turn is stored");
+    let temps: Vec<_> = std::fs::read_dir(&state)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(temps.is_empty(), "{temps:?}");
+    // A second process for Dana is refused while this one lives.
+    let store = SqliteStore::open(&dir.path().join("memory.sqlite")).unwrap();
+    let second = common::try_agent_with(Variant::Full, Box::new(store), Some(&state), "dana");
+    let e = second.err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(e.contains("is serving"), "{e}");
+}

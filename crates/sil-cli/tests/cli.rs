@@ -2,22 +2,11 @@
 //! `sil embed` and `sil models` that must fail with a clear message.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn sil(args: &[&str], stdin: &[u8], home: &std::path::Path) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sil"))
-        .args(args)
-        .env("SIL_HOME", home)
-        .env("SIL_THREADS", "1")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child.stdin.take().unwrap().write_all(stdin).unwrap();
-    child.wait_with_output().unwrap()
-}
+use common::{home_with_models, run as sil};
+
+use std::process::Output;
 
 /// Fails with the command's standard error unless it succeeded.
 fn assert_ok(out: &Output) {
@@ -318,14 +307,6 @@ fn interpret_prints_members_uncertainty_and_consensus_as_json() {
     let out = sil(&["interpret", &long], b"", &home);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("at most"));
-}
-
-/// A fresh SIL home that shares the environment's model files.
-fn home_with_models() -> tempfile::TempDir {
-    let home = tempfile::tempdir().unwrap();
-    let models = sil_models::sil_home().unwrap().join("models");
-    std::os::unix::fs::symlink(&models, home.path().join("models")).unwrap();
-    home
 }
 
 fn json_events(out: &Output) -> Vec<serde_json::Value> {

@@ -5,35 +5,13 @@
 //! killed with SIGKILL is released.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod common;
+
+use common::{home_with_models, run, spawn};
 use std::io::Write;
 use std::path::Path;
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Child, Output};
 use std::time::{Duration, Instant};
-
-fn home_with_models() -> tempfile::TempDir {
-    let home = tempfile::tempdir().unwrap();
-    let models = sil_models::sil_home().unwrap().join("models");
-    std::os::unix::fs::symlink(&models, home.path().join("models")).unwrap();
-    home
-}
-
-fn spawn(args: &[&str], home: &Path) -> Child {
-    Command::new(env!("CARGO_BIN_EXE_sil"))
-        .args(args)
-        .env("SIL_HOME", home)
-        .env("SIL_THREADS", "1")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap()
-}
-
-fn run(args: &[&str], stdin: &[u8], home: &Path) -> Output {
-    let mut child = spawn(args, home);
-    child.stdin.take().unwrap().write_all(stdin).unwrap();
-    child.wait_with_output().unwrap()
-}
 
 /// The state folder of `user` ("erin-6fcdfc59"), once it exists.
 fn state_of(home: &Path, user: &str) -> Option<std::path::PathBuf> {

@@ -21,7 +21,8 @@
 //! ```
 //!
 //! Features:
-//! - `test-utils`: the deterministic [`HashEmbedder`], for other crates' unit tests only.
+//! - `test-utils`: the deterministic [`HashEmbedder`] and the fuzz targets'
+//!   budget ([`fuzz::cases`]), for other crates' tests only.
 
 mod belief;
 pub mod clarify;
@@ -30,6 +31,8 @@ mod config;
 mod embedding;
 pub mod episode;
 mod error;
+#[cfg(feature = "test-utils")]
+pub mod fuzz;
 #[cfg(feature = "test-utils")]
 mod hash_embedder;
 pub mod human;

@@ -27,6 +27,16 @@ pub const MAX_STEPS: usize = 64;
 /// Longest name or phrase accepted, in bytes.
 pub const MAX_TEXT: usize = 200;
 
+/// `text` cut to at most [`MAX_TEXT`] bytes at a character boundary (200
+/// characters of another script can be 800 bytes).
+pub fn clip_text(text: &str) -> String {
+    let mut end = text.len().min(MAX_TEXT);
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    text[..end].to_string()
+}
+
 /// A plan: steps executed in order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]

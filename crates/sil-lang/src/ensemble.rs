@@ -311,10 +311,13 @@ impl Ensemble {
         }
         if members.is_empty() {
             // Nothing the words support: ask what was meant, and say why.
-            let about = ungrounded.first().cloned().unwrap_or_default();
+            let about = ungrounded
+                .first()
+                .cloned()
+                .unwrap_or_else(|| "what was meant".into());
             let ask = Plan::new(vec![Step::Clarify {
                 slot: Slot::Intent,
-                about: about.chars().take(sil_core::plan::MAX_TEXT).collect(),
+                about: sil_core::plan::clip_text(&about),
             }]);
             members.push((Candidate::new(ask, 0.0), 0.0, self.fallback.name()));
         }

@@ -87,7 +87,7 @@ pub fn check_user(user: &str) -> std::result::Result<(), String> {
         || user.trim() != user
     {
         return Err(format!(
-            "a person's name must be 1 to 64 printable characters without surrounding spaces, not {:?}",
+            "a user name must be 1 to 64 printable characters without surrounding spaces, not {:?}",
             user.chars().take(80).collect::<String>()
         ));
     }

@@ -220,7 +220,7 @@ impl<'a> Names<'a> {
                 name: (*one).to_string(),
             }),
             _ => Some(PlaceRef::Unresolved {
-                phrase: said.chars().take(sil_core::plan::MAX_TEXT).collect(),
+                phrase: sil_core::plan::clip_text(said),
             }),
         }
     }

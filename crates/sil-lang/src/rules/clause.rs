@@ -11,7 +11,7 @@ use super::questions;
 use super::words::{find, has, has_any, starts_with, trim_leading};
 use super::Parse;
 use sil_core::names::normalize_name;
-use sil_core::plan::{named_places, PlaceRef, Slot, Speed, Step, MAX_TEXT};
+use sil_core::plan::{named_places, PlaceRef, Slot, Speed, Step};
 
 /// Verbs that move the robot to a destination.
 const NAV_VERBS: &[&str] = &[
@@ -38,7 +38,7 @@ pub(crate) fn clarify_words(slot: Slot, said: &[String]) -> Vec<Step> {
 }
 
 fn clarify_text(slot: Slot, text: &str) -> Vec<Step> {
-    let about: String = text.chars().take(MAX_TEXT).collect();
+    let about: String = sil_core::plan::clip_text(text);
     vec![Step::Clarify {
         slot,
         about: if about.trim().is_empty() {

@@ -272,7 +272,7 @@ pub(crate) fn named(said: &str, ctx: &Context) -> Vec<(PlaceRef, f64)> {
         })
         .collect();
     if best < 1.0 {
-        let phrase: String = said.chars().take(sil_core::plan::MAX_TEXT).collect();
+        let phrase: String = sil_core::plan::clip_text(said);
         out.push((PlaceRef::Unresolved { phrase }, weight(UNRESOLVED_SCORE)));
     }
     out

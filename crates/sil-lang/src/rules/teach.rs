@@ -70,7 +70,7 @@ fn naming(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
             continue;
         }
         let (to, _) = super::places::named(&said, p.ctx).into_iter().next()?;
-        let phrase: String = words(name).chars().take(MAX_TEXT).collect();
+        let phrase: String = sil_core::plan::clip_text(&words(name));
         return Some(Alts::one(vec![Step::TeachAlias {
             phrase,
             plan: vec![Step::Navigate { to }],
