@@ -311,10 +311,12 @@ impl Ensemble {
         }
         if members.is_empty() {
             // Nothing the words support: ask what was meant, and say why.
-            let about = ungrounded
-                .first()
-                .cloned()
-                .unwrap_or_else(|| "what was meant".into());
+            // The words are asked about; why is in `ungrounded`.
+            let about = if x.text().trim().is_empty() {
+                "what was meant".to_string()
+            } else {
+                x.text().trim().to_string()
+            };
             let ask = Plan::new(vec![Step::Clarify {
                 slot: Slot::Intent,
                 about: sil_core::plan::clip_text(&about),

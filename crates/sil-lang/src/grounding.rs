@@ -13,7 +13,8 @@
 //!   a verb of motion);
 //! - **directions** — a side or a way (forward, back) the plan takes is one
 //!   the words name, when they name any;
-//! - **places** — a named place is named in the words (typos allowed), or
+//! - **places** — a named place is named in the words (as closely as the
+//!   rules parser needs to consider it: typos, part of a name), or
 //!   referred to ("there", "back", "the previous room") and among the
 //!   dialogue's places, or named by a taught alias or a past command of
 //!   the user's (one understood through a question) that was said;
@@ -26,6 +27,7 @@
 //! grounded whatever their numbers.
 
 use crate::rules::lexer::{angle_unit, distance_unit, time_unit, tokenize, Tok};
+use crate::rules::places::MIN_NAME_SCORE;
 use crate::rules::{lexicon, teach};
 use crate::Context;
 use sil_core::names::{normalize_name, rank_names};
@@ -42,8 +44,21 @@ pub const DEFAULT_DISTANCES_M: &[f64] = &[0.3, 0.5, 1.0, 2.0];
 /// (15°, 30°, 45°), "turn around" (180°), "spin" (360°).
 pub const DEFAULT_ANGLES_DEG: &[f64] = &[15.0, 30.0, 45.0, 90.0, 180.0, 360.0];
 
-/// How close words must come to a place's name to name it (a typo or two).
-const NAME_SCORE: f64 = 0.8;
+/// Words that name nothing by themselves (a place is not named by "where
+/// are you").
+const FUNCTION: &[&str] = &[
+    "the", "a", "an", "to", "of", "in", "on", "at", "by", "for", "from", "with", "into", "onto",
+    "me", "you", "your", "my", "i", "we", "us", "it", "its", "is", "are", "am", "was", "were",
+    "be", "been", "where", "what", "which", "who", "how", "when", "why", "there", "here", "this",
+    "that", "these", "those", "do", "does", "did", "can", "could", "would", "will", "please", "go",
+    "get", "come", "take", "bring", "now", "then", "and", "or", "not", "no", "so",
+];
+
+/// Whether `w` could name something ("wc" can): no number, not a
+/// [`FUNCTION`] word.
+fn is_content_word(w: &str) -> bool {
+    w.parse::<f64>().is_err() && !FUNCTION.contains(&w)
+}
 
 /// Words that name the way forward.
 const FORWARD: &[&str] = &[
@@ -429,12 +444,17 @@ impl<'a> Evidence<'a> {
             let mut found = HashSet::new();
             for n in 1..=6.min(words.len()) {
                 for w in words.windows(n) {
+                    // As loosely as the rules parser matches a place phrase,
+                    // but only for words that could name something.
+                    if !w.iter().any(|x| is_content_word(x)) {
+                        continue;
+                    }
                     let entries = self.ctx.places.iter().map(|p| {
                         let names: Vec<&str> = p.names().chain(p.room_type.as_deref()).collect();
                         (p.key.as_str(), names)
                     });
                     found.extend(
-                        rank_names(entries, &w.join(" "), NAME_SCORE)
+                        rank_names(entries, &w.join(" "), MIN_NAME_SCORE)
                             .into_iter()
                             .map(|m| m.key),
                     );

@@ -12,10 +12,13 @@ fn place(key: &str, name: &str) -> PlaceInfo {
 }
 
 fn ctx() -> Context {
+    let mut toilet = place("toilet", "Toilet");
+    toilet.aliases = vec!["wc".into(), "restroom".into()];
     Context::with_places(vec![
         place("kitchen", "Kitchen"),
         place("professor_office", "Professor's Office"),
         place("corridor", "Corridor"),
+        toilet,
     ])
 }
 
@@ -31,6 +34,7 @@ fn the_rules_parsers_readings_are_grounded() {
     let rules = RulesInterpreter::new();
     for said in [
         "go to the kitchen",
+        "could you go to the wc?",
         "go to the kitchn, then turn left",
         "move forward",
         "move a bit",

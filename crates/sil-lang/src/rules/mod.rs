@@ -20,7 +20,7 @@ mod coverage;
 pub(crate) mod lexer;
 mod motion;
 pub(crate) mod objects;
-mod places;
+pub(crate) mod places;
 mod questions;
 mod repair;
 pub(crate) mod sequence;
@@ -382,10 +382,7 @@ impl RulesInterpreter {
             let plan = match refused {
                 Some(sil_core::plan::PlanError::Invalid(why)) => Plan::new(vec![Step::Clarify {
                     slot: Slot::Parameters,
-                    about: format!("{}: {why}", lexer::words(&toks))
-                        .chars()
-                        .take(sil_core::plan::MAX_TEXT)
-                        .collect(),
+                    about: sil_core::plan::clip_text(&format!("{}: {why}", lexer::words(&toks))),
                 }]),
                 _ => Plan::new(clause::clarify(Slot::Intent, &toks)),
             };

@@ -382,10 +382,7 @@ pub(crate) fn arc(toks: &[Tok]) -> Option<Alts> {
 pub(crate) fn clarify_parameters(toks: &[Tok]) -> Vec<Step> {
     vec![Step::Clarify {
         slot: sil_core::plan::Slot::Parameters,
-        about: super::lexer::words(toks)
-            .chars()
-            .take(sil_core::plan::MAX_TEXT)
-            .collect(),
+        about: sil_core::plan::clip_text(&super::lexer::words(toks)),
     }]
 }
 

@@ -9,7 +9,7 @@ use sil_core::names::{normalize_name, rank_names};
 use sil_core::plan::PlaceRef;
 
 /// Lowest name similarity that still counts as a candidate.
-const MIN_NAME_SCORE: f64 = 0.5;
+pub(crate) const MIN_NAME_SCORE: f64 = 0.5;
 /// Sharpness of the preference for better name matches: a candidate's
 /// weight is exp(SHARPNESS · (score − 1)).
 const SHARPNESS: f64 = 20.0;
