@@ -21,7 +21,7 @@
 //! than the interpreter, D rises; where the interpreter has no reading, its
 //! reading is one the agent can offer.
 
-use crate::grounding;
+use crate::grounding::Evidence;
 use crate::retrieval::{RetrievalConfig, RetrievalParser};
 use crate::{
     Candidate, Context, Error, Interpreter, Result, RulesInterpreter, Sampling, Utterance,
@@ -131,10 +131,10 @@ fn has_no_reading(plan: &Plan) -> bool {
             .any(|p| matches!(p, sil_core::plan::PlaceRef::Unresolved { .. }))
 }
 
-/// Whether the words support `c` ([`grounding::check`]); when they do
-/// not, "by: why" joins `log`.
-fn grounded(c: &Candidate, by: &str, x: &Utterance, ctx: &Context, log: &mut Vec<String>) -> bool {
-    match grounding::check(&c.plan, x.text(), ctx) {
+/// Whether the words support `c` ([`Evidence::check`]); when
+/// they do not, "by: why" joins `log`.
+fn grounded(c: &Candidate, by: &str, words: &mut Evidence<'_>, log: &mut Vec<String>) -> bool {
+    match words.check(&c.plan) {
         Ok(()) => true,
         Err(why) => {
             let line = format!("{by}: {why}");
@@ -250,10 +250,12 @@ impl Ensemble {
                 Err(e) => return Err(e),
             };
         let mut ungrounded = Vec::new();
+        // The words are read once for every member's plan.
+        let mut words = Evidence::new(x.text(), ctx);
         let mut members: Vec<(Candidate, f32, String)> = candidates
             .into_iter()
             .zip(&self.config.temperatures)
-            .filter(|(c, _)| grounded(c, &backend, x, ctx, &mut ungrounded))
+            .filter(|(c, _)| grounded(c, &backend, &mut words, &mut ungrounded))
             .map(|(c, &t)| (c, t, backend.clone()))
             .collect();
         let (mut backend, mut fallback) = (backend, fallback);
@@ -286,14 +288,14 @@ impl Ensemble {
                 rules
                     .into_iter()
                     .zip(ts)
-                    .filter(|(c, _)| grounded(c, &name, x, ctx, &mut ungrounded))
+                    .filter(|(c, _)| grounded(c, &name, &mut words, &mut ungrounded))
                     .map(|(c, t)| (c, t, name.clone())),
             );
         }
         if let Some(r) = &self.retrieval {
             if let Some(reading) = r
                 .read(x, ctx)?
-                .filter(|r| grounded(&r.candidate, "retrieval", x, ctx, &mut ungrounded))
+                .filter(|r| grounded(&r.candidate, "retrieval", &mut words, &mut ungrounded))
             {
                 // Where the interpreter has no complete reading, a trusted
                 // one stands alone: the user's own command, understood

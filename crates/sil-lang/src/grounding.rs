@@ -116,8 +116,9 @@ const REPEATING: &[(&str, f64)] = &[("twice", 2.0), ("again", 2.0), ("thrice", 3
 #[error("not grounded in the words: {0}")]
 pub struct Ungrounded(pub String);
 
-/// What the words and the context give a plan to stand on.
-struct Evidence<'a> {
+/// What the words and the context give a plan to stand on, read once per
+/// utterance and used for every member's plan ([`Evidence::check`]).
+pub struct Evidence<'a> {
     ctx: &'a Context,
     toks: Vec<Tok>,
     words: HashSet<String>,
@@ -205,7 +206,8 @@ fn numbers_of(steps: &[Step], out: &mut Vec<f64>) {
 }
 
 impl<'a> Evidence<'a> {
-    fn new(utterance: &str, ctx: &'a Context, plan: &Plan) -> Self {
+    /// The evidence of `utterance` in `ctx`.
+    pub fn new(utterance: &str, ctx: &'a Context) -> Self {
         let toks = tokenize(utterance, &lexicon(ctx));
         let unit_after = |f: fn(&str) -> bool| {
             toks.windows(2)
@@ -217,8 +219,6 @@ impl<'a> Evidence<'a> {
         };
         let said_distances = unit_after(|w| distance_unit(w).is_some());
         let said_angles = unit_after(|w| angle_unit(w) || is_turn_unit(w));
-        let (mut drives, mut turns) = (0, 0);
-        count_motions(&plan.steps, &mut drives, &mut turns);
         let words = toks
             .iter()
             .filter_map(|t| match t {
@@ -271,8 +271,8 @@ impl<'a> Evidence<'a> {
             said_angles,
             side_words,
             way_words,
-            drives,
-            turns,
+            drives: 0,
+            turns: 0,
         }
     }
 
@@ -514,6 +514,15 @@ impl<'a> Evidence<'a> {
         )))
     }
 
+    /// Checks that `plan` is supported by these words (see the module
+    /// docs); the error says which part is not.
+    pub fn check(&mut self, plan: &Plan) -> Result<(), Ungrounded> {
+        let (mut drives, mut turns) = (0, 0);
+        count_motions(&plan.steps, &mut drives, &mut turns);
+        (self.drives, self.turns) = (drives, turns);
+        self.steps(&plan.steps)
+    }
+
     fn steps(&mut self, steps: &[Step]) -> Result<(), Ungrounded> {
         for s in steps {
             self.step(s)?;
@@ -681,7 +690,7 @@ impl<'a> Evidence<'a> {
 /// Checks that `plan` is supported by `utterance` and `ctx` (see the
 /// module docs); the error says which part is not.
 pub fn check(plan: &Plan, utterance: &str, ctx: &Context) -> Result<(), Ungrounded> {
-    Evidence::new(utterance, ctx, plan).steps(&plan.steps)
+    Evidence::new(utterance, ctx).check(plan)
 }
 
 #[cfg(test)]
