@@ -47,7 +47,9 @@ fn killed_chat(home: &Path, user: &str, delay: Duration) -> usize {
     let mut child = spawn(&["chat", "--json", "--user", user], home);
     let mut stdin = child.stdin.take().unwrap();
     let feeder = std::thread::spawn(move || {
-        for i in 0..400 {
+        // At most 120 turns a chat: 15 chats of a person stay under the
+        // capacity (2000) however fast the machine is.
+        for i in 0..120 {
             let say = [
                 "turn left 10 degrees\n",
                 "go to the kitchen\n",
