@@ -1,0 +1,451 @@
+//! [`Agent`]: the SIL turn (DESIGN.md §2) — embed → AttnPool → φ → ensemble
+//! → beliefs and ρ → clarification or safety check → robot → reply →
+//! learning — with the clarification protocol across turns. Each stage has
+//! its module: [`understand`], [`candidates`], [`decide`], [`act`], [`learn`].
+
+mod act;
+mod candidates;
+mod decide;
+mod learn;
+mod understand;
+
+pub use learn::task_type;
+
+use crate::clarify::{ClarOption, Pending};
+use crate::config::AgentConfig;
+use crate::events::{Event, EventSink};
+use crate::execute::StopHandle;
+use crate::feedback::{correction, Correction};
+use crate::lock::PersonLock;
+use crate::reply::Style;
+use crate::robot::Robot;
+use crate::safety::{self};
+use crate::state::SessionState;
+use crate::store::AnyStore;
+use crate::timing::{Stage, StageTimes};
+use crate::{Error, Result};
+use sil_core::plan::{Plan, Step};
+use sil_core::{Embedder, EpisodeId, OutcomeStatus, SharedBeliefs};
+use sil_lang::{Ensemble, Interpretation, Interpreter, Utterance};
+use sil_memory::{Memory, MemoryStore};
+use sil_models::phi::{LearnerConfig, OnlineLearner};
+use sil_world::perception::{SemanticMap, TrackerConfig};
+use sil_world::World;
+use std::collections::{HashMap, VecDeque};
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Utterances of the dialogue kept for AttnPool.
+const DIALOGUE: usize = 8;
+/// MiniLM similarity a past command needs to be offered as an option.
+const RETRIEVED_SIMILARITY: f32 = 0.6;
+/// Turns between automatic saves of the session state and φ.
+const SAVE_EVERY: u64 = 10;
+
+/// What the agent is built from.
+pub struct AgentParts {
+    /// The world model (map and places; its objects are the simulator's ground truth).
+    pub world: Arc<World>,
+    /// The robot it drives.
+    pub robot: Box<dyn Robot>,
+    /// The interpreter behind the ensemble.
+    pub interpreter: Arc<dyn Interpreter>,
+    /// The sentence embedder of φ's input (all-mpnet-base-v2, 768-d).
+    pub mpnet: Arc<dyn Embedder>,
+    /// The embedder of paraphrases and similarities (all-MiniLM-L6-v2).
+    pub minilm: Arc<dyn Embedder>,
+    /// Where memory lives.
+    pub store: Box<dyn MemoryStore + Send>,
+    /// Whose memory.
+    pub user: String,
+    /// Where φ's checkpoints and the session state live (`None`: nothing persists but memory).
+    pub state_dir: Option<PathBuf>,
+    /// Settings.
+    pub config: AgentConfig,
+}
+
+/// What one turn did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TurnReport {
+    /// How it ended.
+    pub outcome: OutcomeStatus,
+    /// Everything the agent said.
+    pub said: Vec<String>,
+    /// Whether a clarification question is open after it.
+    pub asked: bool,
+    /// ρ of the turn (None when nothing was interpreted).
+    pub rho: Option<f32>,
+    /// The plan it executed, in words (None when it executed none).
+    pub plan: Option<String>,
+    /// The plan of the reading it acted on or asked about: the consensus,
+    /// or the option that was chosen (None when nothing was interpreted).
+    pub reading: Option<Plan>,
+    /// Places entered.
+    pub visits: Vec<String>,
+    /// Highest speed, m/s.
+    pub max_speed_mps: f64,
+    /// The path driven.
+    pub path: Vec<sil_world::Point>,
+    /// Time per stage.
+    pub times: StageTimes,
+}
+
+impl TurnReport {
+    fn new(outcome: OutcomeStatus) -> Self {
+        Self {
+            outcome,
+            said: Vec::new(),
+            asked: false,
+            rho: None,
+            plan: None,
+            reading: None,
+            visits: Vec::new(),
+            max_speed_mps: 0.0,
+            path: Vec::new(),
+            times: StageTimes::default(),
+        }
+    }
+
+    /// Whether the turn achieved what was asked.
+    pub fn success(&self) -> bool {
+        self.outcome == OutcomeStatus::Succeeded
+    }
+}
+
+/// One interpreted command, before acting.
+struct Understood {
+    text: String,
+    u: Vec<f32>,
+    z: Vec<f32>,
+    interp: Interpretation,
+    options: Vec<ClarOption>,
+    consensus: usize,
+}
+
+/// The SIL agent.
+pub struct Agent {
+    config: AgentConfig,
+    world: Arc<World>,
+    robot: Box<dyn Robot>,
+    seen: SemanticMap,
+    memory: Memory<AnyStore>,
+    ensemble: Ensemble,
+    mpnet: Arc<dyn Embedder>,
+    minilm: Arc<dyn Embedder>,
+    learner: OnlineLearner,
+    state: SessionState,
+    state_dir: Option<PathBuf>,
+    dialogue: VecDeque<Vec<f32>>,
+    pending: Option<Pending>,
+    stop: StopHandle,
+    /// MiniLM embeddings of past inputs (for φ's triplets), by input text.
+    similar_cache: HashMap<String, Vec<f32>>,
+    /// MPNet embeddings of past inputs, by input text.
+    u_cache: HashMap<String, Vec<f32>>,
+    last_episode: Option<EpisodeId>,
+    turns: u64,
+    /// The last question asked and how often in a row (a question that did
+    /// not help is narrowed, never repeated word for word).
+    last_question: Option<(String, usize)>,
+    /// This process's hold on the person's state folder.
+    _lock: Option<PersonLock>,
+}
+
+impl Agent {
+    /// An agent from its parts; resumes φ and the session state from
+    /// `state_dir` and the user's memory from the store.
+    pub fn new(parts: AgentParts) -> Result<Self> {
+        let AgentParts {
+            world,
+            robot,
+            interpreter,
+            mpnet,
+            minilm,
+            store,
+            user,
+            state_dir,
+            config,
+        } = parts;
+        if mpnet.dim() != sil_models::phi::INPUT_DIM {
+            return Err(Error::Config(format!(
+                "φ takes {}-d sentence embeddings; the embedder gives {}",
+                sil_models::phi::INPUT_DIM,
+                mpnet.dim()
+            )));
+        }
+        let user = user.trim().to_string();
+        sil_memory::check_user(&user).map_err(Error::Config)?;
+        let lock = match &state_dir {
+            Some(d) => Some(PersonLock::acquire(d, &user)?),
+            None => None,
+        };
+        let memory = Memory::open(AnyStore(store), &user, config.memory.clone())?;
+        let mut learner_config = LearnerConfig {
+            seed: config.seed,
+            ..LearnerConfig::default()
+        };
+        learner_config.train.ewc = config.ewc;
+        let phi_dir = state_dir.as_ref().map(|d| d.join("phi"));
+        let learner = OnlineLearner::open(phi_dir.as_deref(), learner_config)?;
+        let state = match &state_dir {
+            Some(d) => SessionState::load(d, &config.core)?,
+            None => SessionState::default(),
+        };
+        let mut ensemble_config = config.ensemble.clone();
+        ensemble_config.seed = config.seed;
+        let ensemble = Ensemble::new(interpreter, minilm.clone(), ensemble_config)?;
+        let seen = SemanticMap::from_tracks(state.seen.clone(), TrackerConfig::default());
+        Ok(Self {
+            seen,
+            config,
+            world,
+            robot,
+            memory,
+            ensemble,
+            mpnet,
+            minilm,
+            learner,
+            state,
+            state_dir,
+            dialogue: VecDeque::new(),
+            pending: None,
+            stop: StopHandle::default(),
+            similar_cache: HashMap::new(),
+            u_cache: HashMap::new(),
+            last_episode: None,
+            turns: 0,
+            last_question: None,
+            _lock: lock,
+        })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &AgentConfig {
+        &self.config
+    }
+
+    /// The world model.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &dyn Robot {
+        self.robot.as_ref()
+    }
+
+    /// The memory.
+    pub fn memory(&self) -> &Memory<AnyStore> {
+        &self.memory
+    }
+
+    /// The beliefs (None before the first command).
+    pub fn beliefs(&self) -> Option<&SharedBeliefs> {
+        self.state.beliefs.as_ref()
+    }
+
+    /// The agent's perception map.
+    pub fn semantic_map(&self) -> &SemanticMap {
+        &self.seen
+    }
+
+    /// The online learner (φ).
+    pub fn learner(&self) -> &OnlineLearner {
+        &self.learner
+    }
+
+    /// A handle that stops the current motion from another thread.
+    pub fn stop_handle(&self) -> StopHandle {
+        self.stop.clone()
+    }
+
+    /// Whether a clarification question is open.
+    pub fn is_waiting(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    /// Writes φ's checkpoint and the session state (beliefs, influence
+    /// matrices, human model, reply settings) to the state folder.
+    pub fn save(&mut self) -> Result<()> {
+        if let Some(dir) = &self.state_dir {
+            self.learner.checkpoint()?;
+            self.state.seen = self.seen.tracks().to_vec();
+            self.state.save(dir)?;
+        }
+        Ok(())
+    }
+
+    /// The explicit "task completed": φ consolidates the task (EWC) and checkpoints.
+    pub fn task_completed(&mut self) -> Result<()> {
+        self.learner.task_completed()?;
+        Ok(())
+    }
+
+    fn style(&self) -> Style {
+        let terse = self.state.terse.unwrap_or_else(|| {
+            self.state
+                .beliefs
+                .as_ref()
+                .and_then(|b| match &b.human.model {
+                    sil_core::ActorModel::Human(m) => Some(m.prefers_terse()),
+                    _ => None,
+                })
+                .unwrap_or(false)
+        });
+        if terse {
+            Style::Terse
+        } else {
+            Style::Normal
+        }
+    }
+
+    /// One turn: the human says `text`; events go to `sink`.
+    pub fn turn(&mut self, text: &str, sink: &mut dyn EventSink) -> TurnReport {
+        self.stop.clear();
+        let mut times = StageTimes::default();
+        let t0 = Instant::now();
+        let mut report = match self.turn_inner(text, sink, &mut times) {
+            Ok(r) => r,
+            Err(e) => {
+                // Nothing an utterance does may crash the session: say what broke.
+                tracing::warn!("turn failed: {e}");
+                let text = format!("Sorry, something went wrong on my side: {e}");
+                sink.emit(Event::Reply { text: text.clone() });
+                let mut r = TurnReport::new(OutcomeStatus::Failed);
+                r.said.push(text);
+                r
+            }
+        };
+        times.add(Stage::Total, t0.elapsed());
+        report.times = times;
+        sink.emit(Event::Done {
+            success: report.success(),
+            outcome: outcome_name(report.outcome).into(),
+        });
+        self.turns += 1;
+        if self.turns.is_multiple_of(SAVE_EVERY) {
+            if let Err(e) = self.save() {
+                tracing::warn!("could not save the session: {e}");
+            }
+        }
+        report
+    }
+
+    fn say(sink: &mut dyn EventSink, report: &mut TurnReport, text: impl Into<String>) {
+        let text = text.into();
+        report.said.push(text.clone());
+        sink.emit(Event::Reply { text });
+    }
+
+    fn turn_inner(
+        &mut self,
+        text: &str,
+        sink: &mut dyn EventSink,
+        times: &mut StageTimes,
+    ) -> Result<TurnReport> {
+        let trimmed = text.trim();
+        if trimmed.is_empty() {
+            let mut r = TurnReport::new(OutcomeStatus::Failed);
+            Self::say(
+                sink,
+                &mut r,
+                "I didn't hear a command. Try, for example, \"go to the kitchen\".",
+            );
+            return Ok(r);
+        }
+        if let Err(e) = Utterance::new(trimmed) {
+            let mut r = TurnReport::new(OutcomeStatus::Failed);
+            Self::say(sink, &mut r, format!("I can't take that: {e}."));
+            return Ok(r);
+        }
+        if safety::is_stop(trimmed) {
+            self.robot.stop();
+            let mut r = TurnReport::new(OutcomeStatus::Interrupted);
+            let stop = Plan::new(vec![Step::Stop]);
+            r.plan = Some(stop.paraphrase());
+            r.reading = Some(stop);
+            let text = if self.pending.take().is_some() {
+                "Okay, cancelled. What would you like me to do?"
+            } else {
+                "Stopped."
+            };
+            Self::say(sink, &mut r, text);
+            return Ok(r);
+        }
+        let mut text = trimmed.to_string();
+        if let Some(c) = correction(trimmed) {
+            // With a question open, "no, I meant …" answers it by a new
+            // instruction; otherwise it says the previous turn was wrong.
+            match self.pending.take() {
+                Some(_) => self.learn_abandoned()?,
+                None => self.mark_previous_failed()?,
+            }
+            match c {
+                Correction::Only => {
+                    let mut r = TurnReport::new(OutcomeStatus::Failed);
+                    Self::say(sink, &mut r, "Sorry about that. What did you mean?");
+                    return Ok(r);
+                }
+                Correction::Instead(rest) => text = rest,
+            }
+        }
+        if let Some(pending) = self.pending.take() {
+            let answered = decision_time(times, |times| {
+                self.answer_pending(&text, pending, sink, times)
+            })?;
+            if let Some(r) = answered {
+                return Ok(r);
+            }
+        }
+        let understood = self.understand(&text, times)?;
+        // Say when the configured interpreter did not answer, and why.
+        let note = understood.interp.fallback.as_ref().map(|why| {
+            format!(
+                "(The {} interpreter answered instead: {why}.)",
+                understood.interp.backend
+            )
+        });
+        if let Some(n) = &note {
+            sink.emit(Event::Reply { text: n.clone() });
+        }
+        let mut report = decision_time(times, |times| self.decide(understood, 0, sink, times))?;
+        if let Some(n) = note {
+            report.said.insert(0, n);
+        }
+        Ok(report)
+    }
+}
+
+/// Runs `f`, adding its time outside execution and learning to the
+/// candidates stage (ranking options, their latents, the safety check).
+fn decision_time<T>(
+    times: &mut StageTimes,
+    f: impl FnOnce(&mut StageTimes) -> Result<T>,
+) -> Result<T> {
+    let acted = |t: &StageTimes| t.get(Stage::Execute) + t.get(Stage::Learn);
+    let before = acted(times);
+    let t = Instant::now();
+    let out = f(times);
+    let other = t.elapsed().as_secs_f64() - (acted(times) - before);
+    times.add(
+        Stage::Candidates,
+        std::time::Duration::from_secs_f64(other.max(0.0)),
+    );
+    out
+}
+
+fn outcome_name(o: OutcomeStatus) -> &'static str {
+    match o {
+        OutcomeStatus::Succeeded => "succeeded",
+        OutcomeStatus::Failed => "failed",
+        OutcomeStatus::Clarified => "clarified",
+        OutcomeStatus::Interrupted => "interrupted",
+    }
+}
+
+fn now_ms() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as i64)
+}
