@@ -656,12 +656,12 @@ impl<'a> Executor<'a> {
 
     fn forget(&mut self, phrase: &str) {
         let mut any = false;
-        for kind in [TaughtKind::Procedure, TaughtKind::Preference] {
-            let table = match kind {
-                TaughtKind::Procedure => self.memory.procedures(),
-                TaughtKind::Preference => self.memory.preferences(),
-            };
-            if table.get(phrase).is_some() {
+        for kind in [
+            TaughtKind::Procedure,
+            TaughtKind::Preference,
+            TaughtKind::Learned,
+        ] {
+            if self.memory.table(kind).get(phrase).is_some() {
                 any = true;
                 self.out.teach.push(Teach::Forget {
                     kind,

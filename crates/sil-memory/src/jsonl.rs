@@ -13,6 +13,7 @@ use std::io::{BufRead, Write};
 const FORMAT: u32 = 1;
 
 #[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Line {
     format: u32,
     user: String,
@@ -141,7 +142,7 @@ fn check_memory(data: &UserData, config: &MemoryConfig) -> std::result::Result<(
         let plan = serde_json::to_string(&e.context.plan).unwrap_or_default();
         check_text(&plan, &what("the plan"), MAX_FIELD)?;
     }
-    for table in [&data.procedures, &data.preferences] {
+    for table in [&data.procedures, &data.preferences, &data.learned] {
         for t in table.current.values() {
             check_text(&t.key, "a taught key", MAX_FIELD)?;
             let value = serde_json::to_string(&t.value).unwrap_or_default();

@@ -3,7 +3,8 @@
 //! SIL's memory (paper §III-C): an episodic buffer of interactions whose
 //! latents sit in one contiguous matrix, semantic memory distilled from it
 //! per task type, taught procedures (alias → plan) and preferences
-//! (word or condition → setting) with their history, belief-aware retrieval
+//! (word or condition → setting) and nicknames learned from interaction
+//! (phrase → place, with evidence) with their history, belief-aware retrieval
 //! (Eq. S with its softmax) and the max-similarity query behind C_ctx — one
 //! user at a time, persisted through a [`MemoryStore`]: [`SqliteStore`]
 //! (bundled SQLite, WAL, schema migrations, one transaction per turn) or
@@ -18,6 +19,7 @@
 
 mod error;
 mod jsonl;
+mod learned;
 mod matrix;
 mod memory;
 mod retrieval;
@@ -29,6 +31,7 @@ mod taught;
 
 pub use error::{Error, Result};
 pub use jsonl::{check_user, export, import, ImportOptions, ImportReport, MAX_FIELD, MAX_INPUT};
+pub use learned::LearnedPlace;
 pub use matrix::LatentMatrix;
 pub use memory::{Memory, MemoryConfig, Teach, TripletIds};
 pub use retrieval::{Query, RetrievalConfig, Retrieved};

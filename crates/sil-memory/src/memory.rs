@@ -11,6 +11,7 @@
 //! procedures and preferences live in their own tables (their source id may
 //! then name an evicted episode).
 
+use crate::learned::LearnedPlace;
 use crate::matrix::LatentMatrix;
 use crate::retrieval::{Query, RetrievalConfig, Retrieved};
 use crate::semantic::{SemanticConfig, TaskPatterns};
@@ -223,14 +224,16 @@ impl<S: MemoryStore> Memory<S> {
 
     fn taught_writes(&self, teach: &[Teach], at: i64, source: Source) -> TurnWrite {
         // Simulate on a copy so that several changes in one turn compose.
-        let mut tables = (self.data.procedures.clone(), self.data.preferences.clone());
+        let mut tables = UserData {
+            procedures: self.data.procedures.clone(),
+            preferences: self.data.preferences.clone(),
+            learned: self.data.learned.clone(),
+            ..UserData::default()
+        };
         let mut writes = Vec::new();
         for t in teach {
             let table: &mut TaughtTable = match t {
-                Teach::Define { kind, .. } | Teach::Forget { kind, .. } => match kind {
-                    TaughtKind::Procedure => &mut tables.0,
-                    TaughtKind::Preference => &mut tables.1,
-                },
+                Teach::Define { kind, .. } | Teach::Forget { kind, .. } => tables.table_mut(*kind),
             };
             match t {
                 Teach::Define {
@@ -351,6 +354,37 @@ impl<S: MemoryStore> Memory<S> {
     /// Taught preferences.
     pub fn preferences(&self) -> &TaughtTable {
         &self.data.preferences
+    }
+
+    /// The table of `kind`.
+    pub fn table(&self, kind: TaughtKind) -> &TaughtTable {
+        match kind {
+            TaughtKind::Procedure => &self.data.procedures,
+            TaughtKind::Preference => &self.data.preferences,
+            TaughtKind::Learned => &self.data.learned,
+        }
+    }
+
+    /// Nicknames learned from interaction, with their history.
+    pub fn learned(&self) -> &TaughtTable {
+        &self.data.learned
+    }
+
+    /// The current learned nicknames whose records read (a record that does
+    /// not is left out and logged).
+    pub fn learned_places(&self) -> Vec<(&Taught, LearnedPlace)> {
+        self.data
+            .learned
+            .current
+            .values()
+            .filter_map(|t| match LearnedPlace::from_value(&t.value) {
+                Ok(l) => Some((t, l)),
+                Err(e) => {
+                    tracing::warn!("learned nickname {:?} is not readable: {e}", t.key);
+                    None
+                }
+            })
+            .collect()
     }
 
     /// Everything held (for export).

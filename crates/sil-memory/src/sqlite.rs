@@ -21,7 +21,7 @@ use sil_core::{Episode, EpisodeId};
 use std::path::{Path, PathBuf};
 
 /// The newest schema this build writes.
-pub const SCHEMA_VERSION: i64 = 2;
+pub const SCHEMA_VERSION: i64 = 3;
 
 /// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
 const MIGRATIONS: &[&str] = &[
@@ -71,6 +71,12 @@ CREATE INDEX taught_history_by_user ON taught_history (user, kind, id);
 -- Schema 2: who made a definition, as JSON {"by": …, "said": …}.
 ALTER TABLE taught ADD COLUMN origin TEXT;
 ALTER TABLE taught_history ADD COLUMN origin TEXT;
+"#,
+    r#"
+-- Schema 3: rows of kind 'learned' (nicknames learned from answered
+-- questions and corrections, their evidence in the value), which builds of
+-- schema 2 cannot read.
+CREATE INDEX IF NOT EXISTS taught_by_kind ON taught (user, kind);
 "#,
 ];
 
@@ -630,6 +636,7 @@ impl MemoryStore for SqliteStore {
         for (kind, table) in [
             (TaughtKind::Procedure, &data.procedures),
             (TaughtKind::Preference, &data.preferences),
+            (TaughtKind::Learned, &data.learned),
         ] {
             for t in table.current.values() {
                 insert_current(&tx, user, kind, t)?;

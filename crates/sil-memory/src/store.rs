@@ -12,6 +12,7 @@ use std::collections::BTreeMap;
 
 /// Everything stored for one user.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct UserData {
     /// Episodes, oldest first, with their ids.
     pub episodes: Vec<(EpisodeId, Episode)>,
@@ -21,6 +22,9 @@ pub struct UserData {
     pub procedures: TaughtTable,
     /// Taught preferences.
     pub preferences: TaughtTable,
+    /// Nicknames learned from interaction (absent in older exports).
+    #[serde(default)]
+    pub learned: TaughtTable,
 }
 
 impl UserData {
@@ -32,6 +36,8 @@ impl UserData {
             && self.procedures.history.is_empty()
             && self.preferences.current.is_empty()
             && self.preferences.history.is_empty()
+            && self.learned.current.is_empty()
+            && self.learned.history.is_empty()
     }
 
     /// The table of `kind`.
@@ -39,6 +45,7 @@ impl UserData {
         match kind {
             TaughtKind::Procedure => &mut self.procedures,
             TaughtKind::Preference => &mut self.preferences,
+            TaughtKind::Learned => &mut self.learned,
         }
     }
 }
@@ -198,7 +205,7 @@ pub(crate) fn remap_sources(data: &UserData, fresh: &[EpisodeId]) -> UserData {
     }
     let fix =
         |t: &mut Taught| t.source_episode = t.source_episode.and_then(|s| map.get(&s).copied());
-    for table in [&mut out.procedures, &mut out.preferences] {
+    for table in [&mut out.procedures, &mut out.preferences, &mut out.learned] {
         table.current.values_mut().for_each(fix);
         table.history.iter_mut().for_each(|p| fix(&mut p.taught));
     }

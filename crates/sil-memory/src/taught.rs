@@ -15,6 +15,9 @@ pub enum TaughtKind {
     Procedure,
     /// Word or condition → setting.
     Preference,
+    /// A nickname → a place, learned from an answered question or a
+    /// correction, with its evidence ([`crate::LearnedPlace`]).
+    Learned,
 }
 
 impl TaughtKind {
@@ -23,6 +26,7 @@ impl TaughtKind {
         match self {
             Self::Procedure => "procedure",
             Self::Preference => "preference",
+            Self::Learned => "learned",
         }
     }
 
@@ -31,6 +35,7 @@ impl TaughtKind {
         match s {
             "procedure" => Some(Self::Procedure),
             "preference" => Some(Self::Preference),
+            "learned" => Some(Self::Learned),
             _ => None,
         }
     }
@@ -50,6 +55,7 @@ pub struct Origin {
 
 /// One current definition.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Taught {
     /// The normalised phrase or key.
     pub key: String,
@@ -76,6 +82,7 @@ pub enum Ended {
 
 /// A definition that no longer holds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PastDefinition {
     /// What it was.
     pub taught: Taught,
@@ -87,6 +94,7 @@ pub struct PastDefinition {
 
 /// The current definitions of one kind and their history.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TaughtTable {
     /// Key → its current definition.
     pub current: BTreeMap<String, Taught>,

@@ -575,3 +575,63 @@ fn a_schema_1_database_gains_origins_and_keeps_its_definitions() {
     let m = open(&db, "alice", 10);
     assert_eq!(m.procedures().get("new one").unwrap().origin, Some(origin));
 }
+
+#[test]
+fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_exports() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("m.sqlite");
+    let define = |l: &sil_memory::LearnedPlace, by: &str| Teach::Define {
+        kind: TaughtKind::Learned,
+        phrase: "Brew Room".into(),
+        value: l.to_value(),
+        origin: Some(Origin {
+            by: by.into(),
+            said: "go to the brew room".into(),
+        }),
+    };
+    let mut l = sil_memory::LearnedPlace::new("kitchen", "go to the brew room", 10);
+    {
+        let mut m = open(&db, "ana", 10);
+        m.record(
+            episode("ana", "go to the brew room", latent(0, 0.0), 0.9, true),
+            &[define(&l, "clarification")],
+        )
+        .unwrap();
+        l.confirm("take me to the brew room", 20);
+        m.teach(&[define(&l, "clarification")]).unwrap();
+    }
+    let m = open(&db, "ana", 10);
+    assert!(m.procedures().current.is_empty(), "not a taught alias");
+    let got = m.learned_places();
+    assert_eq!(got.len(), 1);
+    assert_eq!(got[0].0.key, "brew room");
+    assert_eq!(got[0].1, l);
+    assert_eq!(m.learned().history.len(), 1, "the earlier evidence is kept");
+    assert!(
+        open(&db, "ben", 10).learned_places().is_empty(),
+        "per person"
+    );
+    // Exported and imported with the rest; an export without the table loads.
+    let mut out = Vec::new();
+    export(m.store(), Some(&["ana".to_string()]), &mut out).unwrap();
+    let mut other = InMemoryStore::new();
+    import(&mut other, &out[..], &ImportOptions::default()).unwrap();
+    assert_eq!(other.load("ana").unwrap().learned, m.data().learned);
+    let line = String::from_utf8(out)
+        .unwrap()
+        .replace(",\"learned\":", ",\"learned_x\":");
+    assert!(import(
+        &mut InMemoryStore::new(),
+        line.as_bytes(),
+        &ImportOptions::default()
+    )
+    .is_err());
+    // Forgotten like the rest.
+    let mut m = m;
+    m.teach(&[Teach::Forget {
+        kind: TaughtKind::Learned,
+        phrase: "brew room".into(),
+    }])
+    .unwrap();
+    assert!(open(&db, "ana", 10).learned_places().is_empty());
+}

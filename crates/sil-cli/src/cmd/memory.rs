@@ -54,17 +54,20 @@ pub enum MemoryCommand {
         #[command(flatten)]
         db: DbArg,
     },
-    /// Forget a taught procedure, a preference, or everything of a user.
+    /// Forget a taught procedure, a preference, a learned nickname, or everything of a user.
     Forget {
         /// The user.
         #[arg(long)]
         user: String,
         /// An alias phrase to forget.
-        #[arg(long, conflicts_with_all = ["preference", "all"])]
+        #[arg(long, conflicts_with_all = ["preference", "learned", "all"])]
         procedure: Option<String>,
         /// A preference to forget.
-        #[arg(long, conflicts_with = "all")]
+        #[arg(long, conflicts_with_all = ["learned", "all"])]
         preference: Option<String>,
+        /// A nickname learned from interaction to forget.
+        #[arg(long, conflicts_with = "all")]
+        learned: Option<String>,
         /// All of the user's memory.
         #[arg(long)]
         all: bool,
@@ -115,10 +118,11 @@ pub fn run(command: MemoryCommand) -> Result<()> {
                         let data = store.load(&u)?;
                         writeln!(
                             out,
-                            "{u}\t{} episodes\t{} procedures\t{} preferences",
+                            "{u}\t{} episodes\t{} procedures\t{} preferences\t{} learned",
                             data.episodes.len(),
                             data.procedures.current.len(),
-                            data.preferences.current.len()
+                            data.preferences.current.len(),
+                            data.learned.current.len()
                         )?;
                     }
                 }
@@ -181,6 +185,7 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             user,
             procedure,
             preference,
+            learned,
             all,
             db,
         } => {
@@ -199,17 +204,16 @@ pub fn run(command: MemoryCommand) -> Result<()> {
                 writeln!(out, "forgot all memory of {user}")?;
                 return Ok(());
             }
-            let (kind, phrase) = match (procedure, preference) {
-                (Some(p), None) => (TaughtKind::Procedure, p),
-                (None, Some(p)) => (TaughtKind::Preference, p),
-                _ => bail!("say what to forget: --procedure PHRASE, --preference KEY or --all"),
+            let (kind, phrase) = match (procedure, preference, learned) {
+                (Some(p), None, None) => (TaughtKind::Procedure, p),
+                (None, Some(p), None) => (TaughtKind::Preference, p),
+                (None, None, Some(p)) => (TaughtKind::Learned, p),
+                _ => bail!(
+                    "say what to forget: --procedure PHRASE, --preference KEY, --learned PHRASE or --all"
+                ),
             };
             let mut memory = Memory::open(store, &user, MemoryConfig::default())?;
-            let table = match kind {
-                TaughtKind::Procedure => memory.procedures(),
-                TaughtKind::Preference => memory.preferences(),
-            };
-            if table.get(&phrase).is_none() {
+            if memory.table(kind).get(&phrase).is_none() {
                 bail!("{user} has no {} {phrase:?}", kind.as_str());
             }
             memory.teach(&[Teach::Forget {
@@ -339,5 +343,43 @@ fn show_user(out: &mut impl Write, store: SqliteStore, user: &str, recent: usize
             )?;
         }
     }
+    // Learned nicknames are not taught: they carry their evidence.
+    for (t, l) in memory.learned_places() {
+        let by = t.origin.as_ref().map_or_else(String::new, |o| {
+            format!(", last by {} from {:?}", o.by, o.said)
+        });
+        writeln!(
+            out,
+            "  learned {:?} = place {} (confirmed {}×, contradicted {}×, since {}, last {}{by})",
+            t.key,
+            l.place,
+            l.confirmed,
+            l.contradicted,
+            utc_minute(l.first_ms),
+            utc_minute(l.last_ms),
+        )?;
+    }
+    if !memory.learned().history.is_empty() {
+        writeln!(
+            out,
+            "  {} earlier learned evidence record(s)",
+            memory.learned().history.len()
+        )?;
+    }
     Ok(())
+}
+
+/// Unix ms as "YYYY-MM-DD HH:MM UTC" (the raw number when out of range).
+fn utc_minute(ms: i64) -> String {
+    match time::OffsetDateTime::from_unix_timestamp(ms.div_euclid(1000)) {
+        Ok(t) => format!(
+            "{:04}-{:02}-{:02} {:02}:{:02} UTC",
+            t.year(),
+            u8::from(t.month()),
+            t.day(),
+            t.hour(),
+            t.minute()
+        ),
+        Err(_) => format!("{ms} ms"),
+    }
 }
