@@ -52,6 +52,11 @@ pub struct Pending {
     /// For an unclear destination: the command's plan, whose unclear place
     /// a place named in the answer fills ("go there" — "the kitchen").
     pub template: Option<Plan>,
+    /// The place words the question leaves to the person ("brew room"):
+    /// the answer teaches what they mean by them.
+    pub phrase: Option<String>,
+    /// The reading the question was about (the consensus).
+    pub reading: Option<Plan>,
 }
 
 /// How the human answered.

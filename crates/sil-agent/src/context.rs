@@ -1,6 +1,7 @@
 //! What the interpreters are told: the world's places, the objects the
 //! robot has perceived (never the world's object list), where it is, the
 //! dialogue's referents, the previous plan, taught aliases and preferences,
+//! the person's learned nicknames as names of their places,
 //! recalled episodes and C_ctx's similarity.
 
 use crate::store::AnyStore;
@@ -55,7 +56,17 @@ pub struct ContextInputs<'a> {
 
 /// The interpreter context of one turn.
 pub fn build_context(i: ContextInputs<'_>) -> Context {
-    let mut ctx = Context::with_places(places_of(i.world));
+    let mut places = places_of(i.world);
+    // The person's learned nicknames that may be used without asking are
+    // names of their places, for every interpreter alike.
+    for n in crate::nicknames::nicknames(i.memory, i.world) {
+        if n.standing == crate::nicknames::Standing::Trusted {
+            if let Some(p) = places.iter_mut().find(|p| p.key == n.place) {
+                p.aliases.push(n.phrase);
+            }
+        }
+    }
+    let mut ctx = Context::with_places(places);
     let mut objects: Vec<String> = i.seen.tracks().iter().map(|t| t.class.clone()).collect();
     objects.sort();
     objects.dedup();

@@ -22,8 +22,23 @@ const WRONG: [&str; 7] = [
     "that is not what i meant",
 ];
 
-/// Reads `text` as a correction of the previous turn, if it is one.
+/// Whether `text` is only a "no" ("no", "nope.", "No!").
+pub fn is_bare_no(text: &str) -> bool {
+    let w = text
+        .trim()
+        .trim_end_matches(['.', '!', ','])
+        .trim()
+        .to_lowercase();
+    matches!(w.as_str(), "no" | "nope" | "nah" | "no no")
+}
+
+/// Reads `text` as a correction of the previous turn, if it is one. A bare
+/// "no" is one too ([`is_bare_no`]); with a question open it is the
+/// answer's to read.
 pub fn correction(text: &str) -> Option<Correction> {
+    if is_bare_no(text) {
+        return Some(Correction::Only);
+    }
     let lower = text.trim().to_lowercase();
     let body = lower
         .strip_prefix("no,")
@@ -69,6 +84,9 @@ mod tests {
         assert_eq!(correction("no!"), Some(Correction::Only));
         assert_eq!(correction("go to the kitchen"), None);
         assert_eq!(correction("now go to the kitchen"), None);
-        assert_eq!(correction("no"), None);
+        // A bare "no" says the previous turn was wrong (with no question open).
+        assert_eq!(correction("no"), Some(Correction::Only));
+        assert!(is_bare_no("Nope."));
+        assert!(!is_bare_no("no way"));
     }
 }

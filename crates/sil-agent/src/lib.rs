@@ -13,6 +13,7 @@ pub mod events;
 pub mod execute;
 pub mod feedback;
 pub mod lock;
+pub mod nicknames;
 pub mod reply;
 pub mod robot;
 pub mod safety;

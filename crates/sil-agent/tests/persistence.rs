@@ -5,20 +5,9 @@
 
 mod common;
 
-use common::{agent_with, said, say};
+use common::{open_in as open, said, say};
 use sil_agent::{Agent, Variant};
 use sil_memory::SqliteStore;
-use std::path::Path;
-
-fn open(dir: &Path, user: &str) -> Agent {
-    let store = SqliteStore::open(&dir.join("memory.sqlite")).unwrap();
-    agent_with(
-        Variant::Full,
-        Box::new(store),
-        Some(&dir.join("state").join(user)),
-        user,
-    )
-}
 
 fn answer(a: &mut Agent, text: &str) -> sil_agent::TurnReport {
     let (r, _) = say(a, text);

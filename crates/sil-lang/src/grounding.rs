@@ -86,6 +86,32 @@ const REFERRING: &[&str] = &[
     "before", "came", "were", "place", "room", "location", "spot", "visited", "this", "one",
     "them", "those", "these",
 ];
+/// Whether `phrase` holds a word that names something by itself rather
+/// than referring back ("the brew room" does; "there", "that room" and
+/// "the same place" do not): the test for a phrase the agent may learn as
+/// a person's name for a place.
+pub fn can_name(phrase: &str) -> bool {
+    normalize_name(phrase)
+        .split(' ')
+        .any(|w| !w.is_empty() && is_content_word(w) && !REFERRING.contains(&w))
+}
+
+/// Whether `phrase` could be a person's own name for a place: it
+/// [`can_name`] something, and none of its words (articles aside) is a word
+/// of commands — a function word, a number, a motion, a side, a way or a
+/// speed ("brew room" could; "please drive", "over there" and "left
+/// corner" could not).
+pub fn can_be_nickname(phrase: &str) -> bool {
+    let command: [&[&str]; 9] = [
+        FUNCTION, MOVING, TURNING, FORWARD, BACKWARD, LEFT, RIGHT, FAST, SLOW,
+    ];
+    can_name(phrase)
+        && normalize_name(phrase)
+            .split(' ')
+            .filter(|w| !w.is_empty())
+            .all(|w| w.parse::<f64>().is_err() && !command.iter().any(|list| list.contains(&w)))
+}
+
 /// Words that ask for a speed.
 const FAST: &[&str] = &[
     "fast", "faster", "fastest", "max", "maximum", "top", "full", "quick", "quickly", "quicker",

@@ -1,5 +1,6 @@
 //! Stage iv: the robot executes the chosen plan and the agent replies.
 
+use super::resolution::Lesson;
 use super::{Agent, TurnReport};
 use crate::clarify::{ClarOption, Pending};
 use crate::events::EventSink;
@@ -67,8 +68,14 @@ impl Agent {
         report.path = exec.path.clone();
         let t = Instant::now();
         self.apply_settings(&exec);
+        // Words a question or a correction left open are learned from the
+        // plan that resolved them, unless the person stopped it.
+        let lesson = match self.resolving.take() {
+            Some(r) if outcome != OutcomeStatus::Interrupted => self.lesson(&r, &option.plan)?,
+            _ => Lesson::default(),
+        };
         let suggestion = self.learn(
-            p, &option, &exec, outcome, clarified, start_pose, start_area,
+            p, &option, &exec, outcome, clarified, start_pose, start_area, lesson,
         )?;
         times.add(Stage::Learn, t.elapsed());
         if let Some(s) = suggestion {

@@ -112,6 +112,7 @@ impl Agent {
     pub(super) fn ranked_options(
         &self,
         u: &Understood,
+        reading: &Plan,
         verdict: &Verdict,
         place_doubt: bool,
     ) -> Result<Vec<ClarOption>> {
@@ -132,12 +133,12 @@ impl Agent {
         } = verdict
         {
             // The command as said, with each likely place for the unclear one.
-            let mut places = self.place_options(&u.options[u.consensus].plan, about)?;
+            let mut places = self.place_options(reading, about)?;
             places.retain(|p| !opts.iter().any(|o| o.plan == p.plan));
             opts.extend(places);
         } else if place_doubt {
             // The reading's place is a guess: the dialogue's other places instead.
-            let plan = &u.options[u.consensus].plan;
+            let plan = reading;
             let here = area_of(&self.world, self.robot.pose().point());
             let used = places_of(plan);
             let keys: Vec<String> = self

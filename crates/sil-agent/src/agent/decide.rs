@@ -1,9 +1,11 @@
 //! Stage iii: beliefs, ρ and the decision to act, confirm or ask (paper
 //! §III-B), and the reading of the human's answer to an open question.
 
+use super::resolution::{doubts_nickname, Resolving};
 use super::{Agent, TurnReport, Understood};
 use crate::clarify::{read_answer, Answer, ClarOption, Pending, PendingKind};
 use crate::events::{BeliefMetrics, Event, EventSink};
+use crate::nicknames::Standing;
 use crate::reply::options_question;
 use crate::safety::Verdict;
 use crate::timing::StageTimes;
@@ -45,7 +47,11 @@ impl Agent {
             c_ctx: understood.interp.c_ctx,
             source: source.clone(),
         }));
-        let mut consensus = understood.options[understood.consensus].clone();
+        // A reading that only asks what to do, beside one that goes to a
+        // place nobody knows, is a question about the place.
+        let mut consensus = self
+            .destination_reading(&understood)
+            .unwrap_or_else(|| understood.options[understood.consensus].clone());
         self.with_latents(std::slice::from_mut(&mut consensus))?;
         let limits = self.robot.limits();
         let confirm = (self.state.confirm.unwrap_or(self.config.confirm_risky))
@@ -58,7 +64,8 @@ impl Agent {
             } => Some(consensus.plan.clone()),
             _ => None,
         };
-        let pending = |kind| Pending {
+        let reading = consensus.plan.clone();
+        let pending = |kind, phrase| Pending {
             utterance: understood.text.clone(),
             u: understood.u.clone(),
             z: understood.z.clone(),
@@ -66,6 +73,8 @@ impl Agent {
             kind,
             attempts: attempts + 1,
             template: template.clone(),
+            phrase,
+            reading: Some(reading.clone()),
         };
         let unclear = matches!(verdict, Verdict::Clarify { .. });
         let reading_p = understood
@@ -80,6 +89,37 @@ impl Agent {
         let doubtful_reading = reading_p < self.config.min_reading_probability;
         let in_doubt = disagreement >= self.config.place_disagreement || doubtful_reading;
         let place_doubt = in_doubt && (disagreement > 0.0 || has_places);
+        // A learned nickname said, that the reading does not follow: its
+        // place is offered first ("Last time … meant …").
+        let doubted = self
+            .said_nicknames(&understood.text)
+            .into_iter()
+            .find(|n| doubts_nickname(n, &consensus.plan));
+        if let Some(n) = doubted {
+            let options = self.nickname_options(&n, &consensus)?;
+            if !self.config.clarify && n.standing == Standing::Trusted {
+                let p = pending(PendingKind::Choose(Vec::new()), None);
+                let chosen = options.into_iter().next().unwrap_or(consensus);
+                let mut r = self.act(&p, chosen, false, sink, times)?;
+                r.rho = Some(rho);
+                return Ok(r);
+            }
+            if self.config.clarify {
+                let name = |k: &str| {
+                    self.world
+                        .place(k)
+                        .map_or_else(|| k.to_string(), |p| p.display_name.clone())
+                };
+                let mut lead = format!("Last time \"{}\" meant the {}.", n.phrase, name(&n.place));
+                if let Some(other) = &n.shadows {
+                    lead.push_str(&format!(" The map calls the {} that too.", name(other)));
+                }
+                let labels: Vec<String> = options.iter().map(|o| o.label.clone()).collect();
+                let question = options_question(&lead, &labels);
+                let p = pending(PendingKind::Choose(Vec::new()), Some(n.phrase));
+                return Ok(self.ask(question, options, rho, &consensus.plan, p, sink));
+            }
+        }
         if self.config.clarify && (unclear || misaligned || in_doubt) {
             let unread = understood
                 .interp
@@ -92,7 +132,8 @@ impl Agent {
                 _ if !unread.is_empty() => unread.clone(),
                 _ => understood.text.clone(),
             };
-            let options = self.ranked_options(&understood, &verdict, place_doubt)?;
+            let options =
+                self.ranked_options(&understood, &consensus.plan, &verdict, place_doubt)?;
             let source = if place_doubt {
                 "destination"
             } else {
@@ -143,18 +184,10 @@ impl Agent {
                 }
             };
             if !options.is_empty() {
-                sink.emit(Event::Clarification {
-                    question: question.clone(),
-                    options: labels,
-                    plans: options.iter().map(|o| o.plan.clone()).collect(),
-                });
-                let mut r = TurnReport::new(OutcomeStatus::Clarified);
-                r.said.push(question);
-                r.asked = true;
-                r.rho = Some(rho);
-                r.reading = Some(consensus.plan.clone());
-                self.pending = Some(pending(PendingKind::Choose(options)));
-                return Ok(r);
+                let phrase =
+                    self.question_phrase(&understood, &verdict, &consensus.plan, place_doubt);
+                let p = pending(PendingKind::Choose(Vec::new()), phrase);
+                return Ok(self.ask(question, options, rho, &consensus.plan, p, sink));
             }
             if unclear {
                 let mut r = TurnReport::new(OutcomeStatus::Clarified);
@@ -182,13 +215,41 @@ impl Agent {
             r.asked = true;
             r.rho = Some(rho);
             r.reading = Some(consensus.plan.clone());
-            self.pending = Some(pending(PendingKind::Confirm(consensus)));
+            self.pending = Some(pending(PendingKind::Confirm(consensus), None));
             return Ok(r);
         }
-        let p = pending(PendingKind::Choose(Vec::new()));
+        let p = pending(PendingKind::Choose(Vec::new()), None);
         let mut r = self.act(&p, consensus, false, sink, times)?;
         r.rho = Some(rho);
         Ok(r)
+    }
+
+    /// Asks `question` offering `options` about `reading`; `pending` (its
+    /// kind replaced by the options) waits for the answer.
+    fn ask(
+        &mut self,
+        question: String,
+        options: Vec<ClarOption>,
+        rho: f32,
+        reading: &Plan,
+        pending: Pending,
+        sink: &mut dyn EventSink,
+    ) -> TurnReport {
+        sink.emit(Event::Clarification {
+            question: question.clone(),
+            options: options.iter().map(|o| o.label.clone()).collect(),
+            plans: options.iter().map(|o| o.plan.clone()).collect(),
+        });
+        let mut r = TurnReport::new(OutcomeStatus::Clarified);
+        r.said.push(question);
+        r.asked = true;
+        r.rho = Some(rho);
+        r.reading = Some(reading.clone());
+        self.pending = Some(Pending {
+            kind: PendingKind::Choose(options),
+            ..pending
+        });
+        r
     }
 
     /// A second question about words that the first did not clear up: it
@@ -236,10 +297,19 @@ impl Agent {
         };
         match read_answer(text, &labels) {
             Answer::Choose(i) => {
+                let learned = match &pending.kind {
+                    PendingKind::Choose(o) => o.iter().find(|o| o.by == "learned").cloned(),
+                    PendingKind::Confirm(_) => None,
+                };
                 let option = match pending.kind.clone() {
                     PendingKind::Choose(mut o) => o.swap_remove(i),
                     PendingKind::Confirm(o) => o,
                 };
+                // Another place than the nickname's, when asked about it.
+                if let Some(l) = learned.filter(|l| l.plan != option.plan) {
+                    self.contradict_nicknames(&pending.utterance, &l.plan)?;
+                }
+                self.resolving = self.resolving.take().or_else(|| resolving(&pending));
                 if let Some(b) = self.state.beliefs.as_mut() {
                     if self.config.adapt {
                         b.clarification_resolved();
@@ -249,6 +319,7 @@ impl Agent {
                 Ok(Some(r))
             }
             Answer::Decline => {
+                self.resolving = None;
                 // The question did not help: a negative episode for φ and memory.
                 self.learn_abandoned()?;
                 let mut r = TurnReport::new(OutcomeStatus::Failed);
@@ -260,6 +331,14 @@ impl Agent {
                 Ok(Some(r))
             }
             Answer::NewInstruction => {
+                // An answer that restates the command says what the words
+                // meant — and that a nickname offered was not it.
+                if let PendingKind::Choose(o) = &pending.kind {
+                    if let Some(l) = o.iter().find(|o| o.by == "learned") {
+                        self.contradict_nicknames(&pending.utterance, &l.plan)?;
+                    }
+                }
+                self.resolving = self.resolving.take().or_else(|| resolving(&pending));
                 if let Some(option) = self.named_place_answer(text, &pending)? {
                     if let Some(b) = self.state.beliefs.as_mut() {
                         if self.config.adapt {
@@ -373,4 +452,15 @@ fn clarification_lead(verdict: &Verdict, source: &str) -> String {
             _ => "I'm not sure what you want me to do.".into(),
         },
     }
+}
+
+/// The words an open question leaves to the person, to be learned from
+/// the answer.
+pub(super) fn resolving(p: &Pending) -> Option<Resolving> {
+    Some(Resolving {
+        phrase: p.phrase.clone()?,
+        said: p.utterance.clone(),
+        wrong: p.template.clone().or_else(|| p.reading.clone()),
+        by: "clarification",
+    })
 }

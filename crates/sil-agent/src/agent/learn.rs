@@ -2,6 +2,7 @@
 //! semantic memory's suggestions — and from a question not answered or a
 //! turn said to be wrong.
 
+use super::resolution::Lesson;
 use super::{now_ms, Agent, DIALOGUE};
 use crate::clarify::{ClarOption, Pending};
 use crate::execute::Execution;
@@ -9,6 +10,9 @@ use crate::Result;
 use sil_core::plan::{Plan, Step};
 use sil_core::{EpisodeId, OutcomeStatus};
 use sil_memory::{Origin, Teach};
+
+/// The detail of an episode the person said was wrong.
+const CORRECTED: &str = "the user said it was wrong";
 
 impl Agent {
     /// Learning after a turn (DESIGN.md §2): s_t, the belief update and
@@ -25,6 +29,7 @@ impl Agent {
         clarified: bool,
         start_pose: sil_world::Pose,
         start_area: Option<String>,
+        lesson: Lesson,
     ) -> Result<Option<String>> {
         let success = outcome == OutcomeStatus::Succeeded;
         // The beliefs learn whether the command was understood. A plan the
@@ -123,12 +128,15 @@ impl Agent {
                 }
                 t
             })
+            .chain(lesson.teach)
             .collect();
         if self.config.episodic {
-            let triplet = if self.config.adapt {
-                self.triplet(&p.utterance, &p.u)?
-            } else {
-                None
+            // A resolved question's own triplet (utterance, meant, wrong)
+            // before one drawn from memory.
+            let triplet = match lesson.triplet {
+                Some(t) if self.config.adapt => Some(t),
+                _ if self.config.adapt => self.triplet(&p.utterance, &p.u)?,
+                _ => None,
             };
             let id = self.memory.record(episode, &teach)?;
             self.last_episode = Some(id);
@@ -281,6 +289,18 @@ impl Agent {
         Ok(())
     }
 
+    /// The utterance and plan of the turn before this one, when it was
+    /// stored and not already said to be wrong.
+    pub(super) fn previous_turn(&self) -> Option<(String, Plan)> {
+        let e = self.memory.episode(self.last_episode?)?;
+        if !e.success && e.context.outcome == OutcomeStatus::Failed && e.context.detail == CORRECTED
+        {
+            return None;
+        }
+        let plan = serde_json::from_value::<Plan>(e.context.plan.clone()?).ok()?;
+        Some((e.input.clone(), plan))
+    }
+
     /// "No, I meant …": the previous turn failed.
     pub(super) fn mark_previous_failed(&mut self) -> Result<()> {
         if let Some(b) = self.state.beliefs.as_mut() {
@@ -289,7 +309,7 @@ impl Agent {
             }
         }
         if let (Some(id), true) = (self.last_episode, self.config.episodic) {
-            self.memory.mark_failed(id, "the user said it was wrong")?;
+            self.memory.mark_failed(id, CORRECTED)?;
         }
         if self.config.adapt {
             self.learner.record(sil_models::phi::Interaction {

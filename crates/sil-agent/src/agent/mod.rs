@@ -7,6 +7,7 @@ mod act;
 mod candidates;
 mod decide;
 mod learn;
+mod resolution;
 mod understand;
 
 pub use learn::task_type;
@@ -15,7 +16,7 @@ use crate::clarify::{ClarOption, Pending};
 use crate::config::AgentConfig;
 use crate::events::{Event, EventSink};
 use crate::execute::StopHandle;
-use crate::feedback::{correction, Correction};
+use crate::feedback::{correction, is_bare_no, Correction};
 use crate::lock::PersonLock;
 use crate::reply::Style;
 use crate::robot::Robot;
@@ -148,6 +149,8 @@ pub struct Agent {
     /// The last question asked and how often in a row (a question that did
     /// not help is narrowed, never repeated word for word).
     last_question: Option<(String, usize)>,
+    /// Place words the person is saying what they meant by, this turn.
+    resolving: Option<resolution::Resolving>,
     /// This process's hold on the person's state folder.
     _lock: Option<PersonLock>,
 }
@@ -216,6 +219,7 @@ impl Agent {
             last_episode: None,
             turns: 0,
             last_question: None,
+            resolving: None,
             _lock: lock,
         })
     }
@@ -374,12 +378,49 @@ impl Agent {
             return Ok(r);
         }
         let mut text = trimmed.to_string();
-        if let Some(c) = correction(trimmed) {
+        // Words left open are resolved by this turn, or by the answer to
+        // the question this turn asked about them.
+        if self.pending.is_none() {
+            self.resolving = None;
+        }
+        // A bare "no" to an open question declines it; otherwise it corrects.
+        let correcting =
+            correction(trimmed).filter(|_| !(self.pending.is_some() && is_bare_no(trimmed)));
+        if let Some(c) = correcting {
             // With a question open, "no, I meant …" answers it by a new
             // instruction; otherwise it says the previous turn was wrong.
             match self.pending.take() {
-                Some(_) => self.learn_abandoned()?,
-                None => self.mark_previous_failed()?,
+                Some(p) => {
+                    self.learn_abandoned()?;
+                    self.resolving = self.resolving.take().or_else(|| decide::resolving(&p));
+                }
+                None => match self.previous_turn() {
+                    Some((input, plan)) => {
+                        self.mark_previous_failed()?;
+                        self.contradict_nicknames(&input, &plan)?;
+                        if matches!(c, Correction::Instead(_)) {
+                            self.resolving = self.naming_words(&input, &plan).map(|phrase| {
+                                resolution::Resolving {
+                                    phrase,
+                                    said: input.clone(),
+                                    wrong: Some(plan.clone()),
+                                    by: "correction",
+                                }
+                            });
+                        }
+                    }
+                    // "No" before anything was done: nothing to correct.
+                    None if c == Correction::Only => {
+                        let mut r = TurnReport::new(OutcomeStatus::Failed);
+                        Self::say(
+                            sink,
+                            &mut r,
+                            "There is nothing of mine to correct. What would you like me to do?",
+                        );
+                        return Ok(r);
+                    }
+                    None => {}
+                },
             }
             match c {
                 Correction::Only => {

@@ -47,6 +47,18 @@ pub fn try_agent_with(
     build(AgentConfig::for_variant(variant), store, state_dir, user)
 }
 
+/// The full agent of `user` with memory in `dir/memory.sqlite` and its
+/// state in `dir/state/<user>` (what a restart reopens).
+pub fn open_in(dir: &Path, user: &str) -> Agent {
+    let store = sil_memory::SqliteStore::open(&dir.join("memory.sqlite")).unwrap();
+    agent_with(
+        Variant::Full,
+        Box::new(store),
+        Some(&dir.join("state").join(user)),
+        user,
+    )
+}
+
 /// An agent with `config`, memory in the process only.
 pub fn agent_configured(config: AgentConfig) -> Agent {
     build(config, Box::new(InMemoryStore::new()), None, "tester").unwrap()

@@ -1,0 +1,363 @@
+//! Learning from a resolved question or a correction (part of stage v):
+//! the words the person used for a place become their learned nickname for
+//! the place they turned out to mean, φ gets the triplet (utterance, meant
+//! plan, wrong plan), and a nickname that turned out wrong loses evidence.
+//! The rule for using a nickname is in [`crate::nicknames`].
+
+use super::{now_ms, Agent, Understood};
+use crate::clarify::ClarOption;
+use crate::nicknames::{self, phrase_key, Nickname, WORLD_NAME_SCORE};
+use crate::safety::Verdict;
+use crate::Result;
+use sil_core::names::rank_names;
+use sil_core::plan::{named_places, PlaceRef, Plan, Slot, Step};
+use sil_lang::grounding::{can_be_nickname, can_name};
+use sil_memory::{LearnedPlace, Origin, TaughtKind, Teach};
+use sil_models::phi::Triplet;
+
+/// Longest span of words taken as the name of a place.
+const SPAN_WORDS: usize = 4;
+/// How closely a span must match a place's name to be the words that named it.
+const SPAN_SCORE: f64 = 0.5;
+
+/// Words of a place the person has yet to say what they meant by.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Resolving {
+    /// The place words (a nickname key).
+    pub phrase: String,
+    /// The utterance they were said in.
+    pub said: String,
+    /// The reading that was wrong or unclear.
+    pub wrong: Option<Plan>,
+    /// How it was resolved: "clarification" or "correction".
+    pub by: &'static str,
+}
+
+/// What a turn that resolved some words teaches.
+#[derive(Debug, Default)]
+pub(super) struct Lesson {
+    /// The nickname's new evidence (written with the turn's episode).
+    pub teach: Vec<Teach>,
+    /// φ's triplet (utterance, meant plan, wrong plan).
+    pub triplet: Option<Triplet>,
+}
+
+/// Whether nickname `n`, said, must be confirmed before `reading` is acted
+/// on: the reading does not go where it means (a trusted nickname leads
+/// every interpreter there; one that must be confirmed, or that is a name of
+/// another place of the map, does not).
+pub(super) fn doubts_nickname(n: &Nickname, reading: &Plan) -> bool {
+    !goes_to(reading, &n.place)
+}
+
+/// Whether `plan` goes to `place`.
+pub(super) fn goes_to(plan: &Plan, place: &str) -> bool {
+    named_places(&plan.steps).iter().any(|k| k == place)
+}
+
+/// The one place `meant` names that `wrong` does not (the place of `meant`
+/// when it names only one and there is no wrong reading).
+fn resolved_place(meant: &Plan, wrong: Option<&Plan>) -> Option<String> {
+    let mut new: Vec<String> = named_places(&meant.steps);
+    if let Some(w) = wrong {
+        let old = named_places(&w.steps);
+        new.retain(|k| !old.contains(k));
+    }
+    new.dedup();
+    match new.as_slice() {
+        [one] => Some(one.clone()),
+        _ => None,
+    }
+}
+
+impl Agent {
+    /// The person's standing nicknames said in `text`.
+    pub(super) fn said_nicknames(&self, text: &str) -> Vec<Nickname> {
+        nicknames::nicknames(&self.memory, &self.world)
+            .into_iter()
+            .filter(|n| nicknames::says(text, &n.phrase))
+            .collect()
+    }
+
+    /// For a reading that only asks what to do, a member's reading of the
+    /// words as going to a place nobody knows ("go to the brew room"), or
+    /// to a place whose name the words only resemble: the question is then
+    /// where the words' place is (the member's guess becomes unresolved).
+    pub(super) fn destination_reading(&self, u: &Understood) -> Option<ClarOption> {
+        let consensus = &u.options.get(u.consensus)?.plan;
+        let asks_only = !consensus.steps.is_empty()
+            && consensus.steps.iter().all(|s| {
+                matches!(
+                    s,
+                    Step::Clarify {
+                        slot: Slot::Intent,
+                        ..
+                    }
+                )
+            });
+        if !asks_only {
+            return None;
+        }
+        u.options.iter().find_map(|o| {
+            if o.plan
+                .steps
+                .iter()
+                .any(|s| matches!(s, Step::Clarify { .. }))
+            {
+                return None;
+            }
+            let places = sil_core::plan::places(&o.plan.steps);
+            if places
+                .iter()
+                .any(|p| matches!(p, PlaceRef::Unresolved { phrase } if can_name(phrase)))
+            {
+                return Some(o.clone());
+            }
+            let guess = named_places(&o.plan.steps).into_iter().next()?;
+            let phrase = self.naming_words(&u.text, &o.plan)?;
+            let strong = self
+                .world
+                .find_places(&phrase, WORLD_NAME_SCORE)
+                .iter()
+                .any(|m| m.key == guess);
+            if strong {
+                return None;
+            }
+            let mut plan = o.plan.clone();
+            sil_core::plan::for_each_place_mut(&mut plan.steps, &mut |r| {
+                if matches!(r, PlaceRef::Named { name } if *name == guess) {
+                    *r = PlaceRef::Unresolved {
+                        phrase: phrase.clone(),
+                    };
+                }
+            });
+            Some(ClarOption {
+                label: plan.paraphrase(),
+                plan,
+                z: Vec::new(),
+                ..o.clone()
+            })
+        })
+    }
+
+    /// The place words a question about `u` leaves to the person: the
+    /// unclear destination's, a member's unknown place, or the words that
+    /// named the reading's doubtful place.
+    pub(super) fn question_phrase(
+        &self,
+        u: &Understood,
+        verdict: &Verdict,
+        reading: &Plan,
+        place_doubt: bool,
+    ) -> Option<String> {
+        if let Verdict::Clarify {
+            slot: Slot::Destination,
+            about,
+        } = verdict
+        {
+            if can_be_nickname(&phrase_key(about)) {
+                return Some(phrase_key(about));
+            }
+        }
+        let unknown = u.options.iter().find_map(|o| {
+            sil_core::plan::places(&o.plan.steps)
+                .into_iter()
+                .find_map(|p| match p {
+                    PlaceRef::Unresolved { phrase } if can_be_nickname(&phrase_key(&phrase)) => {
+                        Some(phrase)
+                    }
+                    _ => None,
+                })
+        });
+        if let Some(p) = unknown {
+            return Some(phrase_key(&p));
+        }
+        if place_doubt {
+            return self.naming_words(&u.text, reading);
+        }
+        None
+    }
+
+    /// The words of `text` that named the first place of `plan`: a learned
+    /// nickname for it, else the span that matches one of its names best.
+    pub(super) fn naming_words(&self, text: &str, plan: &Plan) -> Option<String> {
+        let place = named_places(&plan.steps).into_iter().next()?;
+        if let Some(n) = self
+            .said_nicknames(text)
+            .into_iter()
+            .find(|n| n.place == place)
+        {
+            return Some(n.phrase);
+        }
+        let p = self.world.place(&place)?;
+        let words: Vec<&str> = text.split_whitespace().collect();
+        let mut best: Option<(f64, String)> = None;
+        for n in 1..=SPAN_WORDS.min(words.len()) {
+            for w in words.windows(n) {
+                let span = phrase_key(&w.join(" "));
+                if !can_be_nickname(&span) {
+                    continue;
+                }
+                let score = rank_names([(p.key.as_str(), p.names())], &span, SPAN_SCORE)
+                    .first()
+                    .map_or(0.0, |m| m.score);
+                if score >= SPAN_SCORE && best.as_ref().is_none_or(|(b, _)| score > *b) {
+                    best = Some((score, span));
+                }
+            }
+        }
+        best.map(|(_, s)| phrase_key(&s)).filter(|k| !k.is_empty())
+    }
+
+    /// The options of a cheap confirmation of nickname `n`: the reading
+    /// with its place, then the consensus when it can be executed.
+    pub(super) fn nickname_options(
+        &self,
+        n: &Nickname,
+        consensus: &ClarOption,
+    ) -> Result<Vec<ClarOption>> {
+        let has_unresolved = sil_core::plan::places(&consensus.plan.steps)
+            .iter()
+            .any(|p| matches!(p, PlaceRef::Unresolved { .. }));
+        let asks_only = consensus
+            .plan
+            .steps
+            .iter()
+            .all(|s| matches!(s, Step::Clarify { .. }));
+        let mut options = if asks_only {
+            let plan = Plan::new(vec![Step::Navigate {
+                to: PlaceRef::Named {
+                    name: n.place.clone(),
+                },
+            }]);
+            vec![ClarOption {
+                label: plan.paraphrase(),
+                plan,
+                z: Vec::new(),
+                score: 1.0,
+                from_interpreter: false,
+                by: "learned".into(),
+            }]
+        } else {
+            self.substituted_where(&consensus.plan, vec![n.place.clone()], !has_unresolved)?
+        };
+        for o in &mut options {
+            o.by = "learned".into();
+        }
+        let executable = matches!(
+            crate::safety::check_plan(&consensus.plan, &self.world, &self.robot.limits(), None),
+            Verdict::Go
+        );
+        if executable && !options.iter().any(|o| o.plan == consensus.plan) {
+            options.push(consensus.clone());
+        }
+        Ok(options)
+    }
+
+    /// What executing `meant` for the words of `r` teaches: the nickname's
+    /// evidence, and φ's triplet when there was a wrong reading.
+    pub(super) fn lesson(&self, r: &Resolving, meant: &Plan) -> Result<Lesson> {
+        let mut lesson = Lesson::default();
+        let Some(place) = resolved_place(meant, r.wrong.as_ref()) else {
+            return Ok(lesson);
+        };
+        let key = phrase_key(&r.phrase);
+        if !can_be_nickname(&key) {
+            return Ok(lesson);
+        }
+        let now = now_ms();
+        let names_it = self
+            .world
+            .find_places(&key, WORLD_NAME_SCORE)
+            .first()
+            .is_some_and(|m| m.key == place);
+        let existing = self
+            .memory
+            .learned()
+            .get(&key)
+            .and_then(|t| LearnedPlace::from_value(&t.value).ok());
+        let next = match existing {
+            Some(mut l) if l.place == place => {
+                l.confirm(&r.said, now);
+                Some(l)
+            }
+            Some(mut l) => {
+                l.contradict(now);
+                if l.net() > 0 {
+                    Some(l)
+                } else if names_it {
+                    lesson.teach.push(Teach::Forget {
+                        kind: TaughtKind::Learned,
+                        phrase: key.clone(),
+                    });
+                    None
+                } else {
+                    Some(LearnedPlace::new(&place, &r.said, now))
+                }
+            }
+            // Words that already name the place teach nothing new.
+            None if names_it => None,
+            None => Some(LearnedPlace::new(&place, &r.said, now)),
+        };
+        if let Some(l) = next {
+            lesson.teach.push(Teach::Define {
+                kind: TaughtKind::Learned,
+                phrase: key,
+                value: l.to_value(),
+                origin: Some(Origin {
+                    by: r.by.to_string(),
+                    said: r.said.clone(),
+                }),
+            });
+        }
+        if let Some(wrong) = r.wrong.as_ref().filter(|w| *w != meant) {
+            let (m, w) = (meant.paraphrase(), wrong.paraphrase());
+            let batch = [r.said.as_str(), m.as_str(), w.as_str()];
+            let mut e = self.mpnet.embed(&batch)?.into_iter();
+            if let (Some(anchor), Some(positive), Some(negative)) = (e.next(), e.next(), e.next()) {
+                lesson.triplet = Some(Triplet {
+                    anchor: anchor.into_vec(),
+                    positive: positive.into_vec(),
+                    negative: negative.into_vec(),
+                });
+            }
+        }
+        Ok(lesson)
+    }
+
+    /// The nicknames said in `text` that led to `plan`, which the person
+    /// said was wrong: each loses evidence, and one left with no more
+    /// confirmations than contradictions is forgotten.
+    pub(super) fn contradict_nicknames(&mut self, text: &str, plan: &Plan) -> Result<()> {
+        let now = now_ms();
+        let teach: Vec<Teach> = self
+            .said_nicknames(text)
+            .into_iter()
+            .filter(|n| goes_to(plan, &n.place))
+            .map(|n| {
+                let mut l = n.evidence;
+                l.contradict(now);
+                if l.net() > 0 {
+                    Teach::Define {
+                        kind: TaughtKind::Learned,
+                        phrase: n.phrase,
+                        value: l.to_value(),
+                        origin: Some(Origin {
+                            by: "correction".into(),
+                            said: text.to_string(),
+                        }),
+                    }
+                } else {
+                    Teach::Forget {
+                        kind: TaughtKind::Learned,
+                        phrase: n.phrase,
+                    }
+                }
+            })
+            .collect();
+        if !teach.is_empty() {
+            self.memory.teach(&teach)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,171 @@
+//! Learning from interaction: a nickname resolved through a question is the
+//! person's from then on (acted on without asking, in other wordings, after
+//! a restart and 200 episodes of someone else), a correction unlearns it,
+//! and one person's nickname is never used for another.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::{open_in as open, said, say};
+use sil_agent::{Agent, TurnReport};
+use sil_core::plan::named_places;
+use sil_memory::LearnedPlace;
+
+/// The places the turn's reading goes to.
+fn goes(r: &TurnReport) -> Vec<String> {
+    r.reading
+        .as_ref()
+        .map(|p| named_places(&p.steps))
+        .unwrap_or_default()
+}
+
+/// Resolves `nickname` as `place` through the robot's question.
+fn resolve(a: &mut Agent, nickname: &str, place: &str) {
+    let (r, _) = say(a, &format!("go to the {nickname}"));
+    assert!(r.asked, "an unknown name is asked about: {:?}", r.said);
+    let (r, _) = say(a, &format!("the {place}"));
+    assert!(!r.asked && r.success(), "{:?}", r.said);
+}
+
+fn learned(a: &Agent, phrase: &str) -> Option<LearnedPlace> {
+    let t = a.memory().learned().get(phrase)?;
+    Some(LearnedPlace::from_value(&t.value).unwrap())
+}
+
+#[test]
+fn a_resolved_nickname_is_used_without_asking_and_kept_per_person() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut ana = open(dir.path(), "ana");
+    resolve(&mut ana, "brew room", "kitchen");
+    let l = learned(&ana, "brew room").expect("learned");
+    assert_eq!(
+        (l.place.as_str(), l.confirmed, l.contradicted),
+        ("kitchen", 1, 0)
+    );
+    let t = ana.memory().learned().get("brew room").unwrap();
+    assert_eq!(t.origin.as_ref().unwrap().by, "clarification");
+    // Elsewhere first, then the nickname in other words.
+    say(&mut ana, "go to the corridor");
+    for words in ["take me to the brew room please", "brew room"] {
+        let (r, _) = say(&mut ana, words);
+        assert!(!r.asked, "{words}: {:?}", r.said);
+        assert_eq!(goes(&r), ["kitchen"], "{words}");
+        say(&mut ana, "go to the corridor");
+    }
+    // Taught aliases are a table of their own.
+    assert!(ana.memory().procedures().current.is_empty());
+
+    // Ben, on the same robot's memory, has not said it: he is asked.
+    let mut ben = open(dir.path(), "ben");
+    let (r, _) = say(&mut ben, "go to the brew room");
+    assert!(r.asked, "{:?}", r.said);
+    let (r, _) = say(&mut ben, "the workshop");
+    assert_eq!(goes(&r), ["workshop"]);
+    say(&mut ben, "go to the corridor");
+    let (r, _) = say(&mut ben, "take me to the brew room");
+    assert_eq!(goes(&r), ["workshop"], "Ben's own nickname");
+    let (r, _) = say(&mut ana, "take me to the brew room");
+    assert_eq!(goes(&r), ["kitchen"], "Ana's own nickname");
+}
+
+#[test]
+fn a_correction_unlearns_and_relearns() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = open(dir.path(), "cleo");
+    resolve(&mut a, "brew room", "kitchen");
+    say(&mut a, "go to the corridor");
+    let (r, _) = say(&mut a, "go to the brew room");
+    assert_eq!(goes(&r), ["kitchen"]);
+    let (r, _) = say(&mut a, "no, I meant the printing room");
+    assert_eq!(goes(&r), ["printing_room"], "{:?}", r.said);
+    let l = learned(&a, "brew room").expect("relearned");
+    assert_eq!((l.place.as_str(), l.confirmed), ("printing_room", 1));
+    let t = a.memory().learned().get("brew room").unwrap();
+    assert_eq!(t.origin.as_ref().unwrap().by, "correction");
+    say(&mut a, "go to the corridor");
+    let (r, _) = say(&mut a, "head to the brew room");
+    assert!(!r.asked);
+    assert_eq!(goes(&r), ["printing_room"]);
+    // A bare "no" takes the nickname away.
+    let (r, _) = say(&mut a, "no");
+    assert!(!r.asked);
+    assert!(learned(&a, "brew room").is_none(), "unlearned");
+    assert!(
+        !a.memory().learned().history.is_empty(),
+        "its history is kept"
+    );
+    let (r, _) = say(&mut a, "go to the brew room");
+    assert!(r.asked, "asked again once unlearned: {:?}", r.said);
+}
+
+#[test]
+fn no_first_and_a_nickname_that_is_a_map_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = open(dir.path(), "dev");
+    let (r, _) = say(&mut a, "no");
+    assert!(
+        said(&r).contains("nothing of mine to correct"),
+        "{:?}",
+        r.said
+    );
+    assert!(r.path.len() <= 1 && r.reading.is_none());
+    // "The lab" is the map's Robotics Lab; Dev meant the workshop.
+    let (r, _) = say(&mut a, "go to the lab");
+    assert_eq!(goes(&r), ["robotics_lab"]);
+    let (mut r, _) = say(&mut a, "no, I meant the workshop");
+    if r.asked {
+        // The correction may cost the agent the confidence to act unasked.
+        r = say(&mut a, "yes").0;
+    }
+    assert_eq!(goes(&r), ["workshop"]);
+    assert_eq!(learned(&a, "lab").unwrap().place, "workshop");
+    say(&mut a, "go to the corridor");
+    // Never silently over the map's name: asked, with both places offered.
+    let (r, events) = say(&mut a, "go to the lab");
+    assert!(r.asked, "{:?}", r.said);
+    assert!(said(&r).contains("last time"), "{:?}", r.said);
+    let options = events.iter().find_map(|e| match e {
+        sil_agent::Event::Clarification { options, .. } => Some(options.clone()),
+        _ => None,
+    });
+    assert_eq!(
+        options.unwrap(),
+        ["go to the workshop", "go to the robotics lab"]
+    );
+    let (r, _) = say(&mut a, "1");
+    assert_eq!(goes(&r), ["workshop"]);
+    assert_eq!(learned(&a, "lab").unwrap().confirmed, 2);
+}
+
+#[test]
+fn what_one_person_learned_survives_another_persons_200_episodes_and_a_restart() {
+    let dir = tempfile::tempdir().unwrap();
+    {
+        let mut ana = open(dir.path(), "ana");
+        resolve(&mut ana, "brew room", "kitchen");
+        ana.save().unwrap();
+    }
+    {
+        let mut ben = open(dir.path(), "ben");
+        let errands = [
+            "go to the corridor",
+            "go to the toilet",
+            "turn left",
+            "go to the workshop",
+        ];
+        for i in 0..200 {
+            let (r, _) = say(&mut ben, errands[i % errands.len()]);
+            if r.asked {
+                let (r, _) = say(&mut ben, "yes");
+                assert!(!r.asked, "{:?}", r.said);
+            }
+        }
+        assert_eq!(ben.memory().len(), 200);
+        ben.save().unwrap();
+    }
+    let mut ana = open(dir.path(), "ana");
+    assert_eq!(learned(&ana, "brew room").unwrap().place, "kitchen");
+    let (r, _) = say(&mut ana, "could you go to the brew room");
+    assert!(!r.asked, "{:?}", r.said);
+    assert_eq!(goes(&r), ["kitchen"]);
+}
