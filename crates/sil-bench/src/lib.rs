@@ -5,6 +5,7 @@
 //! about itself.
 
 pub mod checks;
+pub mod deployment;
 mod error;
 pub mod generate;
 pub mod human;
@@ -15,7 +16,7 @@ pub mod scenario;
 
 pub use checks::{evaluate, CheckResult, TurnObservation};
 pub use error::{Error, Result};
-pub use generate::{generate, Generated, PAPER_COUNTS};
+pub use generate::{generate, generate_deployment, DeploymentShape, Generated, PAPER_COUNTS};
 pub use human::{Reply, SimulatedHuman};
 pub use runner::{metrics, run_scenario, EpisodeResult, Metrics, Models};
 pub use scenario::{Domain, Episode, Expect, Persona, Scenario, Turn};

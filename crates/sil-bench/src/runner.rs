@@ -1,5 +1,6 @@
-//! Running scenarios: a fresh agent per episode (or one shared agent for a
-//! `carry_memory` file), the simulated human speaking and answering
+//! Running scenarios: a fresh agent per episode (or, for a `carry_memory`
+//! file, one agent per person through the episodes in order, rebuilt from
+//! its saved state at a `restart`), the simulated human speaking and answering
 //! questions, and every turn's checks scored on the simulator's own
 //! trajectory, which the runner reads beside the agent.
 
@@ -14,7 +15,9 @@ use sil_agent::{
 use sil_core::Embedder;
 use sil_lang::{Context, Interpreter};
 use sil_world::{MotionReport, Pose, Sample, World};
+use std::collections::BTreeMap;
 use std::ops::ControlFlow;
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::RecvTimeoutError;
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -195,13 +198,19 @@ impl EpisodeResult {
     }
 }
 
-/// Builds the agent for an episode.
+/// Builds the agent for an episode: `user`'s, with memory in `store` and
+/// its state in `state_dir` (`None`: nothing persists but memory).
 pub fn new_agent(
     world: Arc<World>,
     robot: SharedSim,
     models: &Models,
     variant: Variant,
     seed: u64,
+    (store, user, state_dir): (
+        Box<dyn sil_memory::MemoryStore + Send>,
+        &str,
+        Option<PathBuf>,
+    ),
 ) -> sil_agent::Result<Agent> {
     let mut config = AgentConfig::for_variant(variant);
     config.seed = seed;
@@ -211,11 +220,71 @@ pub fn new_agent(
         interpreter: models.interpreter.clone(),
         mpnet: models.mpnet.clone(),
         minilm: models.minilm.clone(),
-        store: Box::new(sil_memory::InMemoryStore::new()),
-        user: "simulated-human".into(),
-        state_dir: None,
+        store,
+        user: user.into(),
+        state_dir,
         config,
     })
+}
+
+/// The agents of a `carry_memory` file: one per person, all driving one
+/// robot, with memory in one SQLite file and a state folder each in a
+/// temporary directory, so that a `restart` rebuilds them from what they
+/// saved, as a process restart would.
+struct Deployment {
+    dir: tempfile::TempDir,
+    robot: SharedSim,
+    agents: BTreeMap<String, Agent>,
+}
+
+impl Deployment {
+    fn new(world: Arc<World>, seed: u64) -> sil_agent::Result<Self> {
+        let dir = tempfile::tempdir().map_err(|e| sil_agent::Error::State {
+            path: std::env::temp_dir(),
+            detail: e.to_string(),
+        })?;
+        Ok(Self {
+            dir,
+            robot: SharedSim::new(world, seed),
+            agents: BTreeMap::new(),
+        })
+    }
+
+    /// `user`'s agent, built (or rebuilt) from the deployment's memory and state.
+    fn agent(
+        &mut self,
+        user: &str,
+        world: &Arc<World>,
+        models: &Models,
+        variant: Variant,
+        seed: u64,
+    ) -> sil_agent::Result<&mut Agent> {
+        if !self.agents.contains_key(user) {
+            let store = sil_memory::SqliteStore::open(&self.dir.path().join("memory.sqlite"))?;
+            let state = self.dir.path().join("state").join(user);
+            let agent = new_agent(
+                world.clone(),
+                self.robot.clone(),
+                models,
+                variant,
+                seed,
+                (Box::new(store), user, Some(state)),
+            )?;
+            self.agents.insert(user.to_string(), agent);
+        }
+        self.agents
+            .get_mut(user)
+            .ok_or_else(|| sil_agent::Error::Config(format!("no agent for {user}")))
+    }
+
+    /// Saves every agent and ends it; the next episode rebuilds its agent.
+    fn restart(&mut self) -> sil_agent::Result<()> {
+        for agent in self.agents.values_mut() {
+            agent.save()?;
+        }
+        self.agents.clear();
+        Ok(())
+    }
 }
 
 /// The human's view for reading its own intent: the places, and where the robot is.
@@ -350,27 +419,37 @@ fn run_unit(
         .name("sil-episode".into())
         .spawn(move || {
             let world = Arc::new(s.world.clone());
-            let mut shared: Option<(Agent, SharedSim)> = None;
+            let mut deployment: Option<Deployment> = None;
             for n in list {
                 let episode = &s.episodes[n];
                 let seed = options.seed.wrapping_add(n as u64);
                 let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    let (mut agent, robot) = match shared.take() {
-                        Some((agent, robot)) => {
-                            robot.teleport(world.robot().start);
-                            (agent, robot)
-                        }
-                        None => {
-                            let robot = SharedSim::new(world.clone(), seed);
-                            let agent = new_agent(world.clone(), robot.clone(), &m, variant, seed)?;
-                            (agent, robot)
-                        }
-                    };
-                    let r = run_episode(episode, &world, &mut agent, &robot);
-                    if s.carry_memory {
-                        shared = Some((agent, robot));
+                    if !s.carry_memory {
+                        let robot = SharedSim::new(world.clone(), seed);
+                        let store = Box::new(sil_memory::InMemoryStore::new());
+                        let mut agent = new_agent(
+                            world.clone(),
+                            robot.clone(),
+                            &m,
+                            variant,
+                            seed,
+                            (store, episode.user(), None),
+                        )?;
+                        return Ok(run_episode(episode, &world, &mut agent, &robot));
                     }
-                    Ok::<_, sil_agent::Error>(r)
+                    if deployment.is_none() {
+                        deployment = Some(Deployment::new(world.clone(), seed)?);
+                    }
+                    let Some(d) = deployment.as_mut() else {
+                        return Err(sil_agent::Error::Config("no deployment".into()));
+                    };
+                    if episode.restart {
+                        d.restart()?;
+                    }
+                    let robot = d.robot.clone();
+                    robot.teleport(world.robot().start);
+                    let agent = d.agent(episode.user(), &world, &m, variant, seed)?;
+                    Ok::<_, sil_agent::Error>(run_episode(episode, &world, agent, &robot))
                 }));
                 let r = match result {
                     Ok(Ok(r)) => r,

@@ -191,8 +191,27 @@ pub struct Episode {
     /// The simulated human's style.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub persona: Option<Persona>,
+    /// Who speaks (whose memory, beliefs and φ; `carry_memory` files only;
+    /// default [`DEFAULT_USER`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub user: Option<String>,
+    /// Before this episode the agents' state is saved and they are rebuilt
+    /// from their state directories, as a process restart would
+    /// (`carry_memory` files only).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub restart: bool,
     /// The turns, in order.
     pub turns: Vec<Turn>,
+}
+
+/// Whose memory an episode uses when it names no `user`.
+pub const DEFAULT_USER: &str = "user";
+
+impl Episode {
+    /// Who speaks in it.
+    pub fn user(&self) -> &str {
+        self.user.as_deref().unwrap_or(DEFAULT_USER)
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -311,6 +330,18 @@ impl Scenario {
                 return Err(bad(file, Some(&e.id), None, "the id is used twice".into()));
             }
             validate_episode(e, &world, file)?;
+            if !raw.carry_memory && (e.user.is_some() || e.restart) {
+                return Err(bad(
+                    file,
+                    Some(&e.id),
+                    None,
+                    "`user` and `restart` need `carry_memory: true` at the top of the file".into(),
+                ));
+            }
+            if let Some(u) = &e.user {
+                sil_memory::check_user(u)
+                    .map_err(|why| bad(file, Some(&e.id), None, format!("`user`: {why}")))?;
+            }
         }
         Ok(Self {
             file: file.to_path_buf(),

@@ -8,6 +8,7 @@
 //! route lengths, line-of-sight visibility, and what a noise-free camera
 //! could have seen of each place's objects.
 
+mod deployment;
 mod eif;
 mod lpl;
 mod miir;
@@ -27,6 +28,8 @@ use serde::Serialize;
 use sil_world::{Place, Point, World};
 use std::collections::BTreeMap;
 use truth::Truth;
+
+pub use deployment::{generate_deployment, DeploymentShape};
 
 /// Episodes per domain in the paper (§IV-A): 350 in all.
 pub const PAPER_COUNTS: [(Domain, usize); 5] = [
@@ -57,6 +60,9 @@ pub struct GenerateError {
 pub struct Generated {
     /// How the file names its world.
     pub world: String,
+    /// Whether episodes share memory and run in order (a deployment).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub carry_memory: bool,
     /// The episodes.
     pub episodes: Vec<Episode>,
 }
@@ -92,15 +98,7 @@ pub fn generate(
     seed: u64,
     counts: &[(Domain, usize)],
 ) -> Result<Generated, GenerateError> {
-    let reachable: Vec<&Place> = {
-        let t = Truth::new(world);
-        let start = world.robot().start.point();
-        world
-            .places()
-            .iter()
-            .filter(|p| t.route_m(start, p.position).is_some())
-            .collect()
-    };
+    let reachable = reachable_places(world);
     if reachable.len() < 3 {
         return Err(GenerateError {
             world: world.name().into(),
@@ -119,13 +117,7 @@ pub fn generate(
         while made < n {
             let sub = StdRng::seed_from_u64(rand::Rng::random(&mut rng));
             let mut g = Gen::new(world, &reachable, sub);
-            let turns = match domain {
-                Domain::Eif => g.eif(),
-                Domain::Miir => g.miir(),
-                Domain::Qor => g.qor(),
-                Domain::Pds => g.pds(),
-                Domain::Lpl => g.lpl(),
-            };
+            let turns = g.episode(domain);
             match turns {
                 Some(turns) if !turns.is_empty() => {
                     made += 1;
@@ -134,6 +126,8 @@ pub fn generate(
                         id: format!("{}-{made:03}", domain.name().to_lowercase()),
                         domain,
                         persona,
+                        user: None,
+                        restart: false,
                         turns,
                     });
                 }
@@ -152,8 +146,20 @@ pub fn generate(
     }
     Ok(Generated {
         world: world_ref.to_string(),
+        carry_memory: false,
         episodes,
     })
+}
+
+/// The places the robot can reach from its start.
+fn reachable_places(world: &World) -> Vec<&Place> {
+    let t = Truth::new(world);
+    let start = world.robot().start.point();
+    world
+        .places()
+        .iter()
+        .filter(|p| t.route_m(start, p.position).is_some())
+        .collect()
 }
 
 /// A turn with its words, hidden intent and checks.
@@ -280,6 +286,17 @@ impl<'w> Gen<'w> {
             places: places.to_vec(),
             ph: Phrasing::new(rng),
             truth: Truth::new(world),
+        }
+    }
+
+    /// The turns of one episode of `domain`, when one fits the world.
+    fn episode(&mut self, domain: Domain) -> Option<Vec<Turn>> {
+        match domain {
+            Domain::Eif => self.eif(),
+            Domain::Miir => self.miir(),
+            Domain::Qor => self.qor(),
+            Domain::Pds => self.pds(),
+            Domain::Lpl => self.lpl(),
         }
     }
 

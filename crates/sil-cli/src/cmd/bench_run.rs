@@ -14,7 +14,7 @@ use serde_json::json;
 use sil_agent::Variant;
 use sil_bench::paper::{self, Reported};
 use sil_bench::runner::{domain_metrics, metrics, run_all, Metrics, Models, RunOptions};
-use sil_bench::{generate, Domain, EpisodeResult, Scenario, PAPER_COUNTS};
+use sil_bench::{deployment, generate, Domain, EpisodeResult, Scenario, PAPER_COUNTS};
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -28,6 +28,9 @@ const DOMAINS: [Domain; 5] = [
     Domain::Pds,
     Domain::Lpl,
 ];
+
+/// Blocks of consecutive episodes in a deployment's learning curve.
+const BLOCKS: usize = 8;
 
 /// Turns shown in Fig. 4 (ρ over turns): at least this share of the
 /// variant's episodes must reach a turn for it to be plotted.
@@ -273,10 +276,11 @@ fn write_results(
                     "failures": r.failures, "questions": r.questions(), "rho": r.rho()})
             })
             .collect();
-        by_variant.insert(
-            v.name().to_string(),
-            json!({"overall": shown(*v, metrics(results)), "domains": domains, "episodes": episodes}),
-        );
+        let mut entry = json!({"overall": shown(*v, metrics(results)), "domains": domains, "episodes": episodes});
+        if deployment::is_deployment(results) {
+            entry["deployment"] = serde_json::to_value(deployment::report(results, BLOCKS))?;
+        }
+        by_variant.insert(v.name().to_string(), entry);
     }
     let results = json!({
         "variants": by_variant,
@@ -414,6 +418,7 @@ fn write_report(
         &bars,
         &out.join("fig5-tcr.svg"),
     )?;
+    write_deployment(&mut md, out, runs)?;
     md.push_str("\n## Failed episodes\n");
     for (v, results) in runs {
         let failed: Vec<&EpisodeResult> = results.iter().filter(|r| !r.success).collect();
@@ -423,5 +428,116 @@ fn write_report(
         }
     }
     std::fs::write(out.join("report.md"), md)?;
+    Ok(())
+}
+
+/// A deployment's section of the report (issue 19): per variant, how often
+/// re-used nicknames were executed unasked and correctly, a second person's
+/// first use of someone else's phrase, CE early and late; per kind for the
+/// full variant; and the learning curve (`fig-learning-tcr.svg`,
+/// `fig-learning-ce.svg`: TCR and CE per block of episodes, per variant).
+fn write_deployment(
+    md: &mut String,
+    out: &Path,
+    runs: &[(Variant, Vec<EpisodeResult>)],
+) -> Result<()> {
+    // Per variant: the report by blocks, and by quarters.
+    let reports: Vec<(
+        Variant,
+        deployment::DeploymentReport,
+        Vec<sil_bench::Metrics>,
+    )> = runs
+        .iter()
+        .filter(|(_, r)| deployment::is_deployment(r))
+        .map(|(v, r)| {
+            (
+                *v,
+                deployment::report(r, BLOCKS),
+                deployment::report(r, 4).blocks,
+            )
+        })
+        .collect();
+    if reports.is_empty() {
+        return Ok(());
+    }
+    let kind =
+        |r: &deployment::DeploymentReport, k: &str| r.kinds.iter().find(|s| s.kind == k).cloned();
+    let pct = |x: Option<f64>| x.map_or_else(|| "–".to_string(), |x| format!("{:.1}", x * 100.0));
+    md.push_str(
+        "\n## Deployment: learning from interaction\n\n\
+         | Variant | re-uses unasked % | re-uses correct % | re-uses correct unasked % | conflict: silent failures | CE first quarter | CE last quarter | last/first |\n\
+         |---|---|---|---|---|---|---|---|\n",
+    );
+    for (v, r, quarters) in &reports {
+        let reuse = kind(r, "reuse");
+        let ce = |i: usize| {
+            quarters
+                .get(i)
+                .map_or_else(|| "–".into(), |m| format!("{:.2}", m.ce))
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
+            v.name(),
+            pct(reuse.as_ref().map(|k| k.unasked)),
+            pct(reuse.as_ref().map(|k| k.success)),
+            pct(reuse.as_ref().map(|k| k.unasked_success)),
+            kind(r, "conflict").map_or_else(|| "–".into(), |k| k.silent_failures.to_string()),
+            ce(0),
+            ce(quarters.len().saturating_sub(1)),
+            r.ce_last_over_first
+                .map_or_else(|| "–".into(), |x| format!("{x:.2}")),
+        );
+    }
+    if let Some((_, full, _)) = reports.iter().find(|(v, _, _)| *v == Variant::Full) {
+        md.push_str("\nFull SIL per kind of episode:\n\n| Kind | episodes | success % | unasked % | silent failures |\n|---|---|---|---|---|\n");
+        for k in &full.kinds {
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:.1} | {:.1} | {} |",
+                k.kind,
+                k.episodes,
+                k.success * 100.0,
+                k.unasked * 100.0,
+                k.silent_failures
+            );
+        }
+    }
+    let series = |f: &dyn Fn(&sil_bench::Metrics) -> f32| -> Vec<(&str, Vec<f32>)> {
+        reports
+            .iter()
+            .map(|(v, r, _)| (v.name(), r.blocks.iter().map(f).collect()))
+            .collect()
+    };
+    let tcr = series(&|m| (m.tcr * 100.0) as f32);
+    let ce = series(&|m| m.ce as f32);
+    let ce_max = ce
+        .iter()
+        .flat_map(|(_, c)| c.iter().copied())
+        .fold(0.5f32, f32::max)
+        * 1.1;
+    let axes = |y, y_max| super::plots::Axes {
+        x: "block of episodes",
+        y,
+        y_max,
+    };
+    super::plots::curves(
+        "task completion per block of the deployment",
+        &axes("TCR (%)", 100.0),
+        &tcr,
+        None,
+        &out.join("fig-learning-tcr.svg"),
+    )?;
+    super::plots::curves(
+        "clarification requests per successful task, per block",
+        &axes("CE", ce_max),
+        &ce,
+        None,
+        &out.join("fig-learning-ce.svg"),
+    )?;
+    let _ = writeln!(
+        md,
+        "\nLearning curve ({BLOCKS} blocks of consecutive episodes): `fig-learning-tcr.svg`, `fig-learning-ce.svg`."
+    );
     Ok(())
 }

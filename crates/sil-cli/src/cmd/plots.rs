@@ -9,6 +9,39 @@ type DrawResult<'a> = std::result::Result<(), Box<dyn std::error::Error + 'a>>;
 
 /// Lines of ρ per turn, one per named run, with the threshold τ drawn.
 pub fn rho_curves(title: &str, runs: &[(&str, Vec<f32>)], tau: f32, out: &Path) -> Result<()> {
+    let axes = Axes {
+        x: "turn",
+        y: "ρ",
+        y_max: 1.0,
+    };
+    curves(
+        title,
+        &axes,
+        runs,
+        Some((&format!("τ_mis = {tau}"), tau)),
+        out,
+    )
+}
+
+/// The axes of a line plot.
+pub struct Axes<'a> {
+    /// What x counts (1, 2, …).
+    pub x: &'a str,
+    /// What y is.
+    pub y: &'a str,
+    /// The top of the y axis (the bottom is 0).
+    pub y_max: f32,
+}
+
+/// Lines of values over 1, 2, …, one per named run, with an optional
+/// labelled horizontal line.
+pub fn curves(
+    title: &str,
+    axes: &Axes<'_>,
+    runs: &[(&str, Vec<f32>)],
+    line: Option<(&str, f32)>,
+    out: &Path,
+) -> Result<()> {
     let n = runs.iter().map(|(_, r)| r.len()).max().unwrap_or(1).max(2);
     let root = SVGBackend::new(out, (760, 380)).into_drawing_area();
     let draw = || -> DrawResult<'_> {
@@ -18,21 +51,23 @@ pub fn rho_curves(title: &str, runs: &[(&str, Vec<f32>)], tau: f32, out: &Path) 
             .margin(12)
             .x_label_area_size(32)
             .y_label_area_size(40)
-            .build_cartesian_2d(1f32..n as f32, 0f32..1f32)?;
+            .build_cartesian_2d(1f32..n as f32, 0f32..axes.y_max)?;
         chart
             .configure_mesh()
             .x_labels(n.min(20))
             .x_label_formatter(&|x| format!("{x:.0}"))
-            .x_desc("turn")
-            .y_desc("ρ")
+            .x_desc(axes.x)
+            .y_desc(axes.y)
             .draw()?;
-        chart
-            .draw_series(LineSeries::new(
-                [(1.0, tau), (n as f32, tau)],
-                RED.mix(0.6).stroke_width(1),
-            ))?
-            .label(format!("τ_mis = {tau}"))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], RED.mix(0.6)));
+        if let Some((label, at)) = line {
+            chart
+                .draw_series(LineSeries::new(
+                    [(1.0, at), (n as f32, at)],
+                    RED.mix(0.6).stroke_width(1),
+                ))?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], RED.mix(0.6)));
+        }
         for (i, (name, rho)) in runs.iter().enumerate() {
             let color = Palette99::pick(i).to_rgba();
             let points: Vec<(f32, f32)> = rho
