@@ -65,3 +65,46 @@ fn any_world_directory_gets_episodes_that_load_from_beside_it() {
     assert_eq!(s.episodes.len(), 10);
     assert!(s.world.place("kitchen").is_some());
 }
+
+#[test]
+fn a_deployment_has_people_nicknames_restarts_and_a_changed_habit() {
+    let world = office();
+    let shape = sil_bench::DeploymentShape::default();
+    let g = sil_bench::generate_deployment(&world, "office", 0, shape).unwrap();
+    let text = g.to_yaml("a deployment");
+    assert_eq!(
+        text,
+        sil_bench::generate_deployment(&world, "office", 0, shape)
+            .unwrap()
+            .to_yaml("a deployment")
+    );
+    let s = Scenario::parse(&text, std::path::Path::new("d.yaml")).unwrap();
+    assert!(s.carry_memory);
+    let kinds = |k: &str| {
+        s.episodes
+            .iter()
+            .filter(|e| sil_bench::deployment::kind_of(&e.id) == Some(k))
+            .count()
+    };
+    let nicknames = shape.people * shape.nicknames;
+    assert_eq!(kinds("first"), nicknames);
+    assert_eq!(kinds("conflict"), 1);
+    assert_eq!(kinds("reuse"), (nicknames + 1) * shape.reuses);
+    assert_eq!(kinds("change"), 1);
+    assert_eq!(kinds("errand"), shape.errands);
+    let people: std::collections::BTreeSet<&str> = s.episodes.iter().map(|e| e.user()).collect();
+    assert_eq!(people.len(), shape.people);
+    assert!(s.episodes.iter().filter(|e| e.restart).count() >= 3);
+    // A nickname resembles no name of the world, and its first use comes
+    // before its re-uses.
+    for e in s.episodes.iter().filter(|e| e.id.starts_with("first-")) {
+        let said = &e.turns[0].say;
+        let phrase = said.rsplit("the ").next().unwrap();
+        assert!(world.find_places(phrase, 0.6).is_empty(), "{phrase}");
+        let first = s.episodes.iter().position(|x| x.id == e.id).unwrap();
+        let later = s.episodes.iter().position(|x| {
+            x.id.starts_with("reuse-") && x.user() == e.user() && x.turns[0].say.contains(phrase)
+        });
+        assert!(later.is_some_and(|l| l > first), "{phrase}");
+    }
+}

@@ -128,3 +128,38 @@ fn the_design_examples_run_and_score_against_ground_truth() {
     );
     assert!(metrics(&base).tcr < all.tcr, "{:?}", metrics(&base));
 }
+
+#[test]
+fn a_deployment_keeps_each_persons_learning_across_a_restart() {
+    let text = r#"
+world: office
+carry_memory: true
+episodes:
+  - id: first-1-ana
+    domain: LPL
+    user: ana
+    turns: [{say: "go to the brew room", intent: "go to the kitchen", expect: {pose: {place: kitchen}}}]
+  - id: first-2-ben
+    domain: LPL
+    user: ben
+    turns: [{say: "go to the brew room", intent: "go to the workshop", expect: {pose: {place: workshop}}}]
+  - id: reuse-3-ana
+    domain: LPL
+    user: ana
+    restart: true
+    turns: [{say: "take me to the brew room", expect: {clarify: false, pose: {place: kitchen}}}]
+  - id: reuse-4-ben
+    domain: LPL
+    user: ben
+    turns: [{say: "head to the brew room", expect: {clarify: false, pose: {place: workshop}}}]
+"#;
+    let s = Scenario::parse(text, Path::new("d.yaml")).unwrap();
+    let r = run_scenario(&s, &models(), sil_agent::Variant::Full, 0);
+    for e in &r {
+        assert!(e.success, "{}: {:?}", e.id, e.failures);
+    }
+    assert!(r[0].questions() > 0 && r[1].questions() > 0);
+    let report = sil_bench::deployment::report(&r, 2);
+    let reuse = report.kinds.iter().find(|k| k.kind == "reuse").unwrap();
+    assert_eq!((reuse.episodes, reuse.unasked), (2, 1.0));
+}

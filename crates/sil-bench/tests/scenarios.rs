@@ -271,3 +271,30 @@ fn every_check_passes_and_fails_on_hand_made_turns() {
     let r = evaluate(&expect("{pose: {place: corridor}}"), &to_kitchen, &w);
     assert!(r[0].reason.contains("from corridor"), "{}", r[0].reason);
 }
+
+#[test]
+fn people_and_restarts_need_a_shared_memory_file() {
+    let shared = r#"
+world: office
+carry_memory: true
+episodes:
+  - id: a
+    domain: LPL
+    user: maria
+    turns: [{say: "go to the kitchen"}]
+  - id: b
+    domain: LPL
+    restart: true
+    turns: [{say: "go to the kitchen"}]
+"#;
+    let s = parse(shared).unwrap();
+    assert_eq!(s.episodes[0].user(), "maria");
+    assert_eq!(s.episodes[1].user(), "user");
+    assert!(s.episodes[1].restart && !s.episodes[0].restart);
+    let alone = shared.replace("carry_memory: true\n", "");
+    assert!(error_of(&alone).contains("need `carry_memory: true`"));
+    let misspelt = shared.replace("restart:", "restrat:");
+    assert!(error_of(&misspelt).contains("restrat"));
+    let nobody = shared.replace("user: maria", "user: \"\"");
+    assert!(error_of(&nobody).contains("`user`"));
+}
