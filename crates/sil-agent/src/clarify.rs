@@ -175,16 +175,21 @@ pub fn read_answer(reply: &str, labels: &[String]) -> Answer {
             let contradicts = content.iter().any(|c| {
                 (c.parse::<f64>().is_ok() || SIDES.contains(&c.as_str())) && !lw.contains(c)
             });
-            if contradicts {
+            let matched = |c: &str| {
+                lw.iter()
+                    .any(|x| sil_core::names::name_similarity(x, c) >= 0.9)
+            };
+            // So does a word that names something the label does not
+            // ("go to the waiting room" is not "go to the supply room").
+            let names_other = content.iter().any(|c| {
+                !matched(c)
+                    && !ANSWER_WORDS.contains(&c.as_str())
+                    && sil_lang::grounding::can_name(c)
+            });
+            if contradicts || names_other {
                 return 0.0;
             }
-            let hits = content
-                .iter()
-                .filter(|c| {
-                    lw.iter()
-                        .any(|x| sil_core::names::name_similarity(x, c) >= 0.9)
-                })
-                .count();
+            let hits = content.iter().filter(|c| matched(c)).count();
             hits as f64 / content.len() as f64
         })
         .collect();
@@ -211,6 +216,23 @@ mod tests {
             "go to the professor's office, then return to where I was".into(),
             "go to the lab, then return to where I was".into(),
         ]
+    }
+
+    #[test]
+    fn a_restated_command_naming_another_place_chooses_nothing() {
+        let l = vec![
+            "go to the ward b".to_string(),
+            "go to the supply room".to_string(),
+        ];
+        assert_eq!(
+            read_answer("go to the Waiting Room", &l),
+            Answer::NewInstruction
+        );
+        assert_eq!(
+            read_answer("the supply room, thanks", &l),
+            Answer::Choose(1)
+        );
+        assert_eq!(read_answer("go to the supply room", &l), Answer::Choose(1));
     }
 
     #[test]

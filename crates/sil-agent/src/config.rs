@@ -26,6 +26,10 @@ pub enum Variant {
     NoUncertainty,
     /// Without the human's preference model.
     NoPreference,
+    /// Without learning from interaction (issue 19): nicknames are neither
+    /// learned from answered questions and corrections nor used. Not in the
+    /// paper; measured beside Table II on deployments.
+    NoNicknames,
 }
 
 impl Variant {
@@ -41,6 +45,9 @@ impl Variant {
         Variant::Full,
     ];
 
+    /// Variants beyond the paper's Table II.
+    pub const EXTRA: [Variant; 1] = [Variant::NoNicknames];
+
     /// The variant's name as the command line spells it.
     pub fn name(self) -> &'static str {
         match self {
@@ -51,6 +58,7 @@ impl Variant {
             Variant::NoEwc => "no-ewc",
             Variant::NoUncertainty => "no-uncertainty",
             Variant::NoPreference => "no-preference",
+            Variant::NoNicknames => "no-nicknames",
         }
     }
 }
@@ -64,13 +72,11 @@ impl fmt::Display for Variant {
 impl FromStr for Variant {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Variant::ALL
-            .into_iter()
-            .find(|v| v.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<_> = Variant::ALL.iter().map(|v| v.name()).collect();
-                format!("unknown variant `{s}`; one of: {}", names.join(", "))
-            })
+        let known = || Variant::ALL.into_iter().chain(Variant::EXTRA);
+        known().find(|v| v.name() == s).ok_or_else(|| {
+            let names: Vec<_> = known().map(|v| v.name()).collect();
+            format!("unknown variant `{s}`; one of: {}", names.join(", "))
+        })
     }
 }
 
@@ -91,6 +97,9 @@ pub struct AgentConfig {
     pub clarify: bool,
     /// Whether beliefs, the human model and φ learn after a turn.
     pub adapt: bool,
+    /// Whether nicknames are learned from interaction and used
+    /// ([`crate::nicknames`]).
+    pub learn_nicknames: bool,
     /// Whether φ's training uses elastic weight consolidation.
     pub ewc: bool,
     /// Clarification attempts for one command before the agent gives up.
@@ -134,6 +143,7 @@ impl AgentConfig {
             clarify: true,
             adapt: true,
             ewc: true,
+            learn_nicknames: true,
             max_clarifications: 2,
             max_options: 3,
             confirm_risky: false,
@@ -166,6 +176,7 @@ impl AgentConfig {
                 c.ensemble.retrieval = None;
             }
             Variant::NoPreference => c.core.ablation.preference_model = false,
+            Variant::NoNicknames => c.learn_nicknames = false,
         }
         c
     }

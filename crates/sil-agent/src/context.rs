@@ -50,6 +50,8 @@ pub struct ContextInputs<'a> {
     pub episodic: bool,
     /// Whether taught preferences count.
     pub preferences: bool,
+    /// Whether the person's learned nicknames count.
+    pub nicknames: bool,
     /// max_i S_s for C_ctx.
     pub max_similarity: Option<f32>,
 }
@@ -60,7 +62,7 @@ pub fn build_context(i: ContextInputs<'_>) -> Context {
     // The person's learned nicknames that may be used without asking are
     // names of their places, for every interpreter alike.
     for n in crate::nicknames::nicknames(i.memory, i.world) {
-        if n.standing == crate::nicknames::Standing::Trusted {
+        if i.nicknames && n.standing == crate::nicknames::Standing::Trusted {
             if let Some(p) = places.iter_mut().find(|p| p.key == n.place) {
                 p.aliases.push(n.phrase);
             }

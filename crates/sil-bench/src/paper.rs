@@ -36,9 +36,10 @@ pub fn by_domain(d: Domain) -> Reported {
     }
 }
 
-/// Table II: each variant over all domains.
-pub fn by_variant(v: Variant) -> Reported {
-    match v {
+/// Table II: each variant over all domains (`None` for a variant the
+/// paper does not have).
+pub fn by_variant(v: Variant) -> Option<Reported> {
+    Some(match v {
         Variant::Static => Reported {
             tcr: 0.601,
             ce: None,
@@ -50,7 +51,8 @@ pub fn by_variant(v: Variant) -> Reported {
         Variant::NoUncertainty => row(0.628, 0.52, 0.55),
         Variant::NoPreference => row(0.660, 0.51, 0.59),
         Variant::Full => row(0.904, 0.46, 0.83),
-    }
+        Variant::NoNicknames => return None,
+    })
 }
 
 /// How the paper names a variant in Table II.
@@ -63,5 +65,6 @@ pub fn variant_label(v: Variant) -> &'static str {
         Variant::NoUncertainty => "w/o Uncertainty Quantification",
         Variant::NoPreference => "w/o Human Preference Model",
         Variant::Full => "SIL (Full)",
+        Variant::NoNicknames => "w/o learned nicknames (not in the paper)",
     }
 }

@@ -73,6 +73,9 @@ fn resolved_place(meant: &Plan, wrong: Option<&Plan>) -> Option<String> {
 impl Agent {
     /// The person's standing nicknames said in `text`.
     pub(super) fn said_nicknames(&self, text: &str) -> Vec<Nickname> {
+        if !self.config.learn_nicknames {
+            return Vec::new();
+        }
         nicknames::nicknames(&self.memory, &self.world)
             .into_iter()
             .filter(|n| nicknames::says(text, &n.phrase))
@@ -262,53 +265,8 @@ impl Agent {
             return Ok(lesson);
         };
         let key = phrase_key(&r.phrase);
-        if !can_be_nickname(&key) {
-            return Ok(lesson);
-        }
-        let now = now_ms();
-        let names_it = self
-            .world
-            .find_places(&key, WORLD_NAME_SCORE)
-            .first()
-            .is_some_and(|m| m.key == place);
-        let existing = self
-            .memory
-            .learned()
-            .get(&key)
-            .and_then(|t| LearnedPlace::from_value(&t.value).ok());
-        let next = match existing {
-            Some(mut l) if l.place == place => {
-                l.confirm(&r.said, now);
-                Some(l)
-            }
-            Some(mut l) => {
-                l.contradict(now);
-                if l.net() > 0 {
-                    Some(l)
-                } else if names_it {
-                    lesson.teach.push(Teach::Forget {
-                        kind: TaughtKind::Learned,
-                        phrase: key.clone(),
-                    });
-                    None
-                } else {
-                    Some(LearnedPlace::new(&place, &r.said, now))
-                }
-            }
-            // Words that already name the place teach nothing new.
-            None if names_it => None,
-            None => Some(LearnedPlace::new(&place, &r.said, now)),
-        };
-        if let Some(l) = next {
-            lesson.teach.push(Teach::Define {
-                kind: TaughtKind::Learned,
-                phrase: key,
-                value: l.to_value(),
-                origin: Some(Origin {
-                    by: r.by.to_string(),
-                    said: r.said.clone(),
-                }),
-            });
+        if can_be_nickname(&key) && self.config.learn_nicknames {
+            lesson.teach = self.nickname_evidence(r, key, &place);
         }
         if let Some(wrong) = r.wrong.as_ref().filter(|w| *w != meant) {
             let (m, w) = (meant.paraphrase(), wrong.paraphrase());
@@ -323,6 +281,58 @@ impl Agent {
             }
         }
         Ok(lesson)
+    }
+
+    /// The change to nickname `key`'s evidence when the words of `r` turned
+    /// out to mean `place`.
+    fn nickname_evidence(&self, r: &Resolving, key: String, place: &str) -> Vec<Teach> {
+        let mut teach = Vec::new();
+        let now = now_ms();
+        let names_it = self
+            .world
+            .find_places(&key, WORLD_NAME_SCORE)
+            .first()
+            .is_some_and(|m| m.key == *place);
+        let existing = self
+            .memory
+            .learned()
+            .get(&key)
+            .and_then(|t| LearnedPlace::from_value(&t.value).ok());
+        let next = match existing {
+            Some(mut l) if l.place == *place => {
+                l.confirm(&r.said, now);
+                Some(l)
+            }
+            Some(mut l) => {
+                l.contradict(now);
+                if l.net() > 0 {
+                    Some(l)
+                } else if names_it {
+                    teach.push(Teach::Forget {
+                        kind: TaughtKind::Learned,
+                        phrase: key.clone(),
+                    });
+                    None
+                } else {
+                    Some(LearnedPlace::new(place, &r.said, now))
+                }
+            }
+            // Words that already name the place teach nothing new.
+            None if names_it => None,
+            None => Some(LearnedPlace::new(place, &r.said, now)),
+        };
+        if let Some(l) = next {
+            teach.push(Teach::Define {
+                kind: TaughtKind::Learned,
+                phrase: key,
+                value: l.to_value(),
+                origin: Some(Origin {
+                    by: r.by.to_string(),
+                    said: r.said.clone(),
+                }),
+            });
+        }
+        teach
     }
 
     /// The nicknames said in `text` that led to `plan`, which the person

@@ -28,6 +28,7 @@ impl Agent {
             last_plan: self.state.last_plan.as_ref(),
             episodic: self.config.episodic,
             preferences: self.config.core.ablation.preference_model,
+            nicknames: self.config.learn_nicknames,
             max_similarity: None,
         });
         ctx.ask_missing_angle = self.config.ask_missing_angle;

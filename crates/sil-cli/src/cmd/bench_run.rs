@@ -110,6 +110,14 @@ fn pct_beside(ours: f64, paper: f64) -> String {
     format!("{:.1} ({:.1})", ours * 100.0, paper * 100.0)
 }
 
+/// Ours beside the paper's, as a percentage; "ours (–)" when it has none.
+fn pct_beside_maybe(ours: f64, paper: Option<f64>) -> String {
+    match paper {
+        Some(p) => pct_beside(ours, p),
+        None => format!("{:.1} (–)", ours * 100.0),
+    }
+}
+
 /// The scenarios to run: the files given, or the paper's 350 episodes generated for the world.
 fn scenarios(args: &RunArgs) -> Result<Vec<Scenario>> {
     if !args.scenarios.is_empty() {
@@ -340,7 +348,7 @@ fn write_report(
             .iter()
             .map(|d| (domain_metrics(full, *d), paper::by_domain(*d)))
             .collect();
-        let all = (metrics(full), paper::by_variant(Variant::Full));
+        let all = paper::by_variant(Variant::Full).map(|p| (metrics(full), p));
         let rows: [(&str, &Cell); 4] = [
             ("TCR (%) ↑", &|(m, p)| pct_beside(m.tcr, p.tcr)),
             ("CE ↓", &|(m, p)| beside(Some(m.ce), p.ce)),
@@ -349,7 +357,7 @@ fn write_report(
         ];
         for (name, cell) in rows {
             let _ = write!(md, "| {name} |");
-            for x in per.iter().chain(std::iter::once(&all)) {
+            for x in per.iter().chain(all.iter()) {
                 let _ = write!(md, " {} |", cell(x));
             }
             md.push('\n');
@@ -363,11 +371,12 @@ fn write_report(
         let _ = write!(md, " TCR {} |", d.name());
     }
     md.push_str(" episodes |\n|---|---|---|---|---|---|---|---|---|---|\n");
-    for v in Variant::ALL {
+    for v in Variant::ALL.into_iter().chain(Variant::EXTRA) {
         let Some((_, results)) = runs.iter().find(|(x, _)| *x == v) else {
             continue;
         };
         let (m, p) = (metrics(results), paper::by_variant(v));
+        let (p_tcr, p_ce, p_ba) = p.map_or((None, None, None), |p| (Some(p.tcr), p.ce, p.ba));
         let (ce, ba) = if has_beliefs(v) {
             (Some(m.ce), Some(m.ba))
         } else {
@@ -377,9 +386,9 @@ fn write_report(
             md,
             "| {} | {} | {} | {} |",
             paper::variant_label(v),
-            pct_beside(m.tcr, p.tcr),
-            beside(ce, p.ce),
-            beside(ba, p.ba)
+            pct_beside_maybe(m.tcr, p_tcr),
+            beside(ce, p_ce),
+            beside(ba, p_ba)
         );
         for d in DOMAINS {
             let _ = write!(md, " {:.1} |", domain_metrics(results, d).tcr * 100.0);
