@@ -76,6 +76,11 @@ pub struct TurnBenchArgs {
     /// Untimed turns first (model warm-up).
     #[arg(long, default_value_t = 10)]
     pub warmup: usize,
+    /// Untimed turns of the workload before the warm-up, so that memory
+    /// holds this many episodes when the timed turns run (2000 = the
+    /// episodic capacity: every timed turn then evicts one).
+    #[arg(long, default_value_t = 0)]
+    pub prefill: usize,
     /// Write the results as JSON here.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -122,7 +127,7 @@ fn measure(args: &TurnBenchArgs, variant: Variant, cached: bool) -> Result<Varia
         let text = utterance(turn);
         turn += 1;
         let r = agent.turn(&text, &mut |_| {});
-        let warm = turn > args.warmup;
+        let warm = turn > args.warmup + args.prefill;
         if warm {
             times.push(r.times);
             said.push(text.clone());
