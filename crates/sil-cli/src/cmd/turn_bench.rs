@@ -77,8 +77,8 @@ pub struct TurnBenchArgs {
     #[arg(long, default_value_t = 10)]
     pub warmup: usize,
     /// Untimed turns of the workload before the warm-up, so that memory
-    /// holds this many episodes when the timed turns run (2000 = the
-    /// episodic capacity: every timed turn then evicts one).
+    /// holds up to this many episodes when the timed turns run (2000 fills
+    /// the episodic capacity: every timed turn then evicts one).
     #[arg(long, default_value_t = 0)]
     pub prefill: usize,
     /// Write the results as JSON here.
@@ -99,6 +99,8 @@ struct StageStats {
 struct VariantResult {
     variant: String,
     turns: usize,
+    /// Episodes in memory after the timed turns.
+    episodes_in_memory: usize,
     stages: Vec<StageStats>,
     /// The slowest turns: (total ms, what was said, ms per stage).
     slowest: Vec<(f64, String, Vec<f64>)>,
@@ -173,6 +175,7 @@ fn measure(args: &TurnBenchArgs, variant: Variant, cached: bool) -> Result<Varia
             if cached { "" } else { " (no cache)" }
         ),
         turns: times.len(),
+        episodes_in_memory: agent.memory().len(),
         stages,
     })
 }
@@ -229,7 +232,10 @@ fn table(a: &VariantResult, b: &VariantResult) {
         "p50 ratio"
     );
     if let Some(t) = a.stages.iter().find(|s| s.stage == "total") {
-        println!("{} total p90: {:.1} ms", a.variant, t.p90_ms);
+        println!(
+            "{} total p90: {:.1} ms, {} episodes in memory",
+            a.variant, t.p90_ms, a.episodes_in_memory
+        );
     }
     for (x, y) in a.stages.iter().zip(&b.stages) {
         let ratio = if y.p50_ms > 0.0 {
