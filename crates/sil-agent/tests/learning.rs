@@ -169,3 +169,22 @@ fn what_one_person_learned_survives_another_persons_200_episodes_and_a_restart()
     assert!(!r.asked, "{:?}", r.said);
     assert_eq!(goes(&r), ["kitchen"]);
 }
+
+#[test]
+fn a_correction_to_an_unknown_place_asks_and_learns_from_the_answer() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = open(dir.path(), "eve");
+    say(&mut a, "go to the kitchen");
+    let start = a.robot().pose();
+    let (r, _) = say(&mut a, "no, I meant the brew room");
+    assert!(r.asked, "an unknown place is asked about: {:?}", r.said);
+    assert!(
+        a.robot().pose().point().distance(start.point()) < 0.05,
+        "no motion"
+    );
+    let (r, _) = say(&mut a, "the workshop");
+    assert_eq!(goes(&r), ["workshop"]);
+    assert_eq!(learned(&a, "brew room").unwrap().place, "workshop");
+    // "Kitchen" is the map's name: the correction teaches no nickname for it.
+    assert!(learned(&a, "kitchen").is_none());
+}

@@ -309,7 +309,7 @@ impl Agent {
                 if let Some(l) = learned.filter(|l| l.plan != option.plan) {
                     self.contradict_nicknames(&pending.utterance, &l.plan)?;
                 }
-                self.resolving = self.resolving.take().or_else(|| resolving(&pending));
+                self.resolving = resolving(&pending).or_else(|| self.resolving.take());
                 if let Some(b) = self.state.beliefs.as_mut() {
                     if self.config.adapt {
                         b.clarification_resolved();
@@ -338,7 +338,7 @@ impl Agent {
                         self.contradict_nicknames(&pending.utterance, &l.plan)?;
                     }
                 }
-                self.resolving = self.resolving.take().or_else(|| resolving(&pending));
+                self.resolving = resolving(&pending).or_else(|| self.resolving.take());
                 if let Some(option) = self.named_place_answer(text, &pending)? {
                     if let Some(b) = self.state.beliefs.as_mut() {
                         if self.config.adapt {

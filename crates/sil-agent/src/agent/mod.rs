@@ -392,7 +392,7 @@ impl Agent {
             match self.pending.take() {
                 Some(p) => {
                     self.learn_abandoned()?;
-                    self.resolving = self.resolving.take().or_else(|| decide::resolving(&p));
+                    self.resolving = decide::resolving(&p).or_else(|| self.resolving.take());
                 }
                 None => match self.previous_turn() {
                     Some((input, plan)) => {

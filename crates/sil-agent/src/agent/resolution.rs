@@ -101,7 +101,7 @@ impl Agent {
         if !asks_only {
             return None;
         }
-        u.options.iter().find_map(|o| {
+        let read = u.options.iter().find_map(|o| {
             if o.plan
                 .steps
                 .iter()
@@ -140,6 +140,44 @@ impl Agent {
                 z: Vec::new(),
                 ..o.clone()
             })
+        });
+        read.or_else(|| self.corrected_place(u))
+    }
+
+    /// "No, I meant the brew room" with a name nobody knows: the corrected
+    /// command with its place unresolved, to be asked about.
+    fn corrected_place(&self, u: &Understood) -> Option<ClarOption> {
+        let r = self.resolving.as_ref().filter(|r| r.by == "correction")?;
+        let phrase = phrase_key(&u.text);
+        if phrase.split(' ').count() > SPAN_WORDS || !can_be_nickname(&phrase) {
+            return None;
+        }
+        let unresolved = PlaceRef::Unresolved {
+            phrase: phrase.clone(),
+        };
+        let first = r
+            .wrong
+            .as_ref()
+            .and_then(|w| named_places(&w.steps).into_iter().next());
+        let plan = match (&r.wrong, first) {
+            (Some(w), Some(first)) => {
+                let mut p = w.clone();
+                sil_core::plan::for_each_place_mut(&mut p.steps, &mut |x| {
+                    if matches!(x, PlaceRef::Named { name } if *name == first) {
+                        *x = unresolved.clone();
+                    }
+                });
+                p
+            }
+            _ => Plan::new(vec![Step::Navigate { to: unresolved }]),
+        };
+        Some(ClarOption {
+            label: plan.paraphrase(),
+            plan,
+            z: Vec::new(),
+            score: 1.0,
+            from_interpreter: true,
+            by: "correction".into(),
         })
     }
 

@@ -122,6 +122,17 @@ impl Chat {
                 writeln!(out, "  {kind} \"{}\" = {}", t.key, t.value)?;
             }
         }
+        for n in sil_agent::nicknames::nicknames(m, self.agent.world()) {
+            let how = match n.standing {
+                sil_agent::nicknames::Standing::Trusted => "used without asking",
+                sil_agent::nicknames::Standing::Confirm => "confirmed when said",
+            };
+            writeln!(
+                out,
+                "  learned \"{}\" = {} (confirmed {}×, contradicted {}×; {how})",
+                n.phrase, n.place, n.evidence.confirmed, n.evidence.contradicted
+            )?;
+        }
         Ok(())
     }
 
