@@ -188,3 +188,21 @@ fn a_correction_to_an_unknown_place_asks_and_learns_from_the_answer() {
     // "Kitchen" is the map's name: the correction teaches no nickname for it.
     assert!(learned(&a, "kitchen").is_none());
 }
+
+#[test]
+fn a_new_name_like_a_learned_one_is_learned_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = open(dir.path(), "fay");
+    resolve(&mut a, "brew room", "kitchen");
+    say(&mut a, "go to the corridor");
+    // "Brew corner" shares a word with "brew room": asked about, and learned
+    // as the whole name.
+    let (r, _) = say(&mut a, "go to the brew corner");
+    assert!(r.asked, "{:?}", r.said);
+    assert!(said(&r).contains("\"brew corner\""), "{:?}", r.said);
+    let (r, _) = say(&mut a, "the workshop");
+    assert_eq!(goes(&r), ["workshop"], "{:?}", r.said);
+    assert_eq!(learned(&a, "brew corner").unwrap().place, "workshop");
+    assert!(learned(&a, "brew").is_none(), "not a part of the name");
+    assert_eq!(learned(&a, "brew room").unwrap().place, "kitchen");
+}

@@ -71,12 +71,13 @@ OBJECTS = [
 ]
 
 
-def main(name="warehouse", rooms=ROOMS, hall=HALL, objects=OBJECTS, script="make_warehouse.py"):
+def main(name="warehouse", rooms=ROOMS, hall=HALL, objects=OBJECTS, script="make_warehouse.py", base=None):
     """Writes world `name` of `rooms` off `hall` with `objects` (the layout
-    above: rooms north and south of one hall); `script` is named in the
-    files' headers."""
+    above: rooms north and south of one hall) into `base`/`name` (`base`:
+    this script's folder by default); `script` is named in the files'
+    headers."""
     ROOMS, HALL, OBJECTS = rooms, hall, objects
-    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), name)
+    out = os.path.join(base or os.path.dirname(os.path.abspath(__file__)), name)
     os.makedirs(out, exist_ok=True)
     px = bytearray([UNKNOWN] * (WIDTH * HEIGHT))
 

@@ -232,22 +232,32 @@ impl Agent {
         }
         let p = self.world.place(&place)?;
         let words: Vec<&str> = text.split_whitespace().collect();
-        let mut best: Option<(f64, String)> = None;
+        let key = |a: usize, b: usize| phrase_key(&words[a..b].join(" "));
+        let mut best: Option<(f64, usize, usize)> = None;
         for n in 1..=SPAN_WORDS.min(words.len()) {
-            for w in words.windows(n) {
-                let span = phrase_key(&w.join(" "));
+            for start in 0..=words.len() - n {
+                let span = key(start, start + n);
                 if !can_be_nickname(&span) {
                     continue;
                 }
                 let score = rank_names([(p.key.as_str(), p.names())], &span, SPAN_SCORE)
                     .first()
                     .map_or(0.0, |m| m.score);
-                if score >= SPAN_SCORE && best.as_ref().is_none_or(|(b, _)| score > *b) {
-                    best = Some((score, span));
+                if score >= SPAN_SCORE && best.is_none_or(|(b, _, _)| score > b) {
+                    best = Some((score, start, start + n));
                 }
             }
         }
-        best.map(|(_, s)| phrase_key(&s)).filter(|k| !k.is_empty())
+        // The whole name the words say, not the part that resembled one
+        // ("blue nest", not "blue").
+        let (_, mut a, mut b) = best?;
+        while b < words.len() && can_be_nickname(&key(a, b + 1)) {
+            b += 1;
+        }
+        while a > 0 && key(a - 1, b) != key(a, b) && can_be_nickname(&key(a - 1, b)) {
+            a -= 1;
+        }
+        Some(key(a, b)).filter(|k| !k.is_empty())
     }
 
     /// The options of a cheap confirmation of nickname `n`: the reading

@@ -1,0 +1,21 @@
+# Ground truth for perception and scoring (written by ../make_school.py).
+objects:
+  - {class: desk, x: 3.0, y: 10.0, z: 0.75, place: main_office}
+  - {class: printer, x: 0.0, y: 4.5, z: 0.9, place: main_office}
+  - {class: bookshelf, x: 9.0, y: 10.6, z: 1.8, place: library}
+  - {class: bookshelf, x: 14.0, y: 10.6, z: 1.8, place: library}
+  - {class: table, x: 11.5, y: 9.8, z: 0.75, place: library}
+  - {class: easel, x: 18.5, y: 9.5, z: 1.5, place: art_studio}
+  - {class: piano, x: 25.5, y: 10.0, z: 1.0, place: music_hall}
+  - {class: drum, x: 28.0, y: 5.5, z: 0.6, place: music_hall}
+  - {class: microscope, x: 33.5, y: 10.6, z: 1.0, place: science_lab}
+  - {class: sink, x: 36.5, y: 5.5, z: 0.9, place: science_lab}
+  - {class: bucket, x: 1.5, y: -10.5, z: 0.4, place: janitor_closet}
+  - {class: table, x: 8.0, y: -9.5, z: 0.75, place: cafeteria}
+  - {class: fridge, x: 5.3, y: -10.6, z: 0.9, place: cafeteria}
+  - {class: ball, x: 15.0, y: -9.0, z: 0.2, place: gym}
+  - {class: bed, x: 21.0, y: -10.0, z: 0.6, place: nurse_office}
+  - {class: desk, x: 27.0, y: -10.5, z: 0.75, place: principal_office}
+  - {class: computer, x: 33.0, y: -10.5, z: 0.9, place: computer_lab}
+  - {class: computer, x: 35.5, y: -10.5, z: 0.9, place: computer_lab}
+  - {class: "fire extinguisher", x: 18.0, y: 2.6, z: 0.5, place: main_hallway}
