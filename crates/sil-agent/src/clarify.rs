@@ -57,6 +57,9 @@ pub struct Pending {
     pub phrase: Option<String>,
     /// The reading the question was about (the consensus).
     pub reading: Option<Plan>,
+    /// Whether only the beliefs' misalignment asked it (the reading was
+    /// clear, executable and not in doubt: "Just to be sure").
+    pub only_misaligned: bool,
 }
 
 /// How the human answered.

@@ -206,3 +206,35 @@ fn a_new_name_like_a_learned_one_is_learned_whole() {
     assert!(learned(&a, "brew").is_none(), "not a part of the name");
     assert_eq!(learned(&a, "brew room").unwrap().place, "kitchen");
 }
+
+#[test]
+fn a_person_who_moves_on_from_just_to_be_sure_is_not_asked_every_turn() {
+    // A long, repetitive session in which the person never answers a
+    // question but gives the next command: the alignment drifts below τ_mis
+    // (after about 115 turns on the project's VM), and a confirmation asked
+    // only for that must not be asked again of the next command — before,
+    // every later command was asked back and nothing ran again.
+    let mut a = common::agent_with(
+        sil_agent::Variant::Full,
+        Box::new(sil_memory::InMemoryStore::new()),
+        None,
+        "gil",
+    );
+    let errands = [
+        "go to the corridor",
+        "go to the toilet",
+        "turn left",
+        "go to the workshop",
+    ];
+    let mut asked_before = false;
+    for i in 0..140 {
+        let mut events = Vec::new();
+        let r = a.turn(errands[i % errands.len()], &mut |e| events.push(e));
+        assert!(
+            !(r.asked && asked_before),
+            "turn {i}: asked twice in a row: {:?}",
+            r.said
+        );
+        asked_before = r.asked;
+    }
+}

@@ -31,7 +31,15 @@ impl Agent {
             .ok_or_else(|| Error::Config("beliefs missing after initialisation".into()))?;
         let rho = beliefs.turn_alignment(u_raw);
         let u_eff = beliefs.effective_uncertainty(u_raw);
-        let misaligned = beliefs.is_misaligned(u_raw);
+        // A person who moved on from a "just to be sure" to a new command
+        // did not object: the low alignment alone does not ask again (it
+        // would, every turn, since only acting lets ρ recover).
+        let moved_on = std::mem::take(&mut self.moved_on);
+        let misaligned = if moved_on {
+            u_raw > self.config.core.uncertainty.ask_above
+        } else {
+            beliefs.is_misaligned(u_raw)
+        };
         let source = {
             let map = uncertainty_map(&understood);
             let (s, _) = map.dominant();
@@ -75,6 +83,7 @@ impl Agent {
             template: template.clone(),
             phrase,
             reading: Some(reading.clone()),
+            only_misaligned: false,
         };
         let unclear = matches!(verdict, Verdict::Clarify { .. });
         let reading_p = understood
@@ -186,7 +195,13 @@ impl Agent {
             if !options.is_empty() {
                 let phrase =
                     self.question_phrase(&understood, &verdict, &consensus.plan, place_doubt);
-                let p = pending(PendingKind::Choose(Vec::new()), phrase);
+                let p = Pending {
+                    only_misaligned: !unclear
+                        && !in_doubt
+                        && unread.is_empty()
+                        && u_raw <= self.config.core.uncertainty.ask_above,
+                    ..pending(PendingKind::Choose(Vec::new()), phrase)
+                };
                 return Ok(self.ask(question, options, rho, &consensus.plan, p, sink));
             }
             if unclear {
@@ -329,6 +344,11 @@ impl Agent {
                     "Okay, I won't do that. What would you like me to do?",
                 );
                 Ok(Some(r))
+            }
+            Answer::NewInstruction if pending.only_misaligned => {
+                // Not an objection to the reading: the person moved on.
+                self.moved_on = true;
+                Ok(None)
             }
             Answer::NewInstruction => {
                 // An answer that restates the command says what the words

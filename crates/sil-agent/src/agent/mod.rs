@@ -151,6 +151,9 @@ pub struct Agent {
     last_question: Option<(String, usize)>,
     /// Place words the person is saying what they meant by, this turn.
     resolving: Option<resolution::Resolving>,
+    /// The person gave a new command instead of answering a question that
+    /// only the beliefs' misalignment asked.
+    moved_on: bool,
     /// This process's hold on the person's state folder.
     _lock: Option<PersonLock>,
 }
@@ -220,6 +223,7 @@ impl Agent {
             turns: 0,
             last_question: None,
             resolving: None,
+            moved_on: false,
             _lock: lock,
         })
     }
