@@ -1,7 +1,7 @@
 //! Stage iii: beliefs, ρ and the decision to act, confirm or ask (paper
 //! §III-B), and the reading of the human's answer to an open question.
 
-use super::resolution::{doubts_nickname, Resolving};
+use super::resolution::{goes_to, Resolving};
 use super::{Agent, TurnReport, Understood};
 use crate::clarify::{read_answer, Answer, ClarOption, Pending, PendingKind};
 use crate::events::{BeliefMetrics, Event, EventSink};
@@ -98,12 +98,14 @@ impl Agent {
         let doubtful_reading = reading_p < self.config.min_reading_probability;
         let in_doubt = disagreement >= self.config.place_disagreement || doubtful_reading;
         let place_doubt = in_doubt && (disagreement > 0.0 || has_places);
-        // A learned nickname said, that the reading does not follow: its
+        // A learned nickname said, that the reading does not follow (a
+        // trusted one leads every interpreter there; one to be confirmed,
+        // or that is a name of another place of the map, does not): its
         // place is offered first ("Last time … meant …").
         let doubted = self
             .said_nicknames(&understood.text)
             .into_iter()
-            .find(|n| doubts_nickname(n, &consensus.plan));
+            .find(|n| !goes_to(&consensus.plan, &n.place));
         if let Some(n) = doubted {
             let options = self.nickname_options(&n, &consensus)?;
             if !self.config.clarify && n.standing == Standing::Trusted {
@@ -337,13 +339,10 @@ impl Agent {
                 self.resolving = None;
                 // The question did not help: a negative episode for φ and memory.
                 self.learn_abandoned()?;
-                let mut r = TurnReport::new(OutcomeStatus::Failed);
-                Self::say(
+                Ok(Some(Self::only_said(
                     sink,
-                    &mut r,
                     "Okay, I won't do that. What would you like me to do?",
-                );
-                Ok(Some(r))
+                )))
             }
             Answer::NewInstruction if pending.only_misaligned => {
                 // Not an objection to the reading: the person moved on.

@@ -346,6 +346,13 @@ impl Agent {
         sink.emit(Event::Reply { text });
     }
 
+    /// A turn that did nothing but say `text` (a failed outcome).
+    fn only_said(sink: &mut dyn EventSink, text: impl Into<String>) -> TurnReport {
+        let mut r = TurnReport::new(OutcomeStatus::Failed);
+        Self::say(sink, &mut r, text);
+        r
+    }
+
     fn turn_inner(
         &mut self,
         text: &str,
@@ -354,18 +361,13 @@ impl Agent {
     ) -> Result<TurnReport> {
         let trimmed = text.trim();
         if trimmed.is_empty() {
-            let mut r = TurnReport::new(OutcomeStatus::Failed);
-            Self::say(
+            return Ok(Self::only_said(
                 sink,
-                &mut r,
                 "I didn't hear a command. Try, for example, \"go to the kitchen\".",
-            );
-            return Ok(r);
+            ));
         }
         if let Err(e) = Utterance::new(trimmed) {
-            let mut r = TurnReport::new(OutcomeStatus::Failed);
-            Self::say(sink, &mut r, format!("I can't take that: {e}."));
-            return Ok(r);
+            return Ok(Self::only_said(sink, format!("I can't take that: {e}.")));
         }
         if safety::is_stop(trimmed) {
             self.robot.stop();
@@ -415,22 +417,20 @@ impl Agent {
                     }
                     // "No" before anything was done: nothing to correct.
                     None if c == Correction::Only => {
-                        let mut r = TurnReport::new(OutcomeStatus::Failed);
-                        Self::say(
+                        return Ok(Self::only_said(
                             sink,
-                            &mut r,
                             "There is nothing of mine to correct. What would you like me to do?",
-                        );
-                        return Ok(r);
+                        ));
                     }
                     None => {}
                 },
             }
             match c {
                 Correction::Only => {
-                    let mut r = TurnReport::new(OutcomeStatus::Failed);
-                    Self::say(sink, &mut r, "Sorry about that. What did you mean?");
-                    return Ok(r);
+                    return Ok(Self::only_said(
+                        sink,
+                        "Sorry about that. What did you mean?",
+                    ));
                 }
                 Correction::Instead(rest) => text = rest,
             }

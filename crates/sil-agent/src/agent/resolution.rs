@@ -42,14 +42,6 @@ pub(super) struct Lesson {
     pub triplet: Option<Triplet>,
 }
 
-/// Whether nickname `n`, said, must be confirmed before `reading` is acted
-/// on: the reading does not go where it means (a trusted nickname leads
-/// every interpreter there; one that must be confirmed, or that is a name of
-/// another place of the map, does not).
-pub(super) fn doubts_nickname(n: &Nickname, reading: &Plan) -> bool {
-    !goes_to(reading, &n.place)
-}
-
 /// Whether `plan` goes to `place`.
 pub(super) fn goes_to(plan: &Plan, place: &str) -> bool {
     named_places(&plan.steps).iter().any(|k| k == place)
@@ -196,8 +188,9 @@ impl Agent {
             about,
         } = verdict
         {
-            if can_be_nickname(&phrase_key(about)) {
-                return Some(phrase_key(about));
+            let phrase = phrase_key(about);
+            if can_be_nickname(&phrase) {
+                return Some(phrase);
             }
         }
         let unknown = u.options.iter().find_map(|o| {
