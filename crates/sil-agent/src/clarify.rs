@@ -25,6 +25,21 @@ pub struct ClarOption {
     pub by: String,
 }
 
+impl ClarOption {
+    /// `plan` offered by `by`, labelled by its paraphrase, ranked first,
+    /// its latent still to be computed.
+    pub fn offered(plan: Plan, by: &str, from_interpreter: bool) -> Self {
+        Self {
+            label: plan.paraphrase(),
+            plan,
+            z: Vec::new(),
+            score: 1.0,
+            from_interpreter,
+            by: by.to_string(),
+        }
+    }
+}
+
 /// What the agent is waiting for.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PendingKind {

@@ -1,12 +1,13 @@
 //! What the interpreters are told: the world's places, the objects the
 //! robot has perceived (never the world's object list), where it is, the
 //! dialogue's referents, the previous plan, taught aliases and preferences,
-//! the person's learned nicknames as names of their places,
+//! the person's learned nicknames as names of their places and objects,
 //! recalled episodes and C_ctx's similarity.
 
+use crate::nicknames::{Standing, Target};
 use crate::store::AnyStore;
 use sil_core::plan::{Plan, Setting, Step};
-use sil_lang::{Context, PastCommand, PlaceInfo, TaughtAlias, TaughtPreference};
+use sil_lang::{Context, ObjectAlias, PastCommand, PlaceInfo, TaughtAlias, TaughtPreference};
 use sil_memory::Memory;
 use sil_world::perception::SemanticMap;
 use sil_world::World;
@@ -60,15 +61,26 @@ pub struct ContextInputs<'a> {
 pub fn build_context(i: ContextInputs<'_>) -> Context {
     let mut places = places_of(i.world);
     // The person's learned nicknames that may be used without asking are
-    // names of their places, for every interpreter alike.
-    for n in crate::nicknames::nicknames(i.memory, i.world) {
-        if i.nicknames && n.standing == crate::nicknames::Standing::Trusted {
-            if let Some(p) = places.iter_mut().find(|p| p.key == n.place) {
-                p.aliases.push(n.phrase);
+    // names of their places and objects, for every interpreter alike.
+    let mut object_aliases = Vec::new();
+    let trusted = crate::nicknames::nicknames(i.memory, i.world)
+        .into_iter()
+        .filter(|n| i.nicknames && n.standing == Standing::Trusted);
+    for n in trusted {
+        match n.target {
+            Target::Place(key) => {
+                if let Some(p) = places.iter_mut().find(|p| p.key == key) {
+                    p.aliases.push(n.phrase);
+                }
             }
+            Target::Object(class) => object_aliases.push(ObjectAlias {
+                phrase: n.phrase,
+                class,
+            }),
         }
     }
     let mut ctx = Context::with_places(places);
+    ctx.object_aliases = object_aliases;
     let mut objects: Vec<String> = i.seen.tracks().iter().map(|t| t.class.clone()).collect();
     objects.sort();
     objects.dedup();

@@ -397,10 +397,14 @@ impl<'a> Executor<'a> {
                 let db = Point::new(b.position[0], b.position[1]).distance(here);
                 da.total_cmp(&db)
             })
-            .map(|t| (t.class.clone(), Point::new(t.position[0], t.position[1])));
+            .map(|t| {
+                let class = t.class.replace('_', " ");
+                (class, Point::new(t.position[0], t.position[1]))
+            });
         let Some((class, target)) = track else {
             self.fail(format!(
-                "I haven't seen a {object} yet, so I can't go to one."
+                "I haven't seen a {} yet, so I can't go to one.",
+                object.replace('_', " ")
             ));
             return;
         };

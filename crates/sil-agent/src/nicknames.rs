@@ -1,8 +1,11 @@
-//! A person's nicknames for places, learned from interaction: when a
-//! question about a place phrase is answered ("go to the brew room" —
-//! "which place?" — "the kitchen"), or a turn is corrected to another place
-//! ("no, I meant the kitchen"), the phrase becomes that person's learned
-//! name for the place, with evidence ([`sil_memory::LearnedPlace`]).
+//! A person's nicknames for places and objects, learned from interaction:
+//! when a question about a place phrase is answered ("go to the brew room"
+//! — "which place?" — "the kitchen", or "go to the coffee machine"), or a
+//! turn is corrected to another place ("no, I meant the kitchen"), the
+//! phrase becomes that person's learned name for the place, or for the
+//! class of object the robot then drove to, with evidence
+//! ([`sil_memory::LearnedName`]). An object nickname names a class, as
+//! plans do: the robot drives to the nearest one it has seen.
 //!
 //! **The rule** for using one, per person:
 //! - it stands while it has more confirmations than contradictions; at
@@ -11,7 +14,7 @@
 //!   place's names — when confirmed ≥ 1 + 2 × contradicted (one confirmed
 //!   resolution is enough; after each time it was wrong, two more are
 //!   needed) and the phrase is not already a name of another place of the
-//!   map;
+//!   map (nor, for an object nickname, of another class of object);
 //! - otherwise it is **confirmed cheaply** when it is said: "Last time
 //!   "the lab" meant the Kitchen." with that reading first among the options.
 //!   A nickname that is a name of another place of the map is never used
@@ -19,7 +22,9 @@
 //!   explicitly, "when I say the lab I mean the kitchen", to override it).
 
 use sil_core::names::normalize_name;
-use sil_memory::{LearnedPlace, Memory, MemoryStore};
+use sil_core::plan::{named_places, objects_driven_to, Plan};
+pub use sil_memory::Target;
+use sil_memory::{LearnedName, Memory, MemoryStore};
 use sil_world::World;
 
 /// Score at which a phrase is taken as a name the map already has.
@@ -47,14 +52,15 @@ pub enum Standing {
 pub struct Nickname {
     /// The phrase (normalised).
     pub phrase: String,
-    /// The place it names.
-    pub place: String,
+    /// The place or class of object it names.
+    pub target: Target,
     /// How it may be used.
     pub standing: Standing,
-    /// The other place of the map this phrase already names, if any.
-    pub shadows: Option<String>,
+    /// The other place of the map (or class of object) this phrase
+    /// already names, if any.
+    pub shadows: Option<Target>,
     /// The evidence.
-    pub evidence: LearnedPlace,
+    pub evidence: LearnedName,
 }
 
 /// The key a place phrase is learned under: its words in normal form
@@ -79,17 +85,64 @@ pub fn phrase_key(phrase: &str) -> String {
     words[start..end].join(" ")
 }
 
-/// The other place of `world` that `phrase` already names, if any.
-pub fn shadowed(world: &World, phrase: &str, place: &str) -> Option<String> {
-    world
+/// The other place of `world` — or, for an object nickname, the other
+/// class of object — that `phrase` already names, if any.
+pub fn shadowed(world: &World, phrase: &str, target: &Target) -> Option<Target> {
+    let place = world
         .find_places(phrase, WORLD_NAME_SCORE)
         .into_iter()
         .map(|m| m.key)
-        .find(|k| k != place)
+        .find(|k| !matches!(target, Target::Place(p) if p == k))
+        .map(Target::Place);
+    let Target::Object(class) = target else {
+        return place;
+    };
+    place.or_else(|| {
+        let ctx = sil_lang::Context {
+            objects: world.objects().iter().map(|o| o.class.clone()).collect(),
+            ..Default::default()
+        };
+        sil_lang::object_class(phrase, &ctx)
+            .filter(|c| c != class)
+            .map(Target::Object)
+    })
+}
+
+/// Whether `plan` goes to `target`: navigates to the place, or drives to
+/// an object of the class.
+pub fn goes_to(plan: &Plan, target: &Target) -> bool {
+    match target {
+        Target::Place(k) => named_places(&plan.steps).iter().any(|p| p == k),
+        Target::Object(c) => objects_driven_to(&plan.steps).iter().any(|o| o == c),
+    }
+}
+
+/// The places and classes of object `plan` goes to: places first.
+pub fn targets(plan: &Plan) -> Vec<Target> {
+    let mut out: Vec<Target> = named_places(&plan.steps)
+        .into_iter()
+        .map(Target::Place)
+        .collect();
+    out.extend(
+        objects_driven_to(&plan.steps)
+            .into_iter()
+            .map(Target::Object),
+    );
+    out
+}
+
+/// What the person is told `target` is called ("Kitchen", "coffee machine").
+pub fn display_name(world: &World, target: &Target) -> String {
+    match target {
+        Target::Place(k) => world
+            .place(k)
+            .map_or_else(|| k.clone(), |p| p.display_name.clone()),
+        Target::Object(c) => c.replace('_', " "),
+    }
 }
 
 /// The standing of a nickname with `evidence`, shadowing a map name or not.
-pub fn standing(evidence: &LearnedPlace, shadows: bool) -> Standing {
+pub fn standing(evidence: &LearnedName, shadows: bool) -> Standing {
     let needed = 1 + 2 * i64::from(evidence.contradicted);
     if !shadows && i64::from(evidence.confirmed) >= needed {
         Standing::Trusted
@@ -98,17 +151,24 @@ pub fn standing(evidence: &LearnedPlace, shadows: bool) -> Standing {
     }
 }
 
-/// The person's nicknames that stand and name a place of `world`.
+/// The person's nicknames that stand and name a place of `world` or a
+/// class of object.
 pub fn nicknames<S: MemoryStore>(memory: &Memory<S>, world: &World) -> Vec<Nickname> {
     memory
-        .learned_places()
+        .learned_names()
         .into_iter()
-        .filter(|(_, l)| l.net() > 0 && world.place(&l.place).is_some())
+        .filter(|(_, l)| {
+            l.net() > 0
+                && match &l.target {
+                    Target::Place(k) => world.place(k).is_some(),
+                    Target::Object(_) => true,
+                }
+        })
         .map(|(t, l)| {
-            let shadows = shadowed(world, &t.key, &l.place);
+            let shadows = shadowed(world, &t.key, &l.target);
             Nickname {
                 phrase: t.key.clone(),
-                place: l.place.clone(),
+                target: l.target.clone(),
                 standing: standing(&l, shadows.is_some()),
                 shadows,
                 evidence: l,
@@ -141,11 +201,11 @@ pub fn says(text: &str, phrase: &str) -> bool {
 mod tests {
     use super::*;
 
-    fn evidence(confirmed: u32, contradicted: u32) -> LearnedPlace {
-        LearnedPlace {
+    fn evidence(confirmed: u32, contradicted: u32) -> LearnedName {
+        LearnedName {
             confirmed,
             contradicted,
-            ..LearnedPlace::new("kitchen", "go to the brew room", 0)
+            ..LearnedName::new(Target::Place("kitchen".into()), "go to the brew room", 0)
         }
     }
 
@@ -173,11 +233,22 @@ mod tests {
     #[test]
     fn a_phrase_the_map_has_is_shadowing() {
         let world = World::builtin("office").unwrap();
+        let kitchen = Target::Place("kitchen".into());
         assert_eq!(
-            shadowed(&world, "the lab", "kitchen").as_deref(),
-            Some("robotics_lab")
+            shadowed(&world, "the lab", &kitchen),
+            Some(Target::Place("robotics_lab".into()))
         );
-        assert_eq!(shadowed(&world, "brew room", "kitchen"), None);
-        assert_eq!(shadowed(&world, "kitchenette", "kitchen"), None);
+        assert_eq!(shadowed(&world, "brew room", &kitchen), None);
+        assert_eq!(shadowed(&world, "kitchenette", &kitchen), None);
+        let coffee = Target::Object("coffee_machine".into());
+        assert_eq!(shadowed(&world, "bean machine", &coffee), None);
+        assert_eq!(
+            shadowed(&world, "the microwave", &coffee),
+            Some(Target::Object("microwave".into()))
+        );
+        assert_eq!(
+            shadowed(&world, "the kitchen", &coffee),
+            Some(Target::Place("kitchen".into()))
+        );
     }
 }

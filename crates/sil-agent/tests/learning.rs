@@ -9,7 +9,7 @@ mod common;
 use common::{open_in as open, said, say};
 use sil_agent::{Agent, TurnReport};
 use sil_core::plan::named_places;
-use sil_memory::LearnedPlace;
+use sil_memory::{LearnedName, Target};
 
 /// The places the turn's reading goes to.
 fn goes(r: &TurnReport) -> Vec<String> {
@@ -27,9 +27,9 @@ fn resolve(a: &mut Agent, nickname: &str, place: &str) {
     assert!(!r.asked && r.success(), "{:?}", r.said);
 }
 
-fn learned(a: &Agent, phrase: &str) -> Option<LearnedPlace> {
+fn learned(a: &Agent, phrase: &str) -> Option<LearnedName> {
     let t = a.memory().learned().get(phrase)?;
-    Some(LearnedPlace::from_value(&t.value).unwrap())
+    Some(LearnedName::from_value(&t.value).unwrap())
 }
 
 #[test]
@@ -39,7 +39,7 @@ fn a_resolved_nickname_is_used_without_asking_and_kept_per_person() {
     resolve(&mut ana, "brew room", "kitchen");
     let l = learned(&ana, "brew room").expect("learned");
     assert_eq!(
-        (l.place.as_str(), l.confirmed, l.contradicted),
+        (l.target.key(), l.confirmed, l.contradicted),
         ("kitchen", 1, 0)
     );
     let t = ana.memory().learned().get("brew room").unwrap();
@@ -79,7 +79,7 @@ fn a_correction_unlearns_and_relearns() {
     let (r, _) = say(&mut a, "no, I meant the printing room");
     assert_eq!(goes(&r), ["printing_room"], "{:?}", r.said);
     let l = learned(&a, "brew room").expect("relearned");
-    assert_eq!((l.place.as_str(), l.confirmed), ("printing_room", 1));
+    assert_eq!((l.target.key(), l.confirmed), ("printing_room", 1));
     let t = a.memory().learned().get("brew room").unwrap();
     assert_eq!(t.origin.as_ref().unwrap().by, "correction");
     say(&mut a, "go to the corridor");
@@ -118,7 +118,7 @@ fn no_first_and_a_nickname_that_is_a_map_name() {
         r = say(&mut a, "yes").0;
     }
     assert_eq!(goes(&r), ["workshop"]);
-    assert_eq!(learned(&a, "lab").unwrap().place, "workshop");
+    assert_eq!(learned(&a, "lab").unwrap().target.key(), "workshop");
     say(&mut a, "go to the corridor");
     // Never silently over the map's name: asked, with both places offered.
     let (r, events) = say(&mut a, "go to the lab");
@@ -164,7 +164,7 @@ fn what_one_person_learned_survives_another_persons_200_episodes_and_a_restart()
         ben.save().unwrap();
     }
     let mut ana = open(dir.path(), "ana");
-    assert_eq!(learned(&ana, "brew room").unwrap().place, "kitchen");
+    assert_eq!(learned(&ana, "brew room").unwrap().target.key(), "kitchen");
     let (r, _) = say(&mut ana, "could you go to the brew room");
     assert!(!r.asked, "{:?}", r.said);
     assert_eq!(goes(&r), ["kitchen"]);
@@ -184,7 +184,7 @@ fn a_correction_to_an_unknown_place_asks_and_learns_from_the_answer() {
     );
     let (r, _) = say(&mut a, "the workshop");
     assert_eq!(goes(&r), ["workshop"]);
-    assert_eq!(learned(&a, "brew room").unwrap().place, "workshop");
+    assert_eq!(learned(&a, "brew room").unwrap().target.key(), "workshop");
     // "Kitchen" is the map's name: the correction teaches no nickname for it.
     assert!(learned(&a, "kitchen").is_none());
 }
@@ -202,9 +202,9 @@ fn a_new_name_like_a_learned_one_is_learned_whole() {
     assert!(said(&r).contains("\"brew corner\""), "{:?}", r.said);
     let (r, _) = say(&mut a, "the workshop");
     assert_eq!(goes(&r), ["workshop"], "{:?}", r.said);
-    assert_eq!(learned(&a, "brew corner").unwrap().place, "workshop");
+    assert_eq!(learned(&a, "brew corner").unwrap().target.key(), "workshop");
     assert!(learned(&a, "brew").is_none(), "not a part of the name");
-    assert_eq!(learned(&a, "brew room").unwrap().place, "kitchen");
+    assert_eq!(learned(&a, "brew room").unwrap().target.key(), "kitchen");
 }
 
 #[test]
@@ -237,4 +237,64 @@ fn a_person_who_moves_on_from_just_to_be_sure_is_not_asked_every_turn() {
         );
         asked_before = r.asked;
     }
+}
+
+/// How far the robot is from (x, y), metres.
+fn distance_to_point(a: &Agent, x: f64, y: f64) -> f64 {
+    let p = a.robot().pose();
+    ((p.x - x).powi(2) + (p.y - y).powi(2)).sqrt()
+}
+
+#[test]
+fn an_object_nickname_is_learned_from_the_answer_and_used_without_asking() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut ana = open(dir.path(), "ana");
+    // The robot sees the coffee machine on its way to the kitchen.
+    let (r, _) = say(&mut ana, "go to the kitchen");
+    assert!(r.success(), "{:?}", r.said);
+    let (r, _) = say(&mut ana, "go to the bean machine");
+    assert!(r.asked, "an unknown name is asked about: {:?}", r.said);
+    let (r, _) = say(&mut ana, "the coffee machine");
+    assert!(r.success() && !r.asked, "{:?}", r.said);
+    assert!(distance_to_point(&ana, 2.5, -8.9) < 1.5, "{:?}", r.said);
+    let l = learned(&ana, "bean machine").expect("learned");
+    assert_eq!(l.target, Target::Object("coffee_machine".into()));
+    // Later, from elsewhere and in other words: no question.
+    let (r, _) = say(&mut ana, "go to the meeting room");
+    assert!(r.success(), "{:?}", r.said);
+    for text in [
+        "take me to the bean machine please",
+        "the bean machine, please",
+    ] {
+        let (r, _) = say(&mut ana, text);
+        assert!(!r.asked && r.success(), "{text}: {:?}", r.said);
+        assert!(distance_to_point(&ana, 2.5, -8.9) < 1.5, "{text}");
+        let (r, _) = say(&mut ana, "go to the meeting room");
+        assert!(r.success(), "{:?}", r.said);
+    }
+    assert_eq!(learned(&ana, "bean machine").unwrap().confirmed, 1);
+    // Another person on the same robot is asked.
+    drop(ana);
+    let mut ben = open(dir.path(), "ben");
+    let (r, _) = say(&mut ben, "go to the bean machine");
+    assert!(r.asked, "not ana's nickname: {:?}", r.said);
+}
+
+#[test]
+fn an_object_nickname_said_wrongly_is_unlearned() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = open(dir.path(), "ana");
+    say(&mut a, "go to the kitchen");
+    say(&mut a, "go to the bean machine");
+    let (r, _) = say(&mut a, "go to the coffee machine");
+    assert!(r.success(), "{:?}", r.said);
+    assert!(learned(&a, "bean machine").is_some());
+    let (r, _) = say(&mut a, "go to the bean machine");
+    assert!(!r.asked && r.success(), "{:?}", r.said);
+    // It was the microwave.
+    let (r, _) = say(&mut a, "no, I meant the microwave");
+    assert!(r.success(), "{:?}", r.said);
+    assert!(distance_to_point(&a, 1.5, -8.9) < 1.5, "{:?}", r.said);
+    let l = learned(&a, "bean machine").expect("relearned");
+    assert_eq!(l.target, Target::Object("microwave".into()), "{l:?}");
 }

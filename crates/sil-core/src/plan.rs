@@ -690,6 +690,38 @@ pub fn named_places(steps: &[Step]) -> Vec<String> {
         .collect()
 }
 
+/// Calls `f` on every step and then on the steps nested in it (the
+/// branches of an `if`, the body of a `repeat`; not a taught alias's
+/// definition), in order.
+pub fn for_each_step_mut(steps: &mut [Step], f: &mut dyn FnMut(&mut Step)) {
+    for s in steps {
+        f(s);
+        match s {
+            Step::If {
+                then, otherwise, ..
+            } => {
+                for_each_step_mut(then, f);
+                for_each_step_mut(otherwise, f);
+            }
+            Step::Repeat { steps: inner, .. } => for_each_step_mut(inner, f),
+            _ => {}
+        }
+    }
+}
+
+/// The object classes the steps drive to ([`Step::MoveToObject`]), nested
+/// steps included, in order.
+pub fn objects_driven_to(steps: &[Step]) -> Vec<String> {
+    let mut copy = steps.to_vec();
+    let mut out = Vec::new();
+    for_each_step_mut(&mut copy, &mut |s| {
+        if let Step::MoveToObject { object } = s {
+            out.push(object.clone());
+        }
+    });
+    out
+}
+
 /// Calls `f` on every place a sequence of steps refers to, nested steps,
 /// conditions and questions included, in order.
 pub fn for_each_place_mut(steps: &mut [Step], f: &mut dyn FnMut(&mut PlaceRef)) {

@@ -72,6 +72,16 @@ pub struct TaughtAlias {
     pub plan: Plan,
 }
 
+/// A person's learned name for a class of object ("the bean machine" for
+/// the coffee machine), from an answered question or a correction.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ObjectAlias {
+    /// The phrase ("bean machine").
+    pub phrase: String,
+    /// The object class it names, as plans write it ("coffee_machine").
+    pub class: String,
+}
+
 /// A taught preference: a word or condition that stands for a setting.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TaughtPreference {
@@ -112,6 +122,9 @@ pub struct Context {
     /// Taught preferences of this user.
     #[serde(default)]
     pub preferences: Vec<TaughtPreference>,
+    /// This user's learned names for classes of object.
+    #[serde(default)]
+    pub object_aliases: Vec<ObjectAlias>,
     /// Lines of recalled memory (similar past episodes) for LLM prompts.
     #[serde(default)]
     pub memory: Vec<String>,

@@ -531,8 +531,19 @@ impl<'a> Evidence<'a> {
                 .iter()
                 .any(|s| *s == w || crate::rules::objects::singular(s) == one)
         });
+        // The person's learned name for the class, said.
+        let nicknamed = self
+            .ctx
+            .object_aliases
+            .iter()
+            .filter(|a| normalize_name(&a.class) == norm)
+            .any(|a| {
+                normalize_name(&a.phrase)
+                    .split_whitespace()
+                    .all(|w| self.words.iter().any(|s| s == w))
+            });
         let known = self.ctx.objects.iter().any(|o| normalize_name(o) == norm);
-        if said || (known && self.has(REFERRING)) {
+        if said || nicknamed || (known && self.has(REFERRING)) {
             return Ok(());
         }
         Err(Ungrounded(format!(

@@ -29,8 +29,8 @@ pub mod retrieval;
 pub mod rules;
 
 pub use context::{
-    Candidate, Context, PastCommand, PlaceInfo, Sampling, TaughtAlias, TaughtPreference, Utterance,
-    MAX_UTTERANCE,
+    Candidate, Context, ObjectAlias, PastCommand, PlaceInfo, Sampling, TaughtAlias,
+    TaughtPreference, Utterance, MAX_UTTERANCE,
 };
 pub use ensemble::{Ensemble, EnsembleConfig, Interpretation, MemberAnswer};
 pub use error::{Error, Result};
@@ -39,4 +39,5 @@ pub use interpreter::Interpreter;
 pub use providers::local::LocalInterpreter;
 pub use providers::openai::{OpenAiConfig, OpenAiInterpreter};
 pub use retrieval::{Reading, RetrievalConfig, RetrievalParser};
+pub use rules::objects::object_class;
 pub use rules::RulesInterpreter;

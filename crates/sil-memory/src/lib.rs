@@ -31,7 +31,7 @@ mod taught;
 
 pub use error::{Error, Result};
 pub use jsonl::{check_user, export, import, ImportOptions, ImportReport, MAX_FIELD, MAX_INPUT};
-pub use learned::LearnedPlace;
+pub use learned::{LearnedName, Target};
 pub use matrix::LatentMatrix;
 pub use memory::{Memory, MemoryConfig, Teach, TripletIds};
 pub use retrieval::{Query, RetrievalConfig, Retrieved};

@@ -11,7 +11,7 @@
 //! procedures and preferences live in their own tables (their source id may
 //! then name an evicted episode).
 
-use crate::learned::LearnedPlace;
+use crate::learned::LearnedName;
 use crate::matrix::LatentMatrix;
 use crate::retrieval::{Query, RetrievalConfig, Retrieved};
 use crate::semantic::{SemanticConfig, TaskPatterns};
@@ -372,12 +372,12 @@ impl<S: MemoryStore> Memory<S> {
 
     /// The current learned nicknames whose records read (a record that does
     /// not is left out and logged).
-    pub fn learned_places(&self) -> Vec<(&Taught, LearnedPlace)> {
+    pub fn learned_names(&self) -> Vec<(&Taught, LearnedName)> {
         self.data
             .learned
             .current
             .values()
-            .filter_map(|t| match LearnedPlace::from_value(&t.value) {
+            .filter_map(|t| match LearnedName::from_value(&t.value) {
                 Ok(l) => Some((t, l)),
                 Err(e) => {
                     tracing::warn!("learned nickname {:?} is not readable: {e}", t.key);

@@ -15,8 +15,9 @@ pub enum TaughtKind {
     Procedure,
     /// Word or condition → setting.
     Preference,
-    /// A nickname → a place, learned from an answered question or a
-    /// correction, with its evidence ([`crate::LearnedPlace`]).
+    /// A nickname → a place or a class of object, learned from an
+    /// answered question or a correction, with its evidence
+    /// ([`crate::LearnedName`]).
     Learned,
 }
 

@@ -580,7 +580,7 @@ fn a_schema_1_database_gains_origins_and_keeps_its_definitions() {
 fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_exports() {
     let dir = tempfile::tempdir().unwrap();
     let db = dir.path().join("m.sqlite");
-    let define = |l: &sil_memory::LearnedPlace, by: &str| Teach::Define {
+    let define = |l: &sil_memory::LearnedName, by: &str| Teach::Define {
         kind: TaughtKind::Learned,
         phrase: "Brew Room".into(),
         value: l.to_value(),
@@ -589,7 +589,11 @@ fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_expor
             said: "go to the brew room".into(),
         }),
     };
-    let mut l = sil_memory::LearnedPlace::new("kitchen", "go to the brew room", 10);
+    let mut l = sil_memory::LearnedName::new(
+        sil_memory::Target::Place("kitchen".into()),
+        "go to the brew room",
+        10,
+    );
     {
         let mut m = open(&db, "ana", 10);
         m.record(
@@ -602,13 +606,13 @@ fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_expor
     }
     let m = open(&db, "ana", 10);
     assert!(m.procedures().current.is_empty(), "not a taught alias");
-    let got = m.learned_places();
+    let got = m.learned_names();
     assert_eq!(got.len(), 1);
     assert_eq!(got[0].0.key, "brew room");
     assert_eq!(got[0].1, l);
     assert_eq!(m.learned().history.len(), 1, "the earlier evidence is kept");
     assert!(
-        open(&db, "ben", 10).learned_places().is_empty(),
+        open(&db, "ben", 10).learned_names().is_empty(),
         "per person"
     );
     // Exported and imported with the rest; an export without the table loads.
@@ -633,5 +637,5 @@ fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_expor
         phrase: "brew room".into(),
     }])
     .unwrap();
-    assert!(open(&db, "ana", 10).learned_places().is_empty());
+    assert!(open(&db, "ana", 10).learned_names().is_empty());
 }

@@ -1,11 +1,12 @@
 //! Stage iii: beliefs, ρ and the decision to act, confirm or ask (paper
 //! §III-B), and the reading of the human's answer to an open question.
 
-use super::resolution::{goes_to, Resolving};
+use super::resolution::{with_object, Resolving};
 use super::{Agent, TurnReport, Understood};
 use crate::clarify::{read_answer, Answer, ClarOption, Pending, PendingKind};
 use crate::events::{BeliefMetrics, Event, EventSink};
-use crate::nicknames::Standing;
+use crate::nicknames::phrase_key;
+use crate::nicknames::{display_name, goes_to, Standing, Target};
 use crate::reply::options_question;
 use crate::safety::Verdict;
 use crate::timing::StageTimes;
@@ -105,7 +106,7 @@ impl Agent {
         let doubted = self
             .said_nicknames(&understood.text)
             .into_iter()
-            .find(|n| !goes_to(&consensus.plan, &n.place));
+            .find(|n| !goes_to(&consensus.plan, &n.target));
         if let Some(n) = doubted {
             let options = self.nickname_options(&n, &consensus)?;
             if !self.config.clarify && n.standing == Standing::Trusted {
@@ -116,14 +117,16 @@ impl Agent {
                 return Ok(r);
             }
             if self.config.clarify {
-                let name = |k: &str| {
-                    self.world
-                        .place(k)
-                        .map_or_else(|| k.to_string(), |p| p.display_name.clone())
-                };
-                let mut lead = format!("Last time \"{}\" meant the {}.", n.phrase, name(&n.place));
-                if let Some(other) = &n.shadows {
-                    lead.push_str(&format!(" The map calls the {} that too.", name(other)));
+                let name = |t: &Target| display_name(&self.world, t);
+                let mut lead = format!("Last time \"{}\" meant the {}.", n.phrase, name(&n.target));
+                match &n.shadows {
+                    Some(t @ Target::Place(_)) => {
+                        lead.push_str(&format!(" The map calls the {} that too.", name(t)));
+                    }
+                    Some(t @ Target::Object(_)) => {
+                        lead.push_str(&format!(" It is also what a {} is called.", name(t)));
+                    }
+                    None => {}
                 }
                 let labels: Vec<String> = options.iter().map(|o| o.label.clone()).collect();
                 let question = options_question(&lead, &labels);
@@ -372,8 +375,9 @@ impl Agent {
         }
     }
 
-    /// An answer that only names a place ("the kitchen") fills the unclear
-    /// destination of the pending command.
+    /// An answer that only names a place ("the kitchen"), or a class of
+    /// object ("the coffee machine"), fills the unclear destination of the
+    /// pending command.
     pub(super) fn named_place_answer(
         &self,
         text: &str,
@@ -385,13 +389,24 @@ impl Agent {
         if text.split_whitespace().count() > 6 {
             return Ok(None);
         }
-        let Some(best) = self.world.find_places(text, 0.85).into_iter().next() else {
-            return Ok(None);
+        let place = self.world.find_places(text, 0.85).into_iter().next();
+        let ctx = sil_lang::Context {
+            objects: self.seen.tracks().iter().map(|t| t.class.clone()).collect(),
+            ..Default::default()
         };
-        Ok(self
-            .substituted(template, vec![best.key])?
-            .into_iter()
-            .next())
+        let object = sil_lang::object_class(&phrase_key(text), &ctx);
+        // A place's own name first, then an object's, then a place's
+        // resembling name ("the coffee machine" is not the "coffee room").
+        if let Some(best) = place.filter(|p| p.score >= 1.0 || object.is_none()) {
+            return Ok(self
+                .substituted(template, vec![best.key])?
+                .into_iter()
+                .next());
+        }
+        Ok(object.map(|class| {
+            let plan = with_object(template, &class);
+            ClarOption::offered(plan, "clarification", false)
+        }))
     }
 }
 

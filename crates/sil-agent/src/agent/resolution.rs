@@ -1,18 +1,19 @@
 //! Learning from a resolved question or a correction (part of stage v):
 //! the words the person used for a place become their learned nickname for
-//! the place they turned out to mean, φ gets the triplet (utterance, meant
-//! plan, wrong plan), and a nickname that turned out wrong loses evidence.
-//! The rule for using a nickname is in [`crate::nicknames`].
+//! the place — or the class of object — they turned out to mean, φ gets
+//! the triplet (utterance, meant plan, wrong plan), and a nickname that
+//! turned out wrong loses evidence. The rule for using a nickname is in
+//! [`crate::nicknames`].
 
 use super::{now_ms, Agent, Understood};
 use crate::clarify::ClarOption;
-use crate::nicknames::{self, phrase_key, Nickname, WORLD_NAME_SCORE};
+use crate::nicknames::{self, goes_to, phrase_key, targets, Nickname, Target, WORLD_NAME_SCORE};
 use crate::safety::Verdict;
 use crate::Result;
 use sil_core::names::rank_names;
-use sil_core::plan::{named_places, PlaceRef, Plan, Slot, Step};
+use sil_core::plan::{for_each_step_mut, named_places, PlaceRef, Plan, Slot, Step};
 use sil_lang::grounding::{can_be_nickname, can_name};
-use sil_memory::{LearnedPlace, Origin, TaughtKind, Teach};
+use sil_memory::{LearnedName, Origin, TaughtKind, Teach};
 use sil_models::phi::Triplet;
 
 /// Longest span of words taken as the name of a place.
@@ -42,24 +43,59 @@ pub(super) struct Lesson {
     pub triplet: Option<Triplet>,
 }
 
-/// Whether `plan` goes to `place`.
-pub(super) fn goes_to(plan: &Plan, place: &str) -> bool {
-    named_places(&plan.steps).iter().any(|k| k == place)
-}
-
-/// The one place `meant` names that `wrong` does not (the place of `meant`
-/// when it names only one and there is no wrong reading).
-fn resolved_place(meant: &Plan, wrong: Option<&Plan>) -> Option<String> {
-    let mut new: Vec<String> = named_places(&meant.steps);
+/// The one place or class of object `meant` goes to that `wrong` does not
+/// (the one of `meant` when it has only one and there is no wrong reading).
+fn resolved_target(meant: &Plan, wrong: Option<&Plan>) -> Option<Target> {
+    let mut new = targets(meant);
     if let Some(w) = wrong {
-        let old = named_places(&w.steps);
-        new.retain(|k| !old.contains(k));
+        let old = targets(w);
+        new.retain(|t| !old.contains(t));
     }
     new.dedup();
     match new.as_slice() {
         [one] => Some(one.clone()),
         _ => None,
     }
+}
+
+/// `plan` with its unclear destination — its first navigation to a place
+/// nobody knows, else its first navigation — made a drive to an object of
+/// `class`; a plan with no navigation becomes that drive.
+pub(super) fn with_object(plan: &Plan, class: &str) -> Plan {
+    let unresolved = |s: &Step| {
+        matches!(
+            s,
+            Step::Navigate {
+                to: PlaceRef::Unresolved { .. }
+            }
+        )
+    };
+    let mut p = plan.clone();
+    let mut any_unresolved = false;
+    for_each_step_mut(&mut p.steps.clone(), &mut |s| {
+        any_unresolved |= unresolved(s)
+    });
+    let mut done = false;
+    for_each_step_mut(&mut p.steps, &mut |s| {
+        let hit = if any_unresolved {
+            unresolved(s)
+        } else {
+            matches!(s, Step::Navigate { .. } | Step::MoveToObject { .. })
+        };
+        if hit && !done {
+            *s = Step::MoveToObject {
+                object: class.to_string(),
+            };
+            done = true;
+        }
+    });
+    p.steps.retain(|s| !matches!(s, Step::Clarify { .. }));
+    if !done || p.steps.is_empty() {
+        return Plan::new(vec![Step::MoveToObject {
+            object: class.to_string(),
+        }]);
+    }
+    p
 }
 
 impl Agent {
@@ -137,12 +173,24 @@ impl Agent {
     }
 
     /// "No, I meant the brew room" with a name nobody knows: the corrected
-    /// command with its place unresolved, to be asked about.
+    /// command with its place unresolved, to be asked about; "no, I meant
+    /// the microwave": the corrected command driving to the object.
     fn corrected_place(&self, u: &Understood) -> Option<ClarOption> {
         let r = self.resolving.as_ref().filter(|r| r.by == "correction")?;
         let phrase = phrase_key(&u.text);
         if phrase.split(' ').count() > SPAN_WORDS || !can_be_nickname(&phrase) {
             return None;
+        }
+        let seen = sil_lang::Context {
+            objects: self.seen.tracks().iter().map(|t| t.class.clone()).collect(),
+            ..Default::default()
+        };
+        if let Some(class) = sil_lang::object_class(&phrase, &seen) {
+            let plan = r.wrong.as_ref().map_or_else(
+                || with_object(&Plan::new(Vec::new()), &class),
+                |w| with_object(w, &class),
+            );
+            return Some(ClarOption::offered(plan, "correction", true));
         }
         let unresolved = PlaceRef::Unresolved {
             phrase: phrase.clone(),
@@ -163,14 +211,7 @@ impl Agent {
             }
             _ => Plan::new(vec![Step::Navigate { to: unresolved }]),
         };
-        Some(ClarOption {
-            label: plan.paraphrase(),
-            plan,
-            z: Vec::new(),
-            score: 1.0,
-            from_interpreter: true,
-            by: "correction".into(),
-        })
+        Some(ClarOption::offered(plan, "correction", true))
     }
 
     /// The place words a question about `u` leaves to the person: the
@@ -212,18 +253,22 @@ impl Agent {
         None
     }
 
-    /// The words of `text` that named the first place of `plan`: a learned
-    /// nickname for it, else the span that matches one of its names best.
+    /// The words of `text` that named the first place of `plan` (or, with
+    /// none, the first object it drives to): a learned nickname for it,
+    /// else the span that matches one of its names best.
     pub(super) fn naming_words(&self, text: &str, plan: &Plan) -> Option<String> {
-        let place = named_places(&plan.steps).into_iter().next()?;
+        let target = targets(plan).into_iter().next()?;
         if let Some(n) = self
             .said_nicknames(text)
             .into_iter()
-            .find(|n| n.place == place)
+            .find(|n| n.target == target)
         {
             return Some(n.phrase);
         }
-        let p = self.world.place(&place)?;
+        let names: Vec<String> = match &target {
+            Target::Place(k) => self.world.place(k)?.names().map(str::to_string).collect(),
+            Target::Object(c) => vec![c.replace('_', " ")],
+        };
         let words: Vec<&str> = text.split_whitespace().collect();
         let key = |a: usize, b: usize| phrase_key(&words[a..b].join(" "));
         let mut best: Option<(f64, usize, usize)> = None;
@@ -233,7 +278,8 @@ impl Agent {
                 if !can_be_nickname(&span) {
                     continue;
                 }
-                let score = rank_names([(p.key.as_str(), p.names())], &span, SPAN_SCORE)
+                let entry = (target.key(), names.iter().map(String::as_str));
+                let score = rank_names([entry], &span, SPAN_SCORE)
                     .first()
                     .map_or(0.0, |m| m.score);
                 if score >= SPAN_SCORE && best.is_none_or(|(b, _, _)| score > b) {
@@ -254,12 +300,20 @@ impl Agent {
     }
 
     /// The options of a cheap confirmation of nickname `n`: the reading
-    /// with its place, then the consensus when it can be executed.
+    /// with its place or object, then the consensus when it can be executed.
     pub(super) fn nickname_options(
         &self,
         n: &Nickname,
         consensus: &ClarOption,
     ) -> Result<Vec<ClarOption>> {
+        let place = match &n.target {
+            Target::Place(k) => k.clone(),
+            Target::Object(class) => {
+                let plan = with_object(&consensus.plan, class);
+                let learned = ClarOption::offered(plan, "learned", false);
+                return Ok(self.with_consensus(vec![learned], consensus));
+            }
+        };
         let has_unresolved = sil_core::plan::places(&consensus.plan.steps)
             .iter()
             .any(|p| matches!(p, PlaceRef::Unresolved { .. }));
@@ -271,23 +325,26 @@ impl Agent {
         let mut options = if asks_only {
             let plan = Plan::new(vec![Step::Navigate {
                 to: PlaceRef::Named {
-                    name: n.place.clone(),
+                    name: place.clone(),
                 },
             }]);
-            vec![ClarOption {
-                label: plan.paraphrase(),
-                plan,
-                z: Vec::new(),
-                score: 1.0,
-                from_interpreter: false,
-                by: "learned".into(),
-            }]
+            vec![ClarOption::offered(plan, "learned", false)]
         } else {
-            self.substituted_where(&consensus.plan, vec![n.place.clone()], !has_unresolved)?
+            self.substituted_where(&consensus.plan, vec![place], !has_unresolved)?
         };
         for o in &mut options {
             o.by = "learned".into();
         }
+        Ok(self.with_consensus(options, consensus))
+    }
+
+    /// `options` and then the consensus, when it can be executed and is
+    /// not among them.
+    fn with_consensus(
+        &self,
+        mut options: Vec<ClarOption>,
+        consensus: &ClarOption,
+    ) -> Vec<ClarOption> {
         let executable = matches!(
             crate::safety::check_plan(&consensus.plan, &self.world, &self.robot.limits(), None),
             Verdict::Go
@@ -295,19 +352,19 @@ impl Agent {
         if executable && !options.iter().any(|o| o.plan == consensus.plan) {
             options.push(consensus.clone());
         }
-        Ok(options)
+        options
     }
 
     /// What executing `meant` for the words of `r` teaches: the nickname's
     /// evidence, and φ's triplet when there was a wrong reading.
     pub(super) fn lesson(&self, r: &Resolving, meant: &Plan) -> Result<Lesson> {
         let mut lesson = Lesson::default();
-        let Some(place) = resolved_place(meant, r.wrong.as_ref()) else {
+        let Some(target) = resolved_target(meant, r.wrong.as_ref()) else {
             return Ok(lesson);
         };
         let key = phrase_key(&r.phrase);
         if can_be_nickname(&key) && self.config.learn_nicknames {
-            lesson.teach = self.nickname_evidence(r, key, &place);
+            lesson.teach = self.nickname_evidence(r, key, &target);
         }
         if let Some(wrong) = r.wrong.as_ref().filter(|w| *w != meant) {
             let (m, w) = (meant.paraphrase(), wrong.paraphrase());
@@ -325,22 +382,31 @@ impl Agent {
     }
 
     /// The change to nickname `key`'s evidence when the words of `r` turned
-    /// out to mean `place`.
-    fn nickname_evidence(&self, r: &Resolving, key: String, place: &str) -> Vec<Teach> {
+    /// out to mean `target`.
+    fn nickname_evidence(&self, r: &Resolving, key: String, target: &Target) -> Vec<Teach> {
         let mut teach = Vec::new();
         let now = now_ms();
-        let names_it = self
-            .world
-            .find_places(&key, WORLD_NAME_SCORE)
-            .first()
-            .is_some_and(|m| m.key == *place);
+        let names_it = match target {
+            Target::Place(place) => self
+                .world
+                .find_places(&key, WORLD_NAME_SCORE)
+                .first()
+                .is_some_and(|m| m.key == *place),
+            Target::Object(class) => {
+                let ctx = sil_lang::Context {
+                    objects: vec![class.clone()],
+                    ..Default::default()
+                };
+                sil_lang::object_class(&key, &ctx).as_ref() == Some(class)
+            }
+        };
         let existing = self
             .memory
             .learned()
             .get(&key)
-            .and_then(|t| LearnedPlace::from_value(&t.value).ok());
+            .and_then(|t| LearnedName::from_value(&t.value).ok());
         let next = match existing {
-            Some(mut l) if l.place == *place => {
+            Some(mut l) if l.target == *target => {
                 l.confirm(&r.said, now);
                 Some(l)
             }
@@ -355,12 +421,12 @@ impl Agent {
                     });
                     None
                 } else {
-                    Some(LearnedPlace::new(place, &r.said, now))
+                    Some(LearnedName::new(target.clone(), &r.said, now))
                 }
             }
-            // Words that already name the place teach nothing new.
+            // Words that already name the place or object teach nothing new.
             None if names_it => None,
-            None => Some(LearnedPlace::new(place, &r.said, now)),
+            None => Some(LearnedName::new(target.clone(), &r.said, now)),
         };
         if let Some(l) = next {
             teach.push(Teach::Define {
@@ -384,7 +450,7 @@ impl Agent {
         let teach: Vec<Teach> = self
             .said_nicknames(text)
             .into_iter()
-            .filter(|n| goes_to(plan, &n.place))
+            .filter(|n| goes_to(plan, &n.target))
             .map(|n| {
                 let mut l = n.evidence;
                 l.contradict(now);

@@ -130,7 +130,10 @@ impl Chat {
             writeln!(
                 out,
                 "  learned \"{}\" = {} (confirmed {}×, contradicted {}×; {how})",
-                n.phrase, n.place, n.evidence.confirmed, n.evidence.contradicted
+                n.phrase,
+                sil_agent::nicknames::display_name(self.agent.world(), &n.target),
+                n.evidence.confirmed,
+                n.evidence.contradicted
             )?;
         }
         Ok(())

@@ -344,15 +344,19 @@ fn show_user(out: &mut impl Write, store: SqliteStore, user: &str, recent: usize
         }
     }
     // Learned nicknames are not taught: they carry their evidence.
-    for (t, l) in memory.learned_places() {
+    for (t, l) in memory.learned_names() {
         let by = t.origin.as_ref().map_or_else(String::new, |o| {
             format!(", last by {} from {:?}", o.by, o.said)
         });
         writeln!(
             out,
-            "  learned {:?} = place {} (confirmed {}×, contradicted {}×, since {}, last {}{by})",
+            "  learned {:?} = {} {} (confirmed {}×, contradicted {}×, since {}, last {}{by})",
             t.key,
-            l.place,
+            match l.target {
+                sil_memory::Target::Place(_) => "place",
+                sil_memory::Target::Object(_) => "object",
+            },
+            l.target.key(),
             l.confirmed,
             l.contradicted,
             utc_minute(l.first_ms),

@@ -37,6 +37,14 @@ pub fn system_prompt(ctx: &Context, schema: &serde_json::Value) -> String {
     if !ctx.objects.is_empty() {
         s.push_str(&format!("Objects seen: {}\n", ctx.objects.join(", ")));
     }
+    for a in &ctx.object_aliases {
+        s.push_str(&format!(
+            "This person calls the {} \"{}\" (answer {{\"op\": \"move_to_object\", \"object\": \"{}\"}})\n",
+            a.class.replace('_', " "),
+            a.phrase,
+            a.class
+        ));
+    }
     if let Some(here) = &ctx.current_place {
         s.push_str(&format!("The robot is in: {here}\n"));
     }

@@ -12,7 +12,7 @@ use crate::Context;
 use serde::{Deserialize, Serialize};
 use sil_core::names::normalize_name;
 use sil_core::plan::{PlaceRef, Side};
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 
 /// Longest name, in tokens, looked for.
 const MAX_NAME_TOKENS: usize = 6;
@@ -171,7 +171,8 @@ impl Delexicalised {
 pub struct Names<'a> {
     /// Every normalised place name with the keys of the places it names.
     places: HashMap<String, Vec<&'a str>>,
-    objects: HashSet<String>,
+    /// Every normalised object name with the class it names.
+    objects: HashMap<String, String>,
     aliases: Vec<(Vec<String>, &'a str)>,
 }
 
@@ -187,13 +188,16 @@ impl<'a> Names<'a> {
                 }
             }
         }
-        let objects = ctx
+        let mut objects: HashMap<String, String> = ctx
             .objects
             .iter()
             .map(String::as_str)
             .chain(COMMON_OBJECTS.iter().copied())
-            .map(normalize_name)
+            .map(|o| (normalize_name(o), normalize_name(o)))
             .collect();
+        for a in &ctx.object_aliases {
+            objects.insert(normalize_name(&a.phrase), normalize_name(&a.class));
+        }
         let aliases = ctx
             .aliases
             .iter()
@@ -230,8 +234,7 @@ impl<'a> Names<'a> {
         let singular = q.strip_suffix('s').unwrap_or(&q);
         let found = [q.as_str(), singular]
             .into_iter()
-            .find(|o| self.objects.contains(*o))
-            .map(str::to_string);
+            .find_map(|o| self.objects.get(o).cloned());
         found
     }
 }

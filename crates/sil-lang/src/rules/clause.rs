@@ -5,7 +5,7 @@
 use super::alts::Alts;
 use super::lexer::{distance_unit, strip_politeness, words, Tok};
 use super::motion::{self, take_speed};
-use super::objects::{object_class, object_phrase};
+use super::objects::{learned_class, object_class, object_phrase};
 use super::places::{self, resolve};
 use super::questions;
 use super::words::{find, has, has_any, starts_with, trim_leading};
@@ -355,6 +355,10 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     let said = places::phrase(toks);
     if !said.is_empty() && places::is_exact_place(&words(said), p.ctx) {
         return navigate_to(said, p);
+    }
+    // A bare learned name of an object, as of a place: "the bean machine".
+    if let Some(object) = learned_class(&object_phrase(toks), p.ctx) {
+        return Some(Alts::one(vec![Step::MoveToObject { object }]));
     }
     None
 }

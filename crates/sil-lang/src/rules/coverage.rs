@@ -777,6 +777,9 @@ impl Known {
                 self.list(super::objects::ADJECTIVES);
                 self.phrase(object);
                 self.phrase(&object.replace('_', " "));
+                for a in ctx.object_aliases.iter().filter(|a| a.class == *object) {
+                    self.phrase(&a.phrase);
+                }
             }
             Step::SendImage => self.list(IMAGE),
             Step::DescribeSurroundings => self.list(DESCRIBE),

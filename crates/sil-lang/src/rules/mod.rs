@@ -405,6 +405,7 @@ pub(crate) fn lexicon(ctx: &Context) -> Lexicon {
             .chain(ctx.objects.iter().map(String::as_str))
             .chain(objects::COMMON_OBJECTS.iter().copied())
             .chain(ctx.aliases.iter().map(|a| a.phrase.as_str()))
+            .chain(ctx.object_aliases.iter().map(|a| a.phrase.as_str()))
             .chain(ctx.preferences.iter().map(|p| p.key.as_str())),
     )
 }

@@ -92,12 +92,37 @@ pub(crate) fn singular(w: &str) -> String {
     }
 }
 
-/// The object class `said` names: one the robot knows of (`ctx.objects`) or a
+/// The object class `said` is the person's learned name for
+/// (`ctx.object_aliases`), compared without articles, adjectives and plurals.
+pub(crate) fn learned_class(said: &str, ctx: &Context) -> Option<String> {
+    let bare = |phrase: &str| -> String {
+        normalize_name(phrase)
+            .split(' ')
+            .filter(|w| !ADJECTIVES.contains(w) && !LEADERS.contains(w))
+            .map(singular)
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let want = bare(said);
+    if want.is_empty() {
+        return None;
+    }
+    ctx.object_aliases
+        .iter()
+        .find(|a| bare(&a.phrase) == want)
+        .map(|a| a.class.clone())
+}
+
+/// The object class `said` names: the person's learned name for one
+/// (`ctx.object_aliases`), one the robot knows of (`ctx.objects`) or a
 /// common one, matched after normalisation, singular form and small typos.
-pub(crate) fn object_class(said: &str, ctx: &Context) -> Option<String> {
+pub fn object_class(said: &str, ctx: &Context) -> Option<String> {
     let q = normalize_name(said);
     if q.is_empty() {
         return None;
+    }
+    if let Some(class) = learned_class(said, ctx) {
+        return Some(class);
     }
     let q1: String = q.split(' ').map(singular).collect::<Vec<_>>().join(" ");
     let known = ctx
