@@ -16,6 +16,10 @@ use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
+/// How far beyond its radius the robot may stop from an object it drives
+/// to: it stops at the free point nearest the object, within this.
+pub const OBJECT_REACH_M: f64 = 1.0;
+
 /// Motions at least this long (straight-line metres) report their progress.
 const PROGRESS_MIN_M: f64 = 8.0;
 /// Alias expansions nested deeper than this are refused (an alias that runs itself).
@@ -387,11 +391,20 @@ impl<'a> Executor<'a> {
 
     fn move_to_object(&mut self, object: &str) {
         let here = self.robot.pose().point();
-        let track = self
-            .seen
-            .tracks()
+        let tracks = self.seen.tracks();
+        // Objects of that class; only with none seen, of a class that
+        // resembles it (a misspelling), never another class beside it
+        // ("3d_printer" is not the "printer").
+        let exact = |t: &&sil_world::perception::Track| {
+            sil_core::names::normalize_name(&t.class) == sil_core::names::normalize_name(object)
+        };
+        let similar = |t: &&sil_world::perception::Track| {
+            sil_core::names::name_similarity(&t.class, object) >= 0.85
+        };
+        let any_exact = tracks.iter().any(|t| exact(&t));
+        let track = tracks
             .iter()
-            .filter(|t| sil_core::names::name_similarity(&t.class, object) >= 0.85)
+            .filter(|t| if any_exact { exact(t) } else { similar(t) })
             .min_by(|a, b| {
                 let da = Point::new(a.position[0], a.position[1]).distance(here);
                 let db = Point::new(b.position[0], b.position[1]).distance(here);
@@ -411,7 +424,7 @@ impl<'a> Executor<'a> {
         self.motion(
             Command::Approach {
                 target,
-                within_m: self.limits.radius_m + 0.6,
+                within_m: self.limits.radius_m + OBJECT_REACH_M,
                 speed_mps: self.speed_mps,
             },
             Some(format!("going to the {class}")),

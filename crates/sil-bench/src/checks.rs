@@ -4,7 +4,8 @@
 //! everything the agent said during the turn (case-insensitive).
 
 use crate::scenario::{
-    Expect, DEFAULT_NUMBER_TOL, DEFAULT_ORIENTATION_TOL_DEG, DEFAULT_POSE_TOL_M, START,
+    Expect, DEFAULT_NUMBER_TOL, DEFAULT_OBJECT_TOL_M, DEFAULT_ORIENTATION_TOL_DEG,
+    DEFAULT_POSE_TOL_M, START,
 };
 use sil_world::{Point, Pose, Sample, World};
 
@@ -53,6 +54,16 @@ fn place_point(world: &World, key: &str) -> Option<Point> {
         return Some(world.robot().start.point());
     }
     world.place(key).map(|p| p.position)
+}
+
+/// The position of the object of `class` nearest to `p`.
+fn nearest_object(world: &World, class: &str, p: Point) -> Option<Point> {
+    world
+        .objects()
+        .iter()
+        .filter(|o| o.class == class)
+        .map(|o| Point::new(o.x, o.y))
+        .min_by(|a, b| a.distance(p).total_cmp(&b.distance(p)))
 }
 
 /// The places whose area the robot entered during the turn, in order (an
@@ -118,10 +129,16 @@ pub fn evaluate(expect: &Expect, obs: &TurnObservation, world: &World) -> Vec<Ch
     let said = obs.said.to_lowercase();
     let end = obs.end.point();
     if let Some(p) = &expect.pose {
-        let tol = p.tol.unwrap_or(DEFAULT_POSE_TOL_M);
-        let (target, name) = match (&p.place, p.x, p.y) {
-            (Some(k), _, _) => (place_point(world, k), k.clone()),
-            (None, Some(x), Some(y)) => (Some(Point::new(x, y)), format!("({x}, {y})")),
+        let default_tol = if p.object.is_some() {
+            DEFAULT_OBJECT_TOL_M
+        } else {
+            DEFAULT_POSE_TOL_M
+        };
+        let tol = p.tol.unwrap_or(default_tol);
+        let (target, name) = match (&p.place, p.x, p.y, &p.object) {
+            (Some(k), _, _, _) => (place_point(world, k), k.clone()),
+            (None, Some(x), Some(y), _) => (Some(Point::new(x, y)), format!("({x}, {y})")),
+            (None, _, _, Some(class)) => (nearest_object(world, class, end), format!("a {class}")),
             _ => (None, "?".into()),
         };
         match target {
@@ -133,7 +150,11 @@ pub fn evaluate(expect: &Expect, obs: &TurnObservation, world: &World) -> Vec<Ch
                     format!("ended {d:.2} m from {name} (tolerance {tol} m)"),
                 ));
             }
-            None => out.push(result("pose", false, format!("unknown place {name}"))),
+            None => out.push(result(
+                "pose",
+                false,
+                format!("no such place or object: {name}"),
+            )),
         }
     }
     if let Some(want) = &expect.visits {

@@ -1,6 +1,7 @@
 //! What a long deployment shows (issue 19): per kind of episode (a
 //! nickname's first use, its re-uses, a second person's use of the same
-//! phrase, a changed habit, errands — the id's first word, see
+//! phrase, a changed habit, an object nickname's first use and re-uses,
+//! errands — the id's first word, see
 //! [`crate::generate::generate_deployment`]) how often the robot succeeded
 //! and how often it asked, and the learning curve: TCR and CE per block of
 //! consecutive episodes.
@@ -9,7 +10,15 @@ use crate::runner::{metrics, EpisodeResult, Metrics};
 use serde::Serialize;
 
 /// Kinds of episode a generated deployment names.
-pub const KINDS: [&str; 5] = ["first", "reuse", "conflict", "change", "errand"];
+pub const KINDS: [&str; 7] = [
+    "first",
+    "reuse",
+    "conflict",
+    "change",
+    "object_first",
+    "object_reuse",
+    "errand",
+];
 
 /// One kind's numbers.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -14,6 +14,10 @@ pub const START: &str = "start";
 
 /// Default `pose` tolerance, metres (the paper's 0.5 m for navigation).
 pub const DEFAULT_POSE_TOL_M: f64 = 0.5;
+/// Default `pose {object}` tolerance, metres: the robot stops beside an
+/// object, not on it (the agent: at the free point nearest the object's
+/// centre, at most its radius and 1 m away).
+pub const DEFAULT_OBJECT_TOL_M: f64 = 1.5;
 /// Default `orientation` tolerance, degrees.
 pub const DEFAULT_ORIENTATION_TOL_DEG: f64 = 10.0;
 /// Default relative `answer_number` tolerance.
@@ -64,8 +68,8 @@ pub struct Persona {
     pub formality: Option<f64>,
 }
 
-/// `pose {place | x, y ; tol}`.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+/// `pose {place | x, y | object ; tol}`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PoseCheck {
     /// A place key (or `start`).
@@ -77,7 +81,11 @@ pub struct PoseCheck {
     /// Map y, metres.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub y: Option<f64>,
-    /// Metres (default 0.5).
+    /// An object class: the robot ends beside one of the world's objects
+    /// of this class (their true positions).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub object: Option<String>,
+    /// Metres (default 0.5; beside an object, [`DEFAULT_OBJECT_TOL_M`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tol: Option<f64>,
 }
@@ -433,13 +441,24 @@ fn finite(what: &str, v: f64) -> std::result::Result<(), String> {
 
 fn validate_expect(x: &Expect, world: &World) -> std::result::Result<(), String> {
     if let Some(p) = &x.pose {
-        match (&p.place, p.x, p.y) {
-            (Some(k), None, None) => known_place(world, k)?,
-            (None, Some(a), Some(b)) => {
+        match (&p.place, p.x, p.y, &p.object) {
+            (Some(k), None, None, None) => known_place(world, k)?,
+            (None, Some(a), Some(b), None) => {
                 finite("pose x", a)?;
                 finite("pose y", b)?;
             }
-            _ => return Err("`pose` needs either `place` or both `x` and `y`".into()),
+            (None, None, None, Some(class)) => {
+                if !world.objects().iter().any(|o| o.class == *class) {
+                    return Err(format!(
+                        "`pose` names object {class:?}, which the world has none of"
+                    ));
+                }
+            }
+            _ => {
+                return Err(
+                    "`pose` needs exactly one of `place`, both `x` and `y`, or `object`".into(),
+                )
+            }
         }
         tolerance("pose", p.tol)?;
     }

@@ -92,6 +92,29 @@ fn a_deployment_has_people_nicknames_restarts_and_a_changed_habit() {
     assert_eq!(kinds("reuse"), (nicknames + 1) * shape.reuses);
     assert_eq!(kinds("change"), 1);
     assert_eq!(kinds("errand"), shape.errands);
+    let objects = shape.people * shape.object_nicknames;
+    assert_eq!(kinds("object_first"), objects);
+    assert_eq!(kinds("object_reuse"), objects * shape.reuses);
+    // An object nickname is first used after a trip to the object's place,
+    // and checked by the robot ending beside an object of its class.
+    for e in s.episodes.iter().filter(|e| e.id.starts_with("object_")) {
+        let last = e.turns.last().unwrap();
+        let class = last.expect.pose.as_ref().and_then(|p| p.object.clone());
+        let class = class.expect("an object check");
+        assert!(world.objects().iter().any(|o| o.class == class), "{class}");
+        assert_eq!(
+            last.intent.as_deref(),
+            Some(format!("go to the {}", class.replace('_', " ")).as_str())
+        );
+        assert_eq!(
+            e.turns.len(),
+            if e.id.starts_with("object_first") {
+                2
+            } else {
+                1
+            }
+        );
+    }
     let people: std::collections::BTreeSet<&str> = s.episodes.iter().map(|e| e.user()).collect();
     assert_eq!(people.len(), shape.people);
     assert!(s.episodes.iter().filter(|e| e.restart).count() >= 3);

@@ -102,7 +102,15 @@ fn malformed_files_are_refused_naming_file_episode_and_turn() {
     assert!(error_of(&twice).contains("used twice"));
 
     let pose_both = DESIGN_EXAMPLE.replace("{place: kitchen, tol: 0.5}}", "{tol: 0.5}}");
-    assert!(error_of(&pose_both).contains("`place` or both"));
+    assert!(error_of(&pose_both).contains("exactly one of `place`"));
+    let pose_two = DESIGN_EXAMPLE.replace(
+        "{place: kitchen, tol: 0.5}}",
+        "{place: kitchen, object: sink}}",
+    );
+    assert!(error_of(&pose_two).contains("exactly one of `place`"));
+    let no_such_object =
+        DESIGN_EXAMPLE.replace("{place: kitchen, tol: 0.5}}", "{object: unicorn}}");
+    assert!(error_of(&no_such_object).contains("has none of"));
 
     assert!(error_of("world: office\nepisodes: []\n").contains("no episodes"));
     assert!(error_of("{{{ not yaml").contains("not a scenario file"));
@@ -267,6 +275,28 @@ fn every_check_passes_and_fails_on_hand_made_turns() {
         &to_kitchen,
         &w
     ));
+    // pose beside an object: the nearest of its class, by ground truth
+    // (the office's coffee machine stands at (2.5, -8.9))
+    let beside = |x: f64, y: f64| TurnObservation {
+        end: Pose::new(x, y, 0.0),
+        ..to_kitchen.clone()
+    };
+    assert!(passes(
+        "{pose: {object: coffee_machine}}",
+        &beside(2.5, -7.7),
+        &w
+    ));
+    assert!(!passes(
+        "{pose: {object: coffee_machine}}",
+        &beside(2.5, -7.0),
+        &w
+    ));
+    assert!(passes(
+        "{pose: {object: coffee_machine, tol: 2.0}}",
+        &beside(2.5, -7.0),
+        &w
+    ));
+    assert!(!passes("{pose: {object: printer}}", &beside(2.5, -7.7), &w));
     // every failed check says why
     let r = evaluate(&expect("{pose: {place: corridor}}"), &to_kitchen, &w);
     assert!(r[0].reason.contains("from corridor"), "{}", r[0].reason);

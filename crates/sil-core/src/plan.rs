@@ -913,7 +913,7 @@ fn step_words(s: &Step) -> String {
         Step::Rotate { angle_deg } => format!("rotate {}°", num(*angle_deg)),
         Step::Navigate { to } => format!("go to {}", place_words(to)),
         Step::GoTo { x, y, .. } => format!("go to x = {} m, y = {} m", num(*x), num(*y)),
-        Step::MoveToObject { object } => format!("go to the {object}"),
+        Step::MoveToObject { object } => format!("go to the {}", object.replace('_', " ")),
         Step::Arc {
             radius_m,
             angle_deg,

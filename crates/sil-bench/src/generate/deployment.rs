@@ -1,31 +1,39 @@
 //! Long deployments (issue 19): several people on one robot over many
 //! sessions, each with their own nicknames for places that no file of the
-//! world knows. A nickname's first use is resolved through the robot's
-//! question (the simulated human answers from its intent); it comes back
-//! later in other wordings, between plain errands of every domain; two
+//! world knows, and for objects the world calls otherwise ("the old beast"
+//! for the coffee machine). A nickname's first use is resolved through the
+//! robot's question (the simulated human answers from its intent); it comes
+//! back later in other wordings, between plain errands of every domain; two
 //! people use one phrase for different places; there are restarts; and late
 //! in the deployment one person's habit changes (the nickname now means
-//! another place, said once by a correction).
+//! another place, said once by a correction). An object's nickname is first
+//! used right after a trip to the object's place, where the ground truth's
+//! camera sees it, and its check is the robot ending beside an object of
+//! the class.
 //!
 //! Episode ids say what each episode is, for the report
-//! ([`crate::deployment`]): `first-…` (a nickname's first use), `reuse-…`
-//! (a later use), `conflict-…` (the first use by a second person of a
-//! phrase another person uses for another place), `change-…` (the use and
-//! correction that changes a habit), `errand-…` (anything else).
+//! ([`crate::deployment`]): `first-…` (a place nickname's first use),
+//! `reuse-…` (a later use), `conflict-…` (the first use by a second person
+//! of a phrase another person uses for another place), `change-…` (the use
+//! and correction that changes a habit), `object_first-…` and
+//! `object_reuse-…` (the same for object nicknames), `errand-…` (anything
+//! else).
 
-use super::{at_place, turn, Gen, GenerateError, Generated};
-use crate::scenario::{Domain, Episode, Expect, Persona, Turn};
+use super::{at_place, turn, Gen, GenerateError, Generated, Truth};
+use crate::scenario::{Domain, Episode, Expect, Persona, PoseCheck, Turn, DEFAULT_OBJECT_TOL_M};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use sil_world::{Place, World};
+use sil_world::{Place, Point, World};
 
 /// Shape of a generated deployment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DeploymentShape {
     /// People using the robot.
     pub people: usize,
-    /// Nicknames each person has.
+    /// Place nicknames each person has.
     pub nicknames: usize,
+    /// Object nicknames each person has.
+    pub object_nicknames: usize,
     /// Later uses of each nickname.
     pub reuses: usize,
     /// Plain errand sessions.
@@ -39,6 +47,7 @@ impl Default for DeploymentShape {
         Self {
             people: 3,
             nicknames: 2,
+            object_nicknames: 1,
             reuses: 6,
             errands: 70,
             restart_every: 25,
@@ -57,6 +66,12 @@ const HEADS: [&str; 12] = [
 const NOUNS: [&str; 10] = [
     "room", "corner", "den", "nook", "cave", "hub", "hideout", "nest", "cabin", "alcove",
 ];
+/// First words of invented object nicknames.
+const OBJECT_HEADS: [&str; 8] = [
+    "old", "trusty", "noisy", "shiny", "humming", "grumpy", "lucky", "magic",
+];
+/// Last words of invented object nicknames.
+const OBJECT_NOUNS: [&str; 5] = ["beast", "gadget", "gizmo", "contraption", "wonder"];
 /// How people ask for a place by its nickname the first time.
 const FIRST: [&str; 4] = [
     "go to the {}",
@@ -94,9 +109,15 @@ struct Session {
     turns: Vec<Turn>,
 }
 
-/// Whether `phrase` reads as no name of `world` (nothing resembling it).
+/// Whether `phrase` reads as no name of `world` (nothing resembling it):
+/// no place's, no object's.
 fn unheard_of(world: &World, phrase: &str) -> bool {
+    let objects = sil_lang::Context {
+        objects: world.objects().iter().map(|o| o.class.clone()).collect(),
+        ..Default::default()
+    };
     world.find_places(phrase, 0.6).is_empty()
+        && sil_lang::object_class(phrase, &objects).is_none()
         && !phrase.split(' ').any(|w| {
             world
                 .places()
@@ -117,6 +138,57 @@ fn trip(say: String, p: &Place) -> Turn {
             say,
             Expect {
                 pose: Some(at_place(&p.key)),
+                ..Default::default()
+            },
+        )
+    }
+}
+
+/// Objects worth a nickname: classes of which the world has one object, in
+/// a place the robot can reach whose objects the ground truth's camera sees
+/// from the place, that the robot can then stop beside (within the check's
+/// tolerance): (class, place).
+fn nameable_objects(world: &World, reachable: &[&Place]) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for o in world.objects() {
+        let one = world
+            .objects()
+            .iter()
+            .filter(|p| p.class == o.class)
+            .count()
+            == 1;
+        let Some(place) = o.place.as_deref() else {
+            continue;
+        };
+        if o.class.is_empty() || !one || !reachable.iter().any(|p| p.key == place) {
+            continue;
+        }
+        let mut truth = Truth::new(world);
+        let at = Point::new(o.x, o.y);
+        // A free point within a metre beyond the robot's radius.
+        let beside = (world.robot().radius + 1.0).min(DEFAULT_OBJECT_TOL_M);
+        if truth.navigate(place)
+            && truth.seen_in(place).contains(&o.class)
+            && truth.approach(at, beside)
+            && truth.pose().point().distance(at) <= beside
+        {
+            out.push((o.class.clone(), place.to_string()));
+        }
+    }
+    out
+}
+
+/// A drive to the object of `class`, asked for by `say`.
+fn to_object(say: String, class: &str) -> Turn {
+    Turn {
+        intent: Some(format!("go to the {}", class.replace('_', " "))),
+        ..turn(
+            say,
+            Expect {
+                pose: Some(PoseCheck {
+                    object: Some(class.to_string()),
+                    ..PoseCheck::default()
+                }),
                 ..Default::default()
             },
         )
@@ -253,6 +325,54 @@ pub fn generate_deployment(
                 person: n.person,
                 turns: vec![trip(say, target)],
             });
+        }
+    }
+    // Object nicknames: each person's own objects and phrases (drawn apart,
+    // so the rest of a seed's deployment is the same with or without them).
+    let mut rng_objects = StdRng::seed_from_u64(seed.wrapping_add(0x0b_1ec7));
+    let mut objects = nameable_objects(world, &reachable);
+    let mut object_phrases: Vec<String> = OBJECT_HEADS
+        .iter()
+        .flat_map(|h| OBJECT_NOUNS.iter().map(move |n| format!("{h} {n}")))
+        .filter(|p| unheard_of(world, p))
+        .collect();
+    for person in 0..people {
+        for _ in 0..shape.object_nicknames {
+            if objects.is_empty() || object_phrases.is_empty() {
+                break;
+            }
+            let (class, place) = objects.swap_remove(rng_objects.random_range(0..objects.len()));
+            let phrase =
+                object_phrases.swap_remove(rng_objects.random_range(0..object_phrases.len()));
+            let Some(p) = reachable.iter().find(|p| p.key == place) else {
+                continue;
+            };
+            let first_at = rng_objects.random_range(0.0..0.25);
+            let say = fill(FIRST[rng_objects.random_range(0..FIRST.len())], &phrase);
+            sessions.push(Session {
+                at: first_at,
+                kind: "object_first",
+                domain: Domain::Lpl,
+                person,
+                turns: vec![
+                    trip(format!("go to the {}", p.display_name), p),
+                    to_object(say, &class),
+                ],
+            });
+            for k in 0..shape.reuses {
+                let lo = first_at + 0.05;
+                let at = lo
+                    + (1.0 - lo) * (k as f64 + rng_objects.random_range(0.0..1.0))
+                        / shape.reuses as f64;
+                let say = fill(AGAIN[rng_objects.random_range(0..AGAIN.len())], &phrase);
+                sessions.push(Session {
+                    at,
+                    kind: "object_reuse",
+                    domain: Domain::Lpl,
+                    person,
+                    turns: vec![to_object(say, &class)],
+                });
+            }
         }
     }
     // Plain errands of every domain, from the paper's generator.

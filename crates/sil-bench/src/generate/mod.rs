@@ -212,9 +212,7 @@ fn class_words(class: &str) -> Vec<String> {
 fn at_place(key: &str) -> PoseCheck {
     PoseCheck {
         place: Some(key.to_string()),
-        x: None,
-        y: None,
-        tol: None,
+        ..PoseCheck::default()
     }
 }
 
@@ -224,6 +222,7 @@ fn at_point(p: Point, tol: f64) -> PoseCheck {
         x: Some(round2(p.x)),
         y: Some(round2(p.y)),
         tol: Some(tol),
+        ..PoseCheck::default()
     }
 }
 

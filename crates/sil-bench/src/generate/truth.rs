@@ -118,6 +118,16 @@ impl<'w> Truth<'w> {
         })
     }
 
+    /// Drives to the free point nearest `target` within `within_m` (beside
+    /// an object); `false` when there is none or it cannot be reached.
+    pub fn approach(&mut self, target: Point, within_m: f64) -> bool {
+        let speed = self.world.robot().default_linear_speed;
+        self.run(|sim, step| {
+            sim.approach(target, within_m, speed, step)
+                .is_ok_and(|r| r.outcome == Outcome::Completed)
+        })
+    }
+
     /// Drives straight (negative: backwards); `false` if blocked.
     pub fn straight(&mut self, distance_m: f64) -> bool {
         let motion = Motion::Straight {

@@ -474,11 +474,13 @@ fn write_deployment(
     let pct = |x: Option<f64>| x.map_or_else(|| "–".to_string(), |x| format!("{:.1}", x * 100.0));
     md.push_str(
         "\n## Deployment: learning from interaction\n\n\
-         | Variant | re-uses unasked % | re-uses correct % | re-uses correct unasked % | conflict: silent failures | CE first quarter | CE last quarter | last/first |\n\
-         |---|---|---|---|---|---|---|---|\n",
+         Re-uses of place nicknames, then of object nicknames.\n\n\
+         | Variant | re-uses unasked % | re-uses correct % | re-uses correct unasked % | object re-uses unasked % | object re-uses correct % | conflict: silent failures | CE first quarter | CE last quarter | last/first |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for (v, r, quarters) in &reports {
         let reuse = kind(r, "reuse");
+        let object = kind(r, "object_reuse");
         let ce = |i: usize| {
             quarters
                 .get(i)
@@ -486,11 +488,13 @@ fn write_deployment(
         };
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             v.name(),
             pct(reuse.as_ref().map(|k| k.unasked)),
             pct(reuse.as_ref().map(|k| k.success)),
             pct(reuse.as_ref().map(|k| k.unasked_success)),
+            pct(object.as_ref().map(|k| k.unasked)),
+            pct(object.as_ref().map(|k| k.success)),
             kind(r, "conflict").map_or_else(|| "–".into(), |k| k.silent_failures.to_string()),
             ce(0),
             ce(quarters.len().saturating_sub(1)),

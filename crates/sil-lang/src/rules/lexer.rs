@@ -538,9 +538,13 @@ pub(crate) fn time_unit(w: &str) -> Option<f64> {
 /// Words that carry no meaning for a robot command.
 const FILLERS: &[&str] = &[
     "please", "pls", "plz", "kindly", "thanks", "thx", "hey", "hi", "hello", "okay", "ok", "um",
-    "uh", "erm", "robot", "buddy", "ah", "er", "hmm", "mm", "uhm", "umm", "uhh", "eh", "yeah",
-    "alright",
+    "uh", "erm", "ah", "er", "hmm", "mm", "uhm", "umm", "uhh", "eh", "yeah", "alright",
 ];
+
+/// Words that address the robot ("robot, go …", "… please, buddy"):
+/// dropped at either end of a clause or beside a comma, kept inside a name
+/// ("the robot arm").
+const VOCATIVES: &[&str] = &["robot", "buddy"];
 
 /// Multi-word openers dropped at the start of a clause.
 const OPENERS: &[&[&str]] = &[
@@ -573,6 +577,19 @@ const OPENERS: &[&[&str]] = &[
 /// the start.
 pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
     toks.retain(|t| !t.word().is_some_and(|w| FILLERS.contains(&w)));
+    let mut i = 0;
+    while i < toks.len() {
+        let addressed = toks[i].word().is_some_and(|w| VOCATIVES.contains(&w))
+            && (i == 0
+                || i + 1 == toks.len()
+                || matches!(toks[i - 1], Tok::Punct(_))
+                || matches!(toks[i + 1], Tok::Punct(_)));
+        if addressed {
+            toks.remove(i);
+        } else {
+            i += 1;
+        }
+    }
     let mut i = 0;
     while i < toks.len() {
         let like_amount = toks[i].is("like") && toks.get(i + 1).is_some_and(|t| t.num().is_some());
@@ -883,7 +900,7 @@ impl Lexicon {
 
 /// Tokenizes `text`: pieces, numbers folded, typos corrected against `lexicon`.
 pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
-    let pieces = raw_pieces(text)
+    let mut pieces: Vec<Tok> = raw_pieces(text)
         .into_iter()
         .map(|t| match t {
             Tok::Word(w) if !NUMBER_WORDS.contains(&w.as_str()) => match lexicon.correct(&w) {
@@ -893,6 +910,23 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
             other => other,
         })
         .collect();
+    // A name that starts with a number ("the 3d printer"), one word again.
+    let mut i = 0;
+    while i + 1 < pieces.len() {
+        let joined = match (&pieces[i], &pieces[i + 1]) {
+            (Tok::Num(v), Tok::Word(w)) if v.fract() == 0.0 && *v >= 0.0 => {
+                Some(format!("{v}{w}")).filter(|j| lexicon.contains(j))
+            }
+            _ => None,
+        };
+        match joined {
+            Some(j) => {
+                pieces[i] = Tok::Word(j);
+                pieces.remove(i + 1);
+            }
+            None => i += 1,
+        }
+    }
     fold_numbers(pieces)
 }
 
@@ -952,5 +986,34 @@ mod tests {
         let mut t = toks("could you please move forward for me");
         strip_politeness(&mut t);
         assert_eq!(words(&t), "move forward");
+        // The robot addressed, not the robot arm.
+        for (said, read) in [
+            ("robot, go to the kitchen", "go to the kitchen"),
+            ("hey robot go to the kitchen", "go to the kitchen"),
+            ("go to the kitchen, robot", "go to the kitchen"),
+            ("go to the robot arm", "go to the robot arm"),
+        ] {
+            let mut t = toks(said);
+            strip_politeness(&mut t);
+            let w: Vec<String> = t
+                .iter()
+                .filter_map(|t| t.word().map(str::to_string))
+                .collect();
+            assert_eq!(w.join(" "), read, "{said}");
+        }
+    }
+
+    #[test]
+    fn a_name_that_starts_with_a_number_stays_one_word() {
+        let lex = Lexicon::new(["3d_printer", "meters"]);
+        assert_eq!(
+            words(&tokenize("go to the 3d printer", &lex)),
+            "go to the 3d printer"
+        );
+        assert_eq!(words(&tokenize("drive 3m", &lex)), "drive 3 m");
+        assert_eq!(
+            words(&tokenize("drive 3 d", &Lexicon::new([]))),
+            "drive 3 d"
+        );
     }
 }
