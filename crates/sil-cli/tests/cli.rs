@@ -169,7 +169,15 @@ fn memory_commands_show_export_import_forget_and_refuse_bad_databases() {
             "procedures": {"current": {"patrol now": {"key": "patrol now", "value": ["corridor", "kitchen"],
                                                        "source_episode": 7, "defined_ms": 1}},
                            "history": []},
-            "preferences": {"current": {}, "history": []}
+            "preferences": {"current": {}, "history": []},
+            "learned": {"current": {
+                "brew room": {"key": "brew room", "source_episode": 7, "defined_ms": 1,
+                              "value": {"place": "kitchen", "confirmed": 2, "contradicted": 0,
+                                        "first_ms": 1, "last_ms": 1}},
+                "grumpy beast": {"key": "grumpy beast", "source_episode": 7, "defined_ms": 1,
+                                 "value": {"object": "coffee_machine", "confirmed": 1,
+                                           "contradicted": 0, "first_ms": 1, "last_ms": 1}}},
+                "history": []}
         }
     });
     let file = home.path().join("export.jsonl");
@@ -189,6 +197,11 @@ fn memory_commands_show_export_import_forget_and_refuse_bad_databases() {
     let text = String::from_utf8_lossy(&out.stdout).to_string();
     assert!(
         text.contains("1 episodes") && text.contains("procedure \"patrol now\""),
+        "{text}"
+    );
+    assert!(
+        text.contains("learned \"brew room\" = place kitchen (confirmed 2×")
+            && text.contains("learned \"grumpy beast\" = object coffee_machine (confirmed 1×"),
         "{text}"
     );
     // A read-only database is shown, and left as it was.
