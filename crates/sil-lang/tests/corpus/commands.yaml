@@ -155,7 +155,7 @@ cases:
   - {say: "navigate to x = 1.5 and y = 3", plan: "go to x = 1.5 m, y = 3 m"}
   - {say: "go to the chair", ctx: seen_cup, plan: "go to the chair"}
   - {say: "approach the cup", ctx: seen_cup, plan: "go to the cup"}
-  - {say: "go to the coffee machine", plan: "go to the coffee_machine"}
+  - {say: "go to the coffee machine", plan: "go to the coffee machine"}
   - {say: "move to the fridge", plan: "go to the fridge"}
   # Perception and reports.
   - {say: "take a picture", plan: "send you a camera image"}
