@@ -390,11 +390,7 @@ impl Agent {
             return Ok(None);
         }
         let place = self.world.find_places(text, 0.85).into_iter().next();
-        let ctx = sil_lang::Context {
-            objects: self.seen.tracks().iter().map(|t| t.class.clone()).collect(),
-            ..Default::default()
-        };
-        let object = sil_lang::object_class(&phrase_key(text), &ctx);
+        let object = self.seen_object_class(&phrase_key(text));
         // A place's own name first, then an object's, then a place's
         // resembling name ("the coffee machine" is not the "coffee room").
         if let Some(best) = place.filter(|p| p.score >= 1.0 || object.is_none()) {

@@ -172,6 +172,16 @@ impl Agent {
         read.or_else(|| self.corrected_place(u))
     }
 
+    /// The object class `phrase` names, among those the robot has seen and
+    /// the common ones.
+    pub(super) fn seen_object_class(&self, phrase: &str) -> Option<String> {
+        let seen = sil_lang::Context {
+            objects: self.seen.tracks().iter().map(|t| t.class.clone()).collect(),
+            ..Default::default()
+        };
+        sil_lang::object_class(phrase, &seen)
+    }
+
     /// "No, I meant the brew room" with a name nobody knows: the corrected
     /// command with its place unresolved, to be asked about; "no, I meant
     /// the microwave": the corrected command driving to the object.
@@ -181,11 +191,7 @@ impl Agent {
         if phrase.split(' ').count() > SPAN_WORDS || !can_be_nickname(&phrase) {
             return None;
         }
-        let seen = sil_lang::Context {
-            objects: self.seen.tracks().iter().map(|t| t.class.clone()).collect(),
-            ..Default::default()
-        };
-        if let Some(class) = sil_lang::object_class(&phrase, &seen) {
+        if let Some(class) = self.seen_object_class(&phrase) {
             let plan = r.wrong.as_ref().map_or_else(
                 || with_object(&Plan::new(Vec::new()), &class),
                 |w| with_object(w, &class),
