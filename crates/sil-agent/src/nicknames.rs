@@ -98,14 +98,22 @@ pub fn shadowed(world: &World, phrase: &str, target: &Target) -> Option<Target> 
         return place;
     };
     place.or_else(|| {
-        let ctx = sil_lang::Context {
-            objects: world.objects().iter().map(|o| o.class.clone()).collect(),
-            ..Default::default()
-        };
-        sil_lang::object_class(phrase, &ctx)
+        object_class_among(phrase, world.objects().iter().map(|o| o.class.clone()))
             .filter(|c| c != class)
             .map(Target::Object)
     })
+}
+
+/// The object class `phrase` names among `classes` and the common ones.
+pub fn object_class_among(
+    phrase: &str,
+    classes: impl IntoIterator<Item = String>,
+) -> Option<String> {
+    let ctx = sil_lang::Context {
+        objects: classes.into_iter().collect(),
+        ..Default::default()
+    };
+    sil_lang::object_class(phrase, &ctx)
 }
 
 /// Whether `plan` goes to `target`: navigates to the place, or drives to

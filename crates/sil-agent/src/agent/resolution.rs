@@ -175,11 +175,7 @@ impl Agent {
     /// The object class `phrase` names, among those the robot has seen and
     /// the common ones.
     pub(super) fn seen_object_class(&self, phrase: &str) -> Option<String> {
-        let seen = sil_lang::Context {
-            objects: self.seen.tracks().iter().map(|t| t.class.clone()).collect(),
-            ..Default::default()
-        };
-        sil_lang::object_class(phrase, &seen)
+        nicknames::object_class_among(phrase, self.seen.tracks().iter().map(|t| t.class.clone()))
     }
 
     /// "No, I meant the brew room" with a name nobody knows: the corrected
@@ -399,11 +395,7 @@ impl Agent {
                 .first()
                 .is_some_and(|m| m.key == *place),
             Target::Object(class) => {
-                let ctx = sil_lang::Context {
-                    objects: vec![class.clone()],
-                    ..Default::default()
-                };
-                sil_lang::object_class(&key, &ctx).as_ref() == Some(class)
+                nicknames::object_class_among(&key, [class.clone()]).as_ref() == Some(class)
             }
         };
         let existing = self
