@@ -129,13 +129,16 @@ pub struct AgentConfig {
     pub seed: u64,
     /// Past commands considered when picking φ's triplets (the newest ones).
     pub triplet_window: usize,
+    /// Words that stop the robot and cancel what is pending (the built-in
+    /// [`crate::safety::STOP_WORDS`], and any a configuration adds).
+    pub stop_words: Vec<String>,
 }
 
 impl AgentConfig {
     /// The settings of `variant`.
     pub fn for_variant(variant: Variant) -> Self {
-        let mut c = Self {
-            variant,
+        Self {
+            variant: Variant::Full,
             core: CoreConfig::default(),
             ensemble: EnsembleConfig::default(),
             memory: MemoryConfig::default(),
@@ -154,7 +157,16 @@ impl AgentConfig {
             ask_missing_angle: false,
             seed: 0,
             triplet_window: 200,
-        };
+            stop_words: crate::safety::STOP_WORDS.map(String::from).to_vec(),
+        }
+        .restricted_to(variant)
+    }
+
+    /// These settings with `variant`'s switches turned off (a configuration
+    /// file's values first, then the variant: an ablation always holds).
+    pub fn restricted_to(mut self, variant: Variant) -> Self {
+        let c = &mut self;
+        c.variant = variant;
         match variant {
             Variant::Full => {}
             Variant::Static => {
@@ -178,7 +190,7 @@ impl AgentConfig {
             Variant::NoPreference => c.core.ablation.preference_model = false,
             Variant::NoNicknames => c.learn_nicknames = false,
         }
-        c
+        self
     }
 }
 

@@ -202,8 +202,13 @@ impl<'a> Executor<'a> {
                 },
                 None,
             ),
-            Step::Navigate { to } => match self.resolve(to) {
-                Ok((goal, name)) => self.navigate(goal, &name),
+            Step::Navigate { to } => match self.resolve_goal(to) {
+                Ok((goal, name, heading)) => {
+                    self.navigate(goal, &name);
+                    if let Some(yaw) = heading {
+                        self.face(yaw);
+                    }
+                }
                 Err(why) => self.fail(why),
             },
             Step::GoTo { x, y, .. } => {
@@ -330,23 +335,47 @@ impl<'a> Executor<'a> {
     /// A place reference as a point and a name to say.
     pub fn resolve(&self, p: &PlaceRef) -> Result<(Point, String), String> {
         match p {
-            PlaceRef::Named { name } => {
-                let place = self.world.place(name).or_else(|| {
-                    self.world
-                        .find_places(name, 0.85)
-                        .first()
-                        .and_then(|m| self.world.place(&m.key))
-                });
-                place
-                    .map(|pl| (pl.position, place_name(pl)))
-                    .ok_or_else(|| format!("I don't know a place called \"{name}\"."))
-            }
+            PlaceRef::Named { name } => self
+                .named_place(name)
+                .map(|pl| (pl.position, place_name(pl)))
+                .ok_or_else(|| format!("I don't know a place called \"{name}\".")),
             PlaceRef::TurnStart => Ok((
                 self.turn_start.point(),
                 "the spot where you asked".to_string(),
             )),
             PlaceRef::SessionStart => Ok((self.session_start.point(), "the start".to_string())),
             PlaceRef::Unresolved { phrase } => Err(format!("I don't know where \"{phrase}\" is.")),
+        }
+    }
+
+    /// The world's place a plan names: by key, else by its best spoken match.
+    fn named_place(&self, name: &str) -> Option<&'a sil_world::Place> {
+        self.world.place(name).or_else(|| {
+            self.world
+                .find_places(name, 0.85)
+                .first()
+                .and_then(|m| self.world.place(&m.key))
+        })
+    }
+
+    /// Where driving to a place reference ends: for a named place, its
+    /// position or the reachable point within its radius the world chose
+    /// ([`World::goal_of`]); the heading to end at, if the place has one.
+    pub fn resolve_goal(&self, p: &PlaceRef) -> Result<(Point, String, Option<f64>), String> {
+        let (position, name) = self.resolve(p)?;
+        let place = match p {
+            PlaceRef::Named { name } => self.named_place(name),
+            _ => None,
+        };
+        match place {
+            Some(pl) => {
+                let goal = self
+                    .world
+                    .goal_of(pl)
+                    .map_err(|why| format!("I can't get to {name}: {why}."))?;
+                Ok((goal, name, pl.yaw_deg.map(f64::to_radians)))
+            }
+            None => Ok((position, name, None)),
         }
     }
 
@@ -364,6 +393,18 @@ impl<'a> Executor<'a> {
             },
             Some(format!("moving {what} {:.2} m", distance_m.abs())),
         );
+    }
+
+    /// Turns in place to heading `yaw` (radians) after an arrival, unless
+    /// the arrival failed or was interrupted.
+    fn face(&mut self, yaw: f64) {
+        if self.out.failure.is_some() || self.out.interrupted {
+            return;
+        }
+        let turn = sil_world::normalize_angle(yaw - self.robot.pose().yaw);
+        if turn.abs() > 1f64.to_radians() {
+            self.motion(Command::Rotate { angle_rad: turn }, None);
+        }
     }
 
     fn navigate(&mut self, goal: Point, name: &str) {
@@ -621,7 +662,10 @@ impl<'a> Executor<'a> {
         let mut points: Vec<(Point, String)> = Vec::new();
         for s in steps {
             match s {
-                Step::Navigate { to } => points.push(self.resolve(to)?),
+                Step::Navigate { to } => {
+                    let (goal, name, _) = self.resolve_goal(to)?;
+                    points.push((goal, name))
+                }
                 Step::GoTo { x, y, .. } => {
                     points.push((Point::new(*x, *y), format!("({x:.1}, {y:.1})")))
                 }
@@ -664,7 +708,7 @@ impl<'a> Executor<'a> {
             Some(p) => self.resolve(p)?.0,
             None => self.robot.pose().point(),
         };
-        let (goal, name) = self.resolve(to)?;
+        let (goal, name, _) = self.resolve_goal(to)?;
         let path = sil_world::plan(self.world.map(), start, goal, self.limits.radius_m)
             .map_err(|e| format!("I can't find a way to {name}: {e}"))?;
         let factor = if round_trip { 2.0 } else { 1.0 };

@@ -17,6 +17,7 @@ pub mod nicknames;
 pub mod reply;
 pub mod robot;
 pub mod safety;
+pub mod sil_config;
 pub mod sim_robot;
 pub mod state;
 pub mod store;

@@ -11,8 +11,14 @@ use sil_world::{Point, Pose, World};
 /// Words that stop the robot and cancel what is pending.
 pub const STOP_WORDS: [&str; 5] = ["stop", "halt", "cancel", "abort", "freeze"];
 
-/// Whether `text` is a stop command ("stop", "halt!", "cancel that").
+/// Whether `text` is a stop command ("stop", "halt!", "cancel that") with
+/// the built-in stop words.
 pub fn is_stop(text: &str) -> bool {
+    is_stop_with(text, &STOP_WORDS)
+}
+
+/// Whether `text` is a stop command: at most three words, the first one of `stop_words`.
+pub fn is_stop_with<S: AsRef<str>>(text: &str, stop_words: &[S]) -> bool {
     let words: Vec<String> = text
         .split(|c: char| !c.is_alphanumeric())
         .filter(|w| !w.is_empty())
@@ -21,7 +27,7 @@ pub fn is_stop(text: &str) -> bool {
     words.len() <= 3
         && words
             .first()
-            .is_some_and(|w| STOP_WORDS.contains(&w.as_str()))
+            .is_some_and(|w| stop_words.iter().any(|s| s.as_ref() == w))
 }
 
 /// A speed within the robot's limits, and a note when it had to change.
@@ -55,6 +61,12 @@ pub fn check_target(world: &World, goal: Point, radius_m: f64) -> Result<(), Str
         return Err(format!(
             "({:.2}, {:.2}) is outside the map (x {:.1}…{:.1} m, y {:.1}…{:.1} m); I won't go there.",
             goal.x, goal.y, lo.x, hi.x, lo.y, hi.y
+        ));
+    }
+    if map.cell_at(goal) == Some(sil_world::Cell::Unknown) {
+        return Err(format!(
+            "({:.2}, {:.2}) is unexplored: the map does not know what is there; I won't go there.",
+            goal.x, goal.y
         ));
     }
     if map.clearance_at(goal) < radius_m {
@@ -114,8 +126,28 @@ pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), 
             "I won't move {dir} {want:.2} m: that would take me outside the map; I have {free:.2} m of free space that way."
         ))
     } else {
+        // What stops the footprint: the first non-free cell beyond the free stretch.
+        let sign = distance_m.signum();
+        let probe = |d: f64| {
+            Point::new(
+                pose.x + pose.yaw.cos() * d * sign,
+                pose.y + pose.yaw.sin() * d * sign,
+            )
+        };
+        let step = map.resolution() / 2.0;
+        let blocker = (0..)
+            .map(|i| free + step * f64::from(i))
+            .take_while(|d| *d <= want + radius + step)
+            .map(|d| map.cell_at(probe(d)))
+            .find(|c| *c != Some(sil_world::Cell::Free))
+            .flatten();
+        let what = if blocker == Some(sil_world::Cell::Unknown) {
+            "unexplored space (the map does not know it)"
+        } else {
+            "an obstacle"
+        };
         Err(format!(
-            "I can't move {dir} {want:.2} m: there is an obstacle {free:.2} m {}.",
+            "I can't move {dir} {want:.2} m: there is {what} {free:.2} m {}.",
             if distance_m < 0.0 {
                 "behind me"
             } else {

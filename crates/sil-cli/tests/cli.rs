@@ -680,3 +680,100 @@ fn bench_lang_scores_a_labelled_set_and_refuses_a_bad_one_by_item() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("expct"), "{err}");
 }
+
+#[test]
+fn a_real_map_with_the_authors_config_loads_plans_and_obeys_its_settings() {
+    let home = home_with_models();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testdata/maps");
+    let cave = root.join("stage-cave");
+    let cave = cave.to_str().unwrap();
+    let out = sil(&["world", "info", "--world", cave], b"", home.path());
+    assert_ok(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("500 × 500 cells at 0.032 m"), "{text}");
+    assert!(
+        text.contains("extent in the world frame: x -8.00..8.00"),
+        "{text}"
+    );
+    // Negative coordinates need no `=`.
+    let out = sil(
+        &[
+            "world",
+            "path",
+            "--world",
+            cave,
+            "--from",
+            "-7.34,-6.74",
+            "--to",
+            "north east chamber",
+        ],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["length_m"].as_f64().unwrap() > 14.0);
+    let png = home.path().join("cave.png");
+    let out = sil(
+        &[
+            "world",
+            "render",
+            "--world",
+            cave,
+            "--out",
+            png.to_str().unwrap(),
+        ],
+        b"",
+        home.path(),
+    );
+    assert_ok(&out);
+    // The authors' file: its settings apply (with its ask threshold of 0.3 the
+    // first command is confirmed, answered "1"), the rest is listed once.
+    let config = root.join("sil-authors/sil_config.yaml");
+    let out = sil(
+        &[
+            "chat",
+            "--json",
+            "--ephemeral",
+            "--world",
+            cave,
+            "--config",
+            config.to_str().unwrap(),
+        ],
+        b"go to the south-east chamber\n1\ncancel that\n",
+        home.path(),
+    );
+    assert_ok(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.matches("ignored from").count(), 1, "{err}");
+    assert!(
+        err.contains("topics.cmd_vel") && err.contains("sil.encoder.dropout"),
+        "{err}"
+    );
+    assert!(!err.contains("speeds.maximum_speed"), "{err}");
+    let events = json_events(&out);
+    let pose = events.iter().rfind(|e| e["type"] == "pose").unwrap();
+    // The chamber's yaw_deg is 180: the robot ends facing it.
+    let yaw = pose["yaw_deg"].as_f64().unwrap();
+    assert!((yaw.abs() - 180.0).abs() < 2.0, "{yaw}");
+    let bad = home.path().join("bad_config.yaml");
+    std::fs::write(&bad, "speeds:\n  maximum_speed: fast\n").unwrap();
+    let out = sil(
+        &[
+            "chat",
+            "--ephemeral",
+            "--world",
+            cave,
+            "--config",
+            bad.to_str().unwrap(),
+        ],
+        b"",
+        home.path(),
+    );
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("`speeds.maximum_speed`") && err.contains("number"),
+        "{err}"
+    );
+}

@@ -22,6 +22,9 @@ pub enum Error {
         /// The parser's message (with line and column).
         detail: String,
     },
+    /// A key (or a value of a closed set) that the file format does not have.
+    #[error("{0}")]
+    Unknown(Box<UnknownName>),
     /// An entry of a file is invalid.
     #[error("{path}: entry `{entry}`: {detail}")]
     Entry {
@@ -51,6 +54,43 @@ pub enum Error {
         /// What went wrong.
         detail: String,
     },
+}
+
+/// An unknown key or value, where it is, and the nearest valid one.
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{path}: `{name}`: unknown {what}{}, {hint}{}",
+    in_context(context),
+    at_location(location)
+)]
+pub struct UnknownName {
+    /// The file.
+    pub path: PathBuf,
+    /// `key` or `value`.
+    pub what: &'static str,
+    /// The unknown key or value.
+    pub name: String,
+    /// Where in the file (a dotted path of keys; empty at the top level).
+    pub context: String,
+    /// The nearest valid name ("did you mean `x`?") or the valid names.
+    pub hint: String,
+    /// Line and column, when the parser gave them.
+    pub location: Option<String>,
+}
+
+fn in_context(context: &str) -> String {
+    if context.is_empty() {
+        String::new()
+    } else {
+        format!(" in `{context}`")
+    }
+}
+
+fn at_location(location: &Option<String>) -> String {
+    location
+        .as_deref()
+        .map(|l| format!(" ({l})"))
+        .unwrap_or_default()
 }
 
 impl Error {

@@ -6,6 +6,7 @@ use std::f64::consts::{PI, TAU};
 
 /// A point in the world frame, metres.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Point {
     /// x, metres.
     pub x: f64,
@@ -32,6 +33,7 @@ impl Point {
 
 /// A planar pose: position and heading.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Pose {
     /// x, metres.
     pub x: f64,

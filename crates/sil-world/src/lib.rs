@@ -18,21 +18,24 @@
 mod error;
 pub mod geometry;
 pub mod map;
+pub mod map_image;
 pub mod objects;
 pub mod office;
 pub mod perception;
 pub mod pgm;
 pub mod places;
 mod planner;
+mod reach;
 pub mod render;
 pub mod robot;
 pub mod sim;
 pub mod visibility;
 mod world;
+mod yaml;
 
 pub use error::{Error, Result};
 pub use geometry::{normalize_angle, Point, Pose};
-pub use map::{Cell, OccupancyMap};
+pub use map::{Cell, MapMode, OccupancyGrid, OccupancyMap};
 pub use objects::Object;
 pub use places::{Place, PlaceMatch};
 pub use planner::{

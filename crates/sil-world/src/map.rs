@@ -1,13 +1,28 @@
-//! Occupancy maps in ROS `map_server` format (`map.yaml` + a PGM image).
+//! Occupancy maps in ROS `map_server` format (`map.yaml` + an image), or
+//! from a live `nav_msgs/OccupancyGrid`.
 //!
-//! As `map_server` reads them (trinary mode): a pixel value `v` of an image
-//! with maximum `m` has occupancy probability `p = (m − v) / m` (or `v / m`
-//! with `negate: 1`); `p > occupied_thresh` is occupied, `p < free_thresh`
-//! is free, anything between is unknown. Image row 0 is the top of the map;
-//! `origin` is the pose of the lower-left pixel's corner in the world frame.
+//! A map keeps, for every cell, the value `map_server` would publish in its
+//! `OccupancyGrid` (−1 unknown, 0 free … 100 occupied), computed from the
+//! image as `nav2_map_server` does (ROS 1's `map_server` agrees in trinary
+//! mode; its scale mode writes `1 + 98·r` where Nav2 writes `100·r`, and its
+//! raw mode keeps bytes above 100 where Nav2 makes them unknown):
+//!
+//! - the colour channels of a pixel are averaged (in trinary mode the alpha
+//!   channel is averaged in too) to a shade `s` in 0..1;
+//! - `occ = 1 − s`, or `s` with `negate`;
+//! - **trinary**: `occ > occupied_thresh` → 100, `occ < free_thresh` → 0,
+//!   else −1;
+//! - **scale**: a pixel that is not opaque → −1; then as trinary, but a value
+//!   between the thresholds is `round(100 · (occ − free) / (occupied − free))`;
+//! - **raw**: `round(255 · s)` is the value when it lies in 0..=100, else −1.
+//!
+//! For planning and sight a value ≥ [`OCCUPIED_VALUE`] is an obstacle, −1 is
+//! unknown (never planned through, and called unexplored), anything else is
+//! free. Image row 0 is the top of the map; `origin` is the pose of the
+//! lower-left pixel's corner in the world frame.
 
 use crate::geometry::{Point, Pose};
-use crate::pgm;
+use crate::map_image::Pixels;
 use serde::Deserialize;
 
 /// The state of one cell.
@@ -17,28 +32,97 @@ pub enum Cell {
     Free,
     /// An obstacle.
     Occupied,
-    /// Neither known free nor occupied (never entered by the robot).
+    /// Neither known free nor occupied (never seen by the robot that made the map).
     Unknown,
 }
 
-/// The fields of `map.yaml`.
+/// Cell values from this one up are obstacles: the occupancy `map_saver`
+/// saves as occupied with its default `occupied_thresh` of 0.65.
+pub const OCCUPIED_VALUE: i8 = 65;
+
+/// The cell value of an unknown cell.
+pub const UNKNOWN_VALUE: i8 = -1;
+
+impl Cell {
+    /// The state a cell value stands for.
+    pub fn of_value(v: i8) -> Cell {
+        if !(0..=100).contains(&v) {
+            Cell::Unknown
+        } else if v >= OCCUPIED_VALUE {
+            Cell::Occupied
+        } else {
+            Cell::Free
+        }
+    }
+
+    /// The value `map_server` gives a cell in this state (trinary).
+    pub fn value(self) -> i8 {
+        match self {
+            Cell::Free => 0,
+            Cell::Occupied => 100,
+            Cell::Unknown => UNKNOWN_VALUE,
+        }
+    }
+}
+
+/// How pixels become cell values (`mode` in `map.yaml`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MapMode {
+    /// Free, occupied or unknown (the default).
+    #[default]
+    Trinary,
+    /// Between the thresholds, occupancy scaled to 0..100; transparent pixels unknown.
+    Scale,
+    /// The pixel value is the cell value.
+    Raw,
+}
+
+/// `negate` as map_server reads it: 0 or 1, or a YAML boolean.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Negate(pub bool);
+
+impl<'de> Deserialize<'de> for Negate {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Bool(bool),
+            Int(i64),
+        }
+        match Raw::deserialize(d)? {
+            Raw::Bool(b) => Ok(Negate(b)),
+            Raw::Int(0) => Ok(Negate(false)),
+            Raw::Int(1) => Ok(Negate(true)),
+            Raw::Int(n) => Err(serde::de::Error::custom(format!(
+                "negate must be 0 or 1, got {n}"
+            ))),
+        }
+    }
+}
+
+/// The fields of `map.yaml` (exactly map_server's; any other key is an error).
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct MapYaml {
-    /// Image path, relative to the YAML file unless absolute.
+    /// Image path, relative to the YAML file's folder unless absolute.
     pub image: String,
     /// Metres per cell.
     pub resolution: f64,
     /// `[x, y, yaw]` of the lower-left pixel.
     pub origin: [f64; 3],
-    /// Inverts the colour convention (0 or 1).
+    /// Inverts the colour convention.
     #[serde(default)]
-    pub negate: u8,
+    pub negate: Negate,
     /// Occupancy probability above which a cell is occupied.
     #[serde(default = "default_occupied")]
     pub occupied_thresh: f64,
     /// Occupancy probability below which a cell is free.
     #[serde(default = "default_free")]
     pub free_thresh: f64,
+    /// How pixels become cell values.
+    #[serde(default)]
+    pub mode: MapMode,
 }
 
 fn default_occupied() -> f64 {
@@ -49,6 +133,22 @@ fn default_free() -> f64 {
     0.196
 }
 
+/// A map as a robot publishes it on `/map` (`nav_msgs/OccupancyGrid`): row-major
+/// values from the lower-left cell, −1 unknown, 0..100 occupancy.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupancyGrid {
+    /// `info.width`.
+    pub width: usize,
+    /// `info.height`.
+    pub height: usize,
+    /// `info.resolution`, metres per cell.
+    pub resolution: f64,
+    /// `info.origin` as a planar pose (the yaw of its quaternion).
+    pub origin: Pose,
+    /// `data`.
+    pub data: Vec<i8>,
+}
+
 /// An occupancy grid: `width × height` cells of `resolution` metres, cell
 /// `(col, row)` with row 0 at the bottom (the map frame's y grows upwards).
 #[derive(Debug, Clone)]
@@ -57,7 +157,7 @@ pub struct OccupancyMap {
     height: usize,
     resolution: f64,
     origin: Pose,
-    cells: Vec<Cell>,
+    values: Vec<i8>,
     /// Distance in metres from each cell's centre to the nearest non-free cell's centre.
     clearance: Vec<f32>,
 }
@@ -71,47 +171,120 @@ impl OccupancyMap {
         origin: Pose,
         cells: Vec<Cell>,
     ) -> Self {
-        let clearance = clearance_map(width, height, resolution, &cells);
+        Self::from_values(
+            width,
+            height,
+            resolution,
+            origin,
+            cells.into_iter().map(Cell::value).collect(),
+        )
+    }
+
+    fn from_values(
+        width: usize,
+        height: usize,
+        resolution: f64,
+        origin: Pose,
+        values: Vec<i8>,
+    ) -> Self {
+        let clearance = clearance_map(width, height, resolution, &values);
         Self {
             width,
             height,
             resolution,
             origin,
-            cells,
+            values,
             clearance,
         }
     }
 
-    /// Interprets a greyscale image as `map_server` does.
-    pub fn from_image(img: &pgm::Gray, meta: &MapYaml) -> Self {
-        let max = f64::from(img.maxval);
-        let mut cells = vec![Cell::Unknown; img.width * img.height];
-        for row_top in 0..img.height {
-            let row = img.height - 1 - row_top;
-            for col in 0..img.width {
-                let v = f64::from(img.pixels[row_top * img.width + col]);
-                let p = if meta.negate != 0 {
-                    v / max
-                } else {
-                    (max - v) / max
-                };
-                cells[row * img.width + col] = if p > meta.occupied_thresh {
-                    Cell::Occupied
-                } else if p < meta.free_thresh {
-                    Cell::Free
-                } else {
-                    Cell::Unknown
-                };
+    /// A map from a robot's `OccupancyGrid`; errors say which field is wrong.
+    pub fn from_grid(grid: OccupancyGrid) -> Result<Self, String> {
+        if grid.width == 0 || grid.height == 0 {
+            return Err(format!(
+                "info.width × info.height is {} × {}: an empty map",
+                grid.width, grid.height
+            ));
+        }
+        if grid.width.checked_mul(grid.height) != Some(grid.data.len()) {
+            return Err(format!(
+                "data holds {} cells, info.width × info.height is {} × {}",
+                grid.data.len(),
+                grid.width,
+                grid.height
+            ));
+        }
+        if !(grid.resolution.is_finite() && grid.resolution > 0.0) {
+            return Err(format!(
+                "info.resolution must be a positive number, got {}",
+                grid.resolution
+            ));
+        }
+        if !grid.origin.is_finite() {
+            return Err("info.origin must be finite".into());
+        }
+        Ok(Self::from_values(
+            grid.width,
+            grid.height,
+            grid.resolution,
+            grid.origin,
+            grid.data,
+        ))
+    }
+
+    /// Interprets an image as `map_server` does (see the module's documentation).
+    pub fn from_image(img: &Pixels, meta: &MapYaml) -> Self {
+        let max = f64::from(img.max);
+        let mut values = vec![UNKNOWN_VALUE; img.width * img.height];
+        if img.channels() == 1 {
+            // One grey channel (most maps): a value per grey level.
+            let lut: Vec<i8> = (0..=img.max)
+                .map(|v| pixel_value(f64::from(v) / max, true, meta))
+                .collect();
+            for (row_top, line) in img.data.chunks_exact(img.width).enumerate() {
+                let row = img.height - 1 - row_top;
+                let out = &mut values[row * img.width..(row + 1) * img.width];
+                for (o, &v) in out.iter_mut().zip(line) {
+                    *o = lut[usize::from(v)];
+                }
+            }
+        } else {
+            let averaged = img.colours + usize::from(img.alpha && meta.mode == MapMode::Trinary);
+            for row_top in 0..img.height {
+                let row = img.height - 1 - row_top;
+                for col in 0..img.width {
+                    let px = img.pixel(col, row_top);
+                    let sum: f64 = px[..averaged].iter().map(|&v| f64::from(v)).sum();
+                    let shade = sum / averaged as f64 / max;
+                    let opaque = !img.alpha || px[img.colours] == img.max;
+                    values[row * img.width + col] = pixel_value(shade, opaque, meta);
+                }
             }
         }
         let [x, y, yaw] = meta.origin;
-        Self::from_cells(
+        Self::from_values(
             img.width,
             img.height,
             meta.resolution,
             Pose { x, y, yaw },
-            cells,
+            values,
         )
+    }
+
+    /// The cell values, row-major from the lower-left cell (as in `OccupancyGrid.data`).
+    pub fn values(&self) -> &[i8] {
+        &self.values
+    }
+
+    /// The map as a robot would publish it.
+    pub fn to_grid(&self) -> OccupancyGrid {
+        OccupancyGrid {
+            width: self.width,
+            height: self.height,
+            resolution: self.resolution,
+            origin: self.origin,
+            data: self.values.clone(),
+        }
     }
 
     /// Cells per row.
@@ -162,7 +335,7 @@ impl OccupancyMap {
     /// The state of cell `(col, row)` (`Occupied` outside the map).
     pub fn cell(&self, col: usize, row: usize) -> Cell {
         if col < self.width && row < self.height {
-            self.cells[self.index(col, row)]
+            Cell::of_value(self.values[self.index(col, row)])
         } else {
             Cell::Occupied
         }
@@ -301,13 +474,45 @@ impl OccupancyMap {
     }
 }
 
+/// The cell value of one pixel of shade `shade` (0 black … 1 white).
+fn pixel_value(shade: f64, opaque: bool, meta: &MapYaml) -> i8 {
+    if meta.mode == MapMode::Raw {
+        let v = (shade * 255.0).round();
+        return if (0.0..=100.0).contains(&v) {
+            v as i8
+        } else {
+            UNKNOWN_VALUE
+        };
+    }
+    if meta.mode == MapMode::Scale && !opaque {
+        return UNKNOWN_VALUE;
+    }
+    let occ = if meta.negate.0 { shade } else { 1.0 - shade };
+    if occ > meta.occupied_thresh {
+        100
+    } else if occ < meta.free_thresh {
+        0
+    } else if meta.mode == MapMode::Trinary {
+        UNKNOWN_VALUE
+    } else {
+        let ratio = (occ - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh);
+        (100.0 * ratio).round().clamp(0.0, 100.0) as i8
+    }
+}
+
 /// Euclidean distance transform (Felzenszwalb & Huttenlocher): metres from
 /// each cell centre to the nearest non-free cell centre.
-fn clearance_map(width: usize, height: usize, resolution: f64, cells: &[Cell]) -> Vec<f32> {
+fn clearance_map(width: usize, height: usize, resolution: f64, values: &[i8]) -> Vec<f32> {
     const INF: f64 = 1e20;
-    let mut grid: Vec<f64> = cells
+    let mut grid: Vec<f64> = values
         .iter()
-        .map(|c| if *c == Cell::Free { INF } else { 0.0 })
+        .map(|&v| {
+            if Cell::of_value(v) == Cell::Free {
+                INF
+            } else {
+                0.0
+            }
+        })
         .collect();
     let mut f = vec![0.0; width.max(height)];
     let mut d = vec![0.0; width.max(height)];
@@ -408,30 +613,91 @@ mod tests {
         assert!(open.clearance(1, 0) > 1e6);
     }
 
-    #[test]
-    fn map_server_thresholds_and_negate() {
-        let img = pgm::Gray {
-            width: 3,
+    fn grey(pixels: Vec<u16>) -> Pixels {
+        Pixels {
+            width: pixels.len(),
             height: 1,
-            maxval: 255,
-            pixels: vec![0, 205, 254],
-        };
-        let mut meta = MapYaml {
+            colours: 1,
+            alpha: false,
+            max: 255,
+            data: pixels,
+        }
+    }
+
+    fn meta(mode: MapMode, negate: bool) -> MapYaml {
+        MapYaml {
             image: String::new(),
             resolution: 0.05,
             origin: [0.0, 0.0, 0.0],
-            negate: 0,
+            negate: Negate(negate),
             occupied_thresh: 0.65,
             free_thresh: 0.196,
-        };
-        let m = OccupancyMap::from_image(&img, &meta);
+            mode,
+        }
+    }
+
+    #[test]
+    fn map_server_thresholds_and_negate() {
+        let img = grey(vec![0, 205, 254]);
+        let m = OccupancyMap::from_image(&img, &meta(MapMode::Trinary, false));
         assert_eq!(
             [m.cell(0, 0), m.cell(1, 0), m.cell(2, 0)],
             [Cell::Occupied, Cell::Unknown, Cell::Free]
         );
-        meta.negate = 1;
-        let m = OccupancyMap::from_image(&img, &meta);
+        assert_eq!(m.values(), &[100, -1, 0]);
+        let m = OccupancyMap::from_image(&img, &meta(MapMode::Trinary, true));
         assert_eq!([m.cell(0, 0), m.cell(2, 0)], [Cell::Free, Cell::Occupied]);
+    }
+
+    #[test]
+    fn scale_and_raw_modes() {
+        // occ of 128 = 0.498: between the thresholds, (0.498 - 0.196) / 0.454 = 0.665.
+        let img = grey(vec![0, 128, 254, 50]);
+        let m = OccupancyMap::from_image(&img, &meta(MapMode::Scale, false));
+        assert_eq!(m.values(), &[100, 67, 0, 100]);
+        let m = OccupancyMap::from_image(&img, &meta(MapMode::Raw, false));
+        assert_eq!(m.values(), &[0, -1, -1, 50]);
+        // A transparent pixel is unknown in scale mode; in trinary, alpha is averaged in.
+        let rgba = Pixels {
+            width: 2,
+            height: 1,
+            colours: 3,
+            alpha: true,
+            max: 255,
+            data: vec![254, 254, 254, 0, 0, 0, 0, 255],
+        };
+        let m = OccupancyMap::from_image(&rgba, &meta(MapMode::Scale, false));
+        assert_eq!(m.values(), &[-1, 100]);
+        let m = OccupancyMap::from_image(&rgba, &meta(MapMode::Trinary, false));
+        // (254·3 + 0) / 4 = 190.5 → occ 0.253: unknown; (0·3 + 255) / 4 → occ 0.75: occupied.
+        assert_eq!(m.values(), &[-1, 100]);
+    }
+
+    #[test]
+    fn a_grid_is_checked_and_kept_as_it_is() {
+        let grid = OccupancyGrid {
+            width: 2,
+            height: 2,
+            resolution: 0.1,
+            origin: Pose::default(),
+            data: vec![0, 100, -1, 30],
+        };
+        let m = OccupancyMap::from_grid(grid.clone()).unwrap();
+        assert_eq!(m.to_grid(), grid);
+        assert_eq!(m.cell(0, 1), Cell::Unknown);
+        assert_eq!(m.cell(1, 1), Cell::Free);
+        let short = OccupancyGrid {
+            data: vec![0; 3],
+            ..grid.clone()
+        };
+        assert!(OccupancyMap::from_grid(short)
+            .unwrap_err()
+            .contains("data holds 3"));
+        let flat = OccupancyGrid {
+            resolution: 0.0,
+            ..grid
+        };
+        assert!(OccupancyMap::from_grid(flat).is_err());
     }
 
     #[test]

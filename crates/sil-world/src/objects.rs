@@ -8,6 +8,7 @@ use std::path::Path;
 
 /// One object standing in the world.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Object {
     /// Class label (chair, desk, printer, …).
     pub class: String,
@@ -24,6 +25,7 @@ pub struct Object {
 }
 
 #[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct ObjectsFile {
     #[serde(default)]
     objects: Vec<Object>,
@@ -35,10 +37,7 @@ pub fn parse_objects(
     path: &Path,
     place_exists: impl Fn(&str) -> bool,
 ) -> Result<Vec<Object>> {
-    let file: ObjectsFile = serde_yaml_ng::from_str(text).map_err(|e| Error::Yaml {
-        path: path.to_path_buf(),
-        detail: e.to_string(),
-    })?;
+    let file: ObjectsFile = crate::yaml::parse(text, path)?;
     for (i, o) in file.objects.iter().enumerate() {
         let entry = format!("objects[{i}] ({})", o.class);
         if o.class.trim().is_empty() {

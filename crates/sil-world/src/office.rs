@@ -384,6 +384,7 @@ pub fn files() -> WorldFiles {
         dir: PathBuf::from("<built-in office>"),
         map_yaml: map_yaml(),
         image: ("map.pgm".into(), encode_p5(WIDTH, HEIGHT, &draw_map())),
+        places_file: "places.yaml".into(),
         places_yaml: places_yaml(),
         objects_yaml: Some(objects_yaml()),
         robot_yaml: Some(ROBOT_YAML.into()),

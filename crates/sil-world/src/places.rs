@@ -29,8 +29,11 @@ pub struct Place {
     pub z: f64,
     /// Room type (office, kitchen, corridor, …), if given.
     pub room_type: Option<String>,
-    /// How far the place's area reaches from `position`, metres.
+    /// How far the place's area reaches from `position`, metres (the goal
+    /// tolerance: a goal the robot cannot stand on moves within it).
     pub radius: f64,
+    /// The heading to end at, degrees (counter-clockwise from +x), if given.
+    pub yaw_deg: Option<f64>,
 }
 
 impl Place {
@@ -45,10 +48,32 @@ impl Place {
 /// A candidate for a spoken place name.
 pub type PlaceMatch = sil_core::names::NameMatch;
 
+/// The top-level sections of the SIL authors' `sil_config.yaml` other than
+/// `destinations`. A places file with any of them is read as that file: its
+/// destinations are the places, and the rest is the agent's settings
+/// (read by the `sil` command, not here).
+pub const SIL_CONFIG_SECTIONS: [&str; 14] = [
+    "sil",
+    "memory",
+    "interaction",
+    "logging",
+    "performance",
+    "safety",
+    "evaluation",
+    "topics",
+    "models",
+    "speeds",
+    "execution",
+    "speech",
+    "destination_resolver",
+    "debug",
+];
+
 #[derive(Debug, Deserialize)]
 struct PlacesFile {
-    #[serde(default)]
-    destinations: Entries,
+    destinations: Option<Entries>,
+    #[serde(flatten)]
+    other: BTreeMap<String, serde::de::IgnoredAny>,
 }
 
 /// The `destinations` mapping in file order, duplicates kept (a map type
@@ -83,6 +108,7 @@ impl<'de> Deserialize<'de> for Entries {
 }
 
 #[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PlaceEntry {
     display_name: Option<String>,
     #[serde(default)]
@@ -91,9 +117,11 @@ struct PlaceEntry {
     #[serde(rename = "type")]
     room_type: Option<String>,
     radius: Option<f64>,
+    yaw_deg: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Coords {
     x: f64,
     y: f64,
@@ -104,15 +132,58 @@ struct Coords {
 /// Default radius of a place's area, metres (DESIGN.md §5).
 pub const DEFAULT_PLACE_RADIUS: f64 = 1.0;
 
-/// Parses `places.yaml` (or an official `sil_config.yaml`: only its
-/// `destinations` key is read, unknown keys are ignored).
+/// The places of a places file, and whether it is a whole `sil_config.yaml`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Destinations {
+    /// The places, sorted by key.
+    pub places: Vec<Place>,
+    /// The file's other top-level sections ([`SIL_CONFIG_SECTIONS`]), in
+    /// file order; empty for a plain `places.yaml`.
+    pub config_sections: Vec<String>,
+}
+
+/// Parses `places.yaml` (see [`parse_destinations`]) and returns its places.
 pub fn parse_places(text: &str, path: &Path) -> Result<Vec<Place>> {
-    let file: PlacesFile = serde_yaml_ng::from_str(text).map_err(|e| Error::Yaml {
-        path: path.to_path_buf(),
-        detail: e.to_string(),
+    parse_destinations(text, path).map(|d| d.places)
+}
+
+/// Parses a places file: `destinations`, and in an official
+/// `sil_config.yaml` its other sections. Any other top-level key, and any
+/// unknown key of a place, is an error naming the nearest valid key; so is
+/// a file without places.
+pub fn parse_destinations(text: &str, path: &Path) -> Result<Destinations> {
+    let file: PlacesFile = crate::yaml::parse(text, path)?;
+    let valid: Vec<String> = std::iter::once("destinations")
+        .chain(SIL_CONFIG_SECTIONS)
+        .map(String::from)
+        .collect();
+    let mut config_sections = Vec::new();
+    for key in file.other.keys() {
+        if SIL_CONFIG_SECTIONS.contains(&key.as_str()) {
+            config_sections.push(key.clone());
+        } else {
+            return Err(Error::Unknown(Box::new(crate::error::UnknownName {
+                path: path.to_path_buf(),
+                what: "key",
+                name: key.clone(),
+                context: String::new(),
+                hint: crate::yaml::hint(key, &valid),
+                location: None,
+            })));
+        }
+    }
+    let entries = file.destinations.ok_or_else(|| {
+        Error::entry(
+            path,
+            "destinations",
+            "missing: a places file lists its places under `destinations:`",
+        )
     })?;
-    let mut places: Vec<Place> = Vec::with_capacity(file.destinations.0.len());
-    for (key, e) in file.destinations.0 {
+    if entries.0.is_empty() {
+        return Err(Error::entry(path, "destinations", "no places are listed"));
+    }
+    let mut places: Vec<Place> = Vec::with_capacity(entries.0.len());
+    for (key, e) in entries.0 {
         if places.iter().any(|p| p.key == key) {
             return Err(Error::entry(path, &key, "the key appears twice"));
         }
@@ -129,6 +200,9 @@ pub fn parse_places(text: &str, path: &Path) -> Result<Vec<Place>> {
                 "radius must be a positive number, got {radius}"
             )));
         }
+        if let Some(yaw) = e.yaw_deg.filter(|y| !y.is_finite()) {
+            return Err(bad(format!("yaw_deg must be finite, got {yaw}")));
+        }
         if normalize_name(&key).is_empty() {
             return Err(bad("the key has no letters or digits".into()));
         }
@@ -140,11 +214,15 @@ pub fn parse_places(text: &str, path: &Path) -> Result<Vec<Place>> {
             z: e.coords.z,
             room_type: e.room_type,
             radius,
+            yaw_deg: e.yaw_deg,
         });
     }
     check_unique_names(&places, path)?;
     places.sort_by(|a, b| a.key.cmp(&b.key));
-    Ok(places)
+    Ok(Destinations {
+        places,
+        config_sections,
+    })
 }
 
 fn check_unique_names(places: &[Place], path: &Path) -> Result<()> {
@@ -187,7 +265,7 @@ mod tests {
     use super::*;
 
     const YAML: &str = r#"
-robot_name: tiago          # keys outside `destinations` are ignored
+speeds: {maximum_speed: 1.0}   # a section of the authors' sil_config.yaml
 destinations:
   professor_office:
     display_name: "Professor's Office"
@@ -200,7 +278,7 @@ destinations:
     coords: {x: 5.0, y: 2.0, z: 0.0}
     type: lab
     radius: 3.0
-    frame_id: map            # unknown per-entry keys are ignored too
+    yaw_deg: 90
   kitchen:
     coords: {x: 1.0, y: -2.0}
 "#;
@@ -217,6 +295,31 @@ destinations:
         assert_eq!(k.display_name, "kitchen");
         assert_eq!(k.radius, DEFAULT_PLACE_RADIUS);
         assert_eq!(k.room_type, None);
+        let lab = p.iter().find(|p| p.key == "robotics_lab").unwrap();
+        assert_eq!(lab.yaw_deg, Some(90.0));
+        let d = parse_destinations(YAML, Path::new("places.yaml")).unwrap();
+        assert_eq!(d.config_sections, vec!["speeds".to_string()]);
+    }
+
+    #[test]
+    fn unknown_keys_and_empty_files_are_errors() {
+        let err = |text: &str| {
+            parse_places(text, Path::new("w/places.yaml"))
+                .unwrap_err()
+                .to_string()
+        };
+        let m = err("destination:\n  a:\n    coords: {x: 0, y: 0}\n");
+        assert!(m.contains("`destination`: unknown key"), "{m}");
+        assert!(m.contains("did you mean `destinations`?"), "{m}");
+        let m = err("destinations:\n  a:\n    coords: {x: 0, y: 0}\n    alias: [b]\n");
+        assert!(
+            m.contains("`alias`: unknown key") && m.contains("`aliases`"),
+            "{m}"
+        );
+        let m = err("destinations:\n  a:\n    coords: {x: 0, yy: 0}\n");
+        assert!(m.contains("`yy`"), "{m}");
+        assert!(err("destinations: {}\n").contains("no places"));
+        assert!(err("sil: {enable: true}\n").contains("destinations"));
     }
 
     #[test]

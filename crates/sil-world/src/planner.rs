@@ -67,6 +67,16 @@ pub enum NoPath {
         /// y, metres.
         y: f64,
     },
+    /// A point lies in space the map does not know (never seen while mapping).
+    #[error("the {end:?} ({x:.2}, {y:.2}) lies in unexplored space (unknown on the map)")]
+    Unexplored {
+        /// Which end.
+        end: End,
+        /// x, metres.
+        x: f64,
+        /// y, metres.
+        y: f64,
+    },
     /// Start and goal are both free but not connected through space the robot fits in.
     #[error("no free path from ({from_x:.2}, {from_y:.2}) to ({to_x:.2}, {to_y:.2})")]
     Unreachable {
@@ -143,14 +153,19 @@ fn endpoint(map: &OccupancyMap, p: Point, end: End) -> Result<(usize, usize), No
         x: p.x,
         y: p.y,
     })?;
-    if map.cell(cell.0, cell.1) != Cell::Free {
-        return Err(NoPath::InObstacle {
+    match map.cell(cell.0, cell.1) {
+        Cell::Free => Ok(cell),
+        Cell::Unknown => Err(NoPath::Unexplored {
             end,
             x: p.x,
             y: p.y,
-        });
+        }),
+        Cell::Occupied => Err(NoPath::InObstacle {
+            end,
+            x: p.x,
+            y: p.y,
+        }),
     }
-    Ok(cell)
 }
 
 /// Plans to the point nearest `target` (within `within_m`) where the robot

@@ -114,15 +114,13 @@ impl CameraConfig {
 impl RobotConfig {
     /// Parses `robot.yaml` and checks every value.
     pub fn parse(text: &str, path: &Path) -> Result<Self> {
-        let cfg: RobotConfig = serde_yaml_ng::from_str(text).map_err(|e| Error::Yaml {
-            path: path.to_path_buf(),
-            detail: e.to_string(),
-        })?;
+        let cfg: RobotConfig = crate::yaml::parse(text, path)?;
         cfg.validate(path)?;
         Ok(cfg)
     }
 
-    fn validate(&self, path: &Path) -> Result<()> {
+    /// Checks every value; errors name `path` and the field.
+    pub fn validate(&self, path: &Path) -> Result<()> {
         let positive = [
             ("radius", self.radius),
             ("max_linear_speed", self.max_linear_speed),

@@ -2,15 +2,20 @@
 //! from a directory or from the built-in worlds compiled into the binary.
 
 use crate::geometry::Point;
-use crate::map::{Cell, MapYaml, OccupancyMap};
+use crate::map::{Cell, MapYaml, OccupancyGrid, OccupancyMap};
 use crate::objects::{parse_objects, Object};
-use crate::places::{rank_places, Place, PlaceMatch};
+use crate::places::{parse_destinations, rank_places, Place, PlaceMatch};
+use crate::reach::Reach;
 use crate::robot::RobotConfig;
-use crate::{pgm, Error, Result};
+use crate::{map_image, planner, Error, Result};
 use std::path::{Path, PathBuf};
 
 /// Names of the built-in worlds.
 pub const BUILTIN_WORLDS: [&str; 1] = ["office"];
+
+/// The places file of a world directory: `places.yaml`, or else the SIL
+/// authors' `sil_config.yaml` (whose `destinations` are the places).
+pub const PLACES_FILES: [&str; 2] = ["places.yaml", "sil_config.yaml"];
 
 /// The files of a world, read into memory.
 #[derive(Debug, Clone)]
@@ -19,9 +24,12 @@ pub struct WorldFiles {
     pub dir: PathBuf,
     /// `map.yaml`.
     pub map_yaml: String,
-    /// The image `map.yaml` names, with its file name.
+    /// The image `map.yaml` names: its path as resolved (relative to `dir`
+    /// unless absolute, as map_server resolves it), and its bytes.
     pub image: (String, Vec<u8>),
-    /// `places.yaml`.
+    /// Which places file was read (one of [`PLACES_FILES`]).
+    pub places_file: String,
+    /// Its contents.
     pub places_yaml: String,
     /// `objects.yaml`, if present.
     pub objects_yaml: Option<String>,
@@ -35,11 +43,17 @@ pub struct World {
     name: String,
     map: OccupancyMap,
     places: Vec<Place>,
+    /// Where navigation to each place (same order) ends, or why it cannot.
+    goals: Vec<std::result::Result<Point, String>>,
     objects: Vec<Object>,
     robot: RobotConfig,
     /// For each object standing on occupied cells: the sorted cell indices of
     /// its body (see [`crate::visibility`]).
     object_bodies: Vec<Vec<usize>>,
+    /// What loading found questionable but not fatal.
+    warnings: Vec<String>,
+    /// The places file, when it is a whole `sil_config.yaml`.
+    sil_config: Option<PathBuf>,
 }
 
 fn read(path: &Path) -> Result<String> {
@@ -54,22 +68,41 @@ fn read_optional(path: &Path) -> Result<Option<String>> {
     }
 }
 
+/// The places file of `dir` and its contents.
+fn read_places(dir: &Path) -> Result<(String, String)> {
+    for name in PLACES_FILES {
+        if let Some(text) = read_optional(&dir.join(name))? {
+            return Ok((name.to_string(), text));
+        }
+    }
+    Err(Error::entry(
+        dir,
+        "places",
+        "neither places.yaml nor sil_config.yaml is there: a world names its places in one of them",
+    ))
+}
+
 impl WorldFiles {
     /// Reads a world directory.
     pub fn read_dir(dir: &Path) -> Result<Self> {
         let map_yaml_path = dir.join("map.yaml");
         let map_yaml = read(&map_yaml_path)?;
-        let meta: MapYaml = serde_yaml_ng::from_str(&map_yaml).map_err(|e| Error::Yaml {
-            path: map_yaml_path.clone(),
-            detail: e.to_string(),
-        })?;
+        let meta: MapYaml = crate::yaml::parse(&map_yaml, &map_yaml_path)?;
         let image_path = dir.join(&meta.image);
-        let image = std::fs::read(&image_path).map_err(|e| Error::io(&image_path, e))?;
+        let image = std::fs::read(&image_path).map_err(|e| {
+            Error::entry(
+                &map_yaml_path,
+                "image",
+                format!("cannot read {}: {e}", image_path.display()),
+            )
+        })?;
+        let (places_file, places_yaml) = read_places(dir)?;
         Ok(Self {
             dir: dir.to_path_buf(),
             map_yaml,
-            image: (meta.image, image),
-            places_yaml: read(&dir.join("places.yaml"))?,
+            image: (image_path.display().to_string(), image),
+            places_file,
+            places_yaml,
             objects_yaml: read_optional(&dir.join("objects.yaml"))?,
             robot_yaml: read_optional(&dir.join("robot.yaml"))?,
         })
@@ -79,11 +112,7 @@ impl WorldFiles {
 impl World {
     /// Loads a world directory.
     pub fn load(dir: &Path) -> Result<Self> {
-        let name = dir.file_name().map_or_else(
-            || dir.display().to_string(),
-            |n| n.to_string_lossy().into_owned(),
-        );
-        Self::from_files(&name, &WorldFiles::read_dir(dir)?)
+        Self::from_files(&dir_name(dir), &WorldFiles::read_dir(dir)?)
     }
 
     /// A built-in world by name (`office`).
@@ -108,42 +137,69 @@ impl World {
 
     /// Builds and validates a world from its files.
     pub fn from_files(name: &str, files: &WorldFiles) -> Result<Self> {
-        let dir = &files.dir;
-        let map_path = dir.join("map.yaml");
-        let meta: MapYaml = serde_yaml_ng::from_str(&files.map_yaml).map_err(|e| Error::Yaml {
-            path: map_path.clone(),
-            detail: e.to_string(),
-        })?;
-        let image_path = dir.join(&files.image.0);
-        let img = pgm::parse(&files.image.1).map_err(|detail| Error::Image {
-            path: image_path,
+        let map_path = files.dir.join("map.yaml");
+        let meta: MapYaml = crate::yaml::parse(&files.map_yaml, &map_path)?;
+        check_map_meta(&meta, &map_path)?;
+        let img = map_image::decode(&files.image.1).map_err(|detail| Error::Image {
+            path: PathBuf::from(&files.image.0),
             detail,
         })?;
-        check_map_meta(&meta, &map_path)?;
         let map = OccupancyMap::from_image(&img, &meta);
-        let places_path = dir.join("places.yaml");
-        let places = crate::places::parse_places(&files.places_yaml, &places_path)?;
-        for p in &places {
-            match map.cell_at(p.position) {
-                None => {
-                    return Err(Error::entry(
-                        &places_path,
-                        &p.key,
-                        format!("({}, {}) lies outside the map", p.position.x, p.position.y),
-                    ))
-                }
-                Some(Cell::Free) => {}
-                Some(_) => {
-                    return Err(Error::entry(
-                        &places_path,
-                        &p.key,
-                        format!(
-                            "({}, {}) lies inside an obstacle",
-                            p.position.x, p.position.y
-                        ),
-                    ))
-                }
-            }
+        drop(img);
+        Self::with_map(name, map, files)
+    }
+
+    /// A world on a map a robot published (`nav_msgs/OccupancyGrid` on
+    /// `/map`), with the places, objects and robot of `dir` (a world
+    /// directory without its map, or the folder of a `sil_config.yaml`).
+    pub fn from_grid(name: &str, grid: OccupancyGrid, dir: &Path) -> Result<Self> {
+        let map = OccupancyMap::from_grid(grid).map_err(|detail| Error::Image {
+            path: PathBuf::from("/map (nav_msgs/OccupancyGrid)"),
+            detail,
+        })?;
+        let (places_file, places_yaml) = read_places(dir)?;
+        let files = WorldFiles {
+            dir: dir.to_path_buf(),
+            map_yaml: String::new(),
+            image: (String::new(), Vec::new()),
+            places_file,
+            places_yaml,
+            objects_yaml: read_optional(&dir.join("objects.yaml"))?,
+            robot_yaml: read_optional(&dir.join("robot.yaml"))?,
+        };
+        Self::with_map(name, map, &files)
+    }
+
+    fn with_map(name: &str, map: OccupancyMap, files: &WorldFiles) -> Result<Self> {
+        let dir = &files.dir;
+        let places_path = dir.join(&files.places_file);
+        let destinations = parse_destinations(&files.places_yaml, &places_path)?;
+        let places = destinations.places;
+        let robot_path = dir.join("robot.yaml");
+        let robot = match &files.robot_yaml {
+            Some(text) => RobotConfig::parse(text, &robot_path)?,
+            None => RobotConfig::default(),
+        };
+        let start_cell = check_start(&map, &robot, files.robot_yaml.is_some(), dir)?;
+        let reach = Reach::from(&map, start_cell, planner::safety_radius(&map, robot.radius));
+        let mut warnings = Vec::new();
+        let goals: Vec<_> = places
+            .iter()
+            .map(|p| place_goal(&map, &reach, p, &robot, &places_path, &mut warnings))
+            .collect();
+        drop(reach);
+        if goals.iter().all(|g| g.is_err()) {
+            return Err(Error::entry(
+                &places_path,
+                "destinations",
+                format!(
+                    "none of the {} places can be reached from the start ({:.2}, {:.2}): {}",
+                    places.len(),
+                    robot.start.x,
+                    robot.start.y,
+                    warnings.join("; ")
+                ),
+            ));
         }
         let objects = match &files.objects_yaml {
             Some(text) => parse_objects(text, &dir.join("objects.yaml"), |k| {
@@ -151,18 +207,6 @@ impl World {
             })?,
             None => Vec::new(),
         };
-        let robot_path = dir.join("robot.yaml");
-        let robot = match &files.robot_yaml {
-            Some(text) => RobotConfig::parse(text, &robot_path)?,
-            None => RobotConfig::default(),
-        };
-        if map.cell_at(robot.start.point()) != Some(Cell::Free) {
-            return Err(Error::entry(
-                &robot_path,
-                "start",
-                "the start pose is outside the map or not in free space",
-            ));
-        }
         let object_bodies = objects
             .iter()
             .map(|o| crate::visibility::object_body(&map, Point::new(o.x, o.y)))
@@ -171,10 +215,60 @@ impl World {
             name: name.to_string(),
             map,
             places,
+            goals,
             objects,
             robot,
             object_bodies,
+            warnings,
+            sil_config: if destinations.config_sections.is_empty() {
+                Some(dir.join("sil_config.yaml")).filter(|p| p.is_file())
+            } else {
+                Some(places_path)
+            },
         })
+    }
+
+    /// What loading found questionable but not fatal (a place the robot
+    /// cannot stand on, or cannot reach): one sentence each, naming the
+    /// place, the file and what navigation does instead.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The world's `sil_config.yaml`, whose sections other than
+    /// `destinations` are settings for the agent: the places file when it
+    /// is one, else a `sil_config.yaml` in the world's directory.
+    pub fn sil_config(&self) -> Option<&Path> {
+        self.sil_config.as_deref()
+    }
+
+    /// Replaces the robot's speeds, turn rate and camera (from a
+    /// configuration file); its footprint and start, which the places were
+    /// checked with, must stay as loaded.
+    pub fn set_robot(&mut self, robot: RobotConfig, source: &Path) -> Result<()> {
+        if robot.radius != self.robot.radius || robot.start != self.robot.start {
+            return Err(Error::entry(
+                source,
+                "robot",
+                "a configuration may change the robot's speeds and camera, not its radius or start",
+            ));
+        }
+        robot.validate(source)?;
+        self.robot = robot;
+        Ok(())
+    }
+
+    /// Where navigation to `place` ends: its position, or the nearest point
+    /// within its radius where the robot fits and that it can reach from
+    /// the start; or why there is none.
+    pub fn goal_of(&self, place: &Place) -> std::result::Result<Point, String> {
+        self.places
+            .iter()
+            .position(|p| p.key == place.key)
+            .map_or_else(
+                || Err(format!("no place `{}` in this world", place.key)),
+                |i| self.goals[i].clone(),
+            )
     }
 
     /// The world's name.
@@ -271,4 +365,134 @@ fn check_map_meta(meta: &MapYaml, path: &Path) -> Result<()> {
         ));
     }
     Ok(())
+}
+
+fn dir_name(dir: &Path) -> String {
+    dir.file_name().map_or_else(
+        || dir.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
+/// What is at `p` for a robot of clearance need `radius`, in words.
+fn describe_spot(map: &OccupancyMap, p: Point, radius: f64) -> &'static str {
+    match map.cell_at(p) {
+        None => "outside the map",
+        Some(Cell::Occupied) => "inside an obstacle",
+        Some(Cell::Unknown) => "in unexplored space",
+        Some(Cell::Free) if map.clearance_at(p) <= radius => {
+            "too close to an obstacle for the robot"
+        }
+        Some(Cell::Free) => "where the robot fits",
+    }
+}
+
+/// Checks that the robot fits at its start; returns the start's cell.
+fn check_start(
+    map: &OccupancyMap,
+    robot: &RobotConfig,
+    has_robot_yaml: bool,
+    dir: &Path,
+) -> Result<(usize, usize)> {
+    let p = robot.start.point();
+    let fits = map
+        .cell_of(p)
+        .filter(|_| map.clearance_at(p) > robot.radius);
+    if let Some(cell) = fits {
+        return Ok(cell);
+    }
+    let what = describe_spot(map, p, robot.radius);
+    let nearest = nearest_fit(map, p, robot.radius)
+        .map(|q| {
+            format!(
+                "; the nearest point where it fits is ({:.2}, {:.2})",
+                q.x, q.y
+            )
+        })
+        .unwrap_or_default();
+    let detail = format!(
+        "({:.2}, {:.2}) is {what} (robot radius {} m){nearest}",
+        p.x, p.y, robot.radius
+    );
+    Err(if has_robot_yaml {
+        Error::entry(dir.join("robot.yaml"), "start", detail)
+    } else {
+        Error::entry(
+            dir,
+            "start",
+            format!(
+                "there is no robot.yaml, so the robot starts at the default start, the map frame's origin: {detail}; write a robot.yaml with `start: {{x: …, y: …, yaw: …}}`"
+            ),
+        )
+    })
+}
+
+/// The free cell nearest `p` where a disk of `radius` fits, searching a disk of 20 m.
+fn nearest_fit(map: &OccupancyMap, p: Point, radius: f64) -> Option<Point> {
+    let local = map.origin().inverse_transform(p);
+    let res = map.resolution();
+    let (c0, r0) = (
+        (local.x / res).floor() as i64,
+        (local.y / res).floor() as i64,
+    );
+    let k = (20.0 / res).ceil() as i64;
+    let mut best: Option<((usize, usize), i64)> = None;
+    for r in (r0 - k).max(0)..(r0 + k + 1).min(map.height() as i64) {
+        for c in (c0 - k).max(0)..(c0 + k + 1).min(map.width() as i64) {
+            let d2 = (c - c0).pow(2) + (r - r0).pow(2);
+            if best.is_some_and(|(_, b)| b <= d2) {
+                continue;
+            }
+            if map.clearance(c as usize, r as usize) > radius {
+                best = Some(((c as usize, r as usize), d2));
+            }
+        }
+    }
+    best.map(|((c, r), _)| map.cell_center(c, r))
+}
+
+/// Where navigation to `place` ends, warning when that is not the place's
+/// own position.
+fn place_goal(
+    map: &OccupancyMap,
+    reach: &Reach<'_>,
+    place: &Place,
+    robot: &RobotConfig,
+    path: &Path,
+    warnings: &mut Vec<String>,
+) -> std::result::Result<Point, String> {
+    let p = place.position;
+    let safe = planner::safety_radius(map, robot.radius);
+    if let Some((c, r)) = map.cell_of(p) {
+        if map.clearance(c, r) > safe && reach.contains(c, r) {
+            return Ok(p);
+        }
+    }
+    let spot = match describe_spot(map, p, safe) {
+        "where the robot fits" => "not reachable from the start",
+        other => other,
+    };
+    let at = format!(
+        "place `{}` at ({:.2}, {:.2}) is {spot}",
+        place.key, p.x, p.y
+    );
+    if let Some((q, d)) = reach.nearest(p, Some(place.radius)) {
+        warnings.push(format!(
+            "{}: {at}; navigation there ends at ({:.2}, {:.2}), {d:.2} m away, within its radius of {} m",
+            path.display(),
+            q.x,
+            q.y,
+            place.radius
+        ));
+        return Ok(q);
+    }
+    let why = match reach.nearest(p, None) {
+        Some((q, d)) => format!(
+            "{at}; the nearest reachable point is ({:.2}, {:.2}), {d:.2} m away, outside its radius of {} m",
+            q.x, q.y, place.radius
+        ),
+        None => format!("{at}; no point of the map is reachable"),
+    };
+    warnings.push(format!("{}: {why}", path.display()));
+    Err(why)
 }

@@ -117,11 +117,17 @@ fn broken_files_are_errors_naming_file_and_entry() {
         "destinations:\n  far:\n    coords: {x: 100.0, y: 0.0}\n",
         &["places.yaml", "far", "outside the map"],
     );
-    // (1.5, 8.6) is the professor's desk.
+    // (1.5, 8.6) is the professor's desk: with no free point within the
+    // place's radius of 0.2 m, no place is left to go to.
     expect_error(
         "places.yaml",
-        "destinations:\n  desk_spot:\n    coords: {x: 1.5, y: 8.6}\n",
-        &["desk_spot", "inside an obstacle"],
+        "destinations:\n  desk_spot:\n    coords: {x: 1.5, y: 8.6}\n    radius: 0.2\n",
+        &[
+            "places.yaml",
+            "desk_spot",
+            "inside an obstacle",
+            "none of the 1 places",
+        ],
     );
     expect_error(
         "places.yaml",
@@ -148,32 +154,49 @@ fn broken_files_are_errors_naming_file_and_entry() {
 }
 
 #[test]
-fn official_sil_config_loads_as_places_and_robot_yaml_is_optional() {
+fn a_place_in_a_wall_is_a_warning_and_navigation_snaps_within_its_radius() {
+    let places = "destinations:\n  desk_spot:\n    coords: {x: 1.5, y: 8.6}\n    radius: 1.5\n  kitchen:\n    coords: {x: 1.75, y: -4.0}\n    yaw_deg: -90\n";
+    let dir = tempfile::tempdir().unwrap();
+    sil_world::office::write(dir.path()).unwrap();
+    std::fs::remove_file(dir.path().join("objects.yaml")).unwrap();
+    std::fs::write(dir.path().join("places.yaml"), places).unwrap();
+    let w = World::load(dir.path()).unwrap();
+    let warning = w.warnings().join("\n");
+    assert!(
+        warning.contains("places.yaml")
+            && warning.contains("desk_spot")
+            && warning.contains("inside an obstacle")
+            && warning.contains("navigation there ends at"),
+        "{warning}"
+    );
+    let desk = w.place("desk_spot").unwrap();
+    let goal = w.goal_of(desk).unwrap();
+    assert!(goal.distance(desk.position) <= 1.5, "{goal:?}");
+    assert!(w.map().clearance_at(goal) > w.robot().radius);
+    let kitchen = w.place("kitchen").unwrap();
+    assert_eq!(w.goal_of(kitchen).unwrap(), kitchen.position);
+    assert_eq!(kitchen.yaw_deg, Some(-90.0));
+}
+
+#[test]
+fn a_missing_robot_yaml_gives_defaults_and_a_bad_default_start_says_so() {
     let dir = tempfile::tempdir().unwrap();
     sil_world::office::write(dir.path()).unwrap();
     std::fs::remove_file(dir.path().join("robot.yaml")).unwrap();
     std::fs::remove_file(dir.path().join("objects.yaml")).unwrap();
-    let official = r#"
-# sil_config.yaml as the official SIL repository documents it
-llm:
-  provider: openai
-  model: gpt-4o
-ros:
-  cmd_vel_topic: /cmd_vel
-destinations:
-  kitchen:
-    display_name: "Kitchen"
-    aliases: ["coffee room"]
-    coords: {x: 1.75, y: -4.0, z: 0.0}
-  corridor:
-    coords: {x: 13.0, y: 0.0, z: 0.0}
-"#;
-    std::fs::write(dir.path().join("places.yaml"), official).unwrap();
     let w = World::load(dir.path()).unwrap();
-    assert_eq!(w.places().len(), 2);
-    assert_eq!(w.find_places("coffee room", 0.5)[0].key, "kitchen");
     assert_eq!(w.robot(), &sil_world::RobotConfig::default());
     assert!(w.objects().is_empty());
+    // A map whose origin cell is a wall: the error names no robot.yaml.
+    let shifted = "image: map.pgm\nresolution: 0.05\norigin: [1.0, 1.0, 0.0]\n";
+    std::fs::write(dir.path().join("map.yaml"), shifted).unwrap();
+    let err = World::load(dir.path()).unwrap_err().to_string();
+    assert!(
+        err.contains("no robot.yaml")
+            && err.contains("default start")
+            && !err.contains("robot.yaml:"),
+        "{err}"
+    );
 }
 
 #[test]

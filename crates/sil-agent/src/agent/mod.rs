@@ -369,7 +369,7 @@ impl Agent {
         if let Err(e) = Utterance::new(trimmed) {
             return Ok(Self::only_said(sink, format!("I can't take that: {e}.")));
         }
-        if safety::is_stop(trimmed) {
+        if safety::is_stop_with(trimmed, &self.config.stop_words) {
             self.robot.stop();
             let mut r = TurnReport::new(OutcomeStatus::Interrupted);
             let stop = Plan::new(vec![Step::Stop]);

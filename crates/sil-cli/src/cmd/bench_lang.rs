@@ -54,7 +54,7 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
     let models = Models {
         mpnet: Arc::new(sil_models::Mpnet::from_store(&store)?),
         minilm: Arc::new(sil_models::Bert::from_store(&store)?),
-        interpreter: interpreter(args.llm)?,
+        interpreter: interpreter(args.llm, sil_lang::OpenAiConfig::from_env())?,
     };
     let jobs = args.jobs.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)

@@ -176,7 +176,7 @@ pub fn run(args: RunArgs, threads: usize) -> Result<()> {
     let models = Models {
         mpnet: Arc::new(sil_models::Mpnet::from_store_with(&store, cache.clone())?),
         minilm: Arc::new(sil_models::Bert::from_store_with(&store, cache)?),
-        interpreter: interpreter(args.llm)?,
+        interpreter: interpreter(args.llm, sil_lang::OpenAiConfig::from_env())?,
     };
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;

@@ -143,6 +143,7 @@ impl Chat {
         let overlay = sil_world::render::Overlay {
             path: (!self.path.is_empty()).then_some(&self.path[..]),
             labels: true,
+            crop: true,
         };
         sil_world::render::render(self.agent.world(), &overlay, file)?;
         Ok(())

@@ -168,6 +168,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
         let overlay = sil_world::render::Overlay {
             path: (!played.path.is_empty()).then_some(&played.path[..]),
             labels: false,
+            crop: true,
         };
         sil_world::render::render(w, &overlay, &picture)?;
         let svg = args.out.join(format!("{}.svg", d.name));

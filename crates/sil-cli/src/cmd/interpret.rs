@@ -59,7 +59,7 @@ pub fn run(args: InterpretArgs) -> Result<()> {
     ctx.recent_places = args.recent.clone();
     ctx.current_place = args.at.clone();
     let x = Utterance::new(args.utterance.as_str())?;
-    let interpreter = super::session::interpreter(args.llm)?;
+    let interpreter = super::session::interpreter(args.llm, sil_lang::OpenAiConfig::from_env())?;
     let store = sil_models::ModelStore::from_env()?;
     let minilm = sil_models::Bert::from_store(&store)?;
     let mut config = EnsembleConfig::default();

@@ -21,11 +21,11 @@ pub enum Llm {
     Openai,
 }
 
-/// The interpreter for `llm`.
-pub fn interpreter(llm: Llm) -> Result<Arc<dyn Interpreter>> {
+/// The interpreter for `llm` (an OpenAI-compatible one reached with `openai`).
+pub fn interpreter(llm: Llm, openai: OpenAiConfig) -> Result<Arc<dyn Interpreter>> {
     Ok(match llm {
         Llm::Rules => Arc::new(RulesInterpreter::new()),
-        Llm::Openai => Arc::new(OpenAiInterpreter::new(OpenAiConfig::from_env())?),
+        Llm::Openai => Arc::new(OpenAiInterpreter::new(openai)?),
         Llm::Local => Arc::new(sil_lang::LocalInterpreter::from_store(
             &sil_models::ModelStore::from_env()?,
         )?),
@@ -57,6 +57,11 @@ pub struct SessionArgs {
     /// turning the default 90°.
     #[arg(long)]
     pub ask_missing_angle: bool,
+    /// The SIL authors' `sil_config.yaml`: its speeds, stop words, camera,
+    /// LLM and SIL settings apply (README, "sil_config.yaml"). Default: the
+    /// world's, when its places file is one or its folder holds one.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
 }
 
 /// Where a session keeps its memory and state.
@@ -79,7 +84,32 @@ pub fn open_with(
     persistence: Persistence,
     options: sil_models::EmbedOptions,
 ) -> Result<Agent> {
-    let world = Arc::new(args.world.load()?);
+    let mut world = args.world.load()?;
+    let mut config = AgentConfig::for_variant(Variant::Full);
+    let mut openai = OpenAiConfig::default();
+    let file = args
+        .config
+        .clone()
+        .or_else(|| world.sil_config().map(std::path::Path::to_path_buf));
+    if let Some(file) = file {
+        let sil = sil_agent::sil_config::SilConfig::load(&file)?;
+        let mut robot = world.robot().clone();
+        sil.apply(&mut sil_agent::sil_config::Settings {
+            agent: &mut config,
+            robot: &mut robot,
+            llm: &mut openai,
+        })?;
+        world.set_robot(robot, &file)?;
+        let ignored = sil.ignored();
+        if !ignored.is_empty() {
+            eprintln!(
+                "ignored from {} (no setting here): {}",
+                file.display(),
+                ignored.join(", ")
+            );
+        }
+    }
+    let world = Arc::new(world);
     let store = sil_models::ModelStore::from_env()?;
     let mpnet = Arc::new(sil_models::Mpnet::from_store_with(&store, options.clone())?);
     let minilm = Arc::new(sil_models::Bert::from_store_with(&store, options)?);
@@ -99,13 +129,13 @@ pub fn open_with(
         }
         Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
     };
-    let mut config = AgentConfig::for_variant(args.variant);
+    let mut config = config.restricted_to(args.variant);
     config.seed = args.seed;
     config.ask_missing_angle = args.ask_missing_angle;
     Ok(Agent::new(AgentParts {
         robot: Box::new(SimulatedRobot::new(world.clone(), args.seed)),
         world,
-        interpreter: interpreter(args.llm)?,
+        interpreter: interpreter(args.llm, openai.overridden_by_env())?,
         mpnet,
         minilm,
         store: memory,

@@ -18,11 +18,11 @@ pub enum WorldCommand {
     Path {
         #[command(flatten)]
         world: WorldArg,
-        /// Start: `X,Y` in metres, a place name, or `start`.
-        #[arg(long, default_value = "start")]
+        /// Start: `X,Y` in metres (`-18.4,1.3` needs no `=`), a place name, or `start`.
+        #[arg(long, default_value = "start", allow_hyphen_values = true)]
         from: String,
         /// Goal: `X,Y` in metres, a place name, or `start`.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         to: String,
         /// Speed for the ETA, m/s (default: the robot's default speed).
         #[arg(long)]
@@ -33,8 +33,11 @@ pub enum WorldCommand {
         #[command(flatten)]
         world: WorldArg,
         /// A path to draw, `FROM:TO` (each `X,Y`, a place or `start`).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         path: Option<String>,
+        /// Draw the whole map, not only its known part and a margin.
+        #[arg(long)]
+        full: bool,
         /// Output file, `.png` or `.svg`.
         #[arg(long)]
         out: PathBuf,
@@ -59,9 +62,14 @@ pub struct WorldArg {
 }
 
 impl WorldArg {
-    /// The world named or found at the path.
+    /// The world named or found at the path; what loading warns about
+    /// goes to standard error, once.
     pub fn load(&self) -> Result<World> {
-        Ok(World::resolve(&self.world)?)
+        let world = World::resolve(&self.world)?;
+        for w in world.warnings() {
+            eprintln!("warning: {w}");
+        }
+        Ok(world)
     }
 }
 
@@ -100,10 +108,12 @@ pub fn locate(world: &World, spec: &str) -> Result<Point> {
         many => bail!("`{spec}` is ambiguous: {}", listed(many)),
     }
     let key = &candidates[0].key;
-    world
+    let place = world
         .place(key)
-        .map(|p| p.position)
-        .ok_or_else(|| anyhow!("place `{key}` vanished"))
+        .ok_or_else(|| anyhow!("place `{key}` vanished"))?;
+    world
+        .goal_of(place)
+        .map_err(|why| anyhow!("cannot go to `{key}`: {why}"))
 }
 
 #[derive(Serialize)]
@@ -141,7 +151,12 @@ pub fn run(command: WorldCommand) -> Result<()> {
             println!("{}", serde_json::to_string(&json)?);
             Ok(())
         }
-        WorldCommand::Render { world, path, out } => {
+        WorldCommand::Render {
+            world,
+            path,
+            full,
+            out,
+        } => {
             let world = world.load()?;
             let waypoints = match path {
                 Some(spec) => {
@@ -160,6 +175,7 @@ pub fn run(command: WorldCommand) -> Result<()> {
             let overlay = Overlay {
                 path: waypoints.as_deref(),
                 labels: true,
+                crop: !full,
             };
             render(&world, &overlay, &out)?;
             println!("wrote {}", out.display());
@@ -183,18 +199,40 @@ fn info(world: &World) -> Result<()> {
     let map = world.map();
     let (min, max) = map.bounds();
     writeln!(out, "world `{}`", world.name())?;
+    let origin = map.origin();
     writeln!(
         out,
-        "  map: {} × {} cells at {} m ({:.1} × {:.1} m), x {:.2}..{:.2}, y {:.2}..{:.2}",
+        "  map: {} × {} cells at {} m ({:.1} × {:.1} m), origin ({:.2}, {:.2}, {:.1}°)",
         map.width(),
         map.height(),
         map.resolution(),
-        max.x - min.x,
-        max.y - min.y,
+        map.width() as f64 * map.resolution(),
+        map.height() as f64 * map.resolution(),
+        origin.x,
+        origin.y,
+        origin.yaw.to_degrees(),
+    )?;
+    writeln!(
+        out,
+        "  extent in the world frame: x {:.2}..{:.2}, y {:.2}..{:.2} ({:.1} × {:.1} m)",
         min.x,
         max.x,
         min.y,
-        max.y
+        max.y,
+        max.x - min.x,
+        max.y - min.y
+    )?;
+    let mut counts = [0usize; 3];
+    for &v in map.values() {
+        counts[sil_world::Cell::of_value(v) as usize] += 1;
+    }
+    let share = |c: sil_world::Cell| 100.0 * counts[c as usize] as f64 / map.values().len() as f64;
+    writeln!(
+        out,
+        "  cells: {:.1} % free, {:.1} % occupied, {:.1} % unexplored",
+        share(sil_world::Cell::Free),
+        share(sil_world::Cell::Occupied),
+        share(sil_world::Cell::Unknown)
     )?;
     let r = world.robot();
     writeln!(

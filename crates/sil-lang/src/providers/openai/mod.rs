@@ -101,7 +101,14 @@ impl Default for OpenAiConfig {
 impl OpenAiConfig {
     /// The defaults with the environment's overrides applied.
     pub fn from_env() -> Self {
-        let mut c = Self::default();
+        Self::default().overridden_by_env()
+    }
+
+    /// These settings with the environment's `SIL_LLM_*` variables (and
+    /// `OPENAI_API_KEY`) in place of any that are set: the environment
+    /// overrides a configuration file.
+    pub fn overridden_by_env(self) -> Self {
+        let mut c = self;
         let var = |k: &str| std::env::var(k).ok().filter(|v| !v.trim().is_empty());
         if let Some(u) = var(SIL_LLM_URL) {
             c.base_url = u.trim_end_matches('/').to_string();
@@ -109,7 +116,9 @@ impl OpenAiConfig {
         if let Some(m) = var(SIL_LLM_MODEL) {
             c.model = m;
         }
-        c.api_key = var(SIL_LLM_API_KEY).or_else(|| var("OPENAI_API_KEY"));
+        if let Some(key) = var(SIL_LLM_API_KEY).or_else(|| var("OPENAI_API_KEY")) {
+            c.api_key = Some(key);
+        }
         let seconds = |k: &str| {
             var(k)
                 .and_then(|t| t.parse::<f64>().ok())
