@@ -121,24 +121,10 @@ fn check_far_plan(w: &World) {
 }
 
 #[test]
-fn the_cave_loads_plans_and_renders() {
+fn the_cave_loads_without_warnings_and_renders_at_a_sensible_size() {
     let w = World::load(&corpus().join("stage-cave")).unwrap();
     assert!(w.warnings().is_empty(), "{:?}", w.warnings());
     assert_eq!((w.map().width(), w.map().height()), (500, 500));
-    let (width, height, px) = cave_pixels();
-    for row_top in 0..height {
-        for col in 0..width {
-            let v = expected_value(
-                f64::from(px[row_top * width + col]) / 255.0,
-                true,
-                false,
-                "trinary",
-            );
-            let row = height - 1 - row_top;
-            assert_eq!(w.map().values()[row * width + col], v, "({col}, {row})");
-        }
-    }
-    check_far_plan(&w);
     let out = tempfile::tempdir().unwrap();
     let file = out.path().join("cave.png");
     render(
@@ -154,6 +140,159 @@ fn the_cave_loads_plans_and_renders() {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&file).unwrap()));
     let info = decoder.read_info().unwrap().info().clone();
     assert!(info.width >= 500 && info.width <= 2000, "{}", info.width);
+}
+
+/// An occupancy image read by this test alone (PGM by hand, PNG by the
+/// `png` crate): channels per pixel, alpha present, max value, values.
+fn read_image_independently(bytes: &[u8]) -> Option<(usize, usize, usize, bool, f64, Vec<f64>)> {
+    if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {
+        // Header: magic, width, height, maxval, with `#` comments.
+        let mut fields = Vec::new();
+        let mut i = 0;
+        while fields.len() < 4 {
+            while bytes[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            if bytes[i] == b'#' {
+                while bytes[i] != b'\n' {
+                    i += 1;
+                }
+                continue;
+            }
+            let start = i;
+            while !bytes[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            fields.push(String::from_utf8_lossy(&bytes[start..i]).to_string());
+        }
+        let (w, h, max): (usize, usize, f64) = (
+            fields[1].parse().ok()?,
+            fields[2].parse().ok()?,
+            fields[3].parse().ok()?,
+        );
+        let values: Vec<f64> = if fields[0] == "P5" {
+            let raster = &bytes[i + 1..];
+            if max > 255.0 {
+                raster
+                    .chunks_exact(2)
+                    .take(w * h)
+                    .map(|c| f64::from(u16::from_be_bytes([c[0], c[1]])))
+                    .collect()
+            } else {
+                raster[..w * h].iter().map(|&b| f64::from(b)).collect()
+            }
+        } else {
+            String::from_utf8_lossy(&bytes[i..])
+                .split_whitespace()
+                .take(w * h)
+                .map(|t| t.parse().unwrap())
+                .collect()
+        };
+        return Some((w, h, 1, false, max, values));
+    }
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::EXPAND);
+    let mut reader = decoder.read_info().ok()?;
+    let mut buf = vec![0; reader.output_buffer_size()?];
+    let info = reader.next_frame(&mut buf).ok()?;
+    buf.truncate(info.buffer_size());
+    let (channels, alpha) = match info.color_type {
+        png::ColorType::Grayscale => (1, false),
+        png::ColorType::GrayscaleAlpha => (2, true),
+        png::ColorType::Rgb => (3, false),
+        png::ColorType::Rgba => (4, true),
+        png::ColorType::Indexed => return None,
+    };
+    let (max, values) = if info.bit_depth == png::BitDepth::Sixteen {
+        (
+            65535.0,
+            buf.chunks_exact(2)
+                .map(|c| f64::from(u16::from_be_bytes([c[0], c[1]])))
+                .collect(),
+        )
+    } else {
+        (255.0, buf.iter().map(|&b| f64::from(b)).collect())
+    };
+    Some((
+        info.width as usize,
+        info.height as usize,
+        channels,
+        alpha,
+        max,
+        values,
+    ))
+}
+
+/// Every map folder of the corpus (a folder with a `map.yaml`; a map added
+/// later is tested the same way): it loads; where this test can read its
+/// image itself, every cell is the value map_server's rules give; a plan
+/// between its two farthest places keeps the footprint free; it renders.
+#[test]
+fn every_map_of_the_corpus_loads_reads_right_plans_and_renders() {
+    let mut tested = 0;
+    for entry in std::fs::read_dir(corpus()).unwrap() {
+        let dir = entry.unwrap().path();
+        if !dir.join("map.yaml").is_file() {
+            continue;
+        }
+        let w = World::load(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        let meta: std::collections::BTreeMap<String, serde_yaml_ng::Value> =
+            serde_yaml_ng::from_str(&std::fs::read_to_string(dir.join("map.yaml")).unwrap())
+                .unwrap();
+        let image = dir.join(meta["image"].as_str().unwrap());
+        let number = |k: &str, d: f64| {
+            meta.get(k)
+                .and_then(serde_yaml_ng::Value::as_f64)
+                .unwrap_or(d)
+        };
+        let negate = number("negate", 0.0) != 0.0;
+        let mode = meta
+            .get("mode")
+            .and_then(|m| m.as_str())
+            .unwrap_or("trinary")
+            .to_string();
+        assert_eq!(
+            (
+                number("occupied_thresh", 0.65),
+                number("free_thresh", 0.196)
+            ),
+            (0.65, 0.196)
+        );
+        if let Some((width, height, channels, alpha, max, px)) =
+            read_image_independently(&std::fs::read(&image).unwrap())
+        {
+            let colours = channels - usize::from(alpha);
+            let averaged = colours + usize::from(alpha && mode == "trinary");
+            for row_top in 0..height {
+                for col in 0..width {
+                    let p = &px[(row_top * width + col) * channels..][..channels];
+                    let shade = p[..averaged].iter().sum::<f64>() / averaged as f64 / max;
+                    let opaque = !alpha || p[channels - 1] == max;
+                    let row = height - 1 - row_top;
+                    assert_eq!(
+                        w.map().values()[row * width + col],
+                        expected_value(shade, opaque, negate, &mode),
+                        "{} ({col}, {row})",
+                        dir.display()
+                    );
+                }
+            }
+        }
+        check_far_plan(&w);
+        let out = tempfile::tempdir().unwrap();
+        render(
+            &w,
+            &Overlay {
+                path: None,
+                labels: true,
+                crop: true,
+            },
+            &out.path().join("map.png"),
+        )
+        .unwrap();
+        tested += 1;
+    }
+    assert!(tested >= 1);
 }
 
 #[test]
