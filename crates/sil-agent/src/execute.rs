@@ -546,13 +546,24 @@ impl<'a> Executor<'a> {
         match report {
             Ok(r) => match r.outcome {
                 Outcome::Completed => self.out.unreported_motion = true,
-                Outcome::Blocked { obstacle } => self.fail(format!(
-                    "I stopped after {:.2} m while {what}: an obstacle at ({:.2}, {:.2}) is in the way.",
-                    r.distance_m, obstacle.x, obstacle.y
-                )),
+                Outcome::Blocked { obstacle } => {
+                    let thing =
+                        if self.world.map().cell_at(obstacle) == Some(sil_world::Cell::Unknown) {
+                            "unexplored space"
+                        } else {
+                            "an obstacle"
+                        };
+                    self.fail(format!(
+                        "I stopped after {:.2} m while {what}: {thing} at ({:.2}, {:.2}) is in the way.",
+                        r.distance_m, obstacle.x, obstacle.y
+                    ))
+                }
                 Outcome::Stopped => {
                     self.out.interrupted = true;
-                    self.say(format!("Stopped after {:.2} m, as you asked.", r.distance_m));
+                    self.say(format!(
+                        "Stopped after {:.2} m, as you asked.",
+                        r.distance_m
+                    ));
                 }
             },
             Err(e) => self.fail(format!("I couldn't do that ({what}): {e}.")),

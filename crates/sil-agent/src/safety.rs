@@ -126,26 +126,14 @@ pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), 
             "I won't move {dir} {want:.2} m: that would take me outside the map; I have {free:.2} m of free space that way."
         ))
     } else {
-        // What stops the footprint: the first non-free cell beyond the free stretch.
+        // What stops the footprint just past the free stretch.
         let sign = distance_m.signum();
-        let probe = |d: f64| {
-            Point::new(
-                pose.x + pose.yaw.cos() * d * sign,
-                pose.y + pose.yaw.sin() * d * sign,
-            )
-        };
-        let step = map.resolution() / 2.0;
-        let blocker = (0..)
-            .map(|i| free + step * f64::from(i))
-            .take_while(|d| *d <= want + radius + step)
-            .map(|d| map.cell_at(probe(d)))
-            .find(|c| *c != Some(sil_world::Cell::Free))
-            .flatten();
-        let what = if blocker == Some(sil_world::Cell::Unknown) {
-            "unexplored space (the map does not know it)"
-        } else {
-            "an obstacle"
-        };
+        let stop = free + map.resolution();
+        let at = Point::new(
+            pose.x + pose.yaw.cos() * stop * sign,
+            pose.y + pose.yaw.sin() * stop * sign,
+        );
+        let what = blocker(world, at, radius);
         Err(format!(
             "I can't move {dir} {want:.2} m: there is {what} {free:.2} m {}.",
             if distance_m < 0.0 {
@@ -154,6 +142,37 @@ pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), 
                 "ahead"
             }
         ))
+    }
+}
+
+/// What keeps a footprint of `radius` at `p` from standing there, in words:
+/// the nearest cell that is not free is unknown ("unexplored space") or an
+/// obstacle.
+fn blocker(world: &World, p: Point, radius: f64) -> &'static str {
+    let map = world.map();
+    if !map.contains(p) {
+        return "the edge of the map";
+    }
+    let reach = radius + map.resolution();
+    let n = (reach / map.resolution()).ceil() as i64;
+    let mut nearest: Option<(f64, sil_world::Cell)> = None;
+    for dy in -n..=n {
+        for dx in -n..=n {
+            let q = Point::new(
+                p.x + dx as f64 * map.resolution(),
+                p.y + dy as f64 * map.resolution(),
+            );
+            let d = q.distance(p);
+            if let Some(c) = map.cell_at(q).filter(|c| *c != sil_world::Cell::Free) {
+                if d <= reach && nearest.is_none_or(|(b, _)| d < b) {
+                    nearest = Some((d, c));
+                }
+            }
+        }
+    }
+    match nearest {
+        Some((_, sil_world::Cell::Unknown)) => "unexplored space (the map does not know it)",
+        _ => "an obstacle",
     }
 }
 
@@ -179,10 +198,11 @@ pub fn check_arc(world: &World, pose: Pose, radius_m: f64, angle_rad: f64) -> Re
         if !map.contains(p) || map.clearance_at(p) < robot {
             let side = if side > 0.0 { "left" } else { "right" };
             return Err(format!(
-                "I can't drive that {:.0}° arc of radius {radius_m:.2} m to the {side} here: it would pass ({:.2}, {:.2}), too close to an obstacle.",
+                "I can't drive that {:.0}° arc of radius {radius_m:.2} m to the {side} here: it would pass ({:.2}, {:.2}), too close to {}.",
                 angle_rad.abs().to_degrees(),
                 p.x,
-                p.y
+                p.y,
+                blocker(world, p, robot)
             ));
         }
     }
@@ -284,6 +304,54 @@ mod tests {
         assert!(is_stop("cancel that"));
         assert!(!is_stop("go to the bus stop"));
         assert!(!is_stop("stop by the kitchen and then go to the lab"));
+    }
+
+    /// A 6 × 4 m world: free in its left half, unexplored in its right half.
+    fn half_explored() -> (tempfile::TempDir, World) {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(
+            dir.path().join("places.yaml"),
+            "destinations:\n  desk:\n    coords: {x: 1.0, y: 0.0}\n",
+        )
+        .unwrap();
+        let (w, h) = (60, 40);
+        let data = (0..w * h)
+            .map(|i| if i % w < 30 { 0 } else { -1 })
+            .collect();
+        let grid = sil_world::OccupancyGrid {
+            width: w,
+            height: h,
+            resolution: 0.1,
+            origin: Pose {
+                x: -1.0,
+                y: -2.0,
+                yaw: 0.0,
+            },
+            data,
+        };
+        let world = World::from_grid("half", grid, dir.path()).unwrap();
+        (dir, world)
+    }
+
+    #[test]
+    fn unknown_space_is_called_unexplored_not_an_obstacle() {
+        let (_dir, world) = half_explored();
+        let err = check_target(&world, Point::new(4.0, 0.0), 0.25).unwrap_err();
+        assert!(
+            err.contains("unexplored") && !err.contains("obstacle"),
+            "{err}"
+        );
+        let err = check_straight(&world, Pose::default(), 3.0).unwrap_err();
+        assert!(err.contains("unexplored space"), "{err}");
+        assert!(check_straight(&world, Pose::default(), 1.0).is_ok());
+        let turn_right = -std::f64::consts::FRAC_PI_2;
+        let from = Pose {
+            x: 1.0,
+            y: 0.0,
+            yaw: 0.0,
+        };
+        let err = check_arc(&world, from, 1.5, turn_right).unwrap_err();
+        assert!(err.contains("unexplored space"), "{err}");
     }
 
     #[test]
