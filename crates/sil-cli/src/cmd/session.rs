@@ -101,12 +101,16 @@ pub fn open_with(
         })?;
         world.set_robot(robot, &file)?;
         let ignored = sil.ignored();
+        // Once per process: a demo opens an agent per dialogue.
+        static LISTED: std::sync::Once = std::sync::Once::new();
         if !ignored.is_empty() {
-            eprintln!(
-                "ignored from {} (no setting here): {}",
-                file.display(),
-                ignored.join(", ")
-            );
+            LISTED.call_once(|| {
+                eprintln!(
+                    "ignored from {} (no setting here): {}",
+                    file.display(),
+                    ignored.join(", ")
+                )
+            });
         }
     }
     let world = Arc::new(world);
