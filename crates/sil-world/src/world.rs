@@ -197,7 +197,11 @@ impl World {
                     places.len(),
                     robot.start.x,
                     robot.start.y,
-                    warnings.join("; ")
+                    goals
+                        .iter()
+                        .filter_map(|g| g.as_ref().err().map(String::as_str))
+                        .collect::<Vec<_>>()
+                        .join("; ")
                 ),
             ));
         }
