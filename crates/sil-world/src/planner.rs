@@ -109,7 +109,7 @@ pub fn plan(map: &OccupancyMap, from: Point, to: Point, robot_radius: f64) -> Re
     let goal = if map.is_free_for(goal_cell.0, goal_cell.1, safe) {
         goal_cell
     } else {
-        snap(map, goal_cell, safe, GOAL_SNAP_M).ok_or(NoPath::InObstacle {
+        snap(map, signed(goal_cell), safe, GOAL_SNAP_M).ok_or(NoPath::InObstacle {
             end: End::Goal,
             x: to.x,
             y: to.y,
@@ -187,7 +187,7 @@ pub fn plan_to_vicinity(
         y: target.y,
     })?;
     let safe = safety_radius(map, robot_radius);
-    let goal = snap(map, cell, safe, within_m).ok_or(NoPath::InObstacle {
+    let goal = snap(map, signed(cell), safe, within_m).ok_or(NoPath::InObstacle {
         end: End::Goal,
         x: target.x,
         y: target.y,
@@ -195,10 +195,15 @@ pub fn plan_to_vicinity(
     plan(map, from, map.cell_center(goal.0, goal.1), robot_radius)
 }
 
-/// The nearest cell within `reach_m` of `(c0, r0)` where the robot fits.
-fn snap(
+fn signed((c, r): (usize, usize)) -> (i64, i64) {
+    (c as i64, r as i64)
+}
+
+/// The nearest cell within `reach_m` of cell `(c0, r0)` (which may lie off
+/// the map) where a disk needing clearance `safe` fits.
+pub(crate) fn snap(
     map: &OccupancyMap,
-    (c0, r0): (usize, usize),
+    (c0, r0): (i64, i64),
     safe: f64,
     reach_m: f64,
 ) -> Option<(usize, usize)> {
@@ -210,7 +215,7 @@ fn snap(
             if d2 > reach * reach || best.is_some_and(|(_, b)| b <= d2) {
                 continue;
             }
-            let (c, r) = (c0 as i64 + dc, r0 as i64 + dr);
+            let (c, r) = (c0 + dc, r0 + dr);
             if c >= 0 && r >= 0 && map.is_free_for(c as usize, r as usize, safe) {
                 best = Some(((c as usize, r as usize), d2));
             }

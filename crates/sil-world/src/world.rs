@@ -52,7 +52,7 @@ pub struct World {
     object_bodies: Vec<Vec<usize>>,
     /// What loading found questionable but not fatal.
     warnings: Vec<String>,
-    /// The places file, when it is a whole `sil_config.yaml`.
+    /// The world's `sil_config.yaml` (see [`World::sil_config`]).
     sil_config: Option<PathBuf>,
 }
 
@@ -378,16 +378,17 @@ fn dir_name(dir: &Path) -> String {
     )
 }
 
-/// What is at `p` for a robot of clearance need `radius`, in words.
-fn describe_spot(map: &OccupancyMap, p: Point, radius: f64) -> &'static str {
+/// Why a robot needing clearance `radius` cannot stand at `p`, in words
+/// (`None`: it can).
+fn describe_spot(map: &OccupancyMap, p: Point, radius: f64) -> Option<&'static str> {
     match map.cell_at(p) {
-        None => "outside the map",
-        Some(Cell::Occupied) => "inside an obstacle",
-        Some(Cell::Unknown) => "in unexplored space",
+        None => Some("outside the map"),
+        Some(Cell::Occupied) => Some("inside an obstacle"),
+        Some(Cell::Unknown) => Some("in unexplored space"),
         Some(Cell::Free) if map.clearance_at(p) <= radius => {
-            "too close to an obstacle for the robot"
+            Some("too close to an obstacle for the robot")
         }
-        Some(Cell::Free) => "where the robot fits",
+        Some(Cell::Free) => None,
     }
 }
 
@@ -405,7 +406,7 @@ fn check_start(
     if let Some(cell) = fits {
         return Ok(cell);
     }
-    let what = describe_spot(map, p, robot.radius);
+    let what = describe_spot(map, p, robot.radius).unwrap_or("where the robot fits");
     let nearest = nearest_fit(map, p, robot.radius)
         .map(|q| {
             format!(
@@ -431,28 +432,16 @@ fn check_start(
     })
 }
 
-/// The free cell nearest `p` where a disk of `radius` fits, searching a disk of 20 m.
+/// The free cell nearest `p` (on the map or off it) where a disk of
+/// `radius` fits, searching a disk of 20 m.
 fn nearest_fit(map: &OccupancyMap, p: Point, radius: f64) -> Option<Point> {
     let local = map.origin().inverse_transform(p);
     let res = map.resolution();
-    let (c0, r0) = (
+    let cell = (
         (local.x / res).floor() as i64,
         (local.y / res).floor() as i64,
     );
-    let k = (20.0 / res).ceil() as i64;
-    let mut best: Option<((usize, usize), i64)> = None;
-    for r in (r0 - k).max(0)..(r0 + k + 1).min(map.height() as i64) {
-        for c in (c0 - k).max(0)..(c0 + k + 1).min(map.width() as i64) {
-            let d2 = (c - c0).pow(2) + (r - r0).pow(2);
-            if best.is_some_and(|(_, b)| b <= d2) {
-                continue;
-            }
-            if map.clearance(c as usize, r as usize) > radius {
-                best = Some(((c as usize, r as usize), d2));
-            }
-        }
-    }
-    best.map(|((c, r), _)| map.cell_center(c, r))
+    planner::snap(map, cell, radius, 20.0).map(|(c, r)| map.cell_center(c, r))
 }
 
 /// Where navigation to `place` ends, warning when that is not the place's
@@ -472,10 +461,7 @@ fn place_goal(
             return Ok(p);
         }
     }
-    let spot = match describe_spot(map, p, safe) {
-        "where the robot fits" => "not reachable from the start",
-        other => other,
-    };
+    let spot = describe_spot(map, p, safe).unwrap_or("not reachable from the start");
     let at = format!(
         "place `{}` at ({:.2}, {:.2}) is {spot}",
         place.key, p.x, p.y
