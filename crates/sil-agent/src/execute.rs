@@ -337,8 +337,7 @@ impl<'a> Executor<'a> {
         match p {
             PlaceRef::Named { name } => self
                 .named_place(name)
-                .map(|pl| (pl.position, place_name(pl)))
-                .ok_or_else(|| format!("I don't know a place called \"{name}\".")),
+                .map(|pl| (pl.position, place_name(pl))),
             PlaceRef::TurnStart => Ok((
                 self.turn_start.point(),
                 "the spot where you asked".to_string(),
@@ -349,34 +348,33 @@ impl<'a> Executor<'a> {
     }
 
     /// The world's place a plan names: by key, else by its best spoken match.
-    fn named_place(&self, name: &str) -> Option<&'a sil_world::Place> {
-        self.world.place(name).or_else(|| {
-            self.world
-                .find_places(name, 0.85)
-                .first()
-                .and_then(|m| self.world.place(&m.key))
-        })
+    fn named_place(&self, name: &str) -> Result<&'a sil_world::Place, String> {
+        self.world
+            .place(name)
+            .or_else(|| {
+                self.world
+                    .find_places(name, 0.85)
+                    .first()
+                    .and_then(|m| self.world.place(&m.key))
+            })
+            .ok_or_else(|| format!("I don't know a place called \"{name}\"."))
     }
 
     /// Where driving to a place reference ends: for a named place, its
     /// position or the reachable point within its radius the world chose
     /// ([`World::goal_of`]); the heading to end at, if the place has one.
     pub fn resolve_goal(&self, p: &PlaceRef) -> Result<(Point, String, Option<f64>), String> {
-        let (position, name) = self.resolve(p)?;
-        let place = match p {
-            PlaceRef::Named { name } => self.named_place(name),
-            _ => None,
+        let PlaceRef::Named { name } = p else {
+            let (position, name) = self.resolve(p)?;
+            return Ok((position, name, None));
         };
-        match place {
-            Some(pl) => {
-                let goal = self
-                    .world
-                    .goal_of(pl)
-                    .map_err(|why| format!("I can't get to {name}: {why}."))?;
-                Ok((goal, name, pl.yaw_deg.map(f64::to_radians)))
-            }
-            None => Ok((position, name, None)),
-        }
+        let place = self.named_place(name)?;
+        let name = place_name(place);
+        let goal = self
+            .world
+            .goal_of(place)
+            .map_err(|why| format!("I can't get to {name}: {why}."))?;
+        Ok((goal, name, place.yaw_deg.map(f64::to_radians)))
     }
 
     fn straight(&mut self, distance_m: f64) {
