@@ -402,6 +402,12 @@ impl SilConfig {
         &self.path
     }
 
+    /// The value at a dotted key (`topics.cmd_vel`), for settings read
+    /// outside this crate (the ROS node's topic names).
+    pub fn get(&self, key: &str) -> Option<&Value> {
+        self.leaves.get(key)
+    }
+
     /// Applies every mapped key the file has to `settings`.
     pub fn apply(&self, settings: &mut Settings<'_>) -> Result<(), ConfigError> {
         for (key, _, set) in MAPPED {

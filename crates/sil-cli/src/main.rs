@@ -25,6 +25,8 @@ struct Cli {
 enum Command {
     /// Talk to the simulated robot (a REPL; one utterance per line when piped).
     Chat(cmd::chat::ChatArgs),
+    /// Run the agent as a ROS node on a real robot (the SIL authors' topics).
+    Ros(cmd::ros::RosArgs),
     /// Replay the paper's example dialogues (Fig. 2, Fig. 6) and write pictures and a report.
     Demo(cmd::demo::DemoArgs),
     /// Embed sentences (one per line) and print JSON lines.
@@ -68,6 +70,7 @@ fn main() -> ExitCode {
     sil_models::configure_precision(cli.precision);
     let result = match cli.command {
         Command::Chat(args) => cmd::chat::run(args),
+        Command::Ros(args) => cmd::ros::run(args),
         Command::Demo(args) => cmd::demo::run(args),
         Command::Embed(args) => cmd::embed::run(args),
         Command::Models(command) => cmd::models::run(command),

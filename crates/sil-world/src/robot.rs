@@ -18,6 +18,11 @@ pub struct RobotConfig {
     pub default_linear_speed: f64,
     /// Highest turn rate, rad/s (default 1.5).
     pub max_angular_speed: f64,
+    /// Highest linear acceleration of a real robot's controllers
+    /// (`sil ros`), m/s² (default 0.5).
+    pub max_linear_accel: f64,
+    /// Highest angular acceleration of a real robot's controllers, rad/s² (default 2.0).
+    pub max_angular_accel: f64,
     /// Start pose in the world frame (yaw in radians); default the origin, facing +x.
     pub start: Pose,
     /// The RGB-D camera.
@@ -31,6 +36,8 @@ impl Default for RobotConfig {
             max_linear_speed: 1.0,
             default_linear_speed: 0.5,
             max_angular_speed: 1.5,
+            max_linear_accel: 0.5,
+            max_angular_accel: 2.0,
             start: Pose::default(),
             camera: CameraConfig::default(),
         }
@@ -126,6 +133,8 @@ impl RobotConfig {
             ("max_linear_speed", self.max_linear_speed),
             ("default_linear_speed", self.default_linear_speed),
             ("max_angular_speed", self.max_angular_speed),
+            ("max_linear_accel", self.max_linear_accel),
+            ("max_angular_accel", self.max_angular_accel),
             ("camera.hfov_deg", self.camera.hfov_deg),
             ("camera.range_m", self.camera.range_m),
         ];

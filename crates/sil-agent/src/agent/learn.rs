@@ -301,6 +301,44 @@ impl Agent {
         Some((e.input.clone(), plan))
     }
 
+    /// Explicit feedback on the previous turn (the ROS node's
+    /// `/sil_feedback`): satisfaction in [0, 1]. Below one half the turn is
+    /// learned as failed, as after "no, I meant …"; otherwise the
+    /// satisfaction is the turn's success signal for the confidences (Eq.
+    /// conf-update). Returns what was learned, in words.
+    pub fn rate_previous(&mut self, satisfaction: f32) -> Result<&'static str> {
+        if !(0.0..=1.0).contains(&satisfaction) {
+            return Err(crate::Error::Config(format!(
+                "satisfaction must be in [0, 1], got {satisfaction}"
+            )));
+        }
+        if self.last_episode.is_none() {
+            return Ok("there is no turn yet to learn from");
+        }
+        if satisfaction < 0.5 {
+            self.mark_previous_failed()?;
+            return Ok("the previous turn is remembered as failed");
+        }
+        if !self.config.adapt {
+            return Ok("this variant does not adapt; nothing learned");
+        }
+        if let Some(b) = self.state.beliefs.as_mut() {
+            b.record_outcome(satisfaction, 0.0);
+        }
+        Ok("the confidences moved toward the satisfaction given")
+    }
+
+    /// Forgets the co-adaptation (`reset_adaptation`): the shared beliefs,
+    /// their influence matrices and the human model start afresh at the
+    /// next command. Memory and φ are kept.
+    pub fn reset_adaptation(&mut self) -> Result<()> {
+        self.state.beliefs = None;
+        if let Some(dir) = &self.state_dir {
+            self.state.save(dir)?;
+        }
+        Ok(())
+    }
+
     /// "No, I meant …": the previous turn failed.
     pub(super) fn mark_previous_failed(&mut self) -> Result<()> {
         if let Some(b) = self.state.beliefs.as_mut() {

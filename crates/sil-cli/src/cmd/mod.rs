@@ -13,6 +13,7 @@ pub mod memory;
 pub mod models;
 pub mod plan;
 pub mod plots;
+pub mod ros;
 pub mod session;
 pub mod turn_bench;
 pub mod world;

@@ -5,8 +5,10 @@
 use super::world::WorldArg;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use sil_agent::{Agent, AgentConfig, AgentParts, SimulatedRobot, Variant};
+use sil_agent::sil_config::SilConfig;
+use sil_agent::{Agent, AgentConfig, AgentParts, Robot, SimulatedRobot, Variant};
 use sil_lang::{Interpreter, OpenAiConfig, OpenAiInterpreter, RulesInterpreter};
+use sil_world::World;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -78,13 +80,36 @@ pub fn open(args: &SessionArgs, persistence: Persistence) -> Result<Agent> {
 }
 
 /// Builds the agent of `args` with the embedders' `options` (a benchmark
-/// turns their caches off).
+/// turns their caches off), driving the simulated robot.
 pub fn open_with(
     args: &SessionArgs,
     persistence: Persistence,
     options: sil_models::EmbedOptions,
 ) -> Result<Agent> {
-    let mut world = args.world.load()?;
+    let prepared = prepare(args, args.world.load()?, &[])?;
+    let robot = Box::new(SimulatedRobot::new(prepared.world.clone(), args.seed));
+    assemble(args, persistence, options, prepared, robot)
+}
+
+/// A world and the settings of an agent, before the agent is built.
+pub struct Prepared {
+    /// The world, with the robot of `sil_config.yaml` when one applies.
+    pub world: Arc<World>,
+    config: AgentConfig,
+    openai: OpenAiConfig,
+}
+
+impl Prepared {
+    /// The agent's settings (variant restrictions not yet applied).
+    pub fn config(&self) -> &AgentConfig {
+        &self.config
+    }
+}
+
+/// Applies the `sil_config.yaml` of `args` (default: the world's) to
+/// `world` and the settings. The keys of the file this project has no
+/// setting for are listed once, but for `used_elsewhere` (read by the caller).
+pub fn prepare(args: &SessionArgs, mut world: World, used_elsewhere: &[&str]) -> Result<Prepared> {
     let mut config = AgentConfig::for_variant(Variant::Full);
     let mut openai = OpenAiConfig::default();
     let file = args
@@ -92,7 +117,7 @@ pub fn open_with(
         .clone()
         .or_else(|| world.sil_config().map(std::path::Path::to_path_buf));
     if let Some(file) = file {
-        let sil = sil_agent::sil_config::SilConfig::load(&file)?;
+        let sil = SilConfig::load(&file)?;
         let mut robot = world.robot().clone();
         sil.apply(&mut sil_agent::sil_config::Settings {
             agent: &mut config,
@@ -100,7 +125,11 @@ pub fn open_with(
             llm: &mut openai,
         })?;
         world.set_robot(robot, &file)?;
-        let ignored = sil.ignored();
+        let ignored: Vec<&str> = sil
+            .ignored()
+            .into_iter()
+            .filter(|k| !used_elsewhere.contains(k))
+            .collect();
         // Once per process: a demo opens an agent per dialogue.
         static LISTED: std::sync::Once = std::sync::Once::new();
         if !ignored.is_empty() {
@@ -113,7 +142,27 @@ pub fn open_with(
             });
         }
     }
-    let world = Arc::new(world);
+    Ok(Prepared {
+        world: Arc::new(world),
+        config,
+        openai,
+    })
+}
+
+/// Builds the agent of `args` in the prepared world, driving `robot`.
+pub fn assemble(
+    args: &SessionArgs,
+    persistence: Persistence,
+    options: sil_models::EmbedOptions,
+    prepared: Prepared,
+    robot: Box<dyn Robot>,
+) -> Result<Agent> {
+    let Prepared {
+        world,
+        config,
+        openai,
+        ..
+    } = prepared;
     let store = sil_models::ModelStore::from_env()?;
     let mpnet = Arc::new(sil_models::Mpnet::from_store_with(&store, options.clone())?);
     let minilm = Arc::new(sil_models::Bert::from_store_with(&store, options)?);
@@ -137,7 +186,7 @@ pub fn open_with(
     config.seed = args.seed;
     config.ask_missing_angle = args.ask_missing_angle;
     Ok(Agent::new(AgentParts {
-        robot: Box::new(SimulatedRobot::new(world.clone(), args.seed)),
+        robot,
         world,
         interpreter: interpreter(args.llm, openai.overridden_by_env())?,
         mpnet,

@@ -1,0 +1,207 @@
+//! `sil ros`: the agent as a ROS node driving a real (or simulated) robot
+//! through the SIL authors' topic interface (README, "On a real robot").
+
+use super::session::{self, Persistence, SessionArgs};
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use sil_agent::sil_config::SilConfig;
+use sil_agent::Variant;
+use sil_ros::control::VelocityLimits;
+use sil_ros::ros1::Ros1;
+use sil_ros::{Base, Bridge, BridgeOptions, RosRobot, Topics};
+use sil_world::perception::Camera;
+use sil_world::World;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// `sil ros …`
+#[derive(Debug, Args)]
+pub struct RosArgs {
+    #[command(flatten)]
+    pub session: SessionArgs,
+    /// ROS 1 (Noetic and earlier), through the master of ROS_MASTER_URI (the default).
+    #[arg(long, conflicts_with = "ros2")]
+    pub ros1: bool,
+    /// ROS 2 (Humble, Jazzy) over DDS, in ROS_DOMAIN_ID.
+    #[arg(long)]
+    pub ros2: bool,
+    /// Take the map from this topic (nav_msgs/OccupancyGrid, latched) instead
+    /// of `--world`; the places come from the folder of `--config`.
+    #[arg(long, requires = "config", value_name = "TOPIC")]
+    pub map_topic: Option<String>,
+    /// How long to wait for the map on `--map-topic`, seconds.
+    #[arg(long, default_value_t = 15.0)]
+    pub map_timeout_s: f64,
+    /// Keep nothing: memory in the process only, no φ checkpoint or beliefs saved.
+    #[arg(long)]
+    pub ephemeral: bool,
+    /// The node's name.
+    #[arg(long, default_value = "sil")]
+    pub node_name: String,
+}
+
+/// Sends zero velocity when dropped: leaving `run` by any path, an error
+/// or a panic included, leaves the robot standing.
+struct StopOnExit(Arc<Base>);
+
+impl Drop for StopOnExit {
+    fn drop(&mut self) {
+        self.0.halt();
+    }
+}
+
+/// The `sil_config.yaml` that names the topics: `--config`, else the world's.
+fn config_file(args: &RosArgs, world: Option<&World>) -> Option<PathBuf> {
+    args.session.config.clone().or_else(|| {
+        world
+            .and_then(World::sil_config)
+            .map(std::path::Path::to_path_buf)
+    })
+}
+
+/// Runs `sil ros`.
+pub fn run(args: RosArgs) -> Result<()> {
+    if args.ros2 {
+        bail!(
+            "ROS 2 is not built yet: this version speaks ROS 1 only (run without --ros2). \
+             ROS 2 over DDS is the next step of this bridge."
+        );
+    }
+    let world = match &args.map_topic {
+        Some(_) => None,
+        None => Some(args.session.world.load()?),
+    };
+    let topics = match config_file(&args, world.as_ref()) {
+        Some(f) => Topics::from_config(&SilConfig::load(&f)?)?,
+        None => Topics::default(),
+    };
+    let ros = Arc::new(Ros1::connect(&args.node_name, &topics)?);
+    let world = match (world, &args.map_topic) {
+        (Some(w), _) => w,
+        (None, Some(topic)) => map_world(&ros, topic, &args)?,
+        (None, None) => unreachable!("a world is loaded unless the map comes from a topic"),
+    };
+    let prepared = session::prepare(&args.session, world, sil_ros::topics::TOPIC_KEYS)?;
+    let world = prepared.world.clone();
+    let r = world.robot();
+    let base = Arc::new(Base::new(
+        ros.clone(),
+        VelocityLimits {
+            max_linear_mps: r.max_linear_speed,
+            max_angular_rps: r.max_angular_speed,
+            linear_accel_mps2: r.max_linear_accel,
+            angular_accel_rps2: r.max_angular_accel,
+        },
+    ));
+    let _stop_on_exit = StopOnExit(base.clone());
+    let bridge = Bridge::new(
+        base.clone(),
+        BridgeOptions {
+            stop_words: prepared.config().stop_words.clone(),
+            camera: Camera::from_config(&r.camera),
+            sil_enabled: args.session.variant != Variant::Static,
+        },
+    );
+    ros.subscribe(&topics, bridge.sink())?;
+    let robot = Box::new(RosRobot::new(
+        base.clone(),
+        world.clone(),
+        bridge.detections(),
+    ));
+    let persistence = if args.ephemeral {
+        Persistence::None
+    } else {
+        Persistence::Home
+    };
+    let agent = session::assemble(
+        &args.session,
+        persistence,
+        sil_models::EmbedOptions::default(),
+        prepared,
+        robot,
+    )?;
+    report_robot(&base, &topics);
+    let stop = bridge.shutdown_handle();
+    ctrlc::set_handler(move || stop.shutdown()).context("installing the signal handler")?;
+    eprintln!(
+        "sil ros: node /{} on the {}, world {}; listening on {}",
+        args.node_name.trim_start_matches('/'),
+        sil_ros::bus::Bus::describe(&*ros),
+        world.name(),
+        topics.llm_input
+    );
+    let result = bridge.run(agent);
+    ros.shutdown();
+    result
+}
+
+/// The world of a map from `topic`, with the places and robot of the
+/// `--config` file's folder.
+fn map_world(ros: &Ros1, topic: &str, args: &RosArgs) -> Result<World> {
+    let timeout = Duration::from_secs_f64(args.map_timeout_s.clamp(0.1, 3600.0));
+    eprintln!("waiting for the map on {topic} …");
+    let grid = ros.wait_for_map(topic, timeout)?.with_context(|| {
+        format!(
+            "no map came on {topic} within {:.0} s: is map_server (or a SLAM node) running?",
+            timeout.as_secs_f64()
+        )
+    })?;
+    let config = args
+        .session
+        .config
+        .as_deref()
+        .context("--map-topic needs --config")?;
+    let dir = config
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let world = World::from_grid(topic.trim_start_matches('/'), grid, dir)?;
+    for w in world.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(world)
+}
+
+/// Says at start what the node sees of the robot: odometry, a localiser, a navigator.
+fn report_robot(base: &Base, topics: &Topics) {
+    let t0 = Instant::now();
+    let odom = base.wait_odometry(None, Duration::from_secs(3));
+    if odom.is_some() {
+        eprintln!(
+            "odometry on {} (frame {})",
+            topics.odom,
+            base.odometry_frame()
+        );
+    } else {
+        eprintln!(
+            "no odometry on {} yet: the robot will not move until it comes",
+            topics.odom
+        );
+    }
+    // A localiser publishes map → odom at several hertz.
+    while !base.localised() && t0.elapsed() < Duration::from_millis(1500) {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    if base.localised() {
+        eprintln!(
+            "localised: map → {} from {}",
+            base.odometry_frame(),
+            topics.tf
+        );
+    } else {
+        eprintln!(
+            "no map → {} transform on {}: odometry is taken as the map frame",
+            base.odometry_frame(),
+            topics.tf
+        );
+    }
+    if base.bus().navigation_available() {
+        eprintln!("navigation: the {} action server", topics.move_base_action);
+    } else {
+        eprintln!(
+            "navigation: no {} action server, so this project's planner and path follower drive {}",
+            topics.move_base_action, topics.cmd_vel
+        );
+    }
+}

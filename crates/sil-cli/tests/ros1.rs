@@ -1,0 +1,475 @@
+//! `sil ros` against a real ROS 1 graph: a real roscore (one per test, on
+//! its own port), the project's rospy base with a real actionlib move_base
+//! server (`crates/sil-ros/tests/fixtures/ros1_base.py`), utterances
+//! published with the real `rostopic` tool, and replies, poses and status
+//! read back with it. Needs Debian's `ros-core`, `python3-rospy`,
+//! `python3-actionlib` and the message packages (`.ci/run` installs them).
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+use std::io::{BufRead, BufReader};
+use std::os::unix::process::CommandExt;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+fn fixtures() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../sil-ros/tests/fixtures")
+}
+
+/// A process group killed on drop (roscore starts rosmaster and rosout).
+struct Proc {
+    child: Child,
+    lines: Arc<Mutex<Vec<String>>>,
+}
+
+impl Proc {
+    fn spawn(cmd: &mut Command) -> Proc {
+        cmd.stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .process_group(0);
+        let mut child = cmd.spawn().unwrap_or_else(|e| {
+            panic!("cannot start {cmd:?}: {e} (is ROS 1 installed? .ci/run installs it)")
+        });
+        let lines = Arc::new(Mutex::new(Vec::new()));
+        for stream in [
+            child
+                .stdout
+                .take()
+                .map(|s| Box::new(s) as Box<dyn std::io::Read + Send>),
+            child
+                .stderr
+                .take()
+                .map(|s| Box::new(s) as Box<dyn std::io::Read + Send>),
+        ]
+        .into_iter()
+        .flatten()
+        {
+            let lines = lines.clone();
+            std::thread::spawn(move || {
+                for l in BufReader::new(stream).lines().map_while(Result::ok) {
+                    lines.lock().unwrap().push(l);
+                }
+            });
+        }
+        Proc { child, lines }
+    }
+
+    fn output(&self) -> String {
+        self.lines.lock().unwrap().join("\n")
+    }
+
+    /// Waits until a line contains `needle`; panics with the output after `secs`.
+    fn wait_for(&self, needle: &str, secs: u64) {
+        let end = Instant::now() + Duration::from_secs(secs);
+        while Instant::now() < end {
+            if self
+                .lines
+                .lock()
+                .unwrap()
+                .iter()
+                .any(|l| l.contains(needle))
+            {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        panic!("no {needle:?} within {secs} s; output:\n{}", self.output());
+    }
+
+    fn signal(&self, sig: &str) {
+        let _ = Command::new("kill")
+            .args([sig, "--", &format!("-{}", self.child.id())])
+            .status();
+    }
+
+    fn wait_exit(&mut self, secs: u64) -> Option<std::process::ExitStatus> {
+        let end = Instant::now() + Duration::from_secs(secs);
+        while Instant::now() < end {
+            if let Ok(Some(s)) = self.child.try_wait() {
+                return Some(s);
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        None
+    }
+}
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        self.signal("-KILL");
+        let _ = self.child.wait();
+    }
+}
+
+/// A roscore of its own.
+struct Master {
+    uri: String,
+    _proc: Proc,
+    _home: tempfile::TempDir,
+}
+
+impl Master {
+    fn start() -> Master {
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .port();
+        let home = tempfile::tempdir().unwrap();
+        let uri = format!("http://localhost:{port}/");
+        let proc = Proc::spawn(
+            Command::new("roscore")
+                .args(["-p", &port.to_string()])
+                .env("ROS_MASTER_URI", &uri)
+                .env("ROS_HOSTNAME", "localhost")
+                .env("ROS_HOME", home.path()),
+        );
+        let m = Master {
+            uri,
+            _proc: proc,
+            _home: home,
+        };
+        let end = Instant::now() + Duration::from_secs(30);
+        while m.rostopic(&["list"]).is_err() {
+            assert!(Instant::now() < end, "roscore did not come up");
+            std::thread::sleep(Duration::from_millis(200));
+        }
+        m
+    }
+
+    fn env<'a>(&self, cmd: &'a mut Command) -> &'a mut Command {
+        cmd.env("ROS_MASTER_URI", &self.uri)
+            .env("ROS_HOSTNAME", "localhost")
+            .env("ROS_HOME", self._home.path())
+    }
+
+    /// Runs the real `rostopic` tool.
+    fn rostopic(&self, args: &[&str]) -> Result<String, String> {
+        let out = self
+            .env(&mut Command::new("rostopic"))
+            .args(args)
+            .output()
+            .map_err(|e| format!("rostopic: {e}"))?;
+        if out.status.success() {
+            Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+        } else {
+            Err(String::from_utf8_lossy(&out.stderr).into_owned())
+        }
+    }
+
+    /// `rostopic pub -1 /llm_input std_msgs/String …`
+    fn say(&self, topic: &str, text: &str) {
+        let data = format!("data: {}", serde_json::to_string(text).unwrap());
+        self.rostopic(&["pub", "-1", topic, "std_msgs/String", &data])
+            .unwrap();
+    }
+
+    /// `rostopic echo -p TOPIC` running in the background, once subscribed.
+    fn echo(&self, topic: &str) -> Proc {
+        let p = Proc::spawn(
+            self.env(&mut Command::new("rostopic"))
+                .args(["echo", "-p", topic]),
+        );
+        let end = Instant::now() + Duration::from_secs(20);
+        loop {
+            let info = self.rostopic(&["info", topic]).unwrap_or_default();
+            if info.contains("rostopic_") {
+                return p;
+            }
+            assert!(
+                Instant::now() < end,
+                "rostopic echo {topic} never subscribed:\n{info}"
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    fn base(&self, extra: &[&str], log: &Path) -> Proc {
+        let p = Proc::spawn(
+            self.env(&mut Command::new("/usr/bin/python3"))
+                .arg(fixtures().join("ros1_base.py"))
+                .args(["--log", log.to_str().unwrap()])
+                .args(extra),
+        );
+        let end = Instant::now() + Duration::from_secs(20);
+        while !self
+            .rostopic(&["list"])
+            .unwrap_or_default()
+            .contains("/odom")
+        {
+            assert!(
+                Instant::now() < end,
+                "the base did not come up:\n{}",
+                p.output()
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        p
+    }
+
+    fn sil(&self, args: &[&str]) -> Proc {
+        let p = Proc::spawn(
+            self.env(&mut Command::new(env!("CARGO_BIN_EXE_sil")))
+                .args(["--threads", "1", "ros"])
+                .args(args),
+        );
+        p.wait_for("sil ros: node", 120);
+        p
+    }
+
+    /// The base's pose from `rostopic echo -n 1 /odom`.
+    fn odom(&self) -> (f64, f64) {
+        let text = self.rostopic(&["echo", "-n", "1", "/odom"]).unwrap();
+        let num = |key: &str, after: &str| -> f64 {
+            let rest = &text[text.find(after).unwrap()..];
+            let line = rest
+                .lines()
+                .find(|l| l.trim_start().starts_with(key))
+                .unwrap();
+            line.split(':').nth(1).unwrap().trim().parse().unwrap()
+        };
+        (num("x:", "position:"), num("y:", "position:"))
+    }
+
+    fn probe(&self, args: &[&str]) -> serde_json::Value {
+        let out = self
+            .env(&mut Command::new("/usr/bin/python3"))
+            .arg(fixtures().join("ros1_probe.py"))
+            .args(args)
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        serde_json::from_str(text.trim().lines().last().unwrap_or("null")).unwrap_or_else(|e| {
+            panic!(
+                "probe said {text:?} ({e}); stderr {}",
+                String::from_utf8_lossy(&out.stderr)
+            )
+        })
+    }
+}
+
+/// The `data` column of `rostopic echo -p` output.
+fn data(p: &Proc) -> Vec<String> {
+    p.lines
+        .lock()
+        .unwrap()
+        .iter()
+        .filter_map(|l| l.split_once(',').map(|(_, d)| d.to_string()))
+        .filter(|d| d != "field.data")
+        .collect()
+}
+
+fn wait_reply(out: &Proc, needle: &str, secs: u64) -> String {
+    let end = Instant::now() + Duration::from_secs(secs);
+    while Instant::now() < end {
+        if let Some(r) = data(out).into_iter().find(|d| d.contains(needle)) {
+            return r;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    panic!("no reply containing {needle:?}; replies: {:?}", data(out));
+}
+
+/// Every velocity the base received stayed within the office robot's limits.
+fn within_limits(log: &Path) -> usize {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut n = 0;
+    for l in text.lines() {
+        let v: serde_json::Value = serde_json::from_str(l).unwrap();
+        if v["kind"] == "cmd_vel" {
+            n += 1;
+            assert!(v["v"].as_f64().unwrap().abs() <= 1.0 + 1e-9, "{l}");
+            assert!(v["w"].as_f64().unwrap().abs() <= 1.5 + 1e-9, "{l}");
+        }
+    }
+    n
+}
+
+fn log_has(log: &Path, kind: &str) -> bool {
+    std::fs::read_to_string(log)
+        .unwrap_or_default()
+        .contains(&format!("\"kind\": \"{kind}\""))
+}
+
+#[test]
+fn through_move_base_utterances_drive_the_base_stops_cancel_and_memory_survives_a_restart() {
+    let m = Master::start();
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = m.base(&[], &log);
+    let db = dir.path().join("memory.sqlite");
+    let user = format!("ros-test-{}", std::process::id());
+    let args = ["--db", db.to_str().unwrap(), "--user", &user];
+    let mut sil = m.sil(&args);
+    sil.wait_for("navigation: the move_base action server", 5);
+    sil.wait_for("odometry is taken as the map frame", 5);
+    let out = m.echo("/llm_output");
+
+    // A primitive skill runs closed-loop on odometry over /cmd_vel.
+    m.say("/llm_input", "go forward 1 meter");
+    wait_reply(&out, "Done: drive forward 1 m", 60);
+    let (x, y) = m.odom();
+    assert!((x - 1.0).abs() < 0.05 && y.abs() < 0.05, "at ({x}, {y})");
+    assert!(within_limits(&log) > 5);
+
+    // A place goes to move_base as an actionlib goal in the map frame.
+    m.say("/llm_input", "go to the kitchen");
+    wait_reply(&out, "Kitchen", 60);
+    assert!(log_has(&log, "goal_reached"));
+    let (x, y) = m.odom();
+    assert!(
+        ((x - 1.75).powi(2) + (y + 4.0).powi(2)).sqrt() < 0.2,
+        "at ({x}, {y})"
+    );
+    let status = m
+        .rostopic(&["echo", "-n", "1", "-p", "/sil_status"])
+        .unwrap();
+    let json = status
+        .lines()
+        .last()
+        .and_then(|l| l.split_once(','))
+        .unwrap()
+        .1;
+    let status: serde_json::Value = serde_json::from_str(json).unwrap();
+    assert_eq!(status["active"], true, "{status}");
+    assert_eq!(status["interactions"], 2, "{status}");
+    assert_eq!(status["navigation"], "action server", "{status}");
+
+    // An emergency stop during navigation cancels the goal at once.
+    m.say("/llm_input", "go to the robotics lab");
+    std::thread::sleep(Duration::from_millis(1500));
+    let t = m.probe(&["stop", "--topic", "/emergency_stop", "--text", "stop"]);
+    eprintln!("emergency stop during navigation: {t}");
+    let cancel = t["cancel_ms"].as_f64().expect("no cancel within 2 s");
+    let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
+    assert!(cancel < 100.0 && zero < 100.0, "{t}");
+    wait_reply(&out, "Emergency stop", 10);
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(log_has(&log, "goal_cancelled"));
+
+    // SIGTERM: zero velocity, memory saved, a clean exit.
+    sil.signal("-TERM");
+    let status = sil.wait_exit(30).expect("sil ros did not exit on SIGTERM");
+    assert!(status.success(), "{status:?}\n{}", sil.output());
+    drop(sil);
+
+    // The restarted bridge remembers where the robot went.
+    let _sil = m.sil(&args);
+    m.say("/llm_input", "what was the last location you visited?");
+    wait_reply(&out, "Kitchen", 60);
+    // This run's person only: their state folder goes.
+    if let Ok(home) = std::env::var("SIL_HOME") {
+        let state = PathBuf::from(home).join("state");
+        for e in std::fs::read_dir(state).into_iter().flatten().flatten() {
+            if e.file_name().to_string_lossy().starts_with(&user) {
+                let _ = std::fs::remove_dir_all(e.path());
+            }
+        }
+    }
+}
+
+#[test]
+fn without_a_navigator_the_planner_drives_and_the_watchdog_stops_a_lost_robot() {
+    let m = Master::start();
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let base = m.base(
+        &["--no-move-base", "--map-offset", "0.5", "0.0", "0.0"],
+        &log,
+    );
+    let sil = m.sil(&["--ephemeral"]);
+    sil.wait_for("this project's planner and path follower", 5);
+    sil.wait_for("localised: map → odom", 5);
+    let out = m.echo("/llm_output");
+    let cmd = m.echo("/cmd_vel");
+
+    // The pose is odometry composed with map → odom: the kitchen is reached
+    // in the map frame although the base's odometry is offset.
+    m.say("/llm_input", "go to the kitchen");
+    wait_reply(&out, "Kitchen", 90);
+    let (x, y) = m.odom();
+    let (mx, my) = (x + 0.5, y);
+    assert!(
+        ((mx - 1.75).powi(2) + (my + 4.0).powi(2)).sqrt() < 0.3,
+        "map ({mx}, {my})"
+    );
+    assert!(!log_has(&log, "goal"));
+    within_limits(&log);
+
+    let events = m.echo("/sil_events");
+    // An external detector's object reaches the agent's semantic map.
+    m.say(
+        "/sil_detections",
+        r#"{"label": "fire extinguisher", "x": 2.0, "y": -3.5, "z": 0.5, "frame": "map", "confidence": 0.9}"#,
+    );
+    m.say(
+        "/sil_detections",
+        r#"{"label": "cup", "x": 1.0, "y": 0.0, "frame": "moon"}"#,
+    );
+    wait_reply(&events, "unknown frame", 20);
+    m.say("/llm_input", "what do you see?");
+    wait_reply(&out, "fire extinguisher", 30);
+
+    // Explicit feedback is learned from; commands answer on their topics.
+    m.say(
+        "/sil_feedback",
+        r#"{"satisfaction": 0.2, "too_many_questions": true}"#,
+    );
+    wait_reply(&events, "remembered as failed", 20);
+    m.say("/sil_feedback", r#"{"satisfation": 0.2}"#);
+    wait_reply(&events, "unknown field", 20);
+    let metrics = m.echo("/sil_metrics");
+    m.say("/sil_command", "get_metrics");
+    wait_reply(&metrics, "\"interactions\":2", 20);
+
+    // A stop word on /llm_input stops the motion without waiting for the turn.
+    m.say("/llm_input", "go forward 3 meters");
+    std::thread::sleep(Duration::from_millis(1500));
+    let t = m.probe(&["stop", "--topic", "/llm_input", "--text", "stop"]);
+    eprintln!("stop word during a drive: {t}");
+    let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
+    assert!(zero < 100.0, "{t}");
+
+    // The base dies mid-motion: zero velocity within the timeout, said so.
+    m.say("/llm_input", "go forward 3 meters");
+    std::thread::sleep(Duration::from_millis(1500));
+    let before = data(&cmd).len();
+    drop(base);
+    wait_reply(&out, "I lost the robot", 10);
+    let after = data(&cmd)[before..].to_vec();
+    assert!(
+        after.iter().any(|l| l == "0.0,0.0,0.0,0.0,0.0,0.0"),
+        "no zero velocity after the base died: {after:?}"
+    );
+
+    // It comes back: the bridge says so and drives again.
+    let _base = m.base(
+        &["--no-move-base", "--map-offset", "0.5", "0.0", "0.0"],
+        &log,
+    );
+    wait_reply(&out, "The robot is back", 20);
+    m.say("/llm_input", "turn left 90 degrees");
+    wait_reply(&out, "Done", 60);
+}
+
+#[test]
+fn the_bridge_refuses_to_start_without_a_master() {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let out = Command::new(env!("CARGO_BIN_EXE_sil"))
+        .args(["ros", "--ephemeral"])
+        .env("ROS_MASTER_URI", format!("http://localhost:{port}/"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("cannot reach the ROS master") && err.contains("roscore"),
+        "{err}"
+    );
+}

@@ -1,0 +1,63 @@
+//! Explicit feedback from `/sil_feedback`: a JSON object with the
+//! authors' keys, `satisfaction` (0–1), `needed_more_clarification` and
+//! `too_many_questions`. Unknown keys are errors.
+
+use serde::Deserialize;
+use sil_agent::Agent;
+
+/// One feedback message.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExplicitFeedback {
+    /// How satisfied the person was with the previous turn, 0–1.
+    pub satisfaction: f64,
+    /// The robot should have asked more.
+    #[serde(default)]
+    pub needed_more_clarification: bool,
+    /// The robot asked too much.
+    #[serde(default)]
+    pub too_many_questions: bool,
+}
+
+impl ExplicitFeedback {
+    /// Reads a message.
+    pub fn parse(json: &str) -> Result<Self, String> {
+        let f: Self = serde_json::from_str(json).map_err(|e| e.to_string())?;
+        if !(0.0..=1.0).contains(&f.satisfaction) {
+            return Err(format!(
+                "`satisfaction` must be in [0, 1], got {}",
+                f.satisfaction
+            ));
+        }
+        Ok(f)
+    }
+
+    /// Learns from it; returns what was done, in words.
+    pub fn apply(&self, agent: &mut Agent) -> Result<String, String> {
+        let learned = agent
+            .rate_previous(self.satisfaction as f32)
+            .map_err(|e| e.to_string())?;
+        let mut said = learned.to_string();
+        // The agent has no per-person clarification threshold to move yet:
+        // the two flags are acknowledged, not learned from.
+        if self.needed_more_clarification || self.too_many_questions {
+            said.push_str("; the clarification flags are noted but do not change how often I ask");
+        }
+        Ok(said)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn feedback_is_read_strictly() {
+        let f = ExplicitFeedback::parse(r#"{"satisfaction": 0.2, "too_many_questions": true}"#)
+            .unwrap();
+        assert!(f.too_many_questions && !f.needed_more_clarification);
+        assert!(ExplicitFeedback::parse(r#"{"satisfaction": 1.5}"#).is_err());
+        let e = ExplicitFeedback::parse(r#"{"satisfation": 0.5}"#).unwrap_err();
+        assert!(e.contains("unknown field"), "{e}");
+    }
+}

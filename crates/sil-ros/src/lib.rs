@@ -1,0 +1,27 @@
+//! `sil ros`: the SIL agent as a ROS node on a real robot (DESIGN.md §8).
+//!
+//! - [`bus`]: what the node needs from a middleware; [`ros1`] implements it
+//!   over rosrust (pure Rust, no ROS install needed to build).
+//! - [`base`]: the robot base as the node sees it — pose in the map frame,
+//!   the one gate every velocity goes through, the halt.
+//! - [`control`]: closed-loop primitive skills and a path follower on odometry.
+//! - [`robot`]: [`RosRobot`], the agent's `Robot` seam on a real robot.
+//! - [`detections`]: the perception seam (`/sil_detections`).
+//! - [`node`]: the topic interface around the agent: turns, stops, the
+//!   watchdog, status, feedback and commands.
+//! - [`topics`]: the topic names, from the authors' `sil_config.yaml`.
+
+pub mod base;
+pub mod bus;
+pub mod control;
+pub mod detections;
+pub mod feedback;
+pub mod node;
+pub mod robot;
+pub mod ros1;
+pub mod topics;
+
+pub use base::Base;
+pub use node::{Bridge, BridgeOptions, ShutdownHandle};
+pub use robot::RosRobot;
+pub use topics::Topics;

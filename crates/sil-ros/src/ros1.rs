@@ -1,0 +1,329 @@
+//! The ROS 1 backend over rosrust, a pure-Rust client (XML-RPC to the
+//! master, TCPROS to the peers): no ROS install is needed to build it. The
+//! message types are generated at compile time from the `.msg` files under
+//! `msg/` (copied from ROS Noetic's message packages, BSD licence).
+//!
+//! Navigation speaks the actionlib protocol of `move_base` over its five
+//! topics (`goal`, `cancel`, `status`, `result`, `feedback`), as every
+//! actionlib client does.
+
+use crate::bus::{Bus, BusError, GoalState, Inbound, Odometry, TextTopic, Transform};
+use crate::control::Twist;
+use crate::topics::Topics;
+use sil_world::map::OccupancyGrid;
+use sil_world::Pose;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// Message types generated from `msg/`.
+#[allow(missing_docs, clippy::all)]
+pub mod msg {
+    rosrust::rosmsg_include!(
+        std_msgs / String,
+        geometry_msgs / Twist,
+        nav_msgs / Odometry,
+        nav_msgs / OccupancyGrid,
+        tf2_msgs / TFMessage,
+        actionlib_msgs / GoalID,
+        actionlib_msgs / GoalStatusArray,
+        move_base_msgs / MoveBaseActionGoal,
+        move_base_msgs / MoveBaseActionResult
+    );
+}
+
+use msg::{actionlib_msgs, geometry_msgs, move_base_msgs, nav_msgs, std_msgs, tf2_msgs};
+
+/// The navigator counts as there while its status came this recently
+/// (actionlib servers publish it at 5 Hz).
+const STATUS_FRESH: Duration = Duration::from_secs(2);
+
+/// A ROS 1 node.
+pub struct Ros1 {
+    master: String,
+    texts: Vec<(TextTopic, rosrust::Publisher<std_msgs::String>)>,
+    cmd_vel: rosrust::Publisher<geometry_msgs::Twist>,
+    goal: rosrust::Publisher<move_base_msgs::MoveBaseActionGoal>,
+    cancel: rosrust::Publisher<actionlib_msgs::GoalID>,
+    status_seen: Arc<Mutex<Option<Instant>>>,
+    subscribers: Mutex<Vec<rosrust::Subscriber>>,
+}
+
+fn bus_err(what: &str, e: impl std::fmt::Display) -> BusError {
+    BusError(format!("{what}: {e}"))
+}
+
+fn yaw_of(q: &geometry_msgs::Quaternion) -> f64 {
+    (2.0 * (q.w * q.z + q.x * q.y)).atan2(1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+}
+
+fn quaternion(yaw: f64) -> geometry_msgs::Quaternion {
+    geometry_msgs::Quaternion {
+        x: 0.0,
+        y: 0.0,
+        z: (yaw / 2.0).sin(),
+        w: (yaw / 2.0).cos(),
+    }
+}
+
+fn frame(id: &str) -> String {
+    id.trim_start_matches('/').to_string()
+}
+
+fn goal_state(status: u8) -> GoalState {
+    match status {
+        0 => GoalState::Pending,
+        1 | 6 | 7 => GoalState::Active,
+        3 => GoalState::Succeeded,
+        2 | 8 => GoalState::Cancelled,
+        4 => GoalState::Aborted,
+        5 => GoalState::Rejected,
+        _ => GoalState::Lost,
+    }
+}
+
+impl Ros1 {
+    /// Registers node `name` with the master of `ROS_MASTER_URI` and
+    /// advertises the node's topics. Fails, saying where it looked, when no
+    /// master answers.
+    pub fn connect(name: &str, topics: &Topics) -> Result<Self, BusError> {
+        let master =
+            std::env::var("ROS_MASTER_URI").unwrap_or_else(|_| "http://localhost:11311/".into());
+        rosrust::try_init_with_options(name, false).map_err(|e| {
+            BusError(format!(
+                "cannot reach the ROS master at {master} (ROS_MASTER_URI): {e}. Is roscore running?"
+            ))
+        })?;
+        let text =
+            |t: &str| rosrust::publish::<std_msgs::String>(t, 100).map_err(|e| bus_err(t, e));
+        let mut status = text(&topics.sil_status)?;
+        // A GUI that connects late still sees the last status.
+        status.set_latching(true);
+        let texts = vec![
+            (TextTopic::Output, text(&topics.llm_output)?),
+            (TextTopic::Tts, text(&topics.tts_text)?),
+            (TextTopic::Response, text(&topics.sil_response)?),
+            (TextTopic::Clarification, text(&topics.sil_clarification)?),
+            (TextTopic::Status, status),
+            (TextTopic::Metrics, text(&topics.sil_metrics)?),
+            (TextTopic::Beliefs, text(&topics.sil_beliefs)?),
+            (TextTopic::Events, text(&topics.sil_events)?),
+        ];
+        let ns = topics.move_base_action.trim_end_matches('/');
+        Ok(Self {
+            master,
+            texts,
+            cmd_vel: rosrust::publish(&topics.cmd_vel, 10)
+                .map_err(|e| bus_err(&topics.cmd_vel, e))?,
+            goal: rosrust::publish(&format!("{ns}/goal"), 10).map_err(|e| bus_err(ns, e))?,
+            cancel: rosrust::publish(&format!("{ns}/cancel"), 10).map_err(|e| bus_err(ns, e))?,
+            status_seen: Arc::new(Mutex::new(None)),
+            subscribers: Mutex::new(Vec::new()),
+        })
+    }
+
+    /// Waits up to `timeout` for a map on `topic` (latched by map_server
+    /// and SLAM nodes, so one that was published before still comes).
+    pub fn wait_for_map(
+        &self,
+        topic: &str,
+        timeout: Duration,
+    ) -> Result<Option<OccupancyGrid>, BusError> {
+        let (tx, rx) = std::sync::mpsc::sync_channel(1);
+        let _sub = rosrust::subscribe(topic, 1, move |m: nav_msgs::OccupancyGrid| {
+            let o = &m.info.origin;
+            let _ = tx.try_send(OccupancyGrid {
+                width: m.info.width as usize,
+                height: m.info.height as usize,
+                resolution: f64::from(m.info.resolution),
+                origin: Pose::new(o.position.x, o.position.y, yaw_of(&o.orientation)),
+                data: m.data,
+            });
+        })
+        .map_err(|e| bus_err(topic, e))?;
+        Ok(rx.recv_timeout(timeout).ok())
+    }
+
+    /// Subscribes to every input topic; each message goes to `sink` (on
+    /// rosrust's callback threads).
+    pub fn subscribe(
+        &self,
+        topics: &Topics,
+        sink: Arc<dyn Fn(Inbound) + Send + Sync>,
+    ) -> Result<(), BusError> {
+        let mut subs = Vec::new();
+        type Wrap = fn(String) -> Inbound;
+        let texts: [(&str, Wrap); 5] = [
+            (&topics.llm_input, Inbound::Utterance),
+            (&topics.sil_feedback, Inbound::Feedback),
+            (&topics.sil_command, Inbound::Command),
+            (&topics.emergency_stop, Inbound::EmergencyStop),
+            (&topics.sil_detections, Inbound::Detections),
+        ];
+        for (topic, wrap) in texts {
+            let s = sink.clone();
+            subs.push(
+                rosrust::subscribe(topic, 100, move |m: std_msgs::String| s(wrap(m.data)))
+                    .map_err(|e| bus_err(topic, e))?,
+            );
+        }
+        let s = sink.clone();
+        subs.push(
+            rosrust::subscribe(&topics.odom, 10, move |m: nav_msgs::Odometry| {
+                let p = &m.pose.pose;
+                s(Inbound::Odometry(Odometry {
+                    frame: frame(&m.header.frame_id),
+                    pose: Pose::new(p.position.x, p.position.y, yaw_of(&p.orientation)),
+                    linear: m.twist.twist.linear.x,
+                    angular: m.twist.twist.angular.z,
+                }))
+            })
+            .map_err(|e| bus_err(&topics.odom, e))?,
+        );
+        for topic in [&topics.tf, &topics.tf_static] {
+            let s = sink.clone();
+            subs.push(
+                rosrust::subscribe(topic, 100, move |m: tf2_msgs::TFMessage| {
+                    let ts = m
+                        .transforms
+                        .iter()
+                        .map(|t| Transform {
+                            parent: frame(&t.header.frame_id),
+                            child: frame(&t.child_frame_id),
+                            pose: Pose::new(
+                                t.transform.translation.x,
+                                t.transform.translation.y,
+                                yaw_of(&t.transform.rotation),
+                            ),
+                        })
+                        .collect();
+                    s(Inbound::Transforms(ts))
+                })
+                .map_err(|e| bus_err(topic, e))?,
+            );
+        }
+        let ns = topics.move_base_action.trim_end_matches('/').to_string();
+        let (s, seen) = (sink.clone(), self.status_seen.clone());
+        subs.push(
+            rosrust::subscribe(
+                &format!("{ns}/status"),
+                10,
+                move |m: actionlib_msgs::GoalStatusArray| {
+                    *seen.lock().unwrap_or_else(|e| e.into_inner()) = Some(Instant::now());
+                    for st in m.status_list {
+                        s(Inbound::Goal {
+                            id: st.goal_id.id,
+                            state: goal_state(st.status),
+                            text: st.text,
+                        });
+                    }
+                },
+            )
+            .map_err(|e| bus_err(&ns, e))?,
+        );
+        let s = sink;
+        subs.push(
+            rosrust::subscribe(
+                &format!("{ns}/result"),
+                10,
+                move |m: move_base_msgs::MoveBaseActionResult| {
+                    s(Inbound::Goal {
+                        id: m.status.goal_id.id,
+                        state: goal_state(m.status.status),
+                        text: m.status.text,
+                    })
+                },
+            )
+            .map_err(|e| bus_err(&ns, e))?,
+        );
+        self.subscribers
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .extend(subs);
+        Ok(())
+    }
+
+    /// Whether the node is still up (no shutdown was asked for).
+    pub fn is_ok() -> bool {
+        rosrust::is_ok()
+    }
+
+    /// Unregisters the node from the master.
+    pub fn shutdown(&self) {
+        self.subscribers
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clear();
+        rosrust::shutdown();
+    }
+}
+
+impl Bus for Ros1 {
+    fn publish_text(&self, topic: TextTopic, text: &str) -> Result<(), BusError> {
+        let Some((_, p)) = self.texts.iter().find(|(t, _)| *t == topic) else {
+            return Ok(());
+        };
+        p.send(std_msgs::String { data: text.into() })
+            .map_err(|e| bus_err("publishing text", e))
+    }
+
+    fn publish_twist(&self, t: Twist) -> Result<(), BusError> {
+        let mut m = geometry_msgs::Twist::default();
+        m.linear.x = t.linear;
+        m.angular.z = t.angular;
+        self.cmd_vel
+            .send(m)
+            .map_err(|e| bus_err("publishing cmd_vel", e))
+    }
+
+    fn navigation_available(&self) -> bool {
+        let fresh = self
+            .status_seen
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .is_some_and(|t| t.elapsed() <= STATUS_FRESH);
+        fresh && self.goal.subscriber_count() > 0
+    }
+
+    fn send_goal(&self, id: &str, goal: Pose) -> Result<(), BusError> {
+        let now = rosrust::now();
+        let mut m = move_base_msgs::MoveBaseActionGoal::default();
+        m.header.stamp = now;
+        m.goal_id.id = id.to_string();
+        m.goal_id.stamp = now;
+        let target = &mut m.goal.target_pose;
+        target.header.frame_id = crate::base::MAP_FRAME.into();
+        target.header.stamp = now;
+        target.pose.position.x = goal.x;
+        target.pose.position.y = goal.y;
+        target.pose.orientation = quaternion(goal.yaw);
+        self.goal
+            .send(m)
+            .map_err(|e| bus_err("sending the goal", e))
+    }
+
+    fn cancel_goal(&self, id: &str) -> Result<(), BusError> {
+        let m = actionlib_msgs::GoalID {
+            stamp: rosrust::now(),
+            id: id.to_string(),
+        };
+        self.cancel
+            .send(m)
+            .map_err(|e| bus_err("cancelling the goal", e))
+    }
+
+    fn describe(&self) -> String {
+        format!("ROS 1 master {}", self.master)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn yaw_survives_the_quaternion_round_trip() {
+        for yaw in [-3.0, -1.0, 0.0, 0.5, 3.1] {
+            assert!((yaw_of(&quaternion(yaw)) - yaw).abs() < 1e-12);
+        }
+    }
+}
