@@ -6,7 +6,9 @@ Starts a roscore of its own, the project's rospy base
 on /cmd_vel), `sil ros --ephemeral`, and the probe
 (crates/sil-ros/tests/fixtures/ros1_probe.py turns), which publishes N
 utterances on /llm_input (questions and 10° turns, alternately) and times
-the first /llm_output (questions) and the first non-zero /cmd_vel (turns).
+the first /llm_output (questions) and the first non-zero /cmd_vel (turns);
+a turn the agent asks about is answered with its first option and left out
+of the timings (counted as "asked").
 Then it feeds the same utterances to `sil chat --json --ephemeral` and
 times the first reply event (questions) and the belief event (turns: the
 decision, after which the simulator executes at once). Then it times
@@ -124,7 +126,12 @@ def sim_side(args, env, n):
                 if k == "done":
                     break
             rows.append({"turn": i, "text": text, "reply_ms": first.get("reply"),
-                         "decided_ms": first.get("belief"), "moves": moves})
+                         "decided_ms": first.get("belief"), "moves": moves,
+                         "asked": "clarification" in first})
+            if "clarification" in first:
+                p.stdin.write("1\n")
+                while json.loads(p.stdout.readline())["type"] != "done":
+                    pass
     finally:
         p.stdin.close()
         p.wait(30)
@@ -143,15 +150,18 @@ def main():
         ros, stops = ros_side(args, env, tmp)
     sim = sim_side(args, env, args.n)
     moves = {t for t, m in UTTERANCES if m}
+    timed = lambda rows: [r for r in rows if not r["asked"]]
     result = {
         "turns": args.n,
         "ros": {
-            "question_first_reply": summary([r["reply_ms"] for r in ros if r["text"] not in moves]),
-            "turn_first_cmd_vel": summary([r["cmd_vel_ms"] for r in ros if r["text"] in moves]),
+            "asked": sum(r["asked"] for r in ros),
+            "question_first_reply": summary([r["reply_ms"] for r in timed(ros) if r["text"] not in moves]),
+            "turn_first_cmd_vel": summary([r["cmd_vel_ms"] for r in timed(ros) if r["text"] in moves]),
         },
         "simulator": {
-            "question_first_reply": summary([r["reply_ms"] for r in sim if not r["moves"]]),
-            "turn_decided": summary([r["decided_ms"] for r in sim if r["moves"]]),
+            "asked": sum(r["asked"] for r in sim),
+            "question_first_reply": summary([r["reply_ms"] for r in timed(sim) if not r["moves"]]),
+            "turn_decided": summary([r["decided_ms"] for r in timed(sim) if r["moves"]]),
         },
         "emergency_stop_to_zero_velocity": summary(stops),
     }

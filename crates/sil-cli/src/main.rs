@@ -53,7 +53,11 @@ fn main() -> ExitCode {
     tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
+                // RustDDS warns of every IPv6 send on machines without IPv6
+                // and of its own discovery writes: noise to a robot's operator.
+                .unwrap_or_else(|_| {
+                    tracing_subscriber::EnvFilter::new("warn,rustdds=error,ros2_client=error")
+                }),
         )
         .with_writer(std::io::stderr)
         .init();

@@ -6,101 +6,15 @@
 //! `python3-actionlib` and the message packages (`.ci/run` installs them).
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
-use std::io::{BufRead, BufReader};
-use std::os::unix::process::CommandExt;
+mod common;
+
+use common::Proc;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
-use std::sync::{Arc, Mutex};
+use std::process::Command;
 use std::time::{Duration, Instant};
 
 fn fixtures() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../sil-ros/tests/fixtures")
-}
-
-/// A process group killed on drop (roscore starts rosmaster and rosout).
-struct Proc {
-    child: Child,
-    lines: Arc<Mutex<Vec<String>>>,
-}
-
-impl Proc {
-    fn spawn(cmd: &mut Command) -> Proc {
-        cmd.stdin(Stdio::null())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .process_group(0);
-        let mut child = cmd.spawn().unwrap_or_else(|e| {
-            panic!("cannot start {cmd:?}: {e} (is ROS 1 installed? .ci/run installs it)")
-        });
-        let lines = Arc::new(Mutex::new(Vec::new()));
-        for stream in [
-            child
-                .stdout
-                .take()
-                .map(|s| Box::new(s) as Box<dyn std::io::Read + Send>),
-            child
-                .stderr
-                .take()
-                .map(|s| Box::new(s) as Box<dyn std::io::Read + Send>),
-        ]
-        .into_iter()
-        .flatten()
-        {
-            let lines = lines.clone();
-            std::thread::spawn(move || {
-                for l in BufReader::new(stream).lines().map_while(Result::ok) {
-                    lines.lock().unwrap().push(l);
-                }
-            });
-        }
-        Proc { child, lines }
-    }
-
-    fn output(&self) -> String {
-        self.lines.lock().unwrap().join("\n")
-    }
-
-    /// Waits until a line contains `needle`; panics with the output after `secs`.
-    fn wait_for(&self, needle: &str, secs: u64) {
-        let end = Instant::now() + Duration::from_secs(secs);
-        while Instant::now() < end {
-            if self
-                .lines
-                .lock()
-                .unwrap()
-                .iter()
-                .any(|l| l.contains(needle))
-            {
-                return;
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        panic!("no {needle:?} within {secs} s; output:\n{}", self.output());
-    }
-
-    fn signal(&self, sig: &str) {
-        let _ = Command::new("kill")
-            .args([sig, "--", &format!("-{}", self.child.id())])
-            .status();
-    }
-
-    fn wait_exit(&mut self, secs: u64) -> Option<std::process::ExitStatus> {
-        let end = Instant::now() + Duration::from_secs(secs);
-        while Instant::now() < end {
-            if let Ok(Some(s)) = self.child.try_wait() {
-                return Some(s);
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        None
-    }
-}
-
-impl Drop for Proc {
-    fn drop(&mut self) {
-        self.signal("-KILL");
-        let _ = self.child.wait();
-    }
 }
 
 /// A roscore of its own.
@@ -209,9 +123,10 @@ impl Master {
         p
     }
 
-    fn sil(&self, args: &[&str]) -> Proc {
+    fn sil(&self, args: &[&str], home: &Path) -> Proc {
         let p = Proc::spawn(
             self.env(&mut Command::new(env!("CARGO_BIN_EXE_sil")))
+                .env("SIL_HOME", home)
                 .args(["--threads", "1", "ros"])
                 .args(args),
         );
@@ -299,10 +214,10 @@ fn through_move_base_utterances_drive_the_base_stops_cancel_and_memory_survives_
     let dir = tempfile::tempdir().unwrap();
     let log = dir.path().join("base.log");
     let _base = m.base(&[], &log);
-    let db = dir.path().join("memory.sqlite");
-    let user = format!("ros-test-{}", std::process::id());
-    let args = ["--db", db.to_str().unwrap(), "--user", &user];
-    let mut sil = m.sil(&args);
+    // A home of its own: memory and state are kept there across the restart.
+    let home = common::home_with_models();
+    let args = ["--user", "ros-test"];
+    let mut sil = m.sil(&args, home.path());
     sil.wait_for("navigation: the move_base action server", 5);
     sil.wait_for("odometry is taken as the map frame", 5);
     let out = m.echo("/llm_output");
@@ -356,18 +271,9 @@ fn through_move_base_utterances_drive_the_base_stops_cancel_and_memory_survives_
     drop(sil);
 
     // The restarted bridge remembers where the robot went.
-    let _sil = m.sil(&args);
+    let _sil = m.sil(&args, home.path());
     m.say("/llm_input", "what was the last location you visited?");
     wait_reply(&out, "Kitchen", 60);
-    // This run's person only: their state folder goes.
-    if let Ok(home) = std::env::var("SIL_HOME") {
-        let state = PathBuf::from(home).join("state");
-        for e in std::fs::read_dir(state).into_iter().flatten().flatten() {
-            if e.file_name().to_string_lossy().starts_with(&user) {
-                let _ = std::fs::remove_dir_all(e.path());
-            }
-        }
-    }
 }
 
 #[test]
@@ -379,7 +285,8 @@ fn without_a_navigator_the_planner_drives_and_the_watchdog_stops_a_lost_robot() 
         &["--no-move-base", "--map-offset", "0.5", "0.0", "0.0"],
         &log,
     );
-    let sil = m.sil(&["--ephemeral"]);
+    let home = common::home_with_models();
+    let sil = m.sil(&["--ephemeral"], home.path());
     sil.wait_for("this project's planner and path follower", 5);
     sil.wait_for("localised: map → odom", 5);
     let out = m.echo("/llm_output");
@@ -452,6 +359,37 @@ fn without_a_navigator_the_planner_drives_and_the_watchdog_stops_a_lost_robot() 
     wait_reply(&out, "The robot is back", 20);
     m.say("/llm_input", "turn left 90 degrees");
     wait_reply(&out, "Done", 60);
+}
+
+#[test]
+fn a_map_from_the_map_topic_with_the_authors_destinations() {
+    let m = Master::start();
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = m.base(&["--no-move-base", "--room", "8", "6"], &log);
+    let config = dir.path().join("sil_config.yaml");
+    std::fs::write(
+        &config,
+        "destinations:\n  charging_dock:\n    display_name: \"Charging Dock\"\n    aliases: [\"dock\"]\n    coords: {x: 4.0, y: 2.0, z: 0.0}\n\
+         topics:\n  llm_output: /robot_says\n",
+    )
+    .unwrap();
+    let home = common::home_with_models();
+    let cfg = config.to_str().unwrap();
+    let sil = m.sil(
+        &["--ephemeral", "--map-topic", "/map", "--config", cfg],
+        home.path(),
+    );
+    sil.wait_for("world map", 1);
+    // The authors' topic names are read from the same file.
+    let out = m.echo("/robot_says");
+    m.say("/llm_input", "go to the dock");
+    wait_reply(&out, "Charging Dock", 90);
+    let (x, y) = m.odom();
+    assert!(
+        ((x - 4.0).powi(2) + (y - 2.0).powi(2)).sqrt() < 0.3,
+        "at ({x}, {y})"
+    );
 }
 
 #[test]

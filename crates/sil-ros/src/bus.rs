@@ -3,7 +3,11 @@
 //! The ROS 1 backend ([`crate::ros1`]) implements both over TCPROS.
 
 use crate::control::Twist;
+use crate::topics::Topics;
+use sil_world::map::OccupancyGrid;
 use sil_world::Pose;
+use std::sync::Arc;
+use std::time::Duration;
 
 /// An odometry message, reduced to the plane.
 #[derive(Debug, Clone, PartialEq)]
@@ -123,4 +127,32 @@ pub trait Bus: Send + Sync {
     fn cancel_goal(&self, id: &str) -> Result<(), BusError>;
     /// Where the middleware is (the master's address, the domain).
     fn describe(&self) -> String;
+}
+
+/// Where the middleware hands each message it receives (its callback threads).
+pub type Sink = Arc<dyn Fn(Inbound) + Send + Sync>;
+
+/// A middleware node: the outbound [`Bus`] plus subscribing and the map.
+pub trait Middleware: Bus {
+    /// Subscribes to every input topic; each message goes to `sink`.
+    fn subscribe(&self, topics: &Topics, sink: Sink) -> Result<(), BusError>;
+    /// Waits up to `timeout` for a map on `topic` (latched / transient-local).
+    fn wait_for_map(
+        &self,
+        topic: &str,
+        timeout: Duration,
+    ) -> Result<Option<OccupancyGrid>, BusError>;
+    /// Leaves the graph (unregisters, stops the reader threads).
+    fn shutdown(&self);
+}
+
+/// The text publishers of a node, by topic.
+#[derive(Debug)]
+pub struct TextPublishers<P>(pub Vec<(TextTopic, P)>);
+
+impl<P> TextPublishers<P> {
+    /// The publisher of `topic`.
+    pub fn get(&self, topic: TextTopic) -> Option<&P> {
+        self.0.iter().find(|(t, _)| *t == topic).map(|(_, p)| p)
+    }
 }

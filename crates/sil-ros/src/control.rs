@@ -169,7 +169,7 @@ const CREEP_MPS: f64 = 0.03;
 /// The lowest turn rate commanded while still turning, rad/s.
 const CREEP_RPS: f64 = 0.08;
 /// A straight motion is done within this of its distance, metres.
-const DISTANCE_TOLERANCE_M: f64 = 0.02;
+const DISTANCE_TOLERANCE_M: f64 = 0.01;
 /// A rotation is done within this of its angle, radians (1°).
 const ANGLE_TOLERANCE_RAD: f64 = 0.0175;
 /// Heading hold gain of the straight motion, (rad/s) per rad.

@@ -1,7 +1,8 @@
 //! `sil ros`: the SIL agent as a ROS node on a real robot (DESIGN.md §8).
 //!
 //! - [`bus`]: what the node needs from a middleware; [`ros1`] implements it
-//!   over rosrust (pure Rust, no ROS install needed to build).
+//!   over rosrust, [`ros2`] over ros2-client on RustDDS (both pure Rust: no
+//!   ROS install is needed to build).
 //! - [`base`]: the robot base as the node sees it — pose in the map frame,
 //!   the one gate every velocity goes through, the halt.
 //! - [`control`]: closed-loop primitive skills and a path follower on odometry.
@@ -19,6 +20,8 @@ pub mod feedback;
 pub mod node;
 pub mod robot;
 pub mod ros1;
+pub mod ros2;
+pub mod ros2_msg;
 pub mod topics;
 
 pub use base::Base;

@@ -7,7 +7,10 @@
 //! topics (`goal`, `cancel`, `status`, `result`, `feedback`), as every
 //! actionlib client does.
 
-use crate::bus::{Bus, BusError, GoalState, Inbound, Odometry, TextTopic, Transform};
+use crate::bus::{
+    Bus, BusError, GoalState, Inbound, Middleware, Odometry, Sink, TextPublishers, TextTopic,
+    Transform,
+};
 use crate::control::Twist;
 use crate::topics::Topics;
 use sil_world::map::OccupancyGrid;
@@ -40,7 +43,7 @@ const STATUS_FRESH: Duration = Duration::from_secs(2);
 /// A ROS 1 node.
 pub struct Ros1 {
     master: String,
-    texts: Vec<(TextTopic, rosrust::Publisher<std_msgs::String>)>,
+    texts: TextPublishers<rosrust::Publisher<std_msgs::String>>,
     cmd_vel: rosrust::Publisher<geometry_msgs::Twist>,
     goal: rosrust::Publisher<move_base_msgs::MoveBaseActionGoal>,
     cancel: rosrust::Publisher<actionlib_msgs::GoalID>,
@@ -98,7 +101,7 @@ impl Ros1 {
         let mut status = text(&topics.sil_status)?;
         // A GUI that connects late still sees the last status.
         status.set_latching(true);
-        let texts = vec![
+        let texts = TextPublishers(vec![
             (TextTopic::Output, text(&topics.llm_output)?),
             (TextTopic::Tts, text(&topics.tts_text)?),
             (TextTopic::Response, text(&topics.sil_response)?),
@@ -107,7 +110,7 @@ impl Ros1 {
             (TextTopic::Metrics, text(&topics.sil_metrics)?),
             (TextTopic::Beliefs, text(&topics.sil_beliefs)?),
             (TextTopic::Events, text(&topics.sil_events)?),
-        ];
+        ]);
         let ns = topics.move_base_action.trim_end_matches('/');
         Ok(Self {
             master,
@@ -120,10 +123,12 @@ impl Ros1 {
             subscribers: Mutex::new(Vec::new()),
         })
     }
+}
 
+impl Middleware for Ros1 {
     /// Waits up to `timeout` for a map on `topic` (latched by map_server
     /// and SLAM nodes, so one that was published before still comes).
-    pub fn wait_for_map(
+    fn wait_for_map(
         &self,
         topic: &str,
         timeout: Duration,
@@ -145,11 +150,7 @@ impl Ros1 {
 
     /// Subscribes to every input topic; each message goes to `sink` (on
     /// rosrust's callback threads).
-    pub fn subscribe(
-        &self,
-        topics: &Topics,
-        sink: Arc<dyn Fn(Inbound) + Send + Sync>,
-    ) -> Result<(), BusError> {
+    fn subscribe(&self, topics: &Topics, sink: Sink) -> Result<(), BusError> {
         let mut subs = Vec::new();
         type Wrap = fn(String) -> Inbound;
         let texts: [(&str, Wrap); 5] = [
@@ -242,13 +243,8 @@ impl Ros1 {
         Ok(())
     }
 
-    /// Whether the node is still up (no shutdown was asked for).
-    pub fn is_ok() -> bool {
-        rosrust::is_ok()
-    }
-
     /// Unregisters the node from the master.
-    pub fn shutdown(&self) {
+    fn shutdown(&self) {
         self.subscribers
             .lock()
             .unwrap_or_else(|e| e.into_inner())
@@ -259,7 +255,7 @@ impl Ros1 {
 
 impl Bus for Ros1 {
     fn publish_text(&self, topic: TextTopic, text: &str) -> Result<(), BusError> {
-        let Some((_, p)) = self.texts.iter().find(|(t, _)| *t == topic) else {
+        let Some(p) = self.texts.get(topic) else {
             return Ok(());
         };
         p.send(std_msgs::String { data: text.into() })

@@ -2,12 +2,14 @@
 //! through the SIL authors' topic interface (README, "On a real robot").
 
 use super::session::{self, Persistence, SessionArgs};
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use sil_agent::sil_config::SilConfig;
 use sil_agent::Variant;
+use sil_ros::bus::Middleware;
 use sil_ros::control::VelocityLimits;
 use sil_ros::ros1::Ros1;
+use sil_ros::ros2::Ros2;
 use sil_ros::{Base, Bridge, BridgeOptions, RosRobot, Topics};
 use sil_world::perception::Camera;
 use sil_world::World;
@@ -23,7 +25,7 @@ pub struct RosArgs {
     /// ROS 1 (Noetic and earlier), through the master of ROS_MASTER_URI (the default).
     #[arg(long, conflicts_with = "ros2")]
     pub ros1: bool,
-    /// ROS 2 (Humble, Jazzy) over DDS, in ROS_DOMAIN_ID.
+    /// ROS 2 (Humble, Jazzy) over DDS, in the domain of ROS_DOMAIN_ID.
     #[arg(long)]
     pub ros2: bool,
     /// Take the map from this topic (nav_msgs/OccupancyGrid, latched) instead
@@ -62,12 +64,6 @@ fn config_file(args: &RosArgs, world: Option<&World>) -> Option<PathBuf> {
 
 /// Runs `sil ros`.
 pub fn run(args: RosArgs) -> Result<()> {
-    if args.ros2 {
-        bail!(
-            "ROS 2 is not built yet: this version speaks ROS 1 only (run without --ros2). \
-             ROS 2 over DDS is the next step of this bridge."
-        );
-    }
     let world = match &args.map_topic {
         Some(_) => None,
         None => Some(args.session.world.load()?),
@@ -76,10 +72,14 @@ pub fn run(args: RosArgs) -> Result<()> {
         Some(f) => Topics::from_config(&SilConfig::load(&f)?)?,
         None => Topics::default(),
     };
-    let ros = Arc::new(Ros1::connect(&args.node_name, &topics)?);
+    let ros: Arc<dyn Middleware> = if args.ros2 {
+        Arc::new(Ros2::connect(&args.node_name, &topics)?)
+    } else {
+        Arc::new(Ros1::connect(&args.node_name, &topics)?)
+    };
     let world = match (world, &args.map_topic) {
         (Some(w), _) => w,
-        (None, Some(topic)) => map_world(&ros, topic, &args)?,
+        (None, Some(topic)) => map_world(&*ros, topic, &args)?,
         (None, None) => unreachable!("a world is loaded unless the map comes from a topic"),
     };
     let prepared = session::prepare(&args.session, world, sil_ros::topics::TOPIC_KEYS)?;
@@ -121,13 +121,13 @@ pub fn run(args: RosArgs) -> Result<()> {
         prepared,
         robot,
     )?;
-    report_robot(&base, &topics);
+    report_robot(&base, &topics, args.ros2);
     let stop = bridge.shutdown_handle();
     ctrlc::set_handler(move || stop.shutdown()).context("installing the signal handler")?;
     eprintln!(
         "sil ros: node /{} on the {}, world {}; listening on {}",
         args.node_name.trim_start_matches('/'),
-        sil_ros::bus::Bus::describe(&*ros),
+        ros.describe(),
         world.name(),
         topics.llm_input
     );
@@ -138,7 +138,7 @@ pub fn run(args: RosArgs) -> Result<()> {
 
 /// The world of a map from `topic`, with the places and robot of the
 /// `--config` file's folder.
-fn map_world(ros: &Ros1, topic: &str, args: &RosArgs) -> Result<World> {
+fn map_world(ros: &dyn Middleware, topic: &str, args: &RosArgs) -> Result<World> {
     let timeout = Duration::from_secs_f64(args.map_timeout_s.clamp(0.1, 3600.0));
     eprintln!("waiting for the map on {topic} …");
     let grid = ros.wait_for_map(topic, timeout)?.with_context(|| {
@@ -164,9 +164,10 @@ fn map_world(ros: &Ros1, topic: &str, args: &RosArgs) -> Result<World> {
 }
 
 /// Says at start what the node sees of the robot: odometry, a localiser, a navigator.
-fn report_robot(base: &Base, topics: &Topics) {
+fn report_robot(base: &Base, topics: &Topics, ros2: bool) {
     let t0 = Instant::now();
-    let odom = base.wait_odometry(None, Duration::from_secs(3));
+    // DDS discovery takes a few seconds.
+    let odom = base.wait_odometry(None, Duration::from_secs(5));
     if odom.is_some() {
         eprintln!(
             "odometry on {} (frame {})",
@@ -196,12 +197,22 @@ fn report_robot(base: &Base, topics: &Topics) {
             topics.tf
         );
     }
+    let navigator = if ros2 {
+        &topics.navigate_to_pose
+    } else {
+        &topics.move_base_action
+    };
     if base.bus().navigation_available() {
-        eprintln!("navigation: the {} action server", topics.move_base_action);
+        eprintln!("navigation: the {navigator} action server");
+    } else if ros2 {
+        eprintln!(
+            "navigation: Nav2's {navigator} action is not spoken over ROS 2 yet, so this project's planner and path follower drive {}",
+            topics.cmd_vel
+        );
     } else {
         eprintln!(
-            "navigation: no {} action server, so this project's planner and path follower drive {}",
-            topics.move_base_action, topics.cmd_vel
+            "navigation: no {navigator} action server, so this project's planner and path follower drive {}",
+            topics.cmd_vel
         );
     }
 }

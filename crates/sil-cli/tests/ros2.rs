@@ -1,0 +1,178 @@
+//! `sil ros --ros2` (RustDDS) against an independent DDS: Eclipse Cyclone
+//! DDS's Python binding plays the base (`/cmd_vel` into `/odom` and `/tf`)
+//! and the person (publishing on `/llm_input`, reading `/llm_output`), with
+//! ROS 2's topic and type names (`crates/sil-ros/tests/fixtures/ros2_dds.py`).
+//! Each test runs in a DDS domain of its own. The interpreter with
+//! `cyclonedds` is `$SIL_CYCLONEDDS_PYTHON` (`.ci/run` sets it), else `python3`.
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+mod common;
+
+use common::Proc;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn fixture() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../sil-ros/tests/fixtures/ros2_dds.py")
+}
+
+fn python() -> String {
+    std::env::var("SIL_CYCLONEDDS_PYTHON").unwrap_or_else(|_| "python3".into())
+}
+
+/// A DDS domain of this test alone.
+struct Domain(String);
+
+impl Domain {
+    fn new(n: u32) -> Domain {
+        // Distinct per process and per test: tests run side by side.
+        Domain((100 + (std::process::id() * 3 + n) % 120).to_string())
+    }
+
+    fn dds(&self, args: &[&str]) -> Command {
+        let mut c = Command::new(python());
+        c.arg(fixture()).args(args).env("ROS_DOMAIN_ID", &self.0);
+        c
+    }
+
+    fn spawn(&self, args: &[&str]) -> Proc {
+        Proc::spawn(&mut self.dds(args))
+    }
+
+    fn say(&self, topic: &str, text: &str) {
+        let out = self.dds(&["say", topic, text]).output().unwrap();
+        assert!(
+            out.status.success(),
+            "say {topic} {text:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+
+    fn echo(&self, topic: &str) -> Proc {
+        let p = self.spawn(&["echo", topic]);
+        p.wait_for("echo: subscribed", 30);
+        p
+    }
+
+    fn sil(&self, home: &Path) -> Proc {
+        let p = Proc::spawn(
+            Command::new(env!("CARGO_BIN_EXE_sil"))
+                .args(["--threads", "1", "ros", "--ros2", "--ephemeral"])
+                .env("SIL_HOME", home)
+                .env("ROS_DOMAIN_ID", &self.0),
+        );
+        p.wait_for("sil ros: node", 120);
+        p
+    }
+}
+
+/// The base's last pose in its log.
+fn last_pose(log: &Path) -> (f64, f64) {
+    let text = std::fs::read_to_string(log).unwrap();
+    let line = text
+        .lines()
+        .rev()
+        .find(|l| l.contains("\"pose\""))
+        .expect("the base logged no pose");
+    let v: serde_json::Value = serde_json::from_str(line).unwrap();
+    (v["x"].as_f64().unwrap(), v["y"].as_f64().unwrap())
+}
+
+fn within_limits(log: &Path) -> usize {
+    let text = std::fs::read_to_string(log).unwrap();
+    let mut n = 0;
+    for l in text.lines().filter(|l| l.contains("\"cmd_vel\"")) {
+        let v: serde_json::Value = serde_json::from_str(l).unwrap();
+        n += 1;
+        assert!(v["v"].as_f64().unwrap().abs() <= 1.0 + 1e-9, "{l}");
+        assert!(v["w"].as_f64().unwrap().abs() <= 1.5 + 1e-9, "{l}");
+    }
+    n
+}
+
+fn wait_line(p: &Proc, needle: &str, secs: u64) {
+    let end = Instant::now() + Duration::from_secs(secs);
+    while Instant::now() < end {
+        if p.output().contains(needle) {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    panic!("no {needle:?} within {secs} s:\n{}", p.output());
+}
+
+#[test]
+fn cyclone_dds_peers_drive_the_node_and_the_node_drives_the_base() {
+    let d = Domain::new(0);
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let base_args = [
+        "base",
+        "--map-offset",
+        "0.5",
+        "0.0",
+        "0.0",
+        "--log",
+        log.to_str().unwrap(),
+    ];
+    let base = d.spawn(&base_args);
+    let home = common::home_with_models();
+    let _sil = d.sil(home.path());
+    let out = d.echo("/llm_output");
+
+    // A primitive skill, closed-loop on the base's odometry over DDS.
+    d.say("/llm_input", "go forward 1 meter");
+    wait_line(&out, "Done: drive forward 1 m", 60);
+    let (x, y) = last_pose(&log);
+    assert!((x - 1.0).abs() < 0.05 && y.abs() < 0.05, "at ({x}, {y})");
+    assert!(within_limits(&log) > 5);
+
+    // A place, planned on the map and driven in the map frame (odom + tf).
+    d.say("/llm_input", "go to the kitchen");
+    wait_line(&out, "Kitchen", 90);
+    let (x, y) = last_pose(&log);
+    let (mx, my) = (x + 0.5, y);
+    assert!(
+        ((mx - 1.75).powi(2) + (my + 4.0).powi(2)).sqrt() < 0.3,
+        "map ({mx}, {my})"
+    );
+    within_limits(&log);
+
+    // An emergency stop during a drive: zero velocity within 100 ms.
+    d.say("/llm_input", "go forward 5 meters");
+    std::thread::sleep(Duration::from_millis(1500));
+    let probe = d.dds(&["stop"]).output().unwrap();
+    let text = String::from_utf8_lossy(&probe.stdout);
+    let t: serde_json::Value = serde_json::from_str(text.trim().lines().last().unwrap_or("null"))
+        .unwrap_or_else(|e| panic!("probe said {text:?}: {e}"));
+    eprintln!("emergency stop over DDS: {t}");
+    let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
+    assert!(zero < 100.0, "{t}");
+    wait_line(&out, "Emergency stop", 10);
+
+    // The base goes away: said so; it comes back: said so, and it drives.
+    d.say("/llm_input", "turn left 30 degrees");
+    wait_line(&out, "Done: turn left 30", 30);
+    drop(base);
+    wait_line(&out, "I lost the robot", 15);
+    let _base = d.spawn(&base_args);
+    wait_line(&out, "The robot is back", 30);
+    d.say("/llm_input", "turn right 30 degrees");
+    wait_line(&out, "Done: turn right 30", 60);
+}
+
+#[test]
+fn a_domain_that_is_not_one_is_refused_with_a_clear_message() {
+    let out = Command::new(env!("CARGO_BIN_EXE_sil"))
+        .args(["ros", "--ros2", "--ephemeral"])
+        .env("ROS_DOMAIN_ID", "300")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("ROS_DOMAIN_ID") && err.contains("not a DDS domain"),
+        "{err}"
+    );
+}

@@ -1,0 +1,396 @@
+//! The ROS 2 backend over ros2-client on RustDDS, a pure-Rust DDS: no ROS
+//! install is needed, and any DDS that speaks the ROS 2 conventions (topic
+//! `rt/<name>`, type `<package>::msg::dds_::<Name>_`, CDR) is a peer —
+//! rmw_cyclonedds, rmw_fastrtps, or Cyclone DDS used directly.
+//!
+//! One thread polls every subscription (mio) and hands each message to the
+//! sink. Navigation goals (Nav2's `navigate_to_pose` action) are not spoken
+//! yet: [`Bus::navigation_available`] is false, so the node plans on the map
+//! and drives `/cmd_vel` itself.
+
+use crate::bus::{
+    Bus, BusError, Inbound, Middleware, Odometry, Sink, TextPublishers, TextTopic, Transform,
+};
+use crate::control::Twist;
+use crate::ros2_msg::{geometry_msgs, nav_msgs, std_msgs, tf2_msgs};
+use crate::topics::Topics;
+use ros2_client::{Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions};
+use rustdds::policy::{Durability, History, Reliability};
+use rustdds::{QosPolicies, QosPolicyBuilder};
+use serde::de::DeserializeOwned;
+use sil_world::map::OccupancyGrid;
+use sil_world::Pose;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// A subscription's drain: takes every waiting message to the sink.
+type Drain = Box<dyn FnMut() + Send>;
+
+/// A ROS 2 node.
+pub struct Ros2 {
+    domain: u16,
+    node: Mutex<Node>,
+    texts: TextPublishers<ros2_client::Publisher<std_msgs::String>>,
+    cmd_vel: ros2_client::Publisher<geometry_msgs::Twist>,
+    running: Arc<AtomicBool>,
+    reader: Mutex<Option<std::thread::JoinHandle<()>>>,
+}
+
+fn bus_err(what: &str, e: impl std::fmt::Debug) -> BusError {
+    BusError(format!("{what}: {e:?}"))
+}
+
+/// Reliable, volatile, the last 10: ROS 2's default profile.
+fn reliable() -> QosPolicies {
+    QosPolicyBuilder::new()
+        .reliability(Reliability::Reliable {
+            max_blocking_time: rustdds::Duration::from_millis(100),
+        })
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 10 })
+        .build()
+}
+
+/// Best effort: matches both reliable and best-effort writers (sensor data).
+fn best_effort() -> QosPolicies {
+    QosPolicyBuilder::new()
+        .reliability(Reliability::BestEffort)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 10 })
+        .build()
+}
+
+/// Reliable and transient-local: ROS 2's "latched" (map_server, /tf_static).
+fn latched() -> QosPolicies {
+    QosPolicyBuilder::new()
+        .reliability(Reliability::Reliable {
+            max_blocking_time: rustdds::Duration::from_millis(100),
+        })
+        .durability(Durability::TransientLocal)
+        .history(History::KeepLast { depth: 1 })
+        .build()
+}
+
+fn yaw_of(q: &geometry_msgs::Quaternion) -> f64 {
+    (2.0 * (q.w * q.z + q.x * q.y)).atan2(1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+}
+
+fn frame(id: &str) -> String {
+    id.trim_start_matches('/').to_string()
+}
+
+/// A ROS name (`/cmd_vel`, `robot1/odom`) for ros2-client.
+fn name(topic: &str) -> Result<Name, BusError> {
+    Name::parse(topic).map_err(|e| bus_err(topic, e))
+}
+
+/// The DDS domain of `ROS_DOMAIN_ID` (0 when unset).
+pub fn domain_from_env() -> Result<u16, BusError> {
+    match std::env::var("ROS_DOMAIN_ID") {
+        Err(_) => Ok(0),
+        Ok(s) if s.trim().is_empty() => Ok(0),
+        Ok(s) => match s.trim().parse::<u16>() {
+            // DDS maps domains to UDP ports; 232 is the highest that fits.
+            Ok(d) if d <= 232 => Ok(d),
+            _ => Err(BusError(format!(
+                "ROS_DOMAIN_ID={s:?} is not a DDS domain (a number from 0 to 232)"
+            ))),
+        },
+    }
+}
+
+impl Ros2 {
+    /// Joins the DDS domain of `ROS_DOMAIN_ID` as node `name` and creates
+    /// the node's writers. Fails, saying why, when the domain cannot be joined.
+    pub fn connect(node_name: &str, topics: &Topics) -> Result<Self, BusError> {
+        let domain = domain_from_env()?;
+        let context = Context::with_options(ContextOptions::new().domain_id(domain)).map_err(|e| {
+            BusError(format!(
+                "cannot join DDS domain {domain} (ROS_DOMAIN_ID): {e:?}. Is there a network interface with multicast?"
+            ))
+        })?;
+        let node_name = NodeName::new("/", node_name.trim_start_matches('/'))
+            .map_err(|e| bus_err("node name", e))?;
+        let mut node = context
+            .new_node(node_name, NodeOptions::new().enable_rosout(false))
+            .map_err(|e| bus_err("creating the node", e))?;
+        let mut text = |topic: &str, qos: QosPolicies| -> Result<_, BusError> {
+            let t = node
+                .create_topic(
+                    &name(topic)?,
+                    MessageTypeName::new("std_msgs", "String"),
+                    &qos,
+                )
+                .map_err(|e| bus_err(topic, e))?;
+            node.create_publisher::<std_msgs::String>(&t, None)
+                .map_err(|e| bus_err(topic, e))
+        };
+        let texts = TextPublishers(vec![
+            (TextTopic::Output, text(&topics.llm_output, reliable())?),
+            (TextTopic::Tts, text(&topics.tts_text, reliable())?),
+            (TextTopic::Response, text(&topics.sil_response, reliable())?),
+            (
+                TextTopic::Clarification,
+                text(&topics.sil_clarification, reliable())?,
+            ),
+            // A GUI that connects late still gets the last status.
+            (TextTopic::Status, text(&topics.sil_status, latched())?),
+            (TextTopic::Metrics, text(&topics.sil_metrics, reliable())?),
+            (TextTopic::Beliefs, text(&topics.sil_beliefs, reliable())?),
+            (TextTopic::Events, text(&topics.sil_events, reliable())?),
+        ]);
+        let t = node
+            .create_topic(
+                &name(&topics.cmd_vel)?,
+                MessageTypeName::new("geometry_msgs", "Twist"),
+                &reliable(),
+            )
+            .map_err(|e| bus_err(&topics.cmd_vel, e))?;
+        let cmd_vel = node
+            .create_publisher::<geometry_msgs::Twist>(&t, None)
+            .map_err(|e| bus_err(&topics.cmd_vel, e))?;
+        Ok(Self {
+            domain,
+            node: Mutex::new(node),
+            texts,
+            cmd_vel,
+            running: Arc::new(AtomicBool::new(true)),
+            reader: Mutex::new(None),
+        })
+    }
+
+    /// A subscription of `topic` whose messages `convert` turns into inbound
+    /// ones, registered with `poll` under `token` when given.
+    #[allow(clippy::too_many_arguments)]
+    fn subscription<M, F>(
+        &self,
+        topic: &str,
+        package: &str,
+        type_name: &str,
+        qos: QosPolicies,
+        poll: Option<(&mio_06::Poll, usize)>,
+        sink: Sink,
+        convert: F,
+    ) -> Result<Drain, BusError>
+    where
+        M: DeserializeOwned + Send + 'static,
+        F: Fn(M) -> Option<Inbound> + Send + 'static,
+    {
+        let mut node = self.node.lock().unwrap_or_else(|e| e.into_inner());
+        let t = node
+            .create_topic(
+                &name(topic)?,
+                MessageTypeName::new(package, type_name),
+                &qos,
+            )
+            .map_err(|e| bus_err(topic, e))?;
+        let reader = node
+            .create_subscription::<M>(&t, None)
+            .map_err(|e| bus_err(topic, e))?;
+        if let Some((poll, token)) = poll {
+            poll.register(
+                &reader,
+                mio_06::Token(token),
+                mio_06::Ready::readable(),
+                mio_06::PollOpt::edge(),
+            )
+            .map_err(|e| bus_err("polling", e))?;
+        }
+        let topic = topic.to_string();
+        let drain: Drain = Box::new(move || loop {
+            match reader.take() {
+                Ok(Some((m, _))) => {
+                    if let Some(i) = convert(m) {
+                        sink(i)
+                    }
+                }
+                Ok(None) => break,
+                Err(e) => {
+                    tracing::warn!("{topic}: a message could not be read: {e:?}");
+                    break;
+                }
+            }
+        });
+        Ok(drain)
+    }
+}
+
+impl Middleware for Ros2 {
+    /// Subscribes to every input topic; one thread hands each message to `sink`.
+    fn subscribe(&self, topics: &Topics, sink: Sink) -> Result<(), BusError> {
+        let poll = mio_06::Poll::new().map_err(|e| bus_err("polling", e))?;
+        let mut subs: Vec<Drain> = Vec::new();
+        type Wrap = fn(String) -> Inbound;
+        let texts: [(&str, Wrap); 5] = [
+            (&topics.llm_input, Inbound::Utterance),
+            (&topics.sil_feedback, Inbound::Feedback),
+            (&topics.sil_command, Inbound::Command),
+            (&topics.emergency_stop, Inbound::EmergencyStop),
+            (&topics.sil_detections, Inbound::Detections),
+        ];
+        for (topic, wrap) in texts {
+            let d = self.subscription(
+                topic,
+                "std_msgs",
+                "String",
+                reliable(),
+                Some((&poll, subs.len())),
+                sink.clone(),
+                move |m: std_msgs::String| Some(wrap(m.data)),
+            )?;
+            subs.push(d);
+        }
+        let d = self.subscription(
+            &topics.odom,
+            "nav_msgs",
+            "Odometry",
+            best_effort(),
+            Some((&poll, subs.len())),
+            sink.clone(),
+            |m: nav_msgs::Odometry| {
+                let p = &m.pose.pose;
+                Some(Inbound::Odometry(Odometry {
+                    frame: frame(&m.header.frame_id),
+                    pose: Pose::new(p.position.x, p.position.y, yaw_of(&p.orientation)),
+                    linear: m.twist.twist.linear.x,
+                    angular: m.twist.twist.angular.z,
+                }))
+            },
+        )?;
+        subs.push(d);
+        for (topic, qos) in [(&topics.tf, best_effort()), (&topics.tf_static, latched())] {
+            let d = self.subscription(
+                topic,
+                "tf2_msgs",
+                "TFMessage",
+                qos,
+                Some((&poll, subs.len())),
+                sink.clone(),
+                |m: tf2_msgs::TFMessage| {
+                    Some(Inbound::Transforms(
+                        m.transforms
+                            .iter()
+                            .map(|t| Transform {
+                                parent: frame(&t.header.frame_id),
+                                child: frame(&t.child_frame_id),
+                                pose: Pose::new(
+                                    t.transform.translation.x,
+                                    t.transform.translation.y,
+                                    yaw_of(&t.transform.rotation),
+                                ),
+                            })
+                            .collect(),
+                    ))
+                },
+            )?;
+            subs.push(d);
+        }
+        let running = self.running.clone();
+        let handle = std::thread::spawn(move || {
+            let mut events = mio_06::Events::with_capacity(64);
+            // Messages that came before the registration are drained once.
+            for d in subs.iter_mut() {
+                d();
+            }
+            while running.load(Ordering::SeqCst) {
+                if poll
+                    .poll(&mut events, Some(Duration::from_millis(100)))
+                    .is_err()
+                {
+                    continue;
+                }
+                for e in events.iter() {
+                    if let Some(d) = subs.get_mut(e.token().0) {
+                        d();
+                    }
+                }
+            }
+        });
+        *self.reader.lock().unwrap_or_else(|e| e.into_inner()) = Some(handle);
+        Ok(())
+    }
+
+    /// Waits up to `timeout` for a map on `topic` (transient-local, as
+    /// map_server and slam_toolbox publish it).
+    fn wait_for_map(
+        &self,
+        topic: &str,
+        timeout: Duration,
+    ) -> Result<Option<OccupancyGrid>, BusError> {
+        let (tx, rx) = std::sync::mpsc::sync_channel(1);
+        let mut drain = self.subscription(
+            topic,
+            "nav_msgs",
+            "OccupancyGrid",
+            latched(),
+            None,
+            Arc::new(|_| {}),
+            move |m: nav_msgs::OccupancyGrid| {
+                let o = &m.info.origin;
+                let _ = tx.try_send(OccupancyGrid {
+                    width: m.info.width as usize,
+                    height: m.info.height as usize,
+                    resolution: f64::from(m.info.resolution),
+                    origin: Pose::new(o.position.x, o.position.y, yaw_of(&o.orientation)),
+                    data: m.data,
+                });
+                None
+            },
+        )?;
+        let end = Instant::now() + timeout;
+        while Instant::now() < end {
+            drain();
+            if let Ok(m) = rx.try_recv() {
+                return Ok(Some(m));
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        Ok(None)
+    }
+
+    /// Stops the reader thread.
+    fn shutdown(&self) {
+        self.running.store(false, Ordering::SeqCst);
+        if let Some(h) = self.reader.lock().unwrap_or_else(|e| e.into_inner()).take() {
+            let _ = h.join();
+        }
+    }
+}
+
+impl Bus for Ros2 {
+    fn publish_text(&self, topic: TextTopic, text: &str) -> Result<(), BusError> {
+        let Some(p) = self.texts.get(topic) else {
+            return Ok(());
+        };
+        p.publish(std_msgs::String { data: text.into() })
+            .map_err(|e| bus_err("publishing text", e))
+    }
+
+    fn publish_twist(&self, t: Twist) -> Result<(), BusError> {
+        let mut m = geometry_msgs::Twist::default();
+        m.linear.x = t.linear;
+        m.angular.z = t.angular;
+        self.cmd_vel
+            .publish(m)
+            .map_err(|e| bus_err("publishing cmd_vel", e))
+    }
+
+    fn navigation_available(&self) -> bool {
+        false
+    }
+
+    fn send_goal(&self, _id: &str, _goal: Pose) -> Result<(), BusError> {
+        Err(BusError(
+            "Nav2's navigate_to_pose action is not spoken over ROS 2 yet".into(),
+        ))
+    }
+
+    fn cancel_goal(&self, _id: &str) -> Result<(), BusError> {
+        Ok(())
+    }
+
+    fn describe(&self) -> String {
+        format!("ROS 2 DDS domain {}", self.domain)
+    }
+}
