@@ -27,6 +27,8 @@ enum Command {
     Chat(cmd::chat::ChatArgs),
     /// Run the agent as a ROS node on a real robot (the SIL authors' topics).
     Ros(cmd::ros::RosArgs),
+    /// The web page and HTTP/WebSocket API: chat, map, STOP, for many people at once.
+    Serve(cmd::serve::ServeArgs),
     /// Replay the paper's example dialogues (Fig. 2, Fig. 6) and write pictures and a report.
     Demo(cmd::demo::DemoArgs),
     /// Embed sentences (one per line) and print JSON lines.
@@ -75,6 +77,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Chat(args) => cmd::chat::run(args),
         Command::Ros(args) => cmd::ros::run(args),
+        Command::Serve(args) => cmd::serve::run(args),
         Command::Demo(args) => cmd::demo::run(args),
         Command::Embed(args) => cmd::embed::run(args),
         Command::Models(command) => cmd::models::run(command),

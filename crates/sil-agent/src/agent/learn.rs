@@ -328,6 +328,20 @@ impl Agent {
         Ok("the confidences moved toward the satisfaction given")
     }
 
+    /// Forgets one taught alias (`Procedure`), preference or learned
+    /// nickname of this person, as `sil memory forget` does; `false` when
+    /// there is no such entry.
+    pub fn forget(&mut self, kind: sil_memory::TaughtKind, phrase: &str) -> Result<bool> {
+        if self.memory.table(kind).get(phrase).is_none() {
+            return Ok(false);
+        }
+        self.memory.teach(&[Teach::Forget {
+            kind,
+            phrase: phrase.to_string(),
+        }])?;
+        Ok(true)
+    }
+
     /// Forgets the co-adaptation (`reset_adaptation`): the shared beliefs,
     /// their influence matrices and the human model start afresh at the
     /// next command. Memory and φ are kept.

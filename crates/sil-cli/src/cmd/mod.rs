@@ -14,6 +14,7 @@ pub mod models;
 pub mod plan;
 pub mod plots;
 pub mod ros;
+pub mod serve;
 pub mod session;
 pub mod turn_bench;
 pub mod world;

@@ -149,6 +149,29 @@ pub fn prepare(args: &SessionArgs, mut world: World, used_elsewhere: &[&str]) ->
     })
 }
 
+/// What every agent of a process can share: the embedders and the interpreter.
+pub struct Shared {
+    mpnet: Arc<sil_models::Mpnet>,
+    minilm: Arc<sil_models::Bert>,
+    interpreter: Arc<dyn Interpreter>,
+}
+
+impl Shared {
+    /// Loads the models of `args` (the interpreter's settings from `prepared`).
+    pub fn load(
+        args: &SessionArgs,
+        prepared: &Prepared,
+        options: sil_models::EmbedOptions,
+    ) -> Result<Self> {
+        let store = sil_models::ModelStore::from_env()?;
+        Ok(Self {
+            mpnet: Arc::new(sil_models::Mpnet::from_store_with(&store, options.clone())?),
+            minilm: Arc::new(sil_models::Bert::from_store_with(&store, options)?),
+            interpreter: interpreter(args.llm, prepared.openai.clone().overridden_by_env())?,
+        })
+    }
+}
+
 /// Builds the agent of `args` in the prepared world, driving `robot`.
 pub fn assemble(
     args: &SessionArgs,
@@ -157,15 +180,19 @@ pub fn assemble(
     prepared: Prepared,
     robot: Box<dyn Robot>,
 ) -> Result<Agent> {
-    let Prepared {
-        world,
-        config,
-        openai,
-        ..
-    } = prepared;
-    let store = sil_models::ModelStore::from_env()?;
-    let mpnet = Arc::new(sil_models::Mpnet::from_store_with(&store, options.clone())?);
-    let minilm = Arc::new(sil_models::Bert::from_store_with(&store, options)?);
+    let shared = Shared::load(args, &prepared, options)?;
+    build(args, &persistence, &prepared, &shared, robot)
+}
+
+/// Builds the agent of `args` (its user, variant, memory) in the prepared
+/// world with the `shared` models, driving `robot`.
+pub fn build(
+    args: &SessionArgs,
+    persistence: &Persistence,
+    prepared: &Prepared,
+    shared: &Shared,
+    robot: Box<dyn Robot>,
+) -> Result<Agent> {
     let (memory, state_dir): (Box<dyn sil_memory::MemoryStore + Send>, _) = match persistence {
         Persistence::Home => {
             let home = sil_models::sil_home()?;
@@ -182,15 +209,15 @@ pub fn assemble(
         }
         Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
     };
-    let mut config = config.restricted_to(args.variant);
+    let mut config = prepared.config.clone().restricted_to(args.variant);
     config.seed = args.seed;
     config.ask_missing_angle = args.ask_missing_angle;
     Ok(Agent::new(AgentParts {
         robot,
-        world,
-        interpreter: interpreter(args.llm, openai.overridden_by_env())?,
-        mpnet,
-        minilm,
+        world: prepared.world.clone(),
+        interpreter: shared.interpreter.clone(),
+        mpnet: shared.mpnet.clone(),
+        minilm: shared.minilm.clone(),
         store: memory,
         user: args.user.clone(),
         state_dir,

@@ -1,0 +1,186 @@
+//! `sil serve`: the web page and the HTTP/WebSocket API (README, "sil
+//! serve"). Each person who opens the page gets their own agent — their
+//! memory, beliefs and φ — driving a simulated robot of their own.
+
+use super::session::{self, Persistence, Prepared, SessionArgs, Shared};
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use sil_agent::{Agent, Robot};
+use sil_server::{Access, AgentFactory, App, ServerConfig};
+use sil_world::World;
+use std::net::{IpAddr, SocketAddr};
+use std::sync::Arc;
+
+/// The robot each session drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RobotKind {
+    /// A simulated robot per session, in the world of `--world`.
+    Sim,
+}
+
+/// `sil serve …`
+#[derive(Debug, Args)]
+pub struct ServeArgs {
+    #[command(flatten)]
+    pub session: SessionArgs,
+    /// The robot each session drives.
+    #[arg(long, value_enum, default_value = "sim")]
+    pub robot: RobotKind,
+    /// The port to listen on (0: any free port).
+    #[arg(long, default_value_t = 8080)]
+    pub port: u16,
+    /// The address to listen on.
+    #[arg(long, default_value = "127.0.0.1")]
+    pub bind: IpAddr,
+    /// The access token (default: a random one per start).
+    #[arg(long, env = "SIL_TOKEN", hide_env_values = true)]
+    pub token: Option<String>,
+    /// No access token: anyone who reaches the port may drive the robot.
+    /// Refused unless the server listens on loopback only.
+    #[arg(long, conflicts_with = "token")]
+    pub no_token: bool,
+    /// Keep nothing: memory in the process only, no φ checkpoint or beliefs saved.
+    #[arg(long)]
+    pub ephemeral: bool,
+    /// Simulated seconds per wall-clock second (1: as fast as the robot
+    /// would drive; 0: as fast as the simulator computes).
+    #[arg(long, default_value_t = 1.0)]
+    pub sim_speed: f64,
+}
+
+/// Builds each person's agent with the models loaded once.
+struct Factory {
+    args: SessionArgs,
+    persistence: Persistence,
+    prepared: Prepared,
+    shared: Shared,
+}
+
+impl AgentFactory for Factory {
+    fn world(&self) -> Arc<World> {
+        self.prepared.world.clone()
+    }
+
+    fn open(&self, user: &str, robot: Box<dyn Robot>) -> Result<Agent> {
+        let args = SessionArgs {
+            user: user.to_string(),
+            ..self.args.clone()
+        };
+        session::build(
+            &args,
+            &self.persistence,
+            &self.prepared,
+            &self.shared,
+            robot,
+        )
+    }
+}
+
+/// The access rule of `args`, checked against the address.
+fn access(args: &ServeArgs) -> Result<Access> {
+    if args.no_token {
+        if !args.bind.is_loopback() {
+            bail!(
+                "--no-token on {}: a server reachable from other machines needs its token \
+                 (anyone who reaches it could drive the robot); bind to 127.0.0.1 or drop --no-token",
+                args.bind
+            );
+        }
+        return Ok(Access::Open);
+    }
+    match &args.token {
+        Some(t) if t.trim().len() < 16 => {
+            bail!("the access token must have at least 16 characters")
+        }
+        Some(t) => Ok(Access::Token(t.trim().to_string())),
+        None => Ok(Access::Token(sil_server::random_token())),
+    }
+}
+
+/// Runs `sil serve`.
+pub fn run(args: ServeArgs) -> Result<()> {
+    if args.session.user != "default" {
+        bail!("sil serve: each person names themselves on the page; --user is for `sil chat` and `sil ros`");
+    }
+    if !(args.sim_speed.is_finite() && args.sim_speed >= 0.0) {
+        bail!("--sim-speed must be 0 or more, got {}", args.sim_speed);
+    }
+    let access = access(&args)?;
+    let RobotKind::Sim = args.robot;
+    let prepared = session::prepare(&args.session, args.session.world.load()?, &[])?;
+    eprintln!("loading the models…");
+    let shared = Shared::load(
+        &args.session,
+        &prepared,
+        sil_models::EmbedOptions::default(),
+    )?;
+    let factory = Arc::new(Factory {
+        args: args.session.clone(),
+        persistence: if args.ephemeral {
+            Persistence::None
+        } else {
+            Persistence::Home
+        },
+        prepared,
+        shared,
+    });
+    let config = ServerConfig {
+        access: access.clone(),
+        sim_speed: args.sim_speed,
+        seed: args.session.seed,
+        ..ServerConfig::default()
+    };
+    let app = App::new(config, factory)?;
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the async runtime")?;
+    runtime.block_on(serve(
+        app.clone(),
+        SocketAddr::new(args.bind, args.port),
+        access,
+    ))?;
+    eprintln!("saving the sessions…");
+    app.close_all();
+    Ok(())
+}
+
+async fn serve(app: Arc<App>, addr: SocketAddr, access: Access) -> Result<()> {
+    let listener = tokio::net::TcpListener::bind(addr)
+        .await
+        .with_context(|| format!("cannot listen on {addr}"))?;
+    let local = listener.local_addr()?;
+    let host = if local.ip().is_unspecified() {
+        "127.0.0.1".to_string()
+    } else {
+        local.ip().to_string()
+    };
+    let url = match &access {
+        Access::Token(t) => format!("http://{host}:{}/?token={t}", local.port()),
+        Access::Open => format!("http://{host}:{}/", local.port()),
+    };
+    println!("SIL is serving {} at {url}", app.factory.world().name());
+    println!("(Ctrl-C to stop; every session's memory is saved)");
+    let router = sil_server::router(app);
+    axum::serve(listener, router)
+        .with_graceful_shutdown(shutdown_signal())
+        .await
+        .context("serving")?;
+    Ok(())
+}
+
+/// Ctrl-C or SIGTERM (a service manager stopping the server).
+async fn shutdown_signal() {
+    let terminate = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    tokio::select! {
+        _ = tokio::signal::ctrl_c() => {}
+        _ = terminate => {}
+    }
+}

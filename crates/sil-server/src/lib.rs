@@ -1,0 +1,118 @@
+//! `sil serve`: the SIL agent behind an HTTP and WebSocket API, with the web
+//! page that operators use (chat, map, ρ / U / k chart, memory, STOP).
+//!
+//! One [`App`] holds the sessions. A session is one person's agent — their
+//! memory, beliefs and φ — on a thread of its own (a turn is CPU-bound work
+//! and never runs on the async runtime's threads), driving its own
+//! simulated robot, paced to the wall clock so that people see it move.
+//! Every request needs the server's access token; every request about a
+//! session also needs that session's key, so one person's page cannot read
+//! or drive another's session.
+
+mod api;
+mod auth;
+mod error;
+mod feed;
+mod paced;
+mod registry;
+mod session;
+mod view;
+mod web;
+mod world_view;
+mod ws;
+
+pub use api::{router, ROUTES};
+pub use auth::{random_token, Access};
+pub use error::ApiError;
+pub use registry::Registry;
+pub use session::{SessionInfo, SessionLimits};
+
+use sil_agent::{Agent, Robot, SimulatedRobot};
+use sil_world::World;
+use std::sync::Arc;
+
+/// Builds each person's agent: the caller's settings (interpreter, memory
+/// database, variant, models) for the server's world.
+pub trait AgentFactory: Send + Sync + 'static {
+    /// The world every session's robot drives in.
+    fn world(&self) -> Arc<World>;
+    /// The agent of `user`, driving `robot`.
+    fn open(&self, user: &str, robot: Box<dyn Robot>) -> anyhow::Result<Agent>;
+}
+
+/// How the server runs.
+#[derive(Debug, Clone)]
+pub struct ServerConfig {
+    /// Who may use the server.
+    pub access: Access,
+    /// Simulated seconds per wall-clock second (1 = real time; 0 = as fast
+    /// as the simulator computes, for tests and benchmarks).
+    pub sim_speed: f64,
+    /// Limits of every session.
+    pub limits: SessionLimits,
+    /// Seed of each session's simulated perception noise.
+    pub seed: u64,
+}
+
+impl Default for ServerConfig {
+    fn default() -> Self {
+        Self {
+            access: Access::Token(random_token()),
+            sim_speed: 1.0,
+            limits: SessionLimits::default(),
+            seed: 0,
+        }
+    }
+}
+
+/// The server's state, shared by every request.
+pub struct App {
+    /// How it runs.
+    pub config: ServerConfig,
+    /// The agents' factory.
+    pub factory: Arc<dyn AgentFactory>,
+    /// The live sessions.
+    pub sessions: Registry,
+    /// The world's map as PNG, rendered once.
+    map_png: Vec<u8>,
+}
+
+impl App {
+    /// A server for `factory`'s world.
+    pub fn new(config: ServerConfig, factory: Arc<dyn AgentFactory>) -> anyhow::Result<Arc<Self>> {
+        let map_png = world_view::map_png(&factory.world())?;
+        Ok(Arc::new(Self {
+            config,
+            factory,
+            sessions: Registry::default(),
+            map_png,
+        }))
+    }
+
+    /// Opens `user`'s session: their agent driving a simulated robot of its
+    /// own, shown (and paced) on the session's feed.
+    fn open_session(&self, user: &str) -> anyhow::Result<Arc<session::Session>> {
+        let world = self.factory.world();
+        let sim = SimulatedRobot::new(world.clone(), self.config.seed);
+        let feed = feed::Feed::new(view::View::new(user, sim.pose()));
+        let robot =
+            paced::PacedRobot::new(Box::new(sim), world, feed.clone(), self.config.sim_speed);
+        let agent = self.factory.open(user, Box::new(robot))?;
+        let info = SessionInfo {
+            id: random_token()[..16].to_string(),
+            key: random_token(),
+            user: user.to_string(),
+        };
+        Ok(session::Session::start(
+            info,
+            agent,
+            feed,
+            self.config.limits,
+        ))
+    }
+
+    /// Ends every session: each saves its memory and state (server shutdown).
+    pub fn close_all(&self) {
+        self.sessions.close_all();
+    }
+}
