@@ -46,6 +46,8 @@ pub enum BenchCommand {
     Generate(super::bench_generate::GenerateArgs),
     /// Interpretation scored on labelled language sets (testdata/lang/).
     Lang(super::bench_lang::LangBenchArgs),
+    /// `sil serve` under many people at once: turn latency and errors.
+    Serve(super::bench_serve::ServeBenchArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -104,6 +106,7 @@ pub fn run(args: BenchArgs, threads: usize) -> Result<()> {
         BenchCommand::Turn(args) => super::turn_bench::run(args, threads),
         BenchCommand::Generate(args) => super::bench_generate::run(args),
         BenchCommand::Lang(args) => super::bench_lang::run(args, threads),
+        BenchCommand::Serve(args) => super::bench_serve::run(args, threads),
     }
 }
 
@@ -116,7 +119,7 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 }
 
 /// `VmHWM` or `VmRSS` of this process in MB (Linux), NaN elsewhere.
-fn proc_status_mb(field: &str) -> f64 {
+pub(crate) fn proc_status_mb(field: &str) -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {

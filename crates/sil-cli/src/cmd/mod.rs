@@ -4,6 +4,7 @@ pub mod bench;
 pub mod bench_generate;
 pub mod bench_lang;
 pub mod bench_run;
+pub mod bench_serve;
 pub mod chat;
 pub mod demo;
 pub mod embed;

@@ -76,6 +76,19 @@ impl AgentFactory for Factory {
     }
 }
 
+/// The agents of `args`'s settings in its world, the models loaded once.
+pub fn factory(args: &SessionArgs, persistence: Persistence) -> Result<Arc<dyn AgentFactory>> {
+    let prepared = session::prepare(args, args.world.load()?, &[])?;
+    eprintln!("loading the models…");
+    let shared = Shared::load(args, &prepared, sil_models::EmbedOptions::default())?;
+    Ok(Arc::new(Factory {
+        args: args.clone(),
+        persistence,
+        prepared,
+        shared,
+    }))
+}
+
 /// The access rule of `args`, checked against the address.
 fn access(args: &ServeArgs) -> Result<Access> {
     if args.no_token {
@@ -107,23 +120,12 @@ pub fn run(args: ServeArgs) -> Result<()> {
     }
     let access = access(&args)?;
     let RobotKind::Sim = args.robot;
-    let prepared = session::prepare(&args.session, args.session.world.load()?, &[])?;
-    eprintln!("loading the models…");
-    let shared = Shared::load(
-        &args.session,
-        &prepared,
-        sil_models::EmbedOptions::default(),
-    )?;
-    let factory = Arc::new(Factory {
-        args: args.session.clone(),
-        persistence: if args.ephemeral {
-            Persistence::None
-        } else {
-            Persistence::Home
-        },
-        prepared,
-        shared,
-    });
+    let persistence = if args.ephemeral {
+        Persistence::None
+    } else {
+        Persistence::Home
+    };
+    let factory = factory(&args.session, persistence)?;
     let config = ServerConfig {
         access: access.clone(),
         sim_speed: args.sim_speed,

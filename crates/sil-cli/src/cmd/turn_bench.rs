@@ -106,7 +106,8 @@ struct VariantResult {
     slowest: Vec<(f64, String, Vec<f64>)>,
 }
 
-fn percentile(sorted: &[f64], q: f64) -> f64 {
+/// The `q` quantile of `sorted` (nearest rank).
+pub(crate) fn percentile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
         return f64::NAN;
     }
