@@ -75,6 +75,8 @@ pub struct App {
     pub sessions: Registry,
     /// The world's map as PNG, rendered once.
     map_png: Vec<u8>,
+    /// Becomes true when the server shuts down: the sockets close.
+    closing: tokio::sync::watch::Sender<bool>,
 }
 
 impl App {
@@ -86,6 +88,7 @@ impl App {
             factory,
             sessions: Registry::default(),
             map_png,
+            closing: tokio::sync::watch::channel(false).0,
         }))
     }
 
@@ -109,6 +112,29 @@ impl App {
             feed,
             self.config.limits,
         ))
+    }
+
+    /// Tells every WebSocket that the server is going away (they close with
+    /// 1001), so that a graceful shutdown does not wait on open pages.
+    pub fn announce_shutdown(&self) {
+        self.closing.send_replace(true);
+    }
+
+    /// Whether, and when, the server shuts down.
+    pub(crate) fn closing(&self) -> tokio::sync::watch::Receiver<bool> {
+        self.closing.subscribe()
+    }
+
+    /// Closes the sessions nobody has used for `idle` (no socket, no turn,
+    /// no request), saving each; returns whose they were.
+    pub async fn close_idle(&self, idle: std::time::Duration) -> Vec<String> {
+        let idle = self.sessions.take_idle(idle);
+        let users: Vec<String> = idle.iter().map(|s| s.info.user.clone()).collect();
+        if !idle.is_empty() {
+            // Joining a session's thread blocks: off the runtime's threads.
+            let _ = tokio::task::spawn_blocking(move || idle.iter().for_each(|s| s.close())).await;
+        }
+        users
     }
 
     /// Ends every session: each saves its memory and state (server shutdown).

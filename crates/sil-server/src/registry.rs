@@ -14,6 +14,18 @@ pub struct Registry {
 }
 
 impl Registry {
+    /// Takes out the sessions nobody has used for `idle` (the caller closes
+    /// them, which saves their memory and state).
+    pub fn take_idle(&self, idle: std::time::Duration) -> Vec<Arc<Session>> {
+        let mut sessions = self.sessions.write().unwrap_or_else(|e| e.into_inner());
+        let ids: Vec<String> = sessions
+            .iter()
+            .filter(|(_, s)| s.is_idle_for(idle))
+            .map(|(id, _)| id.clone())
+            .collect();
+        ids.iter().filter_map(|id| sessions.remove(id)).collect()
+    }
+
     /// The session `id`, for a request that presents `key`.
     pub fn get(&self, id: &str, key: Option<&str>) -> Result<Arc<Session>, ApiError> {
         let session = self
@@ -24,7 +36,10 @@ impl Registry {
             .cloned()
             .ok_or_else(|| ApiError::not_found(format!("there is no session {id:?}")))?;
         match key {
-            Some(k) if same_secret(k, &session.info.key) => Ok(session),
+            Some(k) if same_secret(k, &session.info.key) => {
+                session.touch();
+                Ok(session)
+            }
             Some(_) => Err(ApiError::forbidden(
                 "this session is someone else's: its key does not match",
             )),

@@ -16,6 +16,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{self, Receiver, SyncSender, TrySendError};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 use tokio::sync::oneshot;
 
 /// Limits of every session.
@@ -86,6 +87,8 @@ pub struct Session {
     memory: Arc<Mutex<MemoryView>>,
     thread: Mutex<Option<JoinHandle<()>>>,
     limits: SessionLimits,
+    /// When the person last did something (a request, a socket).
+    last_active: Mutex<Instant>,
 }
 
 /// Why a turn was not queued.
@@ -129,12 +132,34 @@ impl Session {
             memory,
             thread: Mutex::new(thread),
             limits,
+            last_active: Mutex::new(Instant::now()),
         })
     }
 
     /// The session's events.
     pub fn feed(&self) -> &Feed {
         &self.feed
+    }
+
+    /// Notes that the person did something now.
+    pub fn touch(&self) {
+        *self.last_active.lock().unwrap_or_else(|e| e.into_inner()) = Instant::now();
+    }
+
+    /// Whether nobody has used the session for `idle`: no socket open,
+    /// no turn running or waiting, no request.
+    pub fn is_idle_for(&self, idle: Duration) -> bool {
+        let view = self.feed.view();
+        let quiet = !view.busy && view.queued == 0;
+        drop(view);
+        quiet
+            && self.feed.listeners() == 0
+            && self
+                .last_active
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .elapsed()
+                >= idle
     }
 
     /// The session's state now.

@@ -25,6 +25,8 @@ use tokio::sync::broadcast::error::RecvError;
 
 /// Close code for a message over the size limit (RFC 6455).
 const TOO_BIG: u16 = 1009;
+/// Close code of a server that shuts down (RFC 6455).
+const GOING_AWAY: u16 = 1001;
 
 /// What a page may send.
 #[derive(Debug, Deserialize)]
@@ -53,7 +55,7 @@ pub(crate) async fn socket(
     Ok(upgrade
         .max_message_size(limit)
         .max_frame_size(limit)
-        .on_upgrade(move |socket| serve(socket, session, limit)))
+        .on_upgrade(move |socket| serve(socket, session, limit, app.closing())))
 }
 
 fn error_event(message: impl Into<String>) -> Message {
@@ -83,7 +85,12 @@ fn handle(session: &Session, text: &str) -> Option<Message> {
     }
 }
 
-async fn serve(socket: WebSocket, session: Arc<Session>, limit: usize) {
+async fn serve(
+    socket: WebSocket,
+    session: Arc<Session>,
+    limit: usize,
+    closing: tokio::sync::watch::Receiver<bool>,
+) {
     let (mut sink, mut stream) = socket.split();
     let mut events = session.feed().subscribe();
     let hello: Value = json!({
@@ -98,8 +105,20 @@ async fn serve(socket: WebSocket, session: Arc<Session>, limit: usize) {
     {
         return;
     }
+    let mut going = Box::pin(async move {
+        let mut closing = closing;
+        // Closed also when the server's state is gone.
+        let _ = closing.wait_for(|c| *c).await.is_ok();
+    });
     loop {
         tokio::select! {
+            () = &mut going => {
+                let _ = sink.send(Message::Close(Some(CloseFrame {
+                    code: GOING_AWAY,
+                    reason: "the server is shutting down".into(),
+                }))).await;
+                break;
+            }
             incoming = stream.next() => {
                 let reply = match incoming {
                     None | Some(Ok(Message::Close(_))) => break,

@@ -461,3 +461,30 @@ async fn the_page_opened_with_the_token_sets_a_cookie_that_a_reload_presents() {
         .unwrap();
     assert_eq!(other.status(), StatusCode::UNAUTHORIZED);
 }
+
+#[tokio::test]
+async fn sessions_nobody_uses_are_closed_and_can_be_opened_again() {
+    let app = app(0.0);
+    let (id, key) = open_session(&app, "ivan").await;
+    // Just used: not idle.
+    assert!(app
+        .close_idle(std::time::Duration::from_secs(60))
+        .await
+        .is_empty());
+    assert_eq!(
+        app.close_idle(std::time::Duration::ZERO).await,
+        vec!["ivan".to_string()]
+    );
+    let r = request(
+        &app,
+        Method::GET,
+        &format!("/api/sessions/{id}/state"),
+        Some(TOKEN),
+        Some(&key),
+        None,
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::NOT_FOUND);
+    open_session(&app, "ivan").await;
+    app.close_all();
+}

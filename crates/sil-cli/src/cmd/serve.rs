@@ -10,6 +10,7 @@ use sil_server::{Access, AgentFactory, App, ServerConfig};
 use sil_world::World;
 use std::net::{IpAddr, SocketAddr};
 use std::sync::Arc;
+use std::time::Duration;
 
 /// The robot each session drives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -46,6 +47,11 @@ pub struct ServeArgs {
     /// would drive; 0: as fast as the simulator computes).
     #[arg(long, default_value_t = 1.0)]
     pub sim_speed: f64,
+    /// Close a session nobody has used for this many minutes (no page
+    /// open, no request); its memory is saved and the person's next visit
+    /// opens it again.
+    #[arg(long, default_value_t = 60.0)]
+    pub idle_close_min: f64,
 }
 
 /// Builds each person's agent with the models loaded once.
@@ -118,6 +124,13 @@ pub fn run(args: ServeArgs) -> Result<()> {
     if !(args.sim_speed.is_finite() && args.sim_speed >= 0.0) {
         bail!("--sim-speed must be 0 or more, got {}", args.sim_speed);
     }
+    if !(args.idle_close_min.is_finite() && args.idle_close_min > 0.0) {
+        bail!(
+            "--idle-close-min must be more than 0, got {}",
+            args.idle_close_min
+        );
+    }
+    let idle = Duration::from_secs_f64(args.idle_close_min * 60.0);
     let access = access(&args)?;
     let RobotKind::Sim = args.robot;
     let persistence = if args.ephemeral {
@@ -141,13 +154,14 @@ pub fn run(args: ServeArgs) -> Result<()> {
         app.clone(),
         SocketAddr::new(args.bind, args.port),
         access,
+        idle,
     ))?;
     eprintln!("saving the sessions…");
     app.close_all();
     Ok(())
 }
 
-async fn serve(app: Arc<App>, addr: SocketAddr, access: Access) -> Result<()> {
+async fn serve(app: Arc<App>, addr: SocketAddr, access: Access, idle: Duration) -> Result<()> {
     let listener = tokio::net::TcpListener::bind(addr)
         .await
         .with_context(|| format!("cannot listen on {addr}"))?;
@@ -163,9 +177,22 @@ async fn serve(app: Arc<App>, addr: SocketAddr, access: Access) -> Result<()> {
     };
     println!("SIL is serving {} at {url}", app.factory.world().name());
     println!("(Ctrl-C to stop; every session's memory is saved)");
-    let router = sil_server::router(app);
+    let sweeper = app.clone();
+    tokio::spawn(async move {
+        let mut every = tokio::time::interval(Duration::from_secs(30).min(idle));
+        loop {
+            every.tick().await;
+            for user in sweeper.close_idle(idle).await {
+                eprintln!("closed {user}'s idle session (memory saved)");
+            }
+        }
+    });
+    let router = sil_server::router(app.clone());
     axum::serve(listener, router)
-        .with_graceful_shutdown(shutdown_signal())
+        .with_graceful_shutdown(async move {
+            shutdown_signal().await;
+            app.announce_shutdown();
+        })
         .await
         .context("serving")?;
     Ok(())
