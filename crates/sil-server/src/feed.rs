@@ -57,3 +57,41 @@ impl Feed {
         self.events.receiver_count()
     }
 }
+
+impl Feed {
+    /// Whether `other` is this same feed.
+    pub fn same(&self, other: &Feed) -> bool {
+        Arc::ptr_eq(&self.view, &other.view)
+    }
+}
+
+/// The feeds that see a robot: one session's, or every session's when
+/// they share the robot.
+#[derive(Clone, Default)]
+pub struct Audience(Arc<Mutex<Vec<Feed>>>);
+
+impl Audience {
+    /// An audience of one feed.
+    pub fn of(feed: Feed) -> Self {
+        Self(Arc::new(Mutex::new(vec![feed])))
+    }
+
+    /// Adds `feed`.
+    pub fn join(&self, feed: Feed) {
+        self.lock().push(feed);
+    }
+
+    /// Removes `feed`.
+    pub fn leave(&self, feed: &Feed) {
+        self.lock().retain(|f| !f.same(feed));
+    }
+
+    /// The feeds, now.
+    pub fn feeds(&self) -> Vec<Feed> {
+        self.lock().clone()
+    }
+
+    fn lock(&self) -> MutexGuard<'_, Vec<Feed>> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}

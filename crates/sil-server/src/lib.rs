@@ -16,6 +16,7 @@ mod feed;
 mod paced;
 mod registry;
 mod session;
+mod shared;
 mod view;
 mod web;
 mod world_view;
@@ -52,6 +53,10 @@ pub struct ServerConfig {
     pub limits: SessionLimits,
     /// Seed of each session's simulated perception noise.
     pub seed: u64,
+    /// One simulated robot for every session (the rule of a shared robot:
+    /// the session whose turn moves it drives; anyone may STOP it),
+    /// instead of one per session.
+    pub shared_robot: bool,
 }
 
 impl Default for ServerConfig {
@@ -61,6 +66,7 @@ impl Default for ServerConfig {
             sim_speed: 1.0,
             limits: SessionLimits::default(),
             seed: 0,
+            shared_robot: false,
         }
     }
 }
@@ -77,18 +83,29 @@ pub struct App {
     map_png: Vec<u8>,
     /// Becomes true when the server shuts down: the sockets close.
     closing: tokio::sync::watch::Sender<bool>,
+    /// The robot every session drives, when they share one.
+    shared: Option<Arc<shared::SharedRobot>>,
 }
 
 impl App {
     /// A server for `factory`'s world.
     pub fn new(config: ServerConfig, factory: Arc<dyn AgentFactory>) -> anyhow::Result<Arc<Self>> {
-        let map_png = world_view::map_png(&factory.world())?;
+        let world = factory.world();
+        let map_png = world_view::map_png(&world)?;
+        let shared = config.shared_robot.then(|| {
+            let audience = feed::Audience::default();
+            let sim = SimulatedRobot::new(world.clone(), config.seed);
+            let paced =
+                paced::PacedRobot::new(Box::new(sim), world, audience.clone(), config.sim_speed);
+            shared::SharedRobot::new(Box::new(paced), audience)
+        });
         Ok(Arc::new(Self {
             config,
             factory,
             sessions: Registry::default(),
             map_png,
             closing: tokio::sync::watch::channel(false).0,
+            shared,
         }))
     }
 
@@ -96,21 +113,40 @@ impl App {
     /// own, shown (and paced) on the session's feed.
     fn open_session(&self, user: &str) -> anyhow::Result<Arc<session::Session>> {
         let world = self.factory.world();
-        let sim = SimulatedRobot::new(world.clone(), self.config.seed);
-        let feed = feed::Feed::new(view::View::new(user, sim.pose()));
-        let robot =
-            paced::PacedRobot::new(Box::new(sim), world, feed.clone(), self.config.sim_speed);
-        let agent = self.factory.open(user, Box::new(robot))?;
         let info = SessionInfo {
             id: random_token()[..16].to_string(),
             key: random_token(),
             user: user.to_string(),
         };
+        if let Some(shared) = &self.shared {
+            let feed = feed::Feed::new(view::View::new(user, shared.pose()));
+            let (handle, stop) = shared.handle(user);
+            let agent = self.factory.open(user, Box::new(handle))?;
+            let _ = stop.set(agent.stop_handle());
+            shared.join(feed.clone());
+            return Ok(session::Session::start(
+                info,
+                agent,
+                feed,
+                self.config.limits,
+                Some(shared.clone()),
+            ));
+        }
+        let sim = SimulatedRobot::new(world.clone(), self.config.seed);
+        let feed = feed::Feed::new(view::View::new(user, sim.pose()));
+        let robot = paced::PacedRobot::new(
+            Box::new(sim),
+            world,
+            feed::Audience::of(feed.clone()),
+            self.config.sim_speed,
+        );
+        let agent = self.factory.open(user, Box::new(robot))?;
         Ok(session::Session::start(
             info,
             agent,
             feed,
             self.config.limits,
+            None,
         ))
     }
 

@@ -4,7 +4,7 @@
 //! (times `speed`) so that a motion takes as long as it would on a robot,
 //! and STOP has something to stop.
 
-use crate::feed::Feed;
+use crate::feed::Audience;
 use crate::view::PoseView;
 use serde_json::json;
 use sil_agent::{Command, Limits, Observation, Robot, RobotError};
@@ -22,19 +22,19 @@ const ARC_POINTS: usize = 24;
 pub struct PacedRobot {
     inner: Box<dyn Robot>,
     world: Arc<World>,
-    feed: Feed,
+    audience: Audience,
     /// Simulated seconds per wall second; 0 runs as fast as it computes.
     speed: f64,
 }
 
 impl PacedRobot {
-    /// `inner`, shown on `feed`, paced at `speed` (0: not paced — a real
-    /// robot keeps its own time).
-    pub fn new(inner: Box<dyn Robot>, world: Arc<World>, feed: Feed, speed: f64) -> Self {
+    /// `inner`, shown to `audience`, paced at `speed` (0: not paced — a
+    /// real robot keeps its own time).
+    pub fn new(inner: Box<dyn Robot>, world: Arc<World>, audience: Audience, speed: f64) -> Self {
         Self {
             inner,
             world,
-            feed,
+            audience,
             speed,
         }
     }
@@ -85,23 +85,28 @@ impl PacedRobot {
     }
 }
 
-/// Keeps `pose` in the view (the pose now, and the driven path).
-fn record(feed: &Feed, pose: PoseView, moving: bool) {
-    let mut view = feed.view();
-    view.pose = pose;
-    view.moving = moving;
-    view.drive_to(pose.x, pose.y);
+/// Keeps `pose` in every view (the pose now, and the driven path).
+fn record(audience: &Audience, pose: PoseView, moving: bool) {
+    for feed in audience.feeds() {
+        let mut view = feed.view();
+        view.pose = pose;
+        view.moving = moving;
+        view.drive_to(pose.x, pose.y);
+    }
 }
 
-/// Sends `pose` to the sockets as a `live_pose` event.
-fn show(feed: &Feed, pose: PoseView, moving: bool) {
-    feed.publish_live(&json!({
+/// Sends `pose` to every socket as a `live_pose` event.
+fn show(audience: &Audience, pose: PoseView, moving: bool) {
+    let event = json!({
         "type": "live_pose",
         "x": pose.x,
         "y": pose.y,
         "yaw_deg": pose.yaw_deg,
         "moving": moving,
-    }));
+    });
+    for feed in audience.feeds() {
+        feed.publish_live(&event);
+    }
 }
 
 impl Robot for PacedRobot {
@@ -128,13 +133,15 @@ impl Robot for PacedRobot {
             .iter()
             .map(|p| [p.x, p.y])
             .collect();
-        self.feed.view().planned = planned.clone();
-        self.feed
-            .publish_live(&json!({ "type": "planned_path", "points": planned }));
+        let event = json!({ "type": "planned_path", "points": planned });
+        for feed in self.audience.feeds() {
+            feed.view().planned = planned.clone();
+            feed.publish_live(&event);
+        }
         let (wall0, sim0, speed) = (Instant::now(), self.inner.time_s(), self.speed);
         let period = Duration::from_secs_f64(1.0 / LIVE_HZ);
         let mut last_shown: Option<Instant> = None;
-        let feed = self.feed.clone();
+        let audience = self.audience.clone();
         let mut inner_progress = |s: &Sample| {
             if speed > 0.0 {
                 let due = Duration::from_secs_f64(((s.t - sim0) / speed).max(0.0));
@@ -143,17 +150,17 @@ impl Robot for PacedRobot {
                 }
             }
             let pose = Pose::new(s.x, s.y, s.yaw).into();
-            record(&feed, pose, true);
+            record(&audience, pose, true);
             if last_shown.is_none_or(|t| t.elapsed() >= period) {
                 last_shown = Some(Instant::now());
-                show(&feed, pose, true);
+                show(&audience, pose, true);
             }
             on_progress(s)
         };
         let report = self.inner.execute(command, &mut inner_progress);
         let end = self.inner.pose();
-        record(&self.feed, end.into(), false);
-        show(&self.feed, end.into(), false);
+        record(&self.audience, end.into(), false);
+        show(&self.audience, end.into(), false);
         report
     }
 

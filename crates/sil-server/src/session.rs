@@ -89,6 +89,8 @@ pub struct Session {
     limits: SessionLimits,
     /// When the person last did something (a request, a socket).
     last_active: Mutex<Instant>,
+    /// The robot this session shares with the others, if it does.
+    shared: Option<Arc<crate::shared::SharedRobot>>,
 }
 
 /// Why a turn was not queued.
@@ -106,8 +108,15 @@ pub enum Refused {
 }
 
 impl Session {
-    /// Starts `agent`'s thread; events go to `feed`.
-    pub fn start(info: SessionInfo, agent: Agent, feed: Feed, limits: SessionLimits) -> Arc<Self> {
+    /// Starts `agent`'s thread; events go to `feed`; `shared` is the robot
+    /// the agent shares with other sessions, if it does.
+    pub fn start(
+        info: SessionInfo,
+        agent: Agent,
+        feed: Feed,
+        limits: SessionLimits,
+        shared: Option<Arc<crate::shared::SharedRobot>>,
+    ) -> Arc<Self> {
         let (tx, rx) = mpsc::sync_channel(limits.queue);
         let stop = agent.stop_handle();
         let dropped_below = Arc::new(AtomicU64::new(0));
@@ -133,6 +142,7 @@ impl Session {
             thread: Mutex::new(thread),
             limits,
             last_active: Mutex::new(Instant::now()),
+            shared,
         })
     }
 
@@ -206,9 +216,13 @@ impl Session {
         sent
     }
 
-    /// Stops the motion now and drops the turns waiting.
+    /// Stops the motion now — a shared robot's too, whoever drives it —
+    /// and drops the turns waiting.
     pub fn stop(&self) {
         self.stop.stop();
+        if let Some(shared) = &self.shared {
+            shared.stop();
+        }
         let next = self.next_ticket.load(Ordering::SeqCst);
         self.dropped_below.fetch_max(next, Ordering::SeqCst);
         self.feed.publish(json!({ "type": "stopped" }));
@@ -233,6 +247,9 @@ impl Session {
     /// Ends the session: the running turn finishes, the waiting ones are
     /// dropped, the agent saves its memory and state, and its thread ends.
     pub fn close(&self) {
+        if let Some(shared) = &self.shared {
+            shared.leave(&self.feed);
+        }
         self.dropped_below.store(u64::MAX, Ordering::SeqCst);
         self.jobs.lock().unwrap_or_else(|e| e.into_inner()).take();
         let thread = self.thread.lock().unwrap_or_else(|e| e.into_inner()).take();

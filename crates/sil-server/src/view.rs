@@ -82,6 +82,8 @@ pub struct View {
     pub pose: PoseView,
     /// Whether the robot is executing a motion.
     pub moving: bool,
+    /// With a shared robot: the person whose turn drives it now.
+    pub driver: Option<String>,
     /// Whether a turn is running.
     pub busy: bool,
     /// Turns waiting to run.
@@ -111,6 +113,7 @@ impl View {
             user: user.to_string(),
             pose: pose.into(),
             moving: false,
+            driver: None,
             busy: false,
             queued: 0,
             sockets: 0,

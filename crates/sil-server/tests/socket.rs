@@ -232,3 +232,58 @@ async fn sessions_never_see_each_others_events() {
     assert!(tokio_tungstenite::connect_async(url).await.is_err());
     app.close_all();
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_shared_robot_is_driven_by_one_session_seen_by_all_and_stopped_by_any() {
+    let app = app_with(sil_server::ServerConfig {
+        access: sil_server::Access::Token(TOKEN.into()),
+        sim_speed: 1.0,
+        shared_robot: true,
+        ..sil_server::ServerConfig::default()
+    });
+    let addr = listen(app.clone()).await;
+    let (a, a_key) = open_session(&app, "jana").await;
+    let (b, b_key) = open_session(&app, "karl").await;
+    let mut wa = socket(addr, &a, &a_key).await;
+    let mut wb = socket(addr, &b, &b_key).await;
+    send(
+        &mut wa,
+        json!({ "type": "say", "text": "drive forward 3 meters" }),
+    )
+    .await;
+    // Karl sees who drives and the robot moving.
+    let seen = events_until(&mut wb, |e| kind(e) == "live_pose" && e["moving"] == true).await;
+    assert!(
+        seen.iter()
+            .any(|e| kind(e) == "control" && e["user"] == "jana"),
+        "{seen:?}"
+    );
+    assert_eq!(state(&app, &b, &b_key).await["driver"], "jana");
+    // Karl's own motion is refused while Jana drives; his words say why.
+    send(&mut wb, json!({ "type": "say", "text": "turn left" })).await;
+    let refused = events_until(&mut wb, |e| kind(e) == "done").await;
+    let said: String = refused
+        .iter()
+        .filter(|e| kind(e) == "reply")
+        .map(|e| e["text"].as_str().unwrap().to_string())
+        .collect();
+    assert!(said.contains("jana is driving"), "{refused:?}");
+    // Karl's STOP ends Jana's motion.
+    let from = state(&app, &a, &a_key).await["pose"].clone();
+    send(&mut wb, json!({ "type": "stop" })).await;
+    let jana = events_until(&mut wa, |e| kind(e) == "done").await;
+    assert_eq!(jana.last().unwrap()["outcome"], "interrupted", "{jana:?}");
+    let s = settle(&app, &a, &a_key, 1).await;
+    let went = (s["pose"]["x"].as_f64().unwrap() - from["x"].as_f64().unwrap())
+        .hypot(s["pose"]["y"].as_f64().unwrap() - from["y"].as_f64().unwrap());
+    assert!(went < 1.0, "it went on {went} m after Karl's STOP");
+    // Both see the same robot, and nobody drives now.
+    let sb = state(&app, &b, &b_key).await;
+    assert_eq!(sb["pose"], s["pose"]);
+    assert!(sb["driver"].is_null());
+    // Now Karl may drive.
+    send(&mut wb, json!({ "type": "say", "text": "turn left" })).await;
+    let karl = events_until(&mut wb, |e| kind(e) == "done").await;
+    assert_eq!(karl.last().unwrap()["outcome"], "succeeded", "{karl:?}");
+    app.close_all();
+}

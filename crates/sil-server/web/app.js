@@ -356,6 +356,7 @@ function onEvent(ev, live) {
     case "stopped": addMessage("system", "STOP: the robot stopped; waiting turns were dropped."); break;
     case "dropped": addMessage("system", `Not run (stopped before it began): “${ev.text}”`); break;
     case "error": addMessage("error", ev.message); break;
+    case "control": showDriver(ev.user); break;
     case "pong": break;
     default: addMessage("system", `(an event this page does not know: ${ev.type})`);
   }
@@ -413,6 +414,13 @@ async function stopNow() {
   try { await api("POST", sessionPath("/stop")); } catch (e) { failed(e); }
 }
 
+// A shared robot: who drives it now.
+function showDriver(user) {
+  const d = $("driver");
+  d.hidden = !user || (session && user === session.user);
+  d.textContent = user ? `${user} is driving the robot` : "";
+}
+
 // ---- state (on load, reconnect and after each turn)
 async function refreshState(replay) {
   let s;
@@ -434,6 +442,7 @@ async function refreshState(replay) {
     drawTurns();
   }
   if (s.error) banner(s.error);
+  showDriver(s.driver);
   drawMap();
 }
 

@@ -27,6 +27,11 @@ pub struct ServeArgs {
     /// The robot each session drives.
     #[arg(long, value_enum, default_value = "sim")]
     pub robot: RobotKind,
+    /// One robot for everyone instead of one per session: the session
+    /// whose turn moves it drives it until the motion ends, the others
+    /// see it move and may STOP it.
+    #[arg(long)]
+    pub shared_robot: bool,
     /// The port to listen on (0: any free port).
     #[arg(long, default_value_t = 8080)]
     pub port: u16,
@@ -143,6 +148,7 @@ pub fn run(args: ServeArgs) -> Result<()> {
         access: access.clone(),
         sim_speed: args.sim_speed,
         seed: args.session.seed,
+        shared_robot: args.shared_robot,
         ..ServerConfig::default()
     };
     let app = App::new(config, factory)?;

@@ -67,11 +67,15 @@ pub fn agents() -> Arc<Agents> {
 
 /// A server with the test token; the simulator at `sim_speed`.
 pub fn app(sim_speed: f64) -> Arc<App> {
-    let config = ServerConfig {
+    app_with(ServerConfig {
         access: Access::Token(TOKEN.into()),
         sim_speed,
         ..ServerConfig::default()
-    };
+    })
+}
+
+/// A server of `config`.
+pub fn app_with(config: ServerConfig) -> Arc<App> {
     App::new(config, agents()).unwrap()
 }
 

@@ -1,0 +1,175 @@
+//! One robot for every session (`sil serve --shared-robot`, and the rule a
+//! ROS robot will follow): the session whose turn moves the robot controls
+//! it until that motion ends; another session's motion command meanwhile
+//! fails with a sentence that names who is driving. Every session sees the
+//! robot move (its pose, planned and driven paths reach every view), and
+//! any session's STOP stops it, whoever drives.
+
+use crate::feed::{Audience, Feed};
+use serde_json::json;
+use sil_agent::{Command, Limits, Observation, Robot, RobotError, StopHandle};
+use sil_world::{MotionReport, Pose, Sample};
+use std::ops::ControlFlow;
+use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
+
+/// Who drives, and how to stop them.
+struct Control {
+    driver: Option<(String, Option<StopHandle>)>,
+    pose: Pose,
+    time_s: f64,
+}
+
+/// The robot the sessions share.
+pub struct SharedRobot {
+    robot: Mutex<Box<dyn Robot>>,
+    control: Mutex<Control>,
+    limits: Limits,
+    audience: Audience,
+}
+
+impl SharedRobot {
+    /// Shares `robot`, shown to `audience` (the robot's own decorator
+    /// publishes its motions there; the sessions join it).
+    pub fn new(robot: Box<dyn Robot>, audience: Audience) -> Arc<Self> {
+        let control = Control {
+            driver: None,
+            pose: robot.pose(),
+            time_s: robot.time_s(),
+        };
+        Arc::new(Self {
+            limits: robot.limits(),
+            robot: Mutex::new(robot),
+            control: Mutex::new(control),
+            audience,
+        })
+    }
+
+    fn control(&self) -> MutexGuard<'_, Control> {
+        self.control.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The robot's pose as last seen.
+    pub fn pose(&self) -> Pose {
+        self.control().pose
+    }
+
+    /// Who drives now.
+    pub fn driver(&self) -> Option<String> {
+        self.control().driver.as_ref().map(|(u, _)| u.clone())
+    }
+
+    /// A session's feed joins (it sees the robot from now on).
+    pub fn join(&self, feed: Feed) {
+        feed.view().pose = self.pose().into();
+        self.audience.join(feed);
+    }
+
+    /// A session's feed leaves.
+    pub fn leave(&self, feed: &Feed) {
+        self.audience.leave(feed);
+    }
+
+    /// STOP from any session: the driving session's motion ends now.
+    pub fn stop(&self) {
+        if let Some((_, Some(stop))) = &self.control().driver {
+            stop.stop();
+        }
+    }
+
+    /// Tells every session who drives (`None`: nobody).
+    fn announce(&self, driver: Option<&str>) {
+        let event = json!({ "type": "control", "user": driver });
+        for feed in self.audience.feeds() {
+            feed.view().driver = driver.map(str::to_string);
+            feed.publish_live(&event);
+        }
+    }
+
+    /// The robot for `user`'s agent; its stop handle is given once the
+    /// agent exists.
+    pub fn handle(self: &Arc<Self>, user: &str) -> (Handle, Arc<OnceLock<StopHandle>>) {
+        let stop = Arc::new(OnceLock::new());
+        (
+            Handle {
+                shared: self.clone(),
+                user: user.to_string(),
+                stop: stop.clone(),
+            },
+            stop,
+        )
+    }
+}
+
+/// One session's hold on the shared robot.
+pub struct Handle {
+    shared: Arc<SharedRobot>,
+    user: String,
+    stop: Arc<OnceLock<StopHandle>>,
+}
+
+impl Robot for Handle {
+    fn pose(&self) -> Pose {
+        self.shared.pose()
+    }
+
+    fn time_s(&self) -> f64 {
+        self.shared.control().time_s
+    }
+
+    fn limits(&self) -> Limits {
+        self.shared.limits
+    }
+
+    fn execute(
+        &mut self,
+        command: &Command,
+        on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
+    ) -> Result<MotionReport, RobotError> {
+        {
+            let mut control = self.shared.control();
+            if let Some((driver, _)) = control.driver.as_ref().filter(|(u, _)| *u != self.user) {
+                return Err(RobotError(format!(
+                    "{driver} is driving the robot now; wait until that motion ends, or press STOP"
+                )));
+            }
+            control.driver = Some((self.user.clone(), self.stop.get().cloned()));
+        }
+        self.shared.announce(Some(&self.user));
+        let shared = self.shared.clone();
+        let report = self
+            .shared
+            .robot
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .execute(command, &mut |s: &Sample| {
+                {
+                    let mut control = shared.control();
+                    control.pose = Pose::new(s.x, s.y, s.yaw);
+                    control.time_s = s.t;
+                }
+                on_progress(s)
+            });
+        {
+            let robot = self.shared.robot.lock().unwrap_or_else(|e| e.into_inner());
+            let mut control = self.shared.control();
+            control.pose = robot.pose();
+            control.time_s = robot.time_s();
+            control.driver = None;
+        }
+        self.shared.announce(None);
+        report
+    }
+
+    fn perceive(&mut self) -> Vec<Observation> {
+        // While another session drives, what the camera sees goes to the
+        // driver's agent; this one perceives at its next motion.
+        match self.shared.robot.try_lock() {
+            Ok(mut robot) => robot.perceive(),
+            Err(_) => Vec::new(),
+        }
+    }
+
+    fn stop(&mut self) {
+        self.shared.stop();
+    }
+}
