@@ -15,7 +15,13 @@ decision, after which the simulator executes at once). Then it times
 emergency stops: /emergency_stop published -> first zero /cmd_vel, during
 a drive.
 
-    python3 bench/ros/latency.py --sil target/release/sil --n 200 --stops 50 --out bench/results/ros.json
+    python3 bench/ros/latency.py --sil target/release/sil --n 200 --stops 30 --out bench/results/ros.json
+    SIL_CYCLONEDDS_PYTHON=~/.cache/sil-cyclonedds/bin/python \
+      python3 bench/ros/latency.py --ros2 --sil target/release/sil --n 200 --stops 30 --out bench/results/ros2.json
+
+With --ros2 the base, the probe and the stops are Cyclone DDS peers
+(crates/sil-ros/tests/fixtures/ros2_dds.py) and `sil ros --ros2` joins
+their domain.
 """
 
 import argparse
@@ -104,6 +110,39 @@ def ros_side(args, env, tmp):
             stop(p)
 
 
+def ros2_side(args, env, tmp):
+    """The same over ROS 2: Cyclone DDS peers (ros2_dds.py) in a domain of their own."""
+    py = os.environ.get("SIL_CYCLONEDDS_PYTHON", "python3")
+    dds = os.path.join(FIXTURES, "ros2_dds.py")
+    env = dict(env, ROS_DOMAIN_ID=str(args.domain))
+    procs = []
+    try:
+        procs.append(start([py, dds, "base"], env, open(os.path.join(tmp, "base.log"), "w")))
+        silog = os.path.join(tmp, "sil.log")
+        procs.append(start([args.sil, "--threads", "1", "ros", "--ros2", "--ephemeral"], env, open(silog, "w")))
+        for _ in range(600):
+            if "sil ros: node" in open(silog).read():
+                break
+            time.sleep(0.2)
+        out = os.path.join(tmp, "ros2.jsonl")
+        subprocess.run([py, dds, "turns", "--n", str(args.n), "--out", out], env=env, check=True)
+        rows = [json.loads(l) for l in open(out)]
+        stops = []
+        for i in range(args.stops):
+            subprocess.run([py, dds, "say", "/llm_input", "go forward 5 meters"], env=env, check=True,
+                           capture_output=True)
+            r = subprocess.run([py, dds, "stop"], env=env, check=True, capture_output=True, text=True)
+            t = json.loads(r.stdout.strip().splitlines()[-1])
+            if t["zero_ms"] is None:
+                sys.exit("stop %d: no zero velocity within 2 s" % i)
+            stops.append(t["zero_ms"])
+            time.sleep(0.5)
+        return rows, stops
+    finally:
+        for p in reversed(procs):
+            stop(p)
+
+
 def sim_side(args, env, n):
     p = subprocess.Popen([args.sil, "--threads", "1", "chat", "--json", "--ephemeral"], env=env,
                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
@@ -144,15 +183,18 @@ def main():
     ap.add_argument("--n", type=int, default=200)
     ap.add_argument("--stops", type=int, default=50)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--ros2", action="store_true", help="ROS 2 over DDS (Cyclone DDS peers) instead of ROS 1")
+    ap.add_argument("--domain", type=int, default=123, help="the DDS domain of --ros2")
     args = ap.parse_args()
     env = dict(os.environ)
     with tempfile.TemporaryDirectory() as tmp:
-        ros, stops = ros_side(args, env, tmp)
+        ros, stops = (ros2_side if args.ros2 else ros_side)(args, env, tmp)
     sim = sim_side(args, env, args.n)
     moves = {t for t, m in UTTERANCES if m}
     timed = lambda rows: [r for r in rows if not r["asked"]]
     result = {
         "turns": args.n,
+        "middleware": "ROS 2 (Cyclone DDS peers)" if args.ros2 else "ROS 1 (roscore, rospy)",
         "ros": {
             "asked": sum(r["asked"] for r in ros),
             "question_first_reply": summary([r["reply_ms"] for r in timed(ros) if r["text"] not in moves]),

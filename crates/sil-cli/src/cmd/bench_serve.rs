@@ -1,10 +1,11 @@
 //! `sil bench serve`: the server under many people at once. The server of
 //! `sil serve` (its agents, the models loaded once, memory kept in the
 //! process, the simulator unpaced) listens on loopback; each simulated
-//! person opens a session over HTTP and a WebSocket, and says `--turns`
-//! commands one after another, waiting for each turn's `done` and then a
-//! think time drawn uniformly from [½, 1½] × `--think-s`, as a person at
-//! the page would. A turn's latency is from sending `say` to receiving its
+//! person opens a session over HTTP and a WebSocket, waits a time drawn
+//! uniformly from [0, 1] × `--think-s` (people arrive spread out), and says
+//! `--turns` commands one after another, waiting for each turn's `done`
+//! and then a think time drawn uniformly from [½, 1½] × `--think-s`, as a
+//! person at the page would. A turn's latency is from sending `say` to receiving its
 //! `done`. First one person alone (the single-session figure), then
 //! `--sessions` people at once.
 //!
@@ -128,6 +129,8 @@ async fn visit(
         .await
         .context("opening the WebSocket")?;
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ (who as u64).wrapping_mul(0x9e37_79b9));
+    // People arrive spread over one think time, not all in the same instant.
+    tokio::time::sleep(Duration::from_secs_f64(think_s * rng.random_range(0.0..1.0))).await;
     for turn in 0..turns {
         let text = command(who, turn);
         let t0 = Instant::now();
