@@ -411,3 +411,124 @@ fn the_bridge_refuses_to_start_without_a_master() {
         "{err}"
     );
 }
+
+/// `sil serve --robot ros1`: the web sessions share the real robot — one
+/// drives, another's motion is refused by name and its STOP ends the
+/// motion — and the ROS topics' person is served beside them.
+#[test]
+fn the_web_sessions_share_the_ros_robot() {
+    let m = Master::start();
+    let dir = tempfile::tempdir().unwrap();
+    let _base = m.base(&["--no-move-base"], &dir.path().join("base.log"));
+    let home = common::home_with_models();
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let token = "ros-serve-test-token-0001";
+    let server = Proc::spawn(
+        m.env(&mut Command::new(env!("CARGO_BIN_EXE_sil")))
+            .env("SIL_HOME", home.path())
+            .args(["--threads", "1", "serve", "--robot", "ros1", "--ephemeral"])
+            .args(["--port", &port.to_string(), "--token", token]),
+    );
+    server.wait_for("SIL is serving", 120);
+    assert!(
+        server.output().contains("served as person \"ros\""),
+        "{}",
+        server.output()
+    );
+    let api = |method: &str, path: &str, key: Option<&str>, body: Option<serde_json::Value>| {
+        let url = format!("http://127.0.0.1:{port}{path}");
+        let auth = format!("Bearer {token}");
+        let key = key.unwrap_or("");
+        let mut r = match (method, body) {
+            ("GET", _) => ureq::get(&url)
+                .header("Authorization", &auth)
+                .header("X-Session-Key", key)
+                .call(),
+            (_, Some(b)) => ureq::post(&url)
+                .header("Authorization", &auth)
+                .header("X-Session-Key", key)
+                .send_json(&b),
+            (_, None) => ureq::post(&url)
+                .header("Authorization", &auth)
+                .header("X-Session-Key", key)
+                .send_empty(),
+        }
+        .unwrap();
+        r.body_mut().read_json::<serde_json::Value>().unwrap()
+    };
+    let open = |user: &str| {
+        let info = api(
+            "POST",
+            "/api/sessions",
+            None,
+            Some(serde_json::json!({ "user": user })),
+        );
+        (
+            info["id"].as_str().unwrap().to_string(),
+            info["key"].as_str().unwrap().to_string(),
+        )
+    };
+    let (a, a_key) = open("lena");
+    let (b, b_key) = open("milo");
+    let state =
+        |id: &str, key: &str| api("GET", &format!("/api/sessions/{id}/state"), Some(key), None);
+    let until = |what: &str, secs: u64, ok: &dyn Fn() -> bool| {
+        let end = Instant::now() + Duration::from_secs(secs);
+        while !ok() {
+            assert!(Instant::now() < end, "{what}: not within {secs} s");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    };
+    api(
+        "POST",
+        &format!("/api/sessions/{a}/say"),
+        Some(&a_key),
+        Some(serde_json::json!({ "text": "drive forward 3 meters" })),
+    );
+    until("lena drives", 60, &|| state(&b, &b_key)["driver"] == "lena");
+    api(
+        "POST",
+        &format!("/api/sessions/{b}/say"),
+        Some(&b_key),
+        Some(serde_json::json!({ "text": "turn left" })),
+    );
+    until("milo is told", 60, &|| {
+        state(&b, &b_key)["transcript"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|e| {
+                e["type"] == "reply" && e["text"].as_str().unwrap().contains("lena is driving")
+            })
+    });
+    let cmd = m.echo("/cmd_vel");
+    api(
+        "POST",
+        &format!("/api/sessions/{b}/stop"),
+        Some(&b_key),
+        None,
+    );
+    until("lena's turn ends", 30, &|| {
+        !state(&a, &a_key)["turns"][0]["outcome"].is_null()
+    });
+    assert_eq!(state(&a, &a_key)["turns"][0]["outcome"], "interrupted");
+    let (x, _) = m.odom();
+    assert!(x < 2.5, "the base went on to x = {x} after milo's STOP");
+    // The last velocity sent is zero.
+    std::thread::sleep(Duration::from_millis(500));
+    let last = data(&cmd);
+    assert!(
+        last.last()
+            .is_some_and(|l| l.contains("0.0,0.0,0.0,0.0,0.0,0.0")),
+        "{last:?}"
+    );
+    // The robot moves again for the next command, and the ROS topics'
+    // person is served too.
+    let out = m.echo("/llm_output");
+    m.say("/llm_input", "where are you?");
+    wait_reply(&out, "", 60);
+}

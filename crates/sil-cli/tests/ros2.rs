@@ -176,3 +176,73 @@ fn a_domain_that_is_not_one_is_refused_with_a_clear_message() {
         "{err}"
     );
 }
+
+/// `sil serve --robot ros2`: a web session drives the Cyclone DDS base,
+/// and `/llm_input` is served beside the page.
+#[test]
+fn a_web_session_drives_the_ros2_base() {
+    let d = Domain::new(2);
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = d.spawn(&["base", "--log", log.to_str().unwrap()]);
+    let home = common::home_with_models();
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let token = "ros2-serve-test-token-001";
+    let server = Proc::spawn(
+        Command::new(env!("CARGO_BIN_EXE_sil"))
+            .args(["--threads", "1", "serve", "--robot", "ros2", "--ephemeral"])
+            .args(["--port", &port.to_string(), "--token", token])
+            .env("SIL_HOME", home.path())
+            .env("ROS_DOMAIN_ID", &d.0),
+    );
+    wait_line(&server, "SIL is serving", 120);
+    let auth = format!("Bearer {token}");
+    let base_url = format!("http://127.0.0.1:{port}");
+    let info: serde_json::Value = ureq::post(&format!("{base_url}/api/sessions"))
+        .header("Authorization", &auth)
+        .send_json(serde_json::json!({ "user": "nora" }))
+        .unwrap()
+        .body_mut()
+        .read_json()
+        .unwrap();
+    let (id, key) = (info["id"].as_str().unwrap(), info["key"].as_str().unwrap());
+    ureq::post(&format!("{base_url}/api/sessions/{id}/say"))
+        .header("Authorization", &auth)
+        .header("X-Session-Key", key)
+        .send_json(serde_json::json!({ "text": "drive forward 1 meter" }))
+        .unwrap();
+    let end = Instant::now() + Duration::from_secs(90);
+    let state = loop {
+        let s: serde_json::Value = ureq::get(&format!("{base_url}/api/sessions/{id}/state"))
+            .header("Authorization", &auth)
+            .header("X-Session-Key", key)
+            .call()
+            .unwrap()
+            .body_mut()
+            .read_json()
+            .unwrap();
+        if !s["turns"][0]["outcome"].is_null() {
+            break s;
+        }
+        assert!(Instant::now() < end, "the turn did not end: {s}");
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    assert_eq!(state["turns"][0]["outcome"], "succeeded", "{state}");
+    let (x, y) = last_pose(&log);
+    assert!(
+        (x - 1.0).abs() < 0.05 && y.abs() < 0.05,
+        "the base is at ({x}, {y})"
+    );
+    // The page's pose is the robot's.
+    assert!(
+        (state["pose"]["x"].as_f64().unwrap() - x).abs() < 0.1,
+        "{state}"
+    );
+    let out = d.echo("/llm_output");
+    d.say("/llm_input", "where are you?");
+    wait_line(&out, "I'm at", 60);
+}

@@ -27,6 +27,7 @@ pub use auth::{random_token, Access};
 pub use error::ApiError;
 pub use registry::Registry;
 pub use session::{SessionInfo, SessionLimits};
+pub use shared::{Handle, RobotHooks};
 
 use sil_agent::{Agent, Robot, SimulatedRobot};
 use sil_world::World;
@@ -71,6 +72,18 @@ impl Default for ServerConfig {
     }
 }
 
+/// `robot` shared by every session, shown to all of them, paced at `speed`.
+fn share(
+    robot: Box<dyn Robot>,
+    world: &Arc<World>,
+    speed: f64,
+    hooks: RobotHooks,
+) -> Arc<shared::SharedRobot> {
+    let audience = feed::Audience::default();
+    let paced = paced::PacedRobot::new(robot, world.clone(), audience.clone(), speed);
+    shared::SharedRobot::new(Box::new(paced), audience, hooks)
+}
+
 /// The server's state, shared by every request.
 pub struct App {
     /// How it runs.
@@ -93,11 +106,13 @@ impl App {
         let world = factory.world();
         let map_png = world_view::map_png(&world)?;
         let shared = config.shared_robot.then(|| {
-            let audience = feed::Audience::default();
             let sim = SimulatedRobot::new(world.clone(), config.seed);
-            let paced =
-                paced::PacedRobot::new(Box::new(sim), world, audience.clone(), config.sim_speed);
-            shared::SharedRobot::new(Box::new(paced), audience)
+            share(
+                Box::new(sim),
+                &world,
+                config.sim_speed,
+                RobotHooks::default(),
+            )
         });
         Ok(Arc::new(Self {
             config,
@@ -107,6 +122,35 @@ impl App {
             closing: tokio::sync::watch::channel(false).0,
             shared,
         }))
+    }
+
+    /// A server whose sessions all drive `robot` (a real robot: not
+    /// paced), with its `hooks`.
+    pub fn sharing(
+        config: ServerConfig,
+        factory: Arc<dyn AgentFactory>,
+        robot: Box<dyn Robot>,
+        hooks: RobotHooks,
+    ) -> anyhow::Result<Arc<Self>> {
+        let world = factory.world();
+        Ok(Arc::new(Self {
+            map_png: world_view::map_png(&world)?,
+            shared: Some(share(robot, &world, 0.0, hooks)),
+            config,
+            factory,
+            sessions: Registry::default(),
+            closing: tokio::sync::watch::channel(false).0,
+        }))
+    }
+
+    /// A hold on the shared robot for an agent that is not a web session
+    /// (the ROS topics' person); `None` when the sessions do not share one.
+    /// Give it the agent's stop handle.
+    pub fn robot_for(
+        &self,
+        user: &str,
+    ) -> Option<(Handle, Arc<std::sync::OnceLock<sil_agent::StopHandle>>)> {
+        self.shared.as_ref().map(|s| s.handle(user))
     }
 
     /// Opens `user`'s session: their agent driving a simulated robot of its

@@ -19,18 +19,30 @@ struct Control {
     time_s: f64,
 }
 
+/// What a real robot adds to stopping and starting (a ROS base: zero
+/// velocity and the goal cancelled at once; a latched emergency stop let go
+/// when a person gives a new command).
+#[derive(Default)]
+pub struct RobotHooks {
+    /// Called by every STOP, whoever drives (and when nobody does).
+    pub on_stop: Option<Box<dyn Fn() + Send + Sync>>,
+    /// Called before a motion of a turn that no STOP has interrupted.
+    pub before_motion: Option<Box<dyn Fn() + Send + Sync>>,
+}
+
 /// The robot the sessions share.
 pub struct SharedRobot {
     robot: Mutex<Box<dyn Robot>>,
     control: Mutex<Control>,
     limits: Limits,
     audience: Audience,
+    hooks: RobotHooks,
 }
 
 impl SharedRobot {
     /// Shares `robot`, shown to `audience` (the robot's own decorator
     /// publishes its motions there; the sessions join it).
-    pub fn new(robot: Box<dyn Robot>, audience: Audience) -> Arc<Self> {
+    pub fn new(robot: Box<dyn Robot>, audience: Audience, hooks: RobotHooks) -> Arc<Self> {
         let control = Control {
             driver: None,
             pose: robot.pose(),
@@ -41,6 +53,7 @@ impl SharedRobot {
             robot: Mutex::new(robot),
             control: Mutex::new(control),
             audience,
+            hooks,
         })
     }
 
@@ -73,6 +86,9 @@ impl SharedRobot {
     pub fn stop(&self) {
         if let Some((_, Some(stop))) = &self.control().driver {
             stop.stop();
+        }
+        if let Some(f) = &self.hooks.on_stop {
+            f();
         }
     }
 
@@ -135,6 +151,10 @@ impl Robot for Handle {
             control.driver = Some((self.user.clone(), self.stop.get().cloned()));
         }
         self.shared.announce(Some(&self.user));
+        let interrupted = self.stop.get().is_some_and(StopHandle::is_set);
+        if let (false, Some(f)) = (interrupted, &self.shared.hooks.before_motion) {
+            f();
+        }
         let shared = self.shared.clone();
         let report = self
             .shared

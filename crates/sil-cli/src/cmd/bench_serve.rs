@@ -130,7 +130,10 @@ async fn visit(
         .context("opening the WebSocket")?;
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ (who as u64).wrapping_mul(0x9e37_79b9));
     // People arrive spread over one think time, not all in the same instant.
-    tokio::time::sleep(Duration::from_secs_f64(think_s * rng.random_range(0.0..1.0))).await;
+    tokio::time::sleep(Duration::from_secs_f64(
+        think_s * rng.random_range(0.0..1.0),
+    ))
+    .await;
     for turn in 0..turns {
         let text = command(who, turn);
         let t0 = Instant::now();

@@ -45,7 +45,7 @@ pub struct RosArgs {
 
 /// Sends zero velocity when dropped: leaving `run` by any path, an error
 /// or a panic included, leaves the robot standing.
-struct StopOnExit(Arc<Base>);
+pub struct StopOnExit(pub Arc<Base>);
 
 impl Drop for StopOnExit {
     fn drop(&mut self) {
@@ -54,35 +54,64 @@ impl Drop for StopOnExit {
 }
 
 /// The `sil_config.yaml` that names the topics: `--config`, else the world's.
-fn config_file(args: &RosArgs, world: Option<&World>) -> Option<PathBuf> {
-    args.session.config.clone().or_else(|| {
+fn config_file(session: &SessionArgs, world: Option<&World>) -> Option<PathBuf> {
+    session.config.clone().or_else(|| {
         world
             .and_then(World::sil_config)
             .map(std::path::Path::to_path_buf)
     })
 }
 
-/// Runs `sil ros`.
-pub fn run(args: RosArgs) -> Result<()> {
-    let world = match &args.map_topic {
+/// Where the robot is and how to reach it.
+pub struct RosTarget<'a> {
+    /// ROS 2 instead of ROS 1.
+    pub ros2: bool,
+    /// The map's topic, instead of the world of `--world`.
+    pub map_topic: Option<&'a str>,
+    /// How long to wait for the map, seconds.
+    pub map_timeout_s: f64,
+    /// The node's name.
+    pub node_name: &'a str,
+}
+
+/// A robot reached over ROS, ready for an agent: the middleware, the base,
+/// the bridge whose sink the middleware feeds, and the robot seam.
+pub struct RosConnection {
+    /// The middleware.
+    pub ros: Arc<dyn Middleware>,
+    /// The base (odometry, goals, the one gate of every velocity).
+    pub base: Arc<Base>,
+    /// The bridge (dispatch of what arrives; the turn loop of /llm_input).
+    pub bridge: Bridge,
+    /// The agent's robot.
+    pub robot: RosRobot,
+    /// The world and settings.
+    pub prepared: session::Prepared,
+    /// The topic names.
+    pub topics: Topics,
+}
+
+/// Connects to the robot of `target` with the settings of `session`.
+pub fn connect(session: &SessionArgs, target: &RosTarget<'_>) -> Result<RosConnection> {
+    let world = match target.map_topic {
         Some(_) => None,
-        None => Some(args.session.world.load()?),
+        None => Some(session.world.load()?),
     };
-    let topics = match config_file(&args, world.as_ref()) {
+    let topics = match config_file(session, world.as_ref()) {
         Some(f) => Topics::from_config(&SilConfig::load(&f)?)?,
         None => Topics::default(),
     };
-    let ros: Arc<dyn Middleware> = if args.ros2 {
-        Arc::new(Ros2::connect(&args.node_name, &topics)?)
+    let ros: Arc<dyn Middleware> = if target.ros2 {
+        Arc::new(Ros2::connect(target.node_name, &topics)?)
     } else {
-        Arc::new(Ros1::connect(&args.node_name, &topics)?)
+        Arc::new(Ros1::connect(target.node_name, &topics)?)
     };
-    let world = match (world, &args.map_topic) {
+    let world = match (world, target.map_topic) {
         (Some(w), _) => w,
-        (None, Some(topic)) => map_world(&*ros, topic, &args)?,
+        (None, Some(topic)) => map_world(&*ros, topic, session, target.map_timeout_s)?,
         (None, None) => unreachable!("a world is loaded unless the map comes from a topic"),
     };
-    let prepared = session::prepare(&args.session, world, sil_ros::topics::TOPIC_KEYS)?;
+    let prepared = session::prepare(session, world, sil_ros::topics::TOPIC_KEYS)?;
     let world = prepared.world.clone();
     let r = world.robot();
     let base = Arc::new(Base::new(
@@ -94,21 +123,45 @@ pub fn run(args: RosArgs) -> Result<()> {
             angular_accel_rps2: r.max_angular_accel,
         },
     ));
-    let _stop_on_exit = StopOnExit(base.clone());
     let bridge = Bridge::new(
         base.clone(),
         BridgeOptions {
             stop_words: prepared.config().stop_words.clone(),
             camera: Camera::from_config(&r.camera),
-            sil_enabled: args.session.variant != Variant::Static,
+            sil_enabled: session.variant != Variant::Static,
         },
     );
     ros.subscribe(&topics, bridge.sink())?;
-    let robot = Box::new(RosRobot::new(
-        base.clone(),
-        world.clone(),
-        bridge.detections(),
-    ));
+    let robot = RosRobot::new(base.clone(), world.clone(), bridge.detections());
+    report_robot(&base, &topics, target.ros2);
+    Ok(RosConnection {
+        ros,
+        base,
+        bridge,
+        robot,
+        prepared,
+        topics,
+    })
+}
+
+/// Runs `sil ros`.
+pub fn run(args: RosArgs) -> Result<()> {
+    let target = RosTarget {
+        ros2: args.ros2,
+        map_topic: args.map_topic.as_deref(),
+        map_timeout_s: args.map_timeout_s,
+        node_name: &args.node_name,
+    };
+    let RosConnection {
+        ros,
+        base,
+        bridge,
+        robot,
+        prepared,
+        topics,
+    } = connect(&args.session, &target)?;
+    let _stop_on_exit = StopOnExit(base.clone());
+    let world = prepared.world.clone();
     let persistence = if args.ephemeral {
         Persistence::None
     } else {
@@ -119,9 +172,8 @@ pub fn run(args: RosArgs) -> Result<()> {
         persistence,
         sil_models::EmbedOptions::default(),
         prepared,
-        robot,
+        Box::new(robot),
     )?;
-    report_robot(&base, &topics, args.ros2);
     let stop = bridge.shutdown_handle();
     ctrlc::set_handler(move || stop.shutdown()).context("installing the signal handler")?;
     eprintln!(
@@ -138,8 +190,13 @@ pub fn run(args: RosArgs) -> Result<()> {
 
 /// The world of a map from `topic`, with the places and robot of the
 /// `--config` file's folder.
-fn map_world(ros: &dyn Middleware, topic: &str, args: &RosArgs) -> Result<World> {
-    let timeout = Duration::from_secs_f64(args.map_timeout_s.clamp(0.1, 3600.0));
+fn map_world(
+    ros: &dyn Middleware,
+    topic: &str,
+    session: &SessionArgs,
+    timeout_s: f64,
+) -> Result<World> {
+    let timeout = Duration::from_secs_f64(timeout_s.clamp(0.1, 3600.0));
     eprintln!("waiting for the map on {topic} …");
     let grid = ros.wait_for_map(topic, timeout)?.with_context(|| {
         format!(
@@ -147,8 +204,7 @@ fn map_world(ros: &dyn Middleware, topic: &str, args: &RosArgs) -> Result<World>
             timeout.as_secs_f64()
         )
     })?;
-    let config = args
-        .session
+    let config = session
         .config
         .as_deref()
         .context("--map-topic needs --config")?;

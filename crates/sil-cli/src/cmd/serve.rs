@@ -6,17 +6,22 @@ use super::session::{self, Persistence, Prepared, SessionArgs, Shared};
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use sil_agent::{Agent, Robot};
-use sil_server::{Access, AgentFactory, App, ServerConfig};
+use sil_server::{Access, AgentFactory, App, RobotHooks, ServerConfig};
 use sil_world::World;
 use std::net::{IpAddr, SocketAddr};
 use std::sync::Arc;
 use std::time::Duration;
 
-/// The robot each session drives.
+/// The robot the sessions drive.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum RobotKind {
-    /// A simulated robot per session, in the world of `--world`.
+    /// A simulated robot per session (or one for all: `--shared-robot`),
+    /// in the world of `--world`.
     Sim,
+    /// A real robot over ROS 1 (as `sil ros --ros1`), shared by every session.
+    Ros1,
+    /// A real robot over ROS 2 (as `sil ros --ros2`), shared by every session.
+    Ros2,
 }
 
 /// `sil serve …`
@@ -90,6 +95,15 @@ impl AgentFactory for Factory {
 /// The agents of `args`'s settings in its world, the models loaded once.
 pub fn factory(args: &SessionArgs, persistence: Persistence) -> Result<Arc<dyn AgentFactory>> {
     let prepared = session::prepare(args, args.world.load()?, &[])?;
+    factory_in(args, persistence, prepared)
+}
+
+/// The agents of `args`'s settings in the prepared world.
+fn factory_in(
+    args: &SessionArgs,
+    persistence: Persistence,
+    prepared: Prepared,
+) -> Result<Arc<dyn AgentFactory>> {
     eprintln!("loading the models…");
     let shared = Shared::load(args, &prepared, sil_models::EmbedOptions::default())?;
     Ok(Arc::new(Factory {
@@ -137,13 +151,13 @@ pub fn run(args: ServeArgs) -> Result<()> {
     }
     let idle = Duration::from_secs_f64(args.idle_close_min * 60.0);
     let access = access(&args)?;
-    let RobotKind::Sim = args.robot;
-    let persistence = if args.ephemeral {
-        Persistence::None
-    } else {
-        Persistence::Home
+    let persistence = || {
+        if args.ephemeral {
+            Persistence::None
+        } else {
+            Persistence::Home
+        }
     };
-    let factory = factory(&args.session, persistence)?;
     let config = ServerConfig {
         access: access.clone(),
         sim_speed: args.sim_speed,
@@ -151,7 +165,48 @@ pub fn run(args: ServeArgs) -> Result<()> {
         shared_robot: args.shared_robot,
         ..ServerConfig::default()
     };
-    let app = App::new(config, factory)?;
+    let mut ros = None;
+    let app = match args.robot {
+        RobotKind::Sim => App::new(config, factory(&args.session, persistence())?)?,
+        RobotKind::Ros1 | RobotKind::Ros2 => {
+            let target = super::ros::RosTarget {
+                ros2: args.robot == RobotKind::Ros2,
+                map_topic: None,
+                map_timeout_s: 0.0,
+                node_name: "sil",
+            };
+            let c = super::ros::connect(&args.session, &target)?;
+            let factory = factory_in(&args.session, persistence(), c.prepared)?;
+            let (stop_base, release_base) = (c.base.clone(), c.base.clone());
+            let hooks = RobotHooks {
+                on_stop: Some(Box::new(move || {
+                    stop_base.zero();
+                    stop_base.cancel_goal();
+                })),
+                before_motion: Some(Box::new(move || release_base.release())),
+            };
+            let app = App::sharing(config, factory.clone(), Box::new(c.robot), hooks)?;
+            // The ROS topics' person (/llm_input) is one more driver of the
+            // same robot, served by the node's own turn loop.
+            let (handle, stop) = app
+                .robot_for("ros")
+                .context("the sessions share the robot")?;
+            let agent = factory.open("ros", Box::new(handle))?;
+            let _ = stop.set(agent.stop_handle());
+            let shutdown = c.bridge.shutdown_handle();
+            let bridge = c.bridge;
+            let turns = std::thread::Builder::new()
+                .name("sil-ros-turns".into())
+                .spawn(move || bridge.run(agent))?;
+            eprintln!(
+                "on the {}: the ROS topics ({}) are served as person \"ros\"",
+                c.ros.describe(),
+                c.topics.llm_input
+            );
+            ros = Some((c.ros, super::ros::StopOnExit(c.base), shutdown, turns));
+            app
+        }
+    };
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()
@@ -164,6 +219,14 @@ pub fn run(args: ServeArgs) -> Result<()> {
     ))?;
     eprintln!("saving the sessions…");
     app.close_all();
+    if let Some((middleware, stop_on_exit, shutdown, turns)) = ros {
+        shutdown.shutdown();
+        if let Ok(Err(e)) = turns.join() {
+            eprintln!("the ROS turn loop ended with: {e:#}");
+        }
+        drop(stop_on_exit);
+        middleware.shutdown();
+    }
     Ok(())
 }
 
