@@ -193,6 +193,36 @@ impl<S: MemoryStore> Memory<S> {
         Ok(id)
     }
 
+    /// Forgets episode `id` (the person asked to): it leaves the buffer,
+    /// the latent matrix and the store in one transaction, as an evicted
+    /// episode does, and semantic memory's examples that quote its words are
+    /// blanked (its counts stay, as after an eviction). `Ok(false)` when the
+    /// episode is not held.
+    pub fn forget_episode(&mut self, id: EpisodeId) -> Result<bool> {
+        let Some(e) = self.episode(id) else {
+            return Ok(false);
+        };
+        let (task, input) = (e.task_type.clone(), e.input.clone());
+        let semantic = self.data.semantic.get(&task).map(|p| {
+            let mut p = p.clone();
+            p.scrub_example(&input);
+            (task, p)
+        });
+        let turn = TurnWrite {
+            evict: vec![id],
+            semantic,
+            ..TurnWrite::default()
+        };
+        self.store.commit(&self.user, &turn)?;
+        apply(&mut self.data, &turn, None);
+        let mut matrix = LatentMatrix::new(self.config.dim, self.config.capacity);
+        for (i, e) in &self.data.episodes {
+            matrix.push(*i, &e.latent, e.rho)?;
+        }
+        self.matrix = matrix;
+        Ok(true)
+    }
+
     /// Marks episode `id` failed with `reason` (the user said it was wrong):
     /// its success, outcome and detail are rewritten in one transaction.
     /// Semantic memory keeps what it distilled when the episode was stored.

@@ -121,6 +121,20 @@ fn source_name(s: UncertaintySource) -> &'static str {
 }
 
 impl TaskPatterns {
+    /// Blanks every example that quotes `input` (a forgotten episode's
+    /// words); the counts stay.
+    pub fn scrub_example(&mut self, input: &str) {
+        for list in [
+            &mut self.success_patterns,
+            &mut self.failure_patterns,
+            &mut self.clarification_triggers,
+        ] {
+            for p in list.iter_mut().filter(|p| p.example == input) {
+                p.example.clear();
+            }
+        }
+    }
+
     /// Success rate, or `None` before the first attempt.
     pub fn success_rate(&self) -> Option<f32> {
         (self.attempts > 0).then(|| self.successes as f32 / self.attempts as f32)

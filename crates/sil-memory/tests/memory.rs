@@ -451,6 +451,65 @@ fn a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched() {
     assert!(!m.mark_failed(9_999, "x").unwrap());
 }
 
+/// Whether semantic memory quotes `input` as an example.
+fn quotes(m: &Memory<SqliteStore>, input: &str) -> bool {
+    m.semantic_all().values().any(|p| {
+        p.success_patterns
+            .iter()
+            .chain(&p.failure_patterns)
+            .chain(&p.clarification_triggers)
+            .any(|pat| pat.example == input)
+    })
+}
+
+#[test]
+fn a_forgotten_episode_is_gone_from_retrieval_the_store_and_the_examples() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("memory.sqlite");
+    let (kept, gone) = {
+        let mut m = open(&path, "ana", 10);
+        let kept = m
+            .record(
+                episode("ana", "go to the lab", latent(10, 0.0), 0.8, true),
+                &[],
+            )
+            .unwrap();
+        let gone = m
+            .record(
+                episode("ana", "go to the kitchen", latent(0, 0.1), 0.8, true),
+                &[],
+            )
+            .unwrap();
+        assert!(
+            quotes(&m, "go to the kitchen"),
+            "the test needs a quoting example"
+        );
+        assert!(m.forget_episode(gone).unwrap());
+        assert!(!m.forget_episode(gone).unwrap(), "forgotten twice");
+        let q = latent(0, 0.0);
+        let hits = m
+            .retrieve(&Query {
+                latent: &q,
+                agent_z: &q,
+                agent_k: 0.8,
+            })
+            .unwrap();
+        assert_eq!(hits.iter().map(|h| h.id).collect::<Vec<_>>(), [kept]);
+        (kept, gone)
+    };
+    let m = open(&path, "ana", 10);
+    assert_eq!(m.len(), 1);
+    assert!(m.episode(gone).is_none() && m.episode(kept).is_some());
+    assert!(
+        !quotes(&m, "go to the kitchen"),
+        "semantic memory still quotes the forgotten words"
+    );
+    assert_eq!(
+        m.semantic_all().values().map(|p| p.attempts).sum::<u64>(),
+        2
+    );
+}
+
 /// One export line of `user` with `episodes`.
 fn export_line(user: &str, episodes: Vec<sil_core::Episode>) -> String {
     let mut m = Memory::open(

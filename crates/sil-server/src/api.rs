@@ -2,7 +2,7 @@
 
 use crate::auth::{query_param, require_token};
 use crate::error::ApiError;
-use crate::session::{Feedback, SessionInfo};
+use crate::session::{Entry, Feedback, SessionInfo};
 use crate::world_view::{WorldView, MAP_PNG};
 use crate::App;
 use axum::extract::rejection::JsonRejection;
@@ -215,18 +215,18 @@ async fn memory(
     Ok(Json(session_of(&app, &id, &headers, &uri)?.memory()))
 }
 
-/// The kind of a memory entry in a URL.
-fn taught_kind(kind: &str) -> Result<TaughtKind, ApiError> {
+/// The memory entry a URL names.
+fn entry(kind: &str, key: &str) -> Result<Entry, ApiError> {
+    let taught = |k| Ok(Entry::Taught(k, key.to_string()));
     match kind {
-        "alias" | "procedure" => Ok(TaughtKind::Procedure),
-        "preference" => Ok(TaughtKind::Preference),
-        "learned" => Ok(TaughtKind::Learned),
-        "episode" => Err(ApiError::bad_request(
-            "episodes are the record of what happened and are not forgotten one by one; \
-             `sil memory forget --all` forgets a person",
-        )),
+        "alias" | "procedure" => taught(TaughtKind::Procedure),
+        "preference" => taught(TaughtKind::Preference),
+        "learned" => taught(TaughtKind::Learned),
+        "episode" => key.parse().map(Entry::Episode).map_err(|_| {
+            ApiError::bad_request(format!("an episode's key is its id, a number; got {key:?}"))
+        }),
         other => Err(ApiError::bad_request(format!(
-            "unknown kind {other:?}: alias, preference or learned"
+            "unknown kind {other:?}: alias, preference, learned or episode"
         ))),
     }
 }
@@ -238,14 +238,12 @@ async fn forget(
     uri: Uri,
 ) -> Result<StatusCode, ApiError> {
     let session = session_of(&app, &id, &headers, &uri)?;
-    let kind = taught_kind(&kind)?;
-    if session.forget(kind, &key).await? {
+    if session.forget(entry(&kind, &key)?).await? {
         Ok(StatusCode::NO_CONTENT)
     } else {
         Err(ApiError::not_found(format!(
-            "{} has no {} {key:?}",
-            session.info.user,
-            kind.as_str()
+            "{} has no {kind} {key:?}",
+            session.info.user
         )))
     }
 }

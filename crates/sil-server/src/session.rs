@@ -58,7 +58,16 @@ pub struct Feedback {
 enum Job {
     Turn { text: String, ticket: u64 },
     Feedback(Feedback, oneshot::Sender<Result<String, String>>),
-    Forget(TaughtKind, String, oneshot::Sender<Result<bool, String>>),
+    Forget(Entry, oneshot::Sender<Result<bool, String>>),
+}
+
+/// An entry of a person's memory that can be forgotten.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Entry {
+    /// A taught alias, a preference or a learned name, by its phrase.
+    Taught(TaughtKind, String),
+    /// An episode, by its id.
+    Episode(i64),
 }
 
 /// A session as `POST /api/sessions` describes it.
@@ -236,10 +245,10 @@ impl Session {
         answer(rx).await
     }
 
-    /// Forgets a taught or learned entry; `false` when there was none.
-    pub async fn forget(&self, kind: TaughtKind, key: &str) -> Result<bool, crate::ApiError> {
+    /// Forgets an entry of the memory; `false` when there was none.
+    pub async fn forget(&self, entry: Entry) -> Result<bool, crate::ApiError> {
         let (tx, rx) = oneshot::channel();
-        self.send(Job::Forget(kind, key.to_string(), tx))
+        self.send(Job::Forget(entry, tx))
             .map_err(|e| crate::ApiError::unavailable(e.to_string()))?;
         answer(rx).await
     }
@@ -293,8 +302,12 @@ impl Worker {
                 Job::Feedback(f, reply) => {
                     let _ = reply.send(self.feedback(f));
                 }
-                Job::Forget(kind, key, reply) => {
-                    let result = self.agent.forget(kind, &key).map_err(|e| e.to_string());
+                Job::Forget(entry, reply) => {
+                    let result = match entry {
+                        Entry::Taught(kind, key) => self.agent.forget(kind, &key),
+                        Entry::Episode(id) => self.agent.forget_episode(id),
+                    }
+                    .map_err(|e| e.to_string());
                     self.remember_memory();
                     let _ = reply.send(result);
                 }

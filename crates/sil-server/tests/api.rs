@@ -364,10 +364,55 @@ async fn turns_show_in_the_state_and_memory_and_an_alias_is_forgotten() {
     assert!(m["aliases"].as_array().unwrap().is_empty(), "{m}");
     let r = request(&app, Method::DELETE, &forget, Some(TOKEN), Some(&key), None).await;
     assert_eq!(r.status, StatusCode::NOT_FOUND);
+    // An episode is forgotten by its id.
+    let first = m["episodes"].as_array().unwrap().last().unwrap()["id"]
+        .as_i64()
+        .unwrap();
+    let episode = format!("/api/sessions/{id}/memory/episode/{first}");
     let r = request(
         &app,
         Method::DELETE,
-        &format!("/api/sessions/{id}/memory/episode/1"),
+        &episode,
+        Some(TOKEN),
+        Some(&key),
+        None,
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::NO_CONTENT, "{}", r.json);
+    let m = request(
+        &app,
+        Method::GET,
+        &memory_path,
+        Some(TOKEN),
+        Some(&key),
+        None,
+    )
+    .await
+    .json;
+    assert_eq!(m["episodes_total"], 1, "{m}");
+    assert!(
+        m["episodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|e| e["id"] != first),
+        "{m}"
+    );
+    let r = request(
+        &app,
+        Method::DELETE,
+        &episode,
+        Some(TOKEN),
+        Some(&key),
+        None,
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::NOT_FOUND);
+    let not_a_number = format!("/api/sessions/{id}/memory/episode/one");
+    let r = request(
+        &app,
+        Method::DELETE,
+        &not_a_number,
         Some(TOKEN),
         Some(&key),
         None,

@@ -272,11 +272,8 @@ async function loadMemory() {
   section("Preferences", m.preferences, (p) => forgettable("preference", p.key, `${p.key} = ${p.value}`));
   section("Learned names", m.learned, (n) => forgettable("learned", n.key,
     `“${n.key}” = ${n.place} (confirmed ${n.confirmed}×, contradicted ${n.contradicted}×${n.trusted ? ", used without asking" : ""})`));
-  section(`Recent episodes (${m.episodes_total} in all)`, m.episodes, (e) => {
-    const li = document.createElement("li");
-    li.textContent = `${e.success ? "✓" : "✗"} “${e.input}” → ${e.response}`;
-    return li;
-  });
+  section(`Recent episodes (${m.episodes_total} in all)`, m.episodes, (e) =>
+    forgettable("episode", String(e.id), `${e.success ? "✓" : "✗"} “${e.input}” → ${e.response}`));
 }
 
 // ---- feedback after a task

@@ -342,6 +342,23 @@ impl Agent {
         Ok(true)
     }
 
+    /// Forgets episode `id` of this person (the page's memory view) and the
+    /// cached embeddings of its words; `false` when there is no such episode.
+    pub fn forget_episode(&mut self, id: EpisodeId) -> Result<bool> {
+        let Some(input) = self.memory.episode(id).map(|e| e.input.clone()) else {
+            return Ok(false);
+        };
+        if !self.memory.forget_episode(id)? {
+            return Ok(false);
+        }
+        self.u_cache.remove(&input);
+        self.similar_cache.remove(&input);
+        if self.last_episode == Some(id) {
+            self.last_episode = None;
+        }
+        Ok(true)
+    }
+
     /// Forgets the co-adaptation (`reset_adaptation`): the shared beliefs,
     /// their influence matrices and the human model start afresh at the
     /// next command. Memory and φ are kept.
