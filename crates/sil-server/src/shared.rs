@@ -116,6 +116,16 @@ impl SharedRobot {
     }
 }
 
+/// Hands the robot back when dropped: nobody drives, and everyone is told.
+struct Release<'a>(&'a SharedRobot);
+
+impl Drop for Release<'_> {
+    fn drop(&mut self) {
+        self.0.control().driver = None;
+        self.0.announce(None);
+    }
+}
+
 /// One session's hold on the shared robot.
 pub struct Handle {
     shared: Arc<SharedRobot>,
@@ -151,6 +161,9 @@ impl Robot for Handle {
             control.driver = Some((self.user.clone(), self.stop.get().cloned()));
         }
         self.shared.announce(Some(&self.user));
+        // Whatever happens in the motion, a panic included, the robot is
+        // handed back.
+        let _release = Release(&self.shared);
         let interrupted = self.stop.get().is_some_and(StopHandle::is_set);
         if let (false, Some(f)) = (interrupted, &self.shared.hooks.before_motion) {
             f();
@@ -174,9 +187,7 @@ impl Robot for Handle {
             let mut control = self.shared.control();
             control.pose = robot.pose();
             control.time_s = robot.time_s();
-            control.driver = None;
         }
-        self.shared.announce(None);
         report
     }
 
@@ -191,5 +202,65 @@ impl Robot for Handle {
 
     fn stop(&mut self) {
         self.shared.stop();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A robot whose motions panic the first time, then succeed.
+    struct Flaky(bool);
+
+    impl Robot for Flaky {
+        fn pose(&self) -> Pose {
+            Pose::new(0.0, 0.0, 0.0)
+        }
+        fn time_s(&self) -> f64 {
+            0.0
+        }
+        fn limits(&self) -> Limits {
+            Limits {
+                radius_m: 0.3,
+                max_linear_mps: 1.0,
+                default_linear_mps: 0.5,
+                max_angular_rps: 1.0,
+            }
+        }
+        fn execute(
+            &mut self,
+            _: &Command,
+            _: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
+        ) -> Result<MotionReport, RobotError> {
+            if !self.0 {
+                self.0 = true;
+                panic!("the motion broke");
+            }
+            Err(RobotError("ran".into()))
+        }
+        fn perceive(&mut self) -> Vec<Observation> {
+            Vec::new()
+        }
+        fn stop(&mut self) {}
+    }
+
+    #[test]
+    fn a_motion_that_panics_hands_the_robot_back() {
+        let shared = SharedRobot::new(
+            Box::new(Flaky(false)),
+            Audience::default(),
+            RobotHooks::default(),
+        );
+        let (mut a, _) = shared.handle("ana");
+        let (mut b, _) = shared.handle("ben");
+        let turn = Command::Rotate { angle_rad: 1.0 };
+        let panicked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let _ = a.execute(&turn, &mut |_| ControlFlow::Continue(()));
+        }));
+        assert!(panicked.is_err());
+        assert_eq!(shared.driver(), None);
+        // Ben is not told that Ana drives: his motion reaches the robot.
+        let r = b.execute(&turn, &mut |_| ControlFlow::Continue(()));
+        assert_eq!(r.unwrap_err().0, "ran");
     }
 }
