@@ -10,21 +10,12 @@
 
 mod common;
 
-use common::{home_with_models, Proc};
+use common::{free_port, home_with_models, Proc};
 use fantoccini::{Client, ClientBuilder, Locator};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
-
-/// A free loopback port.
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 /// The URL `sil serve` printed.
 fn printed_url(server: &Proc) -> String {

@@ -26,11 +26,7 @@ struct Master {
 
 impl Master {
     fn start() -> Master {
-        let port = std::net::TcpListener::bind("127.0.0.1:0")
-            .unwrap()
-            .local_addr()
-            .unwrap()
-            .port();
+        let port = common::free_port();
         let home = tempfile::tempdir().unwrap();
         let uri = format!("http://localhost:{port}/");
         let proc = Proc::spawn(
@@ -394,11 +390,7 @@ fn a_map_from_the_map_topic_with_the_authors_destinations() {
 
 #[test]
 fn the_bridge_refuses_to_start_without_a_master() {
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
+    let port = common::free_port();
     let out = Command::new(env!("CARGO_BIN_EXE_sil"))
         .args(["ros", "--ephemeral"])
         .env("ROS_MASTER_URI", format!("http://localhost:{port}/"))
@@ -421,11 +413,7 @@ fn the_web_sessions_share_the_ros_robot() {
     let dir = tempfile::tempdir().unwrap();
     let _base = m.base(&["--no-move-base"], &dir.path().join("base.log"));
     let home = common::home_with_models();
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
+    let port = common::free_port();
     let token = "ros-serve-test-token-0001";
     let server = Proc::spawn(
         m.env(&mut Command::new(env!("CARGO_BIN_EXE_sil")))

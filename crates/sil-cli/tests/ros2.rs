@@ -186,11 +186,7 @@ fn a_web_session_drives_the_ros2_base() {
     let log = dir.path().join("base.log");
     let _base = d.spawn(&["base", "--log", log.to_str().unwrap()]);
     let home = common::home_with_models();
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
+    let port = common::free_port();
     let token = "ros2-serve-test-token-001";
     let server = Proc::spawn(
         Command::new(env!("CARGO_BIN_EXE_sil"))

@@ -5,19 +5,11 @@
 
 mod common;
 
-use common::{home_with_models, Proc};
+use common::{free_port, home_with_models, Proc};
 use futures_util::StreamExt;
 use serde_json::{json, Value};
 use std::process::Command;
 use std::time::Duration;
-
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 fn serve(home: &std::path::Path, port: u16, extra: &[&str]) -> Proc {
     Proc::spawn(

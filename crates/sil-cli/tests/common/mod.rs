@@ -17,6 +17,15 @@ pub fn home_with_models() -> tempfile::TempDir {
     home
 }
 
+/// A loopback port free now (for a server a test starts).
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
 /// `sil args…` started in `home`, its standard streams piped.
 pub fn spawn(args: &[&str], home: &Path) -> Child {
     Command::new(env!("CARGO_BIN_EXE_sil"))
