@@ -328,16 +328,7 @@ async fn turns_show_in_the_state_and_memory_and_an_alias_is_forgotten() {
     )
     .await;
     let memory_path = format!("/api/sessions/{id}/memory");
-    let m = request(
-        &app,
-        Method::GET,
-        &memory_path,
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await
-    .json;
+    let m = get(&app, &memory_path, &key).await.json;
     assert_eq!(m["episodes_total"], 2, "{m}");
     assert!(
         m["aliases"]
@@ -349,46 +340,20 @@ async fn turns_show_in_the_state_and_memory_and_an_alias_is_forgotten() {
     );
 
     let forget = format!("/api/sessions/{id}/memory/alias/patrol");
-    let r = request(&app, Method::DELETE, &forget, Some(TOKEN), Some(&key), None).await;
+    let r = delete(&app, &forget, &key).await;
     assert_eq!(r.status, StatusCode::NO_CONTENT, "{}", r.json);
-    let m = request(
-        &app,
-        Method::GET,
-        &memory_path,
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await
-    .json;
+    let m = get(&app, &memory_path, &key).await.json;
     assert!(m["aliases"].as_array().unwrap().is_empty(), "{m}");
-    let r = request(&app, Method::DELETE, &forget, Some(TOKEN), Some(&key), None).await;
+    let r = delete(&app, &forget, &key).await;
     assert_eq!(r.status, StatusCode::NOT_FOUND);
     // An episode is forgotten by its id.
     let first = m["episodes"].as_array().unwrap().last().unwrap()["id"]
         .as_i64()
         .unwrap();
     let episode = format!("/api/sessions/{id}/memory/episode/{first}");
-    let r = request(
-        &app,
-        Method::DELETE,
-        &episode,
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await;
+    let r = delete(&app, &episode, &key).await;
     assert_eq!(r.status, StatusCode::NO_CONTENT, "{}", r.json);
-    let m = request(
-        &app,
-        Method::GET,
-        &memory_path,
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await
-    .json;
+    let m = get(&app, &memory_path, &key).await.json;
     assert_eq!(m["episodes_total"], 1, "{m}");
     assert!(
         m["episodes"]
@@ -398,26 +363,10 @@ async fn turns_show_in_the_state_and_memory_and_an_alias_is_forgotten() {
             .all(|e| e["id"] != first),
         "{m}"
     );
-    let r = request(
-        &app,
-        Method::DELETE,
-        &episode,
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await;
+    let r = delete(&app, &episode, &key).await;
     assert_eq!(r.status, StatusCode::NOT_FOUND);
     let not_a_number = format!("/api/sessions/{id}/memory/episode/one");
-    let r = request(
-        &app,
-        Method::DELETE,
-        &not_a_number,
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await;
+    let r = delete(&app, &not_a_number, &key).await;
     assert_eq!(r.status, StatusCode::BAD_REQUEST);
 
     // Feedback on the last task is learned from.

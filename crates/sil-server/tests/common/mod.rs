@@ -130,6 +130,16 @@ pub async fn request(
     }
 }
 
+/// `GET path` with the test token and the session `key`.
+pub async fn get(app: &Arc<App>, path: &str, key: &str) -> Reply {
+    request(app, Method::GET, path, Some(TOKEN), Some(key), None).await
+}
+
+/// `DELETE path` with the test token and the session `key`.
+pub async fn delete(app: &Arc<App>, path: &str, key: &str) -> Reply {
+    request(app, Method::DELETE, path, Some(TOKEN), Some(key), None).await
+}
+
 /// A session of `user`: (id, key).
 pub async fn open_session(app: &Arc<App>, user: &str) -> (String, String) {
     let r = request(
