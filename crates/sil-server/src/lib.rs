@@ -4,7 +4,9 @@
 //! One [`App`] holds the sessions. A session is one person's agent — their
 //! memory, beliefs and φ — on a thread of its own (a turn is CPU-bound work
 //! and never runs on the async runtime's threads), driving its own
-//! simulated robot, paced to the wall clock so that people see it move.
+//! simulated robot, paced to the wall clock so that people see it move —
+//! or one robot that every session shares (`shared.rs`: a simulated one, or
+//! a real ROS robot given to [`App::sharing`]).
 //! Every request needs the server's access token; every request about a
 //! session also needs that session's key, so one person's page cannot read
 //! or drive another's session.
