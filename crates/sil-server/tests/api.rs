@@ -90,15 +90,7 @@ async fn a_session_is_only_its_owners() {
     let (alice, alice_key) = open_session(&app, "alice").await;
     let (_bob, bob_key) = open_session(&app, "bob").await;
     let path = format!("/api/sessions/{alice}/state");
-    let r = request(
-        &app,
-        Method::GET,
-        &path,
-        Some(TOKEN),
-        Some(&alice_key),
-        None,
-    )
-    .await;
+    let r = get(&app, &path, &alice_key).await;
     assert_eq!(r.status, StatusCode::OK);
     assert_eq!(r.json["user"], "alice");
     for (key, status) in [
@@ -125,15 +117,7 @@ async fn a_session_is_only_its_owners() {
             );
         }
     }
-    let r = request(
-        &app,
-        Method::GET,
-        "/api/sessions/nosuch/state",
-        Some(TOKEN),
-        Some(&alice_key),
-        None,
-    )
-    .await;
+    let r = get(&app, "/api/sessions/nosuch/state", &alice_key).await;
     assert_eq!(r.status, StatusCode::NOT_FOUND);
     // One live session per person.
     let r = request(
@@ -404,25 +388,9 @@ async fn turns_show_in_the_state_and_memory_and_an_alias_is_forgotten() {
     );
 
     // Closing saves and ends the session; its id is gone.
-    let r = request(
-        &app,
-        Method::DELETE,
-        &format!("/api/sessions/{id}"),
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await;
+    let r = delete(&app, &format!("/api/sessions/{id}"), &key).await;
     assert_eq!(r.status, StatusCode::NO_CONTENT);
-    let r = request(
-        &app,
-        Method::GET,
-        &format!("/api/sessions/{id}/state"),
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await;
+    let r = get(&app, &format!("/api/sessions/{id}/state"), &key).await;
     assert_eq!(r.status, StatusCode::NOT_FOUND);
     assert!(app.sessions.is_empty());
 }
@@ -469,15 +437,7 @@ async fn sessions_nobody_uses_are_closed_and_can_be_opened_again() {
         app.close_idle(std::time::Duration::ZERO).await,
         vec!["ivan".to_string()]
     );
-    let r = request(
-        &app,
-        Method::GET,
-        &format!("/api/sessions/{id}/state"),
-        Some(TOKEN),
-        Some(&key),
-        None,
-    )
-    .await;
+    let r = get(&app, &format!("/api/sessions/{id}/state"), &key).await;
     assert_eq!(r.status, StatusCode::NOT_FOUND);
     open_session(&app, "ivan").await;
     app.close_all();
