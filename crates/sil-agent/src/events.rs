@@ -32,6 +32,10 @@ pub enum Event {
     Reply {
         /// The words.
         text: String,
+        /// An adaptive suggestion from semantic memory (paper §III-E), which
+        /// a GUI shows apart; only written when true.
+        #[serde(skip_serializing_if = "std::ops::Not::not")]
+        suggestion: bool,
     },
     /// A clarification question with concrete options.
     Clarification {
@@ -67,6 +71,16 @@ pub enum Event {
         /// How it ended: succeeded, failed, clarified or interrupted.
         outcome: String,
     },
+}
+
+impl Event {
+    /// Something the agent says (not a suggestion).
+    pub fn reply(text: impl Into<String>) -> Self {
+        Self::Reply {
+            text: text.into(),
+            suggestion: false,
+        }
+    }
 }
 
 /// Where events go while a turn runs.

@@ -148,7 +148,7 @@ impl<'a> Executor<'a> {
         let text = text.into();
         self.out.unreported_motion = false;
         self.out.said.push(text.clone());
-        self.sink.emit(Event::Reply { text });
+        self.sink.emit(Event::reply(text));
     }
 
     fn fail(&mut self, why: String) {

@@ -1,6 +1,30 @@
 //! The human's feedback on the previous turn: "no, I meant …", "that's
 //! wrong", "wrong place" mark the previous turn failed; what follows "I
 //! meant" is the instruction to carry out instead.
+//! Explicit feedback, as the authors' GUI takes it, is a [`Rating`].
+
+/// A person's rating of the previous task: the satisfaction and the two
+/// checkboxes of the authors' GUI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rating {
+    /// How satisfied the person was, 0–1.
+    pub satisfaction: f32,
+    /// The robot should have asked (more) before acting.
+    pub needed_more_clarification: bool,
+    /// The robot asked more than the person wanted.
+    pub too_many_questions: bool,
+}
+
+impl Rating {
+    /// A satisfaction alone, no checkbox ticked.
+    pub fn satisfaction(satisfaction: f32) -> Self {
+        Self {
+            satisfaction,
+            needed_more_clarification: false,
+            too_many_questions: false,
+        }
+    }
+}
 
 /// A correction of the previous turn.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -23,7 +23,7 @@ pub mod state;
 pub mod store;
 pub mod timing;
 
-pub use agent::{task_type, Agent, AgentParts, TurnReport};
+pub use agent::{task_type, Agent, AgentParts, TurnReport, READINESS_LIMIT, READINESS_STEP};
 pub use config::{AgentConfig, Variant};
 pub use context::{build_context, places_of};
 pub use error::{Error, Result};

@@ -29,6 +29,11 @@ pub struct SessionState {
     pub confirm: Option<bool>,
     /// Taught: short replies.
     pub terse: Option<bool>,
+    /// Learned from the checkboxes of explicit feedback: by how many steps
+    /// this person wants to be asked more readily (> 0) or less readily
+    /// (< 0) when the words are uncertain; see
+    /// [`crate::Agent::ask_readiness`].
+    pub ask_readiness_steps: i32,
     /// The agent's perception map (what it has seen where).
     pub seen: Vec<sil_world::perception::Track>,
 }

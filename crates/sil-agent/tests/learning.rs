@@ -1,13 +1,15 @@
 //! Learning from interaction: a nickname resolved through a question is the
 //! person's from then on (acted on without asking, in other wordings, after
 //! a restart and 200 episodes of someone else), a correction unlearns it,
-//! and one person's nickname is never used for another.
+//! and one person's nickname is never used for another; the feedback
+//! checkboxes move how readily one person is asked.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 
 use common::{open_in as open, said, say};
-use sil_agent::{Agent, TurnReport};
+use sil_agent::feedback::Rating;
+use sil_agent::{Agent, TurnReport, READINESS_LIMIT};
 use sil_core::plan::named_places;
 use sil_memory::{LearnedName, Target};
 
@@ -297,4 +299,77 @@ fn an_object_nickname_said_wrongly_is_unlearned() {
     assert!(distance_to_point(&a, 1.5, -8.9) < 1.5, "{:?}", r.said);
     let l = learned(&a, "bean machine").expect("relearned");
     assert_eq!(l.target, Target::Object("microwave".into()), "{l:?}");
+}
+
+/// A satisfied rating with the checkboxes given.
+fn rating(more: bool, fewer: bool) -> Rating {
+    Rating {
+        satisfaction: 0.75,
+        needed_more_clarification: more,
+        too_many_questions: fewer,
+    }
+}
+
+#[test]
+fn the_feedback_checkboxes_move_how_readily_this_person_is_asked() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut ana = open(dir.path(), "ana");
+    let (r, _) = say(&mut ana, "go to the kitchen");
+    assert!(!r.asked && r.success(), "{:?}", r.said);
+    // Nothing asked, so "too many questions" changes nothing.
+    let l = ana.rate_previous(rating(false, true)).unwrap();
+    assert!(l.contains("unchanged"), "{l}");
+    assert_eq!(ana.ask_readiness(), 0.0);
+    // "Needed more clarification" until the limit.
+    for _ in 0..3 {
+        let l = ana.rate_previous(rating(true, false)).unwrap();
+        assert!(l.contains("more readily"), "{l}");
+    }
+    let l = ana.rate_previous(rating(true, false)).unwrap();
+    assert!(l.contains("limit"), "{l}");
+    let l = ana.rate_previous(rating(true, true)).unwrap();
+    assert!(l.contains("both checkboxes"), "{l}");
+
+    // Kept over a restart (saved when rated), and Ana's alone.
+    drop(ana);
+    let mut ben = open(dir.path(), "ben");
+    let (r, _) = say(&mut ben, "go to the kitchen");
+    assert!(!r.asked, "{:?}", r.said);
+    let (r, _) = say(&mut ben, "go to the lab");
+    assert!(!r.asked, "Ben was not rated: {:?}", r.said);
+    drop(ben);
+    let mut ana = open(dir.path(), "ana");
+    assert_eq!(ana.ask_readiness(), READINESS_LIMIT);
+    // A clear command she would not have been asked about is checked.
+    let (r, _) = say(&mut ana, "go to the lab");
+    assert!(r.asked, "{:?}", r.said);
+    assert!(said(&r).contains("robotics lab"), "{:?}", r.said);
+    let (r, _) = say(&mut ana, "1");
+    assert!(r.success() && goes(&r) == ["robotics_lab"], "{:?}", r.said);
+
+    // "Too many questions" after that task: back to as configured, and the
+    // same kind of command runs without a question.
+    for _ in 0..3 {
+        let l = ana.rate_previous(rating(false, true)).unwrap();
+        assert!(l.contains("less readily"), "{l}");
+    }
+    assert_eq!(ana.ask_readiness(), 0.0);
+    let (r, _) = say(&mut ana, "drive to the printer room");
+    assert!(!r.asked && r.success(), "{:?}", r.said);
+
+    // At the lowest readiness the questions the words need are still asked.
+    let (r, _) = say(&mut ana, "go to the office");
+    assert!(r.asked, "{:?}", r.said);
+    let (r, _) = say(&mut ana, "1");
+    assert!(r.success(), "{:?}", r.said);
+    for _ in 0..3 {
+        ana.rate_previous(rating(false, true)).unwrap();
+    }
+    assert_eq!(ana.ask_readiness(), -READINESS_LIMIT);
+    let (r, _) = say(&mut ana, "go to the office");
+    assert!(
+        r.asked,
+        "an ambiguous place is asked at any readiness: {:?}",
+        r.said
+    );
 }

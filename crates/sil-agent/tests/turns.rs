@@ -461,16 +461,27 @@ fn replies_follow_the_human_model_and_suggestions_come_from_semantic_memory() {
 
     // The same task three times: a suggestion to give it a name.
     let mut b = agent();
-    let mut text = String::new();
+    let mut events = Vec::new();
     for _ in 0..3 {
-        let (r, _) = say(&mut b, "please go to the kitchen and come back");
-        text = go_ahead(&mut b, r).said.join(" ");
+        let (r, e) = say(&mut b, "please go to the kitchen and come back");
+        events = if r.asked { say(&mut b, "1").1 } else { e };
         let (r, _) = say(&mut b, "please turn left 90 degrees");
         go_ahead(&mut b, r);
     }
+    // It is a reply marked as a suggestion (a GUI shows it apart).
+    let suggestions: Vec<&str> = events
+        .iter()
+        .filter_map(|e| match e {
+            Event::Reply {
+                text,
+                suggestion: true,
+            } => Some(text.as_str()),
+            _ => None,
+        })
+        .collect();
     assert!(
-        text.contains("You've asked me this"),
-        "no suggestion: {text}"
+        suggestions.len() == 1 && suggestions[0].contains("You've asked me this"),
+        "no suggestion: {events:?}"
     );
 }
 

@@ -438,6 +438,44 @@ async fn the_page_drives_the_robot_in_a_real_browser() {
         .unwrap();
     let s = settled(&api, turns + 1).await;
     assert_eq!(s["turns"][turns]["outcome"], "interrupted", "{s}");
+
+    // The satisfaction control after the task: two of five and "needed more
+    // clarification"; the memory view shows that this person is asked
+    // more readily now.
+    browser
+        .wait()
+        .for_element(Locator::Css("#stars button:nth-child(2)"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    browser
+        .find(Locator::Id("fb-more"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    browser
+        .find(Locator::Id("fb-send"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    eventually("the memory view shows the readiness", 20, || async {
+        match browser.find(Locator::Id("ask-readiness")).await {
+            Ok(e) => e.text().await.unwrap_or_default().contains("more readily"),
+            Err(_) => false,
+        }
+    })
+    .await;
+    let m = api.call("GET", "/api/sessions/{id}/memory");
+    assert!(
+        (m["ask_readiness"].as_f64().unwrap() - 0.1).abs() < 1e-6,
+        "{m}"
+    );
     screenshot(&browser, &artefacts, "4-end.png").await;
     browser.close().await.unwrap();
 }

@@ -190,10 +190,17 @@ impl SharedBeliefs {
         .unwrap_or(0.0)
     }
 
-    /// Whether the turn must go to clarification: ρ_turn < τ_mis, or U above `ask_above`.
-    pub fn is_misaligned(&self, u: f32) -> bool {
-        self.turn_alignment(u) < self.config.tau_mis
-            || clamp_unit(u) > self.config.uncertainty.ask_above
+    /// Whether the turn must go to clarification: ρ_turn < τ_mis, or U
+    /// above `ask_above`, both thresholds moved by the person's ask
+    /// readiness `r` (0: as configured; > 0 asks more readily, < 0 less).
+    pub fn is_misaligned(&self, u: f32, r: f32) -> bool {
+        self.turn_alignment(u) < self.config.tau_mis + r || clamp_unit(u) > self.ask_above(r)
+    }
+
+    /// The U above which a person with ask readiness `r` is asked even
+    /// when ρ is high enough.
+    pub fn ask_above(&self, r: f32) -> f32 {
+        self.config.uncertainty.ask_above - r
     }
 
     /// The co-adaptation update (Eq. belief-change) with the latest

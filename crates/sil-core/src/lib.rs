@@ -14,7 +14,7 @@
 //! let mut beliefs = SharedBeliefs::new(&[1.0, 0.0, 0.0, 0.0], cfg).unwrap();
 //! let rho0 = beliefs.alignment();
 //! assert!(rho0 <= 0.4);                       // k^H0 · k^A0 = 0.8 · 0.5
-//! assert!(!beliefs.is_misaligned(0.05));      // a clear command is executed
+//! assert!(!beliefs.is_misaligned(0.05, 0.0)); // a clear command is executed
 //! beliefs.update(&[1.0, 0.1, 0.0, 0.0], &[1.0, 0.1, 0.0, 0.0], 1.0).unwrap();
 //! beliefs.record_outcome(1.0, 0.05);
 //! assert!(beliefs.alignment() > rho0);

@@ -93,16 +93,32 @@ fn alignment_by_hand() {
 fn a_clear_first_command_executes_and_an_ambiguous_one_asks() {
     let b = SharedBeliefs::new(&unit(&[0.3; 256]), CoreConfig::default()).unwrap();
     assert!(
-        !b.is_misaligned(0.1),
+        !b.is_misaligned(0.1, 0.0),
         "clear: ρ_turn = {}",
         b.turn_alignment(0.1)
     );
     assert!(
-        b.is_misaligned(0.45),
+        b.is_misaligned(0.45, 0.0),
         "ambiguous: ρ_turn = {}",
         b.turn_alignment(0.45)
     );
-    assert!(b.is_misaligned(0.9));
+    assert!(b.is_misaligned(0.9, 0.0));
+}
+
+#[test]
+fn a_persons_ask_readiness_moves_both_thresholds() {
+    let b = SharedBeliefs::new(&unit(&[0.3; 256]), CoreConfig::default()).unwrap();
+    // U = 0.1 is executed as configured, asked about by someone who wants
+    // to be asked more readily (ρ_turn below τ_mis + 0.3).
+    assert!(!b.is_misaligned(0.1, 0.0));
+    assert!(
+        b.is_misaligned(0.1, 0.3),
+        "ρ_turn = {}",
+        b.turn_alignment(0.1)
+    );
+    // Someone who is asked too often is not asked at U = 0.55 on U alone.
+    assert!(b.ask_above(-0.2) > 0.55 && b.ask_above(0.0) < 0.55);
+    assert!((b.ask_above(0.2) - 0.3).abs() < 1e-6);
 }
 
 #[test]

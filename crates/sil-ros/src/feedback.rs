@@ -3,6 +3,7 @@
 //! `too_many_questions`. Unknown keys are errors.
 
 use serde::Deserialize;
+use sil_agent::feedback::Rating;
 use sil_agent::Agent;
 
 /// One feedback message.
@@ -34,16 +35,13 @@ impl ExplicitFeedback {
 
     /// Learns from it; returns what was done, in words.
     pub fn apply(&self, agent: &mut Agent) -> Result<String, String> {
-        let learned = agent
-            .rate_previous(self.satisfaction as f32)
-            .map_err(|e| e.to_string())?;
-        let mut said = learned.to_string();
-        // The agent has no per-person clarification threshold to move yet:
-        // the two flags are acknowledged, not learned from.
-        if self.needed_more_clarification || self.too_many_questions {
-            said.push_str("; the clarification flags are noted but do not change how often I ask");
-        }
-        Ok(said)
+        agent
+            .rate_previous(Rating {
+                satisfaction: self.satisfaction as f32,
+                needed_more_clarification: self.needed_more_clarification,
+                too_many_questions: self.too_many_questions,
+            })
+            .map_err(|e| e.to_string())
     }
 }
 

@@ -57,7 +57,7 @@ impl Shared {
         for t in [TextTopic::Output, TextTopic::Tts, TextTopic::Response] {
             self.publish(t, text);
         }
-        let event = Event::Reply { text: text.into() };
+        let event = Event::reply(text);
         if let Ok(s) = serde_json::to_string(&event) {
             self.publish(TextTopic::Events, &s);
         }
@@ -293,7 +293,7 @@ fn publish_event(shared: &Shared, e: &Event) {
         shared.publish(TextTopic::Events, &s);
     }
     match e {
-        Event::Reply { text } => {
+        Event::Reply { text, .. } => {
             for t in [TextTopic::Output, TextTopic::Tts, TextTopic::Response] {
                 shared.publish(t, text);
             }

@@ -9,6 +9,7 @@ use crate::feed::Feed;
 use crate::view::{MemoryView, View};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
+use sil_agent::feedback::Rating;
 use sil_agent::{Agent, Event, StopHandle};
 use sil_memory::TaughtKind;
 use std::panic::AssertUnwindSafe;
@@ -359,18 +360,16 @@ impl Worker {
         if !(1..=5).contains(&f.satisfaction) {
             return Err(format!("satisfaction is 1 to 5, got {}", f.satisfaction));
         }
-        let satisfaction = f32::from(f.satisfaction - 1) / 4.0;
         let learned = self
             .agent
-            .rate_previous(satisfaction)
+            .rate_previous(Rating {
+                satisfaction: f32::from(f.satisfaction - 1) / 4.0,
+                needed_more_clarification: f.needed_more_clarification,
+                too_many_questions: f.too_many_questions,
+            })
             .map_err(|e| e.to_string())?;
         self.remember_memory();
-        let mut said = learned.to_string();
-        if f.needed_more_clarification || f.too_many_questions {
-            // Taken in and shown, not learned from (as over ROS).
-            said.push_str("; the checkboxes are noted, not learned from");
-        }
-        Ok(said)
+        Ok(learned)
     }
 
     fn remember_memory(&self) {

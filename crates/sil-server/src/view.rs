@@ -276,6 +276,9 @@ pub struct MemoryView {
     pub preferences: Vec<TaughtView>,
     /// Nicknames learned from answers; kind `learned`.
     pub learned: Vec<LearnedView>,
+    /// How much more readily (> 0) or less readily (< 0) this person is
+    /// asked, learned from the feedback checkboxes.
+    pub ask_readiness: f32,
 }
 
 /// A taught procedure's steps as the agent says them ("go to the corridor,
@@ -327,6 +330,7 @@ impl MemoryView {
                     success: e.success,
                 })
                 .collect(),
+            ask_readiness: agent.ask_readiness(),
             aliases: taught(memory.procedures(), plan_in_words),
             preferences: taught(memory.preferences(), |v| v.to_string()),
             learned,

@@ -369,6 +369,27 @@ async fn turns_show_in_the_state_and_memory_and_an_alias_is_forgotten() {
         "{}",
         r.json
     );
+    let r = request(
+        &app,
+        Method::POST,
+        &format!("/api/sessions/{id}/feedback"),
+        Some(TOKEN),
+        Some(&key),
+        Some(r#"{"satisfaction":4,"needed_more_clarification":true}"#),
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.json);
+    assert!(
+        r.json["learned"].as_str().unwrap().contains("more readily"),
+        "{}",
+        r.json
+    );
+    let r = get(&app, &format!("/api/sessions/{id}/memory"), &key).await;
+    assert!(
+        (r.json["ask_readiness"].as_f64().unwrap() - 0.1).abs() < 1e-6,
+        "{}",
+        r.json
+    );
 
     // STOP is answered at once and shows in the transcript.
     let r = request(

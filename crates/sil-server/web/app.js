@@ -272,6 +272,12 @@ async function loadMemory() {
   section("Preferences", m.preferences, (p) => forgettable("preference", p.key, `${p.key} = ${p.value}`));
   section("Learned names", m.learned, (n) => forgettable("learned", n.key,
     `“${n.key}” = ${n.place} (confirmed ${n.confirmed}×, contradicted ${n.contradicted}×${n.trusted ? ", used without asking" : ""})`));
+  const r = m.ask_readiness;
+  const asks = document.createElement("p");
+  asks.id = "ask-readiness";
+  asks.textContent = "How readily I ask: " + (Math.abs(r) < 1e-6 ? "as configured"
+    : `${r > 0 ? "more" : "less"} readily (${r > 0 ? "+" : "−"}${Math.abs(r).toFixed(1)}), from your feedback`);
+  root.appendChild(asks);
   section(`Recent episodes (${m.episodes_total} in all)`, m.episodes, (e) =>
     forgettable("episode", String(e.id), `${e.success ? "✓" : "✗"} “${e.input}” → ${e.response}`));
 }
@@ -309,6 +315,7 @@ $("fb-send").onclick = async () => {
     addMessage("system", `Thanks for the feedback: ${r.learned}.`);
   } catch (e) { return failed(e); }
   $("feedback").hidden = true;
+  loadMemory();
 };
 
 // ---- events from the session
@@ -316,7 +323,7 @@ function onEvent(ev, live) {
   switch (ev.type) {
     case "hello": break;
     case "turn": addMessage("you", ev.text); if (live) $("feedback").hidden = true; break;
-    case "reply": addMessage("robot", ev.text); break;
+    case "reply": addMessage(ev.suggestion ? "suggestion" : "robot", ev.text); break;
     case "clarification": addClarification(ev, live); break;
     case "progress": {
       $("progress").hidden = false;

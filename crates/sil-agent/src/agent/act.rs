@@ -80,7 +80,7 @@ impl Agent {
         times.add(Stage::Learn, t.elapsed());
         if let Some(s) = suggestion {
             if style == Style::Normal {
-                Self::say(sink, &mut report, s);
+                Self::suggest(sink, &mut report, s);
             }
         }
         Ok(report)

@@ -36,10 +36,12 @@ impl Agent {
         // did not object: the low alignment alone does not ask again (it
         // would, every turn, since only acting lets ρ recover).
         let moved_on = std::mem::take(&mut self.moved_on);
+        let readiness = self.ask_readiness();
+        let ask_above = beliefs.ask_above(readiness);
         let misaligned = if moved_on {
-            u_raw > self.config.core.uncertainty.ask_above
+            u_raw > ask_above
         } else {
-            beliefs.is_misaligned(u_raw)
+            beliefs.is_misaligned(u_raw, readiness)
         };
         let source = {
             let map = uncertainty_map(&understood);
@@ -204,7 +206,7 @@ impl Agent {
                     only_misaligned: !unclear
                         && !in_doubt
                         && unread.is_empty()
-                        && u_raw <= self.config.core.uncertainty.ask_above,
+                        && u_raw <= ask_above,
                     ..pending(PendingKind::Choose(Vec::new()), phrase)
                 };
                 return Ok(self.ask(question, options, rho, &consensus.plan, p, sink));

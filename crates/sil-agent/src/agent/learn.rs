@@ -301,33 +301,6 @@ impl Agent {
         Some((e.input.clone(), plan))
     }
 
-    /// Explicit feedback on the previous turn (the ROS node's
-    /// `/sil_feedback`): satisfaction in [0, 1]. Below one half the turn is
-    /// learned as failed, as after "no, I meant …"; otherwise the
-    /// satisfaction is the turn's success signal for the confidences (Eq.
-    /// conf-update). Returns what was learned, in words.
-    pub fn rate_previous(&mut self, satisfaction: f32) -> Result<&'static str> {
-        if !(0.0..=1.0).contains(&satisfaction) {
-            return Err(crate::Error::Config(format!(
-                "satisfaction must be in [0, 1], got {satisfaction}"
-            )));
-        }
-        if self.last_episode.is_none() {
-            return Ok("there is no turn yet to learn from");
-        }
-        if satisfaction < 0.5 {
-            self.mark_previous_failed()?;
-            return Ok("the previous turn is remembered as failed");
-        }
-        if !self.config.adapt {
-            return Ok("this variant does not adapt; nothing learned");
-        }
-        if let Some(b) = self.state.beliefs.as_mut() {
-            b.record_outcome(satisfaction, 0.0);
-        }
-        Ok("the confidences moved toward the satisfaction given")
-    }
-
     /// Forgets one taught alias (`Procedure`), preference or learned
     /// nickname of this person, as `sil memory forget` does; `false` when
     /// there is no such entry.

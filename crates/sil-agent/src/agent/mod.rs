@@ -7,10 +7,12 @@ mod act;
 mod candidates;
 mod decide;
 mod learn;
+mod rating;
 mod resolution;
 mod understand;
 
 pub use learn::task_type;
+pub use rating::{READINESS_LIMIT, READINESS_STEP};
 
 use crate::clarify::{ClarOption, Pending};
 use crate::config::AgentConfig;
@@ -319,7 +321,7 @@ impl Agent {
                 // Nothing an utterance does may crash the session: say what broke.
                 tracing::warn!("turn failed: {e}");
                 let text = format!("Sorry, something went wrong on my side: {e}");
-                sink.emit(Event::Reply { text: text.clone() });
+                sink.emit(Event::reply(text.clone()));
                 let mut r = TurnReport::new(OutcomeStatus::Failed);
                 r.said.push(text);
                 r
@@ -343,7 +345,16 @@ impl Agent {
     fn say(sink: &mut dyn EventSink, report: &mut TurnReport, text: impl Into<String>) {
         let text = text.into();
         report.said.push(text.clone());
-        sink.emit(Event::Reply { text });
+        sink.emit(Event::reply(text));
+    }
+
+    /// Says an adaptive suggestion (a reply marked as one).
+    fn suggest(sink: &mut dyn EventSink, report: &mut TurnReport, text: String) {
+        report.said.push(text.clone());
+        sink.emit(Event::Reply {
+            text,
+            suggestion: true,
+        });
     }
 
     /// A turn that did nothing but say `text` (a failed outcome).
@@ -452,7 +463,7 @@ impl Agent {
             )
         });
         if let Some(n) = &note {
-            sink.emit(Event::Reply { text: n.clone() });
+            sink.emit(Event::reply(n.clone()));
         }
         let mut report = decision_time(times, |times| self.decide(understood, 0, sink, times))?;
         if let Some(n) = note {

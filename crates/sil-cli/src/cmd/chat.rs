@@ -78,9 +78,7 @@ impl Chat {
     /// Says that a line was no text (not UTF-8) and was not read; the
     /// chat goes on with the next line.
     fn unreadable(&self, out: &mut dyn Write) -> Result<()> {
-        let e = Event::Reply {
-            text: "I could not read that line: it is not UTF-8 text. Nothing was done.".into(),
-        };
+        let e = Event::reply("I could not read that line: it is not UTF-8 text. Nothing was done.");
         write_event(self.json, &e, out)?;
         out.flush()?;
         Ok(())
@@ -153,7 +151,7 @@ impl Chat {
 /// An event for a person to read.
 fn show(e: &Event, out: &mut dyn Write) -> std::io::Result<()> {
     match e {
-        Event::Reply { text } => writeln!(out, "robot: {text}"),
+        Event::Reply { text, .. } => writeln!(out, "robot: {text}"),
         Event::Clarification { question, .. } => writeln!(out, "robot: {question}"),
         Event::Progress { text, .. } => writeln!(out, "  … {text}"),
         Event::Pose { .. } | Event::Belief(_) | Event::Done { .. } => Ok(()),
