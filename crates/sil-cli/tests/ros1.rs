@@ -519,4 +519,28 @@ fn the_web_sessions_share_the_ros_robot() {
     let out = m.echo("/llm_output");
     m.say("/llm_input", "where are you?");
     wait_reply(&out, "", 60);
+
+    // Something else drives the base (a joystick: the real `rostopic pub`
+    // at 10 Hz); the pages follow it while no session drives.
+    let before = state(&a, &a_key)["pose"]["x"].as_f64().unwrap();
+    let joystick = Proc::spawn(m.env(&mut Command::new("rostopic")).args([
+        "pub",
+        "-r",
+        "10",
+        "/cmd_vel",
+        "geometry_msgs/Twist",
+        "{linear: {x: -0.3}}",
+    ]));
+    std::thread::sleep(Duration::from_secs(3));
+    drop(joystick);
+    // The base stops 0.5 s after the last velocity it heard.
+    std::thread::sleep(Duration::from_millis(800));
+    let (x, _) = m.odom();
+    assert!(
+        (x - before).abs() > 0.1,
+        "the joystick did not move the base: x {before} → {x}"
+    );
+    until("the page follows the base", 10, &|| {
+        (state(&b, &b_key)["pose"]["x"].as_f64().unwrap() - x).abs() < 0.03
+    });
 }

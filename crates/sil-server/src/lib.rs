@@ -86,6 +86,25 @@ fn share(
     shared::SharedRobot::new(Box::new(paced), audience, hooks)
 }
 
+/// How often a real robot's pose is read while no session drives it.
+const FOLLOW_EVERY: std::time::Duration = std::time::Duration::from_millis(200);
+
+/// Follows `robot` on a thread of its own while it exists: a real robot
+/// also moves without the sessions (a joystick, another program).
+fn follow(robot: &Arc<shared::SharedRobot>) -> anyhow::Result<()> {
+    let weak = Arc::downgrade(robot);
+    std::thread::Builder::new()
+        .name("sil-follow-robot".into())
+        .spawn(move || {
+            while let Some(robot) = weak.upgrade() {
+                robot.follow();
+                drop(robot);
+                std::thread::sleep(FOLLOW_EVERY);
+            }
+        })?;
+    Ok(())
+}
+
 /// The server's state, shared by every request.
 pub struct App {
     /// How it runs.
@@ -135,9 +154,11 @@ impl App {
         hooks: RobotHooks,
     ) -> anyhow::Result<Arc<Self>> {
         let world = factory.world();
+        let shared = share(robot, &world, 0.0, hooks);
+        follow(&shared)?;
         Ok(Arc::new(Self {
             map_png: world_view::map_png(&world)?,
-            shared: Some(share(robot, &world, 0.0, hooks)),
+            shared: Some(shared),
             config,
             factory,
             sessions: Registry::default(),

@@ -86,7 +86,7 @@ impl PacedRobot {
 }
 
 /// Keeps `pose` in every view (the pose now, and the driven path).
-fn record(audience: &Audience, pose: PoseView, moving: bool) {
+pub(crate) fn record(audience: &Audience, pose: PoseView, moving: bool) {
     for feed in audience.feeds() {
         let mut view = feed.view();
         view.pose = pose;
@@ -96,7 +96,7 @@ fn record(audience: &Audience, pose: PoseView, moving: bool) {
 }
 
 /// Sends `pose` to every socket as a `live_pose` event.
-fn show(audience: &Audience, pose: PoseView, moving: bool) {
+pub(crate) fn show(audience: &Audience, pose: PoseView, moving: bool) {
     let event = json!({
         "type": "live_pose",
         "x": pose.x,

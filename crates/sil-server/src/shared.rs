@@ -6,9 +6,11 @@
 //! any session's STOP stops it, whoever drives.
 
 use crate::feed::{Audience, Feed};
+use crate::paced;
 use serde_json::json;
 use sil_agent::{Command, Limits, Observation, Robot, RobotError, StopHandle};
 use sil_world::{MotionReport, Pose, Sample};
+use std::f64::consts::PI;
 use std::ops::ControlFlow;
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 
@@ -80,6 +82,38 @@ impl SharedRobot {
     /// A session's feed leaves.
     pub fn leave(&self, feed: &Feed) {
         self.audience.leave(feed);
+    }
+
+    /// Follows a robot that something other than a turn moved (a
+    /// joystick, another program): when nobody drives, its pose is read
+    /// and, when it moved more than 1 cm or 1°, every session is shown the
+    /// new pose and the way it went. Returns whether it moved.
+    pub fn follow(&self) -> bool {
+        if self.driver().is_some() {
+            return false;
+        }
+        // A turn about to drive holds the robot: its motion shows itself.
+        let Ok(robot) = self.robot.try_lock() else {
+            return false;
+        };
+        let (pose, time_s) = (robot.pose(), robot.time_s());
+        drop(robot);
+        let mut control = self.control();
+        if control.driver.is_some() {
+            return false;
+        }
+        let was = control.pose;
+        control.pose = pose;
+        control.time_s = time_s;
+        drop(control);
+        let turned = (pose.yaw - was.yaw + PI).rem_euclid(2.0 * PI) - PI;
+        let moved =
+            (pose.x - was.x).hypot(pose.y - was.y) > 0.01 || turned.abs() > 1f64.to_radians();
+        if moved {
+            paced::record(&self.audience, pose.into(), false);
+            paced::show(&self.audience, pose.into(), false);
+        }
+        moved
     }
 
     /// STOP from any session: the driving session's motion ends now.
@@ -242,6 +276,66 @@ mod tests {
             Vec::new()
         }
         fn stop(&mut self) {}
+    }
+
+    /// A robot that something outside the sessions moves.
+    struct Pushed(Arc<Mutex<Pose>>);
+
+    impl Robot for Pushed {
+        fn pose(&self) -> Pose {
+            *self.0.lock().unwrap()
+        }
+        fn time_s(&self) -> f64 {
+            0.0
+        }
+        fn limits(&self) -> Limits {
+            Flaky(true).limits()
+        }
+        fn execute(
+            &mut self,
+            _: &Command,
+            _: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
+        ) -> Result<MotionReport, RobotError> {
+            Err(RobotError("not here".into()))
+        }
+        fn perceive(&mut self) -> Vec<Observation> {
+            Vec::new()
+        }
+        fn stop(&mut self) {}
+    }
+
+    #[test]
+    fn a_robot_moved_from_outside_is_shown_to_every_session() {
+        let at = Arc::new(Mutex::new(Pose::new(1.0, 2.0, 0.0)));
+        let audience = Audience::default();
+        let shared = SharedRobot::new(
+            Box::new(Pushed(at.clone())),
+            audience,
+            RobotHooks::default(),
+        );
+        let feed = Feed::new(crate::view::View::new("ana", shared.pose()));
+        let mut events = feed.subscribe();
+        shared.join(feed.clone());
+        assert!(!shared.follow(), "it did not move");
+        *at.lock().unwrap() = Pose::new(1.5, 2.0, 0.3);
+        assert!(shared.follow());
+        assert_eq!(shared.pose(), Pose::new(1.5, 2.0, 0.3));
+        {
+            let view = feed.view();
+            assert!((view.pose.x - 1.5).abs() < 1e-9 && !view.moving);
+            assert!(view
+                .driven
+                .last()
+                .is_some_and(|p| (p[0] - 1.5).abs() < 1e-9));
+        }
+        let event: serde_json::Value = serde_json::from_str(&events.try_recv().unwrap()).unwrap();
+        assert_eq!(
+            (event["type"].as_str(), event["x"].as_f64()),
+            (Some("live_pose"), Some(1.5))
+        );
+        // Half a degree is not a motion.
+        *at.lock().unwrap() = Pose::new(1.5, 2.0, 0.3 + 0.5f64.to_radians());
+        assert!(!shared.follow());
     }
 
     #[test]
