@@ -29,4 +29,7 @@ impl MemoryStore for AnyStore {
     fn import_user(&mut self, user: &str, data: &UserData) -> Result<()> {
         self.0.import_user(user, data)
     }
+    fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        self.0.restore_user(user, data)
+    }
 }

@@ -66,6 +66,49 @@ pub enum Error {
         /// What is wrong.
         detail: String,
     },
+    /// The PostgreSQL server cannot be reached, or the connection broke
+    /// (a turn being written then may or may not have been stored).
+    #[error("the memory server {url} is unavailable: {detail}")]
+    Unavailable {
+        /// The database, password hidden.
+        url: String,
+        /// Why.
+        detail: String,
+    },
+    /// The PostgreSQL server refused a statement.
+    #[error("memory database {url}: {detail}")]
+    Postgres {
+        /// The database, password hidden.
+        url: String,
+        /// The server's message and SQLSTATE.
+        detail: String,
+    },
+    /// A PostgreSQL database with other tables than SIL's.
+    #[error("the database {url} holds tables that are not SIL's memory; give SIL a database of its own (nothing was written)")]
+    NotSilDatabase {
+        /// The database, password hidden.
+        url: String,
+    },
+    /// A PostgreSQL database without SIL's memory, where one must be.
+    #[error("the database {url} holds no SIL memory (check the URL; nothing was created)")]
+    NoPgMemory {
+        /// The database, password hidden.
+        url: String,
+    },
+    /// A PostgreSQL database written by a newer SIL.
+    #[error("memory database {url} has schema version {found}; this build reads up to {supported} — upgrade SIL (nothing was written)")]
+    NewerPgSchema {
+        /// The database, password hidden.
+        url: String,
+        /// Its schema version.
+        found: i64,
+        /// The newest this build knows.
+        supported: i64,
+    },
+    /// A PostgreSQL error inside a transaction (reported as
+    /// [`Error::Postgres`] or [`Error::Unavailable`] once it ends).
+    #[error("memory database: {0}")]
+    Pg(#[from] postgres::Error),
     /// Any other SQLite error.
     #[error("memory database: {0}")]
     Sqlite(#[from] rusqlite::Error),

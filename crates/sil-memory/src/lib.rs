@@ -7,7 +7,8 @@
 //! (phrase → place, with evidence) with their history, belief-aware retrieval
 //! (Eq. S with its softmax) and the max-similarity query behind C_ctx — one
 //! user at a time, persisted through a [`MemoryStore`]: [`SqliteStore`]
-//! (bundled SQLite, WAL, schema migrations, one transaction per turn) or
+//! (bundled SQLite, WAL, schema migrations, one transaction per turn),
+//! [`PgStore`] (a PostgreSQL server a fleet of robots shares) or
 //! [`InMemoryStore`]. Export and import as JSON Lines ([`export`], [`import`]).
 //!
 //! ```
@@ -22,7 +23,10 @@ mod jsonl;
 mod learned;
 mod matrix;
 mod memory;
+mod migrate;
+mod pg;
 mod retrieval;
+mod rows;
 mod scan;
 mod semantic;
 mod sqlite;
@@ -34,6 +38,8 @@ pub use jsonl::{check_user, export, import, ImportOptions, ImportReport, MAX_FIE
 pub use learned::{LearnedName, Target};
 pub use matrix::LatentMatrix;
 pub use memory::{Memory, MemoryConfig, Teach, TripletIds};
+pub use migrate::{migrate, MigrationReport};
+pub use pg::{is_postgres_url, redacted, PgStore, PG_SCHEMA_VERSION};
 pub use retrieval::{Query, RetrievalConfig, Retrieved};
 pub use semantic::{ConvergencePeriod, Pattern, SemanticConfig, TaskPatterns};
 pub use sqlite::{SqliteStore, SCHEMA_VERSION};

@@ -10,11 +10,13 @@
 //! A file that is not a SIL memory, is damaged, comes from a newer schema or
 //! cannot be written is an error naming the file; it is never overwritten.
 
-use crate::semantic::TaskPatterns;
-use crate::store::{
-    remap_sources, resolve_patterns, sourced, MemoryStore, TaughtWrite, TurnWrite, UserData,
+use crate::rows::{
+    ended_of, ended_str, json, latent_blob, latent_of, origin_json, parse, record_of, taught_of,
+    write_tables, write_turn, TaughtRow, TurnRows,
 };
-use crate::taught::{Ended, PastDefinition, Taught, TaughtKind};
+use crate::semantic::TaskPatterns;
+use crate::store::{remap_sources, MemoryStore, TurnWrite, UserData};
+use crate::taught::{PastDefinition, Taught, TaughtKind};
 use crate::{Error, Result};
 use rusqlite::{params, Connection, OpenFlags, OptionalExtension, Transaction};
 use sil_core::{Episode, EpisodeId};
@@ -102,37 +104,6 @@ fn classify(path: &Path, e: rusqlite::Error) -> Error {
         }
         _ => Error::Sqlite(e),
     }
-}
-
-fn json<T: serde::Serialize>(v: &T) -> Result<String> {
-    serde_json::to_string(v).map_err(|e| Error::BadRecord {
-        line: None,
-        detail: e.to_string(),
-    })
-}
-
-fn parse<T: serde::de::DeserializeOwned>(s: &str, what: &str) -> Result<T> {
-    serde_json::from_str(s).map_err(|e| Error::BadRecord {
-        line: None,
-        detail: format!("{what}: {e}"),
-    })
-}
-
-fn latent_blob(v: &[f32]) -> Vec<u8> {
-    v.iter().flat_map(|x| x.to_le_bytes()).collect()
-}
-
-fn latent_of(blob: &[u8]) -> Result<Vec<f32>> {
-    if !blob.len().is_multiple_of(4) {
-        return Err(Error::BadRecord {
-            line: None,
-            detail: format!("latent blob of {} bytes", blob.len()),
-        });
-    }
-    Ok(blob
-        .chunks_exact(4)
-        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-        .collect())
 }
 
 impl SqliteStore {
@@ -334,29 +305,101 @@ impl SqliteStore {
     }
 }
 
-fn insert_episode(tx: &Transaction<'_>, user: &str, e: &Episode) -> rusqlite::Result<EpisodeId> {
-    let mut record = e.clone();
-    record.latent = Vec::new();
-    let text = serde_json::to_string(&record)
-        .map_err(|err| rusqlite::Error::ToSqlConversionFailure(Box::new(err)))?;
-    tx.execute(
-        "INSERT INTO episodes (user, ts_ms, task_type, success, rho, record, latent)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-        params![
-            user,
-            e.timestamp_ms,
-            e.task_type,
-            e.success,
-            f64::from(e.rho),
-            text,
-            latent_blob(&e.latent)
-        ],
-    )?;
-    Ok(tx.last_insert_rowid())
-}
+/// One turn's rows in a SQLite transaction.
+struct Rows<'a, 'c>(&'a Transaction<'c>);
 
-/// The columns (kind, key, value, source_episode, defined_ms, origin) of a taught row.
-type TaughtRow = (String, String, String, Option<i64>, i64, Option<String>);
+impl TurnRows for Rows<'_, '_> {
+    fn insert_episode(
+        &mut self,
+        user: &str,
+        e: &Episode,
+        id: Option<EpisodeId>,
+    ) -> Result<EpisodeId> {
+        self.0.execute(
+            "INSERT INTO episodes (id, user, ts_ms, task_type, success, rho, record, latent)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+            params![
+                id,
+                user,
+                e.timestamp_ms,
+                e.task_type,
+                e.success,
+                f64::from(e.rho),
+                record_of(e)?,
+                latent_blob(&e.latent)
+            ],
+        )?;
+        Ok(self.0.last_insert_rowid())
+    }
+
+    fn delete_episode(&mut self, user: &str, id: EpisodeId) -> Result<()> {
+        self.0.execute(
+            "DELETE FROM episodes WHERE user = ?1 AND id = ?2",
+            params![user, id],
+        )?;
+        Ok(())
+    }
+
+    fn correct_episode(&mut self, user: &str, id: EpisodeId, e: &Episode) -> Result<()> {
+        self.0.execute(
+            "UPDATE episodes SET success = ?1, record = ?2 WHERE user = ?3 AND id = ?4",
+            params![e.success, record_of(e)?, user, id],
+        )?;
+        Ok(())
+    }
+
+    fn put_semantic(&mut self, user: &str, task: &str, p: &TaskPatterns) -> Result<()> {
+        self.0.execute(
+            "INSERT OR REPLACE INTO semantic (user, task_type, patterns) VALUES (?1, ?2, ?3)",
+            params![user, task, json(p)?],
+        )?;
+        Ok(())
+    }
+
+    fn put_taught(&mut self, user: &str, kind: TaughtKind, t: &Taught) -> Result<()> {
+        self.0.execute(
+            "INSERT OR REPLACE INTO taught (user, kind, key, value, source_episode, defined_ms, origin)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+            params![
+                user,
+                kind.as_str(),
+                t.key,
+                json(&t.value)?,
+                t.source_episode,
+                t.defined_ms,
+                origin_json(t)?
+            ],
+        )?;
+        Ok(())
+    }
+
+    fn delete_taught(&mut self, user: &str, kind: TaughtKind, key: &str) -> Result<()> {
+        self.0.execute(
+            "DELETE FROM taught WHERE user = ?1 AND kind = ?2 AND key = ?3",
+            params![user, kind.as_str(), key],
+        )?;
+        Ok(())
+    }
+
+    fn add_history(&mut self, user: &str, kind: TaughtKind, p: &PastDefinition) -> Result<()> {
+        self.0.execute(
+            "INSERT INTO taught_history (user, kind, key, value, source_episode, defined_ms, ended_ms, ended, origin)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
+            params![
+                user,
+                kind.as_str(),
+                p.taught.key,
+                json(&p.taught.value)?,
+                p.taught.source_episode,
+                p.taught.defined_ms,
+                p.ended_ms,
+                ended_str(p.ended),
+                origin_json(&p.taught)?
+            ],
+        )?;
+        Ok(())
+    }
+}
 
 fn taught_row(r: &rusqlite::Row<'_>) -> rusqlite::Result<TaughtRow> {
     Ok((
@@ -367,135 +410,6 @@ fn taught_row(r: &rusqlite::Row<'_>) -> rusqlite::Result<TaughtRow> {
         r.get(4)?,
         r.get(5)?,
     ))
-}
-
-fn taught_of(
-    (kind, key, value, source_episode, defined_ms, origin): TaughtRow,
-) -> Result<(TaughtKind, Taught)> {
-    let kind = TaughtKind::parse(&kind).ok_or_else(|| Error::BadRecord {
-        line: None,
-        detail: format!("taught kind {kind:?}"),
-    })?;
-    let value = parse(&value, &format!("taught {key:?}"))?;
-    let origin = match origin {
-        Some(o) => Some(parse(&o, &format!("the origin of {key:?}"))?),
-        None => None,
-    };
-    Ok((
-        kind,
-        Taught {
-            key,
-            value,
-            source_episode,
-            defined_ms,
-            origin,
-        },
-    ))
-}
-
-fn origin_json(t: &Taught) -> Result<Option<String>> {
-    t.origin.as_ref().map(json).transpose()
-}
-
-fn insert_history(
-    tx: &Transaction<'_>,
-    user: &str,
-    kind: TaughtKind,
-    p: &PastDefinition,
-) -> Result<()> {
-    tx.execute(
-        "INSERT INTO taught_history (user, kind, key, value, source_episode, defined_ms, ended_ms, ended, origin)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
-        params![
-            user,
-            kind.as_str(),
-            p.taught.key,
-            json(&p.taught.value)?,
-            p.taught.source_episode,
-            p.taught.defined_ms,
-            p.ended_ms,
-            match p.ended {
-                Ended::Redefined => "redefined",
-                Ended::Forgotten => "forgotten",
-            },
-            origin_json(&p.taught)?
-        ],
-    )?;
-    Ok(())
-}
-
-fn insert_current(tx: &Transaction<'_>, user: &str, kind: TaughtKind, t: &Taught) -> Result<()> {
-    tx.execute(
-        "INSERT OR REPLACE INTO taught (user, kind, key, value, source_episode, defined_ms, origin)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-        params![
-            user,
-            kind.as_str(),
-            t.key,
-            json(&t.value)?,
-            t.source_episode,
-            t.defined_ms,
-            origin_json(t)?
-        ],
-    )?;
-    Ok(())
-}
-
-fn insert_semantic(tx: &Transaction<'_>, user: &str, task: &str, p: &TaskPatterns) -> Result<()> {
-    tx.execute(
-        "INSERT OR REPLACE INTO semantic (user, task_type, patterns) VALUES (?1, ?2, ?3)",
-        params![user, task, json(p)?],
-    )?;
-    Ok(())
-}
-
-fn write_turn(tx: &Transaction<'_>, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
-    let id = match &turn.episode {
-        Some(e) => Some(insert_episode(tx, user, e)?),
-        None => None,
-    };
-    for old in &turn.evict {
-        tx.execute(
-            "DELETE FROM episodes WHERE user = ?1 AND id = ?2",
-            params![user, old],
-        )?;
-    }
-    if let Some((task, p)) = &turn.semantic {
-        insert_semantic(tx, user, task, &resolve_patterns(p, id))?;
-    }
-    for (cid, e) in &turn.corrections {
-        let mut record = e.clone();
-        record.latent = Vec::new();
-        let text = serde_json::to_string(&record)
-            .map_err(|err| rusqlite::Error::ToSqlConversionFailure(Box::new(err)))?;
-        tx.execute(
-            "UPDATE episodes SET success = ?1, record = ?2 WHERE user = ?3 AND id = ?4",
-            params![e.success, text, user, cid],
-        )?;
-    }
-    for w in &turn.taught {
-        match w {
-            TaughtWrite::Define {
-                kind,
-                taught,
-                source,
-                replaced,
-            } => {
-                if let Some(p) = replaced {
-                    insert_history(tx, user, *kind, p)?;
-                }
-                insert_current(tx, user, *kind, &sourced(taught, *source, id))?;
-            }
-            TaughtWrite::Forget { kind, past } => {
-                tx.execute(
-                    "DELETE FROM taught WHERE user = ?1 AND kind = ?2 AND key = ?3",
-                    params![user, kind.as_str(), past.taught.key],
-                )?;
-                insert_history(tx, user, *kind, past)?;
-            }
-        }
-    }
-    Ok(id)
 }
 
 impl MemoryStore for SqliteStore {
@@ -564,14 +478,10 @@ impl MemoryStore for SqliteStore {
         for row in rows {
             let (fields, ended_ms, ended) = row.map_err(bad)?;
             let (kind, taught) = taught_of(fields)?;
-            let ended = match ended.as_str() {
-                "redefined" => Ended::Redefined,
-                _ => Ended::Forgotten,
-            };
             data.table_mut(kind).history.push(PastDefinition {
                 taught,
                 ended_ms,
-                ended,
+                ended: ended_of(&ended),
             });
         }
         Ok(data)
@@ -580,7 +490,7 @@ impl MemoryStore for SqliteStore {
     fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
         let path = self.path.clone();
         let tx = self.transaction()?;
-        let id = write_turn(&tx, user, turn).map_err(|e| match e {
+        let id = write_turn(&mut Rows(&tx), user, turn).map_err(|e| match e {
             Error::Sqlite(e) => classify(&path, e),
             other => other,
         })?;
@@ -625,26 +535,24 @@ impl MemoryStore for SqliteStore {
         let path = self.path.clone();
         let bad = |e| classify(&path, e);
         let tx = self.transaction()?;
+        let mut rows = Rows(&tx);
         let mut fresh = Vec::with_capacity(data.episodes.len());
         for (_, e) in &data.episodes {
-            fresh.push(insert_episode(&tx, user, e).map_err(bad)?);
+            fresh.push(rows.insert_episode(user, e, None)?);
         }
-        let data = remap_sources(data, &fresh);
-        for (task, p) in &data.semantic {
-            insert_semantic(&tx, user, task, p)?;
+        write_tables(&mut rows, user, &remap_sources(data, &fresh))?;
+        tx.commit().map_err(bad)
+    }
+
+    fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        let path = self.path.clone();
+        let bad = |e| classify(&path, e);
+        let tx = self.transaction()?;
+        let mut rows = Rows(&tx);
+        for (id, e) in &data.episodes {
+            rows.insert_episode(user, e, Some(*id))?;
         }
-        for (kind, table) in [
-            (TaughtKind::Procedure, &data.procedures),
-            (TaughtKind::Preference, &data.preferences),
-            (TaughtKind::Learned, &data.learned),
-        ] {
-            for t in table.current.values() {
-                insert_current(&tx, user, kind, t)?;
-            }
-            for p in &table.history {
-                insert_history(&tx, user, kind, p)?;
-            }
-        }
+        write_tables(&mut rows, user, data)?;
         tx.commit().map_err(bad)
     }
 }

@@ -142,6 +142,31 @@ pub trait MemoryStore {
     /// Writes `data` as `user`'s memory (which must be empty), in one
     /// transaction; episodes get fresh ids and taught sources follow them.
     fn import_user(&mut self, user: &str, data: &UserData) -> Result<()>;
+    /// Writes `data` as `user`'s memory keeping its episode ids (moving a
+    /// whole memory to another backend, [`crate::migrate`]), in one
+    /// transaction; an id already taken is an error.
+    fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()>;
+}
+
+impl<S: MemoryStore + ?Sized> MemoryStore for Box<S> {
+    fn load(&self, user: &str) -> Result<UserData> {
+        (**self).load(user)
+    }
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+        (**self).commit(user, turn)
+    }
+    fn users(&self) -> Result<Vec<String>> {
+        (**self).users()
+    }
+    fn delete_user(&mut self, user: &str) -> Result<()> {
+        (**self).delete_user(user)
+    }
+    fn import_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        (**self).import_user(user, data)
+    }
+    fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        (**self).restore_user(user, data)
+    }
 }
 
 /// Applies `turn` to `data` with the new episode's `id` (shared by the
@@ -261,6 +286,24 @@ impl MemoryStore for InMemoryStore {
         let fresh: Vec<EpisodeId> = data.episodes.iter().map(|_| self.fresh_id()).collect();
         self.users
             .insert(user.to_string(), remap_sources(data, &fresh));
+        Ok(())
+    }
+
+    fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        let taken = |id: &EpisodeId| {
+            self.users
+                .values()
+                .any(|d| d.episodes.iter().any(|(i, _)| i == id))
+        };
+        if let Some((id, _)) = data.episodes.iter().find(|(id, _)| taken(id)) {
+            return Err(crate::Error::BadRecord {
+                line: None,
+                detail: format!("episode id {id} is taken already"),
+            });
+        }
+        let top = data.episodes.iter().map(|(id, _)| *id).max().unwrap_or(0);
+        self.next_id = self.next_id.max(top);
+        self.users.insert(user.to_string(), data.clone());
         Ok(())
     }
 }

@@ -1,10 +1,13 @@
-//! The memory end to end on SQLite: storing, eviction, retrieval, semantic
-//! consolidation, taught aliases and preferences across restarts, users kept
-//! apart, export/import, and the bad inputs of issue 6.
+//! The memory end to end, on SQLite and on PostgreSQL (one suite, two
+//! backends; see `common/backend.rs`): storing, eviction, retrieval,
+//! semantic consolidation, taught aliases and preferences across restarts,
+//! users kept apart, export/import; and SQLite's own bad inputs and
+//! migrations.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 
+use common::backend::{Backend, Db};
 use common::{episode, latent};
 use sil_core::OutcomeStatus;
 use sil_memory::{
@@ -13,7 +16,19 @@ use sil_memory::{
 };
 use std::path::Path;
 
-fn open(path: &Path, user: &str, capacity: usize) -> Memory<SqliteStore> {
+/// A store of one of the backends.
+type Store = Box<dyn MemoryStore + Send>;
+
+fn open(db: &Db, user: &str, capacity: usize) -> Memory<Store> {
+    let config = MemoryConfig {
+        capacity,
+        ..MemoryConfig::default()
+    };
+    Memory::open(db.store(), user, config).unwrap()
+}
+
+/// A SQLite file's memory (the tests of SQLite's own errors and migrations).
+fn open_file(path: &Path, user: &str, capacity: usize) -> Memory<SqliteStore> {
     let config = MemoryConfig {
         capacity,
         ..MemoryConfig::default()
@@ -21,10 +36,20 @@ fn open(path: &Path, user: &str, capacity: usize) -> Memory<SqliteStore> {
     Memory::open(SqliteStore::open(path).unwrap(), user, config).unwrap()
 }
 
-#[test]
-fn retrieval_ranks_by_similarity_and_belief_and_eviction_drops_the_oldest() {
-    let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("m.sqlite");
+on_both_backends!(
+    retrieval_ranks_by_similarity_and_belief_and_eviction_drops_the_oldest,
+    taught_aliases_and_preferences_survive_restarts_redefinition_keeps_history,
+    users_are_kept_apart_and_ids_with_sql_metacharacters_are_literal,
+    export_and_import_round_trip_and_refuse_overwrites_and_bad_lines,
+    a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched,
+    a_forgotten_episode_is_gone_from_retrieval_the_store_and_the_examples,
+    imports_are_checked_like_the_database_and_all_or_nothing,
+    learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_exports
+);
+
+/// Backend-neutral: run by `on_both_backends!`.
+fn retrieval_ranks_by_similarity_and_belief_and_eviction_drops_the_oldest(b: &Backend) {
+    let db = b.db();
     let mut m = open(&db, "alice", 4);
     let kitchen = m
         .record(
@@ -94,10 +119,9 @@ fn retrieval_ranks_by_similarity_and_belief_and_eviction_drops_the_oldest() {
     assert_eq!(open(&db, "alice", 10).len(), 2);
 }
 
-#[test]
-fn taught_aliases_and_preferences_survive_restarts_redefinition_keeps_history() {
-    let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("m.sqlite");
+/// Backend-neutral: run by `on_both_backends!`.
+fn taught_aliases_and_preferences_survive_restarts_redefinition_keeps_history(b: &Backend) {
+    let db = b.db();
     let patrol = serde_json::json!({"sequence": ["corridor", "kitchen"]});
     {
         let mut m = open(&db, "alice", 100);
@@ -213,10 +237,9 @@ fn semantic_memory_distils_successes_failures_triggers_and_convergence() {
     assert_eq!(p.run, 0);
 }
 
-#[test]
-fn users_are_kept_apart_and_ids_with_sql_metacharacters_are_literal() {
-    let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("m.sqlite");
+/// Backend-neutral: run by `on_both_backends!`.
+fn users_are_kept_apart_and_ids_with_sql_metacharacters_are_literal(b: &Backend) {
+    let db = b.db();
     let evil = "bob'; DROP TABLE episodes; --";
     open(&db, "alice", 10)
         .record(
@@ -241,14 +264,13 @@ fn users_are_kept_apart_and_ids_with_sql_metacharacters_are_literal() {
     assert_eq!(bob.episodes().next().unwrap().1.user, evil);
     assert!(open(&db, "bob", 10).is_empty());
     assert!(open(&db, "%", 10).is_empty());
-    let users = SqliteStore::open(&db).unwrap().users().unwrap();
+    let users = db.store().users().unwrap();
     assert_eq!(users, ["alice".to_string(), evil.to_string()]);
 }
 
-#[test]
-fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
-    let dir = tempfile::tempdir().unwrap();
-    let (a, b) = (dir.path().join("a.sqlite"), dir.path().join("b.sqlite"));
+/// Backend-neutral: run by `on_both_backends!`.
+fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines(b: &Backend) {
+    let (a, other) = (b.db(), b.db());
     let mut m = open(&a, "alice", 10);
     m.record(
         episode("alice", "patrol now", latent(3, 0.2), 0.9, true),
@@ -264,7 +286,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
         .unwrap();
     let mut out = Vec::new();
     assert_eq!(export(m.store(), None, &mut out).unwrap(), 1);
-    let mut target = SqliteStore::open(&b).unwrap();
+    let mut target = other.store();
     let report = import(&mut target, out.as_slice(), &ImportOptions::default()).unwrap();
     assert_eq!((report.users.len(), report.episodes), (1, 2));
     let copy = Memory::open(
@@ -291,7 +313,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
     );
     assert_eq!(copy.semantic_all(), m.semantic_all());
     // Importing onto a user that has memory is refused, and changes nothing.
-    let mut target = SqliteStore::open(&b).unwrap();
+    let mut target = other.store();
     assert!(import(&mut target, out.as_slice(), &ImportOptions::default()).is_err());
     assert_eq!(target.load("alice").unwrap().episodes.len(), 2);
     // A bad line names its number; nothing is written.
@@ -311,7 +333,7 @@ fn export_and_import_round_trip_and_refuse_overwrites_and_bad_lines() {
 fn bad_inputs_are_clear_errors_and_never_overwrite() {
     let dir = tempfile::tempdir().unwrap();
     let db = dir.path().join("m.sqlite");
-    let mut m = open(&db, "alice", 10);
+    let mut m = open_file(&db, "alice", 10);
     match m.record(episode("alice", "x", vec![0.5; 17], 0.5, true), &[]) {
         Err(Error::Dimension {
             expected: 256,
@@ -420,10 +442,9 @@ fn bad_inputs_are_clear_errors_and_never_overwrite() {
     ));
 }
 
-#[test]
-fn a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("memory.sqlite");
+/// Backend-neutral: run by `on_both_backends!`.
+fn a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched(b: &Backend) {
+    let path = b.db();
     let (first, second) = {
         let mut m = open(&path, "ana", 10);
         let a = m
@@ -452,7 +473,7 @@ fn a_turn_marked_wrong_stays_failed_after_a_restart_and_others_are_untouched() {
 }
 
 /// Whether semantic memory quotes `input` as an example.
-fn quotes(m: &Memory<SqliteStore>, input: &str) -> bool {
+fn quotes(m: &Memory<Store>, input: &str) -> bool {
     m.semantic_all().values().any(|p| {
         p.success_patterns
             .iter()
@@ -462,10 +483,9 @@ fn quotes(m: &Memory<SqliteStore>, input: &str) -> bool {
     })
 }
 
-#[test]
-fn a_forgotten_episode_is_gone_from_retrieval_the_store_and_the_examples() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("memory.sqlite");
+/// Backend-neutral: run by `on_both_backends!`.
+fn a_forgotten_episode_is_gone_from_retrieval_the_store_and_the_examples(b: &Backend) {
+    let path = b.db();
     let (kept, gone) = {
         let mut m = open(&path, "ana", 10);
         let kept = m
@@ -529,11 +549,10 @@ fn export_line(user: &str, episodes: Vec<sil_core::Episode>) -> String {
     String::from_utf8(out).unwrap()
 }
 
-#[test]
-fn imports_are_checked_like_the_database_and_all_or_nothing() {
-    let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("m.sqlite");
-    let mut store = SqliteStore::open(&db).unwrap();
+/// Backend-neutral: run by `on_both_backends!`.
+fn imports_are_checked_like_the_database_and_all_or_nothing(b: &Backend) {
+    let db = b.db();
+    let mut store = db.store();
     let small = ImportOptions {
         memory: MemoryConfig {
             capacity: 20,
@@ -560,7 +579,7 @@ fn imports_are_checked_like_the_database_and_all_or_nothing() {
     let report = import(&mut store, line.as_bytes(), &newest).unwrap();
     assert_eq!(report.episodes, 20);
     assert_eq!(report.left_out, vec![("ann".to_string(), 40)]);
-    let m = Memory::open(SqliteStore::open(&db).unwrap(), "ann", small.memory.clone()).unwrap();
+    let m = Memory::open(db.store(), "ann", small.memory.clone()).unwrap();
     assert_eq!(m.len(), 20);
     assert_eq!(
         m.episodes().next().unwrap().1.input,
@@ -602,7 +621,7 @@ fn imports_are_checked_like_the_database_and_all_or_nothing() {
 fn a_schema_1_database_gains_origins_and_keeps_its_definitions() {
     let dir = tempfile::tempdir().unwrap();
     let db = dir.path().join("m.sqlite");
-    let mut m = open(&db, "alice", 10);
+    let mut m = open_file(&db, "alice", 10);
     let define = |phrase: &str, origin| Teach::Define {
         kind: TaughtKind::Procedure,
         phrase: phrase.into(),
@@ -621,7 +640,7 @@ fn a_schema_1_database_gains_origins_and_keeps_its_definitions() {
         )
         .unwrap();
     }
-    let mut m = open(&db, "alice", 10);
+    let mut m = open_file(&db, "alice", 10);
     assert_eq!(m.store().schema_version().unwrap(), SCHEMA_VERSION);
     let old = m.procedures().get("old one").unwrap();
     assert_eq!(old.origin, None);
@@ -631,14 +650,13 @@ fn a_schema_1_database_gains_origins_and_keeps_its_definitions() {
     };
     m.teach(&[define("new one", Some(origin.clone()))]).unwrap();
     drop(m);
-    let m = open(&db, "alice", 10);
+    let m = open_file(&db, "alice", 10);
     assert_eq!(m.procedures().get("new one").unwrap().origin, Some(origin));
 }
 
-#[test]
-fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_exports() {
-    let dir = tempfile::tempdir().unwrap();
-    let db = dir.path().join("m.sqlite");
+/// Backend-neutral: run by `on_both_backends!`.
+fn learned_nicknames_are_their_own_table_with_evidence_across_restarts_and_exports(b: &Backend) {
+    let db = b.db();
     let define = |l: &sil_memory::LearnedName, by: &str| Teach::Define {
         kind: TaughtKind::Learned,
         phrase: "Brew Room".into(),

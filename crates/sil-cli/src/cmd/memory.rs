@@ -1,21 +1,25 @@
 //! `sil memory show|export|import|forget`: look into, move and prune the
-//! memory database (`$SIL_HOME/memory.sqlite` unless `--db` says otherwise).
+//! memory database (`$SIL_HOME/memory.sqlite` unless `--db` or `SIL_DB`
+//! names another file or a PostgreSQL database).
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use sil_memory::{
-    export, import, ImportOptions, Memory, MemoryConfig, MemoryStore, SqliteStore, TaughtKind,
-    Teach,
+    export, import, ImportOptions, Memory, MemoryConfig, MemoryStore, TaughtKind, Teach,
 };
 use std::io::{BufReader, Read, Write};
 use std::path::PathBuf;
 
+use super::db::{Db, Store};
+
 /// The database to use.
 #[derive(Debug, Args)]
 pub struct DbArg {
-    /// The memory database (default: $SIL_HOME/memory.sqlite).
-    #[arg(long, global = true)]
-    db: Option<PathBuf>,
+    /// The memory: a SQLite file, or a PostgreSQL URL
+    /// (postgres://user:password@host:port/database) [default:
+    /// $SIL_HOME/memory.sqlite].
+    #[arg(long, global = true, env = "SIL_DB")]
+    db: Option<String>,
 }
 
 /// `sil memory …`
@@ -54,6 +58,17 @@ pub enum MemoryCommand {
         #[command(flatten)]
         db: DbArg,
     },
+    /// Move every person's memory to another database exactly (episode ids
+    /// kept, both exports compared afterwards): a robot's SQLite file into
+    /// the fleet's PostgreSQL, or back. The target must hold no memory.
+    Migrate {
+        /// The source: `sqlite:PATH`, a path, or a PostgreSQL URL.
+        #[arg(long)]
+        from: String,
+        /// The target, likewise (created where it is a new file).
+        #[arg(long)]
+        to: String,
+    },
     /// Forget a taught procedure, a preference, a learned nickname, or everything of a user.
     Forget {
         /// The user.
@@ -76,26 +91,8 @@ pub enum MemoryCommand {
     },
 }
 
-fn path_of(db: &DbArg) -> Result<PathBuf> {
-    Ok(match &db.db {
-        Some(p) => p.clone(),
-        None => sil_models::sil_home()?.join("memory.sqlite"),
-    })
-}
-
-/// The database to write into (import creates it where none is).
-fn open(db: &DbArg) -> Result<SqliteStore> {
-    Ok(SqliteStore::open(&path_of(db)?)?)
-}
-
-/// The database to change, which must exist (a mistyped path is an error).
-fn open_existing(db: &DbArg) -> Result<SqliteStore> {
-    Ok(SqliteStore::open_existing(&path_of(db)?)?)
-}
-
-/// The database to read, which must exist; a read-only file is fine.
-fn open_to_read(db: &DbArg) -> Result<SqliteStore> {
-    Ok(SqliteStore::open_read_only(&path_of(db)?)?)
+fn db_of(db: &DbArg) -> Result<Db> {
+    Db::from_arg(db.db.as_deref())
 }
 
 /// Runs `sil memory …`.
@@ -103,16 +100,18 @@ pub fn run(command: MemoryCommand) -> Result<()> {
     let mut out = std::io::stdout().lock();
     match command {
         MemoryCommand::Show { user, episodes, db } => {
-            if !path_of(&db)?.exists() && db.db.is_none() {
+            let named = db.db.is_some();
+            let db = db_of(&db)?;
+            if db.is_missing() && !named {
                 writeln!(out, "no memory yet")?;
                 return Ok(());
             }
-            let store = open_to_read(&db)?;
+            let store = db.open_to_read()?;
             match user {
                 None => {
                     let users = store.users()?;
                     if users.is_empty() {
-                        writeln!(out, "no memory in {}", store.path().display())?;
+                        writeln!(out, "no memory in {}", db.describe())?;
                     }
                     for u in users {
                         let data = store.load(&u)?;
@@ -134,7 +133,7 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             out: file,
             db,
         } => {
-            let store = open_to_read(&db)?;
+            let store = db_of(&db)?.open_to_read()?;
             let users = (!user.is_empty()).then_some(user.as_slice());
             let n = match file {
                 Some(path) => {
@@ -146,8 +145,26 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             };
             eprintln!("exported {n} user(s)");
         }
+        MemoryCommand::Migrate { from, to } => {
+            let (from, to) = (Db::from_arg(Some(&from))?, Db::from_arg(Some(&to))?);
+            anyhow::ensure!(from != to, "--from and --to are the same database");
+            let source = from.open_to_read()?;
+            let mut target = to.open()?;
+            let r = sil_memory::migrate(&source, &mut target)
+                .with_context(|| format!("migrating {} to {}", from.describe(), to.describe()))?;
+            writeln!(
+                out,
+                "moved {} {} and {} episodes from {} to {}; both export the same {} bytes",
+                r.users,
+                if r.users == 1 { "person" } else { "people" },
+                r.episodes,
+                from.describe(),
+                to.describe(),
+                r.export_bytes
+            )?;
+        }
         MemoryCommand::Import { file, newest, db } => {
-            let mut store = open(&db)?;
+            let mut store = db_of(&db)?.open()?;
             let options = ImportOptions {
                 newest,
                 ..ImportOptions::default()
@@ -189,7 +206,7 @@ pub fn run(command: MemoryCommand) -> Result<()> {
             all,
             db,
         } => {
-            let mut store = open_existing(&db)?;
+            let mut store = db_of(&db)?.open_existing()?;
             // Not while a chat serves this person: it would write back what
             // is forgotten.
             let state = super::session::state_dir(&sil_models::sil_home()?, &user);
@@ -269,7 +286,7 @@ fn forget_state(state: &std::path::Path) -> Result<()> {
     Ok(())
 }
 
-fn show_user(out: &mut impl Write, store: SqliteStore, user: &str, recent: usize) -> Result<()> {
+fn show_user(out: &mut impl Write, store: Store, user: &str, recent: usize) -> Result<()> {
     let config = MemoryConfig {
         capacity: usize::MAX / 2,
         ..MemoryConfig::default()

@@ -6,6 +6,7 @@ pub mod bench_lang;
 pub mod bench_run;
 pub mod bench_serve;
 pub mod chat;
+pub mod db;
 pub mod demo;
 pub mod embed;
 pub mod forgetting;

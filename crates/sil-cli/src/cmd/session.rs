@@ -3,7 +3,7 @@
 //! state under `$SIL_HOME` (or nowhere, for a fresh demo).
 
 use super::world::WorldArg;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, ValueEnum};
 use sil_agent::sil_config::SilConfig;
 use sil_agent::{Agent, AgentConfig, AgentParts, Robot, SimulatedRobot, Variant};
@@ -49,9 +49,11 @@ pub struct SessionArgs {
     /// no-episodic, no-ewc, no-uncertainty, no-preference.
     #[arg(long, default_value = "full")]
     pub variant: Variant,
-    /// The memory database (default: $SIL_HOME/memory.sqlite).
-    #[arg(long)]
-    pub db: Option<PathBuf>,
+    /// The memory: a SQLite file, or a PostgreSQL URL
+    /// (postgres://user:password@host:port/database) that a fleet of robots
+    /// shares [default: $SIL_HOME/memory.sqlite].
+    #[arg(long, env = "SIL_DB")]
+    pub db: Option<String>,
     /// Seed of φ, the beliefs and the ensemble.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -196,16 +198,8 @@ pub fn build(
     let (memory, state_dir): (Box<dyn sil_memory::MemoryStore + Send>, _) = match persistence {
         Persistence::Home => {
             let home = sil_models::sil_home()?;
-            let db = args
-                .db
-                .clone()
-                .unwrap_or_else(|| home.join("memory.sqlite"));
-            if !db.exists() {
-                eprintln!("creating a new memory database at {}", db.display());
-            }
-            let sqlite = sil_memory::SqliteStore::open(&db)
-                .with_context(|| format!("opening the memory database {}", db.display()))?;
-            (Box::new(sqlite), Some(state_dir(&home, &args.user)))
+            let store = super::db::Db::from_arg(args.db.as_deref())?.open()?;
+            (store, Some(state_dir(&home, &args.user)))
         }
         Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
     };

@@ -48,3 +48,4 @@ pub fn episode(user: &str, input: &str, latent: Vec<f32>, rho: f32, success: boo
         success,
     }
 }
+pub mod backend;

@@ -1,0 +1,54 @@
+//! [`migrate`]: a whole memory moved from one store to another (a robot's
+//! SQLite file into the fleet's PostgreSQL, and back), exactly: episode ids
+//! kept, and both stores' exports compared byte for byte afterwards.
+
+use crate::jsonl::export;
+use crate::store::MemoryStore;
+use crate::{Error, Result};
+
+/// What a migration moved.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct MigrationReport {
+    /// People moved.
+    pub users: usize,
+    /// Episodes moved.
+    pub episodes: usize,
+    /// Bytes of the export both stores gave.
+    pub export_bytes: usize,
+}
+
+/// Copies every person's memory from `from` into `to`, which must hold no
+/// memory yet; each person in one transaction. Afterwards `to` must export
+/// exactly what `from` does, or it is an error (what was copied stays, to be
+/// looked into).
+pub fn migrate<A: MemoryStore, B: MemoryStore>(from: &A, to: &mut B) -> Result<MigrationReport> {
+    let there = to.users()?;
+    if !there.is_empty() {
+        return Err(Error::BadRecord {
+            line: None,
+            detail: format!(
+                "the target holds memory already ({} people, e.g. {:?}); migrate into an empty one",
+                there.len(),
+                there[0]
+            ),
+        });
+    }
+    let mut report = MigrationReport::default();
+    for user in from.users()? {
+        let data = from.load(&user)?;
+        report.episodes += data.episodes.len();
+        to.restore_user(&user, &data)?;
+        report.users += 1;
+    }
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    export(from, None, &mut a)?;
+    export(to, None, &mut b)?;
+    if a != b {
+        return Err(Error::BadRecord {
+            line: None,
+            detail: "after the migration the target's export differs from the source's".into(),
+        });
+    }
+    report.export_bytes = a.len();
+    Ok(report)
+}

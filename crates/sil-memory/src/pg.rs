@@ -1,0 +1,561 @@
+//! [`PgStore`]: memory on a PostgreSQL server, shared by a fleet — every
+//! robot that serves a person reads and writes the same rows, so what the
+//! person taught one robot the next one knows.
+//!
+//! The same tables as [`crate::SqliteStore`] (the person's column is
+//! `person`: `user` is a reserved word in PostgreSQL), a schema version
+//! table and forward-only migrations applied at start under an advisory
+//! lock (two robots starting at once migrate once), one transaction per
+//! turn, parameterised queries only. A load reads one snapshot (repeatable
+//! read), so a turn committed by another robot meanwhile is seen whole or
+//! not at all.
+//!
+//! Client: the synchronous `postgres` crate (tokio-postgres underneath):
+//! the agent runs a turn on a thread of its own and its [`MemoryStore`] is
+//! synchronous, so an async client (sqlx) would only add a runtime to every
+//! agent. Connections are plain TCP or a Unix socket (`host=/run/…`); TLS is
+//! not built in.
+//!
+//! A connection the server closed (a restart, a network cut) is reopened at
+//! the next call; a write whose connection broke is an error, never retried
+//! blindly (whether it committed is then unknown to the client — the
+//! turn's episode id tells on the next load).
+
+use crate::rows::{
+    ended_of, ended_str, json, latent_blob, latent_of, origin_json, parse, record_of, taught_of,
+    write_tables, write_turn, TurnRows,
+};
+use crate::semantic::TaskPatterns;
+use crate::store::{remap_sources, MemoryStore, TurnWrite, UserData};
+use crate::taught::{PastDefinition, Taught, TaughtKind};
+use crate::{Error, Result};
+use postgres::{Client, IsolationLevel, NoTls, Transaction};
+use sil_core::{Episode, EpisodeId};
+use std::sync::{Mutex, MutexGuard};
+
+/// The newest schema this build writes.
+pub const PG_SCHEMA_VERSION: i64 = 1;
+
+/// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
+const MIGRATIONS: &[&str] = &[r#"
+CREATE TABLE sil_schema (version BIGINT NOT NULL);
+INSERT INTO sil_schema (version) VALUES (0);
+CREATE TABLE episodes (
+    id        BIGSERIAL PRIMARY KEY,
+    person    TEXT             NOT NULL,
+    ts_ms     BIGINT           NOT NULL,
+    task_type TEXT             NOT NULL,
+    success   BOOLEAN          NOT NULL,
+    rho       DOUBLE PRECISION NOT NULL,
+    record    TEXT             NOT NULL,  -- the episode as JSON, latent left out
+    latent    BYTEA            NOT NULL   -- phi(x_i) as little-endian f32
+);
+CREATE INDEX episodes_by_person ON episodes (person, id);
+CREATE TABLE semantic (
+    person    TEXT NOT NULL,
+    task_type TEXT NOT NULL,
+    patterns  TEXT NOT NULL,
+    PRIMARY KEY (person, task_type)
+);
+CREATE TABLE taught (
+    person         TEXT   NOT NULL,
+    kind           TEXT   NOT NULL,
+    key            TEXT   NOT NULL,
+    value          TEXT   NOT NULL,
+    source_episode BIGINT,
+    defined_ms     BIGINT NOT NULL,
+    origin         TEXT,
+    PRIMARY KEY (person, kind, key)
+);
+CREATE TABLE taught_history (
+    id             BIGSERIAL PRIMARY KEY,
+    person         TEXT   NOT NULL,
+    kind           TEXT   NOT NULL,
+    key            TEXT   NOT NULL,
+    value          TEXT   NOT NULL,
+    source_episode BIGINT,
+    defined_ms     BIGINT NOT NULL,
+    ended_ms       BIGINT NOT NULL,
+    ended          TEXT   NOT NULL CHECK (ended IN ('redefined', 'forgotten')),
+    origin         TEXT
+);
+CREATE INDEX taught_history_by_person ON taught_history (person, kind, id);
+"#];
+
+/// The advisory lock key under which migrations run ("SILm").
+const MIGRATION_LOCK: i64 = 0x5349_4c6d;
+
+/// Memory on a PostgreSQL server.
+pub struct PgStore {
+    client: Mutex<Option<Client>>,
+    url: String,
+    shown: String,
+}
+
+impl std::fmt::Debug for PgStore {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PgStore").field("url", &self.shown).finish()
+    }
+}
+
+/// `url` with its password replaced by `***`, for messages.
+pub fn redacted(url: &str) -> String {
+    let Some((scheme, rest)) = url.split_once("://") else {
+        return url.to_string();
+    };
+    let (auth, host) = match rest.rsplit_once('@') {
+        Some(parts) => parts,
+        None => return url.to_string(),
+    };
+    match auth.split_once(':') {
+        Some((user, _)) => format!("{scheme}://{user}:***@{host}"),
+        None => url.to_string(),
+    }
+}
+
+/// Whether `spec` names a PostgreSQL database (`postgres://` or
+/// `postgresql://`).
+pub fn is_postgres_url(spec: &str) -> bool {
+    spec.starts_with("postgres://") || spec.starts_with("postgresql://")
+}
+
+fn unavailable(shown: &str, e: &postgres::Error) -> Error {
+    Error::Unavailable {
+        url: shown.to_string(),
+        detail: describe(e),
+    }
+}
+
+/// The server's message where there is one (postgres::Error's Display
+/// says only "db error").
+fn describe(e: &postgres::Error) -> String {
+    match e.as_db_error() {
+        Some(db) => format!("{} ({})", db.message(), db.code().code()),
+        None => e.to_string(),
+    }
+}
+
+/// Whether `e` says the server is gone or going (a closed connection, no
+/// server answer, SQLSTATE class 08 "connection exception" or 57
+/// "operator intervention": a shutdown, a restart).
+fn server_gone(e: &postgres::Error) -> bool {
+    match e.as_db_error() {
+        None => true,
+        Some(db) => {
+            let code = db.code().code();
+            code.starts_with("08") || code.starts_with("57")
+        }
+    }
+}
+
+fn db(shown: &str, e: postgres::Error) -> Error {
+    if e.is_closed() || server_gone(&e) {
+        unavailable(shown, &e)
+    } else {
+        Error::Postgres {
+            url: shown.to_string(),
+            detail: describe(&e),
+        }
+    }
+}
+
+impl PgStore {
+    /// Connects to the database at `url` (`postgres://user:pw@host:port/db`),
+    /// creating SIL's tables in an empty database and migrating an older
+    /// schema. A database holding other tables but not SIL's, or SIL's
+    /// tables of a newer schema, is refused untouched.
+    pub fn open(url: &str) -> Result<Self> {
+        let store = Self {
+            client: Mutex::new(None),
+            url: url.to_string(),
+            shown: redacted(url),
+        };
+        store.migrate()?;
+        Ok(store)
+    }
+
+    /// Connects to SIL's memory at `url`, which must hold it already (a
+    /// mistyped database is an error, not a new empty memory); an older
+    /// schema is migrated.
+    pub fn open_existing(url: &str) -> Result<Self> {
+        let store = Self {
+            client: Mutex::new(None),
+            url: url.to_string(),
+            shown: redacted(url),
+        };
+        if store.schema_version()? == 0 {
+            return Err(Error::NoPgMemory { url: store.shown });
+        }
+        store.migrate()?;
+        Ok(store)
+    }
+
+    /// The database's address, its password hidden.
+    pub fn shown_url(&self) -> &str {
+        &self.shown
+    }
+
+    /// The client, connected (again, when the server closed it).
+    fn client(&self) -> Result<MutexGuard<'_, Option<Client>>> {
+        let mut guard = self.client.lock().unwrap_or_else(|e| e.into_inner());
+        if guard.as_ref().is_none_or(Client::is_closed) {
+            let client =
+                Client::connect(&self.url, NoTls).map_err(|e| unavailable(&self.shown, &e))?;
+            *guard = Some(client);
+        }
+        Ok(guard)
+    }
+
+    /// Runs `f` in one transaction of `level`, committed when it returns Ok.
+    fn in_transaction<T>(
+        &self,
+        level: IsolationLevel,
+        read_only: bool,
+        f: impl FnOnce(&mut Transaction<'_>) -> Result<T>,
+    ) -> Result<T> {
+        let mut guard = self.client()?;
+        let shown = self.shown.clone();
+        let client = guard.as_mut().ok_or_else(|| Error::Unavailable {
+            url: shown.clone(),
+            detail: "not connected".into(),
+        })?;
+        let mut tx = client
+            .build_transaction()
+            .isolation_level(level)
+            .read_only(read_only)
+            .start()
+            .map_err(|e| db(&shown, e))?;
+        let out = f(&mut tx).map_err(|e| match e {
+            Error::Pg(e) => db(&shown, e),
+            other => other,
+        })?;
+        tx.commit().map_err(|e| db(&shown, e))?;
+        Ok(out)
+    }
+
+    /// The schema version of the database (0: none of SIL's tables yet).
+    pub fn schema_version(&self) -> Result<i64> {
+        let shown = self.shown.clone();
+        self.in_transaction(IsolationLevel::ReadCommitted, true, |tx| {
+            version_in(tx, &shown)
+        })
+    }
+
+    fn migrate(&self) -> Result<()> {
+        let shown = self.shown.clone();
+        self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            tx.execute("SELECT pg_advisory_xact_lock($1)", &[&MIGRATION_LOCK])?;
+            let found = version_in(tx, &shown)?;
+            if found > PG_SCHEMA_VERSION {
+                return Err(Error::NewerPgSchema {
+                    url: shown.clone(),
+                    found,
+                    supported: PG_SCHEMA_VERSION,
+                });
+            }
+            for v in found..PG_SCHEMA_VERSION {
+                tx.batch_execute(MIGRATIONS[v as usize])?;
+                tx.execute("UPDATE sil_schema SET version = $1", &[&(v + 1)])?;
+                tracing::info!("memory database {shown} migrated to schema {}", v + 1);
+            }
+            Ok(())
+        })
+    }
+
+    /// Row counts per table and the number of rows that name an episode
+    /// that is not there (0 for a sound memory): `(table, rows)` and the
+    /// dangling references.
+    pub fn census(&self) -> Result<(Vec<(String, i64)>, i64)> {
+        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
+            let mut counts = Vec::new();
+            for table in ["episodes", "semantic", "taught", "taught_history"] {
+                let n: i64 = tx
+                    .query_one(&format!("SELECT count(*) FROM {table}"), &[])?
+                    .get(0);
+                counts.push((table.to_string(), n));
+            }
+            let dangling: i64 = tx
+                .query_one(
+                    "SELECT count(*) FROM taught t WHERE t.source_episode IS NOT NULL
+                     AND NOT EXISTS (SELECT 1 FROM episodes e WHERE e.id = t.source_episode)",
+                    &[],
+                )?
+                .get(0);
+            Ok((counts, dangling))
+        })
+    }
+}
+
+/// The schema version seen by `tx`.
+fn version_in(tx: &mut Transaction<'_>, shown: &str) -> Result<i64> {
+    let ours: bool = tx
+        .query_one("SELECT to_regclass('sil_schema') IS NOT NULL", &[])?
+        .get(0);
+    if ours {
+        return Ok(tx.query_one("SELECT version FROM sil_schema", &[])?.get(0));
+    }
+    let tables: i64 = tx
+        .query_one(
+            "SELECT count(*) FROM information_schema.tables
+             WHERE table_schema = current_schema()",
+            &[],
+        )?
+        .get(0);
+    if tables > 0 {
+        return Err(Error::NotSilDatabase {
+            url: shown.to_string(),
+        });
+    }
+    Ok(0)
+}
+
+/// One turn's rows in a PostgreSQL transaction.
+struct Rows<'a, 'c>(&'a mut Transaction<'c>);
+
+impl TurnRows for Rows<'_, '_> {
+    fn insert_episode(
+        &mut self,
+        person: &str,
+        e: &Episode,
+        id: Option<EpisodeId>,
+    ) -> Result<EpisodeId> {
+        let row = self.0.query_one(
+            "INSERT INTO episodes (id, person, ts_ms, task_type, success, rho, record, latent)
+             VALUES (COALESCE($1, nextval(pg_get_serial_sequence('episodes', 'id'))),
+                     $2, $3, $4, $5, $6, $7, $8) RETURNING id",
+            &[
+                &id,
+                &person,
+                &e.timestamp_ms,
+                &e.task_type,
+                &e.success,
+                &f64::from(e.rho),
+                &record_of(e)?,
+                &latent_blob(&e.latent),
+            ],
+        )?;
+        Ok(row.get(0))
+    }
+
+    fn delete_episode(&mut self, person: &str, id: EpisodeId) -> Result<()> {
+        self.0.execute(
+            "DELETE FROM episodes WHERE person = $1 AND id = $2",
+            &[&person, &id],
+        )?;
+        Ok(())
+    }
+
+    fn correct_episode(&mut self, person: &str, id: EpisodeId, e: &Episode) -> Result<()> {
+        self.0.execute(
+            "UPDATE episodes SET success = $1, record = $2 WHERE person = $3 AND id = $4",
+            &[&e.success, &record_of(e)?, &person, &id],
+        )?;
+        Ok(())
+    }
+
+    fn put_semantic(&mut self, person: &str, task: &str, p: &TaskPatterns) -> Result<()> {
+        self.0.execute(
+            "INSERT INTO semantic (person, task_type, patterns) VALUES ($1, $2, $3)
+             ON CONFLICT (person, task_type) DO UPDATE SET patterns = EXCLUDED.patterns",
+            &[&person, &task, &json(p)?],
+        )?;
+        Ok(())
+    }
+
+    fn put_taught(&mut self, person: &str, kind: TaughtKind, t: &Taught) -> Result<()> {
+        self.0.execute(
+            "INSERT INTO taught (person, kind, key, value, source_episode, defined_ms, origin)
+             VALUES ($1, $2, $3, $4, $5, $6, $7)
+             ON CONFLICT (person, kind, key) DO UPDATE SET value = EXCLUDED.value,
+               source_episode = EXCLUDED.source_episode, defined_ms = EXCLUDED.defined_ms,
+               origin = EXCLUDED.origin",
+            &[
+                &person,
+                &kind.as_str(),
+                &t.key,
+                &json(&t.value)?,
+                &t.source_episode,
+                &t.defined_ms,
+                &origin_json(t)?,
+            ],
+        )?;
+        Ok(())
+    }
+
+    fn delete_taught(&mut self, person: &str, kind: TaughtKind, key: &str) -> Result<()> {
+        self.0.execute(
+            "DELETE FROM taught WHERE person = $1 AND kind = $2 AND key = $3",
+            &[&person, &kind.as_str(), &key],
+        )?;
+        Ok(())
+    }
+
+    fn add_history(&mut self, person: &str, kind: TaughtKind, p: &PastDefinition) -> Result<()> {
+        self.0.execute(
+            "INSERT INTO taught_history
+             (person, kind, key, value, source_episode, defined_ms, ended_ms, ended, origin)
+             VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9)",
+            &[
+                &person,
+                &kind.as_str(),
+                &p.taught.key,
+                &json(&p.taught.value)?,
+                &p.taught.source_episode,
+                &p.taught.defined_ms,
+                &p.ended_ms,
+                &ended_str(p.ended),
+                &origin_json(&p.taught)?,
+            ],
+        )?;
+        Ok(())
+    }
+}
+
+/// A taught row's first six columns read back.
+fn taught_in(row: &postgres::Row) -> Result<(TaughtKind, Taught)> {
+    taught_of((
+        row.get(0),
+        row.get(1),
+        row.get(2),
+        row.get(3),
+        row.get(4),
+        row.get(5),
+    ))
+}
+
+fn load_in(tx: &mut Transaction<'_>, person: &str) -> Result<UserData> {
+    let mut data = UserData::default();
+    for row in tx.query(
+        "SELECT id, record, latent FROM episodes WHERE person = $1 ORDER BY id",
+        &[&person],
+    )? {
+        let id: i64 = row.get(0);
+        let record: String = row.get(1);
+        let blob: Vec<u8> = row.get(2);
+        let mut e: Episode = parse(&record, &format!("episode {id}"))?;
+        e.latent = latent_of(&blob)?;
+        data.episodes.push((id, e));
+    }
+    for row in tx.query(
+        "SELECT task_type, patterns FROM semantic WHERE person = $1 ORDER BY task_type",
+        &[&person],
+    )? {
+        let task: String = row.get(0);
+        let text: String = row.get(1);
+        let p = parse(&text, &format!("semantic entry {task}"))?;
+        data.semantic.insert(task, p);
+    }
+    for row in tx.query(
+        "SELECT kind, key, value, source_episode, defined_ms, origin FROM taught
+         WHERE person = $1 ORDER BY kind, key",
+        &[&person],
+    )? {
+        let (kind, taught) = taught_in(&row)?;
+        data.table_mut(kind)
+            .current
+            .insert(taught.key.clone(), taught);
+    }
+    for row in tx.query(
+        "SELECT kind, key, value, source_episode, defined_ms, origin, ended_ms, ended
+         FROM taught_history WHERE person = $1 ORDER BY id",
+        &[&person],
+    )? {
+        let (kind, taught) = taught_in(&row)?;
+        let ended_ms: i64 = row.get(6);
+        let ended: String = row.get(7);
+        data.table_mut(kind).history.push(PastDefinition {
+            taught,
+            ended_ms,
+            ended: ended_of(&ended),
+        });
+    }
+    Ok(data)
+}
+
+impl MemoryStore for PgStore {
+    fn load(&self, user: &str) -> Result<UserData> {
+        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| load_in(tx, user))
+    }
+
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+        self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            write_turn(&mut Rows(tx), user, turn)
+        })
+    }
+
+    fn users(&self) -> Result<Vec<String>> {
+        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
+            Ok(tx
+                .query(
+                    "SELECT person FROM episodes UNION SELECT person FROM semantic
+                     UNION SELECT person FROM taught UNION SELECT person FROM taught_history
+                     ORDER BY 1",
+                    &[],
+                )?
+                .iter()
+                .map(|r| r.get(0))
+                .collect())
+        })
+    }
+
+    fn delete_user(&mut self, user: &str) -> Result<()> {
+        self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            for table in ["episodes", "semantic", "taught", "taught_history"] {
+                tx.execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
+            }
+            Ok(())
+        })
+    }
+
+    fn import_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        self.in_transaction(IsolationLevel::Serializable, false, |tx| {
+            if !load_in(tx, user)?.is_empty() {
+                return Err(Error::BadRecord {
+                    line: None,
+                    detail: format!("user {user:?} already has memory; forget it first"),
+                });
+            }
+            let mut rows = Rows(tx);
+            let mut fresh = Vec::with_capacity(data.episodes.len());
+            for (_, e) in &data.episodes {
+                fresh.push(rows.insert_episode(user, e, None)?);
+            }
+            write_tables(&mut rows, user, &remap_sources(data, &fresh))
+        })
+    }
+
+    fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
+        self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            let mut rows = Rows(tx);
+            for (id, e) in &data.episodes {
+                rows.insert_episode(user, e, Some(*id))?;
+            }
+            // Fresh ids continue after the restored ones.
+            rows.0.execute(
+                "SELECT setval(pg_get_serial_sequence('episodes', 'id'),
+                        GREATEST((SELECT max(id) FROM episodes),
+                                 (SELECT last_value FROM episodes_id_seq)))",
+                &[],
+            )?;
+            write_tables(&mut rows, user, data)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn passwords_stay_out_of_messages() {
+        assert_eq!(
+            redacted("postgres://sil:secret@db.local:5432/sil"),
+            "postgres://sil:***@db.local:5432/sil"
+        );
+        assert_eq!(
+            redacted("postgres://sil@db.local/sil"),
+            "postgres://sil@db.local/sil"
+        );
+        assert!(is_postgres_url("postgresql://x/y") && !is_postgres_url("/tmp/m.sqlite"));
+    }
+}

@@ -1,0 +1,281 @@
+//! What only the PostgreSQL store does: a database that is not SIL's or is
+//! newer is refused untouched, robots sharing one database see each other's
+//! writes and lose none when they write at once, a memory moves from SQLite
+//! to PostgreSQL and back exactly, and a server restart under a store is an
+//! error, then the store goes on. Needs `SIL_TEST_PG` (see
+//! `common/backend.rs`).
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use common::backend::{pg_url, with_database, Backend, Db};
+use common::{episode, latent};
+use sil_memory::{
+    export, migrate, Error, Memory, MemoryConfig, MemoryStore, PgStore, SqliteStore, TaughtKind,
+    Teach, PG_SCHEMA_VERSION,
+};
+
+/// A fresh PostgreSQL database's URL, or `None` (skipped) without a server.
+fn fresh(b: &Backend) -> String {
+    match b.db() {
+        Db::Postgres(url) => url,
+        Db::Sqlite(_) => unreachable!("a PostgreSQL backend"),
+    }
+}
+
+fn memory(url: &str, user: &str) -> Memory<PgStore> {
+    Memory::open(PgStore::open(url).unwrap(), user, MemoryConfig::default()).unwrap()
+}
+
+fn alias(phrase: &str, to: &str) -> Teach {
+    Teach::Define {
+        kind: TaughtKind::Procedure,
+        phrase: phrase.into(),
+        value: serde_json::json!({ "sequence": [to] }),
+        origin: None,
+    }
+}
+
+#[test]
+fn another_programs_database_and_a_newer_schema_are_refused_untouched() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = fresh(&b);
+    let mut c = postgres::Client::connect(&url, postgres::NoTls).unwrap();
+    c.batch_execute("CREATE TABLE invoices (id INT)").unwrap();
+    let e = PgStore::open(&url).unwrap_err();
+    assert!(matches!(e, Error::NotSilDatabase { .. }), "{e}");
+    let tables: i64 = c
+        .query_one(
+            "SELECT count(*) FROM information_schema.tables WHERE table_schema = 'public'",
+            &[],
+        )
+        .unwrap()
+        .get(0);
+    assert_eq!(tables, 1, "nothing was created");
+
+    let url = fresh(&b);
+    drop(PgStore::open(&url).unwrap());
+    let mut c = postgres::Client::connect(&url, postgres::NoTls).unwrap();
+    c.execute(
+        "UPDATE sil_schema SET version = $1",
+        &[&(PG_SCHEMA_VERSION + 1)],
+    )
+    .unwrap();
+    let e = PgStore::open(&url).unwrap_err();
+    assert!(matches!(e, Error::NewerPgSchema { .. }), "{e}");
+    // A database that does not exist, or holds no memory, is not created by
+    // the commands that only read or change one.
+    let e = PgStore::open_existing(&with_database(&url, "sil_no_such_db")).unwrap_err();
+    assert!(e.to_string().contains("does not exist"), "{e}");
+    let e = PgStore::open_existing(&fresh(&b)).unwrap_err();
+    assert!(matches!(e, Error::NoPgMemory { .. }), "{e}");
+    // The password stays out of messages.
+    let secret = url.replacen("postgres@", "postgres:hunter2@", 1);
+    if secret != url {
+        let e = PgStore::open(&with_database(&secret, "sil_no_such_db")).unwrap_err();
+        assert!(!e.to_string().contains("hunter2"), "{e}");
+    }
+}
+
+#[test]
+fn two_robots_see_each_others_writes_and_lose_none_writing_at_once() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = fresh(&b);
+    let mut robot1 = memory(&url, "alice");
+    robot1
+        .record(
+            episode(
+                "alice",
+                "patrol means the kitchen",
+                latent(1, 0.0),
+                0.9,
+                true,
+            ),
+            &[alias("patrol", "kitchen")],
+        )
+        .unwrap();
+    // A second robot opening alice's memory knows the alias.
+    let robot2 = memory(&url, "alice");
+    assert!(robot2.procedures().get("patrol").is_some());
+
+    // Four robots, two people, 25 turns each, all at once.
+    let handles: Vec<_> = (0..4)
+        .map(|r| {
+            let url = url.clone();
+            std::thread::spawn(move || {
+                let user = if r % 2 == 0 { "alice" } else { "bob" };
+                let mut m = memory(&url, user);
+                for i in 0..25 {
+                    m.record(
+                        episode(
+                            user,
+                            &format!("robot {r} turn {i}"),
+                            latent(i, 0.0),
+                            0.8,
+                            true,
+                        ),
+                        &[alias(&format!("name {r} {i}"), "lab")],
+                    )
+                    .unwrap();
+                }
+            })
+        })
+        .collect();
+    for h in handles {
+        h.join().unwrap();
+    }
+    let store = PgStore::open(&url).unwrap();
+    let alice = store.load("alice").unwrap();
+    let bob = store.load("bob").unwrap();
+    assert_eq!(alice.episodes.len(), 1 + 50);
+    assert_eq!(bob.episodes.len(), 50);
+    assert_eq!(alice.procedures.current.len(), 1 + 50);
+    assert_eq!(bob.procedures.current.len(), 50);
+    let mut ids: Vec<i64> = alice
+        .episodes
+        .iter()
+        .chain(&bob.episodes)
+        .map(|(id, _)| *id)
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    assert_eq!(ids.len(), 101, "no id given twice");
+    let (counts, dangling) = store.census().unwrap();
+    assert_eq!(counts[0], ("episodes".to_string(), 101));
+    assert_eq!(dangling, 0);
+}
+
+#[test]
+fn a_memory_moves_from_sqlite_to_postgres_and_back_exactly() {
+    let Some(b) = Backend::postgres() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("robot.sqlite");
+    for user in ["ana", "ben"] {
+        let mut m = Memory::open(
+            SqliteStore::open(&file).unwrap(),
+            user,
+            MemoryConfig::default(),
+        )
+        .unwrap();
+        for i in 0..5 {
+            m.record(
+                episode(
+                    user,
+                    &format!("{user} says {i}"),
+                    latent(i, 0.1),
+                    0.7,
+                    i % 2 == 0,
+                ),
+                &[alias(&format!("{user} word"), &format!("room {i}"))],
+            )
+            .unwrap();
+        }
+        m.teach(&[Teach::Forget {
+            kind: TaughtKind::Procedure,
+            phrase: format!("{user} word"),
+        }])
+        .unwrap();
+    }
+    let sqlite = SqliteStore::open(&file).unwrap();
+    let url = fresh(&b);
+    let mut pg = PgStore::open(&url).unwrap();
+    let r = migrate(&sqlite, &mut pg).unwrap();
+    assert_eq!((r.users, r.episodes), (2, 10));
+    let (mut a, mut c) = (Vec::new(), Vec::new());
+    export(&sqlite, None, &mut a).unwrap();
+    export(&pg, None, &mut c).unwrap();
+    assert_eq!(a, c, "the same export, episode ids included");
+    // Into a target that holds memory: refused.
+    assert!(migrate(&sqlite, &mut pg).is_err());
+    // New episodes on PostgreSQL get ids after the migrated ones.
+    let mut m = Memory::open(pg, "ana", MemoryConfig::default()).unwrap();
+    let top = a_max_id(&sqlite);
+    let id = m
+        .record(episode("ana", "after", latent(9, 0.0), 0.9, true), &[])
+        .unwrap();
+    assert!(id > top, "{id} after {top}");
+    // And back to a new SQLite file.
+    let back = dir.path().join("back.sqlite");
+    let pg = PgStore::open(&url).unwrap();
+    let mut file2 = SqliteStore::open(&back).unwrap();
+    let r = migrate(&pg, &mut file2).unwrap();
+    assert_eq!((r.users, r.episodes), (2, 11));
+}
+
+fn a_max_id(store: &SqliteStore) -> i64 {
+    store
+        .users()
+        .unwrap()
+        .iter()
+        .flat_map(|u| store.load(u).unwrap().episodes)
+        .map(|(id, _)| id)
+        .max()
+        .unwrap()
+}
+
+#[test]
+fn a_server_restart_is_an_error_then_the_store_goes_on() {
+    // A cluster of its own (the other tests share the test server), made
+    // by the script CI uses, on a free loopback port.
+    if let Err(why) = pg_url() {
+        eprintln!("skipped: {why}");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let cluster = dir.path().join("pg");
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let ci = concat!(env!("CARGO_MANIFEST_DIR"), "/../../.ci/postgres");
+    let server = |args: &[&str]| {
+        let out = std::process::Command::new("bash")
+            .arg(ci)
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap().trim().to_string()
+    };
+    let root = cluster.to_str().unwrap();
+    let url = server(&["start", root, &port.to_string()]);
+    struct Down<'a>(&'a dyn Fn(&[&str]) -> String, &'a str);
+    impl Drop for Down<'_> {
+        fn drop(&mut self) {
+            (self.0)(&["stop", self.1]);
+        }
+    }
+    let mut m = memory(&url, "alice");
+    m.record(episode("alice", "before", latent(1, 0.0), 0.9, true), &[])
+        .unwrap();
+    server(&["stop", root]);
+    // Down: an error that says so, and nothing changes in the memory.
+    let e = m
+        .record(
+            episode("alice", "while down", latent(2, 0.0), 0.9, true),
+            &[],
+        )
+        .unwrap_err();
+    assert!(matches!(e, Error::Unavailable { .. }), "{e}");
+    assert!(e.to_string().contains("unavailable"), "{e}");
+    assert_eq!(m.len(), 1);
+    server(&["resume", root]);
+    let _down = Down(&server, root);
+    // Up again: the connection is reopened at the next call.
+    m.record(episode("alice", "after", latent(2, 0.0), 0.9, true), &[])
+        .unwrap();
+    let store = PgStore::open(&url).unwrap();
+    let inputs: Vec<String> = store
+        .load("alice")
+        .unwrap()
+        .episodes
+        .into_iter()
+        .map(|(_, e)| e.input)
+        .collect();
+    assert_eq!(inputs, ["before", "after"]);
+}
