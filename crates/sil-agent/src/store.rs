@@ -1,8 +1,7 @@
 //! [`AnyStore`]: any [`MemoryStore`] behind one type, so the agent is not
 //! generic over where its memory lives (SQLite on disk, or in memory).
 
-use sil_core::EpisodeId;
-use sil_memory::{MemoryStore, Result, TurnWrite, UserData};
+use sil_memory::{Committed, MemoryStore, Result, TurnWrite, UserData};
 
 /// A boxed memory store.
 pub struct AnyStore(pub Box<dyn MemoryStore + Send>);
@@ -17,8 +16,11 @@ impl MemoryStore for AnyStore {
     fn load(&self, user: &str) -> Result<UserData> {
         self.0.load(user)
     }
-    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
         self.0.commit(user, turn)
+    }
+    fn revision(&self, user: &str) -> Result<Option<i64>> {
+        self.0.revision(user)
     }
     fn users(&self) -> Result<Vec<String>> {
         self.0.users()

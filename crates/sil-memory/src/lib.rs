@@ -43,5 +43,7 @@ pub use pg::{is_postgres_url, redacted, PgStore, PG_SCHEMA_VERSION};
 pub use retrieval::{Query, RetrievalConfig, Retrieved};
 pub use semantic::{ConvergencePeriod, Pattern, SemanticConfig, TaskPatterns};
 pub use sqlite::{SqliteStore, SCHEMA_VERSION};
-pub use store::{InMemoryStore, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN};
+pub use store::{
+    Committed, InMemoryStore, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN,
+};
 pub use taught::{normalize_key, Ended, Origin, PastDefinition, Taught, TaughtKind, TaughtTable};

@@ -86,6 +86,20 @@ pub struct Memory<S: MemoryStore> {
     config: MemoryConfig,
     data: UserData,
     matrix: LatentMatrix,
+    /// The store's revision of this person that `data` is (None: unknown,
+    /// or a store only this process writes).
+    revision: Option<i64>,
+}
+
+/// The revision `data` is at after this process's write produced
+/// `written`, when it was at `seen` before: `written` if no other write came
+/// in between (it is one more), else unknown (read again at the next
+/// refresh).
+fn following(seen: Option<i64>, written: Option<i64>) -> Option<i64> {
+    match (seen, written) {
+        (Some(s), Some(w)) if w == s + 1 => Some(w),
+        _ => None,
+    }
 }
 
 fn now_ms() -> i64 {
@@ -97,31 +111,72 @@ fn now_ms() -> i64 {
 impl<S: MemoryStore> Memory<S> {
     /// Loads `user`'s memory from `store`. Episodes beyond the capacity (a
     /// smaller capacity than before) are evicted, oldest first.
-    pub fn open(mut store: S, user: &str, config: MemoryConfig) -> Result<Self> {
-        let mut data = store.load(user)?;
-        let excess = data.episodes.len().saturating_sub(config.capacity.max(1));
+    pub fn open(store: S, user: &str, config: MemoryConfig) -> Result<Self> {
+        let mut memory = Self {
+            store,
+            user: user.to_string(),
+            matrix: LatentMatrix::new(config.dim, config.capacity),
+            config,
+            data: UserData::default(),
+            revision: None,
+        };
+        memory.reload()?;
+        Ok(memory)
+    }
+
+    /// Reads the person's memory from the store again when another process
+    /// (another robot on the fleet's database) wrote it since this one last
+    /// read or wrote; returns whether it did. A store that only this
+    /// process writes is not read. An unreachable store is an error, and
+    /// what is held stays as it was.
+    pub fn refresh(&mut self) -> Result<bool> {
+        match self.store.revision(&self.user)? {
+            Some(now) if Some(now) != self.revision => {
+                self.reload()?;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+
+    /// Loads the person's memory (the revision read first: a write between
+    /// the two reads is read again at the next refresh, never missed).
+    /// Episodes beyond the capacity are evicted, oldest first.
+    fn reload(&mut self) -> Result<()> {
+        let revision = self.store.revision(&self.user)?;
+        let mut data = self.store.load(&self.user)?;
+        let excess = data
+            .episodes
+            .len()
+            .saturating_sub(self.config.capacity.max(1));
+        let mut revision = revision;
         if excess > 0 {
             let evict: Vec<EpisodeId> = data.episodes[..excess].iter().map(|(i, _)| *i).collect();
-            store.commit(
-                user,
+            let c = self.store.commit(
+                &self.user,
                 &TurnWrite {
                     evict,
                     ..TurnWrite::default()
                 },
             )?;
+            revision = following(revision, c.revision);
             data.episodes.drain(..excess);
         }
-        let mut matrix = LatentMatrix::new(config.dim, config.capacity);
+        let mut matrix = LatentMatrix::new(self.config.dim, self.config.capacity);
         for (id, e) in &data.episodes {
             matrix.push(*id, &e.latent, e.rho)?;
         }
-        Ok(Self {
-            store,
-            user: user.to_string(),
-            config,
-            data,
-            matrix,
-        })
+        self.data = data;
+        self.matrix = matrix;
+        self.revision = revision;
+        Ok(())
+    }
+
+    /// Commits `turn` and keeps track of the revision; returns its id.
+    fn commit(&mut self, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+        let c = self.store.commit(&self.user, turn)?;
+        self.revision = following(self.revision, c.revision);
+        Ok(c.id)
     }
 
     /// The user this memory belongs to.
@@ -181,13 +236,10 @@ impl<S: MemoryStore> Memory<S> {
         let latent = episode.latent.clone();
         let rho = episode.rho;
         turn.episode = Some(episode);
-        let id = self
-            .store
-            .commit(&self.user, &turn)?
-            .ok_or_else(|| Error::BadRecord {
-                line: None,
-                detail: "the store assigned no episode id".into(),
-            })?;
+        let id = self.commit(&turn)?.ok_or_else(|| Error::BadRecord {
+            line: None,
+            detail: "the store assigned no episode id".into(),
+        })?;
         apply(&mut self.data, &turn, Some(id));
         self.matrix.push(id, &latent, rho)?;
         Ok(id)
@@ -213,7 +265,7 @@ impl<S: MemoryStore> Memory<S> {
             semantic,
             ..TurnWrite::default()
         };
-        self.store.commit(&self.user, &turn)?;
+        self.commit(&turn)?;
         apply(&mut self.data, &turn, None);
         let mut matrix = LatentMatrix::new(self.config.dim, self.config.capacity);
         for (i, e) in &self.data.episodes {
@@ -239,7 +291,7 @@ impl<S: MemoryStore> Memory<S> {
             corrections: vec![(id, e)],
             ..TurnWrite::default()
         };
-        self.store.commit(&self.user, &turn)?;
+        self.commit(&turn)?;
         apply(&mut self.data, &turn, None);
         Ok(true)
     }
@@ -247,7 +299,7 @@ impl<S: MemoryStore> Memory<S> {
     /// Applies taught changes without an episode (e.g. `sil memory forget`).
     pub fn teach(&mut self, teach: &[Teach]) -> Result<()> {
         let turn = self.taught_writes(teach, now_ms(), Source::Episode(None));
-        self.store.commit(&self.user, &turn)?;
+        self.commit(&turn)?;
         apply(&mut self.data, &turn, None);
         Ok(())
     }

@@ -26,7 +26,7 @@ use crate::rows::{
     write_tables, write_turn, TurnRows,
 };
 use crate::semantic::TaskPatterns;
-use crate::store::{remap_sources, MemoryStore, TurnWrite, UserData};
+use crate::store::{remap_sources, Committed, MemoryStore, TurnWrite, UserData};
 use crate::taught::{PastDefinition, Taught, TaughtKind};
 use crate::{Error, Result};
 use postgres::{Client, IsolationLevel, NoTls, Transaction};
@@ -34,10 +34,11 @@ use sil_core::{Episode, EpisodeId};
 use std::sync::{Mutex, MutexGuard};
 
 /// The newest schema this build writes.
-pub const PG_SCHEMA_VERSION: i64 = 1;
+pub const PG_SCHEMA_VERSION: i64 = 2;
 
 /// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
-const MIGRATIONS: &[&str] = &[r#"
+const MIGRATIONS: &[&str] = &[
+    r#"
 CREATE TABLE sil_schema (version BIGINT NOT NULL);
 INSERT INTO sil_schema (version) VALUES (0);
 CREATE TABLE episodes (
@@ -80,7 +81,16 @@ CREATE TABLE taught_history (
     origin         TEXT
 );
 CREATE INDEX taught_history_by_person ON taught_history (person, kind, id);
-"#];
+"#,
+    r#"
+-- Schema 2: a revision per person, raised by every write of their memory,
+-- so that a robot sees at the start of a turn whether another robot wrote.
+CREATE TABLE revisions (
+    person   TEXT   PRIMARY KEY,
+    revision BIGINT NOT NULL
+);
+"#,
+];
 
 /// The advisory lock key under which migrations run ("SILm").
 const MIGRATION_LOCK: i64 = 0x5349_4c6d;
@@ -133,6 +143,19 @@ fn describe(e: &postgres::Error) -> String {
         Some(db) => format!("{} ({})", db.message(), db.code().code()),
         None => e.to_string(),
     }
+}
+
+/// Raises `person`'s revision (their first write: 1); returns it. The row
+/// lock also orders two robots' writes of one person.
+fn bump(tx: &mut Transaction<'_>, person: &str) -> Result<i64> {
+    Ok(tx
+        .query_one(
+            "INSERT INTO revisions (person, revision) VALUES ($1, 1)
+             ON CONFLICT (person) DO UPDATE SET revision = revisions.revision + 1
+             RETURNING revision",
+            &[&person],
+        )?
+        .get(0))
 }
 
 /// Whether `e` says the server is gone or going (a closed connection, no
@@ -477,9 +500,20 @@ impl MemoryStore for PgStore {
         self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| load_in(tx, user))
     }
 
-    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
-            write_turn(&mut Rows(tx), user, turn)
+            let id = write_turn(&mut Rows(tx), user, turn)?;
+            Ok(Committed {
+                id,
+                revision: Some(bump(tx, user)?),
+            })
+        })
+    }
+
+    fn revision(&self, user: &str) -> Result<Option<i64>> {
+        self.in_transaction(IsolationLevel::ReadCommitted, true, |tx| {
+            let row = tx.query_opt("SELECT revision FROM revisions WHERE person = $1", &[&user])?;
+            Ok(Some(row.map_or(0, |r| r.get(0))))
         })
     }
 
@@ -503,6 +537,7 @@ impl MemoryStore for PgStore {
             for table in ["episodes", "semantic", "taught", "taught_history"] {
                 tx.execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
             }
+            bump(tx, user)?;
             Ok(())
         })
     }
@@ -520,7 +555,9 @@ impl MemoryStore for PgStore {
             for (_, e) in &data.episodes {
                 fresh.push(rows.insert_episode(user, e, None)?);
             }
-            write_tables(&mut rows, user, &remap_sources(data, &fresh))
+            write_tables(&mut rows, user, &remap_sources(data, &fresh))?;
+            bump(rows.0, user)?;
+            Ok(())
         })
     }
 
@@ -537,7 +574,9 @@ impl MemoryStore for PgStore {
                                  (SELECT last_value FROM episodes_id_seq)))",
                 &[],
             )?;
-            write_tables(&mut rows, user, data)
+            write_tables(&mut rows, user, data)?;
+            bump(rows.0, user)?;
+            Ok(())
         })
     }
 }

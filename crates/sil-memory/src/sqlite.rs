@@ -15,7 +15,7 @@ use crate::rows::{
     write_tables, write_turn, TaughtRow, TurnRows,
 };
 use crate::semantic::TaskPatterns;
-use crate::store::{remap_sources, MemoryStore, TurnWrite, UserData};
+use crate::store::{remap_sources, Committed, MemoryStore, TurnWrite, UserData};
 use crate::taught::{PastDefinition, Taught, TaughtKind};
 use crate::{Error, Result};
 use rusqlite::{params, Connection, OpenFlags, OptionalExtension, Transaction};
@@ -487,7 +487,7 @@ impl MemoryStore for SqliteStore {
         Ok(data)
     }
 
-    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
         let path = self.path.clone();
         let tx = self.transaction()?;
         let id = write_turn(&mut Rows(&tx), user, turn).map_err(|e| match e {
@@ -495,7 +495,13 @@ impl MemoryStore for SqliteStore {
             other => other,
         })?;
         tx.commit().map_err(|e| classify(&path, e))?;
-        Ok(id)
+        Ok(Committed { id, revision: None })
+    }
+
+    fn revision(&self, _user: &str) -> Result<Option<i64>> {
+        // A person's memory in a file has one writer: the process holding
+        // the person's lock.
+        Ok(None)
     }
 
     fn users(&self) -> Result<Vec<String>> {

@@ -128,13 +128,27 @@ pub struct TurnWrite {
     pub corrections: Vec<(EpisodeId, Episode)>,
 }
 
+/// What a commit wrote.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Committed {
+    /// The new episode's id, when the turn had one.
+    pub id: Option<EpisodeId>,
+    /// The person's revision after this write, in a store that others
+    /// write too ([`MemoryStore::revision`]).
+    pub revision: Option<i64>,
+}
+
 /// A store of users' memories.
 pub trait MemoryStore {
     /// Everything stored for `user` (empty for a new user).
     fn load(&self, user: &str) -> Result<UserData>;
     /// Writes one turn atomically; returns the new episode's id (ids increase
-    /// with every episode stored).
-    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>>;
+    /// with every episode stored) and the person's revision after it.
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed>;
+    /// A number that changes with every write of `user`'s memory, in a
+    /// store that other processes write too (a fleet's PostgreSQL); `None`
+    /// where this process is the only writer of `user`'s memory.
+    fn revision(&self, user: &str) -> Result<Option<i64>>;
     /// Users with stored memory.
     fn users(&self) -> Result<Vec<String>>;
     /// Removes everything of `user`.
@@ -152,8 +166,11 @@ impl<S: MemoryStore + ?Sized> MemoryStore for Box<S> {
     fn load(&self, user: &str) -> Result<UserData> {
         (**self).load(user)
     }
-    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
         (**self).commit(user, turn)
+    }
+    fn revision(&self, user: &str) -> Result<Option<i64>> {
+        (**self).revision(user)
     }
     fn users(&self) -> Result<Vec<String>> {
         (**self).users()
@@ -261,10 +278,14 @@ impl MemoryStore for InMemoryStore {
         Ok(self.users.get(user).cloned().unwrap_or_default())
     }
 
-    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
+    fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
         let id = turn.episode.as_ref().map(|_| self.fresh_id());
         apply(self.users.entry(user.to_string()).or_default(), turn, id);
-        Ok(id)
+        Ok(Committed { id, revision: None })
+    }
+
+    fn revision(&self, _user: &str) -> Result<Option<i64>> {
+        Ok(None)
     }
 
     fn users(&self) -> Result<Vec<String>> {

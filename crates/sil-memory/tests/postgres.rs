@@ -279,3 +279,54 @@ fn a_server_restart_is_an_error_then_the_store_goes_on() {
         .collect();
     assert_eq!(inputs, ["before", "after"]);
 }
+
+#[test]
+fn a_robot_sees_another_robots_write_at_its_next_refresh_and_not_its_own() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = fresh(&b);
+    let mut robot1 = memory(&url, "alice");
+    let mut robot2 = memory(&url, "alice");
+    assert!(!robot2.refresh().unwrap(), "nothing written yet");
+    robot1
+        .record(
+            episode(
+                "alice",
+                "patrol means the kitchen",
+                latent(1, 0.0),
+                0.9,
+                true,
+            ),
+            &[alias("patrol", "kitchen")],
+        )
+        .unwrap();
+    assert!(!robot1.refresh().unwrap(), "its own write is not read back");
+    assert!(robot2.procedures().get("patrol").is_none());
+    assert!(robot2.refresh().unwrap());
+    assert!(robot2.procedures().get("patrol").is_some());
+    assert_eq!(robot2.len(), 1);
+    assert!(!robot2.refresh().unwrap(), "read once");
+    // Both write, one after the other: each sees the other's next.
+    robot2
+        .record(
+            episode("alice", "from robot 2", latent(2, 0.0), 0.9, true),
+            &[],
+        )
+        .unwrap();
+    robot1
+        .record(
+            episode("alice", "from robot 1", latent(3, 0.0), 0.9, true),
+            &[],
+        )
+        .unwrap();
+    assert!(robot1.refresh().unwrap() && robot2.refresh().unwrap());
+    assert_eq!((robot1.len(), robot2.len()), (3, 3));
+    // Forgetting on one robot is seen on the other.
+    robot1
+        .teach(&[Teach::Forget {
+            kind: TaughtKind::Procedure,
+            phrase: "patrol".into(),
+        }])
+        .unwrap();
+    assert!(robot2.refresh().unwrap());
+    assert!(robot2.procedures().get("patrol").is_none());
+}

@@ -394,6 +394,18 @@ impl Agent {
             Self::say(sink, &mut r, text);
             return Ok(r);
         }
+        // Another robot of the fleet may have written this person's memory
+        // since; and with the memory server gone the robot does not act, as
+        // it could not remember what it did (a stop, above, never waits).
+        if let Err(e) = self.memory.refresh() {
+            tracing::warn!("memory unavailable: {e}");
+            return Ok(Self::only_said(
+                sink,
+                format!(
+                    "I can't reach my memory right now ({e}), so I won't act on that. Please say it again in a moment."
+                ),
+            ));
+        }
         let mut text = trimmed.to_string();
         // Words left open are resolved by this turn, or by the answer to
         // the question this turn asked about them.
