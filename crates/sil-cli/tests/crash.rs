@@ -2,7 +2,9 @@
 //! forget`, at varied moments: after each, every turn a chat reported done
 //! is stored, an import wrote its person wholly or not at all, a forget
 //! removed its definition or left it, the database opens (SQLite's quick
-//! check passes) and the person's lock is free again.
+//! check passes) and the person's lock is free again. And 30 SIGKILLs of
+//! chats on a fleet's PostgreSQL memory: no committed turn lost, no turn
+//! half written, no reference left dangling.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
@@ -13,13 +15,12 @@ use std::path::Path;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-/// Episodes of `user` as `sil memory show` counts them (the database must open).
-fn episodes(home: &Path, user: &str) -> usize {
-    let out = run(
-        &["memory", "show", "--user", user, "--episodes", "0"],
-        b"",
-        home,
-    );
+/// Episodes of `user` as `sil memory show` counts them (the database,
+/// `db` as `--db` takes it or the home's file, must open).
+fn episodes(home: &Path, user: &str, db: &[&str]) -> usize {
+    let mut args = vec!["memory", "show", "--user", user, "--episodes", "0"];
+    args.extend_from_slice(db);
+    let out = run(&args, b"", home);
     assert!(out.status.success(), "the database no longer opens");
     let text = String::from_utf8_lossy(&out.stdout).to_string();
     text.split_whitespace()
@@ -42,9 +43,12 @@ impl Delays {
     }
 }
 
-/// One chat of `user` killed after `delay`: the number of turns it reported done.
-fn killed_chat(home: &Path, user: &str, delay: Duration) -> usize {
-    let mut child = spawn(&["chat", "--json", "--user", user], home);
+/// One chat of `user` (on `db`, as `--db` takes it, or the home's file)
+/// killed after `delay`: the number of turns it reported done.
+fn killed_chat(home: &Path, user: &str, db: &[&str], delay: Duration) -> usize {
+    let mut args = vec!["chat", "--json", "--user", user];
+    args.extend_from_slice(db);
+    let mut child = spawn(&args, home);
     let mut stdin = child.stdin.take().unwrap();
     let feeder = std::thread::spawn(move || {
         // At most 120 turns a chat: 15 chats of a person stay under the
@@ -119,14 +123,15 @@ fn a_hundred_sigkills_across_chat_import_and_forget_lose_nothing_committed() {
     let mut total = 0;
     for i in 0..30 {
         let user = format!("kim{}", i % 2);
-        let stored = episodes(home, &user);
+        let stored = episodes(home, &user, &[]);
         let done = killed_chat(
             home,
             &user,
+            &[],
             Duration::from_millis(delays.next_ms(2000, 5000)),
         );
         kills += 1;
-        let now = episodes(home, &user);
+        let now = episodes(home, &user, &[]);
         assert!(
             now >= stored + done,
             "{user}: {done} turns reported done, {} stored",
@@ -155,7 +160,7 @@ fn a_hundred_sigkills_across_chat_import_and_forget_lose_nothing_committed() {
         child.wait().unwrap();
         writer.join().unwrap();
         kills += 1;
-        let n = episodes(home, &user);
+        let n = episodes(home, &user, &[]);
         assert!(n == 0 || n == 1500, "{user}: {n} episodes");
     }
     // 35 forgets of taught aliases, killed within 0.3 s: each gone or kept.
@@ -195,4 +200,60 @@ fn a_hundred_sigkills_across_chat_import_and_forget_lose_nothing_committed() {
         "100 SIGKILLs in {:.0} s; {total} turns of killed chats stored",
         t.elapsed().as_secs_f64()
     );
+}
+
+#[test]
+fn thirty_sigkills_of_chats_on_postgres_lose_no_turn_and_leave_none_half_written() {
+    let Some(db) = common::TestDb::new() else {
+        return;
+    };
+    let home = home_with_models();
+    let home = home.path();
+    let on_pg = ["--db", db.url.as_str()];
+    let mut delays = Delays(11);
+    for user in ["pia0", "pia1"] {
+        let mut args = vec!["chat", "--json", "--user", user];
+        args.extend_from_slice(&on_pg);
+        assert!(run(&args, b"turn left 10 degrees\n", home).status.success());
+    }
+    let mut total = 0;
+    for i in 0..30 {
+        let user = format!("pia{}", i % 2);
+        let stored = episodes(home, &user, &on_pg);
+        let done = killed_chat(
+            home,
+            &user,
+            &on_pg,
+            Duration::from_millis(delays.next_ms(2000, 5000)),
+        );
+        let now = episodes(home, &user, &on_pg);
+        assert!(
+            now >= stored + done,
+            "{user}: {done} turns reported done, {} stored",
+            now - stored
+        );
+        total += now - stored;
+        // No half-written turn: every episode's task has its semantic
+        // entry (written in the same transaction), no definition names an
+        // episode that is not there, and the revision counts every write.
+        let check = common::psql(
+            &db.url,
+            "SELECT (SELECT count(*) FROM episodes e WHERE NOT EXISTS
+                       (SELECT 1 FROM semantic s WHERE s.person = e.person AND s.task_type = e.task_type))
+                 || ' ' || (SELECT count(*) FROM taught t WHERE t.source_episode IS NOT NULL AND NOT EXISTS
+                       (SELECT 1 FROM episodes e WHERE e.id = t.source_episode))
+                 || ' ' || (SELECT count(*) FROM episodes e WHERE (SELECT revision FROM revisions r WHERE r.person = e.person) IS NULL)",
+        );
+        assert_eq!(check.trim(), "0 0 0", "after kill {i}");
+    }
+    let counted: usize = common::psql(&db.url, "SELECT count(*) FROM episodes")
+        .trim()
+        .parse()
+        .unwrap();
+    assert_eq!(
+        counted,
+        2 + total,
+        "the table holds what the people were shown"
+    );
+    println!("30 SIGKILLs on PostgreSQL; {total} turns of killed chats stored");
 }

@@ -6,58 +6,8 @@
 
 mod common;
 
+use common::{psql, TestDb};
 use std::path::Path;
-use std::process::Command;
-
-/// A fresh database on the test server, dropped at the end.
-struct TestDb {
-    admin: String,
-    name: String,
-    url: String,
-}
-
-impl TestDb {
-    fn new() -> Option<Self> {
-        let admin = match std::env::var("SIL_TEST_PG") {
-            Ok(u) if !u.is_empty() => u,
-            _ if std::env::var_os("CI").is_some() => {
-                panic!("SIL_TEST_PG is unset in CI: .ci/run starts a PostgreSQL server")
-            }
-            _ => {
-                eprintln!("skipped: SIL_TEST_PG is unset (bash .ci/postgres start DIR PORT)");
-                return None;
-            }
-        };
-        let name = format!("sil_cli_test_{}", std::process::id());
-        psql(&admin, &format!("CREATE DATABASE {name}"));
-        let base = admin.rsplit_once('/').unwrap().0;
-        let url = format!("{base}/{name}");
-        Some(Self { admin, name, url })
-    }
-}
-
-impl Drop for TestDb {
-    fn drop(&mut self) {
-        psql(
-            &self.admin,
-            &format!("DROP DATABASE IF EXISTS {} WITH (FORCE)", self.name),
-        );
-    }
-}
-
-/// The real `psql` client.
-fn psql(url: &str, sql: &str) -> String {
-    let out = Command::new("psql")
-        .args([url, "-Atc", sql])
-        .output()
-        .expect("psql (Debian's postgresql-client)");
-    assert!(
-        out.status.success(),
-        "psql {sql}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
 
 /// `sil --threads 1 args…` in `home`, with `stdin`; its standard output.
 fn sil(home: &Path, args: &[&str], stdin: &str) -> String {
