@@ -158,12 +158,16 @@ fn bump(tx: &mut Transaction<'_>, person: &str) -> Result<i64> {
         .get(0))
 }
 
-/// Whether `e` says the server is gone or going (a closed connection, no
-/// server answer, SQLSTATE class 08 "connection exception" or 57
-/// "operator intervention": a shutdown, a restart).
+/// Whether `e` says the server is gone or going: a closed connection, a
+/// failure to talk to it (an I/O error underneath), or SQLSTATE class 08
+/// "connection exception" or 57 "operator intervention" (a shutdown, a
+/// restart).
 fn server_gone(e: &postgres::Error) -> bool {
+    if e.is_closed() {
+        return true;
+    }
     match e.as_db_error() {
-        None => true,
+        None => std::error::Error::source(e).is_some_and(|s| s.is::<std::io::Error>()),
         Some(db) => {
             let code = db.code().code();
             code.starts_with("08") || code.starts_with("57")
@@ -172,7 +176,7 @@ fn server_gone(e: &postgres::Error) -> bool {
 }
 
 fn db(shown: &str, e: postgres::Error) -> Error {
-    if e.is_closed() || server_gone(&e) {
+    if server_gone(&e) {
         unavailable(shown, &e)
     } else {
         Error::Postgres {
@@ -188,24 +192,25 @@ impl PgStore {
     /// schema. A database holding other tables but not SIL's, or SIL's
     /// tables of a newer schema, is refused untouched.
     pub fn open(url: &str) -> Result<Self> {
-        let store = Self {
+        let store = Self::unconnected(url);
+        store.migrate()?;
+        Ok(store)
+    }
+
+    /// The store of `url`, not connected yet.
+    fn unconnected(url: &str) -> Self {
+        Self {
             client: Mutex::new(None),
             url: url.to_string(),
             shown: redacted(url),
-        };
-        store.migrate()?;
-        Ok(store)
+        }
     }
 
     /// Connects to SIL's memory at `url`, which must hold it already (a
     /// mistyped database is an error, not a new empty memory); an older
     /// schema is migrated.
     pub fn open_existing(url: &str) -> Result<Self> {
-        let store = Self {
-            client: Mutex::new(None),
-            url: url.to_string(),
-            shown: redacted(url),
-        };
+        let store = Self::unconnected(url);
         if store.schema_version()? == 0 {
             return Err(Error::NoPgMemory { url: store.shown });
         }
