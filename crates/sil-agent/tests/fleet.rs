@@ -9,7 +9,7 @@
 mod backend;
 mod common;
 
-use backend::{pg_url, Backend, Db};
+use backend::{pg_url, Backend, Cluster, Db};
 use common::{agent_with, distance_to, say};
 use sil_agent::{Agent, Variant};
 use sil_memory::PgStore;
@@ -107,38 +107,17 @@ fn a_robot_whose_memory_server_stops_says_so_does_not_move_and_goes_on() {
         eprintln!("skipped: {why}");
         return;
     }
-    // A server of its own, stopped and started by the script CI uses.
-    let dir = tempfile::tempdir().unwrap();
-    let cluster = dir.path().join("pg");
-    let root = cluster.to_str().unwrap().to_string();
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../../.ci/postgres");
-    let server = |args: &[&str]| {
-        let out = std::process::Command::new("bash")
-            .arg(script)
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap().trim().to_string()
-    };
-    let url = server(&["start", &root, &port.to_string()]);
+    // A server of its own, stopped and started under the running agent.
+    let server = Cluster::start();
+    let (url, dir) = (server.url.clone(), tempfile::tempdir().unwrap());
     let mut a = robot(&url, "alice", dir.path());
     let (r, _) = say(&mut a, "go to the kitchen");
     assert!(r.success(), "{:?}", r.said);
     let before = a.robot().pose();
-    server(&["stop", &root]);
+    server.stop();
     let (r, _) = say(&mut a, "go to the corridor");
     let said = r.said.join(" ");
-    server(&["resume", &root]);
+    server.resume();
     assert!(!r.success() && said.contains("memory"), "{said}");
     assert_eq!(a.robot().pose(), before, "it did not move");
     let (r, _) = say(&mut a, "go to the corridor");
@@ -150,5 +129,4 @@ fn a_robot_whose_memory_server_stops_says_so_does_not_move_and_goes_on() {
         .map(|(_, e)| e.input.clone())
         .collect();
     assert_eq!(inputs, ["go to the kitchen", "go to the corridor"]);
-    server(&["stop", &root]);
 }

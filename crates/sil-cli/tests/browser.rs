@@ -110,6 +110,18 @@ async fn say(browser: &Client, text: &str) {
         .unwrap();
 }
 
+/// Waits for the element at `at`, then clicks it.
+async fn click(browser: &Client, at: Locator<'_>) {
+    browser
+        .wait()
+        .for_element(at)
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+}
+
 /// Turns of the session that have ended.
 fn finished(state: &Value) -> usize {
     state["turns"]
@@ -442,28 +454,9 @@ async fn the_page_drives_the_robot_in_a_real_browser() {
     // The satisfaction control after the task: two of five and "needed more
     // clarification"; the memory view shows that this person is asked
     // more readily now.
-    browser
-        .wait()
-        .for_element(Locator::Css("#stars button:nth-child(2)"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
-    browser
-        .find(Locator::Id("fb-more"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
-    browser
-        .find(Locator::Id("fb-send"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    click(&browser, Locator::Css("#stars button:nth-child(2)")).await;
+    click(&browser, Locator::Id("fb-more")).await;
+    click(&browser, Locator::Id("fb-send")).await;
     eventually("the memory view shows the readiness", 20, || async {
         match browser.find(Locator::Id("ask-readiness")).await {
             Ok(e) => e.text().await.unwrap_or_default().contains("more readily"),

@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::backend::{pg_url, with_database, Backend, Db};
+use common::backend::{pg_url, with_database, Backend, Cluster, Db};
 use common::{episode, latent};
 use sil_memory::{
     export, migrate, Error, Memory, MemoryConfig, MemoryStore, PgStore, SqliteStore, TaughtKind,
@@ -215,45 +215,15 @@ fn a_max_id(store: &SqliteStore) -> i64 {
 
 #[test]
 fn a_server_restart_is_an_error_then_the_store_goes_on() {
-    // A cluster of its own (the other tests share the test server), made
-    // by the script CI uses, on a free loopback port.
     if let Err(why) = pg_url() {
         eprintln!("skipped: {why}");
         return;
     }
-    let dir = tempfile::tempdir().unwrap();
-    let cluster = dir.path().join("pg");
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
-    let ci = concat!(env!("CARGO_MANIFEST_DIR"), "/../../.ci/postgres");
-    let server = |args: &[&str]| {
-        let out = std::process::Command::new("bash")
-            .arg(ci)
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap().trim().to_string()
-    };
-    let root = cluster.to_str().unwrap();
-    let url = server(&["start", root, &port.to_string()]);
-    struct Down<'a>(&'a dyn Fn(&[&str]) -> String, &'a str);
-    impl Drop for Down<'_> {
-        fn drop(&mut self) {
-            (self.0)(&["stop", self.1]);
-        }
-    }
-    let mut m = memory(&url, "alice");
+    let server = Cluster::start();
+    let mut m = memory(&server.url, "alice");
     m.record(episode("alice", "before", latent(1, 0.0), 0.9, true), &[])
         .unwrap();
-    server(&["stop", root]);
+    server.stop();
     // Down: an error that says so, and nothing changes in the memory.
     let e = m
         .record(
@@ -261,15 +231,14 @@ fn a_server_restart_is_an_error_then_the_store_goes_on() {
             &[],
         )
         .unwrap_err();
+    server.resume();
     assert!(matches!(e, Error::Unavailable { .. }), "{e}");
     assert!(e.to_string().contains("unavailable"), "{e}");
     assert_eq!(m.len(), 1);
-    server(&["resume", root]);
-    let _down = Down(&server, root);
     // Up again: the connection is reopened at the next call.
     m.record(episode("alice", "after", latent(2, 0.0), 0.9, true), &[])
         .unwrap();
-    let store = PgStore::open(&url).unwrap();
+    let store = PgStore::open(&server.url).unwrap();
     let inputs: Vec<String> = store
         .load("alice")
         .unwrap()

@@ -132,6 +132,73 @@ impl Drop for Backend {
     }
 }
 
+/// A PostgreSQL server of a test's own (the others share the test
+/// server), made by the script CI uses (`.ci/postgres`) on a free loopback
+/// port, to be stopped and started under a running store; stopped when
+/// dropped.
+pub struct Cluster {
+    dir: tempfile::TempDir,
+    /// Its URL.
+    pub url: String,
+}
+
+impl Cluster {
+    /// A new cluster, started.
+    pub fn start() -> Self {
+        let dir = tempfile::tempdir().unwrap();
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .port();
+        let mut cluster = Self {
+            dir,
+            url: String::new(),
+        };
+        cluster.url = cluster.script(&["start", &port.to_string()]);
+        cluster
+    }
+
+    /// Stops the server (fast shutdown).
+    pub fn stop(&self) {
+        self.script(&["stop"]);
+    }
+
+    /// Starts the stopped server again on the same port.
+    pub fn resume(&self) {
+        self.script(&["resume"]);
+    }
+
+    fn script(&self, args: &[&str]) -> String {
+        let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../../.ci/postgres");
+        let root = self.dir.path().join("pg");
+        let out = std::process::Command::new("bash")
+            .arg(script)
+            .arg(args[0])
+            .arg(&root)
+            .args(&args[1..])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap().trim().to_string()
+    }
+}
+
+impl Drop for Cluster {
+    fn drop(&mut self) {
+        let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../../.ci/postgres");
+        let _ = std::process::Command::new("bash")
+            .arg(script)
+            .arg("stop")
+            .arg(self.dir.path().join("pg"))
+            .output();
+    }
+}
+
 /// Runs each named test function (`fn(&Backend)`) on both backends, as
 /// `sqlite::NAME` and `postgres::NAME`.
 #[macro_export]
