@@ -204,12 +204,15 @@ fn a_hundred_sigkills_across_chat_import_and_forget_lose_nothing_committed() {
 
 #[test]
 fn thirty_sigkills_of_chats_on_postgres_lose_no_turn_and_leave_none_half_written() {
-    let Some(db) = common::TestDb::new() else {
+    let Some(b) = common::backend::Backend::postgres() else {
         return;
+    };
+    let common::backend::Db::Postgres(db) = b.db() else {
+        unreachable!("a PostgreSQL database")
     };
     let home = home_with_models();
     let home = home.path();
-    let on_pg = ["--db", db.url.as_str()];
+    let on_pg = ["--db", db.as_str()];
     let mut delays = Delays(11);
     for user in ["pia0", "pia1"] {
         let mut args = vec!["chat", "--json", "--user", user];
@@ -237,7 +240,7 @@ fn thirty_sigkills_of_chats_on_postgres_lose_no_turn_and_leave_none_half_written
         // entry (written in the same transaction), no definition names an
         // episode that is not there, and the revision counts every write.
         let check = common::psql(
-            &db.url,
+            &db,
             "SELECT (SELECT count(*) FROM episodes e WHERE NOT EXISTS
                        (SELECT 1 FROM semantic s WHERE s.person = e.person AND s.task_type = e.task_type))
                  || ' ' || (SELECT count(*) FROM taught t WHERE t.source_episode IS NOT NULL AND NOT EXISTS
@@ -246,7 +249,7 @@ fn thirty_sigkills_of_chats_on_postgres_lose_no_turn_and_leave_none_half_written
         );
         assert_eq!(check.trim(), "0 0 0", "after kill {i}");
     }
-    let counted: usize = common::psql(&db.url, "SELECT count(*) FROM episodes")
+    let counted: usize = common::psql(&db, "SELECT count(*) FROM episodes")
         .trim()
         .parse()
         .unwrap();

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{psql, TestDb};
+use common::backend::{with_database, Backend, Db};
 use std::path::Path;
 
 /// `sil --threads 1 args…` in `home`, with `stdin`; its standard output.
@@ -24,9 +24,12 @@ fn sil(home: &Path, args: &[&str], stdin: &str) -> String {
 
 #[test]
 fn what_alice_taught_one_robot_the_next_one_knows_and_memories_migrate_exactly() {
-    let Some(db) = TestDb::new() else { return };
+    let Some(b) = Backend::postgres() else { return };
+    let (Db::Postgres(db), Db::Postgres(back)) = (b.db(), b.db()) else {
+        unreachable!("PostgreSQL databases")
+    };
     let (robot1, robot2) = (common::home_with_models(), common::home_with_models());
-    let pg = db.url.as_str();
+    let pg = db.as_str();
     let said = sil(
         robot1.path(),
         &["chat", "--db", pg, "--user", "alice"],
@@ -65,20 +68,14 @@ fn what_alice_taught_one_robot_the_next_one_knows_and_memories_migrate_exactly()
         "",
     );
     assert!(moved.contains("moved 1 person and 2 episodes"), "{moved}");
-    let back = TestDb {
-        admin: db.admin.clone(),
-        name: format!("{}_back", db.name),
-        url: format!("{}_back", db.url),
-    };
-    psql(&db.admin, &format!("CREATE DATABASE {}", back.name));
     let moved = sil(
         robot1.path(),
-        &["memory", "migrate", "--from", &file_arg, "--to", &back.url],
+        &["memory", "migrate", "--from", &file_arg, "--to", &back],
         "",
     );
     assert!(moved.contains("both export the same"), "{moved}");
     let export = |from: &str| sil(robot1.path(), &["memory", "export", "--db", from], "");
-    assert_eq!(export(pg), export(&back.url), "exact, ids included");
+    assert_eq!(export(pg), export(&back), "exact, ids included");
     // Into a database that holds memory: refused, nothing written.
     let out = common::run(
         &["memory", "migrate", "--from", &file_arg, "--to", pg],
@@ -93,7 +90,12 @@ fn what_alice_taught_one_robot_the_next_one_knows_and_memories_migrate_exactly()
     );
     // A database with no SIL memory is an error for the commands that read.
     let out = common::run(
-        &["memory", "show", "--db", &format!("{}_none", db.url)],
+        &[
+            "memory",
+            "show",
+            "--db",
+            &with_database(pg, "sil_no_such_db"),
+        ],
         b"",
         robot1.path(),
     );

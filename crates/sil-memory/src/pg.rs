@@ -218,11 +218,6 @@ impl PgStore {
         Ok(store)
     }
 
-    /// The database's address, its password hidden.
-    pub fn shown_url(&self) -> &str {
-        &self.shown
-    }
-
     /// The client, connected (again, when the server closed it).
     fn client(&self) -> Result<MutexGuard<'_, Option<Client>>> {
         let mut guard = self.client.lock().unwrap_or_else(|e| e.into_inner());

@@ -134,52 +134,10 @@ impl Drop for Proc {
     }
 }
 
-/// Databases made by this test process so far.
-static NEXT_DB: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-
-/// A fresh database on the test server, dropped at the end.
-pub struct TestDb {
-    /// The server's URL (a role that may create databases).
-    pub admin: String,
-    /// The database's name.
-    pub name: String,
-    /// The database's URL.
-    pub url: String,
-}
-
-impl TestDb {
-    /// A new database, or `None` (said) without `SIL_TEST_PG` outside CI.
-    pub fn new() -> Option<Self> {
-        let admin = match std::env::var("SIL_TEST_PG") {
-            Ok(u) if !u.is_empty() => u,
-            _ if std::env::var_os("CI").is_some() => {
-                panic!("SIL_TEST_PG is unset in CI: .ci/run starts a PostgreSQL server")
-            }
-            _ => {
-                eprintln!("skipped: SIL_TEST_PG is unset (bash .ci/postgres start DIR PORT)");
-                return None;
-            }
-        };
-        let name = format!(
-            "sil_cli_test_{}_{}",
-            std::process::id(),
-            NEXT_DB.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
-        );
-        psql(&admin, &format!("CREATE DATABASE {name}"));
-        let base = admin.rsplit_once('/').unwrap().0;
-        let url = format!("{base}/{name}");
-        Some(Self { admin, name, url })
-    }
-}
-
-impl Drop for TestDb {
-    fn drop(&mut self) {
-        psql(
-            &self.admin,
-            &format!("DROP DATABASE IF EXISTS {} WITH (FORCE)", self.name),
-        );
-    }
-}
+/// Fresh databases on the test server (`SIL_TEST_PG`), shared with the
+/// memory's own tests.
+#[path = "../../../sil-memory/tests/common/backend.rs"]
+pub mod backend;
 
 /// The real `psql` client.
 pub fn psql(url: &str, sql: &str) -> String {
