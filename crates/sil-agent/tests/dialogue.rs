@@ -2,7 +2,7 @@
 //! inside a new instruction is no option number, the world's own "home" or
 //! "dock" comes before the start, a failed navigation does not stop the
 //! agent from acting, a question that did not help is narrowed and then
-//! given up on, a command with a part the robot cannot read names it, and a
+//! given up on (but a cancelled one is asked afresh), a command with a part the robot cannot read names it, and a
 //! command understood through a question is understood the next time.
 //! Motion is checked on the simulator's pose, never on what the agent says.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -135,6 +135,15 @@ fn a_question_that_did_not_help_is_narrowed_then_given_up() {
     // An answer that works clears the count.
     let (r, _) = say(&mut a, "go to the kitchen");
     assert_eq!(r.outcome, OutcomeStatus::Succeeded, "{:?}", r.said);
+
+    // A question cancelled by a stop word did not fail to help: asked again
+    // afterwards, it is asked as the first time, not narrowed.
+    let (_, e1) = say(&mut a, "go to the library");
+    let q1 = question_of(&e1).unwrap();
+    let (r, _) = say(&mut a, "stop");
+    assert!(said(&r).contains("cancelled"), "{:?}", r.said);
+    let (_, e2) = say(&mut a, "go to the library");
+    assert_eq!(question_of(&e2).unwrap(), q1);
 }
 
 #[test]

@@ -183,6 +183,45 @@ fn wait_reply(out: &Proc, needle: &str, secs: u64) -> String {
     panic!("no reply containing {needle:?}; replies: {:?}", data(out));
 }
 
+/// A zero velocity as `rostopic echo -p` prints a Twist.
+const ZERO: &str = "0.0,0.0,0.0,0.0,0.0,0.0";
+
+/// Says `command` on /llm_input and waits until the base is driven (a
+/// velocity that is not zero on /cmd_vel, echoed by `cmd`), confirming
+/// with "yes" when the agent asks to be sure first (it may: the test's
+/// earlier feedback rated a turn as failed).
+fn start_drive(m: &Master, out: &Proc, cmd: &Proc, command: &str) {
+    let (said, sent) = (data(out).len(), data(cmd).len());
+    m.say("/llm_input", command);
+    let mut confirmed = false;
+    let driven = wait_until(30, || {
+        if !confirmed
+            && data(out)[said..]
+                .iter()
+                .any(|r| r.starts_with("Just to be sure"))
+        {
+            m.say("/llm_input", "yes");
+            confirmed = true;
+        }
+        data(cmd)[sent..]
+            .iter()
+            .any(|l| l != ZERO && !l.starts_with("field."))
+    });
+    assert!(driven, "{command:?} did not drive; replies {:?}", data(out));
+}
+
+/// Polls `done` every 50 ms for up to `secs`: whether it came to hold.
+fn wait_until(secs: u64, mut done: impl FnMut() -> bool) -> bool {
+    let end = Instant::now() + Duration::from_secs(secs);
+    while !done() {
+        if Instant::now() >= end {
+            return false;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    true
+}
+
 /// Every velocity the base received stayed within the office robot's limits.
 fn within_limits(log: &Path) -> usize {
     let text = std::fs::read_to_string(log).unwrap();
@@ -328,24 +367,21 @@ fn without_a_navigator_the_planner_drives_and_the_watchdog_stops_a_lost_robot() 
     wait_reply(&metrics, "\"interactions\":2", 20);
 
     // A stop word on /llm_input stops the motion without waiting for the turn.
-    m.say("/llm_input", "go forward 3 meters");
-    std::thread::sleep(Duration::from_millis(1500));
+    start_drive(&m, &out, &cmd, "go forward 3 meters");
     let t = m.probe(&["stop", "--topic", "/llm_input", "--text", "stop"]);
     eprintln!("stop word during a drive: {t}");
     let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
     assert!(zero < 100.0, "{t}");
 
     // The base dies mid-motion: zero velocity within the timeout, said so.
-    m.say("/llm_input", "go forward 3 meters");
-    std::thread::sleep(Duration::from_millis(1500));
+    // The two topics are echoed by separate processes, so the zero may be
+    // printed a little after the words; both must come.
+    start_drive(&m, &out, &cmd, "drive backward 2 meters");
     let before = data(&cmd).len();
     drop(base);
     wait_reply(&out, "I lost the robot", 10);
-    let after = data(&cmd)[before..].to_vec();
-    assert!(
-        after.iter().any(|l| l == "0.0,0.0,0.0,0.0,0.0,0.0"),
-        "no zero velocity after the base died: {after:?}"
-    );
+    let zeroed = wait_until(5, || data(&cmd)[before..].iter().any(|l| l == ZERO));
+    assert!(zeroed, "no zero velocity after the base died");
 
     // It comes back: the bridge says so and drives again.
     let _base = m.base(

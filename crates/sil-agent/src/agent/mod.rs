@@ -387,6 +387,9 @@ impl Agent {
             r.plan = Some(stop.paraphrase());
             r.reading = Some(stop);
             let text = if self.pending.take().is_some() {
+                // A cancelled question was not a question that failed to
+                // help: asked again later, it is asked afresh.
+                self.last_question = None;
                 "Okay, cancelled. What would you like me to do?"
             } else {
                 "Stopped."
