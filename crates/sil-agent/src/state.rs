@@ -61,13 +61,55 @@ impl SessionState {
             path: path.clone(),
             detail: format!("not a session state ({e}); move it away to start afresh"),
         })?;
-        if let Some(b) = &state.beliefs {
-            if b.config() != config {
-                tracing::info!("saved beliefs used other settings; starting them afresh");
-                state.beliefs = None;
+        state.fit(config);
+        Ok(state)
+    }
+
+    /// Reads a state kept elsewhere (a fleet's database), as [`Self::load`]
+    /// reads the file; `from` names the place in an error.
+    pub fn parse(text: &str, from: &Path, config: &CoreConfig) -> Result<Self> {
+        let mut state: Self = serde_json::from_str(text).map_err(|e| Error::State {
+            path: from.to_path_buf(),
+            detail: format!("not a session state ({e})"),
+        })?;
+        state.fit(config);
+        Ok(state)
+    }
+
+    /// Beliefs saved under another configuration (dimension, ablations)
+    /// start afresh.
+    fn fit(&mut self, config: &CoreConfig) {
+        if self.beliefs.as_ref().is_some_and(|b| b.config() != config) {
+            tracing::info!("saved beliefs used other settings; starting them afresh");
+            self.beliefs = None;
+        }
+    }
+
+    /// Two robots' states of one person brought together, field by field:
+    /// where `mine` changed a field since `base` (the state both last
+    /// shared) it is kept, otherwise `theirs` is taken. A field both
+    /// changed keeps `mine` (the later writer's).
+    pub fn merged(base: &Self, mine: &Self, theirs: &Self) -> Result<Self> {
+        let value = |s: &Self| {
+            serde_json::to_value(s).map_err(|e| Error::State {
+                path: PathBuf::from(STATE_FILE),
+                detail: e.to_string(),
+            })
+        };
+        let (base, mine, mut out) = (value(base)?, value(mine)?, value(theirs)?);
+        if let (Some(base), Some(mine), Some(out)) =
+            (base.as_object(), mine.as_object(), out.as_object_mut())
+        {
+            for (key, v) in mine {
+                if base.get(key) != Some(v) {
+                    out.insert(key.clone(), v.clone());
+                }
             }
         }
-        Ok(state)
+        serde_json::from_value(out).map_err(|e| Error::State {
+            path: PathBuf::from(STATE_FILE),
+            detail: e.to_string(),
+        })
     }
 
     /// Writes the state to `dir` atomically.
@@ -90,5 +132,33 @@ impl SessionState {
             return Err(err(e));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_robot_keeps_the_fields_it_changed() {
+        let base = SessionState {
+            visited_places: vec!["kitchen".into()],
+            ..SessionState::default()
+        };
+        let mine = SessionState {
+            terse: Some(true),
+            visited_places: vec!["lab".into(), "kitchen".into()],
+            ..base.clone()
+        };
+        let theirs = SessionState {
+            ask_readiness_steps: 2,
+            visited_places: vec!["toilet".into(), "kitchen".into()],
+            ..base.clone()
+        };
+        let m = SessionState::merged(&base, &mine, &theirs).unwrap();
+        assert_eq!(m.terse, Some(true));
+        assert_eq!(m.ask_readiness_steps, 2);
+        assert_eq!(m.visited_places, mine.visited_places, "both changed: mine");
+        assert_eq!(SessionState::merged(&base, &base, &theirs).unwrap(), theirs);
     }
 }

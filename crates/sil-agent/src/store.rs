@@ -1,7 +1,9 @@
 //! [`AnyStore`]: any [`MemoryStore`] behind one type, so the agent is not
 //! generic over where its memory lives (SQLite on disk, or in memory).
 
-use sil_memory::{Committed, MemoryStore, Result, TurnWrite, UserData};
+use sil_memory::{
+    Committed, MemoryStore, PersonState, PersonStateWrite, Result, StateSaved, TurnWrite, UserData,
+};
 
 /// A boxed memory store.
 pub struct AnyStore(pub Box<dyn MemoryStore + Send>);
@@ -33,5 +35,18 @@ impl MemoryStore for AnyStore {
     }
     fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
         self.0.restore_user(user, data)
+    }
+    fn keeps_person_state(&self) -> bool {
+        self.0.keeps_person_state()
+    }
+    fn person_state(&self, user: &str, newer_than: i64) -> Result<Option<PersonState>> {
+        self.0.person_state(user, newer_than)
+    }
+    fn save_person_state(
+        &mut self,
+        user: &str,
+        write: &PersonStateWrite<'_>,
+    ) -> Result<StateSaved> {
+        self.0.save_person_state(user, write)
     }
 }

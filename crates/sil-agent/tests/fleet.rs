@@ -2,7 +2,10 @@
 //! starts one): what alice teaches robot 1 robot 2 uses at its next turn,
 //! while both run; alice and bob at once on four robots lose no turn; and
 //! with the memory server stopped under a running robot it says so and does
-//! not move, then goes on when the server is back, nothing lost.
+//! not move, then goes on when the server is back, nothing lost; another
+//! robot resumes a person's beliefs, settings and φ from the database; and
+//! two robots that learn one person at once lose none of each other's
+//! learning.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 #[path = "../../sil-memory/tests/common/backend.rs"]
@@ -129,4 +132,114 @@ fn a_robot_whose_memory_server_stops_says_so_does_not_move_and_goes_on() {
         .map(|(_, e)| e.input.clone())
         .collect();
     assert_eq!(inputs, ["go to the kitchen", "go to the corridor"]);
+}
+
+/// Turns that train φ (a success like an earlier one gives a triplet),
+/// answering a question with its first option.
+fn train(a: &mut Agent, commands: &[&str]) {
+    for c in commands {
+        let (r, _) = say(a, c);
+        if r.asked {
+            say(a, "1");
+        }
+    }
+}
+
+/// A rating that says the robot should have asked more.
+fn more_clarification() -> sil_agent::feedback::Rating {
+    sil_agent::feedback::Rating {
+        satisfaction: 1.0,
+        needed_more_clarification: true,
+        too_many_questions: false,
+    }
+}
+
+#[test]
+fn another_robot_resumes_a_persons_beliefs_settings_and_phi() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = pg(&b);
+    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let probe: Vec<f32> = (0..768)
+        .map(|i| ((i * 37 % 101) as f32 - 50.0) / 50.0)
+        .collect();
+    let (steps, k_h, phi_out) = {
+        let mut one = robot(&url, "alice", dir1.path());
+        train(
+            &mut one,
+            &[
+                "go to the kitchen",
+                "go to the robotics lab",
+                "go to the kitchen",
+                "go to the robotics lab",
+            ],
+        );
+        assert!(one.learner().trainer().steps() > 0, "φ trained");
+        // A rating saves.
+        one.rate_previous(more_clarification()).unwrap();
+        (
+            one.learner().trainer().steps(),
+            one.beliefs().unwrap().human.k(),
+            one.learner().encode(&probe).unwrap(),
+        )
+    };
+    // Robot 2 has never served alice: its folder is empty.
+    let two = robot(&url, "alice", dir2.path());
+    assert_eq!(two.learner().trainer().steps(), steps);
+    assert_eq!(two.learner().encode(&probe).unwrap(), phi_out);
+    assert_eq!(two.beliefs().unwrap().human.k(), k_h);
+    assert!(two.ask_readiness() > 0.0, "the rating's lesson came along");
+}
+
+#[test]
+fn two_robots_learning_one_person_at_once_lose_none_of_it() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = pg(&b);
+    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let mut one = robot(&url, "alice", dir1.path());
+    let mut two = robot(&url, "alice", dir2.path());
+    // Both learn before either saves.
+    train(
+        &mut one,
+        &[
+            "go to the kitchen",
+            "go to the robotics lab",
+            "go to the kitchen",
+        ],
+    );
+    train(
+        &mut two,
+        &[
+            "turn left",
+            "go to the corridor",
+            "turn left",
+            "go to the corridor",
+        ],
+    );
+    let (s1, s2) = (
+        one.learner().trainer().steps(),
+        two.learner().trainer().steps(),
+    );
+    assert!(s1 > 0 && s2 > 0, "both trained: {s1}, {s2}");
+    // Robot 1 learns that alice wants more questions, and saves (a rating
+    // saves); robot 2 had not seen that: its save meets robot 1's.
+    one.rate_previous(more_clarification()).unwrap();
+    two.save().unwrap();
+    assert_eq!(
+        two.learner().trainer().steps(),
+        s1 + s2,
+        "robot 2 took robot 1's φ and its own steps again"
+    );
+    assert!(
+        two.ask_readiness() > 0.0,
+        "robot 1's lesson survived robot 2's save"
+    );
+    // Robot 1 takes robot 2's save in at its next turn.
+    say(&mut one, "where are you?");
+    assert_eq!(one.learner().trainer().steps(), s1 + s2);
+    assert_eq!(one.ask_readiness(), two.ask_readiness());
+    drop((one, two));
+    let home = tempfile::tempdir().unwrap();
+    let three = robot(&url, "alice", home.path());
+    assert_eq!(three.learner().trainer().steps(), s1 + s2);
+    assert!(three.ask_readiness() > 0.0);
 }

@@ -105,6 +105,10 @@ pub enum Error {
         /// The newest this build knows.
         supported: i64,
     },
+    /// A person's state written to a store that keeps none (it lives in
+    /// the robot's state folder there).
+    #[error("this memory store keeps no person state (it lives in the robot's state folder)")]
+    NoPersonState,
     /// A PostgreSQL error inside a transaction (reported as
     /// [`Error::Postgres`] or [`Error::Unavailable`] once it ends).
     #[error("memory database: {0}")]

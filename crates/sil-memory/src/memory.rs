@@ -14,6 +14,7 @@
 use crate::learned::LearnedName;
 use crate::matrix::LatentMatrix;
 use crate::retrieval::{Query, RetrievalConfig, Retrieved};
+use crate::rows::now_ms;
 use crate::semantic::{SemanticConfig, TaskPatterns};
 use crate::store::{apply, MemoryStore, Source, TaughtWrite, TurnWrite, UserData, THIS_TURN};
 use crate::taught::{normalize_key, Origin, Taught, TaughtKind, TaughtTable};
@@ -102,12 +103,6 @@ fn following(seen: Option<i64>, written: Option<i64>) -> Option<i64> {
     }
 }
 
-fn now_ms() -> i64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_millis() as i64)
-}
-
 impl<S: MemoryStore> Memory<S> {
     /// Loads `user`'s memory from `store`. Episodes beyond the capacity (a
     /// smaller capacity than before) are evicted, oldest first.
@@ -192,6 +187,13 @@ impl<S: MemoryStore> Memory<S> {
     /// The store underneath.
     pub fn store(&self) -> &S {
         &self.store
+    }
+
+    /// The store underneath, for what it keeps beside the memory (a
+    /// person's state, [`MemoryStore::save_person_state`]); the memory
+    /// itself is written through this type's methods only.
+    pub fn store_mut(&mut self) -> &mut S {
+        &mut self.store
     }
 
     /// Episodes held.

@@ -1,8 +1,12 @@
 //! [`migrate`]: a whole memory moved from one store to another (a robot's
 //! SQLite file into the fleet's PostgreSQL, and back), exactly: episode ids
-//! kept, and both stores' exports compared byte for byte afterwards.
+//! kept, and both stores' exports compared byte for byte afterwards. Where
+//! both stores keep people's session state and φ (PostgreSQL to
+//! PostgreSQL), those move too; from or to a SQLite file they stay in the
+//! robots' state folders (a robot's first save stores its folder's).
 
 use crate::jsonl::export;
+use crate::person_state::{PersonStateWrite, StateSaved};
 use crate::store::MemoryStore;
 use crate::{Error, Result};
 
@@ -15,6 +19,8 @@ pub struct MigrationReport {
     pub episodes: usize,
     /// Bytes of the export both stores gave.
     pub export_bytes: usize,
+    /// People whose session state and φ moved too (both stores keep them).
+    pub states: usize,
 }
 
 /// Copies every person's memory from `from` into `to`, which must hold no
@@ -39,6 +45,21 @@ pub fn migrate<A: MemoryStore, B: MemoryStore>(from: &A, to: &mut B) -> Result<M
         report.episodes += data.episodes.len();
         to.restore_user(&user, &data)?;
         report.users += 1;
+        if let (true, Some(state)) = (to.keeps_person_state(), from.person_state(&user, 0)?) {
+            let write = PersonStateWrite {
+                follows: 0,
+                session: &state.session,
+                phi: state.phi.as_ref(),
+                by: "sil memory migrate",
+            };
+            if to.save_person_state(&user, &write)? != StateSaved::Saved(1) {
+                return Err(Error::BadRecord {
+                    line: None,
+                    detail: format!("the target holds a state of {user:?} already"),
+                });
+            }
+            report.states += 1;
+        }
     }
     let (mut a, mut b) = (Vec::new(), Vec::new());
     export(from, None, &mut a)?;

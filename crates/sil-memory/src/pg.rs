@@ -21,6 +21,7 @@
 //! blindly (whether it committed is then unknown to the client — the
 //! turn's episode id tells on the next load).
 
+use crate::person_state::{PersonState, PersonStateWrite, PhiFiles, StateSaved};
 use crate::rows::{
     ended_of, ended_str, json, latent_blob, latent_of, origin_json, parse, record_of, taught_of,
     write_tables, write_turn, TurnRows,
@@ -34,7 +35,7 @@ use sil_core::{Episode, EpisodeId};
 use std::sync::{Mutex, MutexGuard};
 
 /// The newest schema this build writes.
-pub const PG_SCHEMA_VERSION: i64 = 2;
+pub const PG_SCHEMA_VERSION: i64 = 3;
 
 /// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
 const MIGRATIONS: &[&str] = &[
@@ -88,6 +89,21 @@ CREATE INDEX taught_history_by_person ON taught_history (person, kind, id);
 CREATE TABLE revisions (
     person   TEXT   PRIMARY KEY,
     revision BIGINT NOT NULL
+);
+"#,
+    r#"
+-- Schema 3: each person's session state and phi's newest checkpoint, so
+-- that any robot resumes them; a version per person orders the writers.
+CREATE TABLE person_state (
+    person       TEXT   PRIMARY KEY,
+    version      BIGINT NOT NULL,
+    session      TEXT   NOT NULL,  -- the agent's session state as JSON
+    phi_name     TEXT,             -- the checkpoint's stem (phi-<step>)
+    phi_manifest BYTEA,
+    phi_tensors  BYTEA,
+    saved_ms     BIGINT NOT NULL,
+    saved_by     TEXT   NOT NULL,
+    CHECK ((phi_name IS NULL) = (phi_manifest IS NULL) AND (phi_name IS NULL) = (phi_tensors IS NULL))
 );
 "#,
 ];
@@ -534,7 +550,13 @@ impl MemoryStore for PgStore {
 
     fn delete_user(&mut self, user: &str) -> Result<()> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
-            for table in ["episodes", "semantic", "taught", "taught_history"] {
+            for table in [
+                "episodes",
+                "semantic",
+                "taught",
+                "taught_history",
+                "person_state",
+            ] {
                 tx.execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
             }
             bump(tx, user)?;
@@ -558,6 +580,66 @@ impl MemoryStore for PgStore {
             write_tables(&mut rows, user, &remap_sources(data, &fresh))?;
             bump(rows.0, user)?;
             Ok(())
+        })
+    }
+
+    fn keeps_person_state(&self) -> bool {
+        true
+    }
+
+    fn person_state(&self, user: &str, newer_than: i64) -> Result<Option<PersonState>> {
+        self.in_transaction(IsolationLevel::ReadCommitted, true, |tx| {
+            let Some(row) = tx.query_opt(
+                "SELECT version, session, phi_name, phi_manifest, phi_tensors
+                 FROM person_state WHERE person = $1 AND version > $2",
+                &[&user, &newer_than],
+            )?
+            else {
+                return Ok(None);
+            };
+            let name: Option<String> = row.get(2);
+            Ok(Some(PersonState {
+                version: row.get(0),
+                session: row.get(1),
+                phi: name.map(|name| PhiFiles {
+                    name,
+                    manifest: row.get(3),
+                    tensors: row.get(4),
+                }),
+            }))
+        })
+    }
+
+    fn save_person_state(&mut self, user: &str, w: &PersonStateWrite<'_>) -> Result<StateSaved> {
+        let now = crate::rows::now_ms();
+        let (name, manifest, tensors) = match w.phi {
+            Some(p) => (Some(&p.name), Some(&p.manifest), Some(&p.tensors)),
+            None => (None, None, None),
+        };
+        self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            // The first write inserts (a robot that lost the race to insert
+            // reads the other's); later ones update the version they read.
+            // Either way the row lock orders two robots' writes.
+            let row = if w.follows == 0 {
+                tx.query_opt(
+                    "INSERT INTO person_state
+                     (person, version, session, phi_name, phi_manifest, phi_tensors, saved_ms, saved_by)
+                     VALUES ($1, 1, $2, $3, $4, $5, $6, $7)
+                     ON CONFLICT (person) DO NOTHING RETURNING version",
+                    &[&user, &w.session, &name, &manifest, &tensors, &now, &w.by],
+                )?
+            } else {
+                tx.query_opt(
+                    "UPDATE person_state SET version = version + 1, session = $3,
+                       phi_name = COALESCE($4, phi_name),
+                       phi_manifest = COALESCE($5, phi_manifest),
+                       phi_tensors = COALESCE($6, phi_tensors),
+                       saved_ms = $7, saved_by = $8
+                     WHERE person = $1 AND version = $2 RETURNING version",
+                    &[&user, &w.follows, &w.session, &name, &manifest, &tensors, &now, &w.by],
+                )?
+            };
+            Ok(row.map_or(StateSaved::Conflict, |r| StateSaved::Saved(r.get(0))))
         })
     }
 

@@ -192,3 +192,10 @@ pub(crate) fn write_tables(rows: &mut impl TurnRows, user: &str, data: &UserData
     }
     Ok(())
 }
+
+/// Milliseconds since the Unix epoch (0 before it).
+pub(crate) fn now_ms() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as i64)
+}

@@ -3,9 +3,10 @@
 //! turn's changes in one transaction. [`InMemoryStore`] is for tests;
 //! [`crate::SqliteStore`] for everything else.
 
+use crate::person_state::{PersonState, PersonStateWrite, StateSaved};
 use crate::semantic::TaskPatterns;
 use crate::taught::{PastDefinition, Taught, TaughtKind, TaughtTable};
-use crate::Result;
+use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use sil_core::{Episode, EpisodeId};
 use std::collections::BTreeMap;
@@ -160,6 +161,26 @@ pub trait MemoryStore {
     /// whole memory to another backend, [`crate::migrate`]), in one
     /// transaction; an id already taken is an error.
     fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()>;
+    /// Whether this store keeps each person's session state and φ
+    /// checkpoint (a fleet's database). Where it does not, they live in
+    /// the robot's state folder.
+    fn keeps_person_state(&self) -> bool {
+        false
+    }
+    /// `user`'s stored state when its version is above `newer_than`
+    /// (`None`: nothing newer, or a store that keeps none).
+    fn person_state(&self, _user: &str, _newer_than: i64) -> Result<Option<PersonState>> {
+        Ok(None)
+    }
+    /// Writes `user`'s state if the stored version is still
+    /// `write.follows`, in one transaction.
+    fn save_person_state(
+        &mut self,
+        _user: &str,
+        _write: &PersonStateWrite<'_>,
+    ) -> Result<StateSaved> {
+        Err(Error::NoPersonState)
+    }
 }
 
 impl<S: MemoryStore + ?Sized> MemoryStore for Box<S> {
@@ -183,6 +204,19 @@ impl<S: MemoryStore + ?Sized> MemoryStore for Box<S> {
     }
     fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
         (**self).restore_user(user, data)
+    }
+    fn keeps_person_state(&self) -> bool {
+        (**self).keeps_person_state()
+    }
+    fn person_state(&self, user: &str, newer_than: i64) -> Result<Option<PersonState>> {
+        (**self).person_state(user, newer_than)
+    }
+    fn save_person_state(
+        &mut self,
+        user: &str,
+        write: &PersonStateWrite<'_>,
+    ) -> Result<StateSaved> {
+        (**self).save_person_state(user, write)
     }
 }
 

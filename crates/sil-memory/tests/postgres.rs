@@ -2,7 +2,8 @@
 //! newer is refused untouched, robots sharing one database see each other's
 //! writes and lose none when they write at once, a memory moves from SQLite
 //! to PostgreSQL and back exactly, and a server restart under a store is an
-//! error, then the store goes on. Needs `SIL_TEST_PG` (see
+//! error, then the store goes on; a person's state is written only over the
+//! version it follows, and goes with the person. Needs `SIL_TEST_PG` (see
 //! `common/backend.rs`).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -11,8 +12,8 @@ mod common;
 use common::backend::{pg_url, with_database, Backend, Cluster, Db};
 use common::{episode, latent};
 use sil_memory::{
-    export, migrate, Error, Memory, MemoryConfig, MemoryStore, PgStore, SqliteStore, TaughtKind,
-    Teach, PG_SCHEMA_VERSION,
+    export, migrate, Error, Memory, MemoryConfig, MemoryStore, PersonStateWrite, PgStore, PhiFiles,
+    SqliteStore, StateSaved, TaughtKind, Teach, PG_SCHEMA_VERSION,
 };
 
 /// A fresh PostgreSQL database's URL, or `None` (skipped) without a server.
@@ -298,4 +299,72 @@ fn a_robot_sees_another_robots_write_at_its_next_refresh_and_not_its_own() {
         .unwrap();
     assert!(robot2.refresh().unwrap());
     assert!(robot2.procedures().get("patrol").is_none());
+}
+
+#[test]
+fn a_person_state_is_written_only_over_the_version_it_follows() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = fresh(&b);
+    let (mut one, mut two) = (PgStore::open(&url).unwrap(), PgStore::open(&url).unwrap());
+    assert!(one.keeps_person_state());
+    assert_eq!(one.person_state("alice", 0).unwrap(), None);
+    let phi = PhiFiles {
+        name: "phi-0000000003".into(),
+        manifest: b"{}".to_vec(),
+        tensors: vec![7; 300_000],
+    };
+    let write = |follows, session, phi| PersonStateWrite {
+        follows,
+        session,
+        phi,
+        by: "test",
+    };
+    // Two robots' first writes: one inserts, the other is told.
+    assert_eq!(
+        one.save_person_state("alice", &write(0, "{\"a\":1}", Some(&phi)))
+            .unwrap(),
+        StateSaved::Saved(1)
+    );
+    assert_eq!(
+        two.save_person_state("alice", &write(0, "{\"b\":1}", None))
+            .unwrap(),
+        StateSaved::Conflict
+    );
+    let seen = two.person_state("alice", 0).unwrap().unwrap();
+    assert_eq!((seen.version, seen.session.as_str()), (1, "{\"a\":1}"));
+    assert_eq!(seen.phi.as_ref(), Some(&phi));
+    // A write over the version read: the checkpoint is kept when none comes.
+    assert_eq!(
+        two.save_person_state("alice", &write(1, "{\"b\":2}", None))
+            .unwrap(),
+        StateSaved::Saved(2)
+    );
+    assert_eq!(
+        one.save_person_state("alice", &write(1, "{\"a\":2}", None))
+            .unwrap(),
+        StateSaved::Conflict,
+        "a stale version is refused"
+    );
+    assert_eq!(one.person_state("alice", 2).unwrap(), None, "nothing newer");
+    let now = one.person_state("alice", 1).unwrap().unwrap();
+    assert_eq!((now.version, now.session.as_str()), (2, "{\"b\":2}"));
+    assert_eq!(now.phi, Some(phi));
+    assert_eq!(one.person_state("bob", 0).unwrap(), None);
+    // A migration between two fleet databases takes the state along.
+    Memory::open(
+        PgStore::open(&url).unwrap(),
+        "alice",
+        MemoryConfig::default(),
+    )
+    .unwrap()
+    .record(episode("alice", "go", latent(1, 0.0), 0.9, true), &[])
+    .unwrap();
+    let mut other = PgStore::open(&fresh(&b)).unwrap();
+    let r = migrate(&one, &mut other).unwrap();
+    assert_eq!((r.users, r.states), (1, 1));
+    let moved = other.person_state("alice", 0).unwrap().unwrap();
+    assert_eq!((moved.session, moved.phi), (now.session, now.phi));
+    // Forgetting the person forgets their state.
+    one.delete_user("alice").unwrap();
+    assert_eq!(two.person_state("alice", 0).unwrap(), None);
 }

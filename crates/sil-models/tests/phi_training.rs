@@ -277,3 +277,67 @@ fn a_task_shift_or_task_completed_consolidates_and_checkpoints_and_open_resumes(
         learner.encode(probe).unwrap()
     );
 }
+
+#[test]
+fn a_learner_adopts_another_checkpoint_and_takes_its_own_steps_again() {
+    use sil_models::phi::{CheckpointFiles, Interaction, LearnerConfig, OnlineLearner};
+    let (da, db) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let mut rng = StdRng::seed_from_u64(11);
+    let cs = centres(4, &mut rng);
+    let data = triplets(&cs, &|i| i, 16, &mut rng);
+    let config = LearnerConfig {
+        seed: 4,
+        ..LearnerConfig::default()
+    };
+    let learn = |l: &mut OnlineLearner, from: usize, n: usize| {
+        for t in &data[from..from + n] {
+            l.record(Interaction {
+                success: true,
+                triplet: Some(t.clone()),
+            })
+            .unwrap();
+        }
+    };
+    // Two robots learn the same person at once: 3 steps here, 2 there.
+    let mut a = OnlineLearner::open(Some(da.path()), config.clone()).unwrap();
+    let mut b = OnlineLearner::open(Some(db.path()), config.clone()).unwrap();
+    learn(&mut a, 0, 3);
+    learn(&mut b, 3, 2);
+    let files = CheckpointFiles::read(&a.checkpoint().unwrap().unwrap()).unwrap();
+    assert_eq!(files.name, "phi-0000000003");
+    b.checkpoint().unwrap();
+    assert_eq!(b.unshared_steps(), 2);
+    b.adopt(&files).unwrap();
+    assert_eq!(b.trainer().steps(), 5, "a's three steps and b's own two");
+    assert_ne!(
+        b.encode(&data[0].anchor).unwrap(),
+        a.encode(&data[0].anchor).unwrap()
+    );
+    // Its folder holds the adopted checkpoint only; shared, nothing is
+    // taken again.
+    let names: Vec<String> = std::fs::read_dir(db.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+    assert!(names.iter().all(|n| n.starts_with("phi-0000000003.")));
+    b.mark_shared();
+    b.adopt(&files).unwrap();
+    assert_eq!(b.trainer().steps(), 3);
+    assert_eq!(
+        b.encode(&data[0].anchor).unwrap(),
+        a.encode(&data[0].anchor).unwrap()
+    );
+
+    // Files from elsewhere are checked before anything is replaced.
+    let mut bad = files.clone();
+    bad.name = "../phi-0000000003".into();
+    assert!(b.adopt(&bad).is_err());
+    let mut bad = files.clone();
+    let n = bad.tensors.len();
+    bad.tensors[n - 1] ^= 0xff;
+    assert!(b.adopt(&bad).is_err(), "a damaged checkpoint is refused");
+    assert_eq!(b.trainer().steps(), 3, "and φ stays as it was");
+    let resumed = OnlineLearner::open(Some(db.path()), config).unwrap();
+    assert_eq!(resumed.trainer().steps(), 3);
+}

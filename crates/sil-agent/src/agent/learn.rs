@@ -337,10 +337,7 @@ impl Agent {
     /// next command. Memory and φ are kept.
     pub fn reset_adaptation(&mut self) -> Result<()> {
         self.state.beliefs = None;
-        if let Some(dir) = &self.state_dir {
-            self.state.save(dir)?;
-        }
-        Ok(())
+        self.save()
     }
 
     /// "No, I meant …": the previous turn failed.

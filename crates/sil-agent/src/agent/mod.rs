@@ -9,6 +9,7 @@ mod decide;
 mod learn;
 mod rating;
 mod resolution;
+mod shared_state;
 mod understand;
 
 pub use learn::task_type;
@@ -156,6 +157,9 @@ pub struct Agent {
     /// The person gave a new command instead of answering a question that
     /// only the beliefs' misalignment asked.
     moved_on: bool,
+    /// What was last shared of the person on a fleet's database (`None`:
+    /// a store that keeps no person state, or no state folder).
+    shared: Option<shared_state::Shared>,
     /// This process's hold on the person's state folder.
     _lock: Option<PersonLock>,
 }
@@ -189,6 +193,14 @@ impl Agent {
             None => None,
         };
         let memory = Memory::open(AnyStore(store), &user, config.memory.clone())?;
+        // On a fleet's database the stored state is the newest: it goes
+        // into the folder before the folder is read.
+        let shared = match &state_dir {
+            Some(d) if memory.store().keeps_person_state() => {
+                Some(shared_state::fetch(memory.store(), &user, d, &config.core)?)
+            }
+            _ => None,
+        };
         let mut learner_config = LearnerConfig {
             seed: config.seed,
             ..LearnerConfig::default()
@@ -226,7 +238,12 @@ impl Agent {
             last_question: None,
             resolving: None,
             moved_on: false,
+            shared,
             _lock: lock,
+        })
+        .and_then(|mut agent| {
+            agent.adopt_fetched_phi()?;
+            Ok(agent)
         })
     }
 
@@ -276,14 +293,27 @@ impl Agent {
     }
 
     /// Writes φ's checkpoint and the session state (beliefs, influence
-    /// matrices, human model, reply settings) to the state folder.
+    /// matrices, human model, reply settings) to the state folder, and on a
+    /// fleet's database stores them there too (merged with what another
+    /// robot stored meanwhile; see `shared_state`).
     pub fn save(&mut self) -> Result<()> {
-        if let Some(dir) = &self.state_dir {
-            self.learner.checkpoint()?;
-            self.state.seen = self.seen.tracks().to_vec();
-            self.state.save(dir)?;
-        }
-        Ok(())
+        let Some(dir) = self.state_dir.clone() else {
+            return Ok(());
+        };
+        let manifest = self.write_folder(&dir)?;
+        self.push_person_state(&dir, manifest)
+    }
+
+    /// Writes φ's checkpoint and the session state into `dir`; returns the
+    /// checkpoint's manifest.
+    fn write_folder(&mut self, dir: &std::path::Path) -> Result<PathBuf> {
+        let manifest = self
+            .learner
+            .checkpoint()?
+            .ok_or_else(|| Error::Config("φ has no checkpoint folder".into()))?;
+        self.state.seen = self.seen.tracks().to_vec();
+        self.state.save(dir)?;
+        Ok(manifest)
     }
 
     /// The explicit "task completed": φ consolidates the task (EWC) and checkpoints.
@@ -400,7 +430,12 @@ impl Agent {
         // Another robot of the fleet may have written this person's memory
         // since; and with the memory server gone the robot does not act, as
         // it could not remember what it did (a stop, above, never waits).
-        if let Err(e) = self.memory.refresh() {
+        let refreshed = self
+            .memory
+            .refresh()
+            .map_err(Error::from)
+            .and_then(|_| self.pull_person_state());
+        if let Err(e) = refreshed {
             tracing::warn!("memory unavailable: {e}");
             return Ok(Self::only_said(
                 sink,

@@ -162,6 +162,9 @@ pub fn run(command: MemoryCommand) -> Result<()> {
                 to.describe(),
                 r.export_bytes
             )?;
+            if r.states > 0 {
+                writeln!(out, "and the session state and φ of {} of them", r.states)?;
+            }
         }
         MemoryCommand::Import { file, newest, db } => {
             let mut store = db_of(&db)?.open()?;

@@ -58,6 +58,68 @@ fn tensor(v: &[f32], shape: &[usize]) -> Result<Tensor> {
     Ok(Tensor::from_slice(v, shape, &Device::Cpu)?)
 }
 
+/// A checkpoint as its two files' contents, to keep elsewhere (a fleet's
+/// database) and write back into a checkpoint folder.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CheckpointFiles {
+    /// The stem of both files (`phi-<step>`).
+    pub name: String,
+    /// The manifest (JSON).
+    pub manifest: Vec<u8>,
+    /// The tensors (safetensors).
+    pub tensors: Vec<u8>,
+}
+
+impl CheckpointFiles {
+    /// Reads the checkpoint whose manifest is at `manifest_path`.
+    pub fn read(manifest_path: &Path) -> Result<Self> {
+        let bad = |detail: String| Error::BadModelFile {
+            path: manifest_path.to_path_buf(),
+            detail,
+        };
+        let name = manifest_path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .ok_or_else(|| bad("not a checkpoint's manifest".into()))?
+            .to_string();
+        let manifest = std::fs::read(manifest_path).map_err(|e| Error::io(manifest_path, e))?;
+        let m: Manifest = serde_json::from_slice(&manifest).map_err(|e| bad(e.to_string()))?;
+        let dir = manifest_path.parent().unwrap_or_else(|| Path::new("."));
+        let path = dir.join(&m.tensors);
+        let tensors = std::fs::read(&path).map_err(|e| Error::io(&path, e))?;
+        Ok(Self {
+            name,
+            manifest,
+            tensors,
+        })
+    }
+
+    /// Writes the checkpoint into `dir` (tensors first, the manifest last,
+    /// each atomically); returns the manifest's path. A name that is not a
+    /// checkpoint's (`phi-` and digits) or a manifest naming other tensors
+    /// is refused: the files may come from elsewhere.
+    pub fn write_into(&self, dir: &Path) -> Result<PathBuf> {
+        let bad = |detail: String| Error::BadModelFile {
+            path: dir.join(&self.name),
+            detail,
+        };
+        let digits = self.name.strip_prefix("phi-").unwrap_or_default();
+        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(bad("not a checkpoint's name".into()));
+        }
+        let m: Manifest = serde_json::from_slice(&self.manifest).map_err(|e| bad(e.to_string()))?;
+        let tensors = format!("{}.safetensors", self.name);
+        if m.tensors != tensors {
+            return Err(bad(format!("the manifest names {:?}", m.tensors)));
+        }
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        write_atomic(&dir.join(tensors), &self.tensors)?;
+        let path = dir.join(format!("{}.json", self.name));
+        write_atomic(&path, &self.manifest)?;
+        Ok(path)
+    }
+}
+
 impl Trainer {
     /// Writes a checkpoint into `dir` (created if missing); returns the manifest's path.
     pub fn save_checkpoint(&self, dir: &Path) -> Result<PathBuf> {
@@ -124,7 +186,11 @@ impl Trainer {
         Ok(None)
     }
 
-    fn load_checkpoint(manifest_path: &Path, seed: u64, config: TrainConfig) -> Result<Self> {
+    pub(crate) fn load_checkpoint(
+        manifest_path: &Path,
+        seed: u64,
+        config: TrainConfig,
+    ) -> Result<Self> {
         let bad = |detail: String| Error::BadModelFile {
             path: manifest_path.to_path_buf(),
             detail,

@@ -18,6 +18,7 @@ mod task_shift;
 mod train;
 
 pub use attn_pool::{attn_pool, AttnPoolConfig};
+pub use checkpoint::CheckpointFiles;
 pub use forgetting::{forgetting_experiment, ForgettingConfig, ForgettingReport, ForgettingRun};
 pub use network::{Phi, HIDDEN_1, HIDDEN_2, INPUT_DIM, LATENT_DIM};
 pub use online::{Interaction, LearnReport, LearnerConfig, OnlineLearner};

@@ -11,6 +11,7 @@
 //! task — and writes a checkpoint, keeping the newest `keep_checkpoints`.
 //! [`OnlineLearner::open`] resumes from the newest valid checkpoint.
 
+use super::checkpoint::CheckpointFiles;
 use super::network::Phi;
 use super::task_shift::{TaskShift, TaskShiftConfig, TaskShiftDetector};
 use super::train::{StepReport, TrainConfig, Trainer, Triplet};
@@ -74,6 +75,9 @@ pub struct OnlineLearner {
     dir: Option<PathBuf>,
     /// Per interaction of the current task, its triplet if any (newest last).
     task: VecDeque<Option<Triplet>>,
+    /// The triplets stepped on since [`OnlineLearner::mark_shared`]: what
+    /// [`OnlineLearner::adopt`] takes again on another checkpoint.
+    unshared: Vec<Triplet>,
 }
 
 impl OnlineLearner {
@@ -96,6 +100,7 @@ impl OnlineLearner {
             dir: dir.map(Path::to_path_buf),
             config,
             task: VecDeque::new(),
+            unshared: Vec::new(),
         })
     }
 
@@ -114,7 +119,11 @@ impl OnlineLearner {
         let step = match &interaction.triplet {
             Some(t) => {
                 self.trainer.observe(t.clone())?;
-                Some(self.trainer.step()?)
+                let s = self.trainer.step()?;
+                if s.applied && self.unshared.len() < MAX_UNSHARED {
+                    self.unshared.push(t.clone());
+                }
+                Some(s)
             }
             None => None,
         };
@@ -166,6 +175,59 @@ impl OnlineLearner {
         Ok(Some(path))
     }
 
+    /// The steps taken since [`OnlineLearner::mark_shared`] (at most
+    /// 1000 are remembered).
+    pub fn unshared_steps(&self) -> usize {
+        self.unshared.len()
+    }
+
+    /// Says that φ as it is now was stored where others read it (a fleet's
+    /// database): its steps so far need not be taken again.
+    pub fn mark_shared(&mut self) {
+        self.unshared.clear();
+    }
+
+    /// Takes `files` — another robot's newer checkpoint of φ for the same
+    /// person — as φ, then steps again on each triplet stepped on here
+    /// since [`OnlineLearner::mark_shared`], so that neither robot's
+    /// learning is lost. The checkpoint is loaded from a folder of its own,
+    /// then replaces the checkpoints in the learner's folder; one that does
+    /// not load is an error, and φ and its folder stay as they were.
+    pub fn adopt(&mut self, files: &CheckpointFiles) -> Result<()> {
+        let Some(dir) = &self.dir else {
+            return Err(Error::Invalid("an in-memory φ adopts no checkpoint".into()));
+        };
+        // Loaded from a folder of its own first: a checkpoint that does
+        // not load never replaces one that does.
+        let staging = dir.join(".adopting");
+        let _ = std::fs::remove_dir_all(&staging);
+        let loaded = files.write_into(&staging).and_then(|manifest| {
+            Trainer::load_checkpoint(&manifest, self.config.seed, self.config.train.clone())
+        });
+        let trainer = match loaded {
+            Ok(t) => t,
+            Err(e) => {
+                let _ = std::fs::remove_dir_all(&staging);
+                return Err(e);
+            }
+        };
+        // The tensors first, the manifest last: a checkpoint exists only
+        // once it is whole.
+        for ext in ["safetensors", "json"] {
+            let name = format!("{}.{ext}", files.name);
+            let (from, to) = (staging.join(&name), dir.join(&name));
+            std::fs::rename(&from, &to).map_err(|e| Error::io(&to, e))?;
+        }
+        let _ = std::fs::remove_dir_all(&staging);
+        remove_checkpoints_but(dir, &files.name)?;
+        self.trainer = trainer;
+        for t in &self.unshared {
+            self.trainer.observe(t.clone())?;
+            self.trainer.step()?;
+        }
+        Ok(())
+    }
+
     /// Consolidates the held task's triplets (when it has any) and checkpoints.
     fn consolidate(&mut self) -> Result<Option<PathBuf>> {
         let triplets: Vec<Triplet> = self.task.iter().flatten().cloned().collect();
@@ -178,8 +240,42 @@ impl OnlineLearner {
     }
 }
 
+/// The most triplets kept for [`OnlineLearner::adopt`] (a robot that
+/// cannot share for longer loses its oldest steps, never its memory).
+const MAX_UNSHARED: usize = 1000;
+
+/// Removes every checkpoint in `dir` but the one named `keep`.
+fn remove_checkpoints_but(dir: &Path, keep: &str) -> Result<()> {
+    for stem in checkpoint_stems(dir)? {
+        if stem != keep {
+            remove_checkpoint(dir, &stem)?;
+        }
+    }
+    Ok(())
+}
+
+fn remove_checkpoint(dir: &Path, stem: &str) -> Result<()> {
+    for ext in ["json", "safetensors"] {
+        let p = dir.join(format!("{stem}.{ext}"));
+        if p.exists() {
+            std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
+        }
+    }
+    Ok(())
+}
+
 /// Removes all but the newest `keep` checkpoints (manifest and tensors) in `dir`.
 fn prune_checkpoints(dir: &Path, keep: usize) -> Result<()> {
+    let stems = checkpoint_stems(dir)?;
+    let drop = stems.len().saturating_sub(keep);
+    for stem in &stems[..drop] {
+        remove_checkpoint(dir, stem)?;
+    }
+    Ok(())
+}
+
+/// The checkpoints' stems in `dir`, oldest first.
+fn checkpoint_stems(dir: &Path) -> Result<Vec<String>> {
     let mut stems: Vec<String> = std::fs::read_dir(dir)
         .map_err(|e| Error::io(dir, e))?
         .filter_map(|e| e.ok())
@@ -191,14 +287,5 @@ fn prune_checkpoints(dir: &Path, keep: usize) -> Result<()> {
         })
         .collect();
     stems.sort();
-    let drop = stems.len().saturating_sub(keep);
-    for stem in &stems[..drop] {
-        for ext in ["json", "safetensors"] {
-            let p = dir.join(format!("{stem}.{ext}"));
-            if p.exists() {
-                std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
-            }
-        }
-    }
-    Ok(())
+    Ok(stems)
 }
