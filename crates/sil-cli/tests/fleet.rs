@@ -101,3 +101,54 @@ fn what_alice_taught_one_robot_the_next_one_knows_and_memories_migrate_exactly()
     );
     assert!(!out.status.success());
 }
+
+#[test]
+fn the_fleet_benchmark_runs_robots_at_once_and_finds_no_lost_write() {
+    let Some(b) = Backend::postgres() else { return };
+    let Db::Postgres(db) = b.db() else {
+        unreachable!("a PostgreSQL database")
+    };
+    let home = common::home_with_models();
+    let json = home.path().join("fleet.json");
+    let json_arg = json.display().to_string();
+    let args = [
+        "bench", "fleet", "--db", &db, "--agents", "2", "--people", "2", "--turns", "4", "--json",
+        &json_arg,
+    ];
+    let out = sil(home.path(), &args, "");
+    assert!(out.contains("2 robot(s)"), "{out}");
+    let phases: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let phases = phases.as_array().unwrap();
+    let shape: Vec<(&str, u64)> = phases
+        .iter()
+        .map(|p| {
+            (
+                p["backend"].as_str().unwrap(),
+                p["agents"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(shape, [("sqlite", 1), ("postgres", 1), ("postgres", 2)]);
+    for p in phases {
+        assert_eq!(p["turns"], 4 * 2 * p["agents"].as_u64().unwrap(), "{p}");
+        for zero in ["errors", "lost_writes", "duplicated_writes"] {
+            assert_eq!(p[zero], 0, "{p}");
+        }
+        assert!(p["store_calls_per_turn"].as_f64().unwrap() >= 1.0, "{p}");
+    }
+    // The two robots' people are in the database, with their state.
+    let mut c = postgres::Client::connect(&db, postgres::NoTls).unwrap();
+    let states: i64 = c
+        .query_one("SELECT count(*) FROM person_state", &[])
+        .unwrap()
+        .get(0);
+    assert_eq!(states, 4, "two people for each of the two robot counts");
+    // Only a fleet's database is measured.
+    let out = common::run(
+        &["bench", "fleet", "--db", "/tmp/x.sqlite"],
+        b"",
+        home.path(),
+    );
+    assert!(!out.status.success());
+}

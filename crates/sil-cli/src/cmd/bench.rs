@@ -48,6 +48,9 @@ pub enum BenchCommand {
     Lang(super::bench_lang::LangBenchArgs),
     /// `sil serve` under many people at once: turn latency and errors.
     Serve(super::bench_serve::ServeBenchArgs),
+    /// A fleet's robots on one PostgreSQL memory: turn and memory-store
+    /// latency, calls and bytes a turn, lost writes, 1 robot to `--agents`.
+    Fleet(super::bench_fleet::FleetBenchArgs),
 }
 
 /// Arguments of `sil bench embed`.
@@ -107,6 +110,7 @@ pub fn run(args: BenchArgs, threads: usize) -> Result<()> {
         BenchCommand::Generate(args) => super::bench_generate::run(args),
         BenchCommand::Lang(args) => super::bench_lang::run(args, threads),
         BenchCommand::Serve(args) => super::bench_serve::run(args, threads),
+        BenchCommand::Fleet(args) => super::bench_fleet::run(args, threads),
     }
 }
 

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod bench;
+pub mod bench_fleet;
 pub mod bench_generate;
 pub mod bench_lang;
 pub mod bench_run;

@@ -203,6 +203,19 @@ pub fn build(
         }
         Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
     };
+    build_on(args, prepared, shared, robot, memory, state_dir)
+}
+
+/// Builds the agent of `args` on the memory `store`, its φ and session
+/// state in `state_dir` (`None`: kept nowhere).
+pub fn build_on(
+    args: &SessionArgs,
+    prepared: &Prepared,
+    shared: &Shared,
+    robot: Box<dyn Robot>,
+    memory: Box<dyn sil_memory::MemoryStore + Send>,
+    state_dir: Option<std::path::PathBuf>,
+) -> Result<Agent> {
     let mut config = prepared.config.clone().restricted_to(args.variant);
     config.seed = args.seed;
     config.ask_missing_angle = args.ask_missing_angle;
