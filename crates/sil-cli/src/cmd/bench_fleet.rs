@@ -7,12 +7,17 @@
 //! person at the same time — so people move between robots and two robots
 //! write one person at once. The robots' counts run 1, 2, 4 … up to
 //! `--agents`, each count with people of its own; beside them one robot on
-//! a SQLite file in a temporary folder, the single-robot figure.
+//! a SQLite file in a temporary folder, the single-robot figure. Every
+//! count says the same commands (robot r to person p: `sil bench turn`'s
+//! workload) with the embedders' caches off, so counts differ only in the
+//! robots and the store; an untimed warm-up runs first.
 //!
 //! Per turn: its wall time (the save every tenth turn included), the time
-//! spent in memory-store calls (database round trips with their encoding;
-//! the in-process retrieval is not counted), those calls (each one
-//! transaction) and the bytes on the loopback interface (both ways, TCP
+//! spent in the store's memory calls (episodes, semantic entries, taught
+//! words, revisions: database round trips with their encoding; the
+//! in-process retrieval is not counted) and apart from it in its
+//! person-state calls (session state and φ, read or written), the calls
+//! (each one transaction) and the bytes on the loopback interface (both ways, TCP
 //! headers included; the database must be on loopback for that column to
 //! mean anything). Errors are turns that said the memory was unreachable
 //! or something went wrong. Afterwards every person's episodes in the
@@ -62,7 +67,10 @@ pub struct FleetBenchArgs {
 #[derive(Debug, Default, Clone)]
 struct Calls {
     calls: u64,
+    /// Seconds in memory calls.
     seconds: f64,
+    /// Seconds in person-state calls.
+    state_seconds: f64,
     /// Episode ids the commits got back, per person.
     committed: BTreeMap<String, Vec<i64>>,
 }
@@ -73,13 +81,24 @@ struct Timed {
     calls: Arc<Mutex<Calls>>,
 }
 
-/// Runs one store call, timed and counted in `calls`.
+/// Runs one memory call, timed and counted in `calls`.
 fn timed<T>(calls: &Mutex<Calls>, f: impl FnOnce() -> T) -> T {
+    timed_as(calls, false, f)
+}
+
+/// Runs one store call (a person-state call when `state`), timed and
+/// counted in `calls`.
+fn timed_as<T>(calls: &Mutex<Calls>, state: bool, f: impl FnOnce() -> T) -> T {
     let t = Instant::now();
     let out = f();
     let mut c = calls.lock().unwrap_or_else(|e| e.into_inner());
     c.calls += 1;
-    c.seconds += t.elapsed().as_secs_f64();
+    let s = t.elapsed().as_secs_f64();
+    if state {
+        c.state_seconds += s;
+    } else {
+        c.seconds += s;
+    }
     out
 }
 
@@ -114,14 +133,18 @@ impl MemoryStore for Timed {
         self.inner.keeps_person_state()
     }
     fn person_state(&self, user: &str, newer_than: i64) -> sil_memory::Result<Option<PersonState>> {
-        timed(&self.calls, || self.inner.person_state(user, newer_than))
+        timed_as(&self.calls, true, || {
+            self.inner.person_state(user, newer_than)
+        })
     }
     fn save_person_state(
         &mut self,
         user: &str,
         write: &PersonStateWrite<'_>,
     ) -> sil_memory::Result<StateSaved> {
-        timed(&self.calls, || self.inner.save_person_state(user, write))
+        timed_as(&self.calls, true, || {
+            self.inner.save_person_state(user, write)
+        })
     }
 }
 
@@ -138,6 +161,7 @@ fn bail_store(call: &str, user: &str) -> sil_memory::Result<()> {
 struct RobotRun {
     turn_ms: Vec<f64>,
     store_ms: Vec<f64>,
+    state_ms: Vec<f64>,
     store_calls: Vec<u64>,
     open_ms: Vec<f64>,
     errors: Vec<String>,
@@ -155,8 +179,12 @@ struct Phase {
     turns_per_s: f64,
     turn_p50_ms: f64,
     turn_p99_ms: f64,
+    /// Memory calls a turn (the memory stage).
     store_p50_ms: f64,
     store_p99_ms: f64,
+    /// Person-state calls a turn (session state and φ).
+    state_p50_ms: f64,
+    state_p99_ms: f64,
     store_calls_per_turn: f64,
     loopback_bytes_per_turn: f64,
     /// Opening an agent for a visit (memory, session state and φ read).
@@ -232,6 +260,8 @@ fn run_robot(s: &Setup<'_>, db: &Db, home: &Path, tag: &str, robot: usize) -> Re
             run.turn_ms.push(t.elapsed().as_secs_f64() * 1e3);
             let after = calls.lock().unwrap_or_else(|e| e.into_inner()).clone();
             run.store_ms.push((after.seconds - before.seconds) * 1e3);
+            run.state_ms
+                .push((after.state_seconds - before.state_seconds) * 1e3);
             run.store_calls.push(after.calls - before.calls);
             if let Some(e) = failed(&said) {
                 run.errors.push(format!("{user}: {text:?} → {e}"));
@@ -245,7 +275,10 @@ fn run_robot(s: &Setup<'_>, db: &Db, home: &Path, tag: &str, robot: usize) -> Re
     Ok(run)
 }
 
-/// `agents` robots at once on `db`, people tagged `tag`.
+/// `agents` robots at once on `db`, people tagged `tag`. Every phase says
+/// the same commands (robot r to person p), so phases differ only in the
+/// robots and the store; the embedders' caches are off, so that no phase
+/// is answered from another's.
 fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str) -> Result<Phase> {
     let homes = tempfile::tempdir().context("a folder for the robots' state")?;
     let bytes0 = loopback_bytes();
@@ -272,6 +305,7 @@ fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str
         let r = r?;
         all.turn_ms.extend(r.turn_ms);
         all.store_ms.extend(r.store_ms);
+        all.state_ms.extend(r.state_ms);
         all.store_calls.extend(r.store_calls);
         all.open_ms.extend(r.open_ms);
         all.errors.extend(r.errors);
@@ -294,9 +328,10 @@ fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str
         v.sort_by(f64::total_cmp);
         v
     };
-    let (turn, store, open) = (
+    let (turn, store, state, open) = (
         sorted(&all.turn_ms),
         sorted(&all.store_ms),
+        sorted(&all.state_ms),
         sorted(&all.open_ms),
     );
     Ok(Phase {
@@ -310,6 +345,8 @@ fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str
         turn_p99_ms: percentile(&turn, 0.99),
         store_p50_ms: percentile(&store, 0.5),
         store_p99_ms: percentile(&store, 0.99),
+        state_p50_ms: percentile(&state, 0.5),
+        state_p99_ms: percentile(&state, 0.99),
         store_calls_per_turn: all.store_calls.iter().sum::<u64>() as f64 / n.max(1) as f64,
         loopback_bytes_per_turn: bytes.map_or(f64::NAN, |b| b as f64 / n.max(1) as f64),
         open_p50_ms: percentile(&open, 0.5),
@@ -322,7 +359,7 @@ fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str
 
 fn print_phase(p: &Phase) {
     println!(
-        "{:<10} {:>2} robot(s) × {} people × {} turns: {} turns in {:.1} s ({:.1}/s); turn p50 {:.1} ms p99 {:.1} ms; store p50 {:.2} ms p99 {:.2} ms, {:.1} calls and {:.0} loopback bytes a turn; visit opened in {:.0} ms (p50); {} errors, {} lost, {} duplicated",
+        "{:<10} {:>2} robot(s) × {} people × {} turns: {} turns in {:.1} s ({:.1}/s); turn p50 {:.1} ms p99 {:.1} ms; memory p50 {:.2} ms p99 {:.2} ms; state p50 {:.2} ms p99 {:.2} ms; {:.1} store calls and {:.0} loopback bytes a turn; visit opened in {:.0} ms (p50); {} errors, {} lost, {} duplicated",
         p.backend,
         p.agents,
         p.people,
@@ -334,6 +371,8 @@ fn print_phase(p: &Phase) {
         p.turn_p99_ms,
         p.store_p50_ms,
         p.store_p99_ms,
+        p.state_p50_ms,
+        p.state_p99_ms,
         p.store_calls_per_turn,
         p.loopback_bytes_per_turn,
         p.open_p50_ms,
@@ -368,11 +407,11 @@ pub fn run(args: FleetBenchArgs, threads: usize) -> Result<()> {
         bail!("sil bench fleet needs --db postgres://… (or SIL_DB): the fleet's database");
     }
     let prepared = session::prepare(&args.session, args.session.world.load()?, &[])?;
-    let shared = Shared::load(
-        &args.session,
-        &prepared,
-        sil_models::EmbedOptions::default(),
-    )?;
+    let uncached = sil_models::EmbedOptions {
+        cache_capacity: 0,
+        ..sil_models::EmbedOptions::default()
+    };
+    let shared = Shared::load(&args.session, &prepared, uncached)?;
     let s = Setup {
         args: &args,
         prepared: &prepared,

@@ -201,7 +201,19 @@ pub fn build(
             let store = super::db::Db::from_arg(args.db.as_deref())?.open()?;
             (store, Some(state_dir(&home, &args.user)))
         }
-        Persistence::None => (Box::new(sil_memory::InMemoryStore::new()), None),
+        Persistence::None => {
+            if let Some(db) = &args.db {
+                // Once per process: a server or a demo builds many agents.
+                static SAID: std::sync::Once = std::sync::Once::new();
+                SAID.call_once(|| {
+                    eprintln!(
+                        "memory is kept in the process here (--ephemeral, a demo or a benchmark): the database {} of --db or SIL_DB is not used",
+                        sil_memory::redacted(db)
+                    )
+                });
+            }
+            (Box::new(sil_memory::InMemoryStore::new()), None)
+        }
     };
     build_on(args, prepared, shared, robot, memory, state_dir)
 }
