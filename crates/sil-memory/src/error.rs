@@ -105,6 +105,13 @@ pub enum Error {
         /// The newest this build knows.
         supported: i64,
     },
+    /// Another writer (a robot of the fleet) wrote the person's memory
+    /// since this write was computed; nothing was written.
+    #[error("the memory of {user:?} changed on another robot meanwhile (nothing was written)")]
+    Stale {
+        /// Whose memory.
+        user: String,
+    },
     /// A person's state written to a store that keeps none (it lives in
     /// the robot's state folder there).
     #[error("this memory store keeps no person state (it lives in the robot's state folder)")]

@@ -103,6 +103,9 @@ fn following(seen: Option<i64>, written: Option<i64>) -> Option<i64> {
     }
 }
 
+/// Writes of one turn tried again after another robot wrote meanwhile.
+const STALE_TRIES: usize = 50;
+
 impl<S: MemoryStore> Memory<S> {
     /// Loads `user`'s memory from `store`. Episodes beyond the capacity (a
     /// smaller capacity than before) are evicted, oldest first.
@@ -207,7 +210,10 @@ impl<S: MemoryStore> Memory<S> {
     }
 
     /// Stores a completed turn — its episode and what it taught — in one
-    /// transaction; returns the episode's id.
+    /// transaction; returns the episode's id. On a store that other robots
+    /// write too, a write computed over an older memory than the store's is
+    /// refused there; the memory is read again and the turn computed anew
+    /// (so the semantic entry of a task counts both robots' turns).
     pub fn record(&mut self, episode: Episode, teach: &[Teach]) -> Result<EpisodeId> {
         if episode.user != self.user {
             return Err(Error::BadRecord {
@@ -222,6 +228,46 @@ impl<S: MemoryStore> Memory<S> {
         if !episode.rho.is_finite() {
             return Err(Error::NotFinite("rho"));
         }
+        // A write of another kind that met another robot's leaves the
+        // revision unknown: read the memory first, so the check holds.
+        if self.revision.is_none() {
+            self.refresh()?;
+        }
+        let (latent, rho) = (episode.latent.clone(), episode.rho);
+        // Another robot of the fleet writing the person at the same moment
+        // makes the store refuse this write (computed over an older
+        // memory): read the memory again and compute it anew.
+        let mut tries = 0;
+        let (turn, id) = loop {
+            let turn = self.turn_of(&episode, teach);
+            match self.commit(&turn) {
+                Ok(id) => break (turn, id),
+                Err(Error::Stale { .. }) if tries < STALE_TRIES => {
+                    tries += 1;
+                    // A pause that grows and differs between writers, so
+                    // that two robots in step do not collide again.
+                    let jitter = std::time::SystemTime::now()
+                        .duration_since(std::time::UNIX_EPOCH)
+                        .map_or(0, |d| u64::from(d.subsec_micros()));
+                    std::thread::sleep(std::time::Duration::from_micros(
+                        jitter % (1000 * tries as u64),
+                    ));
+                    self.reload()?;
+                }
+                Err(e) => return Err(e),
+            }
+        };
+        let id = id.ok_or_else(|| Error::BadRecord {
+            line: None,
+            detail: "the store assigned no episode id".into(),
+        })?;
+        apply(&mut self.data, &turn, Some(id));
+        self.matrix.push(id, &latent, rho)?;
+        Ok(id)
+    }
+
+    /// The writes of storing `episode` with `teach` over the memory held.
+    fn turn_of(&self, episode: &Episode, teach: &[Teach]) -> TurnWrite {
         let mut turn = self.taught_writes(teach, episode.timestamp_ms, Source::ThisTurn);
         turn.evict = self.matrix.oldest().into_iter().collect();
         let mut patterns = self
@@ -233,18 +279,11 @@ impl<S: MemoryStore> Memory<S> {
         // The id is assigned by the store inside the transaction; the
         // semantic entry names this turn's episode by a placeholder that the
         // store resolves there.
-        patterns.observe(THIS_TURN, &episode, &self.config.semantic);
+        patterns.observe(THIS_TURN, episode, &self.config.semantic);
         turn.semantic = Some((episode.task_type.clone(), patterns));
-        let latent = episode.latent.clone();
-        let rho = episode.rho;
-        turn.episode = Some(episode);
-        let id = self.commit(&turn)?.ok_or_else(|| Error::BadRecord {
-            line: None,
-            detail: "the store assigned no episode id".into(),
-        })?;
-        apply(&mut self.data, &turn, Some(id));
-        self.matrix.push(id, &latent, rho)?;
-        Ok(id)
+        turn.episode = Some(episode.clone());
+        turn.follows = self.revision;
+        turn
     }
 
     /// Forgets episode `id` (the person asked to): it leaves the buffer,

@@ -518,10 +518,19 @@ impl MemoryStore for PgStore {
 
     fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            // The revision first: its row lock orders two robots' writes of
+            // the person, and a write computed over an older revision is
+            // refused before anything is written.
+            let revision = bump(tx, user)?;
+            if turn.follows.is_some_and(|f| revision != f + 1) {
+                return Err(Error::Stale {
+                    user: user.to_string(),
+                });
+            }
             let id = write_turn(&mut Rows(tx), user, turn)?;
             Ok(Committed {
                 id,
-                revision: Some(bump(tx, user)?),
+                revision: Some(revision),
             })
         })
     }

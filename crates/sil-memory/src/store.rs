@@ -127,6 +127,12 @@ pub struct TurnWrite {
     /// Earlier episodes rewritten (the user said a turn was wrong), with
     /// their corrected records.
     pub corrections: Vec<(EpisodeId, Episode)>,
+    /// The person's revision this write was computed from. A store that
+    /// others write too ([`MemoryStore::revision`]) refuses the write with
+    /// [`crate::Error::Stale`] when another writer raised the revision since,
+    /// so that a read-modify-write (the semantic entry's counts) is
+    /// computed again over the newer memory. `None`: no check.
+    pub follows: Option<i64>,
 }
 
 /// What a commit wrote.

@@ -132,6 +132,9 @@ fn two_robots_see_each_others_writes_and_lose_none_writing_at_once() {
     assert_eq!(bob.episodes.len(), 50);
     assert_eq!(alice.procedures.current.len(), 1 + 50);
     assert_eq!(bob.procedures.current.len(), 50);
+    // The semantic entry both robots of a person updated counts every turn.
+    let attempts = |d: &sil_memory::UserData| d.semantic.values().map(|p| p.attempts).sum::<u64>();
+    assert_eq!((attempts(&alice), attempts(&bob)), (51, 50));
     let mut ids: Vec<i64> = alice
         .episodes
         .iter()
@@ -288,8 +291,13 @@ fn a_robot_sees_another_robots_write_at_its_next_refresh_and_not_its_own() {
             &[],
         )
         .unwrap();
-    assert!(robot1.refresh().unwrap() && robot2.refresh().unwrap());
+    // Robot 1 had to read robot 2's write to compute its own (its
+    // semantic entry counts both); robot 2 reads robot 1's at its refresh.
+    assert!(!robot1.refresh().unwrap(), "read already");
+    assert!(robot2.refresh().unwrap());
     assert_eq!((robot1.len(), robot2.len()), (3, 3));
+    let attempts = |m: &Memory<PgStore>| m.semantic_all().values().map(|p| p.attempts).sum::<u64>();
+    assert_eq!((attempts(&robot1), attempts(&robot2)), (3, 3));
     // Forgetting on one robot is seen on the other.
     robot1
         .teach(&[Teach::Forget {
