@@ -154,13 +154,22 @@ impl Agent {
             let Some(shared) = &self.shared else {
                 return Ok(());
             };
-            let phi = CheckpointFiles::read(&manifest)?;
-            let changed = shared.phi_manifest.as_ref() != Some(&phi.manifest);
-            let phi = changed.then_some(PhiFiles {
-                name: phi.name,
-                manifest: phi.manifest,
-                tensors: phi.tensors,
-            });
+            // The manifest names the tensors' hash: the tensors (MBs) are
+            // read only when it changed.
+            let named = std::fs::read(&manifest).map_err(|e| Error::State {
+                path: manifest.clone(),
+                detail: e.to_string(),
+            })?;
+            let phi = if shared.phi_manifest.as_ref() == Some(&named) {
+                None
+            } else {
+                let f = CheckpointFiles::read(&manifest)?;
+                Some(PhiFiles {
+                    name: f.name,
+                    manifest: f.manifest,
+                    tensors: f.tensors,
+                })
+            };
             let session = serde_json::to_string(&self.state).map_err(|e| Error::State {
                 path: dir.to_path_buf(),
                 detail: e.to_string(),
