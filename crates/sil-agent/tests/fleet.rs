@@ -5,7 +5,8 @@
 //! not move, then goes on when the server is back, nothing lost; another
 //! robot resumes a person's beliefs, settings and φ from the database; and
 //! two robots that learn one person at once lose none of each other's
-//! learning.
+//! learning; and a person forgotten on the database is forgotten by every
+//! robot, a running one and one that still holds their folder.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 #[path = "../../sil-memory/tests/common/backend.rs"]
@@ -242,4 +243,53 @@ fn two_robots_learning_one_person_at_once_lose_none_of_it() {
     let three = robot(&url, "alice", home.path());
     assert_eq!(three.learner().trainer().steps(), s1 + s2);
     assert!(three.ask_readiness() > 0.0);
+}
+
+#[test]
+fn a_person_forgotten_on_the_database_is_forgotten_by_every_robot() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = pg(&b);
+    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let mut one = robot(&url, "alice", dir1.path());
+    let (r, _) = say(
+        &mut one,
+        "when I say patrol now, I mean go to the corridor and then the kitchen",
+    );
+    if r.asked {
+        say(&mut one, "1");
+    }
+    train(
+        &mut one,
+        &[
+            "go to the kitchen",
+            "go to the robotics lab",
+            "go to the kitchen",
+        ],
+    );
+    one.rate_previous(more_clarification()).unwrap();
+    assert!(one.learner().trainer().steps() > 0 && one.ask_readiness() > 0.0);
+    // Robot 2 served alice too: its folder holds her state.
+    drop(robot(&url, "alice", dir2.path()));
+    // `sil memory forget --user alice --all --db …`, run on a third machine.
+    sil_memory::MemoryStore::delete_user(&mut PgStore::open(&url).unwrap(), "alice").unwrap();
+    // Robot 2 starting again does not bring her back from its folder.
+    let two = robot(&url, "alice", dir2.path());
+    assert_eq!(two.learner().trainer().steps(), 0);
+    assert_eq!(two.ask_readiness(), 0.0);
+    assert!(two.beliefs().is_none());
+    drop(two);
+    // Robot 1, still running, forgets her at its next turn, and its save
+    // stores her afresh, not what it held.
+    let (r, _) = say(&mut one, "patrol now");
+    assert!(!r.success(), "the taught words are gone: {:?}", r.said);
+    assert!(one.memory().procedures().get("patrol now").is_none());
+    assert_eq!(one.ask_readiness(), 0.0);
+    one.save().unwrap();
+    let steps = one.learner().trainer().steps();
+    assert_eq!(steps, 0, "φ started again");
+    drop(one);
+    let two = robot(&url, "alice", dir2.path());
+    assert_eq!(two.learner().trainer().steps(), steps);
+    assert_eq!(two.ask_readiness(), 0.0);
+    assert!(two.memory().procedures().get("patrol now").is_none());
 }

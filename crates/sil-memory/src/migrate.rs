@@ -4,6 +4,8 @@
 //! both stores keep people's session state and φ (PostgreSQL to
 //! PostgreSQL), those move too; from or to a SQLite file they stay in the
 //! robots' state folders (a robot's first save stores its folder's).
+//! Tombstones of forgotten people are not carried: forget a person again
+//! on the new database if a robot may still hold their folder.
 
 use crate::jsonl::export;
 use crate::person_state::{PersonStateWrite, StateSaved};
@@ -45,7 +47,11 @@ pub fn migrate<A: MemoryStore, B: MemoryStore>(from: &A, to: &mut B) -> Result<M
         report.episodes += data.episodes.len();
         to.restore_user(&user, &data)?;
         report.users += 1;
-        if let (true, Some(state)) = (to.keeps_person_state(), from.person_state(&user, 0)?) {
+        let state = match to.keeps_person_state() {
+            true => from.person_state(&user, 0)?.filter(|s| !s.forgotten),
+            false => None,
+        };
+        if let Some(state) = state {
             let write = PersonStateWrite {
                 follows: 0,
                 session: &state.session,

@@ -28,6 +28,11 @@ pub struct PersonState {
     pub session: String,
     /// φ's checkpoint, once one was stored.
     pub phi: Option<PhiFiles>,
+    /// The person was forgotten (`sil memory forget --all`): this version
+    /// is a tombstone, its session empty and without a checkpoint. A robot
+    /// that still holds the person's state forgets it; the next write over
+    /// this version starts the person afresh.
+    pub forgotten: bool,
 }
 
 /// One write of a person's state.

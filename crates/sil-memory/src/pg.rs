@@ -35,7 +35,7 @@ use sil_core::{Episode, EpisodeId};
 use std::sync::{Mutex, MutexGuard};
 
 /// The newest schema this build writes.
-pub const PG_SCHEMA_VERSION: i64 = 3;
+pub const PG_SCHEMA_VERSION: i64 = 4;
 
 /// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
 const MIGRATIONS: &[&str] = &[
@@ -105,6 +105,14 @@ CREATE TABLE person_state (
     saved_by     TEXT   NOT NULL,
     CHECK ((phi_name IS NULL) = (phi_manifest IS NULL) AND (phi_name IS NULL) = (phi_tensors IS NULL))
 );
+"#,
+    r#"
+-- Schema 4: forgetting a person leaves a tombstone (forgotten_ms set, the
+-- session empty, no checkpoint) in place of their state, so that a robot
+-- still holding the person's folder forgets it too instead of storing it
+-- again.
+ALTER TABLE person_state ADD COLUMN forgotten_ms BIGINT;
+ALTER TABLE person_state ADD CHECK (forgotten_ms IS NULL OR (session = '' AND phi_name IS NULL));
 "#,
 ];
 
@@ -559,15 +567,21 @@ impl MemoryStore for PgStore {
 
     fn delete_user(&mut self, user: &str) -> Result<()> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
-            for table in [
-                "episodes",
-                "semantic",
-                "taught",
-                "taught_history",
-                "person_state",
-            ] {
+            for table in ["episodes", "semantic", "taught", "taught_history"] {
                 tx.execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
             }
+            // The state becomes a tombstone under a newer version: a robot
+            // that still holds it forgets it at its next look, and its
+            // write over an older version is refused.
+            let now = crate::rows::now_ms();
+            tx.execute(
+                "INSERT INTO person_state (person, version, session, saved_ms, saved_by, forgotten_ms)
+                 VALUES ($1, 1, '', $2, 'sil memory forget', $2)
+                 ON CONFLICT (person) DO UPDATE SET version = person_state.version + 1,
+                   session = '', phi_name = NULL, phi_manifest = NULL, phi_tensors = NULL,
+                   saved_ms = $2, saved_by = 'sil memory forget', forgotten_ms = $2",
+                &[&user, &now],
+            )?;
             bump(tx, user)?;
             Ok(())
         })
@@ -599,7 +613,7 @@ impl MemoryStore for PgStore {
     fn person_state(&self, user: &str, newer_than: i64) -> Result<Option<PersonState>> {
         self.in_transaction(IsolationLevel::ReadCommitted, true, |tx| {
             let Some(row) = tx.query_opt(
-                "SELECT version, session, phi_name, phi_manifest, phi_tensors
+                "SELECT version, session, phi_name, phi_manifest, phi_tensors, forgotten_ms IS NOT NULL
                  FROM person_state WHERE person = $1 AND version > $2",
                 &[&user, &newer_than],
             )?
@@ -615,6 +629,7 @@ impl MemoryStore for PgStore {
                     manifest: row.get(3),
                     tensors: row.get(4),
                 }),
+                forgotten: row.get(5),
             }))
         })
     }
@@ -643,7 +658,7 @@ impl MemoryStore for PgStore {
                        phi_name = COALESCE($4, phi_name),
                        phi_manifest = COALESCE($5, phi_manifest),
                        phi_tensors = COALESCE($6, phi_tensors),
-                       saved_ms = $7, saved_by = $8
+                       saved_ms = $7, saved_by = $8, forgotten_ms = NULL
                      WHERE person = $1 AND version = $2 RETURNING version",
                     &[&user, &w.follows, &w.session, &name, &manifest, &tensors, &now, &w.by],
                 )?

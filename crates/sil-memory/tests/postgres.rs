@@ -356,7 +356,7 @@ fn a_person_state_is_written_only_over_the_version_it_follows() {
     assert_eq!(one.person_state("alice", 2).unwrap(), None, "nothing newer");
     let now = one.person_state("alice", 1).unwrap().unwrap();
     assert_eq!((now.version, now.session.as_str()), (2, "{\"b\":2}"));
-    assert_eq!(now.phi, Some(phi));
+    assert_eq!(now.phi, Some(phi.clone()));
     assert_eq!(one.person_state("bob", 0).unwrap(), None);
     // A migration between two fleet databases takes the state along.
     Memory::open(
@@ -372,7 +372,32 @@ fn a_person_state_is_written_only_over_the_version_it_follows() {
     assert_eq!((r.users, r.states), (1, 1));
     let moved = other.person_state("alice", 0).unwrap().unwrap();
     assert_eq!((moved.session, moved.phi), (now.session, now.phi));
-    // Forgetting the person forgets their state.
+    // Forgetting the person leaves a tombstone under a newer version: a
+    // robot's write over what it read before is refused, and the next
+    // write over the tombstone starts the person afresh.
     one.delete_user("alice").unwrap();
-    assert_eq!(two.person_state("alice", 0).unwrap(), None);
+    let gone = two.person_state("alice", 0).unwrap().unwrap();
+    assert!(gone.forgotten && gone.session.is_empty() && gone.phi.is_none());
+    assert_eq!(gone.version, 3);
+    assert_eq!(
+        two.save_person_state("alice", &write(2, "{\"b\":3}", Some(&phi)))
+            .unwrap(),
+        StateSaved::Conflict,
+        "a state from before the forgetting is refused"
+    );
+    assert_eq!(one.users().unwrap(), Vec::<String>::new());
+    let mut empty = PgStore::open(&fresh(&b)).unwrap();
+    assert_eq!(migrate(&one, &mut empty).unwrap().states, 0);
+    assert_eq!(
+        two.save_person_state("alice", &write(3, "{\"c\":1}", None))
+            .unwrap(),
+        StateSaved::Saved(4)
+    );
+    let back = one.person_state("alice", 0).unwrap().unwrap();
+    assert!(!back.forgotten && back.phi.is_none(), "nothing of before");
+    assert_eq!(back.session, "{\"c\":1}");
+    // A person never stored is forgotten under a tombstone too (a robot
+    // may hold their folder from before it joined the fleet).
+    one.delete_user("carol").unwrap();
+    assert!(one.person_state("carol", 0).unwrap().unwrap().forgotten);
 }

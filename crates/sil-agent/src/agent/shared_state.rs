@@ -20,6 +20,12 @@
 //! since it last shared ([`OnlineLearner::adopt`]) — so φ's steps add up
 //! across robots. An EWC consolidation made on the robot that had to
 //! take the other's φ in is not carried over; its next one is.
+//!
+//! Forgetting a person (`sil memory forget --all`) leaves a tombstone as
+//! the stored state. A robot that meets it — at start, at a turn, or when
+//! its save is refused — forgets what it holds of the person too (session
+//! state, φ, the dialogue) instead of storing it again; its next save
+//! starts the person afresh.
 
 use super::Agent;
 use crate::state::SessionState;
@@ -43,6 +49,8 @@ pub(super) struct Shared {
     phi_manifest: Option<Vec<u8>>,
     /// φ's stored checkpoint to adopt once the learner is open (at start).
     adopt: Option<PhiFiles>,
+    /// The person was forgotten: φ forgets once the learner is open.
+    forget_phi: bool,
 }
 
 /// Where an error about the stored state points.
@@ -80,8 +88,20 @@ pub(super) fn fetch(
             base: SessionState::default(),
             phi_manifest: None,
             adopt: None,
+            forget_phi: false,
         });
     };
+    if stored.forgotten {
+        // What the folder holds is from before the forgetting.
+        SessionState::default().save(dir)?;
+        return Ok(Shared {
+            version: stored.version,
+            base: SessionState::default(),
+            phi_manifest: None,
+            adopt: None,
+            forget_phi: true,
+        });
+    }
     let base = SessionState::parse(&stored.session, &stored_at(user), config)?;
     base.save(dir)?;
     Ok(Shared {
@@ -89,13 +109,20 @@ pub(super) fn fetch(
         base,
         phi_manifest: stored.phi.as_ref().map(|p| p.manifest.clone()),
         adopt: stored.phi,
+        forget_phi: false,
     })
 }
 
 impl Agent {
     /// Right after start: φ becomes the stored checkpoint.
     pub(super) fn adopt_fetched_phi(&mut self) -> Result<()> {
-        if let Some(phi) = self.shared.as_mut().and_then(|s| s.adopt.take()) {
+        let Some(shared) = self.shared.as_mut() else {
+            return Ok(());
+        };
+        if std::mem::take(&mut shared.forget_phi) {
+            self.learner.forget()?;
+        }
+        if let Some(phi) = shared.adopt.take() {
             self.learner.adopt(&files(&phi))?;
             self.learner.mark_shared();
         }
@@ -120,6 +147,9 @@ impl Agent {
     /// Merges `stored` (newer than what was shared) into this robot's state.
     fn take_in(&mut self, stored: PersonState) -> Result<()> {
         let user = self.memory.user().to_string();
+        if stored.forgotten {
+            return self.forget_person(stored.version);
+        }
         let theirs = SessionState::parse(&stored.session, &stored_at(&user), &self.config.core)?;
         let Some(shared) = self.shared.as_mut() else {
             return Ok(());
@@ -143,6 +173,38 @@ impl Agent {
         shared.version = stored.version;
         shared.base = theirs;
         shared.phi_manifest = stored.phi.map(|p| p.manifest);
+        Ok(())
+    }
+
+    /// The person was forgotten on the database (tombstone `version`):
+    /// everything this robot holds of them goes too — the session state,
+    /// φ, the dialogue and what it saw for them. Their memory was deleted
+    /// with the tombstone and is read again empty.
+    fn forget_person(&mut self, version: i64) -> Result<()> {
+        tracing::info!(
+            "{} was forgotten on the fleet's database; this robot forgets its state of them too",
+            self.memory.user()
+        );
+        self.state = SessionState::default();
+        self.seen = SemanticMap::from_tracks(Vec::new(), TrackerConfig::default());
+        self.learner.forget()?;
+        self.dialogue.clear();
+        self.pending = None;
+        self.last_episode = None;
+        self.last_question = None;
+        self.resolving = None;
+        self.moved_on = false;
+        self.similar_cache.clear();
+        self.u_cache.clear();
+        self.memory.refresh()?;
+        if let Some(dir) = self.state_dir.clone() {
+            self.state.save(&dir)?;
+        }
+        if let Some(shared) = self.shared.as_mut() {
+            shared.version = version;
+            shared.base = SessionState::default();
+            shared.phi_manifest = None;
+        }
         Ok(())
     }
 

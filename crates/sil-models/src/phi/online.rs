@@ -228,6 +228,22 @@ impl OnlineLearner {
         Ok(())
     }
 
+    /// Forgets everything φ learned: its checkpoints are removed from the
+    /// learner's folder and φ starts again from its initialisation (the
+    /// person was forgotten).
+    pub fn forget(&mut self) -> Result<()> {
+        if let Some(dir) = self.dir.as_ref().filter(|d| d.exists()) {
+            for stem in checkpoint_stems(dir)? {
+                remove_checkpoint(dir, &stem)?;
+            }
+        }
+        self.trainer = Trainer::new(Phi::new(self.config.seed)?, self.config.train.clone())?;
+        self.detector.reset();
+        self.task.clear();
+        self.unshared.clear();
+        Ok(())
+    }
+
     /// Consolidates the held task's triplets (when it has any) and checkpoints.
     fn consolidate(&mut self) -> Result<Option<PathBuf>> {
         let triplets: Vec<Triplet> = self.task.iter().flatten().cloned().collect();
