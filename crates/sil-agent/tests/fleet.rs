@@ -37,22 +37,35 @@ fn pg(b: &Backend) -> String {
     }
 }
 
+/// Alice teaches "patrol now" (answering a question with its first option).
+fn teach_patrol(a: &mut Agent) {
+    let (r, _) = say(
+        a,
+        "when I say patrol now, I mean go to the corridor and then the kitchen",
+    );
+    if r.asked {
+        say(a, "1");
+    }
+}
+
+/// Two robots' folders and the database's URL.
+fn fleet_of_two(b: &Backend) -> (String, tempfile::TempDir, tempfile::TempDir) {
+    (
+        pg(b),
+        tempfile::tempdir().unwrap(),
+        tempfile::tempdir().unwrap(),
+    )
+}
+
 #[test]
 fn what_alice_teaches_robot_1_robot_2_uses_at_its_next_turn() {
     let Some(b) = Backend::postgres() else { return };
-    let url = pg(&b);
-    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (url, dir1, dir2) = fleet_of_two(&b);
     let mut one = robot(&url, "alice", dir1.path());
     let mut two = robot(&url, "alice", dir2.path());
     let (r, _) = say(&mut two, "patrol now");
     assert!(!r.success(), "nobody taught it yet: {:?}", r.said);
-    let (r, _) = say(
-        &mut one,
-        "when I say patrol now, I mean go to the corridor and then the kitchen",
-    );
-    if r.asked {
-        say(&mut one, "1");
-    }
+    teach_patrol(&mut one);
     assert!(one.memory().procedures().get("patrol now").is_some());
     // Robot 2, still running, knows it at its next turn.
     let (r, _) = say(&mut two, "patrol now");
@@ -158,8 +171,7 @@ fn more_clarification() -> sil_agent::feedback::Rating {
 #[test]
 fn another_robot_resumes_a_persons_beliefs_settings_and_phi() {
     let Some(b) = Backend::postgres() else { return };
-    let url = pg(&b);
-    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (url, dir1, dir2) = fleet_of_two(&b);
     let probe: Vec<f32> = (0..768)
         .map(|i| ((i * 37 % 101) as f32 - 50.0) / 50.0)
         .collect();
@@ -194,8 +206,7 @@ fn another_robot_resumes_a_persons_beliefs_settings_and_phi() {
 #[test]
 fn two_robots_learning_one_person_at_once_lose_none_of_it() {
     let Some(b) = Backend::postgres() else { return };
-    let url = pg(&b);
-    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (url, dir1, dir2) = fleet_of_two(&b);
     let mut one = robot(&url, "alice", dir1.path());
     let mut two = robot(&url, "alice", dir2.path());
     // Both learn before either saves.
@@ -248,16 +259,9 @@ fn two_robots_learning_one_person_at_once_lose_none_of_it() {
 #[test]
 fn a_person_forgotten_on_the_database_is_forgotten_by_every_robot() {
     let Some(b) = Backend::postgres() else { return };
-    let url = pg(&b);
-    let (dir1, dir2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (url, dir1, dir2) = fleet_of_two(&b);
     let mut one = robot(&url, "alice", dir1.path());
-    let (r, _) = say(
-        &mut one,
-        "when I say patrol now, I mean go to the corridor and then the kitchen",
-    );
-    if r.asked {
-        say(&mut one, "1");
-    }
+    teach_patrol(&mut one);
     train(
         &mut one,
         &[
