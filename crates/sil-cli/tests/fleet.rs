@@ -112,7 +112,19 @@ fn the_fleet_benchmark_runs_robots_at_once_and_finds_no_lost_write() {
     let json = home.path().join("fleet.json");
     let json_arg = json.display().to_string();
     let args = [
-        "bench", "fleet", "--db", &db, "--agents", "2", "--people", "2", "--turns", "4", "--json",
+        "bench",
+        "fleet",
+        "--db",
+        &db,
+        "--agents",
+        "2",
+        "--people",
+        "2",
+        "--turns",
+        "4",
+        "--think-ms",
+        "20",
+        "--json",
         &json_arg,
     ];
     let out = sil(home.path(), &args, "");
@@ -136,6 +148,9 @@ fn the_fleet_benchmark_runs_robots_at_once_and_finds_no_lost_write() {
             assert_eq!(p[zero], 0, "{p}");
         }
         assert!(p["store_calls_per_turn"].as_f64().unwrap() >= 1.0, "{p}");
+        // Each person pauses between their four commands.
+        assert_eq!(p["think_ms"], 20, "{p}");
+        assert!(p["wall_s"].as_f64().unwrap() >= 2.0 * 3.0 * 0.020, "{p}");
     }
     // The two robots' people are in the database, with their state.
     let mut c = postgres::Client::connect(&db, postgres::NoTls).unwrap();

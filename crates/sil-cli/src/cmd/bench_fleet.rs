@@ -10,7 +10,11 @@
 //! a SQLite file in a temporary folder, the single-robot figure. Every
 //! count says the same commands (robot r to person p: `sil bench turn`'s
 //! workload) with the embedders' caches off, so counts differ only in the
-//! robots and the store; an untimed warm-up runs first.
+//! robots and the store; an untimed warm-up runs first. `--think-ms`
+//! gives the people a pause between one command's end and their next (0:
+//! the robots talk back to back, the machine's cores as the limit; with a
+//! pause the robots leave the cores to the database much as a fleet of
+//! robots on computers of their own would).
 //!
 //! Per turn: its wall time (the save every tenth turn included), the time
 //! spent in the store's memory calls (episodes, semantic entries, taught
@@ -58,6 +62,10 @@ pub struct FleetBenchArgs {
     /// Commands per visit.
     #[arg(long, default_value_t = 20)]
     pub turns: usize,
+    /// A person's pause between a command's end and their next, in ms
+    /// (not counted in the turn's latency; counted in turns per second).
+    #[arg(long, default_value_t = 0)]
+    pub think_ms: u64,
     /// Write the results as JSON here.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -175,6 +183,7 @@ struct Phase {
     agents: usize,
     people: usize,
     turns: usize,
+    think_ms: u64,
     wall_s: f64,
     turns_per_s: f64,
     turn_p50_ms: f64,
@@ -249,6 +258,9 @@ fn run_robot(s: &Setup<'_>, db: &Db, home: &Path, tag: &str, robot: usize) -> Re
         )?;
         run.open_ms.push(t.elapsed().as_secs_f64() * 1e3);
         for i in 0..s.args.turns {
+            if i > 0 && s.args.think_ms > 0 {
+                std::thread::sleep(std::time::Duration::from_millis(s.args.think_ms));
+            }
             let text = utterance(robot * 7919 + person * 131 + i);
             let before = calls.lock().unwrap_or_else(|e| e.into_inner()).clone();
             let t = Instant::now();
@@ -339,6 +351,7 @@ fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str
         agents,
         people: s.args.people,
         turns: n,
+        think_ms: s.args.think_ms,
         wall_s,
         turns_per_s: n as f64 / wall_s,
         turn_p50_ms: percentile(&turn, 0.5),
@@ -359,11 +372,12 @@ fn phase(s: &Setup<'_>, db: &Db, backend: &'static str, agents: usize, tag: &str
 
 fn print_phase(p: &Phase) {
     println!(
-        "{:<10} {:>2} robot(s) × {} people × {} turns: {} turns in {:.1} s ({:.1}/s); turn p50 {:.1} ms p99 {:.1} ms; memory p50 {:.2} ms p99 {:.2} ms; state p50 {:.2} ms p99 {:.2} ms; {:.1} store calls and {:.0} loopback bytes a turn; visit opened in {:.0} ms (p50); {} errors, {} lost, {} duplicated",
+        "{:<10} {:>2} robot(s) × {} people × {} turns, {} ms pauses: {} turns in {:.1} s ({:.1}/s); turn p50 {:.1} ms p99 {:.1} ms; memory p50 {:.2} ms p99 {:.2} ms; state p50 {:.2} ms p99 {:.2} ms; {:.1} store calls and {:.0} loopback bytes a turn; visit opened in {:.0} ms (p50); {} errors, {} lost, {} duplicated",
         p.backend,
         p.agents,
         p.people,
         p.turns / (p.agents * p.people).max(1),
+        p.think_ms,
         p.turns,
         p.wall_s,
         p.turns_per_s,
@@ -436,6 +450,7 @@ pub fn run(args: FleetBenchArgs, threads: usize) -> Result<()> {
         &Setup {
             args: &FleetBenchArgs {
                 people: args.people.min(3),
+                think_ms: 0,
                 ..args.clone()
             },
             ..s
