@@ -1,0 +1,21 @@
+# Ground truth for perception and scoring (written by ../make_hotel.py).
+objects:
+  - {class: desk, x: 3.0, y: 10.0, z: 0.9, place: front_desk}
+  - {class: computer, x: 3.0, y: 10.3, z: 1.0, place: front_desk}
+  - {class: sofa, x: 9.5, y: 10.0, z: 0.5, place: lounge}
+  - {class: piano, x: 14.0, y: 10.0, z: 1.0, place: lounge}
+  - {class: shelf, x: 18.5, y: 10.8, z: 1.5, place: gift_shop}
+  - {class: table, x: 24.0, y: 9.5, z: 0.75, place: restaurant}
+  - {class: table, x: 27.5, y: 9.5, z: 0.75, place: restaurant}
+  - {class: chair, x: 33.5, y: 9.5, z: 0.45, place: ballroom}
+  - {class: stage, x: 33.5, y: 10.8, z: 0.6, place: ballroom}
+  - {class: charger, x: 1.5, y: -10.8, z: 0.3, place: charging_alcove}
+  - {class: bed, x: 8.0, y: -10.0, z: 0.6, place: room_101}
+  - {class: tv, x: 5.2, y: -8.0, z: 1.2, place: room_101}
+  - {class: bed, x: 15.0, y: -10.0, z: 0.6, place: room_102}
+  - {class: suitcase, x: 17.5, y: -5.0, z: 0.4, place: room_102}
+  - {class: "washing machine", x: 22.5, y: -10.5, z: 0.9, place: housekeeping}
+  - {class: trolley, x: 19.5, y: -10.5, z: 0.9, place: housekeeping}
+  - {class: desk, x: 27.0, y: -10.5, z: 0.75, place: lindqvist_office}
+  - {class: treadmill, x: 34.0, y: -10.0, z: 1.2, place: fitness_room}
+  - {class: plant, x: 18.0, y: 2.6, z: 0.6, place: lobby}
