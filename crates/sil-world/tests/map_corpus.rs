@@ -292,7 +292,8 @@ fn every_map_of_the_corpus_loads_reads_right_plans_and_renders() {
         .unwrap();
         tested += 1;
     }
-    assert!(tested >= 1);
+    // Stage's cave and MRPT's Málaga campus at least.
+    assert!(tested >= 2, "{tested} maps");
 }
 
 #[test]
