@@ -91,6 +91,24 @@ fn within_limits(log: &Path) -> usize {
     n
 }
 
+/// Says `text` on /llm_input, confirms with "yes" when the agent makes
+/// sure first, and waits for `done` on /llm_output.
+fn say_confirmed(d: &Domain, out: &Proc, text: &str, done: &str) {
+    let asked = |p: &Proc| p.output().matches("Just to be sure").count();
+    let before = asked(out);
+    d.say("/llm_input", text);
+    let end = Instant::now() + Duration::from_secs(60);
+    let mut confirmed = false;
+    while !out.output().contains(done) {
+        if !confirmed && asked(out) > before {
+            d.say("/llm_input", "yes");
+            confirmed = true;
+        }
+        assert!(Instant::now() < end, "no {done:?}:\n{}", out.output());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
 fn wait_line(p: &Proc, needle: &str, secs: u64) {
     let end = Instant::now() + Duration::from_secs(secs);
     while Instant::now() < end {
@@ -102,20 +120,21 @@ fn wait_line(p: &Proc, needle: &str, secs: u64) {
     panic!("no {needle:?} within {secs} s:\n{}", p.output());
 }
 
+/// The base's arguments: odometry 0.5 m behind the map's origin (a
+/// localiser's map → odom), its log in `log`, and `more`.
+fn offset_base<'a>(log: &'a Path, more: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec!["base", "--map-offset", "0.5", "0.0", "0.0"];
+    args.extend(["--log", log.to_str().unwrap()]);
+    args.extend(more);
+    args
+}
+
 #[test]
 fn cyclone_dds_peers_drive_the_node_and_the_node_drives_the_base() {
     let d = Domain::new(0);
     let dir = tempfile::tempdir().unwrap();
     let log = dir.path().join("base.log");
-    let base_args = [
-        "base",
-        "--map-offset",
-        "0.5",
-        "0.0",
-        "0.0",
-        "--log",
-        log.to_str().unwrap(),
-    ];
+    let base_args = offset_base(&log, &[]);
     let base = d.spawn(&base_args);
     let home = common::home_with_models();
     let _sil = d.sil(home.path());
@@ -139,27 +158,142 @@ fn cyclone_dds_peers_drive_the_node_and_the_node_drives_the_base() {
     );
     within_limits(&log);
 
-    // An emergency stop during a drive: zero velocity within 100 ms.
-    d.say("/llm_input", "go forward 5 meters");
-    std::thread::sleep(Duration::from_millis(1500));
-    let probe = d.dds(&["stop"]).output().unwrap();
-    let text = String::from_utf8_lossy(&probe.stdout);
+    // An emergency stop while the base drives: zero velocity within
+    // 100 ms, and the drive ends short. The probe is matched before the
+    // command and stops the robot at its first velocity that is not zero.
+    let (x0, y0) = last_pose(&log);
+    let mut probe = d.spawn(&["stop", "--when-moving", "60"]);
+    probe.wait_for("stop: ready", 30);
+    d.say("/llm_input", "go forward 2 meters");
+    let end = Instant::now() + Duration::from_secs(60);
+    let mut confirmed = false;
+    while probe.child.try_wait().unwrap().is_none() && Instant::now() < end {
+        if !confirmed && out.output().contains("Just to be sure") {
+            d.say("/llm_input", "yes");
+            confirmed = true;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    probe.wait_exit(10).expect("the probe ended");
+    let text = probe.output();
     let t: serde_json::Value = serde_json::from_str(text.trim().lines().last().unwrap_or("null"))
         .unwrap_or_else(|e| panic!("probe said {text:?}: {e}"));
     eprintln!("emergency stop over DDS: {t}");
+    assert_ne!(t["moving"], false, "the base never drove: {}", out.output());
     let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
     assert!(zero < 100.0, "{t}");
     wait_line(&out, "Emergency stop", 10);
+    let (x1, y1) = last_pose(&log);
+    let driven = (x1 - x0).hypot(y1 - y0);
+    assert!(
+        driven < 1.5,
+        "the base drove {driven} m of 2 after the stop"
+    );
 
     // The base goes away: said so; it comes back: said so, and it drives.
-    d.say("/llm_input", "turn left 30 degrees");
-    wait_line(&out, "Done: turn left 30", 30);
+    // (After a stopped motion the agent makes sure of the next one.)
+    say_confirmed(&d, &out, "turn left 30 degrees", "Done: turn left 30");
     drop(base);
     wait_line(&out, "I lost the robot", 15);
     let _base = d.spawn(&base_args);
     wait_line(&out, "The robot is back", 30);
-    d.say("/llm_input", "turn right 30 degrees");
-    wait_line(&out, "Done: turn right 30", 60);
+    say_confirmed(&d, &out, "turn right 30 degrees", "Done: turn right 30");
+}
+
+/// The base's navigation events in its log: (kind, x, y).
+fn nav_events(log: &Path) -> Vec<(String, f64, f64)> {
+    std::fs::read_to_string(log)
+        .unwrap()
+        .lines()
+        .filter(|l| l.contains("\"nav_"))
+        .map(|l| {
+            let v: serde_json::Value = serde_json::from_str(l).unwrap();
+            (
+                v["kind"].as_str().unwrap().to_string(),
+                v["x"].as_f64().unwrap_or(f64::NAN),
+                v["y"].as_f64().unwrap_or(f64::NAN),
+            )
+        })
+        .collect()
+}
+
+/// With Nav2's navigate_to_pose served, places go to the navigator as map
+/// goals (the node drives no `/cmd_vel` for them), and a stop cancels the
+/// goal.
+#[test]
+fn a_nav2_navigator_takes_the_places_and_a_stop_cancels_its_goal() {
+    let d = Domain::new(3);
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = d.spawn(&offset_base(&log, &["--nav2"]));
+    let home = common::home_with_models();
+    let sil = d.sil(home.path());
+    wait_line(&sil, "navigation: the navigate_to_pose action server", 90);
+    let out = d.echo("/llm_output");
+
+    d.say("/llm_input", "go to the kitchen");
+    wait_line(&out, "Kitchen", 90);
+    let goals = nav_events(&log);
+    let (kind, gx, gy) = goals.first().cloned().unwrap_or_else(|| {
+        panic!(
+            "no goal reached the navigator:\n{}\n{}",
+            out.output(),
+            sil.output()
+        )
+    });
+    assert_eq!(kind, "nav_goal");
+    assert!(
+        ((gx - 1.75).powi(2) + (gy + 4.0).powi(2)).sqrt() < 0.5,
+        "goal ({gx}, {gy}) is not the kitchen"
+    );
+    assert!(
+        goals.iter().any(|(k, ..)| k == "nav_end"),
+        "the goal did not end: {goals:?}"
+    );
+    let (x, y) = last_pose(&log);
+    assert!(
+        ((x + 0.5 - 1.75).powi(2) + (y + 4.0).powi(2)).sqrt() < 0.3,
+        "map ({}, {y})",
+        x + 0.5
+    );
+    let text = std::fs::read_to_string(&log).unwrap();
+    let driven = text
+        .lines()
+        .filter(|l| l.contains("\"cmd_vel\""))
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+        .filter(|v| v["v"] != 0.0 || v["w"] != 0.0)
+        .count();
+    assert_eq!(driven, 0, "the node drove /cmd_vel itself");
+
+    // A stop while the navigator drives cancels the goal.
+    d.say("/llm_input", "go to the meeting room");
+    let end = Instant::now() + Duration::from_secs(60);
+    let mut confirmed = false;
+    while nav_events(&log).len() < goals.len() + 1 {
+        if !confirmed && out.output().contains("Just to be sure") {
+            d.say("/llm_input", "yes");
+            confirmed = true;
+        }
+        assert!(Instant::now() < end, "no second goal: {}", out.output());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(1000));
+    d.say("/emergency_stop", "stop");
+    wait_line(&out, "Emergency stop", 10);
+    let end = Instant::now() + Duration::from_secs(10);
+    while !nav_events(&log).iter().any(|(k, ..)| k == "nav_cancel") {
+        assert!(
+            Instant::now() < end,
+            "the goal was not cancelled: {:?}",
+            nav_events(&log)
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let (x, y) = last_pose(&log);
+    assert!(
+        ((x + 0.5 - 23.5).powi(2) + (y - 4.0).powi(2)).sqrt() > 5.0,
+        "the base went on to the meeting room"
+    );
 }
 
 #[test]
@@ -196,6 +330,8 @@ fn a_web_session_drives_the_ros2_base() {
             .env("ROS_DOMAIN_ID", &d.0),
     );
     wait_line(&server, "SIL is serving", 120);
+    // DDS discovery may take longer than the server's start report waits.
+    wait_line(&server, "odometry on /odom (frame", 90);
     let auth = format!("Bearer {token}");
     let base_url = format!("http://127.0.0.1:{port}");
     let info: serde_json::Value = ureq::post(&format!("{base_url}/api/sessions"))

@@ -2,7 +2,8 @@
 //!
 //! - [`bus`]: what the node needs from a middleware; [`ros1`] implements it
 //!   over rosrust, [`ros2`] over ros2-client on RustDDS (both pure Rust: no
-//!   ROS install is needed to build).
+//!   ROS install is needed to build); [`ros2_nav`] is its client of Nav2's
+//!   `navigate_to_pose` action.
 //! - [`base`]: the robot base as the node sees it — pose in the map frame,
 //!   the one gate every velocity goes through, the halt.
 //! - [`control`]: closed-loop primitive skills and a path follower on odometry.
@@ -22,6 +23,7 @@ pub mod robot;
 pub mod ros1;
 pub mod ros2;
 pub mod ros2_msg;
+pub mod ros2_nav;
 pub mod topics;
 
 pub use base::Base;

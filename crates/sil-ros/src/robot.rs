@@ -12,6 +12,10 @@ use std::ops::ControlFlow;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+/// How long a motion waits for the robot's first odometry before it is
+/// refused (DDS discovery can take seconds after start).
+const FIRST_ODOMETRY_WAIT: Duration = Duration::from_secs(3);
+
 /// The control period, seconds (20 Hz, or faster when odometry is).
 const PERIOD: Duration = Duration::from_millis(50);
 
@@ -59,6 +63,10 @@ impl RosRobot {
 
     /// The pose, or why the robot cannot be driven now.
     fn ready(&self) -> Result<Pose, RobotError> {
+        if self.base.odometry_age().is_none() {
+            // Right after start, DDS discovery may still be under way.
+            self.base.wait_odometry(None, FIRST_ODOMETRY_WAIT);
+        }
         match self.base.odometry_age() {
             None => Err(RobotError(
                 "no odometry has come from the robot yet, so I cannot move it".into(),

@@ -4,15 +4,17 @@
 //! rmw_cyclonedds, rmw_fastrtps, or Cyclone DDS used directly.
 //!
 //! One thread polls every subscription (mio) and hands each message to the
-//! sink. Navigation goals (Nav2's `navigate_to_pose` action) are not spoken
-//! yet: [`Bus::navigation_available`] is false, so the node plans on the map
-//! and drives `/cmd_vel` itself.
+//! sink, and takes the navigator's answers in. Navigation goals go to Nav2's
+//! `navigate_to_pose` action ([`crate::ros2_nav`]) while a navigator
+//! answers; without one the node plans on the map and drives `/cmd_vel`
+//! itself.
 
 use crate::bus::{
     Bus, BusError, Inbound, Middleware, Odometry, Sink, TextPublishers, TextTopic, Transform,
 };
 use crate::control::Twist;
 use crate::ros2_msg::{geometry_msgs, nav_msgs, std_msgs, tf2_msgs};
+use crate::ros2_nav::Nav2;
 use crate::topics::Topics;
 use ros2_client::{Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions};
 use rustdds::policy::{Durability, History, Reliability};
@@ -33,6 +35,7 @@ pub struct Ros2 {
     node: Mutex<Node>,
     texts: TextPublishers<ros2_client::Publisher<std_msgs::String>>,
     cmd_vel: ros2_client::Publisher<geometry_msgs::Twist>,
+    nav: Arc<Nav2>,
     running: Arc<AtomicBool>,
     reader: Mutex<Option<std::thread::JoinHandle<()>>>,
 }
@@ -42,7 +45,7 @@ fn bus_err(what: &str, e: impl std::fmt::Debug) -> BusError {
 }
 
 /// Reliable, volatile, the last 10: ROS 2's default profile.
-fn reliable() -> QosPolicies {
+pub(crate) fn reliable() -> QosPolicies {
     QosPolicyBuilder::new()
         .reliability(Reliability::Reliable {
             max_blocking_time: rustdds::Duration::from_millis(100),
@@ -150,11 +153,13 @@ impl Ros2 {
         let cmd_vel = node
             .create_publisher::<geometry_msgs::Twist>(&t, None)
             .map_err(|e| bus_err(&topics.cmd_vel, e))?;
+        let nav = Nav2::new(&context.domain_participant(), &topics.navigate_to_pose)?;
         Ok(Self {
             domain,
             node: Mutex::new(node),
             texts,
             cmd_vel,
+            nav: Arc::new(nav),
             running: Arc::new(AtomicBool::new(true)),
             reader: Mutex::new(None),
         })
@@ -287,6 +292,7 @@ impl Middleware for Ros2 {
             subs.push(d);
         }
         let running = self.running.clone();
+        let nav = self.nav.clone();
         let handle = std::thread::spawn(move || {
             let mut events = mio_06::Events::with_capacity(64);
             // Messages that came before the registration are drained once.
@@ -294,8 +300,10 @@ impl Middleware for Ros2 {
                 d();
             }
             while running.load(Ordering::SeqCst) {
+                // The navigator's answers are polled, not registered.
+                nav.poll(&sink);
                 if poll
-                    .poll(&mut events, Some(Duration::from_millis(100)))
+                    .poll(&mut events, Some(Duration::from_millis(20)))
                     .is_err()
                 {
                     continue;
@@ -377,17 +385,15 @@ impl Bus for Ros2 {
     }
 
     fn navigation_available(&self) -> bool {
-        false
+        self.nav.available()
     }
 
-    fn send_goal(&self, _id: &str, _goal: Pose) -> Result<(), BusError> {
-        Err(BusError(
-            "Nav2's navigate_to_pose action is not spoken over ROS 2 yet".into(),
-        ))
+    fn send_goal(&self, id: &str, goal: Pose) -> Result<(), BusError> {
+        self.nav.send(id, goal)
     }
 
-    fn cancel_goal(&self, _id: &str) -> Result<(), BusError> {
-        Ok(())
+    fn cancel_goal(&self, id: &str) -> Result<(), BusError> {
+        self.nav.cancel(id)
     }
 
     fn describe(&self) -> String {

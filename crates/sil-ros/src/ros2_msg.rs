@@ -93,6 +93,12 @@ pub mod geometry_msgs {
         pub orientation: Quaternion,
     }
 
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct PoseStamped {
+        pub header: std_msgs::Header,
+        pub pose: Pose,
+    }
+
     #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
     pub struct PoseWithCovariance {
         pub pose: Pose,
@@ -118,6 +124,19 @@ pub mod geometry_msgs {
         pub header: std_msgs::Header,
         pub child_frame_id: std::string::String,
         pub transform: Transform,
+    }
+}
+
+pub mod nav2_msgs {
+    //! Nav2's `NavigateToPose` action's goal.
+    use super::*;
+
+    /// The goal: a pose in a frame, and the behaviour tree ("" is Nav2's
+    /// default).
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct NavigateToPoseGoal {
+        pub pose: geometry_msgs::PoseStamped,
+        pub behavior_tree: std::string::String,
     }
 }
 

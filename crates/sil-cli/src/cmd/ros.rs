@@ -220,7 +220,7 @@ fn map_world(
 }
 
 /// Says at start what the node sees of the robot: odometry, a localiser, a navigator.
-fn report_robot(base: &Base, topics: &Topics, ros2: bool) {
+fn report_robot(base: &Arc<Base>, topics: &Topics, ros2: bool) {
     let t0 = Instant::now();
     // DDS discovery takes a few seconds.
     let odom = base.wait_odometry(None, Duration::from_secs(5));
@@ -235,6 +235,17 @@ fn report_robot(base: &Base, topics: &Topics, ros2: bool) {
             "no odometry on {} yet: the robot will not move until it comes",
             topics.odom
         );
+        // Discovery can take longer than the wait: say when it comes.
+        let (base, odom) = (base.clone(), topics.odom.clone());
+        std::thread::spawn(move || {
+            if base.wait_odometry(None, Duration::from_secs(600)).is_some() {
+                eprintln!(
+                    "odometry on {odom} (frame {}), {:.1} s after start",
+                    base.odometry_frame(),
+                    t0.elapsed().as_secs_f64()
+                );
+            }
+        });
     }
     // A localiser publishes map → odom at several hertz.
     while !base.localised() && t0.elapsed() < Duration::from_millis(1500) {
@@ -258,17 +269,30 @@ fn report_robot(base: &Base, topics: &Topics, ros2: bool) {
     } else {
         &topics.move_base_action
     };
+    // A navigator answers within a probe or two (ROS 2) or publishes its
+    // status at several hertz (ROS 1).
+    while !base.bus().navigation_available() && t0.elapsed() < Duration::from_secs(3) {
+        std::thread::sleep(Duration::from_millis(50));
+    }
     if base.bus().navigation_available() {
         eprintln!("navigation: the {navigator} action server");
-    } else if ros2 {
-        eprintln!(
-            "navigation: Nav2's {navigator} action is not spoken over ROS 2 yet, so this project's planner and path follower drive {}",
-            topics.cmd_vel
-        );
-    } else {
-        eprintln!(
-            "navigation: no {navigator} action server, so this project's planner and path follower drive {}",
-            topics.cmd_vel
-        );
+        return;
     }
+    eprintln!(
+        "navigation: no {navigator} action server (yet), so this project's planner and path follower drive {}; goals go to the server once it answers",
+        topics.cmd_vel
+    );
+    let (base, navigator) = (base.clone(), navigator.clone());
+    std::thread::spawn(move || {
+        while t0.elapsed() < Duration::from_secs(600) {
+            if base.bus().navigation_available() {
+                eprintln!(
+                    "navigation: the {navigator} action server answers now ({:.1} s after start)",
+                    t0.elapsed().as_secs_f64()
+                );
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(200));
+        }
+    });
 }
