@@ -176,19 +176,22 @@ fn unknown_name(expect: &str, world: &World) -> Option<String> {
         let name = rest[..end].trim();
         let name = name.strip_suffix(" at maximum speed").unwrap_or(name);
         let name = name.split(" times").next().unwrap_or(name);
-        let name = name
+        let known = |name: &str| {
+            let key = name.replace(' ', "_");
+            name == "start"
+                || world.place(&key).is_some()
+                || world
+                    .objects()
+                    .iter()
+                    .any(|o| o.class == name || o.class == key)
+        };
+        // "the kitchen 2 times" ends in the count; "the room 101" is a name.
+        let counted = name
             .rsplit_once(' ')
             .filter(|(_, n)| n.parse::<u32>().is_ok())
-            .map_or(name, |(head, _)| head);
-        let key = name.replace(' ', "_");
-        let known = name == "start"
-            || world.place(&key).is_some()
-            || world
-                .objects()
-                .iter()
-                .any(|o| o.class == name || o.class == key);
-        if !known {
-            return Some(name.to_string());
+            .map(|(head, _)| head);
+        if !known(name) && !counted.is_some_and(known) {
+            return Some(counted.unwrap_or(name).to_string());
         }
     }
     None
@@ -510,7 +513,8 @@ mod tests {
 
     #[test]
     fn the_committed_sets_load_and_name_known_places() {
-        for f in ["dev.yaml", "frozen.yaml"] {
+        // frozen3 names places by numbers ("go to the room 101").
+        for f in ["dev.yaml", "frozen.yaml", "frozen2.yaml", "frozen3.yaml"] {
             let path = Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("../../testdata/lang")
                 .join(f);
@@ -527,6 +531,10 @@ mod tests {
             ("items: [{id: a, label: clear, say: go}]", "needs `expect`"),
             (
                 "items: [{id: a, label: clear, say: go, expect: \"go to the moon\"}]",
+                "\"moon\"",
+            ),
+            (
+                "items: [{id: a, label: clear, say: go, expect: \"go to the moon 3 times\"}]",
                 "\"moon\"",
             ),
             (
