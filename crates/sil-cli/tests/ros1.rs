@@ -120,8 +120,15 @@ impl Master {
     }
 
     fn sil(&self, args: &[&str], home: &Path) -> Proc {
+        self.sil_with(args, home, &[])
+    }
+
+    /// `sil ros args…` with the environment variables `vars` besides.
+    fn sil_with(&self, args: &[&str], home: &Path, vars: &[(&str, &str)]) -> Proc {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_sil"));
+        c.envs(vars.iter().copied());
         let p = Proc::spawn(
-            self.env(&mut Command::new(env!("CARGO_BIN_EXE_sil")))
+            self.env(&mut c)
                 .env("SIL_HOME", home)
                 .args(["--threads", "1", "ros"])
                 .args(args),
@@ -391,6 +398,34 @@ fn without_a_navigator_the_planner_drives_and_the_watchdog_stops_a_lost_robot() 
     wait_reply(&out, "The robot is back", 20);
     m.say("/llm_input", "turn left 90 degrees");
     wait_reply(&out, "Done", 60);
+}
+
+/// A panic inside a turn while the robot drives (a fault the debug build
+/// injects): the robot is stopped, the node says so and goes on.
+#[test]
+fn a_panic_in_a_turn_stops_the_moving_robot_and_the_node_goes_on() {
+    let m = Master::start();
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = m.base(&["--no-move-base"], &log);
+    let home = common::home_with_models();
+    let vars = [("SIL_TEST_PANIC_WHILE_DRIVING", "1")];
+    let sil = m.sil_with(&["--ephemeral"], home.path(), &vars);
+    let out = m.echo("/llm_output");
+    let cmd = m.echo("/cmd_vel");
+    start_drive(&m, &out, &cmd, "go forward 3 meters");
+    wait_reply(&out, "Something broke on my side", 20);
+    // The motion's last command is a zero (the panic comes half a second
+    // in; the echo may show it together with the first moving ones).
+    let zeroed = wait_until(5, || data(&cmd).last().is_some_and(|l| l == ZERO));
+    assert!(zeroed, "no zero velocity after the panic: {:?}", data(&cmd));
+    assert!(sil.output().contains("a turn panicked"), "{}", sil.output());
+    std::thread::sleep(Duration::from_millis(500));
+    let (x, _) = m.odom();
+    assert!(x < 2.0, "the base drove on to x = {x} after the panic");
+    // The node goes on.
+    start_drive(&m, &out, &cmd, "turn left 30 degrees");
+    wait_reply(&out, "Done: turn left 30", 60);
 }
 
 #[test]

@@ -124,6 +124,8 @@ impl RosRobot {
                 }
                 Step::Drive(t) => self.send(t)?,
             }
+            #[cfg(debug_assertions)]
+            injected_fault(run.t0.elapsed());
         }
     }
 
@@ -206,6 +208,22 @@ impl RosRobot {
         }
         self.base.finish_goal(&id);
         result
+    }
+}
+
+/// A fault for the tests, in debug builds only: with
+/// `SIL_TEST_PANIC_WHILE_DRIVING` set, the first motion of the process
+/// panics half a second after it started to drive (the node's turn loop
+/// must then stop the robot and go on).
+#[cfg(debug_assertions)]
+fn injected_fault(driving: Duration) {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static DONE: AtomicBool = AtomicBool::new(false);
+    if driving > Duration::from_millis(500)
+        && std::env::var_os("SIL_TEST_PANIC_WHILE_DRIVING").is_some()
+        && !DONE.swap(true, Ordering::SeqCst)
+    {
+        panic!("a fault injected by SIL_TEST_PANIC_WHILE_DRIVING");
     }
 }
 
