@@ -44,6 +44,17 @@ fn bus_err(what: &str, e: impl std::fmt::Debug) -> BusError {
     BusError(format!("{what}: {e:?}"))
 }
 
+/// Waits after creating a DDS writer until RustDDS's event loop can have
+/// taken it: RustDDS 0.11 hands each new writer to its event loop over a
+/// channel of 10 while holding its discovery database's write lock, and
+/// the event loop may need that lock before it drains the channel, so ten
+/// writers created in a burst while discovery is busy deadlock the node at
+/// start (seen: `sil ros` hanging in `create_publisher`).
+pub(crate) fn paced<T>(writer: T) -> T {
+    std::thread::sleep(Duration::from_millis(20));
+    writer
+}
+
 /// Reliable, volatile, the last 10: ROS 2's default profile.
 pub(crate) fn reliable() -> QosPolicies {
     QosPolicyBuilder::new()
@@ -127,6 +138,7 @@ impl Ros2 {
                 )
                 .map_err(|e| bus_err(topic, e))?;
             node.create_publisher::<std_msgs::String>(&t, None)
+                .map(paced)
                 .map_err(|e| bus_err(topic, e))
         };
         let texts = TextPublishers(vec![
@@ -152,8 +164,13 @@ impl Ros2 {
             .map_err(|e| bus_err(&topics.cmd_vel, e))?;
         let cmd_vel = node
             .create_publisher::<geometry_msgs::Twist>(&t, None)
+            .map(paced)
             .map_err(|e| bus_err(&topics.cmd_vel, e))?;
-        let nav = Nav2::new(&context.domain_participant(), &topics.navigate_to_pose)?;
+        let nav = Nav2::new(
+            &mut node,
+            &context.domain_participant(),
+            &topics.navigate_to_pose,
+        )?;
         Ok(Self {
             domain,
             node: Mutex::new(node),

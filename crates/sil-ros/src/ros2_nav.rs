@@ -9,7 +9,7 @@
 //! which the server copies into its reply, so replies are matched by this
 //! client's guid and the request's sequence number. (ros2-client 0.8's own
 //! action client reads a Cyclone reply's header as its body, so the
-//! services are written here on RustDDS directly.) A Nav2 on Fast DDS
+//! services are plain topics here, with the header as a field.) A Nav2 on Fast DDS
 //! ("enhanced" request/reply mapping) is not spoken: there the node plans
 //! and drives itself.
 //!
@@ -20,8 +20,8 @@
 
 use crate::bus::{BusError, GoalState, Inbound, Sink};
 use crate::ros2_msg::{builtin_interfaces, geometry_msgs, nav2_msgs, std_msgs};
-use rustdds::no_key::{DataWriter, SimpleDataReader};
-use rustdds::{CDRDeserializerAdapter, CDRSerializerAdapter, DomainParticipant, TopicKind};
+use ros2_client::Node;
+use rustdds::TopicKind;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use sil_world::Pose;
@@ -95,10 +95,11 @@ struct CancelGoalResponse {
     header: Header,
 }
 
-/// One service of the action: its request writer and reply reader.
+/// One service of the action: its request writer and reply reader (on
+/// the node's own DDS publisher and subscriber, as every topic of it).
 struct Service<Q: Serialize, A: DeserializeOwned + 'static> {
-    requests: DataWriter<Q, CDRSerializerAdapter<Q>>,
-    replies: SimpleDataReader<A, CDRDeserializerAdapter<A>>,
+    requests: ros2_client::Publisher<Q>,
+    replies: ros2_client::Subscription<A>,
 }
 
 fn err(what: &str, e: impl std::fmt::Debug) -> BusError {
@@ -109,7 +110,8 @@ impl<Q: Serialize, A: DeserializeOwned + 'static> Service<Q, A> {
     /// Service `service` of action `action` (`navigate_to_pose`), its
     /// request and reply types `types` + `_Request_` / `_Response_`.
     fn new(
-        dp: &DomainParticipant,
+        node: &mut Node,
+        dp: &rustdds::DomainParticipant,
         action: &str,
         service: &str,
         types: &str,
@@ -117,6 +119,8 @@ impl<Q: Serialize, A: DeserializeOwned + 'static> Service<Q, A> {
         // The services use ROS 2's default profile.
         let qos = crate::ros2::reliable();
         let base = format!("{action}/_action/{service}");
+        // The topics' DDS names and types are ROS 2's for a service of an
+        // action, which ros2-client's topic names do not spell.
         let rq = dp
             .create_topic(
                 format!("rq/{base}Request"),
@@ -133,33 +137,29 @@ impl<Q: Serialize, A: DeserializeOwned + 'static> Service<Q, A> {
                 TopicKind::NoKey,
             )
             .map_err(|e| err(&base, e))?;
-        let requests = dp
-            .create_publisher(&qos)
-            .and_then(|p| p.create_datawriter_no_key::<Q, CDRSerializerAdapter<Q>>(&rq, None))
+        let requests = node
+            .create_publisher::<Q>(&rq, None)
+            .map(crate::ros2::paced)
             .map_err(|e| err(&base, e))?;
-        let replies = dp
-            .create_subscriber(&qos)
-            .and_then(|s| {
-                s.create_simple_datareader_no_key::<A, CDRDeserializerAdapter<A>>(&rr, None)
-            })
+        let replies = node
+            .create_subscription::<A>(&rr, None)
             .map_err(|e| err(&base, e))?;
         Ok(Self { requests, replies })
     }
 
     fn send(&self, request: Q) -> Result<(), BusError> {
         self.requests
-            .write(request, None)
+            .publish(request)
             .map_err(|e| BusError(format!("writing a request: {e}")))
     }
 
     /// The replies that came, in order (every client's: the caller keeps
     /// its own by the header).
     fn replies(&self) -> Vec<A> {
-        self.replies.drain_read_notifications();
         let mut out = Vec::new();
         loop {
-            match self.replies.try_take_one() {
-                Ok(Some(c)) => out.push(c.into_value()),
+            match self.replies.take() {
+                Ok(Some((reply, _))) => out.push(reply),
                 Ok(None) => break,
                 Err(e) => {
                     tracing::warn!("a navigator's reply could not be read: {e:?}");
@@ -222,7 +222,11 @@ pub struct Nav2 {
 impl Nav2 {
     /// A client of the action `action` (a ROS name; a relative one is
     /// taken from the root namespace) in the domain of `dp`.
-    pub fn new(dp: &DomainParticipant, action: &str) -> Result<Self, BusError> {
+    pub fn new(
+        node: &mut Node,
+        dp: &rustdds::DomainParticipant,
+        action: &str,
+    ) -> Result<Self, BusError> {
         let name = action.trim_matches('/').to_string();
         if name.is_empty() || name.contains("//") {
             return Err(BusError(format!("{action:?} is not an action name")));
@@ -230,9 +234,10 @@ impl Nav2 {
         let types = "nav2_msgs::action::dds_::NavigateToPose";
         let random = std::collections::hash_map::RandomState::new();
         Ok(Self {
-            send_goal: Service::new(dp, &name, "send_goal", &format!("{types}_SendGoal"))?,
-            get_result: Service::new(dp, &name, "get_result", &format!("{types}_GetResult"))?,
+            send_goal: Service::new(node, dp, &name, "send_goal", &format!("{types}_SendGoal"))?,
+            get_result: Service::new(node, dp, &name, "get_result", &format!("{types}_GetResult"))?,
             cancel_goal: Service::new(
+                node,
                 dp,
                 &name,
                 "cancel_goal",
