@@ -264,11 +264,6 @@ impl Nav2 {
         id
     }
 
-    /// The action's name.
-    pub fn action(&self) -> &str {
-        &self.action
-    }
-
     /// Whether a navigator answered lately.
     pub fn available(&self) -> bool {
         self.state()

@@ -53,6 +53,20 @@ pub(super) struct Shared {
     forget_phi: bool,
 }
 
+impl Shared {
+    /// Nothing shared yet at `version` (0: nothing stored; else a
+    /// tombstone, whose φ is to be forgotten when `forget_phi`).
+    fn fresh(version: i64, forget_phi: bool) -> Self {
+        Self {
+            version,
+            base: SessionState::default(),
+            phi_manifest: None,
+            adopt: None,
+            forget_phi,
+        }
+    }
+}
+
 /// Where an error about the stored state points.
 fn stored_at(user: &str) -> PathBuf {
     PathBuf::from(format!("memory database: state of {user}"))
@@ -83,24 +97,12 @@ pub(super) fn fetch(
     config: &sil_core::CoreConfig,
 ) -> Result<Shared> {
     let Some(stored) = store.person_state(user, 0)? else {
-        return Ok(Shared {
-            version: 0,
-            base: SessionState::default(),
-            phi_manifest: None,
-            adopt: None,
-            forget_phi: false,
-        });
+        return Ok(Shared::fresh(0, false));
     };
     if stored.forgotten {
         // What the folder holds is from before the forgetting.
         SessionState::default().save(dir)?;
-        return Ok(Shared {
-            version: stored.version,
-            base: SessionState::default(),
-            phi_manifest: None,
-            adopt: None,
-            forget_phi: true,
-        });
+        return Ok(Shared::fresh(stored.version, true));
     }
     let base = SessionState::parse(&stored.session, &stored_at(user), config)?;
     base.save(dir)?;

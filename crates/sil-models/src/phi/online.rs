@@ -90,9 +90,9 @@ impl OnlineLearner {
                     tracing::info!("φ resumed from {}", from.display());
                     t
                 }
-                None => Trainer::new(Phi::new(config.seed)?, config.train.clone())?,
+                None => fresh_trainer(&config)?,
             },
-            None => Trainer::new(Phi::new(config.seed)?, config.train.clone())?,
+            None => fresh_trainer(&config)?,
         };
         Ok(Self {
             trainer,
@@ -237,7 +237,7 @@ impl OnlineLearner {
                 remove_checkpoint(dir, &stem)?;
             }
         }
-        self.trainer = Trainer::new(Phi::new(self.config.seed)?, self.config.train.clone())?;
+        self.trainer = fresh_trainer(&self.config)?;
         self.detector.reset();
         self.task.clear();
         self.unshared.clear();
@@ -254,6 +254,11 @@ impl OnlineLearner {
         self.trainer.consolidate(&triplets[skip..])?;
         self.checkpoint()
     }
+}
+
+/// φ as initialised by `config`'s seed, with its trainer.
+fn fresh_trainer(config: &LearnerConfig) -> Result<Trainer> {
+    Trainer::new(Phi::new(config.seed)?, config.train.clone())
 }
 
 /// The most triplets kept for [`OnlineLearner::adopt`] (a robot that
