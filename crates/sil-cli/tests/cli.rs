@@ -607,13 +607,19 @@ fn precision_is_a_setting_with_clear_refusals() {
             .map(|x| x.as_f64().unwrap())
             .collect()
     };
+    let cosine = |a: &Output, b: &Output| -> f64 {
+        vector(a).iter().zip(vector(b)).map(|(x, y)| x * y).sum()
+    };
     let f32_out = embed("f32");
     assert_ok(&f32_out);
+    let int8_out = embed("int8");
+    assert_ok(&int8_out);
+    let cos = cosine(&f32_out, &int8_out);
+    assert!(cos > 0.999 && cos < 1.0, "int8 cosine {cos}");
     let bf16_out = embed("bf16");
     if sil_models::Precision::Bf16.resolve().is_ok() {
         assert_ok(&bf16_out);
-        let (a, b) = (vector(&f32_out), vector(&bf16_out));
-        let cos: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+        let cos = cosine(&f32_out, &bf16_out);
         assert!(cos > 0.9999 && cos < 1.0, "cosine {cos}");
     } else {
         assert!(!bf16_out.status.success());

@@ -7,7 +7,9 @@
 //! ran ~1.5× slower on short commands here (unfused projections, batched
 //! small matrix products).
 
-use crate::encoder::{load_encoder, padding_bias, EncoderLayer, LayerShape, BERT_NAMES};
+use crate::encoder::{
+    load_encoder, padding_bias, run_layers, EncoderLayer, LayerShape, BERT_NAMES,
+};
 use crate::linear::Precision;
 use crate::Result;
 use candle_core::{Device, Module, Tensor};
@@ -106,15 +108,12 @@ impl BertModel {
             .forward(input_ids)?
             .broadcast_add(&self.position_embeddings.forward(&positions)?)?
             .broadcast_add(&self.token_type_embedding)?;
-        let mut x = self
+        let x = self
             .embeddings_norm
             .forward(&x)?
             .reshape((batch * seq, hidden))?;
         let bias = attention_mask.map(padding_bias).transpose()?;
-        for layer in &self.layers {
-            x = layer.forward(&x, batch, seq, bias.as_ref())?;
-        }
-        Ok(x.reshape((batch, seq, hidden))?)
+        run_layers(&self.layers, &x, batch, seq, bias.as_ref())
     }
 }
 

@@ -5,7 +5,7 @@ use crate::linear::Precision;
 use crate::mpnet::{Config as MpnetConfig, MpnetModel};
 use crate::sentence::{read_json, SentenceEmbedder, TransformerEncoder};
 use crate::store::ModelId;
-use crate::weights::load_f32_tensors;
+use crate::weights::SafetensorsFile;
 use crate::{Error, Result};
 use candle_core::{DType, Device, Tensor};
 use candle_nn::VarBuilder;
@@ -22,8 +22,12 @@ fn read_config<T: serde::de::DeserializeOwned>(dir: &Path) -> Result<T> {
 }
 
 fn var_builder(dir: &Path, device: &Device) -> Result<VarBuilder<'static>> {
-    let tensors = load_f32_tensors(&dir.join("model.safetensors"), device)?;
-    Ok(VarBuilder::from_tensors(tensors, DType::F32, device))
+    let file = SafetensorsFile::open(&dir.join("model.safetensors"))?;
+    Ok(VarBuilder::from_backend(
+        Box::new(file),
+        DType::F32,
+        device.clone(),
+    ))
 }
 
 /// Wraps a loader's tensor errors with the weights file they came from.

@@ -3,16 +3,22 @@
 //! feed-forward, residual + LayerNorm. Only the weight names and the bias
 //! differ between the two models.
 //!
-//! For speed on short inputs: the Q, K, V projections are one fused matrix
-//! product with `1/sqrt(head_dim)` folded into the query weights at load
-//! (exact for head sizes that are powers of four), linear layers use the
-//! small-input orientation of [`crate::linear`], and GELU uses a vectorisable
-//! erf (max abs error 4.2e-7 against `math.erf`, checked over [-6, 6]).
+//! For speed on short inputs a layer runs on plain row-major `f32` values,
+//! not candle tensors: between the layers of a sentence there is then no
+//! tensor op to dispatch, no strided copy and one buffer per step (the
+//! product's output). The Q, K, V projections are one fused matrix product
+//! with `1/sqrt(head_dim)` folded into the query weights at load (exact for
+//! head sizes that are powers of four); attention is computed per sequence
+//! and head in one pass (scores, softmax, weighted values), the residual is
+//! added inside LayerNorm's pass, and GELU (a vectorisable erf, max abs
+//! error 4.2e-7 against `math.erf` over [-6, 6]) inside the feed-forward
+//! product ([`crate::linear`]).
 
 use crate::linear::{linear, Linear, Precision};
 use crate::Result;
-use candle_core::{Module, Tensor};
-use candle_nn::{layer_norm, LayerNorm, VarBuilder};
+use candle_core::Tensor;
+use candle_nn::VarBuilder;
+use rayon::prelude::*;
 
 /// Where a layer's weights live inside `encoder.layer.N`.
 #[derive(Debug, Clone, Copy)]
@@ -62,12 +68,45 @@ pub struct LayerShape {
 pub struct EncoderLayer {
     qkv: Linear,
     attn_out: Linear,
-    attn_norm: LayerNorm,
+    attn_norm: Norm,
     intermediate: Linear,
     output: Linear,
-    output_norm: LayerNorm,
+    output_norm: Norm,
     heads: usize,
     head_dim: usize,
+}
+
+/// LayerNorm's scale, shift and epsilon.
+struct Norm {
+    weight: Vec<f32>,
+    bias: Vec<f32>,
+    eps: f32,
+}
+
+impl Norm {
+    fn load(vb: VarBuilder, hidden: usize, eps: f64) -> Result<Self> {
+        Ok(Self {
+            weight: vb.get(hidden, "weight")?.to_vec1()?,
+            bias: vb.get(hidden, "bias")?.to_vec1()?,
+            eps: eps as f32,
+        })
+    }
+
+    /// `x ← LayerNorm(x + residual)`, row by row.
+    fn add_and_normalise(&self, x: &mut [f32], residual: &[f32]) {
+        let h = self.weight.len();
+        for (row, res) in x.chunks_exact_mut(h).zip(residual.chunks_exact(h)) {
+            for (v, &r) in row.iter_mut().zip(res) {
+                *v += r;
+            }
+            let mean = row.iter().sum::<f32>() / h as f32;
+            let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / h as f32;
+            let inv = 1.0 / (var + self.eps).sqrt();
+            for ((v, &w), &b) in row.iter_mut().zip(&self.weight).zip(&self.bias) {
+                *v = (*v - mean) * inv * w + b;
+            }
+        }
+    }
 }
 
 impl EncoderLayer {
@@ -95,7 +134,7 @@ impl EncoderLayer {
         Ok(Self {
             qkv: Linear::with_precision(w, Some(b), precision)?,
             attn_out: linear(h, h, vb.pp(o), precision)?,
-            attn_norm: layer_norm(h, shape.eps, vb.pp(names.attention_norm))?,
+            attn_norm: Norm::load(vb.pp(names.attention_norm), h, shape.eps)?,
             intermediate: linear(
                 h,
                 shape.intermediate,
@@ -103,44 +142,158 @@ impl EncoderLayer {
                 precision,
             )?,
             output: linear(shape.intermediate, h, vb.pp("output.dense"), precision)?,
-            output_norm: layer_norm(h, shape.eps, vb.pp("output.LayerNorm"))?,
+            output_norm: Norm::load(vb.pp("output.LayerNorm"), h, shape.eps)?,
             heads: shape.heads,
             head_dim,
         })
     }
 
-    /// `x`: `(batch * seq, hidden)`; `bias`: broadcastable to
-    /// `(batch, heads, seq, seq)` (relative positions and/or padding), or `None`.
-    pub fn forward(
+    /// `x`: `batch * seq` rows of `hidden` values; `bias`: the attention
+    /// bias of every sequence and head, or `None`.
+    fn forward(
         &self,
-        x: &Tensor,
+        x: &[f32],
         batch: usize,
         seq: usize,
-        bias: Option<&Tensor>,
-    ) -> Result<Tensor> {
-        let qkv = self
-            .qkv
-            .forward(x)?
-            .reshape((batch, seq, 3, self.heads, self.head_dim))?
-            .permute((2, 0, 3, 1, 4))?
-            .contiguous()?;
-        let (q, k, v) = (qkv.get(0)?, qkv.get(1)?, qkv.get(2)?);
-        let mut scores = q.matmul(&k.t()?)?;
-        if let Some(bias) = bias {
-            scores = scores.broadcast_add(bias)?;
-        }
-        let probs = candle_nn::ops::softmax_last_dim(&scores)?;
-        let context = probs
-            .matmul(&v)?
-            .transpose(1, 2)?
-            .contiguous()?
-            .reshape((batch * seq, self.heads * self.head_dim))?;
-        let a = self
-            .attn_norm
-            .forward(&(self.attn_out.forward(&context)? + x)?)?;
-        let h = gelu_erf(&self.intermediate.forward(&a)?)?;
-        Ok(self.output_norm.forward(&(self.output.forward(&h)? + a)?)?)
+        bias: Option<&AttentionBias>,
+    ) -> Result<Vec<f32>> {
+        let rows = batch * seq;
+        let qkv = self.qkv.forward_rows(x, rows, false)?;
+        let context = self.attention(&qkv, batch, seq, bias);
+        let mut a = self.attn_out.forward_rows(&context, rows, false)?;
+        self.attn_norm.add_and_normalise(&mut a, x);
+        let h = self.intermediate.forward_rows(&a, rows, true)?;
+        let mut y = self.output.forward_rows(&h, rows, false)?;
+        self.output_norm.add_and_normalise(&mut y, &a);
+        Ok(y)
     }
+
+    /// Scaled dot-product attention of every sequence and head: `qkv` holds
+    /// each row's queries, keys and values (each `heads × head_dim`); the
+    /// context rows come back (`heads × head_dim` each). Sequences run on
+    /// the pool's threads.
+    fn attention(
+        &self,
+        qkv: &[f32],
+        batch: usize,
+        seq: usize,
+        bias: Option<&AttentionBias>,
+    ) -> Vec<f32> {
+        let (heads, d) = (self.heads, self.head_dim);
+        let hidden = heads * d;
+        let mut context = vec![0f32; batch * seq * hidden];
+        context
+            .par_chunks_mut(seq * hidden)
+            .enumerate()
+            .for_each(|(b, out)| {
+                let rows = &qkv[b * seq * 3 * hidden..][..seq * 3 * hidden];
+                let mut scores = vec![0f32; seq];
+                for head in 0..heads {
+                    for i in 0..seq {
+                        let q = &rows[i * 3 * hidden + head * d..][..d];
+                        for (j, s) in scores.iter_mut().enumerate() {
+                            let k = &rows[j * 3 * hidden + hidden + head * d..][..d];
+                            *s = dot(q, k);
+                        }
+                        if let Some(bias) = bias {
+                            for (s, &v) in scores.iter_mut().zip(bias.row(b, head, i)) {
+                                *s += v;
+                            }
+                        }
+                        softmax(&mut scores);
+                        let ctx = &mut out[i * hidden + head * d..][..d];
+                        for (j, &p) in scores.iter().enumerate() {
+                            let v = &rows[j * 3 * hidden + 2 * hidden + head * d..][..d];
+                            for (c, &vv) in ctx.iter_mut().zip(v) {
+                                *c += p * vv;
+                            }
+                        }
+                    }
+                }
+            });
+        context
+    }
+}
+
+/// `Σ aᵢ bᵢ` in eight lanes (so the compiler keeps it in vector registers).
+fn dot(a: &[f32], b: &[f32]) -> f32 {
+    let mut lanes = [0f32; 8];
+    let (ac, bc) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f32 = ac
+        .remainder()
+        .iter()
+        .zip(bc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ac.zip(bc) {
+        for ((l, &x), &y) in lanes.iter_mut().zip(x).zip(y) {
+            *l += x * y;
+        }
+    }
+    lanes.iter().sum::<f32>() + tail
+}
+
+/// Softmax in place, shifted by the maximum.
+fn softmax(v: &mut [f32]) {
+    let max = v.iter().fold(f32::NEG_INFINITY, |m, &x| m.max(x));
+    let mut sum = 0.0;
+    for x in v.iter_mut() {
+        *x = (*x - max).exp();
+        sum += *x;
+    }
+    for x in v.iter_mut() {
+        *x /= sum;
+    }
+}
+
+/// The additive attention bias of every sequence, head, query and key
+/// (`(batch, heads, seq, seq)` values), made once per forward pass.
+pub struct AttentionBias {
+    values: Vec<f32>,
+    heads: usize,
+    seq: usize,
+}
+
+impl AttentionBias {
+    /// From a tensor broadcastable to `(batch, heads, seq, seq)`.
+    pub fn new(bias: &Tensor, batch: usize, heads: usize, seq: usize) -> Result<Self> {
+        let values = bias
+            .broadcast_as((batch, heads, seq, seq))?
+            .contiguous()?
+            .flatten_all()?
+            .to_vec1::<f32>()?;
+        Ok(Self { values, heads, seq })
+    }
+
+    /// The biases of query `i`'s scores in sequence `b`, head `head`.
+    fn row(&self, b: usize, head: usize, i: usize) -> &[f32] {
+        &self.values[((b * self.heads + head) * self.seq + i) * self.seq..][..self.seq]
+    }
+}
+
+/// Runs `layers` on `x` `(batch * seq, hidden)` with an attention `bias`
+/// broadcastable to `(batch, heads, seq, seq)`; the hidden states `(batch,
+/// seq, hidden)` come back.
+pub fn run_layers(
+    layers: &[EncoderLayer],
+    x: &Tensor,
+    batch: usize,
+    seq: usize,
+    bias: Option<&Tensor>,
+) -> Result<Tensor> {
+    let (rows, hidden) = x.dims2()?;
+    let Some(first) = layers.first() else {
+        return Ok(x.reshape((batch, seq, hidden))?);
+    };
+    let bias = bias
+        .map(|b| AttentionBias::new(b, batch, first.heads, seq))
+        .transpose()?;
+    let mut values = x.flatten_all()?.to_vec1::<f32>()?;
+    for layer in layers {
+        values = layer.forward(&values, batch, seq, bias.as_ref())?;
+    }
+    debug_assert_eq!(values.len(), rows * hidden);
+    Ok(Tensor::from_vec(values, (batch, seq, hidden), x.device())?)
 }
 
 /// The common start of both models' loaders: refuses an activation other
@@ -180,17 +333,6 @@ pub fn padding_bias(mask: &Tensor) -> Result<Tensor> {
     let mask = mask.to_dtype(candle_core::DType::F32)?;
     let blocked = ((mask.ones_like()? - mask)? * f64::from(f32::MIN))?;
     Ok(blocked.reshape((batch, 1, 1, seq))?)
-}
-
-/// Exact GELU, `x/2 · (1 + erf(x/√2))`, elementwise.
-fn gelu_erf(x: &Tensor) -> Result<Tensor> {
-    let values: Vec<f32> = x
-        .flatten_all()?
-        .to_vec1::<f32>()?
-        .into_iter()
-        .map(|v| 0.5 * v * (1.0 + erf(v * std::f32::consts::FRAC_1_SQRT_2)))
-        .collect();
-    Ok(Tensor::from_vec(values, x.shape(), x.device())?)
 }
 
 /// erf as a rational function of x² on [-4, 4] (saturating beyond), the

@@ -25,6 +25,7 @@ mod encoder;
 mod error;
 mod linear;
 pub mod mpnet;
+mod packed;
 pub mod phi;
 mod sentence;
 #[cfg(feature = "local-llm")]

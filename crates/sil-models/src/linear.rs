@@ -1,16 +1,23 @@
-//! A linear layer tuned for the short inputs of a robot dialogue, in f32 or
-//! (on CPUs with AMX) in bf16.
+//! A linear layer tuned for the short inputs of a robot dialogue, in f32,
+//! int8 or (on CPUs with AMX) bf16.
 //!
-//! f32: `x · Wᵀ` with few rows (one short sentence is ~12 tokens) runs the
-//! gemm microkernel on mostly padding and streams the weights badly;
-//! computing `(W · xᵀ)ᵀ` instead, then one small transpose copy, measured
-//! 1.5–2× faster for up to ~64 rows on this machine (`examples/mm.rs`-style
-//! timing of 11×768×2304: 1.5 ms vs 0.77 ms). Larger inputs keep the usual
-//! orientation.
+//! f32: the weight is packed once into panels of 16 outputs and multiplied
+//! by this crate's FMA kernel ([`crate::packed`]); on a CPU without AVX2 and
+//! FMA, or for a weight whose outputs are not a multiple of 16, it keeps
+//! candle's product, as `(W · xᵀ)ᵀ` for up to 64
+//! rows (the gemm microkernel otherwise runs on mostly padding; 1.5–2×
+//! faster for 11×768×2304 when it was measured).
 //!
 //! bf16: the weight is packed once into AMX tiles ([`crate::amx`]).
+//!
+//! int8: the weight is quantised once into int8 codes with group scales
+//! ([`crate::packed`]), the inputs per row to int16.
+//!
+//! The encoders call [`Linear::forward_rows`] on plain row-major values;
+//! [`Module::forward`] wraps it for tensors.
 
 use crate::amx::{self, PackedWeight};
+use crate::packed::{self, Epilogue, Kernel, PanelWeight, QuantWeight};
 use crate::{Error, Result};
 use candle_core::{Module, Tensor};
 use serde::{Deserialize, Serialize};
@@ -19,7 +26,7 @@ use std::sync::OnceLock;
 /// Rows up to which the transposed product is used.
 const SMALL_ROWS: usize = 64;
 
-/// Environment variable holding the default [`Precision`] (`auto`, `f32`, `bf16`).
+/// Environment variable holding the default [`Precision`] (`auto`, `f32`, `bf16`, `int8`).
 pub const SIL_PRECISION: &str = "SIL_PRECISION";
 
 static CONFIGURED: OnceLock<Precision> = OnceLock::new();
@@ -49,7 +56,9 @@ pub fn default_precision() -> Precision {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Precision {
-    /// bf16 where the CPU has AMX, f32 elsewhere.
+    /// The fastest precision that keeps its accuracy bound on this CPU: bf16
+    /// where it has AMX, int8 where it has AVX2 and FMA, f32 elsewhere (the
+    /// portable int8 kernel is slower than candle's f32 product).
     #[default]
     Auto,
     /// f32 throughout: embeddings match sentence-transformers (cosine ≥ 0.9999).
@@ -57,15 +66,21 @@ pub enum Precision {
     /// bf16 inputs and weights with f32 accumulation on AMX tiles; an error
     /// where the CPU or the kernel does not offer AMX.
     Bf16,
+    /// int8 weights (a scale per output column and group of 32 inputs),
+    /// int16 inputs (a scale per token), exact i32 sums: a quarter of the
+    /// weight bytes, on any CPU (fast with AVX2).
+    Int8,
 }
 
 impl Precision {
-    /// `F32` or `Bf16`: what `Auto` means on this machine, or an error for
-    /// `Bf16` without AMX.
+    /// `F32`, `Bf16` or `Int8`: what `Auto` means on this machine, or an
+    /// error for `Bf16` without AMX.
     pub fn resolve(self) -> Result<Precision> {
         match self {
             Precision::Auto if amx::available() => Ok(Precision::Bf16),
+            Precision::Auto if packed::kernel() == Kernel::Avx2 => Ok(Precision::Int8),
             Precision::Auto | Precision::F32 => Ok(Precision::F32),
+            Precision::Int8 => Ok(Precision::Int8),
             Precision::Bf16 if amx::available() => Ok(Precision::Bf16),
             Precision::Bf16 => Err(Error::Invalid(
                 "bf16 precision needs AMX tiles: this CPU lacks AMX-BF16 or the \
@@ -82,6 +97,7 @@ impl std::fmt::Display for Precision {
             Precision::Auto => "auto",
             Precision::F32 => "f32",
             Precision::Bf16 => "bf16",
+            Precision::Int8 => "int8",
         })
     }
 }
@@ -94,8 +110,9 @@ impl std::str::FromStr for Precision {
             "auto" => Ok(Precision::Auto),
             "f32" => Ok(Precision::F32),
             "bf16" => Ok(Precision::Bf16),
+            "int8" => Ok(Precision::Int8),
             other => Err(Error::Invalid(format!(
-                "unknown precision `{other}` (expected auto, f32 or bf16)"
+                "unknown precision `{other}` (expected auto, f32, bf16 or int8)"
             ))),
         }
     }
@@ -111,6 +128,14 @@ enum Weights {
         weight: std::sync::Arc<PackedWeight>,
         bias: Option<Vec<f32>>,
     },
+    Panel {
+        weight: std::sync::Arc<PanelWeight>,
+        bias: Option<Vec<f32>>,
+    },
+    Int8 {
+        weight: std::sync::Arc<QuantWeight>,
+        bias: Option<Vec<f32>>,
+    },
 }
 
 /// `y = x Wᵀ + b` for `x` of shape `(rows, in)`.
@@ -120,65 +145,125 @@ pub struct Linear {
 }
 
 impl Linear {
-    /// An f32 layer from a weight `(out, in)` and an optional bias `(out,)`.
-    pub fn new(weight: Tensor, bias: Option<Tensor>) -> Self {
-        Self {
-            weights: Weights::F32 { weight, bias },
-        }
-    }
-
-    /// A layer in `precision`; bf16 falls back to f32 for shapes the tiles
-    /// cannot take (dimensions not multiples of 32).
+    /// A layer in `precision`, its weight packed for this module's kernels
+    /// (f32: panels of 16 outputs); shapes a kernel cannot take keep candle's
+    /// product in f32 (outputs not a multiple of 16; bf16: inputs not of 32;
+    /// int8: inputs not of 32).
     pub fn with_precision(
         weight: Tensor,
         bias: Option<Tensor>,
         precision: Precision,
     ) -> Result<Self> {
-        if precision.resolve()? == Precision::F32 {
-            return Ok(Self::new(weight, bias));
-        }
         let (out, inp) = weight.dims2()?;
         let values = weight.flatten_all()?.to_vec1::<f32>()?;
-        let Some(packed) = PackedWeight::pack(&values, out, inp) else {
-            return Ok(Self::new(weight, bias));
+        let bias_values = bias.as_ref().map(|b| b.to_vec1::<f32>()).transpose()?;
+        let weights = match precision.resolve()? {
+            Precision::Int8 => QuantWeight::quantize(&values, out, inp).map(|q| Weights::Int8 {
+                weight: std::sync::Arc::new(q),
+                bias: bias_values,
+            }),
+            Precision::Bf16 => PackedWeight::pack(&values, out, inp).map(|p| Weights::Bf16 {
+                weight: std::sync::Arc::new(p),
+                bias: bias_values,
+            }),
+            // Without AVX2 candle's product (SSE kernels) beats the portable one.
+            _ if packed::kernel() == Kernel::Portable => None,
+            _ => PanelWeight::pack(&values, out, inp).map(|p| Weights::Panel {
+                weight: std::sync::Arc::new(p),
+                bias: bias_values,
+            }),
         };
-        let bias = bias.map(|b| b.to_vec1::<f32>()).transpose()?;
         Ok(Self {
-            weights: Weights::Bf16 {
-                weight: std::sync::Arc::new(packed),
-                bias,
-            },
+            weights: weights.unwrap_or(Weights::F32 { weight, bias }),
+        })
+    }
+}
+
+impl Linear {
+    /// Output columns.
+    pub fn out_dim(&self) -> usize {
+        match &self.weights {
+            Weights::F32 { weight, .. } => weight.dims()[0],
+            Weights::Bf16 { weight, .. } => weight.out_dim(),
+            Weights::Panel { weight, .. } => weight.out_dim(),
+            Weights::Int8 { weight, .. } => weight.out_dim(),
+        }
+    }
+
+    /// Input columns.
+    pub fn in_dim(&self) -> usize {
+        match &self.weights {
+            Weights::F32 { weight, .. } => weight.dims()[1],
+            Weights::Bf16 { weight, .. } => weight.in_dim(),
+            Weights::Panel { weight, .. } => weight.in_dim(),
+            Weights::Int8 { weight, .. } => weight.in_dim(),
+        }
+    }
+
+    /// `x Wᵀ + b`, then exact GELU where `gelu` (fused into the product where
+    /// the weight is packed by [`crate::packed`]), for `x` of `rows` rows of
+    /// [`Self::in_dim`] values, row-major; `rows × out_dim` values back.
+    pub fn forward_rows(&self, x: &[f32], rows: usize, gelu: bool) -> Result<Vec<f32>> {
+        let inp = self.in_dim();
+        if x.len() != rows * inp {
+            return Err(Error::Invalid(format!(
+                "linear layer takes rows of {inp} inputs, got {} values for {rows} rows",
+                x.len()
+            )));
+        }
+        let y = match &self.weights {
+            Weights::Panel { weight, bias } => {
+                return Ok(packed::matmul_f32(
+                    x,
+                    rows,
+                    weight,
+                    Epilogue {
+                        bias: bias.as_deref(),
+                        gelu,
+                    },
+                ))
+            }
+            Weights::Int8 { weight, bias } => {
+                return Ok(packed::matmul(
+                    x,
+                    rows,
+                    weight,
+                    Epilogue {
+                        bias: bias.as_deref(),
+                        gelu,
+                    },
+                ))
+            }
+            Weights::Bf16 { weight, bias } => amx::matmul(x, rows, weight, bias.as_deref()),
+            Weights::F32 { weight, bias } => {
+                let x = Tensor::from_slice(x, (rows, inp), weight.device())?;
+                let y = if rows <= SMALL_ROWS {
+                    weight.matmul(&x.t()?)?.t()?.contiguous()?
+                } else {
+                    x.matmul(&weight.t()?)?
+                };
+                let y = match bias {
+                    Some(b) => y.broadcast_add(b)?,
+                    None => y,
+                };
+                y.flatten_all()?.to_vec1::<f32>()?
+            }
+        };
+        Ok(if gelu {
+            y.into_iter().map(packed::gelu).collect()
+        } else {
+            y
         })
     }
 }
 
 impl Module for Linear {
     fn forward(&self, x: &Tensor) -> candle_core::Result<Tensor> {
-        let (rows, cols) = x.dims2()?;
-        match &self.weights {
-            Weights::F32 { weight, bias } => {
-                let y = if rows <= SMALL_ROWS {
-                    weight.matmul(&x.t()?)?.t()?.contiguous()?
-                } else {
-                    x.matmul(&weight.t()?)?
-                };
-                match bias {
-                    Some(b) => y.broadcast_add(b),
-                    None => Ok(y),
-                }
-            }
-            Weights::Bf16 { weight, bias } => {
-                if cols != weight.in_dim() {
-                    return Err(candle_core::Error::Msg(format!(
-                        "linear layer takes {} inputs, got {cols}",
-                        weight.in_dim()
-                    )));
-                }
-                let values = x.flatten_all()?.to_vec1::<f32>()?;
-                let y = amx::matmul(&values, rows, weight, bias.as_deref());
-                Tensor::from_vec(y, (rows, weight.out_dim()), x.device())
-            }
-        }
+        let (rows, _) = x.dims2()?;
+        let y = self
+            .forward_rows(&x.flatten_all()?.to_vec1::<f32>()?, rows, false)
+            .map_err(|e| candle_core::Error::Msg(e.to_string()))?;
+        Tensor::from_vec(y, (rows, self.out_dim()), x.device())
     }
 }
 
@@ -207,17 +292,22 @@ mod tests {
         assert_eq!(Precision::F32.resolve().unwrap(), Precision::F32);
         let auto = Precision::Auto.resolve().unwrap();
         assert_eq!(auto == Precision::Bf16, amx::available());
+        let avx2 = packed::kernel() == Kernel::Avx2;
+        assert_eq!(auto == Precision::Int8, !amx::available() && avx2);
+        assert_eq!(Precision::Int8.resolve().unwrap(), Precision::Int8);
+        assert_eq!("int8".parse::<Precision>().unwrap(), Precision::Int8);
         assert_eq!(Precision::Bf16.resolve().is_ok(), amx::available());
     }
 
-    /// Both precisions compute the same product (within bf16 rounding), and
-    /// shapes the tiles cannot take fall back to f32 exactly.
+    /// Every precision computes the same product (within its rounding), with
+    /// GELU fused where asked; a shape the kernels cannot take falls back to
+    /// candle's f32 product.
     #[test]
-    fn bf16_layer_agrees_with_f32_layer() {
+    fn every_precision_agrees_with_the_plain_product() {
         let dev = Device::Cpu;
-        let (out, inp, rows) = (64, 96, 5);
+        let (out, inp, rows) = (64, 256, 5);
         let w: Vec<f32> = (0..out * inp)
-            .map(|i| ((i % 17) as f32 - 8.0) / 8.0)
+            .map(|i| ((i % 17) as f32 - 8.0) / 64.0)
             .collect();
         let b: Vec<f32> = (0..out).map(|i| i as f32 / 10.0).collect();
         let x: Vec<f32> = (0..rows * inp)
@@ -225,25 +315,42 @@ mod tests {
             .collect();
         let weight = Tensor::from_vec(w, (out, inp), &dev).unwrap();
         let bias = Tensor::from_vec(b, out, &dev).unwrap();
-        let x = Tensor::from_vec(x, (rows, inp), &dev).unwrap();
-        let exact = Linear::new(weight.clone(), Some(bias.clone()))
-            .forward(&x)
-            .unwrap()
-            .to_vec2::<f32>()
-            .unwrap();
-        let auto =
-            Linear::with_precision(weight.clone(), Some(bias.clone()), Precision::Auto).unwrap();
-        let got = auto.forward(&x).unwrap().to_vec2::<f32>().unwrap();
-        for (g, e) in got.iter().flatten().zip(exact.iter().flatten()) {
-            assert!((g - e).abs() <= 0.02 * (1.0 + e.abs()), "{g} vs {e}");
+        let xt = Tensor::from_vec(x.clone(), (rows, inp), &dev).unwrap();
+        let plain = |w: &Tensor, b: Option<&Tensor>| {
+            let y = xt.matmul(&w.t().unwrap()).unwrap();
+            let y = b.map_or(y.clone(), |b| y.broadcast_add(b).unwrap());
+            y.flatten_all().unwrap().to_vec1::<f32>().unwrap()
+        };
+        let exact = plain(&weight, Some(&bias));
+        let mut precisions = vec![(Precision::F32, 1e-5), (Precision::Int8, 0.02)];
+        if amx::available() {
+            precisions.push((Precision::Bf16, 0.02));
         }
-        let bad = Tensor::zeros((rows, inp + 1), candle_core::DType::F32, &dev).unwrap();
-        assert!(auto.forward(&bad).is_err());
-        // 40 outputs: not a multiple of 32, so the layer stays f32.
+        for (precision, tolerance) in precisions {
+            let layer =
+                Linear::with_precision(weight.clone(), Some(bias.clone()), precision).unwrap();
+            let got = layer.forward_rows(&x, rows, false).unwrap();
+            let gelu = layer.forward_rows(&x, rows, true).unwrap();
+            for ((g, h), e) in got.iter().zip(&gelu).zip(&exact) {
+                assert!(
+                    (g - e).abs() <= tolerance * (1.0 + e.abs()),
+                    "{precision}: {g} vs {e}"
+                );
+                assert!(
+                    (h - packed::gelu(*g)).abs() <= 1e-6 * (1.0 + h.abs()),
+                    "{precision}"
+                );
+            }
+            assert!(layer.forward_rows(&x[1..], rows, false).is_err());
+            let bad = Tensor::zeros((rows, inp + 1), candle_core::DType::F32, &dev).unwrap();
+            assert!(layer.forward(&bad).is_err());
+        }
+        // 40 outputs: not a multiple of 16, so the layer keeps candle's product.
         let odd = weight.narrow(0, 0, 40).unwrap();
         let layer = Linear::with_precision(odd.clone(), None, Precision::Auto).unwrap();
-        let want = Linear::new(odd, None).forward(&x).unwrap();
-        let diff = (layer.forward(&x).unwrap() - want).unwrap().abs().unwrap();
-        assert_eq!(diff.max_all().unwrap().to_scalar::<f32>().unwrap(), 0.0);
+        let got = layer.forward_rows(&x, rows, false).unwrap();
+        for (g, e) in got.iter().zip(plain(&odd, None)) {
+            assert!((g - e).abs() <= 1e-5 * (1.0 + e.abs()), "{g} vs {e}");
+        }
     }
 }

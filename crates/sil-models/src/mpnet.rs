@@ -13,7 +13,9 @@
 //!
 //! The layers themselves are shared with BERT ([`crate::encoder`]).
 
-use crate::encoder::{load_encoder, padding_bias, EncoderLayer, LayerShape, MPNET_NAMES};
+use crate::encoder::{
+    load_encoder, padding_bias, run_layers, EncoderLayer, LayerShape, MPNET_NAMES,
+};
 use crate::linear::Precision;
 use crate::Result;
 use candle_core::{Device, Module, Tensor};
@@ -187,14 +189,11 @@ impl MpnetModel {
         if let Some(mask) = attention_mask {
             bias = bias.broadcast_add(&padding_bias(mask)?)?;
         }
-        let mut x = self
+        let x = self
             .embeddings
             .forward(input_ids)?
             .reshape((batch * seq, hidden))?;
-        for layer in &self.layers {
-            x = layer.forward(&x, batch, seq, Some(&bias))?;
-        }
-        Ok(x.reshape((batch, seq, hidden))?)
+        run_layers(&self.layers, &x, batch, seq, Some(&bias))
     }
 }
 

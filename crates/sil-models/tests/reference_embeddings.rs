@@ -1,13 +1,15 @@
 //! The Rust embedders against Python sentence-transformers
 //! (`testdata/embeddings`, see its README): token ids equal, cosine ≥ 0.9999
 //! per sentence — one at a time and in padded batches — and the reference
-//! cosine pairs within 1e-3, all in f32. Where the CPU has AMX, the bf16
-//! layers are held to looser bounds measured for them.
+//! cosine pairs within 1e-3, all in f32. The int8 layers (any CPU) and,
+//! where the CPU has AMX, the bf16 layers are held to looser bounds.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 
-use common::{cosine, minilm, minilm_bf16, mpnet, mpnet_bf16, reference, Reference};
+use common::{
+    cosine, minilm, minilm_bf16, minilm_int8, mpnet, mpnet_bf16, mpnet_int8, reference, Reference,
+};
 use serde::Deserialize;
 use sil_core::Embedder;
 use sil_models::SentenceEmbedder;
@@ -31,12 +33,15 @@ struct Bound {
     cosine: f64,
     /// Largest difference of one component.
     max_abs: f32,
+    /// Largest difference of a reference pair's cosine.
+    pair: f64,
 }
 
 /// f32: the README expects ~1e-5 per component from a float32 port.
 const F32: Bound = Bound {
     cosine: 0.9999,
     max_abs: 1e-4,
+    pair: 1e-3,
 };
 
 /// Embeds every reference sentence alone and all of them as one call (padded,
@@ -97,6 +102,7 @@ fn minilm_embeddings_match_sentence_transformers() {
 const BF16: Bound = Bound {
     cosine: 0.9999,
     max_abs: 5e-3,
+    pair: 1e-3,
 };
 
 #[test]
@@ -107,8 +113,34 @@ fn bf16_embeddings_stay_close_to_sentence_transformers() {
     };
     check_embeddings(m, &reference("mpnet"), &BF16);
     check_embeddings(b, &reference("minilm"), &BF16);
-    check_pairs(m, "sentence-transformers/all-mpnet-base-v2");
-    check_pairs(b, "sentence-transformers/all-MiniLM-L6-v2");
+    check_pairs(m, "sentence-transformers/all-mpnet-base-v2", &BF16);
+    check_pairs(b, "sentence-transformers/all-MiniLM-L6-v2", &BF16);
+}
+
+/// int8 weights (group scales) and int16 inputs (a scale per token): the
+/// goal of issue 24 is cosine ≥ 0.999 for every sentence, alone and batched;
+/// measured worst 0.99946 (MPNet) and 0.99952 (MiniLM), worst component
+/// 3.8e-3 and 5.7e-3; the reference pairs' cosines moved by up to 2.3e-3.
+const INT8: Bound = Bound {
+    cosine: 0.999,
+    max_abs: 1e-2,
+    pair: 5e-3,
+};
+
+#[test]
+fn int8_embeddings_stay_close_to_sentence_transformers() {
+    check_embeddings(mpnet_int8(), &reference("mpnet"), &INT8);
+    check_embeddings(minilm_int8(), &reference("minilm"), &INT8);
+    check_pairs(
+        mpnet_int8(),
+        "sentence-transformers/all-mpnet-base-v2",
+        &INT8,
+    );
+    check_pairs(
+        minilm_int8(),
+        "sentence-transformers/all-MiniLM-L6-v2",
+        &INT8,
+    );
 }
 
 #[derive(Deserialize)]
@@ -123,28 +155,31 @@ struct Pairs {
     models: std::collections::BTreeMap<String, Vec<Pair>>,
 }
 
-fn check_pairs(e: &dyn Embedder, model: &str) {
+fn check_pairs(e: &dyn Embedder, model: &str, bound: &Bound) {
     let bytes = std::fs::read(common::testdata().join("cosine_pairs.json")).unwrap();
     let pairs: Pairs = serde_json::from_slice(&bytes).unwrap();
     let pairs = &pairs.models[model];
     assert!(!pairs.is_empty());
+    let mut worst = 0f64;
     for p in pairs {
         let v = e.embed(&[&p.a, &p.b]).unwrap();
         let cos = f64::from(v[0].cosine(&v[1]).unwrap());
+        worst = worst.max((cos - p.cosine).abs());
         assert!(
-            (cos - p.cosine).abs() < 1e-3,
+            (cos - p.cosine).abs() < bound.pair,
             "{model}: {:?} vs {:?}: {cos} != {}",
             p.a,
             p.b,
             p.cosine
         );
     }
+    eprintln!("{model}: worst pair cosine difference {worst:.2e}");
 }
 
 #[test]
 fn cosine_pairs_reproduce_for_both_models() {
-    check_pairs(mpnet(), "sentence-transformers/all-mpnet-base-v2");
-    check_pairs(minilm(), "sentence-transformers/all-MiniLM-L6-v2");
+    check_pairs(mpnet(), "sentence-transformers/all-mpnet-base-v2", &F32);
+    check_pairs(minilm(), "sentence-transformers/all-MiniLM-L6-v2", &F32);
 }
 
 #[test]

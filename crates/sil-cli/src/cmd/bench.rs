@@ -71,6 +71,20 @@ pub struct EmbedBenchArgs {
     /// Write the results as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Write every model's embeddings of the reference sentences here (JSON:
+    /// per model, each sentence embedded alone and all in one batched call),
+    /// for comparing the precisions with another implementation.
+    #[arg(long)]
+    vectors: Option<PathBuf>,
+}
+
+/// One model's embeddings of the reference sentences, for `--vectors`.
+#[derive(Debug, Serialize)]
+struct ModelVectors {
+    /// Each sentence embedded in a call of its own.
+    single: Vec<Vec<f32>>,
+    /// All sentences in one call (length-grouped, padded batches).
+    batched: Vec<Vec<f32>>,
 }
 
 #[derive(Debug, Serialize)]
@@ -154,6 +168,7 @@ fn embed(args: EmbedBenchArgs, threads: usize) -> Result<()> {
     let store = sil_models::ModelStore::from_env()?;
     let mut results = Vec::new();
     let mut loaded = Vec::new();
+    let mut vectors = std::collections::BTreeMap::new();
     for model in args.model {
         let start = Instant::now();
         let embedder = load_embedder(model, &store)?;
@@ -176,8 +191,17 @@ fn embed(args: EmbedBenchArgs, threads: usize) -> Result<()> {
             embedder.embed_uncached(&refs)?;
             best = best.min(t.elapsed().as_secs_f64());
         }
+        let name = format!("{model:?}").to_lowercase();
+        if args.vectors.is_some() {
+            let single = refs
+                .iter()
+                .map(|s| Ok(embedder.embed_uncached(&[s])?.remove(0)))
+                .collect::<Result<Vec<_>>>()?;
+            let batched = embedder.embed_uncached(&refs)?;
+            vectors.insert(name.clone(), ModelVectors { single, batched });
+        }
         let r = ModelResult {
-            model: format!("{model:?}").to_lowercase(),
+            model: name,
             load_s,
             single_p50_ms: percentile(&times_ms, 50.0),
             single_p99_ms: percentile(&times_ms, 99.0),
@@ -209,6 +233,10 @@ fn embed(args: EmbedBenchArgs, threads: usize) -> Result<()> {
         report.peak_rss_mb,
         loaded.len()
     );
+    if let Some(path) = &args.vectors {
+        std::fs::write(path, serde_json::to_string(&vectors)?)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
     let json = serde_json::to_string_pretty(&report)?;
     match args.json {
         Some(path) => std::fs::write(&path, json)

@@ -85,6 +85,18 @@ pub fn minilm_bf16() -> Option<&'static Bert> {
     .as_ref()
 }
 
+/// MPNet with int8 linear layers (any CPU).
+pub fn mpnet_int8() -> &'static Mpnet {
+    static M: OnceLock<Mpnet> = OnceLock::new();
+    M.get_or_init(|| Mpnet::from_store_with(&store(), options(Precision::Int8)).unwrap())
+}
+
+/// MiniLM with int8 linear layers (any CPU).
+pub fn minilm_int8() -> &'static Bert {
+    static M: OnceLock<Bert> = OnceLock::new();
+    M.get_or_init(|| Bert::from_store_with(&store(), options(Precision::Int8)).unwrap())
+}
+
 pub fn cosine(a: &[f32], b: &[f32]) -> f64 {
     let dot: f64 = a
         .iter()
