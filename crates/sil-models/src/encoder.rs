@@ -18,6 +18,7 @@ use crate::linear::{linear, Linear, Precision};
 use crate::Result;
 use candle_core::Tensor;
 use candle_nn::VarBuilder;
+use pulp::{Simd, WithSimd};
 use rayon::prelude::*;
 
 /// Where a layer's weights live inside `encoder.layer.N`.
@@ -182,58 +183,94 @@ impl EncoderLayer {
         let (heads, d) = (self.heads, self.head_dim);
         let hidden = heads * d;
         let mut context = vec![0f32; batch * seq * hidden];
+        let arch = pulp::Arch::new();
         context
             .par_chunks_mut(seq * hidden)
             .enumerate()
             .for_each(|(b, out)| {
-                let rows = &qkv[b * seq * 3 * hidden..][..seq * 3 * hidden];
-                let mut scores = vec![0f32; seq];
-                for head in 0..heads {
-                    for i in 0..seq {
-                        let q = &rows[i * 3 * hidden + head * d..][..d];
-                        for (j, s) in scores.iter_mut().enumerate() {
-                            let k = &rows[j * 3 * hidden + hidden + head * d..][..d];
-                            *s = dot(q, k);
-                        }
-                        if let Some(bias) = bias {
-                            for (s, &v) in scores.iter_mut().zip(bias.row(b, head, i)) {
-                                *s += v;
-                            }
-                        }
-                        softmax(&mut scores);
-                        let ctx = &mut out[i * hidden + head * d..][..d];
-                        for (j, &p) in scores.iter().enumerate() {
-                            let v = &rows[j * 3 * hidden + 2 * hidden + head * d..][..d];
-                            for (c, &vv) in ctx.iter_mut().zip(v) {
-                                *c += p * vv;
-                            }
-                        }
-                    }
-                }
+                arch.dispatch(SequenceAttention {
+                    qkv: &qkv[b * seq * 3 * hidden..][..seq * 3 * hidden],
+                    out,
+                    bias: bias.map(|bias| (bias, b)),
+                    seq,
+                    heads,
+                    head_dim: d,
+                })
             });
         context
     }
 }
 
-/// `Σ aᵢ bᵢ` in eight lanes (so the compiler keeps it in vector registers).
-fn dot(a: &[f32], b: &[f32]) -> f32 {
-    let mut lanes = [0f32; 8];
-    let (ac, bc) = (a.chunks_exact(8), b.chunks_exact(8));
-    let tail: f32 = ac
-        .remainder()
-        .iter()
-        .zip(bc.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    for (x, y) in ac.zip(bc) {
-        for ((l, &x), &y) in lanes.iter_mut().zip(x).zip(y) {
-            *l += x * y;
+/// The attention of one sequence, every head: a pulp operation, so that it
+/// is compiled for the widest vectors the CPU has (chosen at run time; the
+/// order of every sum is fixed by the code, so the result is the same on
+/// every CPU).
+struct SequenceAttention<'a> {
+    /// `seq` rows of queries, keys and values.
+    qkv: &'a [f32],
+    /// `seq` context rows, zeroed.
+    out: &'a mut [f32],
+    /// The bias and this sequence's index in it.
+    bias: Option<(&'a AttentionBias, usize)>,
+    seq: usize,
+    heads: usize,
+    head_dim: usize,
+}
+
+impl WithSimd for SequenceAttention<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _: S) {
+        let Self {
+            qkv: rows,
+            out,
+            bias,
+            seq,
+            heads,
+            head_dim: d,
+        } = self;
+        let hidden = heads * d;
+        let mut scores = vec![0f32; seq];
+        // One head's keys transposed, `keys[c · seq + j]`: a query's scores
+        // are then `head_dim` multiply-adds over all keys at once, each
+        // score summed in the same order whatever the vector width.
+        let mut keys = vec![0f32; d * seq];
+        for head in 0..heads {
+            for j in 0..seq {
+                let k = &rows[j * 3 * hidden + hidden + head * d..][..d];
+                for (c, &v) in k.iter().enumerate() {
+                    keys[c * seq + j] = v;
+                }
+            }
+            for i in 0..seq {
+                let q = &rows[i * 3 * hidden + head * d..][..d];
+                scores.fill(0.0);
+                for (&qc, kc) in q.iter().zip(keys.chunks_exact(seq)) {
+                    for (s, &k) in scores.iter_mut().zip(kc) {
+                        *s += qc * k;
+                    }
+                }
+                if let Some((bias, b)) = bias {
+                    for (s, &v) in scores.iter_mut().zip(bias.row(b, head, i)) {
+                        *s += v;
+                    }
+                }
+                softmax(&mut scores);
+                let ctx = &mut out[i * hidden + head * d..][..d];
+                for (j, &p) in scores.iter().enumerate() {
+                    let v = &rows[j * 3 * hidden + 2 * hidden + head * d..][..d];
+                    for (c, &vv) in ctx.iter_mut().zip(v) {
+                        *c += p * vv;
+                    }
+                }
+            }
         }
     }
-    lanes.iter().sum::<f32>() + tail
 }
 
 /// Softmax in place, shifted by the maximum.
+#[inline(always)]
 fn softmax(v: &mut [f32]) {
     let max = v.iter().fold(f32::NEG_INFINITY, |m, &x| m.max(x));
     let mut sum = 0.0;
@@ -337,6 +374,7 @@ pub fn padding_bias(mask: &Tensor) -> Result<Tensor> {
 
 /// erf as a rational function of x² on [-4, 4] (saturating beyond), the
 /// form Eigen and XLA use for `float`; written so the compiler vectorises it.
+#[inline(always)]
 pub fn erf(x: f32) -> f32 {
     const A: [f32; 7] = [
         -2.726_142_3e-10,

@@ -50,9 +50,8 @@ const PANEL: usize = 8;
 const BLOCK: usize = 2 * PANEL;
 /// Inputs of one kernel call (a panel's chunk: 16 KB of f32, 4 KB of int8).
 const DEPTH: usize = 256;
-/// Rows of one pass of a task's blocks: a chunk of their inputs (192 KB of
-/// f32, 96 KB of int16) stays in L2, and a batch streams the weight once per
-/// 192 rows.
+/// Rows of one pass of a task's blocks: their sums (12 KB) stay in L1, and a
+/// batch streams the weight once per 192 rows.
 const TILE: usize = 32 * ROWS;
 /// Rows of one kernel call (12 accumulators + 2 weights + 1 input = 15 of
 /// the 16 vector registers).
@@ -248,6 +247,7 @@ pub struct Epilogue<'a> {
 
 impl Epilogue<'_> {
     /// Applies to `values`, the output columns `cols` of one row.
+    #[inline(always)]
     fn apply(&self, values: &mut [f32], cols: Range<usize>) {
         if let Some(b) = self.bias {
             for (v, &bv) in values.iter_mut().zip(&b[cols]) {
@@ -262,7 +262,26 @@ impl Epilogue<'_> {
     }
 }
 
+/// The epilogue of one row's columns, a pulp operation: compiled for the
+/// widest vectors the CPU has (GELU's erf vectorises; each value's
+/// arithmetic is the same on every CPU).
+struct EpilogueRow<'a> {
+    epilogue: Epilogue<'a>,
+    values: &'a mut [f32],
+    cols: Range<usize>,
+}
+
+impl pulp::WithSimd for EpilogueRow<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        self.epilogue.apply(self.values, self.cols);
+    }
+}
+
 /// Exact GELU with [`crate::encoder::erf`].
+#[inline(always)]
 pub fn gelu(v: f32) -> f32 {
     0.5 * v * (1.0 + crate::encoder::erf(v * std::f32::consts::FRAC_1_SQRT_2))
 }
@@ -273,15 +292,15 @@ type Sums = [[f32; BLOCK]; ROWS];
 /// The output `rows × out` of a product over `inp` inputs, its 16-column
 /// blocks split between the threads of the caller's rayon pool.
 ///
-/// Each task walks its blocks chunk by chunk of [`DEPTH`] inputs and tile by
-/// tile of [`TILE`] rows: a tile's inputs of one chunk stay in L2 while the
-/// task's panels pass over them, and each panel's chunk stays in L1 while the
-/// tile's rows pass over it, so a batch reads neither its inputs nor the
-/// weight from memory once per block. `step(r0, take, block, depth, sums)`
+/// Each task walks tile by tile of [`TILE`] rows, its blocks one by one and
+/// each block chunk by chunk of [`DEPTH`] inputs: a panel's chunk stays in
+/// L1 while the tile's rows pass over it, the tile's sums stay in L1 until
+/// the block is done, and a batch streams the weight once per tile (the
+/// tile's inputs come from L2 or L3). `step(r0, take, block, depth, sums)`
 /// adds the products of rows `r0 .. r0 + take`, inputs `depth` and `block`
-/// to `sums` (carried in the output between chunks, so the sums run in the
-/// same order for every batch size); `finish(row, values)` then scales a
-/// row's finished columns, and the epilogue follows.
+/// to `sums` (chunk after chunk, so the sums run in the same order for every
+/// batch size); `finish(row, values)` then scales a row's finished columns,
+/// and the epilogue follows.
 fn tiled_product(
     rows: usize,
     out: usize,
@@ -307,30 +326,37 @@ fn tiled_product(
                 cols.len(),
             )
         };
-        for k0 in (0..inp).step_by(DEPTH) {
-            let depth = k0..(k0 + DEPTH).min(inp);
-            for t0 in (0..rows).step_by(TILE) {
-                let t1 = (t0 + TILE).min(rows);
-                for block in range.clone() {
-                    let at = block * BLOCK - cols.start;
-                    for r0 in (t0..t1).step_by(ROWS) {
-                        let take = ROWS.min(t1 - r0);
-                        let mut sums = [[0f32; BLOCK]; ROWS];
-                        for (r, s) in sums.iter_mut().enumerate().take(take) {
-                            s.copy_from_slice(&row(r0 + r)[at..][..BLOCK]);
-                        }
-                        step(r0, take, block, depth.clone(), &mut sums);
-                        for (r, s) in sums.iter().enumerate().take(take) {
-                            row(r0 + r)[at..][..BLOCK].copy_from_slice(s);
-                        }
+        let mut sums = vec![[[0f32; BLOCK]; ROWS]; rows.min(TILE).div_ceil(ROWS)];
+        for t0 in (0..rows).step_by(TILE) {
+            let t1 = (t0 + TILE).min(rows);
+            let tile = &mut sums[..(t1 - t0).div_ceil(ROWS)];
+            for block in range.clone() {
+                tile.fill([[0f32; BLOCK]; ROWS]);
+                for k0 in (0..inp).step_by(DEPTH) {
+                    let depth = k0..(k0 + DEPTH).min(inp);
+                    for (rb, acc) in tile.iter_mut().enumerate() {
+                        let r0 = t0 + rb * ROWS;
+                        step(r0, ROWS.min(t1 - r0), block, depth.clone(), acc);
+                    }
+                }
+                let at = block * BLOCK - cols.start;
+                for (rb, acc) in tile.iter().enumerate() {
+                    let r0 = t0 + rb * ROWS;
+                    for (r, s) in acc.iter().enumerate().take(ROWS.min(t1 - r0)) {
+                        row(r0 + r)[at..][..BLOCK].copy_from_slice(s);
                     }
                 }
             }
         }
+        let arch = pulp::Arch::new();
         for r in 0..rows {
             let values = row(r);
             finish(r, values);
-            epilogue.apply(values, cols.clone());
+            arch.dispatch(EpilogueRow {
+                epilogue,
+                values,
+                cols: cols.clone(),
+            });
         }
     };
     if tasks == 1 {
