@@ -13,10 +13,9 @@ struct Cli {
     /// Compute threads for the models (default: all cores).
     #[arg(long, global = true, env = sil_models::SIL_THREADS)]
     threads: Option<usize>,
-    /// Arithmetic of the encoders' linear layers: auto (the fastest that
-    /// keeps its accuracy bound on this CPU: bf16 with AMX, else int8 with
-    /// AVX2, else f32), f32 (matches sentence-transformers), bf16 (AMX), or
-    /// int8 (cosine ≥ 0.999 to f32).
+    /// Arithmetic of the encoders' linear layers: auto (bf16 with AMX, else
+    /// f32), f32 (matches sentence-transformers), bf16 (AMX), or int8
+    /// (cosine ≥ 0.999 to f32, a quarter of the weight memory).
     #[arg(long, global = true, env = sil_models::SIL_PRECISION, default_value = "auto")]
     precision: sil_models::Precision,
     #[command(subcommand)]

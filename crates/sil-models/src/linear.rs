@@ -56,9 +56,12 @@ pub fn default_precision() -> Precision {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Precision {
-    /// The fastest precision that keeps its accuracy bound on this CPU: bf16
-    /// where it has AMX, int8 where it has AVX2 and FMA, f32 elsewhere (the
-    /// portable int8 kernel is slower than candle's f32 product).
+    /// bf16 where the CPU has AMX, f32 elsewhere. int8 is not chosen: on the
+    /// AVX2 CPU it was measured on (AMD EPYC, no VNNI) `vpmaddwd` sums no
+    /// more products a cycle than f32 FMA, so int8 only gains where the
+    /// weight's bytes are the limit (one short MPNet sentence) and loses on
+    /// longer inputs: the agent's turn was slower at p50 and p99
+    /// (`bench/results/embed-profile.md`).
     #[default]
     Auto,
     /// f32 throughout: embeddings match sentence-transformers (cosine ≥ 0.9999).
@@ -78,7 +81,6 @@ impl Precision {
     pub fn resolve(self) -> Result<Precision> {
         match self {
             Precision::Auto if amx::available() => Ok(Precision::Bf16),
-            Precision::Auto if packed::kernel() == Kernel::Avx2 => Ok(Precision::Int8),
             Precision::Auto | Precision::F32 => Ok(Precision::F32),
             Precision::Int8 => Ok(Precision::Int8),
             Precision::Bf16 if amx::available() => Ok(Precision::Bf16),
@@ -292,8 +294,7 @@ mod tests {
         assert_eq!(Precision::F32.resolve().unwrap(), Precision::F32);
         let auto = Precision::Auto.resolve().unwrap();
         assert_eq!(auto == Precision::Bf16, amx::available());
-        let avx2 = packed::kernel() == Kernel::Avx2;
-        assert_eq!(auto == Precision::Int8, !amx::available() && avx2);
+        assert_eq!(auto == Precision::F32, !amx::available());
         assert_eq!(Precision::Int8.resolve().unwrap(), Precision::Int8);
         assert_eq!("int8".parse::<Precision>().unwrap(), Precision::Int8);
         assert_eq!(Precision::Bf16.resolve().is_ok(), amx::available());

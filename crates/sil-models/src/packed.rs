@@ -141,27 +141,43 @@ struct QuantRows {
 }
 
 fn quantize_rows(x: &[f32], inp: usize) -> QuantRows {
-    let rows = x.len() / inp;
-    let mut codes = Vec::with_capacity(x.len());
-    let mut scales = Vec::with_capacity(rows);
-    for row in x.chunks_exact(inp) {
-        // `f32::max` passes over NaN, so finiteness is asked separately.
-        let finite = row.iter().all(|v| v.is_finite());
-        let amax = row.iter().fold(0f32, |m, v| m.max(v.abs()));
-        if amax > 0.0 && finite {
-            let inv = INPUT_MAX / amax;
-            codes.extend(
-                row.iter()
-                    .map(|&v| (v * inv).round().clamp(-INPUT_MAX, INPUT_MAX) as i16),
-            );
-            scales.push(amax / INPUT_MAX);
-        } else {
-            // All zero (scale 0 gives zeros) or not finite (NaN propagates as f32 would).
-            codes.extend(std::iter::repeat_n(0, inp));
-            scales.push(if finite { 0.0 } else { f32::NAN });
+    pulp::Arch::new().dispatch(QuantizeRows { x, inp })
+}
+
+/// [`quantize_rows`] as a pulp operation, compiled for the widest vectors
+/// the CPU has (the rounding is `vroundps` there instead of a libm call;
+/// each code is the same on every CPU).
+struct QuantizeRows<'a> {
+    x: &'a [f32],
+    inp: usize,
+}
+
+impl pulp::WithSimd for QuantizeRows<'_> {
+    type Output = QuantRows;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> QuantRows {
+        let Self { x, inp } = self;
+        let mut codes = vec![0i16; x.len()];
+        let mut scales = Vec::with_capacity(x.len() / inp);
+        for (row, out) in x.chunks_exact(inp).zip(codes.chunks_exact_mut(inp)) {
+            // `f32::max` passes over NaN, so finiteness is asked separately.
+            let finite = row.iter().all(|v| v.is_finite());
+            let amax = row.iter().fold(0f32, |m, v| m.max(v.abs()));
+            if amax > 0.0 && finite {
+                let inv = INPUT_MAX / amax;
+                for (c, &v) in out.iter_mut().zip(row) {
+                    *c = (v * inv).round_ties_even().clamp(-INPUT_MAX, INPUT_MAX) as i16;
+                }
+                scales.push(amax / INPUT_MAX);
+            } else {
+                // All zero (scale 0 gives zeros) or not finite (NaN
+                // propagates as f32 would); the codes stay 0.
+                scales.push(if finite { 0.0 } else { f32::NAN });
+            }
         }
+        QuantRows { codes, scales }
     }
-    QuantRows { codes, scales }
 }
 
 /// Which kernel this CPU runs.
