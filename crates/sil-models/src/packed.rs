@@ -20,8 +20,9 @@
 //! inputs', is what moves the embeddings, and it shrinks with the group
 //! (worst cosine to sentence-transformers over the 64 reference sentences,
 //! MPNet / MiniLM: 0.99919 / 0.99901 with groups of 128, 0.99935 / 0.99939
-//! with 64, 0.99946 / 0.99952 with 32; keeping any one kind of layer in f32
-//! instead gained less and cost 11–33 % of the bytes, and scales chosen for
+//! with 64, 0.99946 / 0.99952 with 32; keeping one kind of layer in f32
+//! instead raised the worse model's cosine less and cost 1.2–2× the bytes
+//! of groups of 128, and scales chosen for
 //! least squared error instead of the group maximum changed nothing:
 //! `bench/results/embed-profile.md`). The inputs are quantised per row
 //! (token) to int16, so outlier activations — the reason per-tensor int8
