@@ -13,6 +13,8 @@
 //! int8: the weight is quantised once into int8 codes with group scales
 //! ([`crate::packed`]), the inputs per row to int16.
 //!
+//! `auto` is bf16 with AMX, int8 with AVX-512 VNNI, f32 elsewhere.
+//!
 //! The encoders call [`Linear::forward_rows`] on plain row-major values;
 //! [`Module::forward`] wraps it for tensors.
 
@@ -56,12 +58,14 @@ pub fn default_precision() -> Precision {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Precision {
-    /// bf16 where the CPU has AMX, f32 elsewhere. int8 is not chosen: on the
-    /// AVX2 CPU it was measured on (AMD EPYC, no VNNI) `vpmaddwd` sums no
-    /// more products a cycle than f32 FMA, so int8 only gains where the
-    /// weight's bytes are the limit (one short MPNet sentence) and loses on
-    /// longer inputs: the agent's turn was slower at p50 and p99
-    /// (`bench/results/embed-profile.md`).
+    /// bf16 where the CPU has AMX; int8 where it has AVX-512 VNNI (and
+    /// `SIL_KERNEL` does not cap it): `vpdpwssd` sums twice the products
+    /// of an f32 FMA a cycle and the weight is a quarter of the bytes, so
+    /// the agent's turn is faster (AMD Zen 5: p50 14 vs 19 ms, p99 65 vs 83
+    /// ms) within int8's accuracy bound; f32 elsewhere: with AVX2 alone
+    /// `vpmaddwd` + `vpaddd` sum no more products a cycle than f32 FMA, and
+    /// the turn was slower in int8 at p99 on the AVX2 CPU measured (AMD EPYC
+    /// without VNNI; `bench/results/embed-profile.md`).
     #[default]
     Auto,
     /// f32 throughout: embeddings match sentence-transformers (cosine ≥ 0.9999).
@@ -81,6 +85,7 @@ impl Precision {
     pub fn resolve(self) -> Result<Precision> {
         match self {
             Precision::Auto if amx::available() => Ok(Precision::Bf16),
+            Precision::Auto if packed::kernel() == Kernel::Avx512 => Ok(Precision::Int8),
             Precision::Auto | Precision::F32 => Ok(Precision::F32),
             Precision::Int8 => Ok(Precision::Int8),
             Precision::Bf16 if amx::available() => Ok(Precision::Bf16),
@@ -287,14 +292,20 @@ mod tests {
     use candle_core::Device;
 
     #[test]
-    fn precision_parses_and_bf16_needs_amx() {
+    fn precision_parses_and_auto_follows_the_cpu() {
         assert_eq!("BF16".parse::<Precision>().unwrap(), Precision::Bf16);
         assert_eq!(" auto ".parse::<Precision>().unwrap(), Precision::Auto);
         assert!("fp8".parse::<Precision>().is_err());
         assert_eq!(Precision::F32.resolve().unwrap(), Precision::F32);
         let auto = Precision::Auto.resolve().unwrap();
-        assert_eq!(auto == Precision::Bf16, amx::available());
-        assert_eq!(auto == Precision::F32, !amx::available());
+        let expected = if amx::available() {
+            Precision::Bf16
+        } else if packed::kernel() == Kernel::Avx512 {
+            Precision::Int8
+        } else {
+            Precision::F32
+        };
+        assert_eq!(auto, expected);
         assert_eq!(Precision::Int8.resolve().unwrap(), Precision::Int8);
         assert_eq!("int8".parse::<Precision>().unwrap(), Precision::Int8);
         assert_eq!(Precision::Bf16.resolve().is_ok(), amx::available());

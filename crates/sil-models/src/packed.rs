@@ -1,5 +1,7 @@
 //! Weights packed once, at load, for the few-rows products of a turn, and
-//! the CPU kernels that multiply them: f32 panels with FMA, and int8 codes.
+//! the CPU kernels that multiply them: f32 panels with FMA, and int8 codes;
+//! each with AVX2, AVX-512 (with VNNI) and plain Rust kernels that give the
+//! same bits.
 //!
 //! A turn's sentences are short (10–20 tokens), so a linear layer is a few
 //! rows times a large weight, and its time is streaming the weight (MPNet:
@@ -8,11 +10,14 @@
 //! tuned for. Both layouts here store a weight as it is read: panels of 16
 //! output columns, each panel's values for one input (f32) or one pair of
 //! inputs (int8) side by side, so a kernel call reads one contiguous run of
-//! memory and keeps 6 rows × 16 columns of sums in 12 vector registers.
+//! memory and keeps the sums of 6 rows × 16 columns in 12 AVX2 registers,
+//! or of 12 rows × 16 columns in 12 AVX-512 registers (12 independent
+//! chains of fused multiply-adds either way, enough to hide their latency).
 //!
-//! **f32** ([`PanelWeight`]): `vfmadd231ps` of a broadcast input and two
-//! vectors of 8 weights; the inputs are blocked by 256 so a panel's block
-//! stays in L1 for every row block.
+//! **f32** ([`PanelWeight`]): `vfmadd231ps` of a broadcast input and the
+//! panel's 16 weights (two AVX2 vectors or one AVX-512 vector); the inputs
+//! are blocked by 256 so a panel's block stays in L1 for every row block,
+//! and the panels start on a cache line (an AVX-512 load never splits).
 //!
 //! **int8** ([`QuantWeight`]): int8 codes, a quarter of the bytes, with one
 //! f32 scale per output column and per group of [`GROUP`] inputs. The group
@@ -29,7 +34,8 @@
 //! destroys MPNet's embeddings — keep 15 bits of range: products of int16
 //! inputs and int8 weights are summed exactly in i32 over one group (32
 //! products of at most 32767 × 127 < 2³¹ / 32) with `vpmaddwd` (16 products
-//! per instruction into 8 i32 lanes), and the group sums are scaled and added
+//! per instruction into 8 i32 lanes; with AVX-512 VNNI `vpdpwssd`, 32
+//! products and their sum in one instruction), and the group sums are scaled and added
 //! in f32. Every group sum is an exact integer and the f32 steps run in the
 //! same order, so the portable kernel gives bit-identical results (tested):
 //! the outcome does not depend on the CPU.
@@ -47,16 +53,20 @@ use std::sync::OnceLock;
 pub const GROUP: usize = 32;
 /// Output columns of one vector register (eight f32 or i32 lanes).
 const PANEL: usize = 8;
-/// Output columns of one kernel call (two registers).
+/// Output columns of one kernel call (two AVX2 registers, one AVX-512).
 const BLOCK: usize = 2 * PANEL;
 /// Inputs of one kernel call (a panel's chunk: 16 KB of f32, 4 KB of int8).
 const DEPTH: usize = 256;
 /// Rows of one pass of a task's blocks: their sums (12 KB) stay in L1, and a
 /// batch streams the weight once per 192 rows.
-const TILE: usize = 32 * ROWS;
-/// Rows of one kernel call (12 accumulators + 2 weights + 1 input = 15 of
-/// the 16 vector registers).
-const ROWS: usize = 6;
+const TILE: usize = 16 * ROWS;
+/// Rows of one kernel call: AVX-512 keeps them in 12 accumulators (+ 1
+/// weight + 1 input of the 32 registers), AVX2 runs them as two halves.
+const ROWS: usize = 12;
+/// Rows of one AVX2 pass (12 accumulators + 2 weights + 1 input = 15 of the
+/// 16 registers).
+#[cfg(target_arch = "x86_64")]
+const AVX2_ROWS: usize = 6;
 /// Largest int16 input code (−32768 is never used, so `vpmaddwd` cannot wrap).
 const INPUT_MAX: f32 = 32767.0;
 /// Largest int8 weight code.
@@ -181,25 +191,67 @@ impl pulp::WithSimd for QuantizeRows<'_> {
     }
 }
 
-/// Which kernel this CPU runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which kernel this CPU runs; each later one needs what the earlier ones
+/// need too (a CPU with AVX-512 VNNI also runs the AVX2 kernel).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Kernel {
-    /// AVX2 + FMA intrinsics.
-    Avx2,
     /// Plain Rust (same results).
     Portable,
+    /// AVX2 + FMA intrinsics.
+    Avx2,
+    /// AVX-512 F + BW + VNNI intrinsics (Intel since Cascade Lake, AMD since
+    /// Zen 4).
+    Avx512,
 }
 
-/// The fastest kernel this CPU offers (asked once).
+/// Environment variable capping the kernel (`portable`, `avx2`, `avx512`):
+/// to measure on one machine what CPUs with fewer features get.
+pub const SIL_KERNEL: &str = "SIL_KERNEL";
+
+/// The fastest kernel this CPU offers, at most the one `SIL_KERNEL` names
+/// (asked once; an unknown name is reported and ignored).
 pub fn kernel() -> Kernel {
     static KERNEL: OnceLock<Kernel> = OnceLock::new();
     *KERNEL.get_or_init(|| {
-        #[cfg(target_arch = "x86_64")]
-        if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
-            return Kernel::Avx2;
-        }
-        Kernel::Portable
+        let best = best_kernel();
+        let Ok(name) = std::env::var(SIL_KERNEL) else {
+            return best;
+        };
+        let cap = match name.trim().to_ascii_lowercase().as_str() {
+            "portable" => Kernel::Portable,
+            "avx2" => Kernel::Avx2,
+            "avx512" => Kernel::Avx512,
+            other => {
+                tracing::warn!(
+                    "{SIL_KERNEL}: unknown kernel `{other}` (expected portable, avx2 or avx512); using {best:?}"
+                );
+                best
+            }
+        };
+        best.min(cap)
     })
+}
+
+/// The fastest kernel this CPU has the features of.
+fn best_kernel() -> Kernel {
+    #[cfg(target_arch = "x86_64")]
+    if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+        if is_x86_feature_detected!("avx512f")
+            && is_x86_feature_detected!("avx512bw")
+            && is_x86_feature_detected!("avx512vnni")
+        {
+            return Kernel::Avx512;
+        }
+        return Kernel::Avx2;
+    }
+    Kernel::Portable
+}
+
+/// Whether this CPU can run `kernel` (whatever `SIL_KERNEL` says: tests
+/// compare the kernels).
+fn runs(kernel: Kernel) -> bool {
+    static BEST: OnceLock<Kernel> = OnceLock::new();
+    kernel <= *BEST.get_or_init(best_kernel)
 }
 
 /// `x · Wᵀ` in int8 for `x` of `rows × w.in_dim()` (row-major), then the
@@ -212,8 +264,8 @@ pub fn matmul(x: &[f32], rows: usize, w: &QuantWeight, epilogue: Epilogue) -> Ve
     matmul_with(kernel(), x, rows, w, epilogue)
 }
 
-/// [`matmul`] with a chosen kernel (tests compare them); `Avx2` on a CPU
-/// without it runs the portable kernel.
+/// [`matmul`] with a chosen kernel (tests compare them); a kernel the CPU
+/// cannot run falls back to the portable one.
 pub fn matmul_with(
     kernel: Kernel,
     x: &[f32],
@@ -232,15 +284,19 @@ pub fn matmul_with(
         w.inp,
         epilogue,
         |r0, take, block, depth, acc| match kernel {
+            // SAFETY (both): the CPU has the kernel's features (asked in
+            // `kernel()`); the kernel reads rows r0..r0+take of `a` (inside
+            // it: `take` was cut to the rows left), inputs `depth` (whole
+            // groups: DEPTH and `w.inp` are multiples of GROUP) and the two
+            // panels of `block` (< out / 16).
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 if self::kernel() == Kernel::Avx2 => {
-                // SAFETY: the CPU has AVX2 and FMA (asked in `kernel()`); the
-                // kernel reads rows r0..r0+take of `a` (inside it: `take` was
-                // cut to the rows left), inputs `depth` (whole groups: DEPTH
-                // and `w.inp` are multiples of GROUP) and the two panels of
-                // `block` (< out / 16).
-                unsafe { avx2::block(&a, r0, take, w, block, depth, acc) }
-            }
+            Kernel::Avx512 if runs(Kernel::Avx512) => unsafe {
+                avx512::block(&a, r0, take, w, block, depth, acc)
+            },
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 if runs(Kernel::Avx2) => unsafe {
+                avx2::block(&a, r0, take, w, block, depth, acc)
+            },
             _ => portable_block(&a, r0, take, w, block, depth, acc),
         },
         |r, values| {
@@ -424,11 +480,15 @@ fn portable_block(
 }
 
 /// A weight `(out, in)` in f32, laid out for the kernel: for every panel of
-/// 16 output columns and every input `k`, the 16 values `w[c][k]`.
+/// 16 output columns and every input `k`, the 16 values `w[c][k]`, from a
+/// cache line's start.
 pub struct PanelWeight {
     out: usize,
     inp: usize,
+    /// The panels from `values[start]` on, the 64-byte aligned place of the
+    /// buffer (which is never resized, so it does not move).
     values: Vec<f32>,
+    start: usize,
 }
 
 impl std::fmt::Debug for PanelWeight {
@@ -448,14 +508,27 @@ impl PanelWeight {
         {
             return None;
         }
-        let mut values = vec![0f32; out * inp];
+        const LINE: usize = 64 / std::mem::size_of::<f32>();
+        let mut values = vec![0f32; out * inp + LINE - 1];
+        let start = values.as_ptr().align_offset(64).min(LINE - 1);
+        let panels = &mut values[start..][..out * inp];
         for (n, row) in weight.chunks_exact(inp).enumerate() {
             let (block, c) = (n / BLOCK, n % BLOCK);
             for (k, &v) in row.iter().enumerate() {
-                values[(block * inp + k) * BLOCK + c] = v;
+                panels[(block * inp + k) * BLOCK + c] = v;
             }
         }
-        Some(Self { out, inp, values })
+        Some(Self {
+            out,
+            inp,
+            values,
+            start,
+        })
+    }
+
+    /// The packed values.
+    fn panels(&self) -> &[f32] {
+        &self.values[self.start..][..self.out * self.inp]
     }
 
     /// Output columns.
@@ -497,13 +570,17 @@ pub fn matmul_f32_with(
         w.inp,
         epilogue,
         |r0, take, block, depth, acc| match kernel {
+            // SAFETY (both): the CPU has the kernel's features (asked in
+            // `kernel()`); rows r0..r0+take of `x` exist (take was cut to
+            // the rows left), depth.end ≤ w.inp and block < w.out / 16.
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 if self::kernel() == Kernel::Avx2 => {
-                // SAFETY: the CPU has AVX2 and FMA (asked in `kernel()`);
-                // rows r0..r0+take of `x` exist (take was cut to the rows
-                // left), depth.end ≤ w.inp and block < w.out / 16.
-                unsafe { avx2::panel_rows(x, r0, take, w, block, depth, acc) }
-            }
+            Kernel::Avx512 if runs(Kernel::Avx512) => unsafe {
+                avx512::panel_rows(x, r0, take, w, block, depth, acc)
+            },
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 if runs(Kernel::Avx2) => unsafe {
+                avx2::panel_rows(x, r0, take, w, block, depth, acc)
+            },
             _ => portable_panel(x, r0, take, w, block, depth, acc),
         },
         |_, _| {},
@@ -520,7 +597,7 @@ fn portable_panel(
     depth: Range<usize>,
     acc: &mut Sums,
 ) {
-    let panel = &w.values[block * w.inp * BLOCK..][..w.inp * BLOCK];
+    let panel = &w.panels()[block * w.inp * BLOCK..][..w.inp * BLOCK];
     for (r, sums) in acc.iter_mut().enumerate().take(take) {
         let row = &x[(r0 + r) * w.inp..][..w.inp];
         for k in depth.clone() {
@@ -532,28 +609,81 @@ fn portable_panel(
     }
 }
 
+/// Steps ahead of the int8 weight a kernel reads whose line it asks for
+/// (16 bytes of each panel a step): the first row block of a tile reads the
+/// weight from memory, faster when asked for early (MPNet int8, one
+/// sentence: 9.0 → 7.5 ms on AMD Zen 5).
+#[cfg(target_arch = "x86_64")]
+const AHEAD: usize = 64;
+/// The same for f32, a whole line a step (MPNet f32: 15.9 → 10.1 ms).
+#[cfg(target_arch = "x86_64")]
+const F32_AHEAD: usize = 32;
+
+/// Asks for the cache line at `p` (never faults, whatever `p` is).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    // SAFETY: a prefetch is a hint (SSE, on every x86-64): it reads nothing
+    // the program sees and does not fault on any address.
+    unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast()) }
+}
+
+/// What an int8 kernel call reads: the two panels of a block and the rows'
+/// codes from their first.
+#[cfg(target_arch = "x86_64")]
+struct Operands {
+    inp: usize,
+    groups: usize,
+    p0: usize,
+    p1: usize,
+    w0: *const i8,
+    w1: *const i8,
+    x: *const i16,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Operands {
+    /// Block `block`'s panels and row `r0`'s codes (`block < w.out / 16`,
+    /// row `r0` of `a` exists: the kernels' callers check).
+    fn of(a: &QuantRows, r0: usize, w: &QuantWeight, block: usize) -> Self {
+        let inp = w.inp;
+        let (p0, p1) = (2 * block, 2 * block + 1);
+        Self {
+            inp,
+            groups: inp / GROUP,
+            p0,
+            p1,
+            w0: w.codes[p0 * PANEL * inp..].as_ptr(),
+            w1: w.codes[p1 * PANEL * inp..].as_ptr(),
+            x: a.codes[r0 * inp..].as_ptr(),
+        }
+    }
+}
+
+/// `$f::<R>(args)` with the row count `$take` as the constant `R`, one of
+/// `$n …` or else `$last`.
+#[cfg(target_arch = "x86_64")]
+macro_rules! with_rows {
+    ($take:expr, $f:ident $args:tt, [$($n:literal)*], $last:literal) => {
+        match $take {
+            $($n => $f::<$n> $args,)*
+            _ => $f::<$last> $args,
+        }
+    };
+}
+
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{PanelWeight, QuantRows, QuantWeight, Range, Sums, BLOCK, GROUP, PANEL};
+    use super::{
+        prefetch, Operands, PanelWeight, QuantRows, QuantWeight, Range, Sums, AHEAD, AVX2_ROWS,
+        BLOCK, F32_AHEAD, GROUP, PANEL,
+    };
     use std::arch::x86_64::*;
-
-    /// `$f::<R>(args)` with the row count `$take` (1 ..= ROWS) as the constant `R`.
-    macro_rules! with_rows {
-        ($take:expr, $f:ident($($arg:expr),*)) => {
-            match $take {
-                1 => $f::<1>($($arg),*),
-                2 => $f::<2>($($arg),*),
-                3 => $f::<3>($($arg),*),
-                4 => $f::<4>($($arg),*),
-                5 => $f::<5>($($arg),*),
-                _ => $f::<6>($($arg),*),
-            }
-        };
-    }
 
     /// The AVX2 kernel of [`super::matmul_with`]: adds the group sums of
     /// inputs `depth` of rows `r0 .. r0 + take` times panel `block`, scaled,
-    /// to `acc`.
+    /// to `acc`, six rows at a time.
     ///
     /// # Safety
     /// The CPU must have AVX2 and FMA; `take ≤ ROWS`, rows `r0..r0+take` of
@@ -569,7 +699,10 @@ mod avx2 {
         depth: Range<usize>,
         acc: &mut Sums,
     ) {
-        with_rows!(take, rows(a, r0, w, block, depth, acc))
+        for (half, acc) in acc[..take].chunks_mut(AVX2_ROWS).enumerate() {
+            let r0 = r0 + half * AVX2_ROWS;
+            with_rows!(acc.len(), rows(a, r0, w, block, depth.clone(), acc), [1 2 3 4 5], 6)
+        }
     }
 
     #[target_feature(enable = "avx2,fma")]
@@ -579,14 +712,17 @@ mod avx2 {
         w: &QuantWeight,
         block: usize,
         depth: Range<usize>,
-        acc: &mut Sums,
+        acc: &mut [[f32; BLOCK]],
     ) {
-        let inp = w.inp;
-        let groups = inp / GROUP;
-        let (p0, p1) = (2 * block, 2 * block + 1);
-        let w0 = w.codes.as_ptr().add(p0 * PANEL * inp);
-        let w1 = w.codes.as_ptr().add(p1 * PANEL * inp);
-        let x = a.codes.as_ptr().add(r0 * inp);
+        let Operands {
+            inp,
+            groups,
+            p0,
+            p1,
+            w0,
+            w1,
+            x,
+        } = Operands::of(a, r0, w, block);
         let mut total = [[_mm256_setzero_ps(); 2]; R];
         for (t, a) in total.iter_mut().zip(acc.iter()) {
             t[0] = _mm256_loadu_ps(a.as_ptr());
@@ -595,6 +731,8 @@ mod avx2 {
         for g in depth.start / GROUP..depth.end / GROUP {
             let mut sum = [[_mm256_setzero_si256(); 2]; R];
             for j in g * GROUP / 2..(g + 1) * GROUP / 2 {
+                prefetch(w0.wrapping_add((j + AHEAD) * 2 * PANEL));
+                prefetch(w1.wrapping_add((j + AHEAD) * 2 * PANEL));
                 let c0 = _mm256_cvtepi8_epi16(_mm_loadu_si128(w0.add(j * 2 * PANEL).cast()));
                 let c1 = _mm256_cvtepi8_epi16(_mm_loadu_si128(w1.add(j * 2 * PANEL).cast()));
                 for (r, s) in sum.iter_mut().enumerate() {
@@ -618,7 +756,7 @@ mod avx2 {
     }
 
     /// The AVX2 kernel of [`super::matmul_f32_with`]: adds inputs `depth` of
-    /// rows `r0 .. r0 + take` times panel `block` to `acc`.
+    /// rows `r0 .. r0 + take` times panel `block` to `acc`, six rows at a time.
     ///
     /// # Safety
     /// The CPU must have AVX2 and FMA; `take ≤ ROWS`, rows `r0..r0+take` of
@@ -633,7 +771,10 @@ mod avx2 {
         depth: Range<usize>,
         acc: &mut Sums,
     ) {
-        with_rows!(take, f32_rows(x, r0, w, block, depth, acc))
+        for (half, acc) in acc[..take].chunks_mut(AVX2_ROWS).enumerate() {
+            let r0 = r0 + half * AVX2_ROWS;
+            with_rows!(acc.len(), f32_rows(x, r0, w, block, depth.clone(), acc), [1 2 3 4 5], 6)
+        }
     }
 
     #[target_feature(enable = "avx2,fma")]
@@ -643,10 +784,10 @@ mod avx2 {
         w: &PanelWeight,
         block: usize,
         depth: Range<usize>,
-        acc: &mut Sums,
+        acc: &mut [[f32; BLOCK]],
     ) {
         let inp = w.inp;
-        let panel = w.values.as_ptr().add(block * inp * BLOCK);
+        let panel = w.panels().as_ptr().add(block * inp * BLOCK);
         let x = x.as_ptr().add(r0 * inp);
         let mut t = [[_mm256_setzero_ps(); 2]; R];
         for (t, a) in t.iter_mut().zip(acc.iter()) {
@@ -654,6 +795,7 @@ mod avx2 {
             t[1] = _mm256_loadu_ps(a.as_ptr().add(PANEL));
         }
         for k in depth {
+            prefetch(panel.wrapping_add((k + F32_AHEAD) * BLOCK));
             let v0 = _mm256_loadu_ps(panel.add(k * BLOCK));
             let v1 = _mm256_loadu_ps(panel.add(k * BLOCK + PANEL));
             for (r, t) in t.iter_mut().enumerate() {
@@ -665,6 +807,157 @@ mod avx2 {
         for (a, t) in acc.iter_mut().zip(&t) {
             _mm256_storeu_ps(a.as_mut_ptr(), t[0]);
             _mm256_storeu_ps(a.as_mut_ptr().add(PANEL), t[1]);
+        }
+    }
+}
+
+/// The AVX-512 kernels: the AVX2 kernels' arithmetic, in the same order, on
+/// registers of 16 lanes (one per column of a block) and twice as many of
+/// them, so all 12 rows of a call are summed at once.
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use super::{
+        prefetch, Operands, PanelWeight, QuantRows, QuantWeight, Range, Sums, AHEAD, BLOCK,
+        F32_AHEAD, GROUP, PANEL,
+    };
+    use std::arch::x86_64::*;
+
+    /// The AVX-512 kernel of [`super::matmul_with`] (see [`super::avx2::block`]).
+    ///
+    /// # Safety
+    /// The CPU must have AVX-512 F, BW and VNNI; `take ≤ ROWS`, rows
+    /// `r0..r0+take` of `a` exist, `depth` is whole groups of at most
+    /// `w.inp` inputs and `block < w.out / 16`.
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    pub unsafe fn block(
+        a: &QuantRows,
+        r0: usize,
+        take: usize,
+        w: &QuantWeight,
+        block: usize,
+        depth: Range<usize>,
+        acc: &mut Sums,
+    ) {
+        let acc = &mut acc[..take];
+        with_rows!(take, rows(a, r0, w, block, depth, acc), [1 2 3 4 5 6 7 8 9 10 11], 12)
+    }
+
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    unsafe fn rows<const R: usize>(
+        a: &QuantRows,
+        r0: usize,
+        w: &QuantWeight,
+        block: usize,
+        depth: Range<usize>,
+        acc: &mut [[f32; BLOCK]],
+    ) {
+        let Operands {
+            inp,
+            groups,
+            p0,
+            p1,
+            w0,
+            w1,
+            x,
+        } = Operands::of(a, r0, w, block);
+        let mut total = [_mm512_setzero_ps(); R];
+        for (t, a) in total.iter_mut().zip(acc.iter()) {
+            *t = _mm512_loadu_ps(a.as_ptr());
+        }
+        for g in depth.start / GROUP..depth.end / GROUP {
+            let mut sum = [_mm512_setzero_si512(); R];
+            for j in g * GROUP / 2..(g + 1) * GROUP / 2 {
+                // Lanes 0–15: the pair's codes of panel p0's 8 columns, 16–31: p1's.
+                prefetch(w0.wrapping_add((j + AHEAD) * 2 * PANEL));
+                prefetch(w1.wrapping_add((j + AHEAD) * 2 * PANEL));
+                let c0 = _mm_loadu_si128(w0.add(j * 2 * PANEL).cast());
+                let c1 = _mm_loadu_si128(w1.add(j * 2 * PANEL).cast());
+                let c = _mm512_cvtepi8_epi16(_mm256_inserti128_si256::<1>(
+                    _mm256_castsi128_si256(c0),
+                    c1,
+                ));
+                for (r, s) in sum.iter_mut().enumerate() {
+                    let pair = x.add(r * inp + 2 * j).cast::<i32>().read_unaligned();
+                    *s = dpwssd(*s, _mm512_set1_epi32(pair), c);
+                }
+            }
+            let s0 = _mm256_loadu_pd(w.scales.as_ptr().add((p0 * groups + g) * PANEL).cast());
+            let s1 = _mm256_loadu_pd(w.scales.as_ptr().add((p1 * groups + g) * PANEL).cast());
+            let scale = _mm512_castpd_ps(_mm512_insertf64x4::<1>(_mm512_castpd256_pd512(s0), s1));
+            for (t, s) in total.iter_mut().zip(&sum) {
+                *t = _mm512_fmadd_ps(_mm512_cvtepi32_ps(*s), scale, *t);
+            }
+        }
+        for (out, t) in acc.iter_mut().zip(&total) {
+            _mm512_storeu_ps(out.as_mut_ptr(), *t);
+        }
+    }
+
+    /// `acc + Σ a·b` over each 32-bit lane's two int16 pairs: one
+    /// `vpdpwssd`. Written out because LLVM's generic x86-64 tuning splits
+    /// `_mm512_dpwssd_epi32` into `vpmaddwd` + `vpaddd`, which halves the
+    /// products a cycle (seen in `perf annotate` on an AMD Zen 5).
+    #[inline]
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    unsafe fn dpwssd(acc: __m512i, a: __m512i, b: __m512i) -> __m512i {
+        let mut acc = acc;
+        // SAFETY: a register-only instruction of AVX-512 VNNI, which the
+        // callers' target features include.
+        std::arch::asm!(
+            "vpdpwssd {acc}, {a}, {b}",
+            acc = inout(zmm_reg) acc,
+            a = in(zmm_reg) a,
+            b = in(zmm_reg) b,
+            options(pure, nomem, nostack),
+        );
+        acc
+    }
+
+    /// The AVX-512 kernel of [`super::matmul_f32_with`] (see
+    /// [`super::avx2::panel_rows`]).
+    ///
+    /// # Safety
+    /// The CPU must have AVX-512 F, BW and VNNI (asked together);
+    /// `take ≤ ROWS`, rows `r0..r0+take` of `x` (`w.inp` wide) exist, `depth.end ≤ w.inp` and `block < w.out / 16`.
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    pub unsafe fn panel_rows(
+        x: &[f32],
+        r0: usize,
+        take: usize,
+        w: &PanelWeight,
+        block: usize,
+        depth: Range<usize>,
+        acc: &mut Sums,
+    ) {
+        let acc = &mut acc[..take];
+        with_rows!(take, f32_rows(x, r0, w, block, depth, acc), [1 2 3 4 5 6 7 8 9 10 11], 12)
+    }
+
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    unsafe fn f32_rows<const R: usize>(
+        x: &[f32],
+        r0: usize,
+        w: &PanelWeight,
+        block: usize,
+        depth: Range<usize>,
+        acc: &mut [[f32; BLOCK]],
+    ) {
+        let inp = w.inp;
+        let panel = w.panels().as_ptr().add(block * inp * BLOCK);
+        let x = x.as_ptr().add(r0 * inp);
+        let mut t = [_mm512_setzero_ps(); R];
+        for (t, a) in t.iter_mut().zip(acc.iter()) {
+            *t = _mm512_loadu_ps(a.as_ptr());
+        }
+        for k in depth {
+            prefetch(panel.wrapping_add((k + F32_AHEAD) * BLOCK));
+            let v = _mm512_loadu_ps(panel.add(k * BLOCK));
+            for (r, t) in t.iter_mut().enumerate() {
+                *t = _mm512_fmadd_ps(_mm512_set1_ps(*x.add(r * inp + k)), v, *t);
+            }
+        }
+        for (a, t) in acc.iter_mut().zip(&t) {
+            _mm512_storeu_ps(a.as_mut_ptr(), *t);
         }
     }
 }
@@ -710,7 +1003,7 @@ mod tests {
         assert!(QuantWeight::quantize(&w[..8 * inp], 8, inp).is_none());
     }
 
-    /// Both kernels give the same bits, for every row count of the blocking,
+    /// Every kernel gives the same bits, for every row count of the blocking,
     /// and agree with the f32 product within the quantisation error.
     #[test]
     fn kernels_agree_bit_for_bit_and_with_f32() {
@@ -718,12 +1011,14 @@ mod tests {
         let w = pseudo(out * inp, 1);
         let b = pseudo(out, 2);
         let q = QuantWeight::quantize(&w, out, inp).unwrap();
-        for rows in [1, 5, 6, 7, 13, 200] {
+        for rows in [1, 5, 6, 7, 11, 12, 13, 25, 200] {
             let mut x = pseudo(rows * inp, 3 + rows as u32);
             x[inp / 2] = 30.0; // an outlier activation in the first row
-            let fast = matmul_with(Kernel::Avx2, &x, rows, &q, bias(&b));
             let slow = matmul_with(Kernel::Portable, &x, rows, &q, bias(&b));
-            assert_eq!(fast, slow, "{rows} rows");
+            let fast = matmul_with(Kernel::Avx2, &x, rows, &q, bias(&b));
+            assert_eq!(fast, slow, "{rows} rows, AVX2");
+            let fast = matmul_with(Kernel::Avx512, &x, rows, &q, bias(&b));
+            assert_eq!(fast, slow, "{rows} rows, AVX-512");
             for r in 0..rows {
                 let xr = &x[r * inp..][..inp];
                 // Each input is off by at most half its row's step, each
@@ -758,11 +1053,13 @@ mod tests {
         let b = pseudo(out, 5);
         let p = PanelWeight::pack(&w, out, inp).unwrap();
         assert!(PanelWeight::pack(&w[..8 * inp], 8, inp).is_none());
-        for rows in [1, 6, 7, 13, 200] {
+        for rows in [1, 6, 7, 11, 12, 13, 25, 200] {
             let x = pseudo(rows * inp, 6 + rows as u32);
-            let fast = matmul_f32_with(Kernel::Avx2, &x, rows, &p, bias(&b));
             let slow = matmul_f32_with(Kernel::Portable, &x, rows, &p, bias(&b));
-            assert_eq!(fast, slow, "{rows} rows");
+            let fast = matmul_f32_with(Kernel::Avx2, &x, rows, &p, bias(&b));
+            assert_eq!(fast, slow, "{rows} rows, AVX2");
+            let fast = matmul_f32_with(Kernel::Avx512, &x, rows, &p, bias(&b));
+            assert_eq!(fast, slow, "{rows} rows, AVX-512");
             for r in 0..rows {
                 for n in 0..out {
                     let exact: f32 = (0..inp).map(|k| x[r * inp + k] * w[n * inp + k]).sum();
