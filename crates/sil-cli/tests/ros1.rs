@@ -20,8 +20,18 @@ fn fixtures() -> PathBuf {
 /// A roscore of its own.
 struct Master {
     uri: String,
-    _proc: Proc,
+    proc: Proc,
     _home: tempfile::TempDir,
+}
+
+impl Drop for Master {
+    /// roslaunch starts rosmaster and rosout in sessions of their own, so
+    /// killing roscore's group would leave them running: an interrupt lets
+    /// roslaunch stop them first (the group is killed after, as any `Proc`).
+    fn drop(&mut self) {
+        self.proc.signal("-INT");
+        let _ = self.proc.wait_exit(15);
+    }
 }
 
 impl Master {
@@ -38,7 +48,7 @@ impl Master {
         );
         let m = Master {
             uri,
-            _proc: proc,
+            proc,
             _home: home,
         };
         let end = Instant::now() + Duration::from_secs(30);
