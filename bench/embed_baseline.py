@@ -15,7 +15,7 @@ with the same number of threads, and writes bench/results/embed.md (+ embed.json
 
 ONNX Runtime's CPU provider runs the same models exported with torch.onnx from the same weights, in
 f32 and with dynamic int8 quantisation, with sil's batch plan. sil runs once per --precision
-(default: f32, int8, then auto = bf16 on CPUs with AMX, int8 with AVX-512 VNNI, f32 elsewhere).
+(default: f32, int8, then auto = bf16 on CPUs with AMX, int8 with VNNI, f32 elsewhere).
 
 Usage:  python3 bench/embed_baseline.py [--threads 2] [--runs 100] [--precision f32 int8 auto]
 It creates its own virtual environment (bench/.venv) with sentence-transformers and onnxruntime on

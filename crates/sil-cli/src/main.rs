@@ -14,7 +14,7 @@ struct Cli {
     #[arg(long, global = true, env = sil_models::SIL_THREADS)]
     threads: Option<usize>,
     /// Arithmetic of the encoders' linear layers: auto (bf16 with AMX, int8
-    /// with AVX-512 VNNI, else f32), f32 (matches sentence-transformers),
+    /// with VNNI, else f32), f32 (matches sentence-transformers),
     /// bf16 (AMX), or int8 (cosine ≥ 0.999 to f32, a quarter of the weight
     /// memory).
     #[arg(long, global = true, env = sil_models::SIL_PRECISION, default_value = "auto")]

@@ -13,7 +13,7 @@
 //! int8: the weight is quantised once into int8 codes with group scales
 //! ([`crate::packed`]), the inputs per row to int16.
 //!
-//! `auto` is bf16 with AMX, int8 with AVX-512 VNNI, f32 elsewhere.
+//! `auto` is bf16 with AMX, int8 with VNNI (AVX-512 or AVX), f32 elsewhere.
 //!
 //! The encoders call [`Linear::forward_rows`] on plain row-major values;
 //! [`Module::forward`] wraps it for tensors.
@@ -58,11 +58,12 @@ pub fn default_precision() -> Precision {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Precision {
-    /// bf16 where the CPU has AMX; int8 where it has AVX-512 VNNI (and
-    /// `SIL_KERNEL` does not cap it): `vpdpwssd` sums twice the products
-    /// of an f32 FMA a cycle and the weight is a quarter of the bytes, so
-    /// the agent's turn is faster (AMD Zen 5: p50 14 vs 19 ms, p99 65 vs 83
-    /// ms) within int8's accuracy bound; f32 elsewhere: with AVX2 alone
+    /// bf16 where the CPU has AMX; int8 where it has AVX-512 VNNI or
+    /// AVX-VNNI (and `SIL_KERNEL` does not cap it): `vpdpwssd` sums twice
+    /// the products of an f32 FMA a cycle and the weight is a quarter of the
+    /// bytes, so the agent's turn is faster (AMD Zen 5, AVX-512: p50 14 vs 19
+    /// ms, p99 65 vs 83 ms; AVX-VNNI: 19 vs 25 ms, 93 vs 129 ms) within
+    /// int8's accuracy bound; f32 elsewhere: with AVX2 alone
     /// `vpmaddwd` + `vpaddd` sum no more products a cycle than f32 FMA, and
     /// the turn was slower in int8 at p99 on the AVX2 CPU measured (AMD EPYC
     /// without VNNI; `bench/results/embed-profile.md`).
@@ -85,7 +86,7 @@ impl Precision {
     pub fn resolve(self) -> Result<Precision> {
         match self {
             Precision::Auto if amx::available() => Ok(Precision::Bf16),
-            Precision::Auto if packed::kernel() == Kernel::Avx512 => Ok(Precision::Int8),
+            Precision::Auto if packed::kernel() >= Kernel::Avx2Vnni => Ok(Precision::Int8),
             Precision::Auto | Precision::F32 => Ok(Precision::F32),
             Precision::Int8 => Ok(Precision::Int8),
             Precision::Bf16 if amx::available() => Ok(Precision::Bf16),
@@ -300,7 +301,7 @@ mod tests {
         let auto = Precision::Auto.resolve().unwrap();
         let expected = if amx::available() {
             Precision::Bf16
-        } else if packed::kernel() == Kernel::Avx512 {
+        } else if packed::kernel() >= Kernel::Avx2Vnni {
             Precision::Int8
         } else {
             Precision::F32

@@ -191,21 +191,23 @@ impl pulp::WithSimd for QuantizeRows<'_> {
     }
 }
 
-/// Which kernel this CPU runs; each later one needs what the earlier ones
-/// need too (a CPU with AVX-512 VNNI also runs the AVX2 kernel).
+/// Which kernel this CPU runs, slowest first (the order `SIL_KERNEL` caps by).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Kernel {
     /// Plain Rust (same results).
     Portable,
     /// AVX2 + FMA intrinsics.
     Avx2,
+    /// AVX2 + FMA with AVX-VNNI's `vpdpwssd` on 256-bit registers for int8
+    /// (Intel since Alder Lake, AMD since Zen 5); f32 as [`Kernel::Avx2`].
+    Avx2Vnni,
     /// AVX-512 F + BW + VNNI intrinsics (Intel since Cascade Lake, AMD since
     /// Zen 4).
     Avx512,
 }
 
-/// Environment variable capping the kernel (`portable`, `avx2`, `avx512`):
-/// to measure on one machine what CPUs with fewer features get.
+/// Environment variable capping the kernel (`portable`, `avx2`, `avx2vnni`,
+/// `avx512`): to measure on one machine what CPUs with fewer features get.
 pub const SIL_KERNEL: &str = "SIL_KERNEL";
 
 /// The fastest kernel this CPU offers, at most the one `SIL_KERNEL` names
@@ -213,45 +215,51 @@ pub const SIL_KERNEL: &str = "SIL_KERNEL";
 pub fn kernel() -> Kernel {
     static KERNEL: OnceLock<Kernel> = OnceLock::new();
     *KERNEL.get_or_init(|| {
-        let best = best_kernel();
-        let Ok(name) = std::env::var(SIL_KERNEL) else {
-            return best;
+        let cap = match std::env::var(SIL_KERNEL) {
+            Err(_) => Kernel::Avx512,
+            Ok(name) => match name.trim().to_ascii_lowercase().as_str() {
+                "portable" => Kernel::Portable,
+                "avx2" => Kernel::Avx2,
+                "avx2vnni" => Kernel::Avx2Vnni,
+                "avx512" => Kernel::Avx512,
+                other => {
+                    tracing::warn!(
+                        "{SIL_KERNEL}: unknown kernel `{other}` (expected portable, avx2, \
+                         avx2vnni or avx512); using the best this CPU has"
+                    );
+                    Kernel::Avx512
+                }
+            },
         };
-        let cap = match name.trim().to_ascii_lowercase().as_str() {
-            "portable" => Kernel::Portable,
-            "avx2" => Kernel::Avx2,
-            "avx512" => Kernel::Avx512,
-            other => {
-                tracing::warn!(
-                    "{SIL_KERNEL}: unknown kernel `{other}` (expected portable, avx2 or avx512); using {best:?}"
-                );
-                best
-            }
-        };
-        best.min(cap)
+        [Kernel::Avx512, Kernel::Avx2Vnni, Kernel::Avx2]
+            .into_iter()
+            .find(|&k| k <= cap && runs(k))
+            .unwrap_or(Kernel::Portable)
     })
 }
 
-/// The fastest kernel this CPU has the features of.
-fn best_kernel() -> Kernel {
-    #[cfg(target_arch = "x86_64")]
-    if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
-        if is_x86_feature_detected!("avx512f")
-            && is_x86_feature_detected!("avx512bw")
-            && is_x86_feature_detected!("avx512vnni")
-        {
-            return Kernel::Avx512;
-        }
-        return Kernel::Avx2;
-    }
-    Kernel::Portable
-}
-
-/// Whether this CPU can run `kernel` (whatever `SIL_KERNEL` says: tests
-/// compare the kernels).
+/// Whether this CPU has the features of `kernel` (whatever `SIL_KERNEL`
+/// says: tests compare the kernels). A CPU with AVX-512 VNNI need not have
+/// AVX-VNNI (Cascade Lake, Ice Lake).
 fn runs(kernel: Kernel) -> bool {
-    static BEST: OnceLock<Kernel> = OnceLock::new();
-    kernel <= *BEST.get_or_init(best_kernel)
+    #[cfg(target_arch = "x86_64")]
+    {
+        let avx2 = is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma");
+        match kernel {
+            Kernel::Portable => true,
+            Kernel::Avx2 => avx2,
+            Kernel::Avx2Vnni => avx2 && is_x86_feature_detected!("avxvnni"),
+            Kernel::Avx512 => {
+                avx2 && is_x86_feature_detected!("avx512f")
+                    && is_x86_feature_detected!("avx512bw")
+                    && is_x86_feature_detected!("avx512vnni")
+            }
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        kernel == Kernel::Portable
+    }
 }
 
 /// `x · Wᵀ` in int8 for `x` of `rows × w.in_dim()` (row-major), then the
@@ -294,8 +302,12 @@ pub fn matmul_with(
                 avx512::block(&a, r0, take, w, block, depth, acc)
             },
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 if runs(Kernel::Avx2) => unsafe {
-                avx2::block(&a, r0, take, w, block, depth, acc)
+            Kernel::Avx2Vnni if runs(Kernel::Avx2Vnni) => unsafe {
+                avx2::block(&a, r0, take, w, block, depth, acc, true)
+            },
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 | Kernel::Avx2Vnni if runs(Kernel::Avx2) => unsafe {
+                avx2::block(&a, r0, take, w, block, depth, acc, false)
             },
             _ => portable_block(&a, r0, take, w, block, depth, acc),
         },
@@ -578,7 +590,7 @@ pub fn matmul_f32_with(
                 avx512::panel_rows(x, r0, take, w, block, depth, acc)
             },
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 if runs(Kernel::Avx2) => unsafe {
+            Kernel::Avx2 | Kernel::Avx2Vnni if runs(Kernel::Avx2) => unsafe {
                 avx2::panel_rows(x, r0, take, w, block, depth, acc)
             },
             _ => portable_panel(x, r0, take, w, block, depth, acc),
@@ -671,6 +683,12 @@ macro_rules! with_rows {
             _ => $f::<$last> $args,
         }
     };
+    ($take:expr, $f:ident::<_, $extra:tt> $args:tt, [$($n:literal)*], $last:literal) => {
+        match $take {
+            $($n => $f::<$n, $extra> $args,)*
+            _ => $f::<$last, $extra> $args,
+        }
+    };
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -683,12 +701,14 @@ mod avx2 {
 
     /// The AVX2 kernel of [`super::matmul_with`]: adds the group sums of
     /// inputs `depth` of rows `r0 .. r0 + take` times panel `block`, scaled,
-    /// to `acc`, six rows at a time.
+    /// to `acc`, six rows at a time; with `vnni`, each pair's products and
+    /// their sum in one AVX-VNNI `vpdpwssd`.
     ///
     /// # Safety
-    /// The CPU must have AVX2 and FMA; `take ≤ ROWS`, rows `r0..r0+take` of
-    /// `a` exist, `depth` is whole groups of at most `w.inp` inputs and
-    /// `block < w.out / 16`.
+    /// The CPU must have AVX2 and FMA, and AVX-VNNI if `vnni`; `take ≤
+    /// ROWS`, rows `r0..r0+take` of `a` exist, `depth` is whole groups of
+    /// at most `w.inp` inputs and `block < w.out / 16`.
+    #[allow(clippy::too_many_arguments)]
     #[target_feature(enable = "avx2,fma")]
     pub unsafe fn block(
         a: &QuantRows,
@@ -698,15 +718,40 @@ mod avx2 {
         block: usize,
         depth: Range<usize>,
         acc: &mut Sums,
+        vnni: bool,
     ) {
         for (half, acc) in acc[..take].chunks_mut(AVX2_ROWS).enumerate() {
             let r0 = r0 + half * AVX2_ROWS;
-            with_rows!(acc.len(), rows(a, r0, w, block, depth.clone(), acc), [1 2 3 4 5], 6)
+            let depth = depth.clone();
+            if vnni {
+                with_rows!(acc.len(), rows::<_, true>(a, r0, w, block, depth, acc), [1 2 3 4 5], 6)
+            } else {
+                with_rows!(acc.len(), rows::<_, false>(a, r0, w, block, depth, acc), [1 2 3 4 5], 6)
+            }
         }
     }
 
+    /// `acc + Σ a·b` over each 32-bit lane's two int16 pairs, as one
+    /// AVX-VNNI `{vex} vpdpwssd` (see [`super::avx512`]'s for why it is
+    /// written out).
+    #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn rows<const R: usize>(
+    unsafe fn dpwssd(acc: __m256i, a: __m256i, b: __m256i) -> __m256i {
+        let mut acc = acc;
+        // SAFETY: a register-only instruction of AVX-VNNI, which the
+        // callers ask for before they choose this kernel.
+        std::arch::asm!(
+            "{{vex}} vpdpwssd {acc}, {a}, {b}",
+            acc = inout(ymm_reg) acc,
+            a = in(ymm_reg) a,
+            b = in(ymm_reg) b,
+            options(pure, nomem, nostack),
+        );
+        acc
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn rows<const R: usize, const VNNI: bool>(
         a: &QuantRows,
         r0: usize,
         w: &QuantWeight,
@@ -738,8 +783,13 @@ mod avx2 {
                 for (r, s) in sum.iter_mut().enumerate() {
                     let pair = x.add(r * inp + 2 * j).cast::<i32>().read_unaligned();
                     let v = _mm256_set1_epi32(pair);
-                    s[0] = _mm256_add_epi32(s[0], _mm256_madd_epi16(v, c0));
-                    s[1] = _mm256_add_epi32(s[1], _mm256_madd_epi16(v, c1));
+                    if VNNI {
+                        s[0] = dpwssd(s[0], v, c0);
+                        s[1] = dpwssd(s[1], v, c1);
+                    } else {
+                        s[0] = _mm256_add_epi32(s[0], _mm256_madd_epi16(v, c0));
+                        s[1] = _mm256_add_epi32(s[1], _mm256_madd_epi16(v, c1));
+                    }
                 }
             }
             let s0 = _mm256_loadu_ps(w.scales.as_ptr().add((p0 * groups + g) * PANEL));
@@ -1017,6 +1067,8 @@ mod tests {
             let slow = matmul_with(Kernel::Portable, &x, rows, &q, bias(&b));
             let fast = matmul_with(Kernel::Avx2, &x, rows, &q, bias(&b));
             assert_eq!(fast, slow, "{rows} rows, AVX2");
+            let fast = matmul_with(Kernel::Avx2Vnni, &x, rows, &q, bias(&b));
+            assert_eq!(fast, slow, "{rows} rows, AVX-VNNI");
             let fast = matmul_with(Kernel::Avx512, &x, rows, &q, bias(&b));
             assert_eq!(fast, slow, "{rows} rows, AVX-512");
             for r in 0..rows {
