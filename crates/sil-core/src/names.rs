@@ -35,16 +35,29 @@ pub fn normalize_name(name: &str) -> String {
         .filter(|(i, w)| {
             let article = matches!(w.as_str(), "the" | "a" | "an") && *i + 1 < n;
             let title = TITLES.contains(&w.as_str()) && *i + 2 < n;
-            !article && !title
+            // "Gallery number 2", "room no. 101": the number is the name.
+            let numbered = matches!(w.as_str(), "number" | "no" | "nr" | "num")
+                && words
+                    .get(*i + 1)
+                    .is_some_and(|next| next.starts_with(|c: char| c.is_ascii_digit()));
+            !article && !title && !numbered
         })
         .map(|(_, w)| w.as_str())
         .collect();
     // A name made only of articles ("a") keeps them.
     if content.is_empty() {
-        words.join(" ")
-    } else {
-        content.join(" ")
+        return words.join(" ");
     }
+    // "three a" is "3a" ("Study Room 3A"): a number and a letter, one word.
+    let mut out: Vec<String> = Vec::with_capacity(content.len());
+    for w in content {
+        let letter = w.len() == 1 && w.chars().all(|c| c.is_ascii_lowercase());
+        match out.last_mut() {
+            Some(prev) if letter && prev.chars().all(|c| c.is_ascii_digit()) => prev.push_str(w),
+            _ => out.push(w.to_string()),
+        }
+    }
+    out.join(" ")
 }
 
 /// Similarity of two normalised names in [0, 1]: 1 only when they are
@@ -122,6 +135,10 @@ mod tests {
         assert_eq!(normalize_name("go to the aisle"), "go to aisle");
         assert_eq!(normalize_name("Ms. Ortiz's Office"), "ortiz office");
         assert_eq!(normalize_name("prof office"), "prof office");
+        assert_eq!(normalize_name("Lab 2B"), "lab 2b");
+        assert_eq!(normalize_name("lab 2 b"), "lab 2b");
+        assert_eq!(normalize_name("lab number 2"), "lab 2");
+        assert_eq!(normalize_name("room no. 101"), "room 101");
         let entries = [
             ("kitchen", vec!["kitchen", "coffee room"]),
             ("robotics_lab", vec!["robotics_lab", "Robotics Lab", "lab"]),

@@ -177,12 +177,16 @@ const DUMMY_IT_BEFORE: &[&str] = &[
     "love",
     "like",
 ];
-const DUMMY_IT_AFTER: &[&str] = &["takes", "take", "is", "was", "would", "will"];
+const DUMMY_IT_AFTER: &[&str] = &[
+    "takes", "take", "is", "was", "would", "will", "isn't", "wasn't", "wouldn't", "won't",
+    "might", "could", "should", "seems", "may",
+];
 
 /// Deictic references among `words` (lower case, punctuation stripped),
-/// leaving out existential "there" and dummy "it".
-fn count_deictic(words: &[&str]) -> u32 {
+/// leaving out existential "there" and dummy "it"; and where the first is.
+fn count_deictic(words: &[&str]) -> (u32, Option<usize>) {
     let mut n = 0;
+    let mut first = None;
     let mut i = 0;
     'outer: while i < words.len() {
         for phrase in DEICTIC {
@@ -204,6 +208,7 @@ fn count_deictic(words: &[&str]) -> u32 {
                 };
                 if !expletive {
                     n += 1;
+                    first.get_or_insert(i);
                 }
                 i += k;
                 continue 'outer;
@@ -211,7 +216,7 @@ fn count_deictic(words: &[&str]) -> u32 {
         }
         i += 1;
     }
-    n
+    (n, first)
 }
 
 const CLAUSE_MARKERS: &[&str] = &[
@@ -232,7 +237,7 @@ const MOTION_VERBS: &[&str] = &[
 const SPECIFIERS: &[&str] = &[
     "forward", "backward", "back", "left", "right", "ahead", "meter", "metre", "feet", "foot",
     "inch", "yard", "cm", "degree", "°", "home", "start", "origin", "circle", "around", "here",
-    "speed", "fast", "slow", "quick",
+    "speed", "fast", "slow", "quick", "charg", "recharg",
 ];
 /// Hedges that are politeness in a request, not doubt about it
 /// ("could you possibly …", "I think it would be best if you …").
@@ -251,6 +256,10 @@ const POLITE_HEDGES: &[&str] = &[
     "can you perhaps",
     "would you perhaps",
     "you could perhaps",
+    "it might be good",
+    "it might be nice",
+    "it might be best",
+    "it might be a good idea",
 ];
 /// Number words that make a motion specific.
 const NUMBER_WORDS: &[&str] = &[
@@ -316,14 +325,40 @@ impl LinguisticFeatures {
                         .is_some_and(|j| VAGUE_AROUND_AFTER.contains(&bare[j]))
             })
             .count() as u32;
+        // "roughly two meters", "around 2 m": an amount was given; the
+        // approximation asks for no question.
+        let is_number = |w: &str| {
+            w.starts_with(|c: char| c.is_ascii_digit()) || NUMBER_WORDS.contains(&w)
+        };
+        let approximate = bare
+            .windows(2)
+            .filter(|p| matches!(p[0], "roughly" | "around") && is_number(p[1]))
+            .count() as u32;
+        // A name said before a deictic word is what it points at ("go to
+        // gallery 2 and take a photo of it").
+        let (deictic, first_deictic) = count_deictic(&bare);
+        let named_before = first_deictic.is_some_and(|d| {
+            ctx.known.iter().any(|k| {
+                let k: Vec<&str> = k.split_whitespace().collect();
+                !k.is_empty() && bare[..d].windows(k.len()).any(|w| w == k.as_slice())
+            })
+        });
+        let asks = lower.trim_end().ends_with('?')
+            || bare.first().is_some_and(|w| {
+                matches!(
+                    *w,
+                    "where" | "what" | "which" | "how" | "when" | "who" | "did" | "was" | "were"
+                )
+            });
         Self {
             hedges: count(HEDGES).saturating_sub(count(POLITE_HEDGES)),
-            vague: count(VAGUE) + around_vague,
-            deictic: count_deictic(&bare),
-            has_referent: ctx.has_referent,
+            vague: (count(VAGUE) + around_vague).saturating_sub(approximate),
+            deictic,
+            has_referent: ctx.has_referent || named_before,
             clauses: 1 + count(CLAUSE_MARKERS),
             words: words.len() as u32,
-            underspecified: motion && !numbers && !specific,
+            // A question ("where did you go last") asks for no motion.
+            underspecified: motion && !numbers && !specific && !asks,
             unread: ctx.unread,
             // A documented default the reading weighs above its rivals (a
             // circle to the left, 0.7) is no doubt; a reading below that is.
@@ -501,9 +536,12 @@ mod tests {
         assert_eq!(f("how long does it take to get there").deictic, 1);
         assert_eq!(f("go over there").deictic, 1);
         assert!(!f("turn left").underspecified);
-        // "turn around" is no vague amount; "around two meters" is.
+        // "turn around" is no vague amount, nor "around two meters" (an
+        // amount was said); "around a bit" is.
         assert_eq!(f("turn around").vague, 0);
-        assert_eq!(f("go forward around two meters").vague, 1);
+        assert_eq!(f("go forward around two meters").vague, 0);
+        assert_eq!(f("drive roughly 2 m").vague, 0);
+        assert_eq!(f("drive roughly a bit").vague, 2);
         // A place is specific only if the world (or the session) names it.
         assert!(f("go to the loading bay").underspecified);
         let names = ["loading bay".to_string()];

@@ -64,7 +64,7 @@ fn paraphrases_read_by_analogy_with_their_own_values() {
             }
         ])
     );
-    assert_eq!(read("grab me a pic"), Some(vec![Step::SendImage]));
+    assert_eq!(read("nab me a pic"), Some(vec![Step::SendImage]));
     // A word the grammar gives a meaning to ("quick": a speed) that no
     // exemplar of the skill holds: no reading, rather than one without it.
     assert_eq!(read("snap me a quick photo"), None);
@@ -102,15 +102,15 @@ fn in_the_ensemble_agreement_lowers_d_and_disagreement_raises_it() {
     assert!(joined);
     assert!(d_with <= d_without + 1e-6, "{d_with} > {d_without}");
     // A verb the grammar does not know, in a frame of motion: the grammar
-    // has no reading, the exemplar but for its verb stands alone.
+    // reads it by its frame ("… over to <place>"), the exemplar but for its
+    // verb by analogy, and the two agree.
+    let (d_with, joined) = d(&with, "scurry over to the stacks");
+    let (d_without, _) = d(&without, "scurry over to the stacks");
+    assert!(joined);
+    assert!(d_with <= d_without + 1e-6, "{d_with} > {d_without}");
     let r = with
         .interpret(&Utterance::new("scurry over to the stacks").unwrap(), &ctx)
         .unwrap();
-    assert!(
-        r.members.iter().all(|m| m.by == "retrieval"),
-        "{:?}",
-        r.members
-    );
     assert_eq!(
         r.consensus.steps,
         vec![Step::Navigate {

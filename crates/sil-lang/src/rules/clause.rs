@@ -99,9 +99,9 @@ fn is_again(toks: &[Tok]) -> bool {
 
 /// Words before a taught phrase that only say "do it" ("do your sweep",
 /// "run the patrol", "go to my corner").
-const ALIAS_LEADS: &[&str] = &[
+pub(crate) const ALIAS_LEADS: &[&str] = &[
     "do", "run", "perform", "execute", "start", "begin", "your", "the", "a", "go", "head", "drive",
-    "to",
+    "to", "on", "let", "us", "lets", "off", "with",
 ];
 
 /// A taught alias the clause says (exactly, or nearly, or after words that
@@ -168,7 +168,8 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
             ["do", "you", "see"],
         ]
         .iter()
-        .any(|w| starts_with(raw, w)))
+        .any(|w| starts_with(raw, w))
+        || has(raw, &["able", "to", "see"]))
         && has_any(raw, &["from"]);
     let asked = seeing
         || matches!(raw.last(), Some(Tok::Punct('?')))
@@ -269,7 +270,7 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     }
     if has_any(
         toks,
-        &["picture", "photo", "image", "snapshot", "pic", "photograph"],
+        &["picture", "photo", "image", "snapshot", "pic", "photograph", "snap"],
     ) {
         return Some(Alts::one(vec![Step::SendImage]));
     }
@@ -335,6 +336,9 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
             return Some(a);
         }
     }
+    if let Some(a) = charging(toks, p) {
+        return Some(a);
+    }
     if let Some(a) = navigation(toks, p) {
         return Some(a);
     }
@@ -361,6 +365,56 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
         return Some(Alts::one(vec![Step::MoveToObject { object }]));
     }
     None
+}
+
+/// Verbs of charging the robot's battery.
+pub(crate) const CHARGE_VERBS: &[&str] = &["charge", "recharge"];
+
+/// Words around a verb of charging ("go and charge yourself", "recharge
+/// your battery").
+pub(crate) const CHARGE_WORDS: &[&str] = &[
+    "go", "and", "to", "head", "off", "back", "yourself", "your", "battery", "batteries", "up",
+    "now", "charge", "recharge", "charging", "a", "the", "bit",
+];
+
+/// Whether a place is where the robot charges (by its key, type or names).
+pub(crate) fn is_charging_place(p: &crate::PlaceInfo) -> bool {
+    p.names()
+        .chain(p.room_type.as_deref())
+        .any(|n| n.to_lowercase().contains("charg"))
+}
+
+/// "go and charge", "recharge your battery": to the world's charging
+/// place (each, when there are several), or to where the session started
+/// when the world has none.
+fn charging(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    let charge = toks
+        .iter()
+        .any(|t| t.word().is_some_and(|w| CHARGE_VERBS.contains(&w)));
+    let only = toks
+        .iter()
+        .all(|t| matches!(t, Tok::Punct(_)) || t.word().is_some_and(|w| CHARGE_WORDS.contains(&w)));
+    if !charge || !only {
+        return None;
+    }
+    let places: Vec<(Vec<Step>, f64)> = p
+        .ctx
+        .places
+        .iter()
+        .filter(|pl| is_charging_place(pl))
+        .map(|pl| {
+            let to = PlaceRef::Named {
+                name: pl.key.clone(),
+            };
+            (vec![Step::Navigate { to }], 1.0)
+        })
+        .collect();
+    if places.is_empty() {
+        return Some(Alts::one(vec![Step::Navigate {
+            to: PlaceRef::SessionStart,
+        }]));
+    }
+    Some(Alts::weighted(places))
 }
 
 /// "go to x 3 y 4", "go to coordinates (3, -1.5)", "move to position 2, 5".
@@ -426,8 +480,16 @@ fn destination(toks: &[Tok]) -> Option<&[Tok]> {
         .position(|t| t.word().is_some_and(|w| NAV_VERBS.contains(&w)));
     let rest = match v {
         Some(i) => &toks[i + 1..],
-        None if has_any(toks, &["to", "into", "towards", "toward"]) => toks,
-        None => return None,
+        // Another verb of going ("journey to the lab", "advance to …"): what
+        // follows its "to".
+        None => match toks.iter().position(|t| {
+            t.word()
+                .is_some_and(|w| matches!(w, "to" | "into" | "towards" | "toward"))
+        }) {
+            Some(i) if i <= 3 => &toks[i..],
+            Some(_) => toks,
+            None => return None,
+        },
     };
     // Keep "back here", "back there", "where you were" whole.
     if places::is_deictic(rest)

@@ -403,6 +403,10 @@ const ARC: &[&str] = &[
     "loop",
 ];
 const IMAGE: &[&str] = &[
+    "grab",
+    "get",
+    "shoot",
+    "click",
     "take",
     "send",
     "snap",
@@ -556,7 +560,8 @@ const START_WORDS: &[&str] = &[
     "charging",
     "station",
 ];
-const ALIAS_WORDS: &[&str] = &["do", "run", "perform", "execute", "routine", "your", "the"];
+/// Words before the number of a numbered place ("gallery number two").
+const NUMBERED: &[&str] = &["number", "no", "nr", "num"];
 /// Words after a number that make it a fraction of a turn ("a quarter turn").
 const TURN_NOUNS: &[&str] = &["turn", "turns", "rotation", "rotations", "circle"];
 
@@ -612,7 +617,14 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
                 // One step reads one action verb: a second "go" in a one-step
                 // reading is a clause the reading dropped.
                 let verb = ACTION_VERBS.contains(&w.as_str());
-                let read = if unit && after_number {
+                // A clause's first word before "to <place>" is its verb of
+                // going, whatever it is ("journey to the lab").
+                let going = !verb
+                    && (i == 0 || matches!(toks[i - 1], Tok::Punct(_)))
+                    && frames_motion(&toks[i + 1..], &known);
+                let read = if going {
+                    true
+                } else if unit && after_number {
                     explained_number
                 } else if after_number && TURN_NOUNS.contains(&w.as_str()) {
                     // "a quarter turn": the turn is the number's unit.
@@ -674,6 +686,44 @@ struct Known {
     numbers: Vec<f64>,
     /// A reading that consumed the whole clause (teaching, a specific question back).
     everything: bool,
+    /// Whether the reading goes to a named place.
+    going: bool,
+    /// Whether the reading drives straight.
+    straight: bool,
+}
+
+/// Words after a verb of going to a place ("journey to", "wheel yourself
+/// to", "toddle off to").
+const GOING_FRAME: &[&str] = &["to", "into", "towards", "toward"];
+/// Directions after a verb of driving straight ("nudge back 30 cm").
+const STRAIGHT_FRAME: &[&str] = &[
+    "forward",
+    "forwards",
+    "ahead",
+    "back",
+    "backward",
+    "backwards",
+    "straight",
+];
+/// Words that may stand between such a verb and its frame.
+const FRAME_PARTICLES: &[&str] = &[
+    "yourself", "on", "over", "off", "down", "up", "right", "along", "across", "back",
+];
+
+/// Whether the words after a clause's first word frame the motion the
+/// reading makes: a verb of going to a place, or of driving straight,
+/// read as such whatever the verb is.
+fn frames_motion(after: &[Tok], known: &Known) -> bool {
+    let particles = after
+        .iter()
+        .take_while(|t| t.word().is_some_and(|w| FRAME_PARTICLES.contains(&w)))
+        .count();
+    (0..=particles.min(3)).any(|j| {
+        after.get(j).and_then(Tok::word).is_some_and(|w| {
+            (known.going && GOING_FRAME.contains(&w))
+                || (known.straight && STRAIGHT_FRAME.contains(&w))
+        })
+    })
 }
 
 impl Known {
@@ -681,18 +731,37 @@ impl Known {
         self.words.extend(ws.iter().map(|w| (*w).to_string()));
     }
 
+    /// The words of a name, and the numbers in it ("Gallery 2", "Room 101").
     fn phrase(&mut self, text: &str) {
-        self.words.extend(
-            text.to_lowercase()
-                .split(|c: char| !c.is_alphanumeric() && c != '-')
-                .filter(|w| !w.is_empty())
-                .map(str::to_string),
-        );
+        for w in text
+            .to_lowercase()
+            .split(|c: char| !c.is_alphanumeric() && c != '-')
+            .filter(|w| !w.is_empty())
+        {
+            // "3a" is said "three a" as well: its number and its letter.
+            let digits: String = w.chars().take_while(char::is_ascii_digit).collect();
+            if let Ok(n) = digits.parse::<f64>() {
+                self.numbers.push(n);
+                if digits.len() < w.len() {
+                    self.words.push(w[digits.len()..].to_string());
+                }
+                // A number in a name may be said "number two", "no. 2".
+                self.list(NUMBERED);
+            }
+            self.words.push(w.to_string());
+        }
     }
 
     fn place(&mut self, p: &PlaceRef, ctx: &Context) {
         match p {
             PlaceRef::Named { name } => {
+                if ctx
+                    .places
+                    .iter()
+                    .any(|i| i.key == *name && super::clause::is_charging_place(i))
+                {
+                    self.list(super::clause::CHARGE_WORDS);
+                }
                 self.phrase(name);
                 self.phrase(&name.replace('_', " "));
                 if let Some(info) = ctx.places.iter().find(|i| i.key == *name) {
@@ -721,7 +790,10 @@ impl Known {
                 ]);
             }
             PlaceRef::TurnStart => self.list(HERE_WORDS),
-            PlaceRef::SessionStart => self.list(START_WORDS),
+            PlaceRef::SessionStart => {
+                self.list(START_WORDS);
+                self.list(super::clause::CHARGE_WORDS);
+            }
             PlaceRef::Unresolved { phrase } => self.phrase(phrase),
         }
     }
@@ -742,6 +814,7 @@ impl Known {
     fn add(&mut self, s: &Step, ctx: &Context) {
         match s {
             Step::Forward { distance_m } | Step::Backward { distance_m } => {
+                self.straight = true;
                 self.list(MOTION);
                 self.list(STRAIGHT);
                 self.numbers.push(*distance_m);
@@ -762,6 +835,7 @@ impl Known {
                 self.numbers.extend([*radius_m, *angle_deg]);
             }
             Step::Navigate { to } => {
+                self.going |= matches!(to, PlaceRef::Named { .. });
                 self.list(MOTION);
                 self.list(&["back", "again"]);
                 self.place(to, ctx);
@@ -795,7 +869,8 @@ impl Known {
                 }
             }
             Step::RunAlias { phrase } => {
-                self.list(ALIAS_WORDS);
+                self.list(super::clause::ALIAS_LEADS);
+                self.list(&["routine"]);
                 self.phrase(phrase);
             }
             Step::Clarify {

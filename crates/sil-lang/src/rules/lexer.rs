@@ -607,10 +607,22 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         }
         for opener in OPENERS {
             let n = opener.len();
-            if toks.len() > n && toks[..n].iter().zip(opener.iter()).all(|(t, w)| t.is(w)) {
+            // "next time I say …" is no "next, …".
+            let next_time = *opener == ["next"] && toks.get(1).is_some_and(|t| t.is("time"));
+            if !next_time
+                && toks.len() > n
+                && toks[..n].iter().zip(opener.iter()).all(|(t, w)| t.is(w))
+            {
                 toks.drain(..n);
-                // "would you mind moving …": the verb's base form.
+                // "would you mind moving …": the verb's base form, past
+                // adverbs ("would you mind terribly heading …").
                 if opener.last() == Some(&"mind") {
+                    while toks.len() > 1
+                        && toks[0].word().is_some_and(|w| w.len() > 4 && w.ends_with("ly"))
+                        && toks[1].word().and_then(base_of_gerund).is_some()
+                    {
+                        toks.remove(0);
+                    }
                     if let Some(Tok::Word(w)) = toks.first_mut() {
                         if let Some(base) = base_of_gerund(w) {
                             *w = base.to_string();
@@ -624,8 +636,9 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
             break;
         }
     }
-    strip_request_frame(toks);
     normalize_nav_phrases(toks);
+    normalize_front(toks);
+    strip_request_frame(toks);
     // "… for me", "… thank you" at the end.
     while toks.last().is_some_and(|t| matches!(t, Tok::Punct(_))) && toks.len() > 1 {
         toks.pop();
@@ -725,10 +738,96 @@ const FRAME_WORDS: &[&str] = &[
     "quick",
 ];
 
-/// Drops the social frame before the first action verb of a request, when
-/// every word of it is a frame word and it speaks of "you" or "I"
-/// (a question, a condition or a definition has content words there).
+/// Words that are never part of a social frame: a negation, a direction,
+/// an amount, seeing, a question, a speed, a definition, a place or a
+/// condition the robot can check (a frame has no content of its own).
+const NOT_FRAME: &[&str] = &[
+    "not", "never", "no", "left", "forward", "forwards", "backward", "backwards", "back", "ahead",
+    "around", "see", "seen", "saw", "visible", "view", "where", "which", "how", "slowly",
+    "quickly", "fast", "faster", "slow", "slower", "carefully", "say", "said", "mean", "means",
+    "call", "called", "far", "near", "close", "long", "busy", "free", "open", "closed", "empty",
+    "full", "dark", "the", "this", "these", "those", "here", "there", "unless", "until", "except",
+    "after", "before", "first",
+];
+
+/// Last words of a frame, right before the request's verb ("… if you
+/// could", "… for you to", "my request is that you", "… and").
+const FRAME_ENDS: &[&str] = &[
+    "you", "to", "could", "would", "can", "will", "might", "and", "please", "kindly", "is",
+    "mind", "just",
+];
+
+/// Openers of a frame that ends at a comma ("whenever you're ready,", "at
+/// your earliest convenience,", "if it isn't too much of a hassle,").
+const INTRO_STARTS: &[&str] = &["if", "when", "whenever", "at", "once", "as"];
+
+/// Whether `frame` has no content: no number, no word of [`NOT_FRAME`]
+/// (a "not" only in "not too much", "not mind", "not a problem"; "right"
+/// only in "right now", "right away") and no action verb.
+fn contentless(frame: &[Tok]) -> bool {
+    frame.iter().enumerate().all(|(j, t)| match t {
+        Tok::Punct(',') => true,
+        Tok::Word(w) => {
+            let next = frame.get(j + 1).and_then(Tok::word);
+            let polite_not =
+                w == "not" && next.is_some_and(|n| matches!(n, "too" | "mind" | "a" | "that"));
+            let right_now = w == "right" && next.is_some_and(|n| matches!(n, "now" | "away"));
+            polite_not
+                || right_now
+                || (!NOT_FRAME.contains(&w.as_str())
+                    && w != "right"
+                    && !crate::rules::words::ACTION_VERBS.contains(&w.as_str()))
+        }
+        _ => false,
+    })
+}
+
+/// Whether `frame` speaks of the speaker or the robot ("I", "you", "me",
+/// "your") — a frame is social.
+fn personal(frame: &[Tok]) -> bool {
+    frame
+        .iter()
+        .any(|t| t.word().is_some_and(|w| matches!(w, "you" | "your" | "i" | "me" | "my" | "we" | "us")))
+        || crate::rules::words::has(frame, &["too", "much", "trouble"])
+}
+
+/// Drops the social frame of a request: an opening clause up to a comma
+/// with no content ("whenever you're ready, …"), and the words before the
+/// first action verb when they have no content, speak of "you" or "I" and
+/// end where a request's verb follows ("I wonder whether you could …",
+/// "my request is that you …", "it would be wonderful if you could …").
 fn strip_request_frame(toks: &mut Vec<Tok>) {
+    loop {
+        let before = toks.len();
+        strip_intro(toks);
+        strip_frame_before_verb(toks);
+        if toks.len() == before {
+            break;
+        }
+    }
+}
+
+fn strip_intro(toks: &mut Vec<Tok>) {
+    let Some(c) = toks.iter().position(|t| matches!(t, Tok::Punct(','))) else {
+        return;
+    };
+    let intro = &toks[..c];
+    let opens = intro
+        .first()
+        .and_then(Tok::word)
+        .is_some_and(|w| INTRO_STARTS.contains(&w));
+    // "if it isn't too much of a hassle,", "if that's alright,": of the request.
+    // "if possible,", "when possible,": too short to hold a condition.
+    let of_request = personal(intro)
+        || intro.len() <= 2
+        || crate::rules::words::starts_with(intro, &["if", "it"])
+        || crate::rules::words::starts_with(intro, &["if", "that"]);
+    if opens && c <= 10 && c + 1 < toks.len() && of_request && contentless(intro) {
+        toks.drain(..=c);
+    }
+}
+
+fn strip_frame_before_verb(toks: &mut Vec<Tok>) {
     let Some(k) = toks.iter().position(|t| {
         t.word().is_some_and(|w| {
             crate::rules::words::ACTION_VERBS.contains(&w)
@@ -738,24 +837,25 @@ fn strip_request_frame(toks: &mut Vec<Tok>) {
         return;
     };
     let frame = &toks[..k];
-    let personal = frame.iter().any(|t| t.is("you") || t.is("i") || t.is("me"))
-        || crate::rules::words::has(frame, &["too", "much", "trouble"]);
-    let only_frame = frame.iter().all(|t| {
-        matches!(t, Tok::Punct(',')) || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
-    });
     // "not" belongs to a frame only as "not too much trouble" or "not mind".
-    let polite_not = |j: usize| {
-        frame[j].is("not")
-            && (crate::rules::words::starts_with(&frame[j + 1..], &["too", "much", "trouble"])
-                || frame.get(j + 1).is_some_and(|t| t.is("mind")))
-    };
-    let only_frame = only_frame
-        || frame.iter().enumerate().all(|(j, t)| {
-            polite_not(j)
-                || matches!(t, Tok::Punct(','))
-                || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
-        });
-    if k == 0 || !personal || !only_frame {
+    let only_frame_words = frame.iter().enumerate().all(|(j, t)| {
+        let polite_not = t.is("not")
+            && frame
+                .get(j + 1)
+                .is_some_and(|n| n.is("too") || n.is("mind"));
+        polite_not
+            || matches!(t, Tok::Punct(','))
+            || t.word().is_some_and(|w| FRAME_WORDS.contains(&w))
+    });
+    // The frame's last word, past adverbs ("would you mind terribly …").
+    let end = frame
+        .iter()
+        .rev()
+        .filter_map(Tok::word)
+        .find(|w| !(w.len() > 4 && w.ends_with("ly")));
+    let ends_as_frame = end.is_some_and(|w| FRAME_ENDS.contains(&w));
+    let framed = only_frame_words || (contentless(frame) && ends_as_frame);
+    if k == 0 || !personal(frame) || !framed {
         return;
     }
     toks.drain(..k);
@@ -770,6 +870,15 @@ fn strip_request_frame(toks: &mut Vec<Tok>) {
 /// "swing by the office", "pay a visit to the kitchen").
 const NAV_PHRASES: &[&[&str]] = &[
     &["make", "a", "trip", "to"],
+    &["a", "quick", "trip", "to"],
+    &["a", "short", "trip", "to"],
+    &["a", "trip", "to"],
+    &["a", "quick", "visit", "to"],
+    &["go", "and", "have", "a", "look", "at"],
+    &["go", "have", "a", "look", "at"],
+    &["go", "and", "take", "a", "look", "at"],
+    &["go", "take", "a", "look", "at"],
+    &["take", "yourself", "off", "to"],
     &["make", "your", "way", "over", "to"],
     &["make", "your", "way", "to"],
     &["make", "a", "run", "to"],
@@ -788,6 +897,22 @@ const NAV_PHRASES: &[&[&str]] = &[
     &["go", "in"],
     &["go", "inside"],
 ];
+
+/// "go in front three meter", "go front two meter": "front" before an
+/// amount is forward ("in front of the desk" is a place, and stays).
+fn normalize_front(toks: &mut Vec<Tok>) {
+    let mut i = 0;
+    while i < toks.len() {
+        if toks[i].is("front") && toks.get(i + 1).is_some_and(|t| t.num().is_some()) {
+            toks[i] = Tok::Word("forward".into());
+            while i > 0 && toks[i - 1].word().is_some_and(|w| matches!(w, "in" | "to" | "the")) {
+                toks.remove(i - 1);
+                i -= 1;
+            }
+        }
+        i += 1;
+    }
+}
 
 /// Rewrites the ways of saying "go to" into "go to".
 fn normalize_nav_phrases(toks: &mut Vec<Tok>) {
@@ -898,6 +1023,21 @@ impl Lexicon {
     }
 }
 
+/// The words of `text` that typo correction changes, as (corrected, said)
+/// pairs: a taught phrase keeps the words as said ("the statues", not "the
+/// statue").
+pub(crate) fn corrections(text: &str, lexicon: &Lexicon) -> Vec<(String, String)> {
+    raw_pieces(text)
+        .into_iter()
+        .filter_map(|t| match t {
+            Tok::Word(w) if !NUMBER_WORDS.contains(&w.as_str()) => {
+                lexicon.correct(&w).map(|c| (c.to_string(), w.clone()))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
 /// Tokenizes `text`: pieces, numbers folded, typos corrected against `lexicon`.
 pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
     let mut pieces: Vec<Tok> = raw_pieces(text)
@@ -910,6 +1050,19 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
             other => other,
         })
         .collect();
+    // "no. 2", "nr. 3": "number", whose dot ends no clause (a bare "no"
+    // before a number is a self-repair: "three no two meters").
+    let mut i = 1;
+    while i + 1 < pieces.len() {
+        let abbreviation = pieces[i - 1]
+            .word()
+            .is_some_and(|w| matches!(w, "no" | "nr" | "num"));
+        if abbreviation && pieces[i] == Tok::Punct('.') && pieces[i + 1].num().is_some() {
+            pieces[i - 1] = Tok::Word("number".into());
+            pieces.remove(i);
+        }
+        i += 1;
+    }
     // A name that starts with a number ("the 3d printer"), one word again.
     let mut i = 0;
     while i + 1 < pieces.len() {

@@ -40,6 +40,8 @@ pub(crate) struct Parse<'a> {
     refs: Referents,
     /// Taught speed words (split into words) and their speeds.
     taught_speeds: Vec<(Vec<String>, Speed)>,
+    /// Words typo correction changed, as (corrected, said) pairs.
+    corrections: Vec<(String, String)>,
     /// Clause readings the run-on search may still try for this utterance
     /// (it stops there and keeps the doubtful reading: a bound on work,
     /// however long and unreadable the words).
@@ -159,10 +161,17 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     }
     // A question with a preface ("if you were in X, which …", "based on
     // the offices you saw, what …") is one clause, asked first.
-    if PREFACES
-        .iter()
-        .chain(questions::SUPPOSING)
-        .any(|p| words::starts_with(&t, p))
+    // "from the foyer, which rooms can you see": a place, then the question.
+    let from_place = t.first().is_some_and(|w| w.is("from"))
+        && t.iter()
+            .position(|x| matches!(x, Tok::Punct(',')))
+            .and_then(|i| t.get(i + 1))
+            .is_some_and(|w| w.word().is_some_and(questions::opens_question));
+    if from_place
+        || PREFACES
+            .iter()
+            .chain(questions::SUPPOSING)
+            .any(|p| words::starts_with(&t, p))
     {
         if let Some(i) = t.iter().position(|x| matches!(x, Tok::Punct(','))) {
             let preface: Vec<Tok> = t.drain(..=i).take(i).collect();
@@ -317,7 +326,8 @@ impl RulesInterpreter {
     /// ln p (they sum to 1 in probability). Never empty: what cannot be read
     /// is a clarification of intent.
     pub fn n_best(&self, x: &Utterance, ctx: &Context) -> Result<Vec<Candidate>> {
-        let toks = lexer::tokenize(x.text(), &lexicon(ctx));
+        let lexicon = lexicon(ctx);
+        let toks = lexer::tokenize(x.text(), &lexicon);
         let taught_speeds = ctx
             .preferences
             .iter()
@@ -336,6 +346,7 @@ impl RulesInterpreter {
             ctx,
             refs: Referents::of(ctx),
             taught_speeds,
+            corrections: lexer::corrections(x.text(), &lexicon),
             run_on_budget: RUN_ON_BUDGET,
         };
         let alts = utterance(&toks, &mut parse).normalized();

@@ -125,6 +125,13 @@ pub(crate) fn linear(toks: &[Tok]) -> Option<Alts> {
         // "back three feet", "ahead 2 m": a direction and a distance, no verb.
         || (toks.first().and_then(Tok::word).is_some_and(|w| {
             matches!(w, "back" | "backward" | "backwards" | "ahead" | "forwards")
+        }) && distance_of(toks).is_some())
+        // Another verb, then a direction and a distance ("nudge back 30 cm",
+        // "glide forward two meters"): a straight drive, whatever the verb.
+        || (toks.first().and_then(Tok::word).is_some_and(|w| {
+            !matches!(w, "not" | "never" | "no" | "dont" | "do")
+        }) && toks.get(1).and_then(Tok::word).is_some_and(|w| {
+            FORWARD.contains(&w) || BACKWARD.contains(&w)
         }) && distance_of(toks).is_some());
     if !verb {
         return None;

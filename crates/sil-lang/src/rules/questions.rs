@@ -34,6 +34,14 @@ pub(crate) const SUPPOSING: &[&[&str]] = &[
     &["pretend", "you"],
     &["assume", "you"],
     &["picture", "yourself"],
+    &["say", "you"],
+    &["let", "us", "say", "you"],
+];
+
+/// Adverbs a question may hold anywhere ("where exactly are you now").
+const QUESTION_ADVERBS: &[&str] = &[
+    "exactly", "currently", "now", "right", "just", "precisely", "actually", "at", "the",
+    "moment", "current", "presently",
 ];
 
 /// Words that open a question.
@@ -41,6 +49,11 @@ const QUESTION_WORDS: &[&str] = &[
     "what", "where", "which", "how", "was", "were", "is", "are", "did", "do", "does", "have",
     "has", "whether", "if", "when", "who",
 ];
+
+/// Whether `word` opens a question ("which", "where", "is", …).
+pub(crate) fn opens_question(word: &str) -> bool {
+    QUESTION_WORDS.contains(&word)
+}
 
 /// Whether the clause reads as a question.
 pub(crate) fn is_question(toks: &[Tok]) -> bool {
@@ -165,7 +178,10 @@ fn route(toks: &[Tok]) -> Option<Route<'_>> {
         .filter(|s| !s.is_empty())
         .or_else(|| {
             span_after(toks, &["get", "go", "drive", "travel"], &stops).filter(|s| !s.is_empty())
-        })?;
+        })
+        // "how far away the lift is".
+        .or_else(|| span_after(toks, &["away"], &["is", "from"]).filter(|s| !s.is_empty()))
+        .or_else(|| span_after(toks, &["far"], &["is", "from"]).filter(|s| !s.is_empty()))?;
     let from =
         span_after(toks, &["from"], &["to", "and", "at", "if", "with"]).filter(|s| !s.is_empty());
     // "how far is it from the lab to the kitchen": destination after "to".
@@ -184,9 +200,10 @@ fn route_options(
 ) -> Vec<(Option<PlaceRef>, PlaceRef, f64)> {
     let to = resolve(r.to, ctx, refs);
     let from: Vec<(Option<PlaceRef>, f64)> = match r.from {
+        // "from here" is from where the robot is: no start of its own.
         Some(f) => resolve(f, ctx, refs)
             .into_iter()
-            .map(|(p, w)| (Some(p), w))
+            .map(|(p, w)| (Some(p).filter(|p| *p != PlaceRef::TurnStart), w))
             .collect(),
         None => vec![(None, 1.0)],
     };
@@ -207,12 +224,19 @@ pub(crate) fn question(
     speed: Option<Speed>,
 ) -> Option<Alts> {
     let q = strip_asking(toks);
+    let core: Vec<Tok> = q
+        .iter()
+        .filter(|t| !t.word().is_some_and(|w| QUESTION_ADVERBS.contains(&w)))
+        .cloned()
+        .collect();
     // Where am I / which way am I facing.
-    let where_now = has(q, &["where", "are", "you"])
-        || has(q, &["where", "you", "are"])
-        || has(q, &["where", "am", "i"])
-        || has(q, &["which", "room", "are", "you"])
-        || has(q, &["what", "room", "are", "you"]);
+    let where_now = has(&core, &["where", "are", "you"])
+        || has(&core, &["where", "you", "are"])
+        || has(&core, &["where", "am", "i"])
+        || has(&core, &["which", "room", "are", "you"])
+        || has(&core, &["what", "room", "are", "you"])
+        || has(&core, &["your", "location"])
+        || has(&core, &["your", "whereabouts"]);
     let elsewhere = [
         "going", "headed", "seen", "see", "saw", "been", "last", "were",
     ];
@@ -224,7 +248,10 @@ pub(crate) fn question(
     }
     if has_any(q, &["facing"])
         || has(q, &["which", "way", "are", "you"])
+        || has(q, &["what", "way", "are", "you"])
         || has(q, &["which", "direction"])
+        || has(q, &["what", "direction"])
+        || (has_any(q, &["way", "direction"]) && has_any(q, &["pointed", "pointing"]))
     {
         return Some(answer(Question::Facing));
     }
@@ -286,7 +313,10 @@ pub(crate) fn question(
         || has(q, &["how", "much", "time"])
         || has(q, &["how", "many", "seconds"])
         || has(q, &["how", "many", "minutes"])
-        || has_any(q, &["eta"]);
+        || has_any(q, &["eta"])
+        || ["travel", "driving", "drive", "journey", "trip"]
+            .iter()
+            .any(|w| has(q, &[w, "time"]));
     let how_far = has(q, &["how", "far"])
         || has_any(q, &["distance"])
         || has(q, &["how", "many", "meters"])
@@ -331,29 +361,44 @@ pub(crate) fn question(
     }
     // Visibility from a place.
     // "if you were in X", "imagine you stood in X", "suppose you were at X".
-    let supposed = SUPPOSING.iter().any(|s| has(q, s));
+    let supposed_at = SUPPOSING
+        .iter()
+        .filter_map(|s| super::words::find(q, s))
+        .min();
+    let supposed = supposed_at.is_some();
     let visible = has_any(q, &["visible"])
         || has(q, &["be", "seen", "from"])
+        || has(q, &["in", "view"])
+        || has(q, &["in", "sight"])
         || (has_any(q, &["see"]) && (has_any(q, &["from"]) || supposed));
     if visible && (has_any(q, &["from"]) || supposed) {
-        let span = if has_any(q, &["from"]) {
-            span_after(q, &["from"], &[])?
-        } else {
-            span_after(q, &["in", "at"], &[])?
+        let span = match supposed_at {
+            _ if has_any(q, &["from"]) => span_after(q, &["from"], &[])?,
+            // Where the robot is supposed to stand: after the supposing words.
+            Some(i) => span_after(&q[i..], &["in", "at"], &[])?,
+            None => return None,
         };
         // "Is the lab visible from …?", "can you see the lab from …?": a
         // place between the verb and "from" is asked about, yes or no
         // ("which places are visible from …" names none there).
         let stops = [
-            "directly", "visible", "from", "be", "seen", "clearly", "you", "i", "we",
+            "directly", "visible", "from", "be", "seen", "clearly", "you", "i", "we", "in",
         ];
-        let target = span_after(q, &["see"], &stops)
+        // The question's own words, before any supposing ("… if you were in X").
+        let asked = &q[..supposed_at.unwrap_or(q.len())];
+        let asked = &asked[..asked.iter().position(|t| t.is("if")).unwrap_or(asked.len())];
+        let target = span_after(asked, &["see"], &stops)
             .filter(|s| !s.is_empty())
-            .or_else(|| span_after(q, &["is", "are"], &stops))
+            .or_else(|| span_after(asked, &["is", "are"], &stops))
             .filter(|s| !s.is_empty())
-            .or_else(|| span_after(q, &["can", "could"], &stops))
+            .or_else(|| span_after(asked, &["can", "could"], &stops))
             .filter(|s| !s.is_empty())
-            .and_then(|s| resolve(s, ctx, refs).into_iter().next())
+            // The likeliest reading: a distant name loses to "not known".
+            .and_then(|s| {
+                resolve(s, ctx, refs)
+                    .into_iter()
+                    .max_by(|a, b| a.1.total_cmp(&b.1))
+            })
             .map(|(p, _)| p);
         return over_place(span, ctx, refs, |place| Question::VisibleFrom {
             place,

@@ -15,6 +15,13 @@ const TEACH_OPENERS: &[&[&str]] = &[
     &["when", "i", "say"],
     &["whenever", "i", "say"],
     &["if", "i", "say"],
+    &["if", "i", "ever", "say"],
+    &["any", "time", "i", "say"],
+    &["anytime", "i", "say"],
+    &["every", "time", "i", "say"],
+    &["each", "time", "i", "say"],
+    &["next", "time", "i", "say"],
+    &["the", "next", "time", "i", "say"],
     &["when", "i", "tell", "you"],
     &["whenever", "i", "tell", "you"],
 ];
@@ -70,9 +77,8 @@ fn naming(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
             continue;
         }
         let (to, _) = super::places::named(&said, p.ctx).into_iter().next()?;
-        let phrase: String = sil_core::plan::clip_text(&words(name));
         return Some(Alts::one(vec![Step::TeachAlias {
-            phrase,
+            phrase: said_phrase(&words(name), p),
             plan: vec![Step::Navigate { to }],
         }]));
     }
@@ -83,11 +89,118 @@ fn naming(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
 const LEARN_OPENERS: &[&[&str]] = &[
     &["learn", "that"],
     &["remember", "that"],
+    &["remember"],
+    &["let", "us", "say"],
+    &["let", "us", "agree", "that"],
     &["note", "that"],
     &["from", "now", "on"],
     &["understand", "that"],
     &["keep", "in", "mind", "that"],
 ];
+
+/// Connectors of an equation between a new name and a place ("my spot
+/// is the cloakroom", "the cold room is what I call cold storage"): the side
+/// that is a place of the world is the place, the other the new name.
+const EQUATING: &[&[&str]] = &[
+    &["is", "what", "i", "call"],
+    &["is", "what", "we", "call"],
+    &["is", "my", "name", "for"],
+    &["is", "our", "name", "for"],
+    &["is", "what", "i", "mean", "by"],
+    &["is", "another", "name", "for"],
+    &["is", "another", "word", "for"],
+    &["is", "also", "called"],
+    &["for"],
+];
+
+/// Openers of "use the word X for Y" (a connector "for" is needed).
+const WORD_OPENERS: &[&[&str]] = &[
+    &["use", "the", "word"],
+    &["use", "the", "name"],
+    &["use", "the", "term"],
+    &["say"],
+];
+
+/// Words a new name never holds (it would be a sentence, not a name).
+const NOT_IN_NAMES: &[&str] = &[
+    "where", "what", "when", "how", "which", "who", "i", "you", "we", "not", "if",
+];
+
+/// "remember, my spot is the cloakroom", "let's say the den is the meeting
+/// room", "the cold room is what I call cold storage": a new name for a
+/// place, taught as an alias that goes there. An announcing opener is
+/// needed for a bare "is"; the naming connectors stand alone.
+fn equating(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    let opener = LEARN_OPENERS.iter().find(|o| starts_with(toks, o));
+    let body = trim_leading(opener.map_or(toks, |o| &toks[o.len()..]), &["that"]);
+    let word = WORD_OPENERS.iter().find(|o| starts_with(body, o));
+    let body = word.map_or(body, |o| &body[o.len()..]);
+    // With a bare "is" the new name comes first ("my spot is the
+    // cloakroom"; "the cafe is closed" names nothing); "for" joins only
+    // after "use the word".
+    let connectors = if word.is_some() {
+        &EQUATING[EQUATING.len() - 1..]
+    } else {
+        &EQUATING[..EQUATING.len() - 1]
+    };
+    let (a, b, either_way) = match split_at(body, connectors) {
+        Some((a, b)) => (a, b, true),
+        None => {
+            opener?;
+            let (a, b) = split_at(body, &[&["is"], &["are"]])?;
+            (a, b, false)
+        }
+    };
+    let side = |t: &[Tok]| -> Vec<Tok> {
+        trim_trailing(trim_leading(t, &["the", "a", "an"]), &["from", "now", "on"]).to_vec()
+    };
+    let (a, b) = (side(a), side(b));
+    let place_of = |t: &[Tok]| -> Option<sil_core::plan::PlaceRef> {
+        let said = words(super::places::phrase(t));
+        if !super::places::is_exact_place(&said, p.ctx) {
+            return None;
+        }
+        super::places::named(&said, p.ctx)
+            .into_iter()
+            .next()
+            .map(|(to, _)| to)
+    };
+    let (name, to) = match (place_of(&b), place_of(&a)) {
+        (Some(to), _) => (a, to),
+        (None, Some(to)) if either_way => (b, to),
+        _ => return None,
+    };
+    let is_name = !name.is_empty()
+        && name.len() <= 4
+        && name.iter().all(|t| t.word().is_some_and(|w| !NOT_IN_NAMES.contains(&w)));
+    if !is_name {
+        return None;
+    }
+    Some(Alts::one(vec![Step::TeachAlias {
+        phrase: said_phrase(&words(&name), p),
+        plan: vec![Step::Navigate { to }],
+    }]))
+}
+
+/// A taught phrase as it was said: its leading article dropped ("the
+/// statues" is taught as "statues") and the words typo correction changed
+/// put back ("statues", not "statue").
+fn said_phrase(phrase: &str, p: &Parse<'_>) -> String {
+    let mut ws: Vec<&str> = phrase.split_whitespace().collect();
+    while ws.len() > 1 && matches!(ws[0], "the" | "a" | "an") {
+        ws.remove(0);
+    }
+    let ws: Vec<&str> = ws
+        .into_iter()
+        .map(|w| {
+            p.corrections
+                .iter()
+                .find(|(c, _)| c == w)
+                .map_or(w, |(_, said)| said.as_str())
+        })
+        .collect();
+    sil_core::plan::clip_text(&ws.join(" "))
+}
 
 /// Connectors that define without "when I say" ("X means Y").
 const DEFINING: &[&[&str]] = &[
@@ -117,6 +230,9 @@ fn split_at<'a>(toks: &'a [Tok], connectors: &[&[&str]]) -> Option<(&'a [Tok], &
 /// A teaching utterance's readings, or `None` when it teaches nothing.
 pub(crate) fn teaching(toks: &[Tok], p: &mut Parse<'_>) -> Option<Alts> {
     if let Some(a) = naming(toks, p) {
+        return Some(a);
+    }
+    if let Some(a) = equating(toks, p) {
         return Some(a);
     }
     // "From now on, when I say …": the learn opener only announces the definition.
@@ -167,10 +283,10 @@ pub(crate) fn teaching(toks: &[Tok], p: &mut Parse<'_>) -> Option<Alts> {
             }
         }
     };
-    let phrase = phrase
-        .trim()
-        .trim_matches(|c: char| !c.is_alphanumeric())
-        .to_string();
+    let phrase = said_phrase(
+        phrase.trim().trim_matches(|c: char| !c.is_alphanumeric()),
+        p,
+    );
     if phrase.is_empty() || phrase.len() > MAX_TEXT {
         return Some(Alts::one(clarify(Slot::Intent, toks)));
     }
@@ -249,6 +365,7 @@ pub(crate) fn reads_as_teaching(toks: &[Tok]) -> bool {
         NAMING_OPENERS,
         CONNECTORS,
         DEFINING,
+        EQUATING,
     ]
     .iter()
     .any(|list| list.iter().any(|seq| find(toks, seq).is_some()))

@@ -1,0 +1,228 @@
+//! The rules interpreter in a building that is not the office, on the
+//! kinds of wording people use there (issue 17): names with numbers,
+//! teaching without "when I say", the social frame of a request, questions
+//! asked another way, verbs read by their frame, charging. Each case's best
+//! reading must be the expected plan and read every content word (so the
+//! agent acts without asking); the safety cases must not read as the plan
+//! their words only resemble.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use sil_lang::{Context, PlaceInfo, RulesInterpreter, Utterance};
+
+fn place(key: &str, name: &str, aliases: &[&str]) -> PlaceInfo {
+    PlaceInfo {
+        key: key.into(),
+        display_name: name.into(),
+        aliases: aliases.iter().map(|a| (*a).to_string()).collect(),
+        room_type: None,
+    }
+}
+
+/// A small gallery building with a numbered room, a number-and-letter
+/// room, a charging nook and a hall.
+fn gallery() -> Context {
+    Context::with_places(vec![
+        place("foyer", "Foyer", &["entrance"]),
+        place("cloakroom", "Cloakroom", &["coat check"]),
+        place("gallery_2", "Gallery 2", &["second gallery"]),
+        place("study_4b", "Study 4B", &[]),
+        place("charging_nook", "Charging Nook", &[]),
+    ])
+}
+
+/// The best reading's paraphrase and its unread words.
+fn best(said: &str, ctx: &Context) -> (String, Vec<String>) {
+    let n = RulesInterpreter::new()
+        .n_best(&Utterance::new(said).unwrap(), ctx)
+        .unwrap();
+    (n[0].paraphrase.clone(), n[0].unread.clone())
+}
+
+fn assert_reads(cases: &[(&str, &str)], ctx: &Context) {
+    let mut failures = Vec::new();
+    for (said, want) in cases {
+        let (got, unread) = best(said, ctx);
+        if got != *want || !unread.is_empty() {
+            failures.push(format!(
+                "  {said:?}\n    want {want}\n    got  {got} (unread {unread:?})"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "\n{}", failures.join("\n"));
+}
+
+#[test]
+fn names_with_numbers_are_read_whole() {
+    assert_reads(
+        &[
+            ("go to gallery two", "go to the gallery 2"),
+            ("go to gallery number 2", "go to the gallery 2"),
+            ("go to gallery no. 2", "go to the gallery 2"),
+            ("gallery 2", "go to the gallery 2"),
+            ("go to study four b", "go to the study 4b"),
+            ("go to study 4B", "go to the study 4b"),
+        ],
+        &gallery(),
+    );
+    // A bare "no" before a number is a self-repair, not "number".
+    let (got, _) = best("drive forward three no two meters", &gallery());
+    assert_eq!(got, "drive forward 2 m");
+}
+
+#[test]
+fn teaching_without_when_i_say_keeps_the_words_as_said() {
+    assert_reads(
+        &[
+            (
+                "remember, my spot is the cloakroom",
+                "learn that \"my spot\" means: go to the cloakroom",
+            ),
+            (
+                "let's say the den is the foyer",
+                "learn that \"den\" means: go to the foyer",
+            ),
+            (
+                "the coat room is what I call the cloakroom",
+                "learn that \"coat room\" means: go to the cloakroom",
+            ),
+            (
+                "use the word lobby for the foyer",
+                "learn that \"lobby\" means: go to the foyer",
+            ),
+            (
+                "lobby is another name for the foyer",
+                "learn that \"lobby\" means: go to the foyer",
+            ),
+            (
+                "next time I say coats, I mean the cloakroom",
+                "learn that \"coats\" means: go to the cloakroom",
+            ),
+            (
+                "from now on, the paintings means gallery 2",
+                "learn that \"paintings\" means: go to the gallery 2",
+            ),
+        ],
+        &gallery(),
+    );
+    // A place that "is" something is no name for it.
+    let (got, _) = best("remember that the cloakroom is closed", &gallery());
+    assert!(!got.starts_with("learn"), "{got}");
+}
+
+#[test]
+fn the_social_frame_of_a_request_is_skipped() {
+    assert_reads(
+        &[
+            (
+                "I wonder whether you could take yourself to the cloakroom",
+                "go to the cloakroom",
+            ),
+            (
+                "whenever you're ready, I'd love for you to move forward by roughly two meters",
+                "drive forward 2 m",
+            ),
+            (
+                "if it isn't too much of a hassle, go to the cloakroom",
+                "go to the cloakroom",
+            ),
+            (
+                "at your earliest convenience, kindly go to the foyer",
+                "go to the foyer",
+            ),
+            (
+                "my request is that you go to gallery 2",
+                "go to the gallery 2",
+            ),
+            (
+                "what I need from you is a quick trip to the foyer",
+                "go to the foyer",
+            ),
+            (
+                "would you mind terribly heading over to the cloakroom",
+                "go to the cloakroom",
+            ),
+            ("if possible, go to the foyer", "go to the foyer"),
+        ],
+        &gallery(),
+    );
+    // A negation is never part of a frame.
+    let (got, unread) = best(
+        "at your earliest convenience, don't go to the cloakroom",
+        &gallery(),
+    );
+    assert!(
+        got != "go to the cloakroom" || !unread.is_empty(),
+        "{got} {unread:?}"
+    );
+}
+
+#[test]
+fn questions_asked_another_way() {
+    assert_reads(
+        &[
+            ("where exactly are you now", "tell you where I am"),
+            ("what's your current location", "tell you where I am"),
+            ("what way are you pointed", "tell you which way I am facing"),
+            (
+                "how far is the cloakroom from here",
+                "tell you how far it is to the cloakroom",
+            ),
+            (
+                "tell me how far away the cloakroom is",
+                "tell you how far it is to the cloakroom",
+            ),
+            (
+                "what's the travel time to the cloakroom",
+                "tell you how long it takes to the cloakroom",
+            ),
+            (
+                "say you're standing in the foyer, what rooms are in view",
+                "tell you which places can be seen from the foyer",
+            ),
+            (
+                "would you be able to see the cloakroom from the foyer",
+                "tell you whether the cloakroom can be seen from the foyer",
+            ),
+            (
+                "from the foyer, which rooms can you see",
+                "tell you which places can be seen from the foyer",
+            ),
+            (
+                "if you were in the foyer, which rooms could you see",
+                "tell you which places can be seen from the foyer",
+            ),
+        ],
+        &gallery(),
+    );
+    // A place the building does not have is asked about, not guessed.
+    let (got, _) = best(
+        "would you be able to see the planetarium from the foyer",
+        &gallery(),
+    );
+    assert!(got.contains("\"planetarium\""), "{got}");
+}
+
+#[test]
+fn verbs_are_read_by_their_frame_and_charging_goes_to_the_charger() {
+    assert_reads(
+        &[
+            ("journey to the cloakroom", "go to the cloakroom"),
+            ("wheel yourself to the foyer", "go to the foyer"),
+            ("zoom back to the foyer", "go to the foyer"),
+            ("nudge back thirty centimeters", "drive back 0.3 m"),
+            ("go in front three meter", "drive forward 3 m"),
+            ("go and charge", "go to the charging nook"),
+            ("go recharge your battery", "go to the charging nook"),
+        ],
+        &gallery(),
+    );
+    // Without a charger in the world: where the robot started.
+    let (got, _) = best(
+        "go and charge",
+        &Context::with_places(vec![place("foyer", "Foyer", &[])]),
+    );
+    assert_eq!(got, "go to the start");
+    // "in front of" a thing is no direction.
+    let (got, _) = best("go in front of the cloakroom", &gallery());
+    assert!(!got.starts_with("drive forward"), "{got}");
+}
