@@ -178,8 +178,8 @@ const DUMMY_IT_BEFORE: &[&str] = &[
     "like",
 ];
 const DUMMY_IT_AFTER: &[&str] = &[
-    "takes", "take", "is", "was", "would", "will", "isn't", "wasn't", "wouldn't", "won't",
-    "might", "could", "should", "seems", "may",
+    "takes", "take", "is", "was", "would", "will", "isn't", "wasn't", "wouldn't", "won't", "might",
+    "could", "should", "seems", "may",
 ];
 
 /// Deictic references among `words` (lower case, punctuation stripped),
@@ -327,9 +327,8 @@ impl LinguisticFeatures {
             .count() as u32;
         // "roughly two meters", "around 2 m": an amount was given; the
         // approximation asks for no question.
-        let is_number = |w: &str| {
-            w.starts_with(|c: char| c.is_ascii_digit()) || NUMBER_WORDS.contains(&w)
-        };
+        let is_number =
+            |w: &str| w.starts_with(|c: char| c.is_ascii_digit()) || NUMBER_WORDS.contains(&w);
         let approximate = bare
             .windows(2)
             .filter(|p| matches!(p[0], "roughly" | "around") && is_number(p[1]))

@@ -300,8 +300,13 @@ impl Ensemble {
                 // Where the interpreter has no complete reading, a trusted
                 // one stands alone: the user's own command, understood
                 // before (through a question), or a bank exemplar but for a
-                // verb the grammar does not know.
-                if reading.trusted && members.iter().all(|(c, _, _)| has_no_reading(&c.plan)) {
+                // verb the grammar does not know. The user's own way of
+                // speaking also explains the words a reading left unread
+                // ("hightail it to …", chosen once).
+                let incomplete = |c: &Candidate| {
+                    has_no_reading(&c.plan) || (reading.from_past && !c.unread.is_empty())
+                };
+                if reading.trusted && members.iter().all(|(c, _, _)| incomplete(c)) {
                     members.clear();
                 }
                 members.push((

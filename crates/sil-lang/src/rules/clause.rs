@@ -270,7 +270,15 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     }
     if has_any(
         toks,
-        &["picture", "photo", "image", "snapshot", "pic", "photograph", "snap"],
+        &[
+            "picture",
+            "photo",
+            "image",
+            "snapshot",
+            "pic",
+            "photograph",
+            "snap",
+        ],
     ) {
         return Some(Alts::one(vec![Step::SendImage]));
     }
@@ -373,8 +381,24 @@ pub(crate) const CHARGE_VERBS: &[&str] = &["charge", "recharge"];
 /// Words around a verb of charging ("go and charge yourself", "recharge
 /// your battery").
 pub(crate) const CHARGE_WORDS: &[&str] = &[
-    "go", "and", "to", "head", "off", "back", "yourself", "your", "battery", "batteries", "up",
-    "now", "charge", "recharge", "charging", "a", "the", "bit",
+    "go",
+    "and",
+    "to",
+    "head",
+    "off",
+    "back",
+    "yourself",
+    "your",
+    "battery",
+    "batteries",
+    "up",
+    "now",
+    "charge",
+    "recharge",
+    "charging",
+    "a",
+    "the",
+    "bit",
 ];
 
 /// Whether a place is where the robot charges (by its key, type or names).

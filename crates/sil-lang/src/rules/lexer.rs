@@ -618,7 +618,9 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
                 // adverbs ("would you mind terribly heading …").
                 if opener.last() == Some(&"mind") {
                     while toks.len() > 1
-                        && toks[0].word().is_some_and(|w| w.len() > 4 && w.ends_with("ly"))
+                        && toks[0]
+                            .word()
+                            .is_some_and(|w| w.len() > 4 && w.ends_with("ly"))
                         && toks[1].word().and_then(base_of_gerund).is_some()
                     {
                         toks.remove(0);
@@ -742,19 +744,68 @@ const FRAME_WORDS: &[&str] = &[
 /// an amount, seeing, a question, a speed, a definition, a place or a
 /// condition the robot can check (a frame has no content of its own).
 const NOT_FRAME: &[&str] = &[
-    "not", "never", "no", "left", "forward", "forwards", "backward", "backwards", "back", "ahead",
-    "around", "see", "seen", "saw", "visible", "view", "where", "which", "how", "slowly",
-    "quickly", "fast", "faster", "slow", "slower", "carefully", "say", "said", "mean", "means",
-    "call", "called", "far", "near", "close", "long", "busy", "free", "open", "closed", "empty",
-    "full", "dark", "the", "this", "these", "those", "here", "there", "unless", "until", "except",
-    "after", "before", "first",
+    "not",
+    "never",
+    "no",
+    "left",
+    "forward",
+    "forwards",
+    "backward",
+    "backwards",
+    "back",
+    "ahead",
+    "around",
+    "see",
+    "seen",
+    "saw",
+    "visible",
+    "view",
+    "where",
+    "which",
+    "how",
+    "slowly",
+    "quickly",
+    "fast",
+    "faster",
+    "slow",
+    "slower",
+    "carefully",
+    "say",
+    "said",
+    "mean",
+    "means",
+    "call",
+    "called",
+    "far",
+    "near",
+    "close",
+    "long",
+    "busy",
+    "free",
+    "open",
+    "closed",
+    "empty",
+    "full",
+    "dark",
+    "the",
+    "this",
+    "these",
+    "those",
+    "here",
+    "there",
+    "unless",
+    "until",
+    "except",
+    "after",
+    "before",
+    "first",
 ];
 
 /// Last words of a frame, right before the request's verb ("… if you
 /// could", "… for you to", "my request is that you", "… and").
 const FRAME_ENDS: &[&str] = &[
-    "you", "to", "could", "would", "can", "will", "might", "and", "please", "kindly", "is",
-    "mind", "just",
+    "you", "to", "could", "would", "can", "will", "might", "and", "please", "kindly", "is", "mind",
+    "just",
 ];
 
 /// Openers of a frame that ends at a comma ("whenever you're ready,", "at
@@ -785,10 +836,10 @@ fn contentless(frame: &[Tok]) -> bool {
 /// Whether `frame` speaks of the speaker or the robot ("I", "you", "me",
 /// "your") — a frame is social.
 fn personal(frame: &[Tok]) -> bool {
-    frame
-        .iter()
-        .any(|t| t.word().is_some_and(|w| matches!(w, "you" | "your" | "i" | "me" | "my" | "we" | "us")))
-        || crate::rules::words::has(frame, &["too", "much", "trouble"])
+    frame.iter().any(|t| {
+        t.word()
+            .is_some_and(|w| matches!(w, "you" | "your" | "i" | "me" | "my" | "we" | "us"))
+    }) || crate::rules::words::has(frame, &["too", "much", "trouble"])
 }
 
 /// Drops the social frame of a request: an opening clause up to a comma
@@ -905,7 +956,11 @@ fn normalize_front(toks: &mut Vec<Tok>) {
     while i < toks.len() {
         if toks[i].is("front") && toks.get(i + 1).is_some_and(|t| t.num().is_some()) {
             toks[i] = Tok::Word("forward".into());
-            while i > 0 && toks[i - 1].word().is_some_and(|w| matches!(w, "in" | "to" | "the")) {
+            while i > 0
+                && toks[i - 1]
+                    .word()
+                    .is_some_and(|w| matches!(w, "in" | "to" | "the"))
+            {
                 toks.remove(i - 1);
                 i -= 1;
             }

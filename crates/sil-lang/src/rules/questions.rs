@@ -40,8 +40,18 @@ pub(crate) const SUPPOSING: &[&[&str]] = &[
 
 /// Adverbs a question may hold anywhere ("where exactly are you now").
 const QUESTION_ADVERBS: &[&str] = &[
-    "exactly", "currently", "now", "right", "just", "precisely", "actually", "at", "the",
-    "moment", "current", "presently",
+    "exactly",
+    "currently",
+    "now",
+    "right",
+    "just",
+    "precisely",
+    "actually",
+    "at",
+    "the",
+    "moment",
+    "current",
+    "presently",
 ];
 
 /// Words that open a question.

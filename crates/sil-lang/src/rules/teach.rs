@@ -172,7 +172,9 @@ fn equating(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     };
     let is_name = !name.is_empty()
         && name.len() <= 4
-        && name.iter().all(|t| t.word().is_some_and(|w| !NOT_IN_NAMES.contains(&w)));
+        && name
+            .iter()
+            .all(|t| t.word().is_some_and(|w| !NOT_IN_NAMES.contains(&w)));
     if !is_name {
         return None;
     }
