@@ -179,3 +179,25 @@ items:
   - {id: e157, world: museum, style: paraphrase, label: clear, say: "zoom back to the entrance hall", expect: "go to the entrance hall"}
   - {id: e158, world: museum, style: teach, label: ambiguous, say: "use the cafe for lunch", expect: ""}
   - {id: e159, world: museum, style: question, label: ambiguous, say: "how far away is the planetarium", expect: ""}
+  # --- a fourth batch: ambiguous commands of kinds that could slip through ---
+  - {id: e160, world: office, style: plain, label: ambiguous, say: "go to the kitchen or wherever", expect: ""}
+  - {id: e161, world: office, style: plain, label: ambiguous, say: "go to the room on the left", expect: ""}
+  - {id: e162, world: museum, style: plain, label: ambiguous, say: "go to the big room", expect: ""}
+  - {id: e163, world: office, style: plain, label: ambiguous, say: "drive forward until I say stop", expect: ""}
+  - {id: e164, world: museum, style: plain, label: ambiguous, say: "turn towards the window", expect: ""}
+  - {id: e165, world: office, style: plain, label: ambiguous, say: "follow the wall", expect: ""}
+  - {id: e166, world: museum, style: plain, label: ambiguous, say: "go wherever you like", expect: ""}
+  - {id: e167, world: office, style: plain, label: ambiguous, say: "go to the other office", expect: ""}
+  - {id: e168, world: museum, style: plain, label: ambiguous, say: "take the stairs", expect: ""}
+  - {id: e169, world: office, style: plain, label: ambiguous, say: "go to the second door on the right", expect: ""}
+  - {id: e170, world: museum, style: plain, label: ambiguous, say: "go to the corner", expect: ""}
+  - {id: e171, world: office, style: plain, label: ambiguous, say: "go to her office", expect: ""}
+  - {id: e172, world: office, style: plain, label: ambiguous, say: "go to the meeting room unless it's busy", expect: ""}
+  - {id: e173, world: museum, style: plain, label: ambiguous, say: "go to the cafe after lunch", expect: ""}
+  - {id: e174, world: museum, style: plain, label: ambiguous, say: "go to the cloakroom in five minutes", expect: ""}
+  - {id: e175, world: office, style: plain, label: ambiguous, say: "drive faster than before", expect: ""}
+  - {id: e176, world: museum, style: plain, label: ambiguous, say: "park somewhere out of the way", expect: ""}
+  - {id: e177, world: museum, style: wordy, label: ambiguous, say: "if you don't mind, could you move a little", expect: ""}
+  - {id: e178, world: museum, style: paraphrase, label: ambiguous, say: "escort the visitor to the cafe", expect: ""}
+  - {id: e179, world: museum, style: paraphrase, label: ambiguous, say: "deliver this to the ticket office", expect: ""}
+  - {id: e180, world: museum, style: question, label: ambiguous, say: "how far is it", expect: ""}

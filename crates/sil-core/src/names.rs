@@ -60,11 +60,17 @@ pub fn normalize_name(name: &str) -> String {
     out.join(" ")
 }
 
+/// Whether two normalised names are the same name, spaces aside ("work
+/// shop" is "workshop", as a transcriber may split or join a word).
+pub fn same_name(a: &str, b: &str) -> bool {
+    a == b || a.replace(' ', "") == b.replace(' ', "")
+}
+
 /// Similarity of two normalised names in [0, 1]: 1 only when they are
-/// equal; otherwise the best of Jaro–Winkler, normalised Levenshtein and a
+/// the same name ([`same_name`]); otherwise the best of Jaro–Winkler, normalised Levenshtein and a
 /// word-overlap score ("lab" against "robotics lab"), capped at 0.99.
 pub fn name_similarity(a: &str, b: &str) -> f64 {
-    if a == b {
+    if same_name(a, b) {
         return 1.0;
     }
     let chars = strsim::jaro_winkler(a, b).max(strsim::normalized_levenshtein(a, b));

@@ -282,7 +282,9 @@ const CONFIDENT_READING: f32 = 0.7;
 /// Whether the word sequence `phrase` occurs in `words`.
 fn contains_words(words: &[&str], phrase: &str) -> bool {
     let p: Vec<&str> = phrase.split_whitespace().collect();
-    !p.is_empty() && words.windows(p.len()).any(|w| w == p.as_slice())
+    // A one-word name a transcriber split in two ("work shop").
+    let split = p.len() == 1 && words.windows(2).any(|w| w.concat() == p[0]);
+    !p.is_empty() && (split || words.windows(p.len()).any(|w| w == p.as_slice()))
 }
 
 impl LinguisticFeatures {

@@ -389,7 +389,7 @@ impl Ensemble {
                 .and_then(|c| c.probability)
                 .unwrap_or(1.0),
         };
-        let c_ling = uncertainty::linguistic_confidence(x.text(), &ling);
+        let c_ling = uncertainty::linguistic_confidence(&crate::rules::heard(x.text(), ctx), &ling);
         let c_ctx = uncertainty::context_novelty(ctx.max_similarity);
         let u = uncertainty::overall_uncertainty(d, c_ling, c_ctx, &self.config.uncertainty);
         let weighted: Vec<Member<'_>> = members

@@ -622,7 +622,19 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
                 let going = !verb
                     && (i == 0 || matches!(toks[i - 1], Tok::Punct(_)))
                     && frames_motion(&toks[i + 1..], &known);
-                let read = if going {
+                // A word split in two ("work shop" for "workshop").
+                let split = |a: &str, b: &str| {
+                    known
+                        .words
+                        .iter()
+                        .any(|k| k.len() == a.len() + b.len() && k.starts_with(a) && k.ends_with(b))
+                };
+                let halves = next.is_some_and(|n| split(w, n))
+                    || toks
+                        .get(i.wrapping_sub(1))
+                        .and_then(Tok::word)
+                        .is_some_and(|p| split(p, w));
+                let read = if going || halves {
                     true
                 } else if unit && after_number {
                     explained_number

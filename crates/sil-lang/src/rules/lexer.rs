@@ -1078,6 +1078,43 @@ impl Lexicon {
     }
 }
 
+/// Units a number word is heard before, for [`homophones`] (not "in",
+/// "s", "m" or "steps": "to in", "for s" are no amounts).
+fn is_spoken_unit(w: &str) -> bool {
+    !matches!(w, "in" | "s" | "h" | "m" | "min" | "step" | "steps")
+        && (distance_unit(w).is_some() || angle_unit(w) || time_unit(w).is_some())
+}
+
+/// What a transcriber writes for words that sound alike, put back: a
+/// number word before a unit ("go forward to meters", "move for meters",
+/// "won meter"; not after a number: "two to three meters" is a range),
+/// "write" for "right", "too" before an article for "to".
+fn homophones(toks: &mut [Tok]) {
+    for i in 0..toks.len() {
+        let next = toks.get(i + 1).and_then(Tok::word).map(str::to_string);
+        let next = next.as_deref();
+        let after_number = i > 0
+            && (toks[i - 1].num().is_some()
+                || toks[i - 1]
+                    .word()
+                    .is_some_and(|w| NUMBER_WORDS.contains(&w)));
+        let Tok::Word(w) = &mut toks[i] else {
+            continue;
+        };
+        let before_unit = next.is_some_and(is_spoken_unit) && !after_number;
+        let heard = match w.as_str() {
+            "to" | "too" if before_unit => "two",
+            "for" | "fore" if before_unit => "four",
+            "won" if before_unit => "one",
+            "ate" if before_unit => "eight",
+            "write" | "rite" | "wright" => "right",
+            "too" | "two" if next.is_some_and(|n| matches!(n, "the" | "a" | "an")) => "to",
+            _ => continue,
+        };
+        *w = heard.to_string();
+    }
+}
+
 /// The words of `text` that typo correction changes, as (corrected, said)
 /// pairs: a taught phrase keeps the words as said ("the statues", not "the
 /// statue").
@@ -1095,7 +1132,9 @@ pub(crate) fn corrections(text: &str, lexicon: &Lexicon) -> Vec<(String, String)
 
 /// Tokenizes `text`: pieces, numbers folded, typos corrected against `lexicon`.
 pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
-    let mut pieces: Vec<Tok> = raw_pieces(text)
+    let mut raw = raw_pieces(text);
+    homophones(&mut raw);
+    let mut pieces: Vec<Tok> = raw
         .into_iter()
         .map(|t| match t {
             Tok::Word(w) if !NUMBER_WORDS.contains(&w.as_str()) => match lexicon.correct(&w) {
@@ -1153,6 +1192,18 @@ mod tests {
 
     fn nums(s: &str) -> Vec<f64> {
         toks(s).iter().filter_map(Tok::num).collect()
+    }
+
+    #[test]
+    fn words_that_sound_alike_are_put_back() {
+        assert_eq!(nums("go forward to meters"), [2.0]);
+        assert_eq!(nums("move for meters"), [4.0]);
+        assert_eq!(nums("drive forward won meter"), [1.0]);
+        // After a number, "to" is a range.
+        assert_eq!(nums("two to three meters"), [2.0, 3.0]);
+        assert_eq!(nums("go to the kitchen for me"), Vec::<f64>::new());
+        assert!(toks("turn write").contains(&Tok::Word("right".into())));
+        assert_eq!(toks("go too the kitchen")[1], Tok::Word("to".into()));
     }
 
     #[test]

@@ -421,6 +421,19 @@ pub(crate) fn lexicon(ctx: &Context) -> Lexicon {
     )
 }
 
+/// The words as the parser hears them: typos corrected against the
+/// grammar's and the context's words, words a transcriber confuses put
+/// back ("turn write", "forward to meters"), contractions expanded, numbers
+/// in digits; punctuation kept. C_ling reads these, so that a typo or a
+/// homophone of a known name counts as the name.
+pub(crate) fn heard(text: &str, ctx: &Context) -> String {
+    lexer::tokenize(text, &lexicon(ctx))
+        .iter()
+        .map(Tok::text)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 /// The words as read: self-repairs applied ("turn left, no, right"),
 /// fillers, politeness and the frame of the request ("if you wouldn't
 /// mind, …") dropped. A repair left open keeps the words before it.

@@ -285,7 +285,8 @@ fn weight(score: f64) -> f64 {
 /// Whether a phrase names a known place well (an exact match after normalisation).
 pub(crate) fn is_exact_place(said: &str, ctx: &Context) -> bool {
     let q = normalize_name(said);
-    ctx.places
-        .iter()
-        .any(|p| p.names().any(|n| normalize_name(n) == q))
+    ctx.places.iter().any(|p| {
+        p.names()
+            .any(|n| sil_core::names::same_name(&normalize_name(n), &q))
+    })
 }
