@@ -180,36 +180,85 @@ impl EncoderLayer {
         seq: usize,
         bias: Option<&AttentionBias>,
     ) -> Vec<f32> {
-        let (heads, d) = (self.heads, self.head_dim);
-        let hidden = heads * d;
-        let mut context = vec![0f32; batch * seq * hidden];
-        let arch = pulp::Arch::new();
-        context
-            .par_chunks_mut(seq * hidden)
-            .enumerate()
-            .for_each(|(b, out)| {
-                arch.dispatch(SequenceAttention {
-                    qkv: &qkv[b * seq * 3 * hidden..][..seq * 3 * hidden],
-                    out,
-                    bias: bias.map(|bias| (bias, b)),
-                    seq,
-                    heads,
-                    head_dim: d,
-                })
-            });
-        context
+        // Blocks of query rows, so that a batch of fewer sequences than
+        // threads (one long sentence) still keeps every thread busy; each
+        // block transposes its head's keys again (seq · head_dim copies
+        // against block · seq · head_dim multiply-adds).
+        let rows_per_block = attention_block(seq, batch, rayon::current_num_threads());
+        attend(
+            qkv,
+            batch,
+            seq,
+            (self.heads, self.head_dim),
+            bias,
+            rows_per_block,
+        )
     }
 }
 
-/// The attention of one sequence, every head: a pulp operation, so that it
+/// Scaled dot-product attention of `batch` sequences of `seq` rows
+/// (`(heads, head_dim)` each), in tasks of `rows_per_block` query rows; the
+/// result does not depend on the blocks (every sum runs in the same order).
+fn attend(
+    qkv: &[f32],
+    batch: usize,
+    seq: usize,
+    (heads, d): (usize, usize),
+    bias: Option<&AttentionBias>,
+    rows_per_block: usize,
+) -> Vec<f32> {
+    let hidden = heads * d;
+    let mut context = vec![0f32; batch * seq * hidden];
+    let arch = pulp::Arch::new();
+    let blocks: Vec<(usize, usize, &mut [f32])> = context
+        .chunks_mut(seq * hidden)
+        .enumerate()
+        .flat_map(|(b, out)| {
+            out.chunks_mut(rows_per_block * hidden)
+                .enumerate()
+                .map(move |(k, rows)| (b, k * rows_per_block, rows))
+        })
+        .collect();
+    blocks.into_par_iter().for_each(|(b, first, out)| {
+        arch.dispatch(SequenceAttention {
+            qkv: &qkv[b * seq * 3 * hidden..][..seq * 3 * hidden],
+            out,
+            first,
+            bias: bias.map(|bias| (bias, b)),
+            seq,
+            heads,
+            head_dim: d,
+        })
+    });
+    context
+}
+
+/// Query rows per attention task: a whole sequence when the batch has a
+/// sequence for every thread, else blocks of at least [`MIN_BLOCK_ROWS`]
+/// rows, about two per thread over the batch.
+fn attention_block(seq: usize, batch: usize, threads: usize) -> usize {
+    if batch >= threads || seq <= MIN_BLOCK_ROWS {
+        return seq.max(1);
+    }
+    let per_sequence = (2 * threads).div_ceil(batch.max(1));
+    seq.div_ceil(per_sequence).max(MIN_BLOCK_ROWS)
+}
+
+/// Fewest query rows an attention task takes.
+const MIN_BLOCK_ROWS: usize = 32;
+
+/// The attention of a block of one sequence's query rows, every head
+/// (`first` is the block's first row): a pulp operation, so that it
 /// is compiled for the widest vectors the CPU has (chosen at run time; the
 /// order of every sum is fixed by the code, so the result is the same on
 /// every CPU).
 struct SequenceAttention<'a> {
     /// `seq` rows of queries, keys and values.
     qkv: &'a [f32],
-    /// `seq` context rows, zeroed.
+    /// The block's context rows, zeroed.
     out: &'a mut [f32],
+    /// The sequence's row the block starts at.
+    first: usize,
     /// The bias and this sequence's index in it.
     bias: Option<(&'a AttentionBias, usize)>,
     seq: usize,
@@ -225,12 +274,14 @@ impl WithSimd for SequenceAttention<'_> {
         let Self {
             qkv: rows,
             out,
+            first,
             bias,
             seq,
             heads,
             head_dim: d,
         } = self;
         let hidden = heads * d;
+        let block = out.len() / hidden;
         let mut scores = vec![0f32; seq];
         // One head's keys transposed, `keys[c · seq + j]`: a query's scores
         // are then `head_dim` multiply-adds over all keys at once, each
@@ -243,7 +294,8 @@ impl WithSimd for SequenceAttention<'_> {
                     keys[c * seq + j] = v;
                 }
             }
-            for i in 0..seq {
+            for r in 0..block {
+                let i = first + r;
                 let q = &rows[i * 3 * hidden + head * d..][..d];
                 scores.fill(0.0);
                 for (&qc, kc) in q.iter().zip(keys.chunks_exact(seq)) {
@@ -257,7 +309,7 @@ impl WithSimd for SequenceAttention<'_> {
                     }
                 }
                 softmax(&mut scores);
-                let ctx = &mut out[i * hidden + head * d..][..d];
+                let ctx = &mut out[r * hidden + head * d..][..d];
                 for (j, &p) in scores.iter().enumerate() {
                     let v = &rows[j * 3 * hidden + 2 * hidden + head * d..][..d];
                     for (c, &vv) in ctx.iter_mut().zip(v) {
@@ -269,18 +321,45 @@ impl WithSimd for SequenceAttention<'_> {
     }
 }
 
-/// Softmax in place, shifted by the maximum.
+/// Softmax in place, shifted by the maximum: the exponentials in one
+/// vectorised pass ([`exp_nonpositive`]), then their sum in order.
 #[inline(always)]
 fn softmax(v: &mut [f32]) {
     let max = v.iter().fold(f32::NEG_INFINITY, |m, &x| m.max(x));
-    let mut sum = 0.0;
     for x in v.iter_mut() {
-        *x = (*x - max).exp();
-        sum += *x;
+        *x = exp_nonpositive(*x - max);
     }
+    let sum: f32 = v.iter().sum();
     for x in v.iter_mut() {
         *x /= sum;
     }
+}
+
+/// e^x for x ≤ 0 (a softmax's shifted scores), within 2 ulp of `f32::exp`
+/// down to e^-87 (≈ 1.6e-38; below, that value): x = n·ln 2 + r with
+/// |r| ≤ ln 2 / 2, e^r by Cephes' degree-7 polynomial, 2^n in the exponent
+/// bits. Plain arithmetic without branches, so that the compiler
+/// vectorises the loop; the same bits on every CPU (no fused operations).
+#[inline(always)]
+pub(crate) fn exp_nonpositive(x: f32) -> f32 {
+    const LN2_HI: f32 = 0.693_359_4;
+    const LN2_LO: f32 = -2.121_944_4e-4;
+    const P: [f32; 6] = [
+        1.987_569_1e-4,
+        1.398_2e-3,
+        8.333_452e-3,
+        4.166_579_6e-2,
+        0.166_666_65,
+        0.5,
+    ];
+    // Rounds to the nearest integer (ties to even) for |v| < 2^22.
+    const ROUND: f32 = 12_582_912.0;
+    let x = x.clamp(-87.0, 0.0);
+    let n = (x * std::f32::consts::LOG2_E + ROUND) - ROUND;
+    let r = x - n * LN2_HI - n * LN2_LO;
+    let p = P[1..].iter().fold(P[0], |acc, &c| acc * r + c);
+    let e = 1.0 + r + r * r * p;
+    e * f32::from_bits(((n as i32 + 127) << 23) as u32)
 }
 
 /// The additive attention bias of every sequence, head, query and key
@@ -402,6 +481,50 @@ pub fn erf(x: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn exp_of_softmax_scores_is_within_two_ulp() {
+        let mut x = 0.0f32;
+        while x > -87.0 {
+            let (got, want) = (exp_nonpositive(x), x.exp());
+            let ulp = (want.to_bits() as i64 - got.to_bits() as i64).abs();
+            assert!(ulp <= 2, "exp({x}) = {got}, want {want}");
+            x -= 0.001_37;
+        }
+        assert_eq!(exp_nonpositive(0.0), 1.0);
+        assert!(exp_nonpositive(-1e30) < 1e-37);
+        assert!(exp_nonpositive(f32::NEG_INFINITY) < 1e-37);
+    }
+
+    fn pseudo(n: usize, seed: u32) -> Vec<f32> {
+        let mut x = seed;
+        (0..n)
+            .map(|_| {
+                x = x.wrapping_mul(1_103_515_245).wrapping_add(12345);
+                (x >> 8) as f32 / (1u32 << 23) as f32 - 1.0
+            })
+            .collect()
+    }
+
+    #[test]
+    fn attention_does_not_depend_on_its_blocks() {
+        for d in [8, 32] {
+            blocks_agree(d);
+        }
+        assert_eq!(attention_block(45, 2, 2), 45);
+        assert_eq!(attention_block(384, 1, 2), 96);
+        assert_eq!(attention_block(40, 1, 2), 32);
+    }
+
+    fn blocks_agree(d: usize) {
+        let (batch, seq, heads) = (2, 45, 3);
+        let hidden = heads * d;
+        let qkv = pseudo(batch * seq * 3 * hidden, 12345);
+        let whole = attend(&qkv, batch, seq, (heads, d), None, seq);
+        for rows in [1, 7, 32, 44] {
+            assert_eq!(attend(&qkv, batch, seq, (heads, d), None, rows), whole);
+        }
+    }
 
     #[test]
     fn erf_matches_known_values() {
