@@ -134,7 +134,9 @@ const VAGUE: &[&str] = &[
     "stuff",
 ];
 /// "around" is vague before an amount ("around 2 m"), not in "turn around".
-const VAGUE_AROUND_AFTER: &[&str] = &["turn", "spin", "look", "swing", "come", "walk", "drive"];
+const VAGUE_AROUND_AFTER: &[&str] = &[
+    "turn", "spin", "look", "swing", "come", "walk", "drive", "halfway", "way",
+];
 /// Deictic phrases, longest first (a longer one consumes its words, so
 /// "over there" counts once).
 const DEICTIC: &[&[&str]] = &[
@@ -203,6 +205,10 @@ fn count_deictic(words: &[&str]) -> (u32, Option<usize>) {
                     ["it"] => {
                         prev.is_some_and(|p| DUMMY_IT_BEFORE.contains(&p))
                             || next.is_some_and(|w| DUMMY_IT_AFTER.contains(&w))
+                    }
+                    // "face the other way" points at no earlier thing.
+                    ["the", "other"] => {
+                        next.is_some_and(|w| matches!(w, "way" | "direction" | "side"))
                     }
                     _ => false,
                 };

@@ -268,19 +268,23 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     {
         return Some(Alts::one(vec![Step::Stop]));
     }
-    if has_any(
-        toks,
-        &[
-            "picture",
-            "photo",
-            "image",
-            "snapshot",
-            "pic",
-            "photograph",
-            "snap",
-        ],
-    ) {
-        return Some(Alts::one(vec![Step::SendImage]));
+    let image = |w: &str| {
+        IMAGE_NOUNS.contains(&w) || IMAGE_NOUNS.iter().any(|n| w.strip_suffix('s') == Some(n))
+    };
+    if let Some(at) = toks.iter().position(|t| t.word().is_some_and(image)) {
+        // "take two pictures": that many.
+        let count = at
+            .checked_sub(1)
+            .and_then(|i| toks[i].num())
+            .filter(|n| n.fract() == 0.0 && (2.0..=20.0).contains(n));
+        let one = vec![Step::SendImage];
+        return Some(Alts::one(match count {
+            Some(n) => vec![Step::Repeat {
+                times: n as u32,
+                steps: one,
+            }],
+            None => one,
+        }));
     }
     if matches!(first, "describe")
         || has(toks, &["look", "around"])
@@ -347,6 +351,16 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     if let Some(a) = charging(toks, p) {
         return Some(a);
     }
+    // "cafe then cloakroom then back": back to where this turn began.
+    let only_back = toks.iter().all(|t| {
+        t.word()
+            .is_some_and(|w| matches!(w, "back" | "again" | "here"))
+    });
+    if p.refs.moved && only_back && has_any(toks, &["back"]) {
+        return Some(Alts::one(vec![Step::Navigate {
+            to: PlaceRef::TurnStart,
+        }]));
+    }
     if let Some(a) = navigation(toks, p) {
         return Some(a);
     }
@@ -374,6 +388,17 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     }
     None
 }
+
+/// Nouns of a camera image (and their plurals, with an "s").
+const IMAGE_NOUNS: &[&str] = &[
+    "picture",
+    "photo",
+    "image",
+    "snapshot",
+    "pic",
+    "photograph",
+    "snap",
+];
 
 /// Verbs of charging the robot's battery.
 pub(crate) const CHARGE_VERBS: &[&str] = &["charge", "recharge"];

@@ -634,7 +634,10 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
                         .get(i.wrapping_sub(1))
                         .and_then(Tok::word)
                         .is_some_and(|p| split(p, w));
-                let read = if going || halves {
+                // "…, second the workshop": the ordinal opens a clause.
+                let ordinal = super::sequence::ORDINALS.contains(&w.as_str())
+                    && matches!(toks.get(i.wrapping_sub(1)), Some(Tok::Punct(',')));
+                let read = if going || halves || ordinal {
                     true
                 } else if unit && after_number {
                     explained_number

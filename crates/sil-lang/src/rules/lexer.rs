@@ -639,6 +639,11 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         }
     }
     normalize_nav_phrases(toks);
+    for phrase in AROUND_PHRASES {
+        if let Some(i) = crate::rules::words::find(toks, phrase) {
+            toks.splice(i..i + phrase.len(), [Tok::Word("around".into())]);
+        }
+    }
     normalize_front(toks);
     strip_request_frame(toks);
     // "… for me", "… thank you" at the end.
@@ -916,6 +921,9 @@ fn strip_frame_before_verb(toks: &mut Vec<Tok>) {
         }
     }
 }
+
+/// Ways of saying "turn around" (half a turn).
+const AROUND_PHRASES: &[&[&str]] = &[&["halfway", "around"], &["half", "way", "around"]];
 
 /// Ways of saying "go to", as people do ("make a trip to the lab",
 /// "swing by the office", "pay a visit to the kitchen").

@@ -71,7 +71,17 @@ pub(crate) fn object_phrase(toks: &[Tok]) -> String {
     lead.extend_from_slice(ADJECTIVES);
     let p = trim_trailing(
         trim_leading(toks, &lead),
-        &["please", "again", "now", "there"],
+        &[
+            "please",
+            "again",
+            "now",
+            "there",
+            "anywhere",
+            "somewhere",
+            "yet",
+            "today",
+            "all",
+        ],
     );
     words(p)
 }

@@ -90,6 +90,11 @@ const SEPARATORS: &[&[&str]] = &[
     &["finally"],
 ];
 
+/// Ordinals that open a clause after a comma ("first go to the kitchen,
+/// second the workshop"; "the second aisle" is a name).
+pub(crate) const ORDINALS: &[&str] =
+    &["second", "secondly", "third", "thirdly", "fourth", "lastly"];
+
 /// The clauses of `toks`, in order; separators dropped, a question mark kept
 /// at the end of its clause.
 pub(crate) fn split(toks: &[Tok]) -> Vec<&[Tok]> {
@@ -108,6 +113,15 @@ pub(crate) fn split(toks: &[Tok]) -> Vec<&[Tok]> {
             }
             Tok::Punct(',') => {
                 let next = toks.get(i + 1);
+                if next
+                    .and_then(Tok::word)
+                    .is_some_and(|w| ORDINALS.contains(&w))
+                {
+                    out.push(&toks[start..i]);
+                    i += 2;
+                    start = i;
+                    continue;
+                }
                 let starts_clause = next
                     .and_then(Tok::word)
                     .is_some_and(|w| CLAUSE_STARTS.contains(&w))
