@@ -226,3 +226,27 @@ fn verbs_are_read_by_their_frame_and_charging_goes_to_the_charger() {
     let (got, _) = best("go in front of the cloakroom", &gallery());
     assert!(!got.starts_with("drive forward"), "{got}");
 }
+
+#[test]
+fn turns_counts_and_orders_said_other_ways() {
+    assert_reads(
+        &[
+            ("turn halfway around", "rotate 180°"),
+            (
+                "first go to the foyer, second the cloakroom",
+                "go to the foyer, then go to the cloakroom",
+            ),
+            // An ordinal inside a name is the name.
+            ("go to the second gallery", "go to the gallery 2"),
+            (
+                "go to the foyer and take two pictures",
+                "go to the foyer, then send you a camera image 2 times",
+            ),
+            (
+                "foyer then cloakroom then back",
+                "go to the foyer, then go to the cloakroom, then go to where I am now",
+            ),
+        ],
+        &gallery(),
+    );
+}
