@@ -44,3 +44,23 @@ items:
   - {id: g036, world: warehouse, style: plain, label: ambiguous, say: "put the box on the shelf", expect: ""}
   - {id: g037, world: warehouse, style: plain, label: ambiguous, say: "go to the aisle next to the break room", expect: ""}
   - {id: g038, world: museum, style: plain, label: ambiguous, say: "turn the lights off in gallery 1", expect: ""}
+  # --- other frames of a request ---
+  - {id: g039, world: museum, style: wordy, label: clear, say: "I'd be grateful if you could go to the cafe", expect: "go to the cafe"}
+  - {id: g040, world: museum, style: wordy, label: clear, say: "do you think you could go to the cafe", expect: "go to the cafe"}
+  - {id: g041, world: museum, style: wordy, label: clear, say: "is there any chance you could go to the cafe", expect: "go to the cafe"}
+  - {id: g042, world: museum, style: wordy, label: clear, say: "would you be able to go to the cafe", expect: "go to the cafe"}
+  - {id: g043, world: museum, style: wordy, label: clear, say: "could I ask you to go to the cafe", expect: "go to the cafe"}
+  - {id: g044, world: museum, style: wordy, label: clear, say: "I'd appreciate it if you'd head to the cloakroom", expect: "go to the cloakroom"}
+  - {id: g045, world: museum, style: wordy, label: clear, say: "please, if you can, go to the cloakroom", expect: "go to the cloakroom"}
+  - {id: g046, world: museum, style: wordy, label: clear, say: "the next thing I need is for you to go to the cafe", expect: "go to the cafe"}
+  - {id: g047, world: museum, style: wordy, label: clear, say: "it'd be really helpful if you drove forward two meters", expect: "drive forward 2 m"}
+  - {id: g048, world: museum, style: wordy, label: clear, say: "how about you go to the cafe", expect: "go to the cafe"}
+  - {id: g049, world: museum, style: wordy, label: clear, say: "why don't you go to the cafe", expect: "go to the cafe"}
+  - {id: g050, world: museum, style: wordy, label: clear, say: "you should go to the cafe", expect: "go to the cafe"}
+  - {id: g051, world: museum, style: wordy, label: clear, say: "you can go to the cafe now", expect: "go to the cafe"}
+  - {id: g052, world: museum, style: wordy, label: clear, say: "feel free to go to the cafe", expect: "go to the cafe"}
+  - {id: g053, world: museum, style: wordy, label: clear, say: "go ahead and drive to the cafe", expect: "go to the cafe"}
+  - {id: g054, world: museum, style: wordy, label: clear, say: "mind going to the cafe?", expect: "go to the cafe"}
+  - {id: g055, world: museum, style: wordy, label: clear, say: "care to go to the cafe?", expect: "go to the cafe"}
+  - {id: g056, world: museum, style: wordy, label: ambiguous, say: "why don't you go somewhere", expect: ""}
+  - {id: g057, world: museum, style: wordy, label: ambiguous, say: "I don't want you to go to the cafe", expect: ""}

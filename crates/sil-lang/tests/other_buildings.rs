@@ -250,3 +250,21 @@ fn turns_counts_and_orders_said_other_ways() {
         &gallery(),
     );
 }
+
+#[test]
+fn suggestions_are_requests_and_a_negation_is_not() {
+    assert_reads(
+        &[
+            ("why don't you go to the foyer", "go to the foyer"),
+            ("how about going to the foyer", "go to the foyer"),
+            ("feel free to go to the foyer", "go to the foyer"),
+            (
+                "I'd appreciate it if you'd head to the cloakroom",
+                "go to the cloakroom",
+            ),
+        ],
+        &gallery(),
+    );
+    let (got, unread) = best("I don't want you to go to the foyer", &gallery());
+    assert!(got != "go to the foyer" || !unread.is_empty(), "{got}");
+}

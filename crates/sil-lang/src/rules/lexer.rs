@@ -254,6 +254,11 @@ fn push_word(out: &mut Vec<Tok>, w: &str) {
         "there's" => &["there", "is"],
         "let's" => &["let", "us"],
         "i'd" => &["i", "would"],
+        "you'd" => &["you", "would"],
+        "we'd" => &["we", "would"],
+        "it'd" => &["it", "would"],
+        "that'd" => &["that", "would"],
+        "you've" => &["you", "have"],
         "i'm" => &["i", "am"],
         "you're" => &["you", "are"],
         "don't" => &["do", "not"],
@@ -552,6 +557,11 @@ const OPENERS: &[&[&str]] = &[
     &["i", "want", "you", "to"],
     &["i", "need", "you", "to"],
     &["would", "you", "mind"],
+    &["why", "do", "not", "you"],
+    &["why", "not"],
+    &["how", "about", "you"],
+    &["how", "about"],
+    &["feel", "free", "to"],
     &["could", "you"],
     &["can", "you"],
     &["would", "you"],
@@ -614,9 +624,10 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
                 && toks[..n].iter().zip(opener.iter()).all(|(t, w)| t.is(w))
             {
                 toks.drain(..n);
-                // "would you mind moving …": the verb's base form, past
-                // adverbs ("would you mind terribly heading …").
-                if opener.last() == Some(&"mind") {
+                // "would you mind moving …", "how about going …": the
+                // verb's base form, past adverbs ("would you mind terribly
+                // heading …").
+                if matches!(opener.last(), Some(&"mind") | Some(&"about")) {
                     while toks.len() > 1
                         && toks[0]
                             .word()
