@@ -710,16 +710,6 @@ struct Known {
 /// Words after a verb of going to a place ("journey to", "wheel yourself
 /// to", "toddle off to").
 const GOING_FRAME: &[&str] = &["to", "into", "towards", "toward"];
-/// Directions after a verb of driving straight ("nudge back 30 cm").
-const STRAIGHT_FRAME: &[&str] = &[
-    "forward",
-    "forwards",
-    "ahead",
-    "back",
-    "backward",
-    "backwards",
-    "straight",
-];
 /// Words that may stand between such a verb and its frame.
 const FRAME_PARTICLES: &[&str] = &[
     "yourself", "on", "over", "off", "down", "up", "right", "along", "across", "back",
@@ -736,7 +726,8 @@ fn frames_motion(after: &[Tok], known: &Known) -> bool {
     (0..=particles.min(3)).any(|j| {
         after.get(j).and_then(Tok::word).is_some_and(|w| {
             (known.going && GOING_FRAME.contains(&w))
-                || (known.straight && STRAIGHT_FRAME.contains(&w))
+                // A direction after a verb of driving straight ("nudge back 30 cm").
+                || (known.straight && super::repair::DIRECTIONS.contains(&w))
         })
     })
 }

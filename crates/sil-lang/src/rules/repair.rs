@@ -41,7 +41,8 @@ const NOT_REPAIR_BEFORE: &[&str] = &[
     "is", "are", "was", "were", "there", "see", "saw", "with", "have", "has", "if", "say", "said",
 ];
 const SIDES: &[&str] = &["left", "right"];
-const DIRECTIONS: &[&str] = &[
+/// Words of a straight drive's direction.
+pub(crate) const DIRECTIONS: &[&str] = &[
     "forward",
     "forwards",
     "ahead",
