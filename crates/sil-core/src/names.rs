@@ -10,7 +10,45 @@
 //! clarification question, not an error.
 
 /// Titles written before a person's name.
-const TITLES: &[&str] = &["mr", "ms", "mrs", "miss", "dr", "prof", "mx"];
+pub const TITLES: &[&str] = &[
+    "mr",
+    "ms",
+    "mrs",
+    "miss",
+    "dr",
+    "prof",
+    "mx",
+    "professor",
+    "doctor",
+    "mister",
+];
+
+/// Words that name the same kind of room in building names ("the women's
+/// bathroom" is the "Women's Restroom"), and plurals said without their
+/// apostrophe ("mens room"), each group's first word standing for all.
+const SYNONYMS: &[&[&str]] = &[
+    &[
+        "restroom", "bathroom", "toilet", "toilets", "washroom", "lavatory", "wc",
+    ],
+    &["lab", "laboratory"],
+    &["men", "mens"],
+    &["women", "womens"],
+    &["children", "childrens"],
+];
+
+/// The word standing for `w`'s group of [`SYNONYMS`] (`w` itself if none).
+pub fn canonical_word(w: &str) -> &str {
+    SYNONYMS.iter().find(|g| g.contains(&w)).map_or(w, |g| g[0])
+}
+
+/// The words of [`SYNONYMS`] that name what `w` names, `w` among them.
+pub fn word_synonyms(w: &str) -> &[&str] {
+    SYNONYMS
+        .iter()
+        .find(|g| g.contains(&w))
+        .copied()
+        .unwrap_or(&[])
+}
 
 /// Normalises a spoken or written name (see the module docs).
 pub fn normalize_name(name: &str) -> String {
@@ -61,9 +99,16 @@ pub fn normalize_name(name: &str) -> String {
 }
 
 /// Whether two normalised names are the same name, spaces aside ("work
-/// shop" is "workshop", as a transcriber may split or join a word).
+/// shop" is "workshop", as a transcriber may split or join a word) and
+/// words of one meaning in building names aside ("bathroom", "restroom").
 pub fn same_name(a: &str, b: &str) -> bool {
-    a == b || a.replace(' ', "") == b.replace(' ', "")
+    let canonical = |s: &str| {
+        s.split(' ')
+            .map(canonical_word)
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    a == b || a.replace(' ', "") == b.replace(' ', "") || canonical(a) == canonical(b)
 }
 
 /// Similarity of two normalised names in [0, 1]: 1 only when they are
@@ -76,14 +121,46 @@ pub fn name_similarity(a: &str, b: &str) -> f64 {
     let chars = strsim::jaro_winkler(a, b).max(strsim::normalized_levenshtein(a, b));
     let wa: Vec<&str> = a.split(' ').collect();
     let wb: Vec<&str> = b.split(' ').collect();
+    // A letter or number that tells rooms apart ("Seminar Room B", "Room
+    // 204") is no typo: the same words with another one (or with one the
+    // name lacks) are another name.
+    let split = |ws: &[&str]| -> (Vec<String>, Vec<String>) {
+        let n = ws.len();
+        let mut designators = Vec::new();
+        let mut rest = Vec::new();
+        for (i, w) in ws.iter().enumerate() {
+            let letter =
+                i + 1 == n && n > 1 && w.len() == 1 && w.chars().all(|c| c.is_ascii_alphabetic());
+            if letter || w.chars().any(|c| c.is_ascii_digit()) {
+                designators.push(w.to_string());
+            } else {
+                rest.push(w.to_string());
+            }
+        }
+        (designators, rest)
+    };
+    let ((da, ra), (db, rb)) = (split(&wa), split(&wb));
+    let other_designator = !da.is_empty()
+        && da != db
+        && (db.is_empty() || da.len() == db.len())
+        && rb.iter().all(|w| ra.contains(w));
     let shared = wa.iter().filter(|w| wb.contains(w)).count() as f64;
     let overlap = if shared > 0.0 {
         0.9 * shared / wa.len().max(wb.len()) as f64 + 0.05
     } else {
         0.0
     };
-    chars.max(overlap).min(0.99)
+    let score = chars.max(overlap).min(0.99);
+    if other_designator {
+        score.min(DESIGNATOR_MISMATCH)
+    } else {
+        score
+    }
 }
+
+/// The highest similarity of names that differ in a letter or number that
+/// tells rooms apart.
+const DESIGNATOR_MISMATCH: f64 = 0.6;
 
 /// A candidate for a spoken name.
 #[derive(Debug, Clone, PartialEq)]
@@ -145,6 +222,17 @@ mod tests {
         assert_eq!(normalize_name("lab 2 b"), "lab 2b");
         assert_eq!(normalize_name("lab number 2"), "lab 2");
         assert_eq!(normalize_name("room no. 101"), "room 101");
+        assert_eq!(normalize_name("professor kim's lab"), "kim lab");
+        assert_eq!(normalize_name("the professor's office"), "professor office");
+        assert!(same_name("women bathroom", "womens restroom"));
+        assert!(same_name("laboratory", "lab"));
+        assert!(!same_name("women bathroom", "men restroom"));
+        assert!(name_similarity("seminar room a", "seminar room b") <= 0.6);
+        assert!(name_similarity("seminar room a", "seminar room") <= 0.6);
+        assert!(name_similarity("seminar room a", "seminar") <= 0.6);
+        assert!(name_similarity("seminar room", "seminar room b") > 0.8);
+        assert!(name_similarity("toilet i guess", "toilet") > 0.6);
+        assert!(name_similarity("gallery 1 and gallery 2", "gallery 1") > 0.6);
         let entries = [
             ("kitchen", vec!["kitchen", "coffee room"]),
             ("robotics_lab", vec!["robotics_lab", "Robotics Lab", "lab"]),

@@ -266,6 +266,8 @@ const POLITE_HEDGES: &[&str] = &[
     "it might be nice",
     "it might be best",
     "it might be a good idea",
+    "might be able to",
+    "may be able to",
 ];
 /// Number words that make a motion specific.
 const NUMBER_WORDS: &[&str] = &[
@@ -288,9 +290,11 @@ const CONFIDENT_READING: f32 = 0.7;
 /// Whether the word sequence `phrase` occurs in `words`.
 fn contains_words(words: &[&str], phrase: &str) -> bool {
     let p: Vec<&str> = phrase.split_whitespace().collect();
-    // A one-word name a transcriber split in two ("work shop").
+    // A one-word name a transcriber split in two ("work shop"), a name of
+    // two words said as one ("mailroom").
     let split = p.len() == 1 && words.windows(2).any(|w| w.concat() == p[0]);
-    !p.is_empty() && (split || words.windows(p.len()).any(|w| w == p.as_slice()))
+    let joined = p.len() > 1 && words.contains(&p.concat().as_str());
+    !p.is_empty() && (split || joined || words.windows(p.len()).any(|w| w == p.as_slice()))
 }
 
 impl LinguisticFeatures {
@@ -327,7 +331,12 @@ impl LinguisticFeatures {
             .iter()
             .enumerate()
             .filter(|(i, w)| {
+                // "what's around you": a place, no amount.
+                let around_someone = bare
+                    .get(i + 1)
+                    .is_some_and(|n| matches!(*n, "you" | "yourself" | "me" | "us"));
                 **w == "around"
+                    && !around_someone
                     && !i
                         .checked_sub(1)
                         .is_some_and(|j| VAGUE_AROUND_AFTER.contains(&bare[j]))
@@ -549,6 +558,8 @@ mod tests {
         assert_eq!(f("go forward around two meters").vague, 0);
         assert_eq!(f("drive roughly 2 m").vague, 0);
         assert_eq!(f("drive roughly a bit").vague, 2);
+        assert_eq!(f("tell me what's around you").vague, 0);
+        assert_eq!(f("I was hoping you might be able to turn left").hedges, 0);
         // A place is specific only if the world (or the session) names it.
         assert!(f("go to the loading bay").underspecified);
         let names = ["loading bay".to_string()];

@@ -167,8 +167,9 @@ impl Context {
 
     /// The words this world and session give names with, for C_ling: every
     /// word of three letters or more of the places' keys, names, aliases and
-    /// room types, of the known objects and of the taught phrases (lower
-    /// case; "Ms. Ortiz's Office" gives "ortiz" and "office").
+    /// room types, of the known objects and of the taught phrases, and each
+    /// name of several words as one word (lower case; "Ms. Ortiz's Office"
+    /// gives "ortiz", "office" and "msortizsoffice", "Mail Room" "mailroom").
     pub fn vocabulary(&self) -> Vec<String> {
         const SKIP: &[&str] = &["the", "and", "for", "with", "from", "into", "near"];
         let names = self
@@ -180,10 +181,18 @@ impl Context {
             .chain(self.preferences.iter().map(|p| p.key.as_str()));
         let mut out: Vec<String> = names
             .flat_map(|n| {
-                n.to_lowercase()
+                let lower = n.to_lowercase();
+                let parts: Vec<&str> = lower
                     .split(|c: char| !c.is_alphanumeric())
+                    .filter(|w| !w.is_empty())
+                    .collect();
+                // A name of several words said as one ("mailroom").
+                let joined = (parts.len() > 1).then(|| parts.concat());
+                parts
+                    .iter()
                     .filter(|w| w.len() >= 3 && !SKIP.contains(w))
-                    .map(str::to_string)
+                    .map(|w| w.to_string())
+                    .chain(joined)
                     .collect::<Vec<_>>()
             })
             .collect();

@@ -470,6 +470,12 @@ impl<'a> Evidence<'a> {
             let mut found = HashSet::new();
             for n in 1..=6.min(words.len()) {
                 for w in words.windows(n) {
+                    // A place's number alone ("go to 206"), a name said
+                    // another way ("the room of professor Kim").
+                    found.extend(crate::rules::places::named_another_way(
+                        &w.join(" "),
+                        self.ctx,
+                    ));
                     // As loosely as the rules parser matches a place phrase,
                     // but only for words that could name something.
                     if !w.iter().any(|x| is_content_word(x)) {

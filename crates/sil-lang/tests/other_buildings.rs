@@ -268,3 +268,121 @@ fn suggestions_are_requests_and_a_negation_is_not() {
     let (got, unread) = best("I don't want you to go to the foyer", &gallery());
     assert!(got != "go to the foyer" || !unread.is_empty(), "{got}");
 }
+
+/// A department floor: a lab named by a professor's title and name, rooms
+/// named by their numbers, a lettered seminar room, two restrooms of one
+/// type and a charging bay.
+fn department() -> Context {
+    let typed = |key: &str, name: &str, aliases: &[&str], room_type: &str| PlaceInfo {
+        room_type: Some(room_type.into()),
+        ..place(key, name, aliases)
+    };
+    Context::with_places(vec![
+        place("corridor", "Corridor", &["hallway"]),
+        typed("kim_lab", "Prof. Kim's Lab", &["vision lab"], "lab"),
+        typed("room_204", "Room 204", &[], "classroom"),
+        typed("room_206", "Room 206", &[], "classroom"),
+        typed(
+            "seminar_room_b",
+            "Seminar Room B",
+            &["seminar room"],
+            "seminar",
+        ),
+        place("mail_room", "Mail Room", &["post room"]),
+        typed("mens_restroom", "Men's Restroom", &["gents"], "restroom"),
+        typed(
+            "womens_restroom",
+            "Women's Restroom",
+            &["ladies"],
+            "restroom",
+        ),
+        place("dean_office", "Dean's Office", &[]),
+        place("robot_bay", "Robot Bay", &["depot"]),
+    ])
+}
+
+#[test]
+fn names_said_another_way_name_the_one_place() {
+    assert_reads(
+        &[
+            ("go to professor kim's lab", "go to the kim lab"),
+            ("go to the room of professor kim", "go to the kim lab"),
+            ("go to room two oh four", "go to the room 204"),
+            ("go to 206", "go to the room 206"),
+            ("go to the mailroom", "go to the mail room"),
+            ("go to the ladies' room", "go to the womens restroom"),
+            ("go to the women's bathroom", "go to the womens restroom"),
+            ("go to the laboratory", "go to the kim lab"),
+        ],
+        &department(),
+    );
+    // Another letter is another room, not a typo of "Seminar Room B".
+    for said in ["go to seminar room a", "go to seminar room c"] {
+        let (got, _) = best(said, &department());
+        assert_ne!(got, "go to the seminar room b", "{said}");
+    }
+    // A room word after words two places share names neither.
+    let (got, _) = best("go to the restroom", &department());
+    assert_ne!(got, "go to the mens restroom");
+}
+
+#[test]
+fn frames_tags_and_hedges_around_a_request_are_skipped() {
+    assert_reads(
+        &[
+            (
+                "I've got a small favour to ask: please go over to the mail room",
+                "go to the mail room",
+            ),
+            (
+                "Could you be a dear and take a photo for me, please?",
+                "send you a camera image",
+            ),
+            (
+                "Right, listen, I'm going to need you to go to the dean's office, okay?",
+                "go to the dean office",
+            ),
+            (
+                "OK so basically the plan is that you go to room 204",
+                "go to the room 204",
+            ),
+            (
+                "Do you think you could go forward, say, two meters or so?",
+                "drive forward 2 m",
+            ),
+            ("make a beeline for the mail room", "go to the mail room"),
+            ("park yourself in the robot bay", "go to the robot bay"),
+            ("grab a shot of the room", "send you a camera image"),
+            ("show me what you see", "send you a camera image"),
+        ],
+        &department(),
+    );
+}
+
+#[test]
+fn a_hesitation_between_commas_repairs_and_a_bare_is_names() {
+    assert_reads(
+        &[
+            (
+                "go to the gents, er, the ladies",
+                "go to the womens restroom",
+            ),
+            ("turn left, wait, no, right", "turn right 90°"),
+            (
+                "the boss's office is the dean's office",
+                "learn that \"boss office\" means: go to the dean office",
+            ),
+        ],
+        &department(),
+    );
+    // Where to go is no name ("the next stop is …" is the retrieval
+    // parser's to read as going).
+    let (got, _) = best("the next stop is the mail room", &department());
+    assert!(!got.starts_with("learn"), "{got}");
+    // A hesitation before a conjunction goes on with the command.
+    let (got, _) = best(
+        "drive forward two meters, um, and then turn left",
+        &department(),
+    );
+    assert_eq!(got, "drive forward 2 m, then turn left 90°");
+}

@@ -271,7 +271,25 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     let image = |w: &str| {
         IMAGE_NOUNS.contains(&w) || IMAGE_NOUNS.iter().any(|n| w.strip_suffix('s') == Some(n))
     };
-    if let Some(at) = toks.iter().position(|t| t.word().is_some_and(image)) {
+    // "grab a shot of the room": a shot taken is a picture.
+    let shot = |(j, t): (usize, &Tok)| {
+        t.is("shot")
+            && toks[..j]
+                .iter()
+                .any(|v| v.word().is_some_and(|v| SHOOTING_VERBS.contains(&v)))
+    };
+    // "show me what you see", "show me the view": the camera's image.
+    let show = first == "show"
+        && toks.get(1).is_some_and(|t| t.is("me"))
+        && has_any(toks, &["see", "view", "camera", "front"]);
+    if show {
+        return Some(Alts::one(vec![Step::SendImage]));
+    }
+    if let Some(at) = toks
+        .iter()
+        .enumerate()
+        .position(|(j, t)| t.word().is_some_and(image) || shot((j, t)))
+    {
         // "take two pictures": that many.
         let count = at
             .checked_sub(1)
@@ -399,6 +417,9 @@ const IMAGE_NOUNS: &[&str] = &[
     "photograph",
     "snap",
 ];
+
+/// Verbs of taking a picture ("take a shot", "grab a shot").
+const SHOOTING_VERBS: &[&str] = &["take", "grab", "get", "snap"];
 
 /// Verbs of charging the robot's battery.
 pub(crate) const CHARGE_VERBS: &[&str] = &["charge", "recharge"];

@@ -428,6 +428,10 @@ const IMAGE: &[&str] = &[
     "front",
     "whatever",
     "view",
+    // "a shot of the room", "show me what you see".
+    "room",
+    "what",
+    "see",
 ];
 const DESCRIBE: &[&str] = &[
     "describe",
@@ -737,13 +741,21 @@ impl Known {
         self.words.extend(ws.iter().map(|w| (*w).to_string()));
     }
 
-    /// The words of a name, and the numbers in it ("Gallery 2", "Room 101").
+    /// The words of a name (and the words of one meaning in building
+    /// names: "bathroom" for "restroom"), the name said as one word
+    /// ("mailroom" for "Mail Room"), and the numbers in it ("Gallery 2",
+    /// "Room 101").
     fn phrase(&mut self, text: &str) {
-        for w in text
-            .to_lowercase()
+        let lower = text.to_lowercase();
+        let parts: Vec<&str> = lower
             .split(|c: char| !c.is_alphanumeric() && c != '-')
             .filter(|w| !w.is_empty())
-        {
+            .collect();
+        if parts.len() > 1 {
+            self.words.push(parts.concat());
+        }
+        for w in parts {
+            self.list(sil_core::names::word_synonyms(w));
             // "3a" is said "three a" as well: its number and its letter.
             let digits: String = w.chars().take_while(char::is_ascii_digit).collect();
             if let Ok(n) = digits.parse::<f64>() {
@@ -779,21 +791,8 @@ impl Known {
                     }
                 }
                 // Titles of display names ("Prof.", "Ms.") and room words.
-                self.list(&[
-                    "room",
-                    "area",
-                    "place",
-                    "office",
-                    "mr",
-                    "ms",
-                    "mrs",
-                    "miss",
-                    "dr",
-                    "prof",
-                    "professor",
-                    "doctor",
-                    "s",
-                ]);
+                self.list(sil_core::names::TITLES);
+                self.list(&["room", "area", "place", "office", "s"]);
             }
             PlaceRef::TurnStart => self.list(HERE_WORDS),
             PlaceRef::SessionStart => {

@@ -352,6 +352,14 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
         let mut j = i + 1;
         // How angles are said: "one eighty", "three sixty", "two seventy five".
         let digit = unit_value(w).filter(|u| (1.0..10.0).contains(u));
+        // How room numbers are said: "two oh four", "one zero one" (204, 101).
+        let zero = matches!(word(j), "oh" | "o" | "zero");
+        let last = unit_value(word(j + 1)).filter(|u| (0.0..10.0).contains(u));
+        if let (Some(d), true, Some(u)) = (digit, zero, last) {
+            out.push(Tok::Num(d * 100.0 + u));
+            i = j + 2;
+            continue;
+        }
         if let (Some(d), Some(tens)) = (digit, tens_value(word(j))) {
             value = d * 100.0 + tens;
             j += 1;
@@ -587,6 +595,7 @@ const OPENERS: &[&[&str]] = &[
 /// the start.
 pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
     toks.retain(|t| !t.word().is_some_and(|w| FILLERS.contains(&w)));
+    strip_amount_hedges(toks);
     let mut i = 0;
     while i < toks.len() {
         let addressed = toks[i].word().is_some_and(|w| VOCATIVES.contains(&w))
@@ -610,6 +619,7 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
             i += 1;
         }
     }
+    let mut addressed = false;
     loop {
         let before = toks.len();
         while matches!(toks.first(), Some(Tok::Punct(_))) {
@@ -624,6 +634,7 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
                 && toks[..n].iter().zip(opener.iter()).all(|(t, w)| t.is(w))
             {
                 toks.drain(..n);
+                addressed |= opener.contains(&"you");
                 // "would you mind moving …", "how about going …": the
                 // verb's base form, past adverbs ("would you mind terribly
                 // heading …").
@@ -656,7 +667,7 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         }
     }
     normalize_front(toks);
-    strip_request_frame(toks);
+    strip_request_frame(toks, addressed);
     // "… for me", "… thank you" at the end.
     while toks.last().is_some_and(|t| matches!(t, Tok::Punct(_))) && toks.len() > 1 {
         toks.pop();
@@ -671,6 +682,63 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         {
             toks.truncate(toks.len() - n);
         }
+    }
+    // "…, okay?", "…, will you?": a tag after a comma asks nothing.
+    for tag in TAGS {
+        let n = tag.len();
+        let at = toks.len().saturating_sub(n + 1);
+        if toks.len() > n + 2
+            && matches!(toks[at], Tok::Punct(','))
+            && toks[at + 1..].iter().zip(*tag).all(|(t, w)| t.is(w))
+        {
+            toks.truncate(at);
+            break;
+        }
+    }
+}
+
+/// Tags after a request ("…, okay?", "…, would you?").
+const TAGS: &[&[&str]] = &[
+    &["okay"],
+    &["ok"],
+    &["alright"],
+    &["yeah"],
+    &["thanks"],
+    &["will", "you"],
+    &["would", "you"],
+    &["could", "you"],
+    &["can", "you"],
+    &["won't", "you"],
+    &["will", "not", "you"],
+];
+
+/// Drops the hedges around an amount that leave it as said: "say" between
+/// commas before it ("go forward, say, two meters") and "or so" after its
+/// unit ("two meters or so").
+fn strip_amount_hedges(toks: &mut Vec<Tok>) {
+    let mut i = 0;
+    while i < toks.len() {
+        let say = toks[i].is("say")
+            && i > 0
+            && matches!(toks[i - 1], Tok::Punct(','))
+            && matches!(toks.get(i + 1), Some(Tok::Punct(',')))
+            && toks.get(i + 2).is_some_and(|t| t.num().is_some());
+        if say {
+            toks.drain(i - 1..i + 2);
+            continue;
+        }
+        let or_so = toks[i].is("or")
+            && toks
+                .get(i + 1)
+                .is_some_and(|t| t.is("so") || t.is("thereabouts"))
+            && i >= 2
+            && toks[i - 2].num().is_some()
+            && toks[i - 1].word().is_some_and(is_unit_word);
+        if or_so {
+            toks.drain(i..i + 2);
+            continue;
+        }
+        i += 1;
     }
 }
 
@@ -824,6 +892,10 @@ const FRAME_ENDS: &[&str] = &[
     "just",
 ];
 
+/// Nouns that a frame speaks through ("the plan is that you …", "the
+/// idea is to …", "the thing is, …").
+const FRAME_NOUNS: &[&str] = &["plan", "idea", "thing", "deal", "point", "request"];
+
 /// Openers of a frame that ends at a comma ("whenever you're ready,", "at
 /// your earliest convenience,", "if it isn't too much of a hassle,").
 const INTRO_STARTS: &[&str] = &["if", "when", "whenever", "at", "once", "as"];
@@ -833,14 +905,30 @@ const INTRO_STARTS: &[&str] = &["if", "when", "whenever", "at", "once", "as"];
 /// only in "right now", "right away") and no action verb.
 fn contentless(frame: &[Tok]) -> bool {
     frame.iter().enumerate().all(|(j, t)| match t {
-        Tok::Punct(',') => true,
+        Tok::Punct(',' | ':' | ';') => true,
+        // "one more thing:", "one last thing": a determiner, no amount.
+        Tok::Num(v) => {
+            *v == 1.0
+                && frame
+                    .get(j + 1)
+                    .and_then(Tok::word)
+                    .is_some_and(|n| matches!(n, "more" | "last" | "quick" | "small" | "thing"))
+        }
         Tok::Word(w) => {
-            let next = frame.get(j + 1).and_then(Tok::word);
+            let next = frame.get(j + 1);
+            let next_word = next.and_then(Tok::word);
             let polite_not =
-                w == "not" && next.is_some_and(|n| matches!(n, "too" | "mind" | "a" | "that"));
-            let right_now = w == "right" && next.is_some_and(|n| matches!(n, "now" | "away"));
+                w == "not" && next_word.is_some_and(|n| matches!(n, "too" | "mind" | "a" | "that"));
+            // "right now", "right away"; "right," opening a frame ("right,
+            // listen, …").
+            let right_now = w == "right"
+                && (next_word.is_some_and(|n| matches!(n, "now" | "away"))
+                    || (j == 0 && matches!(next, Some(Tok::Punct(',')))));
+            // "the plan is that you …", "the thing is, …": the noun of a frame.
+            let frame_noun = w == "the" && next_word.is_some_and(|n| FRAME_NOUNS.contains(&n));
             polite_not
                 || right_now
+                || frame_noun
                 || (!NOT_FRAME.contains(&w.as_str())
                     && w != "right"
                     && !crate::rules::words::ACTION_VERBS.contains(&w.as_str()))
@@ -863,11 +951,11 @@ fn personal(frame: &[Tok]) -> bool {
 /// first action verb when they have no content, speak of "you" or "I" and
 /// end where a request's verb follows ("I wonder whether you could …",
 /// "my request is that you …", "it would be wonderful if you could …").
-fn strip_request_frame(toks: &mut Vec<Tok>) {
+fn strip_request_frame(toks: &mut Vec<Tok>, addressed: bool) {
     loop {
         let before = toks.len();
         strip_intro(toks);
-        strip_frame_before_verb(toks);
+        strip_frame_before_verb(toks, addressed);
         if toks.len() == before {
             break;
         }
@@ -894,12 +982,20 @@ fn strip_intro(toks: &mut Vec<Tok>) {
     }
 }
 
-fn strip_frame_before_verb(toks: &mut Vec<Tok>) {
-    let Some(k) = toks.iter().position(|t| {
-        t.word().is_some_and(|w| {
-            crate::rules::words::ACTION_VERBS.contains(&w)
-                || base_of_gerund(w).or_else(|| base_of_past(w)).is_some()
-        })
+fn strip_frame_before_verb(toks: &mut Vec<Tok>, addressed: bool) {
+    let Some(k) = toks.iter().enumerate().position(|(j, t)| {
+        // "I'm going to need you to …": the future, no going.
+        let future = t.is("going")
+            && toks.get(j + 1).is_some_and(|n| n.is("to"))
+            && toks
+                .get(j + 2)
+                .and_then(Tok::word)
+                .is_some_and(|n| FUTURE_OF_A_FRAME.contains(&n));
+        !future
+            && t.word().is_some_and(|w| {
+                crate::rules::words::ACTION_VERBS.contains(&w)
+                    || base_of_gerund(w).or_else(|| base_of_past(w)).is_some()
+            })
     }) else {
         return;
     };
@@ -920,9 +1016,14 @@ fn strip_frame_before_verb(toks: &mut Vec<Tok>) {
         .rev()
         .filter_map(Tok::word)
         .find(|w| !(w.len() > 4 && w.ends_with("ly")));
-    let ends_as_frame = end.is_some_and(|w| FRAME_ENDS.contains(&w));
+    // "I've got a small favour to ask: go …": a colon ends what it announces.
+    let ends_as_frame = end.is_some_and(|w| FRAME_ENDS.contains(&w))
+        || matches!(frame.last(), Some(Tok::Punct(':')));
     let framed = only_frame_words || (contentless(frame) && ends_as_frame);
-    if k == 0 || !personal(frame) || !framed {
+    // A request already addressed to the robot ("could you be a dear and
+    // …") needs no "you" in a frame that ends as one ("could you please
+    // quick, go …" keeps its taught speed word).
+    if k == 0 || !framed || !(personal(frame) || (addressed && ends_as_frame)) {
         return;
     }
     toks.drain(..k);
@@ -932,6 +1033,9 @@ fn strip_frame_before_verb(toks: &mut Vec<Tok>) {
         }
     }
 }
+
+/// Verbs after "going to" in a frame ("I'm going to need you to …").
+const FUTURE_OF_A_FRAME: &[&str] = &["need", "want", "have", "ask", "be", "like", "love"];
 
 /// Ways of saying "turn around" (half a turn).
 const AROUND_PHRASES: &[&[&str]] = &[&["halfway", "around"], &["half", "way", "around"]];
@@ -963,6 +1067,19 @@ const NAV_PHRASES: &[&[&str]] = &[
     &["swing", "by"],
     &["stop", "by"],
     &["drop", "by"],
+    &["make", "a", "beeline", "for"],
+    &["make", "a", "beeline", "to"],
+    &["make", "tracks", "for"],
+    &["head", "for"],
+    &["make", "for"],
+    &["set", "off", "for"],
+    &["set", "off", "to"],
+    &["set", "out", "for"],
+    &["leave", "for"],
+    &["park", "yourself", "in"],
+    &["park", "yourself", "at"],
+    &["park", "in"],
+    &["park", "at"],
     &["go", "until"],
     &["go", "in"],
     &["go", "inside"],
@@ -1236,6 +1353,8 @@ mod tests {
         assert_eq!(nums("half a meter"), [0.5]);
         assert_eq!(nums("a hundred and twenty cm"), [120.0]);
         assert_eq!(nums("two hundred fifty"), [250.0]);
+        assert_eq!(nums("room two oh four"), [204.0]);
+        assert_eq!(nums("one zero one"), [101.0]);
         assert_eq!(nums("turn -30 degrees"), [-30.0]);
         assert_eq!(nums("a quarter of a meter"), [0.25]);
         assert_eq!(words(&toks("a meter and a half")), "1.5 meter");

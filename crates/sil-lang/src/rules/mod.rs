@@ -108,6 +108,11 @@ fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
             continue;
         }
         let (rest, rest_left) = read_clause(&c[j..], p);
+        // A rest that reads as nothing is no clause: "go to seminar room |
+        // a" drops the letter of a name the world does not have.
+        if rest.best().is_none_or(|b| b.is_empty() || is_unclear(b)) && rest_left.is_empty() {
+            continue;
+        }
         if rest_left.len() < left.len() || (unreadable && rest_left.len() <= left.len()) {
             return (head.then(rest), rest_left);
         }

@@ -247,6 +247,9 @@ pub(crate) fn resolve(toks: &[Tok], ctx: &Context, refs: &Referents) -> Vec<(Pla
 /// close fuzzy matches and "unresolved", weighted by exp(SHARPNESS · (score − 1))
 /// with "unresolved" scored [`UNRESOLVED_SCORE`].
 pub(crate) fn named(said: &str, ctx: &Context) -> Vec<(PlaceRef, f64)> {
+    if let Some(key) = named_another_way(said, ctx) {
+        return vec![(PlaceRef::Named { name: key }, 1.0)];
+    }
     let entries = ctx.places.iter().map(|p| {
         let names: Vec<&str> = p.names().chain(p.room_type.as_deref()).collect();
         (p.key.as_str(), names)
@@ -276,6 +279,72 @@ pub(crate) fn named(said: &str, ctx: &Context) -> Vec<(PlaceRef, f64)> {
         out.push((PlaceRef::Unresolved { phrase }, weight(UNRESOLVED_SCORE)));
     }
     out
+}
+
+/// Words that say only that a place is a room ("the ladies' room", "Kim's
+/// place").
+const ROOM_HEADS: &[&str] = &["room", "place", "area", "space"];
+
+/// The one place a name that is no exact name of the world says another
+/// way: its number alone ("go to 206" in a world with one "Room 206"), a
+/// name with a room word after it ("the ladies room" for "Ladies"), "the
+/// room of professor Kim" for "Kim's room", and a room word after words
+/// that only one place's names hold ("Kim's room" for "Prof. Kim's Lab").
+/// `None` when no such place is one of a kind.
+pub(crate) fn named_another_way(said: &str, ctx: &Context) -> Option<String> {
+    let q = normalize_name(said);
+    if q.is_empty() || is_exact_place(&q, ctx) {
+        return None;
+    }
+    let mut ws: Vec<&str> = q.split(' ').collect();
+    // "room of professor kim": "professor kim room".
+    if let Some(of) = ws.iter().position(|w| *w == "of") {
+        if of > 0 && of + 1 < ws.len() {
+            let inverted = [&ws[of + 1..], &ws[..of]].concat().join(" ");
+            return named_another_way(&inverted, ctx)
+                .or_else(|| is_exact_place(&inverted, ctx).then(|| only_place(&inverted, ctx))?);
+        }
+    }
+    let names_of = |p: &crate::PlaceInfo| -> Vec<String> {
+        p.names()
+            .chain(p.room_type.as_deref())
+            .chain(std::iter::once(p.key.as_str()))
+            .map(normalize_name)
+            .collect()
+    };
+    let one = |hit: &dyn Fn(&[String]) -> bool| -> Option<String> {
+        let mut found = ctx.places.iter().filter(|p| hit(&names_of(p)));
+        let first = found.next()?;
+        found.next().is_none().then(|| first.key.clone())
+    };
+    let number = ws.len() == 1 && ws[0].starts_with(|c: char| c.is_ascii_digit());
+    if number {
+        return one(&|names| names.iter().any(|n| n.split(' ').any(|w| w == ws[0])));
+    }
+    if ws.len() > 1 && ROOM_HEADS.contains(ws.last()?) {
+        ws.pop();
+        let rest = ws.join(" ");
+        if is_exact_place(&rest, ctx) {
+            return only_place(&rest, ctx);
+        }
+        return one(&|names| {
+            ws.iter()
+                .all(|w| names.iter().any(|n| n.split(' ').any(|x| x == *w)))
+        });
+    }
+    None
+}
+
+/// The key of the one place an exact name names (`None` when it is shared).
+fn only_place(said: &str, ctx: &Context) -> Option<String> {
+    let q = normalize_name(said);
+    let mut found = ctx.places.iter().filter(|p| {
+        p.names()
+            .chain(p.room_type.as_deref())
+            .any(|n| sil_core::names::same_name(&normalize_name(n), &q))
+    });
+    let first = found.next()?;
+    found.next().is_none().then(|| first.key.clone())
 }
 
 fn weight(score: f64) -> f64 {

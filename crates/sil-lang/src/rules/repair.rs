@@ -115,8 +115,29 @@ fn marker(toks: &[Tok]) -> Option<(usize, usize)> {
             }
             return Some((i, m.len()));
         }
+        if edits_between_commas(toks, i) {
+            return Some((i, 1));
+        }
     }
     None
+}
+
+/// Hesitations that edit what came before when said between commas ("turn
+/// right, er, left", "go to the gents, wait, the ladies").
+const EDITING: &[&str] = &["er", "erm", "uh", "um", "uhm", "umm", "uhh", "wait", "hmm"];
+
+/// Whether `toks[i]` is a hesitation between commas followed by a phrase
+/// that goes on no clause ("…, um, and then …" is no repair).
+fn edits_between_commas(toks: &[Tok], i: usize) -> bool {
+    let hesitation = toks[i].word().is_some_and(|w| EDITING.contains(&w));
+    let commas = i > 0
+        && matches!(toks[i - 1], Tok::Punct(','))
+        && matches!(toks.get(i + 1), Some(Tok::Punct(',')));
+    let next = toks[i + 1..].iter().find_map(Tok::word);
+    let goes_on = next.is_some_and(|w| {
+        CLAUSE_STARTS.contains(&w) || matches!(w, "and" | "then" | "also" | "after" | "next")
+    });
+    hesitation && commas && next.is_some() && !goes_on
 }
 
 /// The command `head` with the repair `fix` in place of its part of the same kind.

@@ -121,6 +121,40 @@ const WORD_OPENERS: &[&[&str]] = &[
     &["say"],
 ];
 
+/// Words that open a noun phrase naming something ("the boss's office",
+/// "my corner").
+const DETERMINERS: &[&str] = &["the", "my"];
+
+/// Words of a noun phrase that says where to go, not what a place is called
+/// ("the next stop is the lab" sends the robot there).
+const ROUTE_NOUNS: &[&str] = &[
+    "next",
+    "stop",
+    "destination",
+    "goal",
+    "target",
+    "first",
+    "last",
+];
+
+/// Whether the words are a short noun phrase, "is" and a phrase with its
+/// article: "the boss's office is the dean's office", "my corner is the
+/// lounge" (a name given without an announcing opener).
+fn names_as_noun_phrase(toks: &[Tok]) -> bool {
+    let opens = toks
+        .first()
+        .is_some_and(|t| t.word().is_some_and(|w| DETERMINERS.contains(&w)));
+    let is = toks.iter().position(|t| t.is("is") || t.is("are"));
+    opens
+        && is.is_some_and(|i| {
+            (2..=5).contains(&i)
+                && toks.get(i + 1).is_some_and(|t| t.is("the"))
+                && !toks[..i]
+                    .iter()
+                    .any(|t| t.word().is_some_and(|w| ROUTE_NOUNS.contains(&w)))
+        })
+}
+
 /// Words a new name never holds (it would be a sentence, not a name).
 const NOT_IN_NAMES: &[&str] = &[
     "where", "what", "when", "how", "which", "who", "i", "you", "we", "not", "if",
@@ -128,8 +162,10 @@ const NOT_IN_NAMES: &[&str] = &[
 
 /// "remember, my spot is the cloakroom", "let's say the den is the meeting
 /// room", "the cold room is what I call cold storage": a new name for a
-/// place, taught as an alias that goes there. An announcing opener is
-/// needed for a bare "is"; the naming connectors stand alone.
+/// place, taught as an alias that goes there. A bare "is" needs an
+/// announcing opener, or a noun phrase before it and a place said with its
+/// article after it ("the boss's office is the dean's office"); the naming
+/// connectors stand alone.
 fn equating(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     let opener = LEARN_OPENERS.iter().find(|o| starts_with(toks, o));
     let body = trim_leading(opener.map_or(toks, |o| &toks[o.len()..]), &["that"]);
@@ -146,8 +182,12 @@ fn equating(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     let (a, b, either_way) = match split_at(body, connectors) {
         Some((a, b)) => (a, b, true),
         None => {
-            opener?;
             let (a, b) = split_at(body, &[&["is"], &["are"]])?;
+            // Without an opener, a name said as a noun phrase and a place said
+            // with its article: "the boss's office is the dean's office".
+            if opener.is_none() && !names_as_noun_phrase(body) {
+                return None;
+            }
             (a, b, false)
         }
     };
@@ -359,7 +399,8 @@ fn setting(toks: &[Tok]) -> Option<Setting> {
 }
 
 /// Whether the words read as teaching: an opener ("when I say", "from
-/// now on", "let's call") or a connector ("means", "stands for") anywhere.
+/// now on", "let's call") or a connector ("means", "stands for") anywhere,
+/// or a name given as a noun phrase ([`names_as_noun_phrase`]).
 pub(crate) fn reads_as_teaching(toks: &[Tok]) -> bool {
     [
         TEACH_OPENERS,
@@ -371,6 +412,7 @@ pub(crate) fn reads_as_teaching(toks: &[Tok]) -> bool {
     ]
     .iter()
     .any(|list| list.iter().any(|seq| find(toks, seq).is_some()))
+        || names_as_noun_phrase(toks)
 }
 
 /// Whether the words ask to forget something taught.
