@@ -297,6 +297,7 @@ fn department() -> Context {
             "restroom",
         ),
         place("dean_office", "Dean's Office", &[]),
+        typed("student_lounge", "Student Lounge", &["common room"], "lounge"),
         place("robot_bay", "Robot Bay", &["depot"]),
     ])
 }
@@ -385,4 +386,61 @@ fn a_hesitation_between_commas_repairs_and_a_bare_is_names() {
         &department(),
     );
     assert_eq!(got, "drive forward 2 m, then turn left 90°");
+}
+
+#[test]
+fn what_to_do_instead_stays_and_hesitations_before_a_comma_go() {
+    assert_reads(
+        &[
+            (
+                "don't go to the corridor, go to the mail room",
+                "go to the mail room",
+            ),
+            ("go to the mail room, not the corridor", "go to the mail room"),
+            ("go to the mail room instead of the robot bay", "go to the mail room"),
+            ("turn right, not left", "turn right 90°"),
+            ("stay where you are", "stop"),
+            ("keep going forward two meters", "drive forward 2 m"),
+            ("open your camera and take a picture", "send you a camera image"),
+            ("wait, go to the mail room", "go to the mail room"),
+            ("let me think, go to the dean's office", "go to the dean office"),
+            ("go to the mail room when you're ready", "go to the mail room"),
+            ("go to the mail room when possible", "go to the mail room"),
+            ("go to the lounge", "go to the student lounge"),
+        ],
+        &department(),
+    );
+}
+
+/// Whether the best reading leaves words unread or asks (the agent asks).
+fn asks(said: &str, ctx: &Context) -> bool {
+    let n = RulesInterpreter::new()
+        .n_best(&Utterance::new(said).unwrap(), ctx)
+        .unwrap();
+    !n[0].unread.is_empty()
+        || n[0]
+            .plan
+            .steps
+            .iter()
+            .any(|s| matches!(s, sil_core::plan::Step::Clarify { .. }))
+}
+
+#[test]
+fn what_the_robot_cannot_check_or_do_is_not_read_away() {
+    let ctx = department();
+    for said in [
+        "go to the mail room when the post has arrived",
+        "go to the lounge once everyone has left",
+        "go to the dean's office as soon as the meeting ends",
+        "go to the office across the hall",
+        "go to the room between the mail room and the lounge",
+        "go to the last classroom",
+        "go to my office",
+        "bring me a coffee from the lounge",
+        "carry this box to the robot bay",
+        "don't go to the corridor",
+        "go to the mail room, not now",
+    ] {
+        assert!(asks(said, &ctx), "{said:?} reads without a question");
+    }
 }

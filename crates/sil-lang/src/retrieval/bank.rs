@@ -194,7 +194,7 @@ impl Exemplar {
                         "exemplar {say:?}: its markers differ from its plan's"
                     )));
                 }
-                let read = rules::as_read(&lexer::tokenize(&sample, &lexicon));
+                let read = rules::as_read(&lexer::tokenize(&sample, &lexicon), &ctx);
                 let delex = delexicalise(&read, &names);
                 let mut found: Vec<SlotKind> = delex.slots.iter().map(|s| s.kind).collect();
                 let mut said: Vec<SlotKind> = markers.iter().map(|(k, _)| *k).collect();

@@ -233,7 +233,7 @@ impl RetrievalParser {
                     .entry(key)
                     .or_insert_with(|| {
                         let lexicon = lexicon.get_or_insert_with(|| rules::lexicon(ctx));
-                        let toks = rules::as_read(&lexer::tokenize(&p.said, lexicon));
+                        let toks = rules::as_read(&lexer::tokenize(&p.said, lexicon), ctx);
                         Exemplar::from_episode(&slots::delexicalise(&toks, names), &p.plan)
                     })
                     .clone()
@@ -249,7 +249,7 @@ impl RetrievalParser {
         if rules::repair_left_open(&said) {
             return Ok(None);
         }
-        let toks = rules::as_read(&said);
+        let toks = rules::as_read(&said, ctx);
         let whole = slots::delexicalise(&toks, &names);
         if whole.words().any(|w| NEGATIONS.contains(&w)) {
             return Ok(None);

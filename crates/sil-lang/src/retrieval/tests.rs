@@ -134,7 +134,7 @@ fn the_bank_means_what_the_grammar_means_where_the_grammar_is_sure() {
         }
         read += 1;
         let d = slots::delexicalise(
-            &rules::as_read(&lexer::tokenize(&e.said, &rules::lexicon(&ctx))),
+            &rules::as_read(&lexer::tokenize(&e.said, &rules::lexicon(&ctx)), &ctx),
             &Names::of(&ctx),
         );
         let mine = e.fill(&assign(&d, &e.needs).unwrap()).unwrap();

@@ -271,6 +271,20 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     let image = |w: &str| {
         IMAGE_NOUNS.contains(&w) || IMAGE_NOUNS.iter().any(|n| w.strip_suffix('s') == Some(n))
     };
+    // "bring me a coffee", "carry this box to the bay": the robot carries
+    // nothing ("bring me to the lab" is going).
+    if TRANSPORT_VERBS.contains(&first) {
+        let object = toks[1..]
+            .iter()
+            .filter_map(Tok::word)
+            .find(|w| !matches!(*w, "me" | "us"))
+            .is_some_and(|w| {
+                !matches!(w, "to" | "into" | "back" | "over" | "along" | "with" | "yourself" | "here")
+            });
+        if object {
+            return Some(Alts::one(clarify(Slot::Intent, toks)));
+        }
+    }
     // "grab a shot of the room": a shot taken is a picture.
     let shot = |(j, t): (usize, &Tok)| {
         t.is("shot")
@@ -417,6 +431,9 @@ const IMAGE_NOUNS: &[&str] = &[
     "photograph",
     "snap",
 ];
+
+/// Verbs of carrying something somewhere.
+const TRANSPORT_VERBS: &[&str] = &["bring", "fetch", "carry", "deliver"];
 
 /// Verbs of taking a picture ("take a shot", "grab a shot").
 const SHOOTING_VERBS: &[&str] = &["take", "grab", "get", "snap"];
@@ -593,8 +610,16 @@ fn navigation(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
             alts
         }
     };
-    // "between A and B": both, in order.
+    // "between A and B": both, in order; "the room between A and B" is a
+    // place described by two others, asked about.
     if let Some(i) = find(&body, &["between"]) {
+        let described = body[..i]
+            .last()
+            .and_then(Tok::word)
+            .is_some_and(|w| !NAV_VERBS.contains(&w) && !NAV_FILLERS.contains(&w) && w != "forth");
+        if described {
+            return Some(Alts::one(clarify(Slot::Destination, toks)));
+        }
         let rest = &body[i + 1..];
         let and = rest.iter().position(|t| t.is("and"))?;
         let end = |span: &[Tok]| point_of(span).or_else(|| navigate_to(span, p));

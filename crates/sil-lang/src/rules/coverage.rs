@@ -593,7 +593,14 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
     let mut out = Vec::new();
     let mut slots = action_slots(steps);
     let mut explained_number = false;
+    let unchecked = unchecked_conditions(toks, ctx);
     for (i, t) in toks.iter().enumerate() {
+        if unchecked.contains(&i) {
+            if let Some(w) = t.word().filter(|w| !matches!(*w, "the" | "a" | "an")) {
+                out.push(w.to_string());
+            }
+            continue;
+        }
         let next = toks.get(i + 1).and_then(Tok::word);
         match t {
             Tok::Punct(_) | Tok::Quoted(_) => {}
@@ -641,7 +648,16 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
                 // "…, second the workshop": the ordinal opens a clause.
                 let ordinal = super::sequence::ORDINALS.contains(&w.as_str())
                     && matches!(toks.get(i.wrapping_sub(1)), Some(Tok::Punct(',')));
-                let read = if going || halves || ordinal {
+                // "the last gallery", "my office": which one of the
+                // world's places is not said (a name's own word is read).
+                let picks_one = PLACE_PICKERS.contains(&w.as_str())
+                    && !known.words.iter().any(|k| k == w)
+                    && next.is_some_and(|n| {
+                        known.place_words.iter().any(|k| k == n) && !GENERIC_HEADS.contains(&n)
+                    });
+                let read = if picks_one {
+                    false
+                } else if going || halves || ordinal {
                     true
                 } else if unit && after_number {
                     explained_number
@@ -664,6 +680,62 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
             }
         }
         explained_number = false;
+    }
+    out
+}
+
+/// Words that open a clause of time or of a condition the robot cannot
+/// check ("when the coffee is ready", "once everyone has left", "until I
+/// call you").
+const SUBORDINATORS: &[&str] = &[
+    "when", "whenever", "once", "until", "till", "while", "before", "after",
+];
+/// Words of such a clause that leave it a frame ("when possible", "after
+/// that").
+const FRAME_CLAUSE_WORDS: &[&str] = &[
+    "possible", "that", "this", "then", "now", "convenient", "necessary", "needed",
+];
+
+/// The positions of the words of clauses of time or condition the robot
+/// cannot check — a [`SUBORDINATORS`] word and what follows it up to a
+/// comma — unless the clause is the frame of a request ("when you're
+/// ready", "whenever you get a chance", "when possible", "after that").
+/// No reading explains them: the robot asks.
+fn unchecked_conditions(toks: &[Tok], ctx: &Context) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < toks.len() {
+        let as_soon_as = super::words::starts_with(&toks[i..], &["as", "soon", "as"]);
+        let opens = toks[i].word().is_some_and(|w| SUBORDINATORS.contains(&w)) || as_soon_as;
+        if !opens {
+            i += 1;
+            continue;
+        }
+        let start = if as_soon_as { i + 3 } else { i + 1 };
+        let end = toks[start..]
+            .iter()
+            .position(|t| matches!(t, Tok::Punct(_)))
+            .map_or(toks.len(), |k| start + k);
+        let clause = &toks[start..end];
+        // "after come back here", "after that the lab": an order, no
+        // condition; "till the cloakroom": a destination.
+        let order = clause.first().and_then(Tok::word).is_some_and(|w| {
+            ACTION_VERBS.contains(&w) || matches!(w, "that" | "this" | "then" | "which")
+        });
+        let place = super::places::is_exact_place(&super::places::said(clause), ctx);
+        if order || place {
+            i = start;
+            continue;
+        }
+        let frame = super::lexer::contentless(clause)
+            && (super::lexer::personal(clause)
+                || clause
+                    .iter()
+                    .all(|t| t.word().is_some_and(|w| FRAME_CLAUSE_WORDS.contains(&w))));
+        if !frame && !clause.is_empty() {
+            out.extend(i..end);
+        }
+        i = end.max(i + 1);
     }
     out
 }
@@ -698,10 +770,21 @@ pub(crate) fn unresolved(steps: &[Step]) -> Vec<String> {
     out
 }
 
+/// Words before a place's name that pick one place the words do not
+/// name: an order ("the last gallery") or an owner ("my office").
+const PLACE_PICKERS: &[&str] = &[
+    "last", "first", "second", "third", "fourth", "next", "previous", "final", "my", "his", "her",
+    "their", "our",
+];
+/// Words of a name that say only that a place is a room.
+const GENERIC_HEADS: &[&str] = &["room", "place", "area", "location", "spot", "one"];
+
 /// What a reading explains.
 #[derive(Default)]
 struct Known {
     words: Vec<String>,
+    /// The words of the names of the places it goes to.
+    place_words: Vec<String>,
     numbers: Vec<f64>,
     /// A reading that consumed the whole clause (teaching, a specific question back).
     everything: bool,
@@ -780,6 +863,7 @@ impl Known {
                 {
                     self.list(super::clause::CHARGE_WORDS);
                 }
+                let before = self.words.len();
                 self.phrase(name);
                 self.phrase(&name.replace('_', " "));
                 if let Some(info) = ctx.places.iter().find(|i| i.key == *name) {
@@ -790,6 +874,7 @@ impl Known {
                         self.phrase(t);
                     }
                 }
+                self.place_words.extend(self.words[before..].iter().cloned());
                 // Titles of display names ("Prof.", "Ms.") and room words.
                 self.list(sil_core::names::TITLES);
                 self.list(&["room", "area", "place", "office", "s"]);

@@ -625,6 +625,22 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         while matches!(toks.first(), Some(Tok::Punct(_))) {
             toks.remove(0);
         }
+        // "wait, go to the kitchen", "let me think, go to ward b": a
+        // hesitation before a comma (not "wait, then …").
+        for pause in PAUSES {
+            let n = pause.len();
+            let then = toks
+                .get(n + 1)
+                .is_some_and(|t| t.is("then") || t.is("and"));
+            if toks.len() > n + 1
+                && crate::rules::words::starts_with(toks, pause)
+                && matches!(toks[n], Tok::Punct(','))
+                && !then
+            {
+                toks.drain(..=n);
+                break;
+            }
+        }
         for opener in OPENERS {
             let n = opener.len();
             // "next time I say …" is no "next, …".
@@ -661,6 +677,14 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         }
     }
     normalize_nav_phrases(toks);
+    for (phrases, with) in [(STAY_PHRASES, Some("stay")), (CAMERA_PREAMBLES, None)] {
+        for phrase in phrases {
+            if let Some(i) = crate::rules::words::find(toks, phrase) {
+                toks.splice(i..i + phrase.len(), with.map(|w| Tok::Word(w.into())));
+            }
+        }
+    }
+    keep_doing(toks);
     for phrase in AROUND_PHRASES {
         if let Some(i) = crate::rules::words::find(toks, phrase) {
             toks.splice(i..i + phrase.len(), [Tok::Word("around".into())]);
@@ -903,7 +927,7 @@ const INTRO_STARTS: &[&str] = &["if", "when", "whenever", "at", "once", "as"];
 /// Whether `frame` has no content: no number, no word of [`NOT_FRAME`]
 /// (a "not" only in "not too much", "not mind", "not a problem"; "right"
 /// only in "right now", "right away") and no action verb.
-fn contentless(frame: &[Tok]) -> bool {
+pub(crate) fn contentless(frame: &[Tok]) -> bool {
     frame.iter().enumerate().all(|(j, t)| match t {
         Tok::Punct(',' | ':' | ';') => true,
         // "one more thing:", "one last thing": a determiner, no amount.
@@ -939,7 +963,7 @@ fn contentless(frame: &[Tok]) -> bool {
 
 /// Whether `frame` speaks of the speaker or the robot ("I", "you", "me",
 /// "your") — a frame is social.
-fn personal(frame: &[Tok]) -> bool {
+pub(crate) fn personal(frame: &[Tok]) -> bool {
     frame.iter().any(|t| {
         t.word()
             .is_some_and(|w| matches!(w, "you" | "your" | "i" | "me" | "my" | "we" | "us"))
@@ -1031,6 +1055,53 @@ fn strip_frame_before_verb(toks: &mut Vec<Tok>, addressed: bool) {
         if let Some(base) = base_of_gerund(w).or_else(|| base_of_past(w)) {
             *w = base.to_string();
         }
+    }
+}
+
+/// Hesitations said before a comma at the start ("wait, …", "let me
+/// think, …").
+const PAUSES: &[&[&str]] = &[
+    &["wait"],
+    &["hold", "on"],
+    &["hang", "on"],
+    &["let", "me", "think"],
+    &["let", "me", "see"],
+    &["let", "us", "see"],
+];
+
+/// Ways of saying "stay" ("stay where you are", "stay put").
+const STAY_PHRASES: &[&[&str]] = &[
+    &["stay", "where", "you", "are"],
+    &["remain", "where", "you", "are"],
+    &["wait", "where", "you", "are"],
+    &["stay", "right", "where", "you", "are"],
+    &["stay", "right", "there"],
+    &["stay", "right", "here"],
+    &["stay", "put"],
+];
+
+/// Words before a request for a picture that ask for nothing more ("open
+/// your camera and take a picture").
+const CAMERA_PREAMBLES: &[&[&str]] = &[
+    &["open", "your", "camera", "and"],
+    &["open", "the", "camera", "and"],
+    &["turn", "on", "your", "camera", "and"],
+    &["turn", "on", "the", "camera", "and"],
+    &["switch", "on", "your", "camera", "and"],
+    &["activate", "your", "camera", "and"],
+    &["use", "your", "camera", "to"],
+    &["use", "the", "camera", "to"],
+];
+
+/// "keep going forward", "continue driving": the verb itself.
+fn keep_doing(toks: &mut Vec<Tok>) {
+    let mut i = 0;
+    while i + 1 < toks.len() {
+        let keep = toks[i].is("keep") || toks[i].is("continue");
+        if let (true, Some(base)) = (keep, toks[i + 1].word().and_then(base_of_gerund)) {
+            toks.splice(i..i + 2, [Tok::Word(base.into())]);
+        }
+        i += 1;
     }
 }
 

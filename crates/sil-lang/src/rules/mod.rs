@@ -61,6 +61,13 @@ pub(crate) fn sequence_alts(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     out.normalized()
 }
 
+/// Words that relate a place to another ("the office across the hall",
+/// "the room behind the kitchen"): a run-on's clause never starts with one.
+const RELATIONS: &[&str] = &[
+    "across", "behind", "beside", "opposite", "near", "next", "past", "beyond", "between",
+    "facing", "from", "of", "below", "above", "under",
+];
+
 /// Longest clause (in tokens) searched for spoken run-ons.
 const MAX_RUN_ON: usize = 120;
 
@@ -88,10 +95,12 @@ fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
         // Alternatives stay together ("the lab or the kitchen").
         // A first part ends in a content word ("go to the lab or the | kitchen"
         // is no run-on), and alternatives stay together.
-        let dangling = c[j - 1]
-            .word()
-            .is_some_and(|w| matches!(w, "or" | "and") || words::LEADERS.contains(&w));
-        if !matches!(c[j], Tok::Word(_) | Tok::Num(_)) || c[j].is("or") || dangling {
+        let dangling = c[j - 1].word().is_some_and(|w| {
+            matches!(w, "or" | "and") || words::LEADERS.contains(&w) || RELATIONS.contains(&w)
+        });
+        // "the office | across the hall": a relation of a place, no clause.
+        let relation = c[j].word().is_some_and(|w| RELATIONS.contains(&w));
+        if !matches!(c[j], Tok::Word(_) | Tok::Num(_)) || c[j].is("or") || dangling || relation {
             continue;
         }
         if p.run_on_budget == 0 {
@@ -145,6 +154,7 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
         // "go to the kitchen, no,": withdrawn, and nothing said instead.
         repair::Repaired::Open(head) => return Alts::one(clause::clarify(Slot::Intent, &head)),
     };
+    let toks = repair::drop_negated_alternatives(&toks, &|t| places::names_a_place(t, p.ctx));
     let toks = toks.as_slice();
     let mut t = toks.to_vec();
     lexer::strip_politeness(&mut t);
@@ -356,7 +366,7 @@ impl RulesInterpreter {
         };
         let alts = utterance(&toks, &mut parse).normalized();
         // Coverage is of the words as read.
-        let read = as_read(&toks);
+        let read = as_read(&toks, ctx);
         // Why a reading was refused ("an angle (°) must be a number in
         // [0, 3600], got 1000000000"): said back if no reading is left.
         let mut refused: Option<sil_core::plan::PlanError> = None;
@@ -442,10 +452,11 @@ pub(crate) fn heard(text: &str, ctx: &Context) -> String {
 /// The words as read: self-repairs applied ("turn left, no, right"),
 /// fillers, politeness and the frame of the request ("if you wouldn't
 /// mind, …") dropped. A repair left open keeps the words before it.
-pub(crate) fn as_read(toks: &[Tok]) -> Vec<Tok> {
-    let mut read = match repair::repair(toks) {
+pub(crate) fn as_read(toks: &[Tok], ctx: &Context) -> Vec<Tok> {
+    let read = match repair::repair(toks) {
         repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
     };
+    let mut read = repair::drop_negated_alternatives(&read, &|t| places::names_a_place(t, ctx));
     lexer::strip_politeness(&mut read);
     read
 }

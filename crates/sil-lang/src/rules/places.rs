@@ -183,6 +183,21 @@ pub(crate) fn phrase(toks: &[Tok]) -> &[Tok] {
     trim_trailing(trim_leading(toks, LEADERS), &["please", "again", "now"])
 }
 
+/// Whether a phrase names one of the world's places well: its best
+/// candidate is a place, far likelier than "I could not tell".
+pub(crate) fn names_a_place(toks: &[Tok], ctx: &Context) -> bool {
+    let said = said(toks);
+    !said.is_empty()
+        && named(&said, ctx).first().is_some_and(|(to, w)| {
+            matches!(to, PlaceRef::Named { .. }) && *w > 5.0 * weight(UNRESOLVED_SCORE)
+        })
+}
+
+/// The words of a place phrase ([`phrase`]), as one string.
+pub(crate) fn said(toks: &[Tok]) -> String {
+    words(phrase(toks))
+}
+
 /// Whether the phrase is deictic ("there", "that room").
 pub(crate) fn is_deictic(toks: &[Tok]) -> bool {
     matches_exactly(phrase(toks), DEICTIC) || matches_exactly(toks, DEICTIC)

@@ -189,6 +189,56 @@ fn replace(head: &[Tok], fix: &[Tok]) -> Vec<Tok> {
     }
 }
 
+/// Drops what a command says not to do when it says what to do instead:
+/// "don't go to the kitchen, go to the workshop" is "go to the workshop",
+/// "go to the mail room, not the lounge" (or "instead of the lounge",
+/// "rather than the lounge") is "go to the mail room". `names` tells
+/// whether a phrase names a place. A negation with nothing said instead
+/// stays (and is asked about).
+pub(crate) fn drop_negated_alternatives(toks: &[Tok], names: &dyn Fn(&[Tok]) -> bool) -> Vec<Tok> {
+    let body: Vec<Tok> = toks.to_vec();
+    // "don't …, <verb> …"
+    let negated_first = starts_with(&body, &["do", "not"]) || starts_with(&body, &["not"]);
+    if negated_first {
+        if let Some(c) = body.iter().position(|t| matches!(t, Tok::Punct(','))) {
+            let rest = &body[c + 1..];
+            let positive = rest
+                .first()
+                .and_then(Tok::word)
+                .is_some_and(|w| CLAUSE_STARTS.contains(&w) || w == "instead");
+            if positive && !rest.iter().any(|t| t.is("not")) {
+                let rest = if rest.first().is_some_and(|t| t.is("instead")) {
+                    &rest[1..]
+                } else {
+                    rest
+                };
+                return rest.to_vec();
+            }
+        }
+    }
+    // "…, not the lounge", "… instead of the lounge"
+    for marker in INSTEAD_OF {
+        if let Some(i) = find(&body, marker) {
+            let head = trim_punct_end(&body[..i]);
+            let other = &body[i + marker.len()..];
+            let side = other.len() == 1 && other[0].word().is_some_and(|w| SIDES.contains(&w));
+            if !head.is_empty() && !head.iter().any(|t| t.is("not")) && (side || names(other)) {
+                return head.to_vec();
+            }
+        }
+    }
+    body
+}
+
+/// Markers of what not to do after what to do.
+const INSTEAD_OF: &[&[&str]] = &[
+    &["and", "not"],
+    &["but", "not"],
+    &["not"],
+    &["instead", "of"],
+    &["rather", "than"],
+];
+
 #[cfg(test)]
 mod tests {
     use super::super::lexer::{tokenize, words, Lexicon};
