@@ -297,7 +297,12 @@ fn department() -> Context {
             "restroom",
         ),
         place("dean_office", "Dean's Office", &[]),
-        typed("student_lounge", "Student Lounge", &["common room"], "lounge"),
+        typed(
+            "student_lounge",
+            "Student Lounge",
+            &["common room"],
+            "lounge",
+        ),
         place("robot_bay", "Robot Bay", &["depot"]),
     ])
 }
@@ -396,15 +401,30 @@ fn what_to_do_instead_stays_and_hesitations_before_a_comma_go() {
                 "don't go to the corridor, go to the mail room",
                 "go to the mail room",
             ),
-            ("go to the mail room, not the corridor", "go to the mail room"),
-            ("go to the mail room instead of the robot bay", "go to the mail room"),
+            (
+                "go to the mail room, not the corridor",
+                "go to the mail room",
+            ),
+            (
+                "go to the mail room instead of the robot bay",
+                "go to the mail room",
+            ),
             ("turn right, not left", "turn right 90°"),
             ("stay where you are", "stop"),
             ("keep going forward two meters", "drive forward 2 m"),
-            ("open your camera and take a picture", "send you a camera image"),
+            (
+                "open your camera and take a picture",
+                "send you a camera image",
+            ),
             ("wait, go to the mail room", "go to the mail room"),
-            ("let me think, go to the dean's office", "go to the dean office"),
-            ("go to the mail room when you're ready", "go to the mail room"),
+            (
+                "let me think, go to the dean's office",
+                "go to the dean office",
+            ),
+            (
+                "go to the mail room when you're ready",
+                "go to the mail room",
+            ),
             ("go to the mail room when possible", "go to the mail room"),
             ("go to the lounge", "go to the student lounge"),
         ],
@@ -440,6 +460,59 @@ fn what_the_robot_cannot_check_or_do_is_not_read_away() {
         "carry this box to the robot bay",
         "don't go to the corridor",
         "go to the mail room, not now",
+    ] {
+        assert!(asks(said, &ctx), "{said:?} reads without a question");
+    }
+}
+
+#[test]
+fn asides_around_a_request_are_not_read_as_part_of_it() {
+    assert_reads(
+        &[
+            (
+                "Could you go to the mail room? I left my phone there.",
+                "go to the mail room",
+            ),
+            (
+                "Good morning! Could you start by going to the corridor?",
+                "go to the corridor",
+            ),
+            (
+                "We're doing an inventory count, so please turn left",
+                "turn left 90°",
+            ),
+            (
+                "Hey, I know you're probably busy, but can you pop over to the dean's office?",
+                "go to the dean office",
+            ),
+            (
+                "Thanks so much for earlier. Now could you go to the mail room?",
+                "go to the mail room",
+            ),
+            (
+                "Okay robot, listen carefully: go to the mail room",
+                "go to the mail room",
+            ),
+            (
+                "Honestly, the best thing would be for you to go to the lounge",
+                "go to the student lounge",
+            ),
+            (
+                "Don't worry about the rest, just go to the mail room",
+                "go to the mail room",
+            ),
+            (
+                "Would you be so kind as to take a photo of what's in front of you?",
+                "send you a camera image",
+            ),
+        ],
+        &department(),
+    );
+    // What the robot must heed stays, and is asked about.
+    let ctx = department();
+    for said in [
+        "The corridor is wet. Go to the mail room.",
+        "Once you're there, take a picture. First, go to the mail room.",
     ] {
         assert!(asks(said, &ctx), "{said:?} reads without a question");
     }

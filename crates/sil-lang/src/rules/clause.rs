@@ -193,7 +193,13 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
             None => Alts::one(clarify(Slot::Intent, &toks)),
         };
     }
-    let question = asked || questions::is_question(&toks);
+    // "would you be so kind as to take a photo of what's in front of you?":
+    // a request for a skill, question mark or not.
+    let skill = toks
+        .first()
+        .and_then(Tok::word)
+        .is_some_and(|w| MOTION_STARTS.contains(&w) || SKILL_STARTS.contains(&w));
+    let question = (asked && !skill) || questions::is_question(&toks);
     let speed = take_speed(&mut toks, &p.taught_speeds);
     if question {
         if let Some(a) = questions::question(&toks, p.ctx, &p.refs, speed) {
@@ -222,6 +228,10 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
         None => alts,
     }
 }
+
+/// Verbs that open a request for a picture or a description, question
+/// mark or not.
+const SKILL_STARTS: &[&str] = &["take", "snap", "capture", "photograph", "send", "describe"];
 
 /// Verbs that open a request to move, question mark or not.
 const MOTION_STARTS: &[&str] = &[
@@ -279,7 +289,10 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
             .filter_map(Tok::word)
             .find(|w| !matches!(*w, "me" | "us"))
             .is_some_and(|w| {
-                !matches!(w, "to" | "into" | "back" | "over" | "along" | "with" | "yourself" | "here")
+                !matches!(
+                    w,
+                    "to" | "into" | "back" | "over" | "along" | "with" | "yourself" | "here"
+                )
             });
         if object {
             return Some(Alts::one(clarify(Slot::Intent, toks)));

@@ -693,7 +693,14 @@ const SUBORDINATORS: &[&str] = &[
 /// Words of such a clause that leave it a frame ("when possible", "after
 /// that").
 const FRAME_CLAUSE_WORDS: &[&str] = &[
-    "possible", "that", "this", "then", "now", "convenient", "necessary", "needed",
+    "possible",
+    "that",
+    "this",
+    "then",
+    "now",
+    "convenient",
+    "necessary",
+    "needed",
 ];
 
 /// The positions of the words of clauses of time or condition the robot
@@ -874,7 +881,8 @@ impl Known {
                         self.phrase(t);
                     }
                 }
-                self.place_words.extend(self.words[before..].iter().cloned());
+                self.place_words
+                    .extend(self.words[before..].iter().cloned());
                 // Titles of display names ("Prof.", "Ms.") and room words.
                 self.list(sil_core::names::TITLES);
                 self.list(&["room", "area", "place", "office", "s"]);

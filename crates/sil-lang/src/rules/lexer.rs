@@ -627,18 +627,31 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
         }
         // "wait, go to the kitchen", "let me think, go to ward b": a
         // hesitation before a comma (not "wait, then …").
-        for pause in PAUSES {
-            let n = pause.len();
-            let then = toks
-                .get(n + 1)
-                .is_some_and(|t| t.is("then") || t.is("and"));
-            if toks.len() > n + 1
-                && crate::rules::words::starts_with(toks, pause)
-                && matches!(toks[n], Tok::Punct(','))
-                && !then
-            {
+        // "honestly, …", "one last thing, …": a comment on what follows
+        // before the comma (not a manner: "gently, go …" may be a taught
+        // speed).
+        let adverb = toks
+            .first()
+            .and_then(Tok::word)
+            .is_some_and(|w| DISCOURSE_ADVERBS.contains(&w));
+        let one_thing = toks.first().and_then(Tok::num) == Some(1.0)
+            && toks.get(1).is_some_and(|t| t.is("more") || t.is("last"))
+            && toks.get(2).is_some_and(|t| t.is("thing"));
+        let said: Option<usize> = if adverb {
+            Some(1)
+        } else if one_thing {
+            Some(3)
+        } else {
+            PAUSES
+                .iter()
+                .filter(|pause| crate::rules::words::starts_with(toks, pause))
+                .map(|pause| pause.len())
+                .max()
+        };
+        if let Some(n) = said {
+            let then = toks.get(n + 1).is_some_and(|t| t.is("then") || t.is("and"));
+            if toks.len() > n + 1 && matches!(toks[n], Tok::Punct(',' | ':')) && !then {
                 toks.drain(..=n);
-                break;
             }
         }
         for opener in OPENERS {
@@ -913,7 +926,7 @@ const NOT_FRAME: &[&str] = &[
 /// could", "… for you to", "my request is that you", "… and").
 const FRAME_ENDS: &[&str] = &[
     "you", "to", "could", "would", "can", "will", "might", "and", "please", "kindly", "is", "mind",
-    "just",
+    "just", "by",
 ];
 
 /// Nouns that a frame speaks through ("the plan is that you …", "the
@@ -1062,11 +1075,22 @@ fn strip_frame_before_verb(toks: &mut Vec<Tok>, addressed: bool) {
 /// think, …").
 const PAUSES: &[&[&str]] = &[
     &["wait"],
+    &["listen"],
+    &["listen", "carefully"],
+    &["listen", "up"],
+    &["look"],
+    &["before", "that"],
     &["hold", "on"],
     &["hang", "on"],
     &["let", "me", "think"],
     &["let", "me", "see"],
     &["let", "us", "see"],
+];
+
+/// Adverbs that comment on what a speaker says, said before a comma.
+const DISCOURSE_ADVERBS: &[&str] = &[
+    "honestly", "basically", "seriously", "frankly", "obviously", "ideally", "hopefully",
+    "personally", "literally", "essentially", "anyway", "anyhow", "admittedly", "naturally",
 ];
 
 /// Ways of saying "stay" ("stay where you are", "stay put").
@@ -1260,7 +1284,8 @@ impl Lexicon {
     /// letters or more), or `None` when `w` is short (under 5 letters: "sing"
     /// is no typo of "sink"), known, or nothing is close enough. Among equally
     /// close words one with the same first letter wins (people rarely mistype
-    /// the first letter: "foward" is "forward", not "toward").
+    /// the first letter: "foward" is "forward", not "toward"). Never one of
+    /// [`NEVER_GUESSED`].
     pub(crate) fn correct(&self, w: &str) -> Option<&str> {
         let n = w.chars().count();
         if n < 5 || self.contains(w) || !w.chars().all(char::is_alphabetic) {
@@ -1271,6 +1296,9 @@ impl Lexicon {
         let mut best: Option<(usize, &str)> = None;
         for len in n.saturating_sub(max_edits)..=(n + max_edits).min(31) {
             for cand in &self.by_len[len] {
+                if NEVER_GUESSED.contains(&cand.as_str()) {
+                    continue;
+                }
                 let d = strsim::damerau_levenshtein(w, cand);
                 if d > max_edits {
                     continue;
@@ -1284,6 +1312,12 @@ impl Lexicon {
         best.map(|(_, c)| c)
     }
 }
+
+/// Words typo correction never guesses: each withdraws or stops what was
+/// said ("worry" is no typo of "sorry": "don't worry, just go …").
+const NEVER_GUESSED: &[&str] = &[
+    "sorry", "actually", "cancel", "never", "forget", "stop", "wait",
+];
 
 /// Units a number word is heard before, for [`homophones`] (not "in",
 /// "s", "m" or "steps": "to in", "for s" are no amounts).

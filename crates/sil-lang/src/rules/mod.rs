@@ -14,6 +14,7 @@
 //! not as a keyword that forces a question.
 
 mod alts;
+mod asides;
 mod clause;
 mod conditions;
 mod coverage;
@@ -155,6 +156,7 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
         repair::Repaired::Open(head) => return Alts::one(clause::clarify(Slot::Intent, &head)),
     };
     let toks = repair::drop_negated_alternatives(&toks, &|t| places::names_a_place(t, p.ctx));
+    let toks = asides::drop_asides(&toks, p.ctx);
     let toks = toks.as_slice();
     let mut t = toks.to_vec();
     lexer::strip_politeness(&mut t);
@@ -442,7 +444,7 @@ pub(crate) fn lexicon(ctx: &Context) -> Lexicon {
 /// in digits; punctuation kept. C_ling reads these, so that a typo or a
 /// homophone of a known name counts as the name.
 pub(crate) fn heard(text: &str, ctx: &Context) -> String {
-    lexer::tokenize(text, &lexicon(ctx))
+    asides::drop_asides(&lexer::tokenize(text, &lexicon(ctx)), ctx)
         .iter()
         .map(Tok::text)
         .collect::<Vec<_>>()
@@ -456,7 +458,8 @@ pub(crate) fn as_read(toks: &[Tok], ctx: &Context) -> Vec<Tok> {
     let read = match repair::repair(toks) {
         repair::Repaired::Said(t) | repair::Repaired::Open(t) => t,
     };
-    let mut read = repair::drop_negated_alternatives(&read, &|t| places::names_a_place(t, ctx));
+    let read = repair::drop_negated_alternatives(&read, &|t| places::names_a_place(t, ctx));
+    let mut read = asides::drop_asides(&read, ctx);
     lexer::strip_politeness(&mut read);
     read
 }

@@ -201,7 +201,13 @@ pub(crate) fn drop_negated_alternatives(toks: &[Tok], names: &dyn Fn(&[Tok]) -> 
     let negated_first = starts_with(&body, &["do", "not"]) || starts_with(&body, &["not"]);
     if negated_first {
         if let Some(c) = body.iter().position(|t| matches!(t, Tok::Punct(','))) {
-            let rest = &body[c + 1..];
+            let mut rest = &body[c + 1..];
+            while rest
+                .first()
+                .is_some_and(|t| t.is("just") || t.is("please") || t.is("then") || t.is("now"))
+            {
+                rest = &rest[1..];
+            }
             let positive = rest
                 .first()
                 .and_then(Tok::word)
@@ -219,6 +225,10 @@ pub(crate) fn drop_negated_alternatives(toks: &[Tok], names: &dyn Fn(&[Tok]) -> 
     // "…, not the lounge", "… instead of the lounge"
     for marker in INSTEAD_OF {
         if let Some(i) = find(&body, marker) {
+            // A bare "not" comes after a comma ("…, not the lounge").
+            if *marker == ["not"] && !(i > 0 && matches!(body[i - 1], Tok::Punct(','))) {
+                continue;
+            }
             let head = trim_punct_end(&body[..i]);
             let other = &body[i + marker.len()..];
             let side = other.len() == 1 && other[0].word().is_some_and(|w| SIDES.contains(&w));
@@ -249,6 +259,32 @@ mod tests {
             Repaired::Said(t) => words(&t),
             Repaired::Open(t) => format!("open: {}", words(&t)),
         }
+    }
+
+    #[test]
+    fn what_to_do_instead_of_a_negation_stays() {
+        let kitchen = |t: &[Tok]| words(t).ends_with("kitchen");
+        let instead = |s: &str| {
+            words(&drop_negated_alternatives(
+                &tokenize(s, &Lexicon::new([])),
+                &kitchen,
+            ))
+        };
+        assert_eq!(
+            instead("don't go to the lab, go to the kitchen"),
+            "go to the kitchen"
+        );
+        assert_eq!(
+            instead("don't worry, just go to the kitchen"),
+            "go to the kitchen"
+        );
+        assert_eq!(instead("go to the lab, not the kitchen"), "go to the lab");
+        assert_eq!(instead("turn right, not left"), "turn right");
+        assert_eq!(
+            instead("don't go to the kitchen"),
+            "do not go to the kitchen"
+        );
+        assert_eq!(instead("go to the lab, not now"), "go to the lab not now");
     }
 
     #[test]
