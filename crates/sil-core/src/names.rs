@@ -139,11 +139,15 @@ pub fn name_similarity(a: &str, b: &str) -> f64 {
         }
         (designators, rest)
     };
-    let ((da, ra), (db, rb)) = (split(&wa), split(&wb));
-    let other_designator = !da.is_empty()
-        && da != db
-        && (db.is_empty() || da.len() == db.len())
-        && rb.iter().all(|w| ra.contains(w));
+    let may_have_one = a.bytes().any(|c| c.is_ascii_digit())
+        || (wa.len() > 1 && wa.last().is_some_and(|w| w.len() == 1));
+    let other_designator = may_have_one && {
+        let ((da, ra), (db, rb)) = (split(&wa), split(&wb));
+        !da.is_empty()
+            && da != db
+            && (db.is_empty() || da.len() == db.len())
+            && rb.iter().all(|w| ra.contains(w))
+    };
     let shared = wa.iter().filter(|w| wb.contains(w)).count() as f64;
     let overlap = if shared > 0.0 {
         0.9 * shared / wa.len().max(wb.len()) as f64 + 0.05

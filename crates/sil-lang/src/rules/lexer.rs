@@ -1089,8 +1089,20 @@ const PAUSES: &[&[&str]] = &[
 
 /// Adverbs that comment on what a speaker says, said before a comma.
 const DISCOURSE_ADVERBS: &[&str] = &[
-    "honestly", "basically", "seriously", "frankly", "obviously", "ideally", "hopefully",
-    "personally", "literally", "essentially", "anyway", "anyhow", "admittedly", "naturally",
+    "honestly",
+    "basically",
+    "seriously",
+    "frankly",
+    "obviously",
+    "ideally",
+    "hopefully",
+    "personally",
+    "literally",
+    "essentially",
+    "anyway",
+    "anyhow",
+    "admittedly",
+    "naturally",
 ];
 
 /// Ways of saying "stay" ("stay where you are", "stay put").

@@ -307,6 +307,17 @@ const ROOM_HEADS: &[&str] = &["room", "place", "area", "space"];
 /// that only one place's names hold ("Kim's room" for "Prof. Kim's Lab").
 /// `None` when no such place is one of a kind.
 pub(crate) fn named_another_way(said: &str, ctx: &Context) -> Option<String> {
+    // Only a number alone, an "of" or a room word at the end can say a
+    // name another way (checked first: grounding asks of every window).
+    let words: Vec<&str> = said.split_whitespace().collect();
+    let may = match words.as_slice() {
+        [one] => one.starts_with(|c: char| c.is_ascii_digit()),
+        [.., last] => words.contains(&"of") || ROOM_HEADS.contains(last),
+        [] => false,
+    };
+    if !may {
+        return None;
+    }
     let q = normalize_name(said);
     if q.is_empty() || is_exact_place(&q, ctx) {
         return None;
