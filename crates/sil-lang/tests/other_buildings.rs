@@ -517,3 +517,24 @@ fn asides_around_a_request_are_not_read_as_part_of_it() {
         assert!(asks(said, &ctx), "{said:?} reads without a question");
     }
 }
+
+#[test]
+fn a_name_a_transcriber_split_elsewhere_is_put_back() {
+    let mut ctx = department();
+    ctx.places.push(place("robotics_lab", "Robotics Lab", &[]));
+    ctx.places.push(place("elevator", "Elevator", &[]));
+    assert_reads(
+        &[
+            ("go to the robotic slab", "go to the robotics lab"),
+            ("go to the elevate or", "go to the elevator"),
+            ("go to the dean soffice", "go to the dean office"),
+            (
+                "go to the mail room and take a pitcher",
+                "go to the mail room, then send you a camera image",
+            ),
+            // Known words stay as said.
+            ("go in to the mail room", "go to the mail room"),
+        ],
+        &ctx,
+    );
+}

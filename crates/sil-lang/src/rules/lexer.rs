@@ -1264,6 +1264,8 @@ fn base_of_gerund(w: &str) -> Option<&'static str> {
 pub(crate) struct Lexicon {
     words: HashSet<String>,
     by_len: Vec<Vec<String>>,
+    /// Names of places, said as one word ("roboticslab"), and their words.
+    joined: std::collections::HashMap<String, Vec<String>>,
 }
 
 impl Lexicon {
@@ -1284,7 +1286,60 @@ impl Lexicon {
             let n = w.chars().count().min(31);
             by_len[n].push(w.clone());
         }
-        Self { words: set, by_len }
+        Self {
+            words: set,
+            by_len,
+            joined: std::collections::HashMap::new(),
+        }
+    }
+
+    /// The lexicon with `names` (of places) whose words a transcriber may
+    /// split elsewhere ("the robotic slab", "the elevate or").
+    pub(crate) fn with_names<'a>(mut self, names: impl IntoIterator<Item = &'a str>) -> Self {
+        for n in names {
+            let lower = n.to_lowercase();
+            let all: Vec<&str> = lower
+                .split(|c: char| !c.is_alphanumeric())
+                .filter(|p| !p.is_empty())
+                .collect();
+            // A possessive's "s" is no word of the name ("Professor's
+            // Office"), though it is heard ("dean soffice").
+            let parts: Vec<String> = all
+                .iter()
+                .filter(|p| **p != "s")
+                .map(|p| p.to_string())
+                .collect();
+            if !parts.is_empty() {
+                self.joined.insert(all.concat(), parts.clone());
+                self.joined.insert(parts.concat(), parts);
+            }
+        }
+        self
+    }
+
+    /// The words of the place name two words said one after the other make
+    /// when joined (within one edit for a name of 8 letters or more split
+    /// into a word and a short known one), where one of them is no known word ("robotic" + "slab" is "robotics lab",
+    /// "elevate" + "or" is "elevator").
+    fn resplit(&self, a: &str, b: &str) -> Option<&[String]> {
+        if self.contains(a) && self.contains(b) {
+            return None;
+        }
+        let said = format!("{a}{b}");
+        if let Some(ws) = self.joined.get(&said) {
+            return Some(ws);
+        }
+        // A sound said twice where a long name was split into a word and a
+        // short one ("elevate or"): one edit.
+        let short = |w: &str| w.len() <= 3 && self.contains(w);
+        if !(short(a) || short(b)) {
+            return None;
+        }
+        self.joined
+            .iter()
+            .filter(|(j, _)| j.len() >= 8 && strsim::damerau_levenshtein(j, &said) == 1)
+            .min_by(|x, y| x.0.cmp(y.0))
+            .map(|(_, ws)| ws.as_slice())
     }
 
     /// Whether `w` is known.
@@ -1341,9 +1396,16 @@ fn is_spoken_unit(w: &str) -> bool {
 /// What a transcriber writes for words that sound alike, put back: a
 /// number word before a unit ("go forward to meters", "move for meters",
 /// "won meter"; not after a number: "two to three meters" is a range),
-/// "write" for "right", "too" before an article for "to".
+/// "write" for "right", "too" before an article for "to", "take a
+/// pitcher" for a picture.
 fn homophones(toks: &mut [Tok]) {
     for i in 0..toks.len() {
+        // "take a pitcher": a picture taken.
+        let taken = i >= 2
+            && toks[i - 1].word().is_some_and(|w| matches!(w, "a" | "the"))
+            && toks[i - 2]
+                .word()
+                .is_some_and(|w| matches!(w, "take" | "snap" | "send" | "grab"));
         let next = toks.get(i + 1).and_then(Tok::word).map(str::to_string);
         let next = next.as_deref();
         let after_number = i > 0
@@ -1361,10 +1423,31 @@ fn homophones(toks: &mut [Tok]) {
             "won" if before_unit => "one",
             "ate" if before_unit => "eight",
             "write" | "rite" | "wright" => "right",
+            "pitcher" | "pitchur" if taken => "picture",
             "too" | "two" if next.is_some_and(|n| matches!(n, "the" | "a" | "an")) => "to",
             _ => continue,
         };
         *w = heard.to_string();
+    }
+}
+
+/// A place's name a transcriber split in another place put back ("go to
+/// the robotic slab" for "the robotics lab"; see [`Lexicon::resplit`]).
+fn resplit_names(toks: &mut Vec<Tok>, lexicon: &Lexicon) {
+    let mut i = 0;
+    while i + 1 < toks.len() {
+        let words = match (&toks[i], &toks[i + 1]) {
+            (Tok::Word(a), Tok::Word(b)) => lexicon.resplit(a, b).map(<[String]>::to_vec),
+            _ => None,
+        };
+        match words {
+            Some(ws) => {
+                let n = ws.len();
+                toks.splice(i..i + 2, ws.into_iter().map(Tok::Word));
+                i += n;
+            }
+            None => i += 1,
+        }
     }
 }
 
@@ -1387,6 +1470,7 @@ pub(crate) fn corrections(text: &str, lexicon: &Lexicon) -> Vec<(String, String)
 pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
     let mut raw = raw_pieces(text);
     homophones(&mut raw);
+    resplit_names(&mut raw, lexicon);
     let mut pieces: Vec<Tok> = raw
         .into_iter()
         .map(|t| match t {

@@ -436,6 +436,7 @@ pub(crate) fn lexicon(ctx: &Context) -> Lexicon {
             .chain(ctx.object_aliases.iter().map(|a| a.phrase.as_str()))
             .chain(ctx.preferences.iter().map(|p| p.key.as_str())),
     )
+    .with_names(ctx.places.iter().flat_map(|p| p.names()))
 }
 
 /// The words as the parser hears them: typos corrected against the
