@@ -2,8 +2,10 @@
 # recogniser writes it (words that sound alike: "to meters", "for meters",
 # "won meter", "turn write", "too the"; a word split in two: "work shop";
 # capitals, full stops, no punctuation), in the office. Developed on; format
-# as in dev.yaml. Known misses: "take a pitcher" (no phonetic matching),
-# "robotic slab" and "elevate or" (a name re-split across words).
+# as in dev.yaml. Its three misses of before ("take a pitcher", "robotic
+# slab", "elevate or") were fixed on 2026-12-24 (ba5563e); a021–a032 are
+# probes of the same kinds written after that fix, in other words and
+# worlds.
 worlds:
   museum: worlds/museum
 items:
@@ -27,3 +29,15 @@ items:
   - {id: a018, world: office, style: spoken, label: clear, say: "move forward 2m then turn 90 degrees left", expect: "drive forward 2 m, then turn left 90°"}
   - {id: a019, world: office, style: spoken, label: clear, say: "go to the print room", expect: "go to the printing room"}
   - {id: a020, world: office, style: spoken, label: clear, say: "could you go to the kitchen please and then come back", expect: "go to the kitchen, then go to where I am now"}
+  - {id: a021, world: office, style: spoken, label: clear, say: "go to the kit chen", expect: "go to the kitchen"}
+  - {id: a022, world: museum, style: spoken, label: clear, say: "go to the cloak room", expect: "go to the cloakroom"}
+  - {id: a023, world: museum, style: spoken, label: clear, say: "go to the sculptor hall", expect: "go to the sculpture hall"}
+  - {id: a024, world: museum, style: spoken, label: clear, say: "go to the restore ration lab", expect: "go to the restoration lab"}
+  - {id: a025, world: office, style: spoken, label: clear, say: "go to the printing rooms", expect: "go to the printing room"}
+  - {id: a026, world: office, style: spoken, label: clear, say: "snap a pitcher of the kitchen", expect: "send you a camera image"}
+  - {id: a027, world: office, style: spoken, label: clear, say: "go to the meeting room and take the pitcher", expect: "go to the meeting room, then send you a camera image"}
+  - {id: a028, world: office, style: spoken, label: clear, say: "turn write ninety degrees", expect: "turn right 90°"}
+  - {id: a029, world: office, style: spoken, label: clear, say: "go for word too meters", expect: "drive forward 2 m"}
+  - {id: a030, world: museum, style: spoken, label: clear, say: "go to the museum shop and back", expect: "go to the museum shop, then go to where I am now"}
+  - {id: a031, world: office, style: spoken, label: clear, say: "go to the work shop an take a picture", expect: "go to the workshop, then send you a camera image"}
+  - {id: a032, world: office, style: spoken, label: clear, say: "drive back wards one meter", expect: "drive back 1 m"}

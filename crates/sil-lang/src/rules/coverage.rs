@@ -670,8 +670,13 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
                     slots = slots.saturating_sub(1);
                     free
                 } else {
+                    // "the printing rooms": a plural of a word it read.
+                    let singular = w.strip_suffix('s').filter(|s| s.len() > 2);
                     SKIPPABLE.contains(&w.as_str())
-                        || known.words.iter().any(|k| k == w)
+                        || known
+                            .words
+                            .iter()
+                            .any(|k| k == w || Some(k.as_str()) == singular)
                         || (unit && !known.numbers.is_empty())
                 };
                 if !read {

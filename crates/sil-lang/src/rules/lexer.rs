@@ -1431,6 +1431,23 @@ fn homophones(toks: &mut [Tok]) {
     }
 }
 
+/// Words a transcriber writes as two, put back: "for word" is "forward",
+/// "a head" "ahead".
+fn split_homophones(toks: &mut Vec<Tok>) {
+    let mut i = 0;
+    while i + 1 < toks.len() {
+        let one = match (toks[i].word(), toks[i + 1].word()) {
+            (Some("for" | "four"), Some("word" | "ward")) => Some("forward"),
+            (Some("a"), Some("head")) => Some("ahead"),
+            _ => None,
+        };
+        if let Some(w) = one {
+            toks.splice(i..i + 2, [Tok::Word(w.into())]);
+        }
+        i += 1;
+    }
+}
+
 /// A place's name a transcriber split in another place put back ("go to
 /// the robotic slab" for "the robotics lab"; see [`Lexicon::resplit`]).
 fn resplit_names(toks: &mut Vec<Tok>, lexicon: &Lexicon) {
@@ -1470,6 +1487,7 @@ pub(crate) fn corrections(text: &str, lexicon: &Lexicon) -> Vec<(String, String)
 pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
     let mut raw = raw_pieces(text);
     homophones(&mut raw);
+    split_homophones(&mut raw);
     resplit_names(&mut raw, lexicon);
     let mut pieces: Vec<Tok> = raw
         .into_iter()
