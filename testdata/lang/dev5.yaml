@@ -131,3 +131,9 @@ items:
   - {id: m101, world: office, style: spoken, label: clear, say: "wait, then go to the kitchen", expect: "stop, then go to the kitchen"}
   - {id: m102, world: warehouse, style: plain, label: clear, say: "go to the first aisle", expect: "go to the aisle a"}
 
+  - {id: m103, world: office, style: plain, label: clear, say: "wait here until I come back", expect: "stop"}
+  - {id: m104, world: clinic, style: plain, label: clear, say: "stay put until I return", expect: "stop"}
+  - {id: m105, world: warehouse, style: plain, label: ambiguous, say: "drive forward until you reach the wall", expect: ""}
+  - {id: m106, world: office, style: wordy, label: clear, say: "The kitchen is down the hall. Go to the kitchen.", expect: "go to the kitchen"}
+  - {id: m107, world: museum, style: wordy, label: clear, say: "Hi! Go to the cafe, please. Thanks!", expect: "go to the cafe"}
+  - {id: m108, world: clinic, style: wordy, label: ambiguous, say: "The pharmacy is closed today. Go to the pharmacy.", expect: ""}

@@ -272,9 +272,14 @@ fn moves(s: &Step) -> bool {
 /// The skills a clause may name.
 fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     let first = toks.first().and_then(Tok::word).unwrap_or("");
+    // "wait here until I come back", "stay put while I check": a stop for
+    // as long as the clause says.
+    let waiting = matches!(first, "wait" | "stay" | "remain" | "pause" | "hold")
+        && has_any(toks, &["until", "till", "while"]);
     if matches!(first, "stop" | "halt" | "freeze" | "brake")
         || has(toks, &["emergency", "stop"])
         || has(toks, &["stand", "still"])
+        || waiting
     {
         return Some(Alts::one(vec![Step::Stop]));
     }

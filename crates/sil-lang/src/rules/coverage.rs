@@ -593,10 +593,16 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
     let mut out = Vec::new();
     let mut slots = action_slots(steps);
     let mut explained_number = false;
+    // "wait here until I come back": a stop needs no end, the clause only
+    // says how long.
+    let stops_only = !steps.is_empty() && steps.iter().all(|s| matches!(s, Step::Stop));
     let unchecked = unchecked_conditions(toks, ctx);
     for (i, t) in toks.iter().enumerate() {
         if unchecked.contains(&i) {
-            if let Some(w) = t.word().filter(|w| !matches!(*w, "the" | "a" | "an")) {
+            if let Some(w) = t
+                .word()
+                .filter(|w| !stops_only && !matches!(*w, "the" | "a" | "an"))
+            {
                 out.push(w.to_string());
             }
             continue;

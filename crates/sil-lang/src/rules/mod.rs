@@ -96,8 +96,11 @@ fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
         // Alternatives stay together ("the lab or the kitchen").
         // A first part ends in a content word ("go to the lab or the | kitchen"
         // is no run-on), and alternatives stay together.
+        // "… until I | come back": a verb after its subject is no command.
         let dangling = c[j - 1].word().is_some_and(|w| {
-            matches!(w, "or" | "and") || words::LEADERS.contains(&w) || RELATIONS.contains(&w)
+            matches!(w, "or" | "and" | "i" | "we" | "he" | "she" | "they")
+                || words::LEADERS.contains(&w)
+                || RELATIONS.contains(&w)
         });
         // "the office | across the hall": a relation of a place, no clause.
         let relation = c[j].word().is_some_and(|w| RELATIONS.contains(&w));
