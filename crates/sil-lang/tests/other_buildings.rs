@@ -411,6 +411,7 @@ fn what_to_do_instead_stays_and_hesitations_before_a_comma_go() {
             ),
             ("turn right, not left", "turn right 90°"),
             ("stay where you are", "stop"),
+            ("wait here until I come back", "stop"),
             ("keep going forward two meters", "drive forward 2 m"),
             (
                 "open your camera and take a picture",
