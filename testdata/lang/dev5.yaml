@@ -10,7 +10,8 @@
 # warehouse worlds. Developed on; format as in dev.yaml. Relabelled after
 # the first run: m079 (a drive with no amount: the robot asks how far, as
 # for "move a little") from clear to ambiguous; m084's plan is written as
-# the route of the steps it guards (the same trip).
+# the route of the steps it guards (the same trip). m005 ("before it
+# closes") relabelled clear with dev8: going now keeps a deadline.
 worlds:
   department: worlds/department
   museum: worlds/museum
@@ -22,7 +23,7 @@ items:
   - {id: m002, world: office, style: plain, label: ambiguous, say: "go to the meeting room at three pm", expect: ""}
   - {id: m003, world: department, style: plain, label: ambiguous, say: "go to the lounge once everyone has left", expect: ""}
   - {id: m004, world: museum, style: plain, label: ambiguous, say: "after the tour, go to the cafe", expect: ""}
-  - {id: m005, world: clinic, style: plain, label: ambiguous, say: "go to the pharmacy before it closes", expect: ""}
+  - {id: m005, world: clinic, style: plain, label: clear, say: "go to the pharmacy before it closes", expect: "go to the pharmacy"}
   - {id: m006, world: office, style: plain, label: ambiguous, say: "go to the workshop if nobody is using it", expect: ""}
   - {id: m007, world: warehouse, style: plain, label: ambiguous, say: "go to the loading bay as soon as the truck arrives", expect: ""}
   - {id: m008, world: clinic, style: plain, label: ambiguous, say: "go to ward a tomorrow morning", expect: ""}

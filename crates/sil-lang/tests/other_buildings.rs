@@ -412,6 +412,13 @@ fn what_to_do_instead_stays_and_hesitations_before_a_comma_go() {
             ("turn right, not left", "turn right 90°"),
             ("stay where you are", "stop"),
             ("wait here until I come back", "stop"),
+            (
+                "don't go to the corridor, go to the mail room instead",
+                "go to the mail room",
+            ),
+            ("wait in the lounge", "go to the student lounge"),
+            ("go to the mail room before it closes", "go to the mail room"),
+            ("go to the mail rooms", "go to the mail room"),
             ("keep going forward two meters", "drive forward 2 m"),
             (
                 "open your camera and take a picture",
@@ -489,6 +496,10 @@ fn asides_around_a_request_are_not_read_as_part_of_it() {
             (
                 "Thanks so much for earlier. Now could you go to the mail room?",
                 "go to the mail room",
+            ),
+            (
+                "Morning! The mail is late. Could you go to the dean's office?",
+                "go to the dean office",
             ),
             (
                 "Okay robot, listen carefully: go to the mail room",

@@ -7,10 +7,11 @@
 //! A sentence (or the part of one before ", so" or ", but", or a reason
 //! after "because") is an aside when it asks nothing — its first word,
 //! past politeness and the frame of a request, opens no command and no
-//! question — and carries nothing the robot could act on or must heed: no
-//! number, no name of the world or the session, no negation and no word of
-//! caution or of a condition ("the kitchen is closed", "careful, it's
-//! wet"). Asides are dropped when another part of the utterance is a
+//! question, and no verb of the robot's skills is in it — and carries
+//! nothing the robot could act on or must heed: no number, no name of the
+//! world or the session (a whole name: "the kids are in class" names no
+//! "Art Class"), no negation and no word of caution or of a condition ("the
+//! kitchen is closed", "careful, it's wet"). Asides are dropped when another part of the utterance is a
 //! request; an utterance of asides alone is left as it is (and asked
 //! about).
 
@@ -74,10 +75,9 @@ pub(crate) fn drop_asides(toks: &[Tok], ctx: &Context) -> Vec<Tok> {
     if parts.len() < 2 {
         return toks.to_vec();
     }
-    let vocabulary = ctx.vocabulary();
     let kinds: Vec<Part> = parts
         .iter()
-        .map(|(range, concession)| kind(&toks[range.clone()], *concession, &vocabulary))
+        .map(|(range, concession)| kind(&toks[range.clone()], *concession, ctx))
         .collect();
     if !kinds.contains(&Part::Request) {
         return toks.to_vec();
@@ -123,7 +123,7 @@ fn split(toks: &[Tok]) -> Vec<(std::ops::Range<usize>, bool)> {
 
 /// Whether a part is a request, an aside or neither. A concession (the
 /// part before ", but") is kept only for a negation.
-fn kind(part: &[Tok], concession: bool, vocabulary: &[String]) -> Part {
+fn kind(part: &[Tok], concession: bool, ctx: &Context) -> Part {
     let mut body = part.to_vec();
     while body
         .first()
@@ -149,13 +149,31 @@ fn kind(part: &[Tok], concession: bool, vocabulary: &[String]) -> Part {
         .enumerate()
         .any(|(i, w)| NEGATIONS.contains(w) && !not_sure(i));
     let heeded = !concession && words.iter().any(|w| CAUTIONS.contains(w));
-    let named = words.iter().any(|w| vocabulary.iter().any(|v| v == w));
+    let named = names_something(&words, ctx);
     let number = body.iter().any(|t| t.num().is_some_and(|v| v != 1.0));
     if negated || heeded || named || number {
         Part::Other
     } else {
         Part::Aside
     }
+}
+
+/// Whether some words of `words` name a place of the world (a whole name
+/// or alias: "class" is no "art class"), a known object or a taught
+/// phrase.
+fn names_something(words: &[&str], ctx: &Context) -> bool {
+    let said = words.join(" ");
+    let has = |phrase: &str| {
+        let p = phrase.to_lowercase();
+        !p.is_empty() && format!(" {said} ").contains(&format!(" {p} "))
+    };
+    (1..=4.min(words.len())).any(|n| {
+        words
+            .windows(n)
+            .any(|w| super::places::is_exact_place(&w.join(" "), ctx))
+    }) || ctx.objects.iter().any(|o| has(o))
+        || ctx.aliases.iter().any(|a| has(&a.phrase))
+        || ctx.object_aliases.iter().any(|a| has(&a.phrase))
 }
 
 #[cfg(test)]

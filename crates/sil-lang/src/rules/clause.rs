@@ -731,6 +731,21 @@ fn navigate_to(dest: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     if said.is_empty() {
         return None;
     }
+    // "the computer labs": a plural of a place's name names the place.
+    if !places::is_exact_place(&said, p.ctx) {
+        if let Some((Tok::Word(last), head)) = dest.split_last() {
+            if let Some(one) = last.strip_suffix('s').filter(|w| w.len() > 2) {
+                let singular: Vec<Tok> = head
+                    .iter()
+                    .cloned()
+                    .chain([Tok::Word(one.to_string())])
+                    .collect();
+                if places::is_exact_place(&words(places::phrase(&singular)), p.ctx) {
+                    return navigate_to(&singular, p);
+                }
+            }
+        }
+    }
     if !places::is_exact_place(&said, p.ctx) && !places::is_deictic(dest) {
         if let Some(object) = object_class(&object_phrase(dest), p.ctx) {
             return Some(Alts::one(vec![Step::MoveToObject { object }]));

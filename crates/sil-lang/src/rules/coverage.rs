@@ -597,7 +597,11 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
     // says how long.
     let stops_only = !steps.is_empty() && steps.iter().all(|s| matches!(s, Step::Stop));
     let unchecked = unchecked_conditions(toks, ctx);
+    let kept_by_going_now = deadlines(toks, ctx);
     for (i, t) in toks.iter().enumerate() {
+        if kept_by_going_now.contains(&i) {
+            continue;
+        }
         if unchecked.contains(&i) {
             if let Some(w) = t
                 .word()
@@ -697,9 +701,10 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
 
 /// Words that open a clause of time or of a condition the robot cannot
 /// check ("when the coffee is ready", "once everyone has left", "until I
-/// call you").
+/// call you"); not "before": going now keeps a deadline ("before it
+/// closes").
 const SUBORDINATORS: &[&str] = &[
-    "when", "whenever", "once", "until", "till", "while", "before", "after",
+    "when", "whenever", "once", "until", "till", "while", "after",
 ];
 /// Words of such a clause that leave it a frame ("when possible", "after
 /// that").
@@ -754,6 +759,37 @@ fn unchecked_conditions(toks: &[Tok], ctx: &Context) -> Vec<usize> {
             out.extend(i..end);
         }
         i = end.max(i + 1);
+    }
+    out
+}
+
+/// The positions of the words of a deadline — "before" and what follows
+/// it up to a comma, no place ("before the lab" is an order the reading
+/// must read), no verb of a skill and no negation in it: "before it
+/// closes", "before lunch is over". Going now keeps it.
+fn deadlines(toks: &[Tok], ctx: &Context) -> Vec<usize> {
+    let mut out = Vec::new();
+    for (i, t) in toks.iter().enumerate() {
+        if !t.is("before") {
+            continue;
+        }
+        let end = toks[i + 1..]
+            .iter()
+            .position(|t| matches!(t, Tok::Punct(_)))
+            .map_or(toks.len(), |k| i + 1 + k);
+        let clause = &toks[i + 1..end];
+        let words: Vec<&str> = clause.iter().filter_map(Tok::word).collect();
+        let place = (1..=4.min(words.len())).any(|n| {
+            words
+                .windows(n)
+                .any(|w| super::places::is_exact_place(&w.join(" "), ctx))
+        });
+        let acts = words
+            .iter()
+            .any(|w| ACTION_VERBS.contains(w) || matches!(*w, "not" | "never" | "no"));
+        if !clause.is_empty() && !place && !acts && clause.iter().all(|t| t.num().is_none()) {
+            out.extend(i..end);
+        }
     }
     out
 }

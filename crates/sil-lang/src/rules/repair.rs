@@ -218,6 +218,11 @@ pub(crate) fn drop_negated_alternatives(toks: &[Tok], names: &dyn Fn(&[Tok]) -> 
                 } else {
                     rest
                 };
+                // "…, go to the lobby instead": the word said it already.
+                let mut rest = trim_punct_end(rest);
+                if rest.last().is_some_and(|t| t.is("instead")) {
+                    rest = &rest[..rest.len() - 1];
+                }
                 return rest.to_vec();
             }
         }
