@@ -417,7 +417,10 @@ fn what_to_do_instead_stays_and_hesitations_before_a_comma_go() {
                 "go to the mail room",
             ),
             ("wait in the lounge", "go to the student lounge"),
-            ("go to the mail room before it closes", "go to the mail room"),
+            (
+                "go to the mail room before it closes",
+                "go to the mail room",
+            ),
             ("go to the mail rooms", "go to the mail room"),
             ("keep going forward two meters", "drive forward 2 m"),
             (
