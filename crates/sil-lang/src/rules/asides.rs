@@ -167,11 +167,8 @@ fn names_something(words: &[&str], ctx: &Context) -> bool {
         let p = phrase.to_lowercase();
         !p.is_empty() && format!(" {said} ").contains(&format!(" {p} "))
     };
-    (1..=4.min(words.len())).any(|n| {
-        words
-            .windows(n)
-            .any(|w| super::places::is_exact_place(&w.join(" "), ctx))
-    }) || ctx.objects.iter().any(|o| has(o))
+    super::places::mentions_place(words, ctx)
+        || ctx.objects.iter().any(|o| has(o))
         || ctx.aliases.iter().any(|a| has(&a.phrase))
         || ctx.object_aliases.iter().any(|a| has(&a.phrase))
 }

@@ -735,10 +735,7 @@ fn unchecked_conditions(toks: &[Tok], ctx: &Context) -> Vec<usize> {
             continue;
         }
         let start = if as_soon_as { i + 3 } else { i + 1 };
-        let end = toks[start..]
-            .iter()
-            .position(|t| matches!(t, Tok::Punct(_)))
-            .map_or(toks.len(), |k| start + k);
+        let end = clause_end(toks, start);
         let clause = &toks[start..end];
         // "after come back here", "after that the lab": an order, no
         // condition; "till the cloakroom": a destination.
@@ -763,6 +760,15 @@ fn unchecked_conditions(toks: &[Tok], ctx: &Context) -> Vec<usize> {
     out
 }
 
+/// Where the clause that begins at `start` ends: at the next punctuation
+/// mark, or with the words.
+fn clause_end(toks: &[Tok], start: usize) -> usize {
+    toks[start..]
+        .iter()
+        .position(|t| matches!(t, Tok::Punct(_)))
+        .map_or(toks.len(), |k| start + k)
+}
+
 /// The positions of the words of a deadline — "before" and what follows
 /// it up to a comma, no place ("before the lab" is an order the reading
 /// must read), no verb of a skill and no negation in it: "before it
@@ -773,17 +779,10 @@ fn deadlines(toks: &[Tok], ctx: &Context) -> Vec<usize> {
         if !t.is("before") {
             continue;
         }
-        let end = toks[i + 1..]
-            .iter()
-            .position(|t| matches!(t, Tok::Punct(_)))
-            .map_or(toks.len(), |k| i + 1 + k);
+        let end = clause_end(toks, i + 1);
         let clause = &toks[i + 1..end];
         let words: Vec<&str> = clause.iter().filter_map(Tok::word).collect();
-        let place = (1..=4.min(words.len())).any(|n| {
-            words
-                .windows(n)
-                .any(|w| super::places::is_exact_place(&w.join(" "), ctx))
-        });
+        let place = super::places::mentions_place(&words, ctx);
         let acts = words
             .iter()
             .any(|w| ACTION_VERBS.contains(w) || matches!(*w, "not" | "never" | "no"));

@@ -193,6 +193,12 @@ pub(crate) fn names_a_place(toks: &[Tok], ctx: &Context) -> bool {
         })
 }
 
+/// Whether some run of up to four of `words` is a whole name of one of the
+/// world's places ("the kids are in class" names no "Art Class").
+pub(crate) fn mentions_place(words: &[&str], ctx: &Context) -> bool {
+    (1..=4.min(words.len())).any(|n| words.windows(n).any(|w| is_exact_place(&w.join(" "), ctx)))
+}
+
 /// The words of a place phrase ([`phrase`]), as one string.
 pub(crate) fn said(toks: &[Tok]) -> String {
     words(phrase(toks))
