@@ -90,6 +90,11 @@ pub struct Memory<S: MemoryStore> {
     /// The store's revision of this person that `data` is (None: unknown,
     /// or a store only this process writes).
     revision: Option<i64>,
+    /// The newest revision at which `data` was exactly the store's, this
+    /// process's writes after it applied on top (None: read it all again,
+    /// or a store only this process writes): the next reload reads only
+    /// what was written after it.
+    basis: Option<i64>,
 }
 
 /// The revision `data` is at after this process's write produced
@@ -117,6 +122,7 @@ impl<S: MemoryStore> Memory<S> {
             config,
             data: UserData::default(),
             revision: None,
+            basis: None,
         };
         memory.reload()?;
         Ok(memory)
@@ -137,12 +143,14 @@ impl<S: MemoryStore> Memory<S> {
         }
     }
 
-    /// Loads the person's memory (the revision read first: a write between
-    /// the two reads is read again at the next refresh, never missed).
-    /// Episodes beyond the capacity are evicted, oldest first.
+    /// Loads the person's memory and the revision it is at. Episodes beyond
+    /// the capacity are evicted, oldest first.
     fn reload(&mut self) -> Result<()> {
-        let revision = self.store.revision(&self.user)?;
-        let mut data = self.store.load(&self.user)?;
+        let (revision, mut data) = match self.basis {
+            Some(basis) => self.store.load_changes(&self.user, basis, &self.data)?,
+            None => self.store.load_at(&self.user)?,
+        };
+        let basis = revision;
         let excess = data
             .episodes
             .len()
@@ -167,13 +175,19 @@ impl<S: MemoryStore> Memory<S> {
         self.data = data;
         self.matrix = matrix;
         self.revision = revision;
+        self.basis = basis;
         Ok(())
     }
 
     /// Commits `turn` and keeps track of the revision; returns its id.
+    /// After another process's write in between, what is held stays exact
+    /// at the older basis (this write is read again from the store).
     fn commit(&mut self, turn: &TurnWrite) -> Result<Option<EpisodeId>> {
         let c = self.store.commit(&self.user, turn)?;
         self.revision = following(self.revision, c.revision);
+        if self.revision.is_some() {
+            self.basis = self.revision;
+        }
         Ok(c.id)
     }
 

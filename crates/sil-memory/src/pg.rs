@@ -16,6 +16,14 @@
 //! agent. Connections are plain TCP or a Unix socket (`host=/run/…`); TLS is
 //! not built in.
 //!
+//! Every statement a turn runs is prepared once per connection and kept
+//! (a cached [`Statement`]): a query is then one round trip to the server
+//! instead of two (parse, then execute), and a read of one row (the
+//! person's revision, asked at every turn) runs without a transaction of
+//! its own. On a loaded machine each round trip also waits for the server
+//! and the robot to be scheduled, so the round trips are what a turn's
+//! memory calls cost.
+//!
 //! A connection the server closed (a restart, a network cut) is reopened at
 //! the next call; a write whose connection broke is an error, never retried
 //! blindly (whether it committed is then unknown to the client — the
@@ -30,12 +38,14 @@ use crate::semantic::TaskPatterns;
 use crate::store::{remap_sources, Committed, MemoryStore, TurnWrite, UserData};
 use crate::taught::{PastDefinition, Taught, TaughtKind};
 use crate::{Error, Result};
-use postgres::{Client, IsolationLevel, NoTls, Transaction};
+use postgres::types::ToSql;
+use postgres::{Client, IsolationLevel, NoTls, Row, Statement, Transaction};
 use sil_core::{Episode, EpisodeId};
+use std::collections::HashMap;
 use std::sync::{Mutex, MutexGuard};
 
 /// The newest schema this build writes.
-pub const PG_SCHEMA_VERSION: i64 = 4;
+pub const PG_SCHEMA_VERSION: i64 = 5;
 
 /// `MIGRATIONS[v]` takes a database from version `v` to `v + 1`.
 const MIGRATIONS: &[&str] = &[
@@ -114,14 +124,93 @@ CREATE TABLE person_state (
 ALTER TABLE person_state ADD COLUMN forgotten_ms BIGINT;
 ALTER TABLE person_state ADD CHECK (forgotten_ms IS NULL OR (session = '' AND phi_name IS NULL));
 "#,
+    r#"
+-- Schema 5: the person's revision at which each episode and semantic entry
+-- was last written, stamped by the server (every write raises the revision
+-- first), so that a robot holding the memory reads again only the rows
+-- written since it read (and the ids of the rest, to see what went).
+-- Rows from before this schema carry 0.
+ALTER TABLE episodes ADD COLUMN revision BIGINT NOT NULL DEFAULT 0;
+ALTER TABLE semantic ADD COLUMN revision BIGINT NOT NULL DEFAULT 0;
+CREATE FUNCTION sil_stamp_revision() RETURNS trigger LANGUAGE plpgsql AS $$
+BEGIN
+    NEW.revision := COALESCE((SELECT r.revision FROM revisions r WHERE r.person = NEW.person), 0);
+    RETURN NEW;
+END
+$$;
+CREATE TRIGGER episodes_revision BEFORE INSERT OR UPDATE ON episodes
+    FOR EACH ROW EXECUTE FUNCTION sil_stamp_revision();
+CREATE TRIGGER semantic_revision BEFORE INSERT OR UPDATE ON semantic
+    FOR EACH ROW EXECUTE FUNCTION sil_stamp_revision();
+"#,
 ];
 
 /// The advisory lock key under which migrations run ("SILm").
 const MIGRATION_LOCK: i64 = 0x5349_4c6d;
 
+/// Statements prepared on one connection, by their text.
+type Prepared = HashMap<&'static str, Statement>;
+
+/// A connection and the statements prepared on it.
+struct Connection {
+    client: Client,
+    prepared: Prepared,
+}
+
+/// Prepares `sql` on the connection the first time; the statement after.
+fn prepared<'p>(
+    prepared: &'p mut Prepared,
+    sql: &'static str,
+    prepare: impl FnOnce(&str) -> std::result::Result<Statement, postgres::Error>,
+) -> Result<&'p Statement> {
+    if !prepared.contains_key(sql) {
+        let statement = prepare(sql)?;
+        prepared.insert(sql, statement);
+    }
+    Ok(&prepared[sql])
+}
+
+/// One transaction, with the connection's prepared statements.
+struct Tx<'a, 'c> {
+    tx: &'a mut Transaction<'c>,
+    prepared: &'a mut Prepared,
+}
+
+impl Tx<'_, '_> {
+    /// The statement of `sql`, prepared on this connection once.
+    fn statement(&mut self, sql: &'static str) -> Result<Statement> {
+        let tx = &mut *self.tx;
+        Ok(prepared(self.prepared, sql, |q| tx.prepare(q))?.clone())
+    }
+
+    fn query(&mut self, sql: &'static str, params: &[&(dyn ToSql + Sync)]) -> Result<Vec<Row>> {
+        let st = self.statement(sql)?;
+        Ok(self.tx.query(&st, params)?)
+    }
+
+    fn query_one(&mut self, sql: &'static str, params: &[&(dyn ToSql + Sync)]) -> Result<Row> {
+        let st = self.statement(sql)?;
+        Ok(self.tx.query_one(&st, params)?)
+    }
+
+    fn query_opt(
+        &mut self,
+        sql: &'static str,
+        params: &[&(dyn ToSql + Sync)],
+    ) -> Result<Option<Row>> {
+        let st = self.statement(sql)?;
+        Ok(self.tx.query_opt(&st, params)?)
+    }
+
+    fn execute(&mut self, sql: &'static str, params: &[&(dyn ToSql + Sync)]) -> Result<u64> {
+        let st = self.statement(sql)?;
+        Ok(self.tx.execute(&st, params)?)
+    }
+}
+
 /// Memory on a PostgreSQL server.
 pub struct PgStore {
-    client: Mutex<Option<Client>>,
+    client: Mutex<Option<Connection>>,
     url: String,
     shown: String,
 }
@@ -171,7 +260,7 @@ fn describe(e: &postgres::Error) -> String {
 
 /// Raises `person`'s revision (their first write: 1); returns it. The row
 /// lock also orders two robots' writes of one person.
-fn bump(tx: &mut Transaction<'_>, person: &str) -> Result<i64> {
+fn bump(tx: &mut Tx<'_, '_>, person: &str) -> Result<i64> {
     Ok(tx
         .query_one(
             "INSERT INTO revisions (person, revision) VALUES ($1, 1)
@@ -242,15 +331,27 @@ impl PgStore {
         Ok(store)
     }
 
-    /// The client, connected (again, when the server closed it).
-    fn client(&self) -> Result<MutexGuard<'_, Option<Client>>> {
+    /// The connection, made (again, when the server closed it: the
+    /// statements prepared on the old one are gone with it).
+    fn connection(&self) -> Result<MutexGuard<'_, Option<Connection>>> {
         let mut guard = self.client.lock().unwrap_or_else(|e| e.into_inner());
-        if guard.as_ref().is_none_or(Client::is_closed) {
+        if guard.as_ref().is_none_or(|c| c.client.is_closed()) {
             let client =
                 Client::connect(&self.url, NoTls).map_err(|e| unavailable(&self.shown, &e))?;
-            *guard = Some(client);
+            *guard = Some(Connection {
+                client,
+                prepared: Prepared::new(),
+            });
         }
         Ok(guard)
+    }
+
+    /// The server's error of `e` as this store's.
+    fn classified(&self, e: Error) -> Error {
+        match e {
+            Error::Pg(e) => db(&self.shown, e),
+            other => other,
+        }
     }
 
     /// Runs `f` in one transaction of `level`, committed when it returns Ok.
@@ -258,26 +359,42 @@ impl PgStore {
         &self,
         level: IsolationLevel,
         read_only: bool,
-        f: impl FnOnce(&mut Transaction<'_>) -> Result<T>,
+        f: impl FnOnce(&mut Tx<'_, '_>) -> Result<T>,
     ) -> Result<T> {
-        let mut guard = self.client()?;
+        let mut guard = self.connection()?;
         let shown = self.shown.clone();
-        let client = guard.as_mut().ok_or_else(|| Error::Unavailable {
+        let conn = guard.as_mut().ok_or_else(|| Error::Unavailable {
             url: shown.clone(),
             detail: "not connected".into(),
         })?;
-        let mut tx = client
+        let mut tx = conn
+            .client
             .build_transaction()
             .isolation_level(level)
             .read_only(read_only)
             .start()
             .map_err(|e| db(&shown, e))?;
-        let out = f(&mut tx).map_err(|e| match e {
-            Error::Pg(e) => db(&shown, e),
-            other => other,
-        })?;
+        let out = f(&mut Tx {
+            tx: &mut tx,
+            prepared: &mut conn.prepared,
+        })
+        .map_err(|e| self.classified(e))?;
         tx.commit().map_err(|e| db(&shown, e))?;
         Ok(out)
+    }
+
+    /// Runs one statement of one row at most on its own (atomic without a
+    /// transaction around it: one round trip).
+    fn query_opt(&self, sql: &'static str, params: &[&(dyn ToSql + Sync)]) -> Result<Option<Row>> {
+        let mut guard = self.connection()?;
+        let conn = guard.as_mut().ok_or_else(|| Error::Unavailable {
+            url: self.shown.clone(),
+            detail: "not connected".into(),
+        })?;
+        let client = &mut conn.client;
+        let run = prepared(&mut conn.prepared, sql, |q| client.prepare(q))
+            .and_then(|st| Ok(client.query_opt(st, params)?));
+        run.map_err(|e| self.classified(e))
     }
 
     /// The schema version of the database (0: none of SIL's tables yet).
@@ -291,7 +408,8 @@ impl PgStore {
     fn migrate(&self) -> Result<()> {
         let shown = self.shown.clone();
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
-            tx.execute("SELECT pg_advisory_xact_lock($1)", &[&MIGRATION_LOCK])?;
+            tx.tx
+                .execute("SELECT pg_advisory_xact_lock($1)", &[&MIGRATION_LOCK])?;
             let found = version_in(tx, &shown)?;
             if found > PG_SCHEMA_VERSION {
                 return Err(Error::NewerPgSchema {
@@ -301,8 +419,9 @@ impl PgStore {
                 });
             }
             for v in found..PG_SCHEMA_VERSION {
-                tx.batch_execute(MIGRATIONS[v as usize])?;
-                tx.execute("UPDATE sil_schema SET version = $1", &[&(v + 1)])?;
+                tx.tx.batch_execute(MIGRATIONS[v as usize])?;
+                tx.tx
+                    .execute("UPDATE sil_schema SET version = $1", &[&(v + 1)])?;
                 tracing::info!("memory database {shown} migrated to schema {}", v + 1);
             }
             Ok(())
@@ -317,6 +436,7 @@ impl PgStore {
             let mut counts = Vec::new();
             for table in ["episodes", "semantic", "taught", "taught_history"] {
                 let n: i64 = tx
+                    .tx
                     .query_one(&format!("SELECT count(*) FROM {table}"), &[])?
                     .get(0);
                 counts.push((table.to_string(), n));
@@ -334,7 +454,7 @@ impl PgStore {
 }
 
 /// The schema version seen by `tx`.
-fn version_in(tx: &mut Transaction<'_>, shown: &str) -> Result<i64> {
+fn version_in(tx: &mut Tx<'_, '_>, shown: &str) -> Result<i64> {
     let ours: bool = tx
         .query_one("SELECT to_regclass('sil_schema') IS NOT NULL", &[])?
         .get(0);
@@ -357,9 +477,9 @@ fn version_in(tx: &mut Transaction<'_>, shown: &str) -> Result<i64> {
 }
 
 /// One turn's rows in a PostgreSQL transaction.
-struct Rows<'a, 'c>(&'a mut Transaction<'c>);
+struct Rows<'t, 'a, 'c>(&'t mut Tx<'a, 'c>);
 
-impl TurnRows for Rows<'_, '_> {
+impl TurnRows for Rows<'_, '_, '_> {
     fn insert_episode(
         &mut self,
         person: &str,
@@ -470,28 +590,141 @@ fn taught_in(row: &postgres::Row) -> Result<(TaughtKind, Taught)> {
     ))
 }
 
-fn load_in(tx: &mut Transaction<'_>, person: &str) -> Result<UserData> {
-    let mut data = UserData::default();
-    for row in tx.query(
-        "SELECT id, record, latent FROM episodes WHERE person = $1 ORDER BY id",
+/// The person's revision, as `tx` sees it (0 before their first write).
+fn revision_in(tx: &mut Tx<'_, '_>, person: &str) -> Result<i64> {
+    let row = tx.query_opt(REVISION, &[&person])?;
+    Ok(row.map_or(0, |r| r.get(0)))
+}
+
+/// The query of a person's revision.
+const REVISION: &str = "SELECT revision FROM revisions WHERE person = $1";
+
+/// What a robot holds of a person's memory: exact as stored at revision
+/// `basis`, apart from rows written after it (its own writes since, read
+/// again).
+#[derive(Clone, Copy)]
+struct Held<'a> {
+    basis: i64,
+    data: &'a UserData,
+}
+
+/// An episode's row (`id, record, latent`).
+fn episode_in(row: &Row) -> Result<(EpisodeId, Episode)> {
+    let id: i64 = row.get(0);
+    let record: String = row.get(1);
+    let blob: Vec<u8> = row.get(2);
+    let mut e: Episode = parse(&record, &format!("episode {id}"))?;
+    e.latent = latent_of(&blob)?;
+    Ok((id, e))
+}
+
+/// A semantic entry's row (`task_type, patterns`).
+fn semantic_in(row: &Row) -> Result<(String, TaskPatterns)> {
+    let task: String = row.get(0);
+    let text: String = row.get(1);
+    let p = parse(&text, &format!("semantic entry {task}"))?;
+    Ok((task, p))
+}
+
+/// The person's episodes, oldest first. With `held`, only the rows it
+/// lacks or that were written after its basis are read whole; the rest
+/// are taken from it (a row's revision is stamped by the server, schema 5).
+fn episodes_in(
+    tx: &mut Tx<'_, '_>,
+    person: &str,
+    held: Option<Held<'_>>,
+) -> Result<Vec<(EpisodeId, Episode)>> {
+    let Some(held) = held else {
+        let rows = tx.query(
+            "SELECT id, record, latent FROM episodes WHERE person = $1 ORDER BY id",
+            &[&person],
+        )?;
+        return rows.iter().map(episode_in).collect();
+    };
+    let mut kept: HashMap<EpisodeId, &Episode> =
+        held.data.episodes.iter().map(|(i, e)| (*i, e)).collect();
+    let stored = tx.query(
+        "SELECT id, revision FROM episodes WHERE person = $1 ORDER BY id",
         &[&person],
-    )? {
-        let id: i64 = row.get(0);
-        let record: String = row.get(1);
-        let blob: Vec<u8> = row.get(2);
-        let mut e: Episode = parse(&record, &format!("episode {id}"))?;
-        e.latent = latent_of(&blob)?;
-        data.episodes.push((id, e));
+    )?;
+    let ids: Vec<EpisodeId> = stored.iter().map(|r| r.get(0)).collect();
+    let wanted: Vec<EpisodeId> = stored
+        .iter()
+        .filter(|r| r.get::<_, i64>(1) > held.basis || !kept.contains_key(&r.get(0)))
+        .map(|r| r.get(0))
+        .collect();
+    let mut read: HashMap<EpisodeId, Episode> = HashMap::new();
+    if !wanted.is_empty() {
+        for row in tx.query(
+            "SELECT id, record, latent FROM episodes WHERE person = $1 AND id = ANY($2)",
+            &[&person, &wanted],
+        )? {
+            let (id, e) = episode_in(&row)?;
+            read.insert(id, e);
+        }
     }
-    for row in tx.query(
-        "SELECT task_type, patterns FROM semantic WHERE person = $1 ORDER BY task_type",
+    ids.into_iter()
+        .map(
+            |id| match read.remove(&id).or_else(|| kept.remove(&id).cloned()) {
+                Some(e) => Ok((id, e)),
+                // Stored, wanted, and not read in the same snapshot: cannot be.
+                None => Err(Error::BadRecord {
+                    line: None,
+                    detail: format!("episode {id} of {person:?} vanished while read"),
+                }),
+            },
+        )
+        .collect()
+}
+
+/// The person's semantic entries; with `held`, as [`episodes_in`].
+fn semantics_in(
+    tx: &mut Tx<'_, '_>,
+    person: &str,
+    held: Option<Held<'_>>,
+) -> Result<std::collections::BTreeMap<String, TaskPatterns>> {
+    let Some(held) = held else {
+        let rows = tx.query(
+            "SELECT task_type, patterns FROM semantic WHERE person = $1",
+            &[&person],
+        )?;
+        return rows.iter().map(semantic_in).collect();
+    };
+    let stored = tx.query(
+        "SELECT task_type, revision FROM semantic WHERE person = $1",
         &[&person],
-    )? {
-        let task: String = row.get(0);
-        let text: String = row.get(1);
-        let p = parse(&text, &format!("semantic entry {task}"))?;
-        data.semantic.insert(task, p);
+    )?;
+    let mut out = std::collections::BTreeMap::new();
+    let mut wanted: Vec<String> = Vec::new();
+    for r in &stored {
+        let task: String = r.get(0);
+        match held.data.semantic.get(&task) {
+            Some(p) if r.get::<_, i64>(1) <= held.basis => {
+                out.insert(task, p.clone());
+            }
+            _ => wanted.push(task),
+        }
     }
+    if !wanted.is_empty() {
+        for row in tx.query(
+            "SELECT task_type, patterns FROM semantic WHERE person = $1 AND task_type = ANY($2)",
+            &[&person, &wanted],
+        )? {
+            let (task, p) = semantic_in(&row)?;
+            out.insert(task, p);
+        }
+    }
+    Ok(out)
+}
+
+/// The person's memory; with `held`, only what changed is read whole.
+/// What they taught is small and always read.
+fn load_in(tx: &mut Tx<'_, '_>, person: &str, held: Option<Held<'_>>) -> Result<UserData> {
+    let mut data = UserData {
+        episodes: episodes_in(tx, person, held)?,
+        semantic: semantics_in(tx, person, held)?,
+        ..UserData::default()
+    };
     for row in tx.query(
         "SELECT kind, key, value, source_episode, defined_ms, origin FROM taught
          WHERE person = $1 ORDER BY kind, key",
@@ -521,7 +754,29 @@ fn load_in(tx: &mut Transaction<'_>, person: &str) -> Result<UserData> {
 
 impl MemoryStore for PgStore {
     fn load(&self, user: &str) -> Result<UserData> {
-        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| load_in(tx, user))
+        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
+            load_in(tx, user, None)
+        })
+    }
+
+    fn load_at(&self, user: &str) -> Result<(Option<i64>, UserData)> {
+        // One snapshot: the memory is exactly the revision read with it.
+        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
+            Ok((Some(revision_in(tx, user)?), load_in(tx, user, None)?))
+        })
+    }
+
+    fn load_changes(
+        &self,
+        user: &str,
+        basis: i64,
+        held: &UserData,
+    ) -> Result<(Option<i64>, UserData)> {
+        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
+            let revision = revision_in(tx, user)?;
+            let data = load_in(tx, user, Some(Held { basis, data: held }))?;
+            Ok((Some(revision), data))
+        })
     }
 
     fn commit(&mut self, user: &str, turn: &TurnWrite) -> Result<Committed> {
@@ -544,10 +799,8 @@ impl MemoryStore for PgStore {
     }
 
     fn revision(&self, user: &str) -> Result<Option<i64>> {
-        self.in_transaction(IsolationLevel::ReadCommitted, true, |tx| {
-            let row = tx.query_opt("SELECT revision FROM revisions WHERE person = $1", &[&user])?;
-            Ok(Some(row.map_or(0, |r| r.get(0))))
-        })
+        let row = self.query_opt(REVISION, &[&user])?;
+        Ok(Some(row.map_or(0, |r| r.get(0))))
     }
 
     fn users(&self) -> Result<Vec<String>> {
@@ -568,7 +821,8 @@ impl MemoryStore for PgStore {
     fn delete_user(&mut self, user: &str) -> Result<()> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
             for table in ["episodes", "semantic", "taught", "taught_history"] {
-                tx.execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
+                tx.tx
+                    .execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
             }
             // The state becomes a tombstone under a newer version: a robot
             // that still holds it forgets it at its next look, and its
@@ -589,19 +843,20 @@ impl MemoryStore for PgStore {
 
     fn import_user(&mut self, user: &str, data: &UserData) -> Result<()> {
         self.in_transaction(IsolationLevel::Serializable, false, |tx| {
-            if !load_in(tx, user)?.is_empty() {
+            if !load_in(tx, user, None)?.is_empty() {
                 return Err(Error::BadRecord {
                     line: None,
                     detail: format!("user {user:?} already has memory; forget it first"),
                 });
             }
+            // The revision first, as in every write: the rows carry it.
+            bump(tx, user)?;
             let mut rows = Rows(tx);
             let mut fresh = Vec::with_capacity(data.episodes.len());
             for (_, e) in &data.episodes {
                 fresh.push(rows.insert_episode(user, e, None)?);
             }
             write_tables(&mut rows, user, &remap_sources(data, &fresh))?;
-            bump(rows.0, user)?;
             Ok(())
         })
     }
@@ -669,6 +924,7 @@ impl MemoryStore for PgStore {
 
     fn restore_user(&mut self, user: &str, data: &UserData) -> Result<()> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
+            bump(tx, user)?;
             let mut rows = Rows(tx);
             for (id, e) in &data.episodes {
                 rows.insert_episode(user, e, Some(*id))?;
@@ -681,7 +937,6 @@ impl MemoryStore for PgStore {
                 &[],
             )?;
             write_tables(&mut rows, user, data)?;
-            bump(rows.0, user)?;
             Ok(())
         })
     }

@@ -149,6 +149,110 @@ fn two_robots_see_each_others_writes_and_lose_none_writing_at_once() {
     assert_eq!(dangling, 0);
 }
 
+/// Robot `m` after a refresh holds exactly what a robot opening the
+/// memory afresh (reading every row) holds.
+fn holds_what_is_stored(m: &mut Memory<PgStore>, url: &str, step: &str) {
+    m.refresh().unwrap();
+    let afresh = Memory::open(PgStore::open(url).unwrap(), m.user(), m.config().clone()).unwrap();
+    assert_eq!(m.data(), afresh.data(), "{step}");
+}
+
+#[test]
+fn a_robot_that_reads_only_what_changed_holds_what_a_full_read_holds() {
+    let Some(b) = Backend::postgres() else { return };
+    let url = fresh(&b);
+    // A small capacity, so that turns evict too.
+    let config = MemoryConfig {
+        capacity: 6,
+        ..MemoryConfig::default()
+    };
+    let open = || Memory::open(PgStore::open(&url).unwrap(), "alice", config.clone()).unwrap();
+    let mut robots = [open(), open()];
+    let mut seed = 7u64;
+    let mut next = |n: u64| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) % n
+    };
+    for step in 0..60 {
+        let r = next(2) as usize;
+        let m = &mut robots[r];
+        let what = match next(6) {
+            0..=2 => {
+                let teach = if next(2) == 0 {
+                    vec![alias(&format!("name {}", next(4)), "lab")]
+                } else {
+                    Vec::new()
+                };
+                m.record(
+                    episode(
+                        "alice",
+                        &format!("turn {step}"),
+                        latent(step, 0.1),
+                        0.8,
+                        true,
+                    ),
+                    &teach,
+                )
+                .unwrap();
+                "record"
+            }
+            3 => {
+                let first = m.episodes().next().map(|(id, _)| id);
+                if let Some(id) = first {
+                    m.forget_episode(id).unwrap();
+                }
+                "forget an episode"
+            }
+            4 => {
+                let last = m.episodes().last().map(|(id, _)| id);
+                if let Some(id) = last {
+                    m.mark_failed(id, "it went to the wrong room").unwrap();
+                }
+                "mark failed"
+            }
+            _ => {
+                m.teach(&[Teach::Forget {
+                    kind: TaughtKind::Procedure,
+                    phrase: format!("name {}", next(4)),
+                }])
+                .unwrap();
+                "forget a name"
+            }
+        };
+        for m in &mut robots {
+            holds_what_is_stored(m, &url, &format!("step {step} ({what} on robot {r})"));
+        }
+    }
+    // The person forgotten and their memory imported again under them.
+    let mut admin = PgStore::open(&url).unwrap();
+    let kept = admin.load("alice").unwrap();
+    admin.delete_user("alice").unwrap();
+    holds_what_is_stored(&mut robots[0], &url, "after forgetting the person");
+    admin.import_user("alice", &kept).unwrap();
+    for m in &mut robots {
+        holds_what_is_stored(m, &url, "after an import");
+    }
+    // Robots writing at once: each then holds what is stored.
+    std::thread::scope(|scope| {
+        for m in &mut robots {
+            scope.spawn(move || {
+                for i in 0..10 {
+                    m.record(
+                        episode("alice", &format!("at once {i}"), latent(i, 0.2), 0.7, true),
+                        &[alias(&format!("at once {i}"), "kitchen")],
+                    )
+                    .unwrap();
+                }
+            });
+        }
+    });
+    for m in &mut robots {
+        holds_what_is_stored(m, &url, "after writing at once");
+    }
+}
+
 #[test]
 fn a_memory_moves_from_sqlite_to_postgres_and_back_exactly() {
     let Some(b) = Backend::postgres() else { return };

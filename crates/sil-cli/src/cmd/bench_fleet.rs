@@ -125,6 +125,17 @@ impl MemoryStore for Timed {
     fn revision(&self, user: &str) -> sil_memory::Result<Option<i64>> {
         timed(&self.calls, || self.inner.revision(user))
     }
+    fn load_at(&self, user: &str) -> sil_memory::Result<(Option<i64>, UserData)> {
+        timed(&self.calls, || self.inner.load_at(user))
+    }
+    fn load_changes(
+        &self,
+        user: &str,
+        basis: i64,
+        held: &UserData,
+    ) -> sil_memory::Result<(Option<i64>, UserData)> {
+        timed(&self.calls, || self.inner.load_changes(user, basis, held))
+    }
     fn users(&self) -> sil_memory::Result<Vec<String>> {
         timed(&self.calls, || self.inner.users())
     }
