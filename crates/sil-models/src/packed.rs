@@ -290,26 +290,27 @@ pub fn matmul_with(
         rows,
         w.out,
         w.inp,
+        1,
         epilogue,
-        |r0, take, block, depth, acc| match kernel {
+        |r0, take, block, depth, acc| match (kernel, &mut acc[0]) {
             // SAFETY (both): the CPU has the kernel's features (asked in
             // `kernel()`); the kernel reads rows r0..r0+take of `a` (inside
             // it: `take` was cut to the rows left), inputs `depth` (whole
             // groups: DEPTH and `w.inp` are multiples of GROUP) and the two
             // panels of `block` (< out / 16).
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx512 if runs(Kernel::Avx512) => unsafe {
+            (Kernel::Avx512, acc) if runs(Kernel::Avx512) => unsafe {
                 avx512::block(&a, r0, take, w, block, depth, acc)
             },
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2Vnni if runs(Kernel::Avx2Vnni) => unsafe {
+            (Kernel::Avx2Vnni, acc) if runs(Kernel::Avx2Vnni) => unsafe {
                 avx2::block(&a, r0, take, w, block, depth, acc, true)
             },
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 | Kernel::Avx2Vnni if runs(Kernel::Avx2) => unsafe {
+            (Kernel::Avx2 | Kernel::Avx2Vnni, acc) if runs(Kernel::Avx2) => unsafe {
                 avx2::block(&a, r0, take, w, block, depth, acc, false)
             },
-            _ => portable_block(&a, r0, take, w, block, depth, acc),
+            (_, acc) => portable_block(&a, r0, take, w, block, depth, acc),
         },
         |r, values| {
             let s = a.scales[r];
@@ -377,29 +378,34 @@ type Sums = [[f32; BLOCK]; ROWS];
 /// The output `rows × out` of a product over `inp` inputs, its 16-column
 /// blocks split between the threads of the caller's rayon pool.
 ///
-/// Each task walks tile by tile of [`TILE`] rows, its blocks one by one and
-/// each block chunk by chunk of [`DEPTH`] inputs: a panel's chunk stays in
-/// L1 while the tile's rows pass over it, the tile's sums stay in L1 until
-/// the block is done, and a batch streams the weight once per tile (the
-/// tile's inputs come from L2 or L3). `step(r0, take, block, depth, sums)`
-/// adds the products of rows `r0 .. r0 + take`, inputs `depth` and `block`
-/// to `sums` (chunk after chunk, so the sums run in the same order for every
-/// batch size); `finish(row, values)` then scales a row's finished columns,
-/// and the epilogue follows.
+/// Each task walks tile by tile of [`TILE`] rows, its blocks `group` at a
+/// time (neighbours, summed by one kernel call: the inputs it loads serve
+/// them all) and each group chunk by chunk of [`DEPTH`] inputs: the panels'
+/// chunk stays in L1 while the tile's rows pass over it, the tile's sums
+/// stay in L1 until the group is done, and a batch streams the weight once
+/// per tile (the tile's inputs come from L2 or L3). `step(r0, take, block,
+/// depth, sums)` adds the products of rows `r0 .. r0 + take`, inputs `depth`
+/// and blocks `block ..` (one per element of `sums`, at most `group`) to
+/// `sums` (chunk after chunk, so the sums run in the same order for every
+/// batch size and group); `finish(row, values)` then scales a row's
+/// finished columns, and the epilogue follows.
 fn tiled_product(
     rows: usize,
     out: usize,
     inp: usize,
+    group: usize,
     epilogue: Epilogue,
-    step: impl Fn(usize, usize, usize, Range<usize>, &mut Sums) + Sync,
+    step: impl Fn(usize, usize, usize, Range<usize>, &mut [Sums]) + Sync,
     finish: impl Fn(usize, &mut [f32]) + Sync,
 ) -> Vec<f32> {
     let mut y = vec![0f32; rows * out];
     let blocks = out / BLOCK;
-    let tasks = rayon::current_num_threads().clamp(1, blocks.max(1));
+    let groups = blocks.div_ceil(group);
+    let tasks = rayon::current_num_threads().clamp(1, groups.max(1));
     let out_addr = y.as_mut_ptr() as usize;
     let run = |task: usize| {
-        let range = (blocks * task / tasks)..(blocks * (task + 1) / tasks);
+        let first = (groups * task / tasks) * group;
+        let range = first..((groups * (task + 1) / tasks) * group).min(blocks);
         let cols = range.start * BLOCK..range.end * BLOCK;
         // SAFETY: `y` holds `rows × out` values and outlives the tasks (the
         // scope below ends before it is used again); a task makes slices of
@@ -411,24 +417,27 @@ fn tiled_product(
                 cols.len(),
             )
         };
-        let mut sums = vec![[[0f32; BLOCK]; ROWS]; rows.min(TILE).div_ceil(ROWS)];
+        let mut sums = vec![[[0f32; BLOCK]; ROWS]; rows.min(TILE).div_ceil(ROWS) * group];
         for t0 in (0..rows).step_by(TILE) {
             let t1 = (t0 + TILE).min(rows);
-            let tile = &mut sums[..(t1 - t0).div_ceil(ROWS)];
-            for block in range.clone() {
+            for block in range.clone().step_by(group) {
+                let width = group.min(range.end - block);
+                let tile = &mut sums[..(t1 - t0).div_ceil(ROWS) * width];
                 tile.fill([[0f32; BLOCK]; ROWS]);
                 for k0 in (0..inp).step_by(DEPTH) {
                     let depth = k0..(k0 + DEPTH).min(inp);
-                    for (rb, acc) in tile.iter_mut().enumerate() {
+                    for (rb, acc) in tile.chunks_exact_mut(width).enumerate() {
                         let r0 = t0 + rb * ROWS;
                         step(r0, ROWS.min(t1 - r0), block, depth.clone(), acc);
                     }
                 }
                 let at = block * BLOCK - cols.start;
-                for (rb, acc) in tile.iter().enumerate() {
+                for (rb, acc) in tile.chunks_exact(width).enumerate() {
                     let r0 = t0 + rb * ROWS;
-                    for (r, s) in acc.iter().enumerate().take(ROWS.min(t1 - r0)) {
-                        row(r0 + r)[at..][..BLOCK].copy_from_slice(s);
+                    for (g, acc) in acc.iter().enumerate() {
+                        for (r, s) in acc.iter().enumerate().take(ROWS.min(t1 - r0)) {
+                            row(r0 + r)[at + g * BLOCK..][..BLOCK].copy_from_slice(s);
+                        }
                     }
                 }
             }
@@ -576,24 +585,40 @@ pub fn matmul_f32_with(
     if let Some(b) = epilogue.bias {
         assert_eq!(b.len(), w.out, "bias length");
     }
+    // AVX-512 sums two blocks a call (24 of its 32 registers); AVX2 has
+    // room for one.
+    let wide = kernel == Kernel::Avx512 && runs(Kernel::Avx512);
     tiled_product(
         rows,
         w.out,
         w.inp,
+        if wide { 2 } else { 1 },
         epilogue,
-        |r0, take, block, depth, acc| match kernel {
-            // SAFETY (both): the CPU has the kernel's features (asked in
+        |r0, take, block, depth, acc| match acc {
+            // SAFETY (all): the CPU has the kernel's features (asked in
             // `kernel()`); rows r0..r0+take of `x` exist (take was cut to
-            // the rows left), depth.end ≤ w.inp and block < w.out / 16.
+            // the rows left), depth.end ≤ w.inp and the blocks summed are
+            // < w.out / 16.
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx512 if runs(Kernel::Avx512) => unsafe {
-                avx512::panel_rows(x, r0, take, w, block, depth, acc)
+            [first, second] if wide => unsafe {
+                avx512::pair_rows(x, r0, take, w, block, depth, first, second)
             },
-            #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 | Kernel::Avx2Vnni if runs(Kernel::Avx2) => unsafe {
-                avx2::panel_rows(x, r0, take, w, block, depth, acc)
-            },
-            _ => portable_panel(x, r0, take, w, block, depth, acc),
+            acc => {
+                for (g, acc) in acc.iter_mut().enumerate() {
+                    let (block, depth) = (block + g, depth.clone());
+                    match kernel {
+                        #[cfg(target_arch = "x86_64")]
+                        Kernel::Avx512 if runs(Kernel::Avx512) => unsafe {
+                            avx512::panel_rows(x, r0, take, w, block, depth, acc)
+                        },
+                        #[cfg(target_arch = "x86_64")]
+                        Kernel::Avx2 | Kernel::Avx2Vnni if runs(Kernel::Avx2) => unsafe {
+                            avx2::panel_rows(x, r0, take, w, block, depth, acc)
+                        },
+                        _ => portable_panel(x, r0, take, w, block, depth, acc),
+                    }
+                }
+            }
         },
         |_, _| {},
     )
@@ -983,6 +1008,63 @@ mod avx512 {
         with_rows!(take, f32_rows(x, r0, w, block, depth, acc), [1 2 3 4 5 6 7 8 9 10 11], 12)
     }
 
+    /// [`panel_rows`] for blocks `block` and `block + 1` at once (12 rows ×
+    /// 32 columns in 24 registers: an input loaded once serves two blocks),
+    /// each sum in the same order as there.
+    ///
+    /// # Safety
+    /// As [`panel_rows`], and `block + 1 < w.out / 16`.
+    #[allow(clippy::too_many_arguments)]
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    pub unsafe fn pair_rows(
+        x: &[f32],
+        r0: usize,
+        take: usize,
+        w: &PanelWeight,
+        block: usize,
+        depth: Range<usize>,
+        first: &mut Sums,
+        second: &mut Sums,
+    ) {
+        let acc = (&mut first[..take], &mut second[..take]);
+        with_rows!(take, f32_pair_rows(x, r0, w, block, depth, acc), [1 2 3 4 5 6 7 8 9 10 11], 12)
+    }
+
+    #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
+    unsafe fn f32_pair_rows<const R: usize>(
+        x: &[f32],
+        r0: usize,
+        w: &PanelWeight,
+        block: usize,
+        depth: Range<usize>,
+        acc: (&mut [[f32; BLOCK]], &mut [[f32; BLOCK]]),
+    ) {
+        let inp = w.inp;
+        let p0 = w.panels().as_ptr().add(block * inp * BLOCK);
+        let p1 = p0.add(inp * BLOCK);
+        let x = x.as_ptr().add(r0 * inp);
+        let mut t = [[_mm512_setzero_ps(); 2]; R];
+        for (t, (a0, a1)) in t.iter_mut().zip(acc.0.iter().zip(acc.1.iter())) {
+            t[0] = _mm512_loadu_ps(a0.as_ptr());
+            t[1] = _mm512_loadu_ps(a1.as_ptr());
+        }
+        for k in depth {
+            prefetch(p0.wrapping_add((k + F32_AHEAD) * BLOCK));
+            prefetch(p1.wrapping_add((k + F32_AHEAD) * BLOCK));
+            let v0 = _mm512_loadu_ps(p0.add(k * BLOCK));
+            let v1 = _mm512_loadu_ps(p1.add(k * BLOCK));
+            for (r, t) in t.iter_mut().enumerate() {
+                let a = _mm512_set1_ps(*x.add(r * inp + k));
+                t[0] = _mm512_fmadd_ps(a, v0, t[0]);
+                t[1] = _mm512_fmadd_ps(a, v1, t[1]);
+            }
+        }
+        for (t, (a0, a1)) in t.iter().zip(acc.0.iter_mut().zip(acc.1.iter_mut())) {
+            _mm512_storeu_ps(a0.as_mut_ptr(), t[0]);
+            _mm512_storeu_ps(a1.as_mut_ptr(), t[1]);
+        }
+    }
+
     #[target_feature(enable = "avx512f,avx512bw,avx512vnni")]
     unsafe fn f32_rows<const R: usize>(
         x: &[f32],
@@ -1100,7 +1182,14 @@ mod tests {
     /// every row count of the blocking and depths that are not multiples of 256.
     #[test]
     fn f32_panels_agree_with_the_plain_product() {
-        let (out, inp) = (64, 600);
+        // 64 columns: two pairs of blocks; 48: a pair and a block alone.
+        for out in [64, 48] {
+            f32_panels_agree_for(out);
+        }
+    }
+
+    fn f32_panels_agree_for(out: usize) {
+        let inp = 600;
         let w = pseudo(out * inp, 4);
         let b = pseudo(out, 5);
         let p = PanelWeight::pack(&w, out, inp).unwrap();
