@@ -266,11 +266,32 @@ struct SequenceAttention<'a> {
     head_dim: usize,
 }
 
+/// Query rows a tile of attention takes at once.
+const QUERIES: usize = 4;
+
+/// `S`'s vector of the first lanes of `v` (`v` at least that long).
+#[inline(always)]
+fn load<S: Simd>(v: &[f32]) -> S::f32s {
+    S::as_simd_f32s(v).0[0]
+}
+
+/// Stores `x` into the first lanes of `v`.
+#[inline(always)]
+fn store<S: Simd>(v: &mut [f32], x: S::f32s) {
+    S::as_mut_simd_f32s(v).0[0] = x;
+}
+
 impl WithSimd for SequenceAttention<'_> {
     type Output = ();
 
+    /// Tiles of [`QUERIES`] query rows: their scores against two vectors
+    /// of keys at a time, and their context two vectors of a head's values
+    /// at a time, in registers (each input loaded once serves four rows).
+    /// Every sum runs in the plain order — a score over the head's values
+    /// `c` = 0, 1, …, a context value over the keys `j` = 0, 1, …, each step a
+    /// product then a sum (not fused) — so the vector width changes nothing.
     #[inline(always)]
-    fn with_simd<S: Simd>(self, _: S) {
+    fn with_simd<S: Simd>(self, simd: S) {
         let Self {
             qkv: rows,
             out,
@@ -280,40 +301,82 @@ impl WithSimd for SequenceAttention<'_> {
             heads,
             head_dim: d,
         } = self;
+        let lanes = std::mem::size_of::<S::f32s>() / std::mem::size_of::<f32>();
         let hidden = heads * d;
         let block = out.len() / hidden;
-        let mut scores = vec![0f32; seq];
-        // One head's keys transposed, `keys[c · seq + j]`: a query's scores
-        // are then `head_dim` multiply-adds over all keys at once, each
-        // score summed in the same order whatever the vector width.
-        let mut keys = vec![0f32; d * seq];
+        // One head's keys transposed and padded with zeros to whole pairs
+        // of vectors, `keys[c · width + j]`; the padding's scores are never
+        // read.
+        let width = seq.next_multiple_of(2 * lanes);
+        let mut keys = vec![0f32; d * width];
+        let mut scores = vec![0f32; QUERIES * width];
+        // The head's values that whole pairs of vectors cover, then the
+        // rest one by one.
+        let paired = d - d % (2 * lanes);
+        let zero = simd.splat_f32s(0.0);
+        let query = |i: usize, head: usize| &rows[i * 3 * hidden + head * d..][..d];
+        let value = |j: usize, head: usize| &rows[j * 3 * hidden + 2 * hidden + head * d..][..d];
         for head in 0..heads {
             for j in 0..seq {
                 let k = &rows[j * 3 * hidden + hidden + head * d..][..d];
                 for (c, &v) in k.iter().enumerate() {
-                    keys[c * seq + j] = v;
+                    keys[c * width + j] = v;
                 }
             }
-            for r in 0..block {
-                let i = first + r;
-                let q = &rows[i * 3 * hidden + head * d..][..d];
-                scores.fill(0.0);
-                for (&qc, kc) in q.iter().zip(keys.chunks_exact(seq)) {
-                    for (s, &k) in scores.iter_mut().zip(kc) {
-                        *s += qc * k;
+            for r0 in (0..block).step_by(QUERIES) {
+                let n = QUERIES.min(block - r0);
+                // A tile's missing rows repeat its last; they are not kept.
+                let q: [&[f32]; QUERIES] =
+                    std::array::from_fn(|t| query(first + r0 + t.min(n - 1), head));
+                for j0 in (0..width).step_by(2 * lanes) {
+                    let mut acc = [[zero; 2]; QUERIES];
+                    for c in 0..d {
+                        let kc = &keys[c * width + j0..];
+                        let k = [load::<S>(kc), load::<S>(&kc[lanes..])];
+                        for (acc, q) in acc.iter_mut().zip(&q) {
+                            let qc = simd.splat_f32s(q[c]);
+                            acc[0] = simd.add_f32s(acc[0], simd.mul_f32s(qc, k[0]));
+                            acc[1] = simd.add_f32s(acc[1], simd.mul_f32s(qc, k[1]));
+                        }
+                    }
+                    for (t, acc) in acc.iter().enumerate() {
+                        let s = &mut scores[t * width + j0..];
+                        store::<S>(s, acc[0]);
+                        store::<S>(&mut s[lanes..], acc[1]);
                     }
                 }
-                if let Some((bias, b)) = bias {
-                    for (s, &v) in scores.iter_mut().zip(bias.row(b, head, i)) {
-                        *s += v;
+                for t in 0..n {
+                    let s = &mut scores[t * width..][..seq];
+                    if let Some((bias, b)) = bias {
+                        for (s, &v) in s.iter_mut().zip(bias.row(b, head, first + r0 + t)) {
+                            *s += v;
+                        }
+                    }
+                    softmax(s);
+                }
+                for c0 in (0..paired).step_by(2 * lanes) {
+                    let mut acc = [[zero; 2]; QUERIES];
+                    for j in 0..seq {
+                        let vj = &value(j, head)[c0..];
+                        let v = [load::<S>(vj), load::<S>(&vj[lanes..])];
+                        for (t, acc) in acc.iter_mut().enumerate() {
+                            let p = simd.splat_f32s(scores[t.min(n - 1) * width + j]);
+                            acc[0] = simd.add_f32s(acc[0], simd.mul_f32s(p, v[0]));
+                            acc[1] = simd.add_f32s(acc[1], simd.mul_f32s(p, v[1]));
+                        }
+                    }
+                    for (t, acc) in acc.iter().enumerate().take(n) {
+                        let ctx = &mut out[(r0 + t) * hidden + head * d + c0..];
+                        store::<S>(ctx, acc[0]);
+                        store::<S>(&mut ctx[lanes..], acc[1]);
                     }
                 }
-                softmax(&mut scores);
-                let ctx = &mut out[r * hidden + head * d..][..d];
-                for (j, &p) in scores.iter().enumerate() {
-                    let v = &rows[j * 3 * hidden + 2 * hidden + head * d..][..d];
-                    for (c, &vv) in ctx.iter_mut().zip(v) {
-                        *c += p * vv;
+                for t in 0..n {
+                    let ctx = &mut out[(r0 + t) * hidden + head * d..][..d];
+                    for (j, &p) in scores[t * width..][..seq].iter().enumerate() {
+                        for (c, &vv) in ctx[paired..].iter_mut().zip(&value(j, head)[paired..]) {
+                            *c += p * vv;
+                        }
                     }
                 }
             }
@@ -514,6 +577,64 @@ mod tests {
         assert_eq!(attention_block(45, 2, 2), 45);
         assert_eq!(attention_block(384, 1, 2), 96);
         assert_eq!(attention_block(40, 1, 2), 32);
+    }
+
+    /// Attention as plainly written: every score and context value summed
+    /// in order, a product then a sum.
+    fn plain_attention(qkv: &[f32], seq: usize, (heads, d): (usize, usize)) -> Vec<f32> {
+        let hidden = heads * d;
+        let mut out = vec![0f32; seq * hidden];
+        for head in 0..heads {
+            for i in 0..seq {
+                let q = &qkv[i * 3 * hidden + head * d..][..d];
+                let mut scores: Vec<f32> = (0..seq)
+                    .map(|j| {
+                        let k = &qkv[j * 3 * hidden + hidden + head * d..][..d];
+                        q.iter().zip(k).fold(0.0, |s, (&a, &b)| s + a * b)
+                    })
+                    .collect();
+                softmax(&mut scores);
+                let ctx = &mut out[i * hidden + head * d..][..d];
+                for (j, &p) in scores.iter().enumerate() {
+                    let v = &qkv[j * 3 * hidden + 2 * hidden + head * d..][..d];
+                    for (c, &vv) in ctx.iter_mut().zip(v) {
+                        *c += p * vv;
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn attention_is_the_plain_sums_whatever_the_vectors() {
+        // Head sizes of whole vector pairs (32, 64), of a pair and a rest
+        // (40), and below one vector (8); sequences shorter and longer
+        // than a tile of keys, blocks with a partial tile of queries.
+        for (d, seq) in [(32, 1), (32, 13), (64, 45), (40, 33), (8, 5)] {
+            let heads = 2;
+            let qkv = pseudo(seq * 3 * heads * d, 777 + seq as u32);
+            let want = plain_attention(&qkv, seq, (heads, d));
+            for rows in [seq, 3, 7] {
+                assert_eq!(
+                    attend(&qkv, 1, seq, (heads, d), None, rows),
+                    want,
+                    "d {d}, seq {seq}, rows {rows}"
+                );
+            }
+            let mut scalar = vec![0f32; seq * heads * d];
+            SequenceAttention {
+                qkv: &qkv,
+                out: &mut scalar,
+                first: 0,
+                bias: None,
+                seq,
+                heads,
+                head_dim: d,
+            }
+            .with_simd(pulp::Scalar::new());
+            assert_eq!(scalar, want, "scalar, d {d}, seq {seq}");
+        }
     }
 
     fn blocks_agree(d: usize) {
