@@ -24,16 +24,12 @@ impl MemoryStore for AnyStore {
     fn revision(&self, user: &str) -> Result<Option<i64>> {
         self.0.revision(user)
     }
-    fn load_at(&self, user: &str) -> Result<(Option<i64>, UserData)> {
-        self.0.load_at(user)
-    }
-    fn load_changes(
+    fn load_since(
         &self,
         user: &str,
-        basis: i64,
-        held: &UserData,
+        held: Option<(i64, &UserData)>,
     ) -> Result<(Option<i64>, UserData)> {
-        self.0.load_changes(user, basis, held)
+        self.0.load_since(user, held)
     }
     fn users(&self) -> Result<Vec<String>> {
         self.0.users()

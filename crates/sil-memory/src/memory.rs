@@ -146,10 +146,8 @@ impl<S: MemoryStore> Memory<S> {
     /// Loads the person's memory and the revision it is at. Episodes beyond
     /// the capacity are evicted, oldest first.
     fn reload(&mut self) -> Result<()> {
-        let (revision, mut data) = match self.basis {
-            Some(basis) => self.store.load_changes(&self.user, basis, &self.data)?,
-            None => self.store.load_at(&self.user)?,
-        };
+        let held = self.basis.map(|basis| (basis, &self.data));
+        let (revision, mut data) = self.store.load_since(&self.user, held)?;
         let basis = revision;
         let excess = data
             .episodes

@@ -759,23 +759,16 @@ impl MemoryStore for PgStore {
         })
     }
 
-    fn load_at(&self, user: &str) -> Result<(Option<i64>, UserData)> {
-        // One snapshot: the memory is exactly the revision read with it.
-        self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
-            Ok((Some(revision_in(tx, user)?), load_in(tx, user, None)?))
-        })
-    }
-
-    fn load_changes(
+    fn load_since(
         &self,
         user: &str,
-        basis: i64,
-        held: &UserData,
+        held: Option<(i64, &UserData)>,
     ) -> Result<(Option<i64>, UserData)> {
+        // One snapshot: the memory is exactly the revision read with it.
+        let held = held.map(|(basis, data)| Held { basis, data });
         self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
             let revision = revision_in(tx, user)?;
-            let data = load_in(tx, user, Some(Held { basis, data: held }))?;
-            Ok((Some(revision), data))
+            Ok((Some(revision), load_in(tx, user, held)?))
         })
     }
 

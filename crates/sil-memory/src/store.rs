@@ -156,28 +156,22 @@ pub trait MemoryStore {
     /// store that other processes write too (a fleet's PostgreSQL); `None`
     /// where this process is the only writer of `user`'s memory.
     fn revision(&self, user: &str) -> Result<Option<i64>>;
-    /// `user`'s memory and the revision it is at ([`MemoryStore::revision`]
-    /// first, then [`MemoryStore::load`], unless the store reads both in
-    /// one snapshot: a write between the two reads is seen at the next
-    /// look, never missed).
-    fn load_at(&self, user: &str) -> Result<(Option<i64>, UserData)> {
-        let revision = self.revision(user)?;
-        Ok((revision, self.load(user)?))
-    }
-    /// `user`'s memory as it is now and the revision it is at, computed
-    /// from `held` — the memory as stored at revision `basis`, with this
-    /// process's writes after it applied — and what was written since: a
-    /// store that others write too reads again only the rows written after
-    /// `basis` (and which rows are there). By default everything is read
-    /// ([`MemoryStore::load_at`]).
-    fn load_changes(
+    /// `user`'s memory and the revision it is at. With `held` — `(basis,
+    /// data)`: the memory as stored at revision `basis`, with this
+    /// process's writes after it applied — a store that others write too
+    /// reads again only the rows written after `basis` (and which rows are
+    /// there), in one snapshot with the revision. By default everything is
+    /// read, [`MemoryStore::revision`] first, then [`MemoryStore::load`]
+    /// (a write between the two reads is seen at the next look, never
+    /// missed).
+    fn load_since(
         &self,
         user: &str,
-        basis: i64,
-        held: &UserData,
+        held: Option<(i64, &UserData)>,
     ) -> Result<(Option<i64>, UserData)> {
-        let _ = (basis, held);
-        self.load_at(user)
+        let _ = held;
+        let revision = self.revision(user)?;
+        Ok((revision, self.load(user)?))
     }
     /// Users with stored memory.
     fn users(&self) -> Result<Vec<String>>;
@@ -222,16 +216,12 @@ impl<S: MemoryStore + ?Sized> MemoryStore for Box<S> {
     fn revision(&self, user: &str) -> Result<Option<i64>> {
         (**self).revision(user)
     }
-    fn load_at(&self, user: &str) -> Result<(Option<i64>, UserData)> {
-        (**self).load_at(user)
-    }
-    fn load_changes(
+    fn load_since(
         &self,
         user: &str,
-        basis: i64,
-        held: &UserData,
+        held: Option<(i64, &UserData)>,
     ) -> Result<(Option<i64>, UserData)> {
-        (**self).load_changes(user, basis, held)
+        (**self).load_since(user, held)
     }
     fn users(&self) -> Result<Vec<String>> {
         (**self).users()

@@ -125,16 +125,12 @@ impl MemoryStore for Timed {
     fn revision(&self, user: &str) -> sil_memory::Result<Option<i64>> {
         timed(&self.calls, || self.inner.revision(user))
     }
-    fn load_at(&self, user: &str) -> sil_memory::Result<(Option<i64>, UserData)> {
-        timed(&self.calls, || self.inner.load_at(user))
-    }
-    fn load_changes(
+    fn load_since(
         &self,
         user: &str,
-        basis: i64,
-        held: &UserData,
+        held: Option<(i64, &UserData)>,
     ) -> sil_memory::Result<(Option<i64>, UserData)> {
-        timed(&self.calls, || self.inner.load_changes(user, basis, held))
+        timed(&self.calls, || self.inner.load_since(user, held))
     }
     fn users(&self) -> sil_memory::Result<Vec<String>> {
         timed(&self.calls, || self.inner.users())
