@@ -8,7 +8,7 @@
 //! small matrix products).
 
 use crate::encoder::{
-    load_encoder, padding_bias, run_layers, EncoderLayer, LayerShape, BERT_NAMES,
+    load_encoder, padding_bias, prefix_lengths, run_layers, EncoderLayer, LayerShape, BERT_NAMES,
 };
 use crate::linear::Precision;
 use crate::Result;
@@ -112,8 +112,20 @@ impl BertModel {
             .embeddings_norm
             .forward(&x)?
             .reshape((batch * seq, hidden))?;
-        let bias = attention_mask.map(padding_bias).transpose()?;
-        run_layers(&self.layers, &x, batch, seq, bias.as_ref())
+        // A right-padded batch computes its real tokens only; any other
+        // mask is applied as a bias.
+        let lengths = attention_mask.map(prefix_lengths).transpose()?.flatten();
+        let bias = match (attention_mask, &lengths) {
+            (Some(mask), None) => Some(padding_bias(mask)?),
+            _ => None,
+        };
+        run_layers(
+            &self.layers,
+            &x,
+            (batch, seq),
+            bias.as_ref(),
+            lengths.as_deref(),
+        )
     }
 }
 

@@ -12,7 +12,9 @@
 //! and head in one pass (scores, softmax, weighted values), the residual is
 //! added inside LayerNorm's pass, and GELU (a vectorisable erf, max abs
 //! error 4.2e-7 against `math.erf` over [-6, 6]) inside the feed-forward
-//! product ([`crate::linear`]).
+//! product ([`crate::linear`]). A right-padded batch runs on its real tokens
+//! only (each sequence's attention over its own rows): the padding costs
+//! no products, and a sentence batched is the sentence alone, to the bit.
 
 use crate::linear::{linear, Linear, Precision};
 use crate::Result;
@@ -149,18 +151,16 @@ impl EncoderLayer {
         })
     }
 
-    /// `x`: `batch * seq` rows of `hidden` values; `bias`: the attention
-    /// bias of every sequence and head, or `None`.
-    fn forward(
-        &self,
-        x: &[f32],
-        batch: usize,
-        seq: usize,
-        bias: Option<&AttentionBias>,
-    ) -> Result<Vec<f32>> {
-        let rows = batch * seq;
+    /// `x`: the rows of every sequence, one after the other (`hidden`
+    /// values each; `spans` says where each sequence's rows lie); `bias`:
+    /// the attention bias of every sequence and head, or `None`.
+    fn forward(&self, x: &[f32], spans: &[Span], bias: Option<&AttentionBias>) -> Result<Vec<f32>> {
+        let rows = spans.iter().map(|s| s.len).sum();
         let qkv = self.qkv.forward_rows(x, rows, false)?;
-        let context = self.attention(&qkv, batch, seq, bias);
+        let threads = rayon::current_num_threads();
+        let context = attend(&qkv, spans, (self.heads, self.head_dim), bias, |len| {
+            attention_block(len, spans.len(), threads)
+        });
         let mut a = self.attn_out.forward_rows(&context, rows, false)?;
         self.attn_norm.add_and_normalise(&mut a, x);
         let h = self.intermediate.forward_rows(&a, rows, true)?;
@@ -168,64 +168,55 @@ impl EncoderLayer {
         self.output_norm.add_and_normalise(&mut y, &a);
         Ok(y)
     }
-
-    /// Scaled dot-product attention of every sequence and head: `qkv` holds
-    /// each row's queries, keys and values (each `heads × head_dim`); the
-    /// context rows come back (`heads × head_dim` each). Sequences run on
-    /// the pool's threads.
-    fn attention(
-        &self,
-        qkv: &[f32],
-        batch: usize,
-        seq: usize,
-        bias: Option<&AttentionBias>,
-    ) -> Vec<f32> {
-        // Blocks of query rows, so that a batch of fewer sequences than
-        // threads (one long sentence) still keeps every thread busy; each
-        // block transposes its head's keys again (seq · head_dim copies
-        // against block · seq · head_dim multiply-adds).
-        let rows_per_block = attention_block(seq, batch, rayon::current_num_threads());
-        attend(
-            qkv,
-            batch,
-            seq,
-            (self.heads, self.head_dim),
-            bias,
-            rows_per_block,
-        )
-    }
 }
 
-/// Scaled dot-product attention of `batch` sequences of `seq` rows
-/// (`(heads, head_dim)` each), in tasks of `rows_per_block` query rows; the
-/// result does not depend on the blocks (every sum runs in the same order).
+/// Where one sequence's rows lie among a layer's rows: `len` rows from
+/// `start` (a batch's padding is not among them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Span {
+    /// The sequence's first row.
+    pub start: usize,
+    /// Its rows (real tokens).
+    pub len: usize,
+}
+
+/// Scaled dot-product attention of every sequence of `spans` (rows of
+/// `(heads, head_dim)` queries, keys and values in `qkv`), each over its
+/// own rows, on the pool's threads in tasks of `block_rows(len)` query
+/// rows of a sequence of `len` (blocks, so that a batch of fewer sequences
+/// than threads — one long sentence — still keeps every thread busy; each
+/// block transposes its head's keys again: seq · head_dim copies against
+/// block · seq · head_dim multiply-adds). The result does not depend on
+/// the blocks (every sum runs in the same order).
 fn attend(
     qkv: &[f32],
-    batch: usize,
-    seq: usize,
+    spans: &[Span],
     (heads, d): (usize, usize),
     bias: Option<&AttentionBias>,
-    rows_per_block: usize,
+    block_rows: impl Fn(usize) -> usize,
 ) -> Vec<f32> {
     let hidden = heads * d;
-    let mut context = vec![0f32; batch * seq * hidden];
+    let rows = spans.iter().map(|s| s.len).sum::<usize>();
+    let mut context = vec![0f32; rows * hidden];
     let arch = pulp::Arch::new();
-    let blocks: Vec<(usize, usize, &mut [f32])> = context
-        .chunks_mut(seq * hidden)
-        .enumerate()
-        .flat_map(|(b, out)| {
-            out.chunks_mut(rows_per_block * hidden)
-                .enumerate()
-                .map(move |(k, rows)| (b, k * rows_per_block, rows))
-        })
-        .collect();
+    let mut blocks: Vec<(usize, usize, &mut [f32])> = Vec::new();
+    let mut rest = context.as_mut_slice();
+    for (b, span) in spans.iter().enumerate() {
+        let (out, tail) = rest.split_at_mut(span.len * hidden);
+        rest = tail;
+        let per_block = block_rows(span.len).max(1);
+        for (k, rows) in out.chunks_mut(per_block * hidden).enumerate() {
+            blocks.push((b, k * per_block, rows));
+        }
+    }
     blocks.into_par_iter().for_each(|(b, first, out)| {
+        let span = spans[b];
         arch.dispatch(SequenceAttention {
-            qkv: &qkv[b * seq * 3 * hidden..][..seq * 3 * hidden],
+            qkv: &qkv[span.start * 3 * hidden..][..span.len * 3 * hidden],
             out,
             first,
             bias: bias.map(|bias| (bias, b)),
-            seq,
+            seq: span.len,
             heads,
             head_dim: d,
         })
@@ -426,52 +417,123 @@ pub(crate) fn exp_nonpositive(x: f32) -> f32 {
 }
 
 /// The additive attention bias of every sequence, head, query and key
-/// (`(batch, heads, seq, seq)` values), made once per forward pass.
+/// (`(batch, heads, seq, seq)` values, or one `(heads, seq, seq)` shared by
+/// every sequence), made once per forward pass.
 pub struct AttentionBias {
     values: Vec<f32>,
+    /// Sequences with their own bias: the batch, or 1 when shared.
+    batch: usize,
     heads: usize,
     seq: usize,
 }
 
 impl AttentionBias {
-    /// From a tensor broadcastable to `(batch, heads, seq, seq)`.
+    /// From a tensor of shape `(batch or 1, heads or 1, seq or 1, seq)`;
+    /// a bias of one sequence is kept once for all.
     pub fn new(bias: &Tensor, batch: usize, heads: usize, seq: usize) -> Result<Self> {
+        let own = match bias.dims() {
+            [b, ..] if bias.rank() == 4 && *b == 1 => 1,
+            _ => batch,
+        };
         let values = bias
-            .broadcast_as((batch, heads, seq, seq))?
+            .broadcast_as((own, heads, seq, seq))?
             .contiguous()?
             .flatten_all()?
             .to_vec1::<f32>()?;
-        Ok(Self { values, heads, seq })
+        Ok(Self {
+            values,
+            batch: own,
+            heads,
+            seq,
+        })
     }
 
-    /// The biases of query `i`'s scores in sequence `b`, head `head`.
+    /// The biases of query `i`'s scores in sequence `b`, head `head` (one
+    /// for each of the batch's `seq` keys).
     fn row(&self, b: usize, head: usize, i: usize) -> &[f32] {
+        let b = if self.batch == 1 { 0 } else { b };
         &self.values[((b * self.heads + head) * self.seq + i) * self.seq..][..self.seq]
     }
 }
 
+/// The real tokens of each sequence where `mask` `(batch, seq)` is, row by
+/// row, ones and then zeros (a right-padded batch); `None` otherwise.
+pub fn prefix_lengths(mask: &Tensor) -> Result<Option<Vec<usize>>> {
+    let rows = mask.to_dtype(candle_core::DType::F32)?.to_vec2::<f32>()?;
+    Ok(rows
+        .iter()
+        .map(|row| {
+            let len = row.iter().take_while(|&&m| m != 0.0).count();
+            row[len..].iter().all(|&m| m == 0.0).then_some(len)
+        })
+        .collect())
+}
+
 /// Runs `layers` on `x` `(batch * seq, hidden)` with an attention `bias`
-/// broadcastable to `(batch, heads, seq, seq)`; the hidden states `(batch,
-/// seq, hidden)` come back.
+/// of shape `(batch or 1, heads or 1, seq or 1, seq)`; the hidden states
+/// `(batch, seq, hidden)` come back. With `lengths` (the real tokens of
+/// each sequence, at its start) only those rows are computed — a row's
+/// products never depend on other rows, and a sequence's attention looks
+/// at its own tokens alone, so padding keys need no bias — and the
+/// padding's rows come back as zeros.
 pub fn run_layers(
     layers: &[EncoderLayer],
     x: &Tensor,
-    batch: usize,
-    seq: usize,
+    (batch, seq): (usize, usize),
     bias: Option<&Tensor>,
+    lengths: Option<&[usize]>,
 ) -> Result<Tensor> {
-    let (rows, hidden) = x.dims2()?;
+    let (_, hidden) = x.dims2()?;
     let Some(first) = layers.first() else {
         return Ok(x.reshape((batch, seq, hidden))?);
+    };
+    let spans: Vec<Span> = match lengths {
+        Some(lengths) if lengths.len() == batch && lengths.iter().all(|&l| l <= seq) => lengths
+            .iter()
+            .scan(0, |start, &len| {
+                let span = Span { start: *start, len };
+                *start += len;
+                Some(span)
+            })
+            .collect(),
+        Some(lengths) => {
+            return Err(crate::Error::Invalid(format!(
+                "{} sequence lengths for a batch of {batch} sequences of {seq} tokens",
+                lengths.len()
+            )))
+        }
+        None => (0..batch)
+            .map(|b| Span {
+                start: b * seq,
+                len: seq,
+            })
+            .collect(),
     };
     let bias = bias
         .map(|b| AttentionBias::new(b, batch, first.heads, seq))
         .transpose()?;
-    let mut values = x.flatten_all()?.to_vec1::<f32>()?;
+    let padded = x.flatten_all()?.to_vec1::<f32>()?;
+    let ragged = spans.iter().any(|s| s.len != seq);
+    let mut values = if ragged {
+        let mut rows = Vec::with_capacity(spans.iter().map(|s| s.len).sum::<usize>() * hidden);
+        for (b, span) in spans.iter().enumerate() {
+            rows.extend_from_slice(&padded[b * seq * hidden..][..span.len * hidden]);
+        }
+        rows
+    } else {
+        padded
+    };
     for layer in layers {
-        values = layer.forward(&values, batch, seq, bias.as_ref())?;
+        values = layer.forward(&values, &spans, bias.as_ref())?;
     }
-    debug_assert_eq!(values.len(), rows * hidden);
+    if ragged {
+        let mut out = vec![0f32; batch * seq * hidden];
+        for (b, span) in spans.iter().enumerate() {
+            out[b * seq * hidden..][..span.len * hidden]
+                .copy_from_slice(&values[span.start * hidden..][..span.len * hidden]);
+        }
+        values = out;
+    }
     Ok(Tensor::from_vec(values, (batch, seq, hidden), x.device())?)
 }
 
@@ -559,6 +621,16 @@ mod tests {
         assert!(exp_nonpositive(f32::NEG_INFINITY) < 1e-37);
     }
 
+    /// `batch` sequences of `seq` rows, one after the other.
+    fn whole(batch: usize, seq: usize) -> Vec<Span> {
+        (0..batch)
+            .map(|b| Span {
+                start: b * seq,
+                len: seq,
+            })
+            .collect()
+    }
+
     fn pseudo(n: usize, seed: u32) -> Vec<f32> {
         let mut x = seed;
         (0..n)
@@ -617,7 +689,7 @@ mod tests {
             let want = plain_attention(&qkv, seq, (heads, d));
             for rows in [seq, 3, 7] {
                 assert_eq!(
-                    attend(&qkv, 1, seq, (heads, d), None, rows),
+                    attend(&qkv, &whole(1, seq), (heads, d), None, |_| rows),
                     want,
                     "d {d}, seq {seq}, rows {rows}"
                 );
@@ -641,10 +713,97 @@ mod tests {
         let (batch, seq, heads) = (2, 45, 3);
         let hidden = heads * d;
         let qkv = pseudo(batch * seq * 3 * hidden, 12345);
-        let whole = attend(&qkv, batch, seq, (heads, d), None, seq);
+        let spans = whole(batch, seq);
+        let once = attend(&qkv, &spans, (heads, d), None, |len| len);
         for rows in [1, 7, 32, 44] {
-            assert_eq!(attend(&qkv, batch, seq, (heads, d), None, rows), whole);
+            assert_eq!(attend(&qkv, &spans, (heads, d), None, |_| rows), once);
         }
+    }
+
+    /// `n` layers of pseudo-random weights, BERT names, f32.
+    fn layers(n: usize, shape: LayerShape) -> Vec<EncoderLayer> {
+        let dev = candle_core::Device::Cpu;
+        let (h, i) = (shape.hidden, shape.intermediate);
+        let mut tensors = std::collections::HashMap::new();
+        let mut seed = 1;
+        let mut put = |name: String, dims: &[usize]| {
+            let n = dims.iter().product();
+            seed += 1;
+            let values: Vec<f32> = pseudo(n, seed).iter().map(|v| v * 0.3).collect();
+            tensors.insert(name, Tensor::from_vec(values, dims, &dev).unwrap());
+        };
+        for layer in 0..n {
+            let p = format!("encoder.layer.{layer}");
+            for name in BERT_NAMES.attention {
+                put(format!("{p}.{name}.weight"), &[h, h]);
+                put(format!("{p}.{name}.bias"), &[h]);
+            }
+            for (name, rows, cols) in [("intermediate.dense", i, h), ("output.dense", h, i)] {
+                put(format!("{p}.{name}.weight"), &[rows, cols]);
+                put(format!("{p}.{name}.bias"), &[rows]);
+            }
+            for name in [BERT_NAMES.attention_norm, "output.LayerNorm"] {
+                put(format!("{p}.{name}.weight"), &[h]);
+                put(format!("{p}.{name}.bias"), &[h]);
+            }
+        }
+        let vb = VarBuilder::from_tensors(tensors, candle_core::DType::F32, &dev);
+        (0..n)
+            .map(|layer| {
+                let vb = vb.pp(format!("encoder.layer.{layer}"));
+                EncoderLayer::load(vb, shape, &BERT_NAMES, Precision::F32).unwrap()
+            })
+            .collect()
+    }
+
+    /// A right-padded batch computed on its real tokens alone gives those
+    /// tokens' states of the padded computation (the padding masked by
+    /// its bias), with and without a bias shared by every sequence, and
+    /// zeros for the padding.
+    #[test]
+    fn real_tokens_alone_are_the_padded_batch() {
+        let shape = LayerShape {
+            hidden: 32,
+            heads: 2,
+            intermediate: 64,
+            eps: 1e-12,
+        };
+        let stack = layers(2, shape);
+        let (batch, seq, lengths) = (3, 7, [5, 2, 7]);
+        let dev = candle_core::Device::Cpu;
+        let x = Tensor::from_vec(pseudo(batch * seq * 32, 99), (batch * seq, 32), &dev).unwrap();
+        let mask: Vec<f32> = lengths
+            .iter()
+            .flat_map(|&l| (0..seq).map(move |j| f32::from(u8::from(j < l))))
+            .collect();
+        let mask = Tensor::from_vec(mask, (batch, seq), &dev).unwrap();
+        assert_eq!(
+            prefix_lengths(&mask).unwrap().as_deref(),
+            Some(&lengths[..])
+        );
+        let shared = Tensor::from_vec(pseudo(2 * seq * seq, 5), (1, 2, seq, seq), &dev).unwrap();
+        let padding = padding_bias(&mask).unwrap();
+        for bias in [None, Some(shared)] {
+            let masked = match &bias {
+                Some(b) => b.broadcast_add(&padding).unwrap(),
+                None => padding.clone(),
+            };
+            let dense = run_layers(&stack, &x, (batch, seq), Some(&masked), None).unwrap();
+            let ragged =
+                run_layers(&stack, &x, (batch, seq), bias.as_ref(), Some(&lengths)).unwrap();
+            let (dense, ragged) = (
+                dense.to_vec3::<f32>().unwrap(),
+                ragged.to_vec3::<f32>().unwrap(),
+            );
+            for (b, &len) in lengths.iter().enumerate() {
+                assert_eq!(ragged[b][..len], dense[b][..len], "sequence {b}");
+                assert!(ragged[b][len..].iter().flatten().all(|&v| v == 0.0));
+            }
+        }
+        let left_padded = Tensor::new(&[[0f32, 1.0], [1.0, 1.0]], &dev).unwrap();
+        assert_eq!(prefix_lengths(&left_padded).unwrap(), None);
+        let wrong = run_layers(&stack, &x, (batch, seq), None, Some(&[8, 1, 1]));
+        assert!(wrong.is_err());
     }
 
     #[test]

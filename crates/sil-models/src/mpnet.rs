@@ -14,7 +14,7 @@
 //! The layers themselves are shared with BERT ([`crate::encoder`]).
 
 use crate::encoder::{
-    load_encoder, padding_bias, run_layers, EncoderLayer, LayerShape, MPNET_NAMES,
+    load_encoder, padding_bias, prefix_lengths, run_layers, EncoderLayer, LayerShape, MPNET_NAMES,
 };
 use crate::linear::Precision;
 use crate::Result;
@@ -186,14 +186,23 @@ impl MpnetModel {
         let (batch, seq) = input_ids.dims2()?;
         let hidden = self.config.hidden_size;
         let mut bias = self.position_bias(seq)?;
-        if let Some(mask) = attention_mask {
+        // A right-padded batch computes its real tokens only; any other
+        // mask is added to the bias.
+        let lengths = attention_mask.map(prefix_lengths).transpose()?.flatten();
+        if let (Some(mask), None) = (attention_mask, &lengths) {
             bias = bias.broadcast_add(&padding_bias(mask)?)?;
         }
         let x = self
             .embeddings
             .forward(input_ids)?
             .reshape((batch * seq, hidden))?;
-        run_layers(&self.layers, &x, batch, seq, Some(&bias))
+        run_layers(
+            &self.layers,
+            &x,
+            (batch, seq),
+            Some(&bias),
+            lengths.as_deref(),
+        )
     }
 }
 

@@ -44,8 +44,10 @@ const F32: Bound = Bound {
     pair: 1e-3,
 };
 
-/// Embeds every reference sentence alone and all of them as one call (padded,
-/// length-grouped batches) and compares both with the reference.
+/// Embeds every reference sentence alone and all of them as one call
+/// (length-grouped batches) and compares both with the reference; a batch
+/// computes each sentence's own tokens only, so a sentence batched is the
+/// sentence alone, to the bit.
 fn check_embeddings<M: sil_models::TransformerEncoder>(
     e: &SentenceEmbedder<M>,
     r: &Reference,
@@ -57,6 +59,7 @@ fn check_embeddings<M: sil_models::TransformerEncoder>(
     for (i, item) in r.items.iter().enumerate() {
         let single = e.embed_uncached(&[item.text.as_str()]).unwrap().remove(0);
         assert_eq!(single.len(), r.dim);
+        assert_eq!(single, batched[i], "item {i} batched is not item {i} alone");
         for (how, got) in [("single", &single), ("batched", &batched[i])] {
             let cos = cosine(got, &item.embedding);
             let max_abs = got
