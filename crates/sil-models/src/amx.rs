@@ -13,9 +13,10 @@
 //! makes it a setting.
 //!
 //! The tile instructions have no stable Rust intrinsics, so they are written
-//! as inline assembly; this is the only module of the workspace with `unsafe`
-//! code. Nothing else in the program uses the tile registers, so their state
-//! stays ours between the `asm!` blocks of one thread.
+//! as inline assembly (one of the three modules with `unsafe` code, with
+//! `packed` and `team`). Nothing else in the program uses the tile
+//! registers, so their state stays ours between the `asm!` blocks of one
+//! thread.
 
 #![allow(unsafe_code)]
 
@@ -159,7 +160,7 @@ fn product(
     debug_assert!(available() && a.len() == padded * w.inp && padded.is_multiple_of(TILE));
     let mut y: Vec<f32> = Vec::with_capacity(padded * w.out);
     let blocks = w.out / BLOCK;
-    let tasks = rayon::current_num_threads().clamp(1, blocks);
+    let tasks = crate::team::width().clamp(1, blocks);
     let out_addr = y.as_mut_ptr() as usize;
     let run = |task: usize| {
         let range = (blocks * task / tasks)..(blocks * (task + 1) / tasks);
@@ -170,16 +171,7 @@ fn product(
         // ranges of `y`, which outlives them.
         unsafe { tiles::columns(a, padded, w, range, out_addr as *mut f32) }
     };
-    if tasks == 1 {
-        run(0);
-    } else {
-        rayon::scope(|s| {
-            for task in 1..tasks {
-                s.spawn(move |_| run(task));
-            }
-            run(0);
-        });
-    }
+    crate::team::for_each_task(tasks, run);
     // SAFETY: the tasks above stored every one of the `padded · w.out`
     // values (all row tiles of every 32-column block, the blocks covering
     // all columns), and f32 has no invalid bit patterns.

@@ -8,12 +8,13 @@
 //! small matrix products).
 
 use crate::encoder::{
-    load_encoder, padding_bias, prefix_lengths, run_layers, EncoderLayer, LayerShape, BERT_NAMES,
+    encode, forward_padded, load_encoder, EmbeddingShape, EncoderLayer, LayerShape,
+    TokenEmbeddings, BERT_NAMES,
 };
 use crate::linear::Precision;
 use crate::Result;
-use candle_core::{Device, Module, Tensor};
-use candle_nn::{embedding, layer_norm, Embedding, LayerNorm, VarBuilder};
+use candle_core::Tensor;
+use candle_nn::VarBuilder;
 use serde::Deserialize;
 
 /// The fields of BERT's `config.json` this implementation reads.
@@ -44,10 +45,7 @@ pub struct Config {
 
 /// The BERT transformer: token ids in, contextual hidden states out.
 pub struct BertModel {
-    word_embeddings: Embedding,
-    position_embeddings: Embedding,
-    token_type_embedding: Tensor,
-    embeddings_norm: LayerNorm,
+    embeddings: TokenEmbeddings,
     layers: Vec<EncoderLayer>,
     config: Config,
 }
@@ -72,19 +70,19 @@ impl BertModel {
             &BERT_NAMES,
             precision,
         )?;
-        let e = vb.pp("embeddings");
-        let token_types = e
-            .pp("token_type_embeddings")
-            .get((config.type_vocab_size, h), "weight")?;
+        let embeddings = TokenEmbeddings::load(
+            vb.pp("embeddings"),
+            EmbeddingShape {
+                vocab: config.vocab_size,
+                positions: config.max_position_embeddings,
+                hidden: h,
+                eps: config.layer_norm_eps,
+                first_position: 0,
+                token_types: Some(config.type_vocab_size),
+            },
+        )?;
         Ok(Self {
-            word_embeddings: embedding(config.vocab_size, h, e.pp("word_embeddings"))?,
-            position_embeddings: embedding(
-                config.max_position_embeddings,
-                h,
-                e.pp("position_embeddings"),
-            )?,
-            token_type_embedding: token_types.get(0)?,
-            embeddings_norm: layer_norm(h, config.layer_norm_eps, e.pp("LayerNorm"))?,
+            embeddings,
             layers,
             config: config.clone(),
         })
@@ -95,37 +93,20 @@ impl BertModel {
         &self.config
     }
 
-    /// Hidden states `(batch, seq, hidden)` for `input_ids` `(batch, seq)` (u32),
-    /// all of token type 0. `attention_mask` `(batch, seq)` is 1 for real tokens
-    /// and 0 for padding; `None` means no padding.
+    /// The hidden states of every sequence's tokens (all of token type 0),
+    /// one sequence after the other, `hidden_size` values a row.
+    pub fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {
+        encode(&self.embeddings, &self.layers, sequences, None)
+    }
+
+    /// Hidden states `(batch, seq, hidden)` for `input_ids` `(batch, seq)`
+    /// (u32), all of token type 0. `attention_mask` `(batch, seq)` is 1 for
+    /// real tokens and 0 for padding, which must follow them (right
+    /// padding); `None` means no padding. Padding's states are zeros.
     pub fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        let (batch, seq) = input_ids.dims2()?;
-        let hidden = self.config.hidden_size;
-        let device: &Device = input_ids.device();
-        let positions = Tensor::arange(0u32, seq as u32, device)?;
-        let x = self
-            .word_embeddings
-            .forward(input_ids)?
-            .broadcast_add(&self.position_embeddings.forward(&positions)?)?
-            .broadcast_add(&self.token_type_embedding)?;
-        let x = self
-            .embeddings_norm
-            .forward(&x)?
-            .reshape((batch * seq, hidden))?;
-        // A right-padded batch computes its real tokens only; any other
-        // mask is applied as a bias.
-        let lengths = attention_mask.map(prefix_lengths).transpose()?.flatten();
-        let bias = match (attention_mask, &lengths) {
-            (Some(mask), None) => Some(padding_bias(mask)?),
-            _ => None,
-        };
-        run_layers(
-            &self.layers,
-            &x,
-            (batch, seq),
-            bias.as_ref(),
-            lengths.as_deref(),
-        )
+        forward_padded(input_ids, attention_mask, self.config.hidden_size, |s| {
+            self.states(s)
+        })
     }
 }
 

@@ -7,7 +7,7 @@ use crate::sentence::{read_json, SentenceEmbedder, TransformerEncoder};
 use crate::store::ModelId;
 use crate::weights::SafetensorsFile;
 use crate::{Error, Result};
-use candle_core::{DType, Device, Tensor};
+use candle_core::{DType, Device};
 use candle_nn::VarBuilder;
 use std::path::Path;
 
@@ -54,12 +54,8 @@ impl TransformerEncoder for MpnetModel {
         self.config().hidden_size
     }
 
-    fn pad_id(&self) -> u32 {
-        self.config().pad_token_id
-    }
-
-    fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        MpnetModel::forward(self, input_ids, attention_mask)
+    fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {
+        MpnetModel::states(self, sequences)
     }
 }
 
@@ -76,11 +72,7 @@ impl TransformerEncoder for BertModel {
         self.config().hidden_size
     }
 
-    fn pad_id(&self) -> u32 {
-        self.config().pad_token_id
-    }
-
-    fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        BertModel::forward(self, input_ids, attention_mask)
+    fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {
+        BertModel::states(self, sequences)
     }
 }

@@ -21,7 +21,6 @@ use crate::Result;
 use candle_core::Tensor;
 use candle_nn::VarBuilder;
 use pulp::{Simd, WithSimd};
-use rayon::prelude::*;
 
 /// Where a layer's weights live inside `encoder.layer.N`.
 #[derive(Debug, Clone, Copy)]
@@ -102,14 +101,213 @@ impl Norm {
             for (v, &r) in row.iter_mut().zip(res) {
                 *v += r;
             }
-            let mean = row.iter().sum::<f32>() / h as f32;
-            let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / h as f32;
-            let inv = 1.0 / (var + self.eps).sqrt();
-            for ((v, &w), &b) in row.iter_mut().zip(&self.weight).zip(&self.bias) {
-                *v = (*v - mean) * inv * w + b;
-            }
+            self.normalise(row);
         }
     }
+
+    /// `row ← LayerNorm(row)`.
+    fn normalise(&self, row: &mut [f32]) {
+        let h = row.len() as f32;
+        let mean = row.iter().sum::<f32>() / h;
+        let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / h;
+        let inv = 1.0 / (var + self.eps).sqrt();
+        for ((v, &w), &b) in row.iter_mut().zip(&self.weight).zip(&self.bias) {
+            *v = (*v - mean) * inv * w + b;
+        }
+    }
+}
+
+/// A model's token embeddings: each token's word row plus its position's
+/// row (plus, for BERT, token type 0's row), then LayerNorm.
+pub struct TokenEmbeddings {
+    /// `vocab × hidden` word rows.
+    words: Vec<f32>,
+    /// `positions × hidden` position rows.
+    positions: Vec<f32>,
+    /// Added to every token after its position (BERT's token type 0).
+    constant: Option<Vec<f32>>,
+    /// The position row of a sequence's first token (2 for MPNet).
+    first_position: usize,
+    norm: Norm,
+    hidden: usize,
+}
+
+/// Where a model's embedding tables are and how they are read.
+#[derive(Debug, Clone, Copy)]
+pub struct EmbeddingShape {
+    /// Word rows.
+    pub vocab: usize,
+    /// Position rows.
+    pub positions: usize,
+    /// Hidden width.
+    pub hidden: usize,
+    /// LayerNorm epsilon.
+    pub eps: f64,
+    /// The position row of a sequence's first token.
+    pub first_position: usize,
+    /// Token-type rows (BERT), of which row 0 is added to every token.
+    pub token_types: Option<usize>,
+}
+
+impl TokenEmbeddings {
+    /// Loads `word_embeddings`, `position_embeddings`, optionally
+    /// `token_type_embeddings` and `LayerNorm` from `vb` (= `embeddings`).
+    pub fn load(vb: VarBuilder, shape: EmbeddingShape) -> Result<Self> {
+        let h = shape.hidden;
+        let table = |name: &str, rows: usize| -> Result<Vec<f32>> {
+            Ok(vb
+                .pp(name)
+                .get((rows, h), "weight")?
+                .flatten_all()?
+                .to_vec1()?)
+        };
+        let constant = match shape.token_types {
+            Some(types) => Some(table("token_type_embeddings", types)?[..h].to_vec()),
+            None => None,
+        };
+        Ok(Self {
+            words: table("word_embeddings", shape.vocab)?,
+            positions: table("position_embeddings", shape.positions)?,
+            constant,
+            first_position: shape.first_position,
+            norm: Norm::load(vb.pp("LayerNorm"), h, shape.eps)?,
+            hidden: h,
+        })
+    }
+
+    /// The embedded rows of every sequence's tokens, one sequence after
+    /// the other; an id outside the vocabulary or a sequence longer than
+    /// the position table is an error.
+    fn rows(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {
+        let h = self.hidden;
+        let vocab = self.words.len() / h;
+        let longest = self.positions.len() / h - self.first_position.min(self.positions.len() / h);
+        let tokens = sequences.iter().map(|s| s.len()).sum::<usize>();
+        let mut rows = Vec::with_capacity(tokens * h);
+        for sequence in sequences {
+            if sequence.len() > longest {
+                return Err(crate::Error::Invalid(format!(
+                    "a sequence of {} tokens is longer than the model's {longest} positions",
+                    sequence.len()
+                )));
+            }
+            for (j, &id) in sequence.iter().enumerate() {
+                let id = id as usize;
+                if id >= vocab {
+                    return Err(crate::Error::Invalid(format!(
+                        "token id {id} is outside the vocabulary of {vocab}"
+                    )));
+                }
+                let start = rows.len();
+                let word = &self.words[id * h..][..h];
+                let position = &self.positions[(self.first_position + j) * h..][..h];
+                rows.extend(word.iter().zip(position).map(|(w, p)| w + p));
+                let row = &mut rows[start..];
+                if let Some(c) = &self.constant {
+                    for (v, c) in row.iter_mut().zip(c) {
+                        *v += c;
+                    }
+                }
+                self.norm.normalise(row);
+            }
+        }
+        Ok(rows)
+    }
+}
+
+/// The hidden states of every sequence's tokens, one sequence after the
+/// other (`hidden` values a row): the embeddings, then `layers`, with an
+/// attention `bias` shared by every sequence (at least as long as the
+/// longest), computed on plain rows (no tensors) and only for real tokens.
+pub fn encode(
+    embeddings: &TokenEmbeddings,
+    layers: &[EncoderLayer],
+    sequences: &[&[u32]],
+    bias: Option<&AttentionBias>,
+) -> Result<Vec<f32>> {
+    let spans: Vec<Span> = sequences
+        .iter()
+        .scan(0, |start, s| {
+            let span = Span {
+                start: *start,
+                len: s.len(),
+            };
+            *start += s.len();
+            Some(span)
+        })
+        .collect();
+    let longest = spans.iter().map(|s| s.len).max().unwrap_or(0);
+    if let (Some(bias), Some(layer)) = (bias, layers.first()) {
+        if bias.seq() < longest || bias.heads() != layer.heads {
+            return Err(crate::Error::Invalid(format!(
+                "an attention bias of {} heads and {} tokens for {} heads and {longest} tokens",
+                bias.heads(),
+                bias.seq(),
+                layer.heads
+            )));
+        }
+    }
+    let mut rows = embeddings.rows(sequences)?;
+    for layer in layers {
+        rows = layer.forward(&rows, &spans, bias)?;
+    }
+    Ok(rows)
+}
+
+/// The hidden states `(batch, seq, hidden)` of the padded batch
+/// `input_ids` `(batch, seq)` whose real tokens `mask` marks (see
+/// [`real_tokens`]): `states` of the real tokens (the rows of [`encode`]),
+/// padded with zero rows.
+pub fn forward_padded(
+    input_ids: &Tensor,
+    mask: Option<&Tensor>,
+    hidden: usize,
+    states: impl FnOnce(&[&[u32]]) -> Result<Vec<f32>>,
+) -> Result<Tensor> {
+    let (batch, seq) = input_ids.dims2()?;
+    let ids = real_tokens(input_ids, mask)?;
+    let sequences: Vec<&[u32]> = ids.iter().map(Vec::as_slice).collect();
+    let rows = states(&sequences)?;
+    let mut out = vec![0f32; batch * seq * hidden];
+    let mut start = 0;
+    for (b, ids) in ids.iter().enumerate() {
+        let n = ids.len() * hidden;
+        out[b * seq * hidden..][..n].copy_from_slice(&rows[start..][..n]);
+        start += n;
+    }
+    Ok(Tensor::from_vec(
+        out,
+        (batch, seq, hidden),
+        input_ids.device(),
+    )?)
+}
+
+/// The token ids of each row of `input_ids` `(batch, seq)` that `mask`
+/// marks real (all without a mask); a mask that is not, row by row, ones
+/// and then zeros (a right-padded batch) is an error.
+fn real_tokens(input_ids: &Tensor, mask: Option<&Tensor>) -> Result<Vec<Vec<u32>>> {
+    let mut ids = input_ids.to_vec2::<u32>()?;
+    if let Some(mask) = mask {
+        let rows = mask.to_dtype(candle_core::DType::F32)?.to_vec2::<f32>()?;
+        if rows.len() != ids.len() {
+            return Err(crate::Error::Invalid(format!(
+                "an attention mask of {} rows for {} sequences",
+                rows.len(),
+                ids.len()
+            )));
+        }
+        for (row, ids) in rows.iter().zip(&mut ids) {
+            let len = row.iter().take_while(|&&m| m != 0.0).count();
+            if row.len() != ids.len() || row[len..].iter().any(|&m| m != 0.0) {
+                return Err(crate::Error::Invalid(
+                    "the attention mask must be ones then zeros in every row (right padding)"
+                        .into(),
+                ));
+            }
+            ids.truncate(len);
+        }
+    }
+    Ok(ids)
 }
 
 impl EncoderLayer {
@@ -153,11 +351,11 @@ impl EncoderLayer {
 
     /// `x`: the rows of every sequence, one after the other (`hidden`
     /// values each; `spans` says where each sequence's rows lie); `bias`:
-    /// the attention bias of every sequence and head, or `None`.
+    /// the attention bias shared by every sequence, or `None`.
     fn forward(&self, x: &[f32], spans: &[Span], bias: Option<&AttentionBias>) -> Result<Vec<f32>> {
         let rows = spans.iter().map(|s| s.len).sum();
         let qkv = self.qkv.forward_rows(x, rows, false)?;
-        let threads = rayon::current_num_threads();
+        let threads = crate::team::width();
         let context = attend(&qkv, spans, (self.heads, self.head_dim), bias, |len| {
             attention_block(len, spans.len(), threads)
         });
@@ -199,23 +397,26 @@ fn attend(
     let rows = spans.iter().map(|s| s.len).sum::<usize>();
     let mut context = vec![0f32; rows * hidden];
     let arch = pulp::Arch::new();
-    let mut blocks: Vec<(usize, usize, &mut [f32])> = Vec::new();
+    // Each task takes its own block's output (the locks are never contended).
+    let mut blocks: Vec<std::sync::Mutex<(usize, usize, &mut [f32])>> = Vec::new();
     let mut rest = context.as_mut_slice();
     for (b, span) in spans.iter().enumerate() {
         let (out, tail) = rest.split_at_mut(span.len * hidden);
         rest = tail;
         let per_block = block_rows(span.len).max(1);
         for (k, rows) in out.chunks_mut(per_block * hidden).enumerate() {
-            blocks.push((b, k * per_block, rows));
+            blocks.push(std::sync::Mutex::new((b, k * per_block, rows)));
         }
     }
-    blocks.into_par_iter().for_each(|(b, first, out)| {
+    crate::team::for_each_task(blocks.len(), |task| {
+        let mut block = blocks[task].lock().unwrap_or_else(|e| e.into_inner());
+        let (b, first, ref mut out) = *block;
         let span = spans[b];
         arch.dispatch(SequenceAttention {
             qkv: &qkv[span.start * 3 * hidden..][..span.len * 3 * hidden],
             out,
             first,
-            bias: bias.map(|bias| (bias, b)),
+            bias,
             seq: span.len,
             heads,
             head_dim: d,
@@ -250,8 +451,8 @@ struct SequenceAttention<'a> {
     out: &'a mut [f32],
     /// The sequence's row the block starts at.
     first: usize,
-    /// The bias and this sequence's index in it.
-    bias: Option<(&'a AttentionBias, usize)>,
+    /// The bias shared by every sequence.
+    bias: Option<&'a AttentionBias>,
     seq: usize,
     heads: usize,
     head_dim: usize,
@@ -338,8 +539,8 @@ impl WithSimd for SequenceAttention<'_> {
                 }
                 for t in 0..n {
                     let s = &mut scores[t * width..][..seq];
-                    if let Some((bias, b)) = bias {
-                        for (s, &v) in s.iter_mut().zip(bias.row(b, head, first + r0 + t)) {
+                    if let Some(bias) = bias {
+                        for (s, &v) in s.iter_mut().zip(bias.row(head, first + r0 + t)) {
                             *s += v;
                         }
                     }
@@ -416,125 +617,42 @@ pub(crate) fn exp_nonpositive(x: f32) -> f32 {
     e * f32::from_bits(((n as i32 + 127) << 23) as u32)
 }
 
-/// The additive attention bias of every sequence, head, query and key
-/// (`(batch, heads, seq, seq)` values, or one `(heads, seq, seq)` shared by
-/// every sequence), made once per forward pass.
+/// The additive attention bias of every head, query and key
+/// (`(heads, seq, seq)` values), shared by every sequence of a pass (a
+/// shorter sequence reads its top-left corner).
 pub struct AttentionBias {
     values: Vec<f32>,
-    /// Sequences with their own bias: the batch, or 1 when shared.
-    batch: usize,
     heads: usize,
     seq: usize,
 }
 
 impl AttentionBias {
-    /// From a tensor of shape `(batch or 1, heads or 1, seq or 1, seq)`;
-    /// a bias of one sequence is kept once for all.
-    pub fn new(bias: &Tensor, batch: usize, heads: usize, seq: usize) -> Result<Self> {
-        let own = match bias.dims() {
-            [b, ..] if bias.rank() == 4 && *b == 1 => 1,
-            _ => batch,
-        };
-        let values = bias
-            .broadcast_as((own, heads, seq, seq))?
-            .contiguous()?
-            .flatten_all()?
-            .to_vec1::<f32>()?;
-        Ok(Self {
-            values,
-            batch: own,
-            heads,
-            seq,
-        })
+    /// `bias(head, i, j)` for every head and query `i`, key `j` < `seq`.
+    pub fn new(heads: usize, seq: usize, bias: impl Fn(usize, usize, usize) -> f32) -> Self {
+        let mut values = Vec::with_capacity(heads * seq * seq);
+        for head in 0..heads {
+            for i in 0..seq {
+                values.extend((0..seq).map(|j| bias(head, i, j)));
+            }
+        }
+        Self { values, heads, seq }
     }
 
-    /// The biases of query `i`'s scores in sequence `b`, head `head` (one
-    /// for each of the batch's `seq` keys).
-    fn row(&self, b: usize, head: usize, i: usize) -> &[f32] {
-        let b = if self.batch == 1 { 0 } else { b };
-        &self.values[((b * self.heads + head) * self.seq + i) * self.seq..][..self.seq]
+    /// The biases of query `i`'s scores in head `head` (one for each of
+    /// the bias's `seq` keys).
+    fn row(&self, head: usize, i: usize) -> &[f32] {
+        &self.values[(head * self.seq + i) * self.seq..][..self.seq]
     }
-}
 
-/// The real tokens of each sequence where `mask` `(batch, seq)` is, row by
-/// row, ones and then zeros (a right-padded batch); `None` otherwise.
-pub fn prefix_lengths(mask: &Tensor) -> Result<Option<Vec<usize>>> {
-    let rows = mask.to_dtype(candle_core::DType::F32)?.to_vec2::<f32>()?;
-    Ok(rows
-        .iter()
-        .map(|row| {
-            let len = row.iter().take_while(|&&m| m != 0.0).count();
-            row[len..].iter().all(|&m| m == 0.0).then_some(len)
-        })
-        .collect())
-}
+    /// Sequences it covers.
+    fn seq(&self) -> usize {
+        self.seq
+    }
 
-/// Runs `layers` on `x` `(batch * seq, hidden)` with an attention `bias`
-/// of shape `(batch or 1, heads or 1, seq or 1, seq)`; the hidden states
-/// `(batch, seq, hidden)` come back. With `lengths` (the real tokens of
-/// each sequence, at its start) only those rows are computed — a row's
-/// products never depend on other rows, and a sequence's attention looks
-/// at its own tokens alone, so padding keys need no bias — and the
-/// padding's rows come back as zeros.
-pub fn run_layers(
-    layers: &[EncoderLayer],
-    x: &Tensor,
-    (batch, seq): (usize, usize),
-    bias: Option<&Tensor>,
-    lengths: Option<&[usize]>,
-) -> Result<Tensor> {
-    let (_, hidden) = x.dims2()?;
-    let Some(first) = layers.first() else {
-        return Ok(x.reshape((batch, seq, hidden))?);
-    };
-    let spans: Vec<Span> = match lengths {
-        Some(lengths) if lengths.len() == batch && lengths.iter().all(|&l| l <= seq) => lengths
-            .iter()
-            .scan(0, |start, &len| {
-                let span = Span { start: *start, len };
-                *start += len;
-                Some(span)
-            })
-            .collect(),
-        Some(lengths) => {
-            return Err(crate::Error::Invalid(format!(
-                "{} sequence lengths for a batch of {batch} sequences of {seq} tokens",
-                lengths.len()
-            )))
-        }
-        None => (0..batch)
-            .map(|b| Span {
-                start: b * seq,
-                len: seq,
-            })
-            .collect(),
-    };
-    let bias = bias
-        .map(|b| AttentionBias::new(b, batch, first.heads, seq))
-        .transpose()?;
-    let padded = x.flatten_all()?.to_vec1::<f32>()?;
-    let ragged = spans.iter().any(|s| s.len != seq);
-    let mut values = if ragged {
-        let mut rows = Vec::with_capacity(spans.iter().map(|s| s.len).sum::<usize>() * hidden);
-        for (b, span) in spans.iter().enumerate() {
-            rows.extend_from_slice(&padded[b * seq * hidden..][..span.len * hidden]);
-        }
-        rows
-    } else {
-        padded
-    };
-    for layer in layers {
-        values = layer.forward(&values, &spans, bias.as_ref())?;
+    /// Heads it covers.
+    fn heads(&self) -> usize {
+        self.heads
     }
-    if ragged {
-        let mut out = vec![0f32; batch * seq * hidden];
-        for (b, span) in spans.iter().enumerate() {
-            out[b * seq * hidden..][..span.len * hidden]
-                .copy_from_slice(&values[span.start * hidden..][..span.len * hidden]);
-        }
-        values = out;
-    }
-    Ok(Tensor::from_vec(values, (batch, seq, hidden), x.device())?)
 }
 
 /// The common start of both models' loaders: refuses an activation other
@@ -565,15 +683,6 @@ pub fn load_encoder<'a>(
         .map(|i| EncoderLayer::load(vb.pp(format!("encoder.layer.{i}")), shape, names, precision))
         .collect::<Result<Vec<_>>>()?;
     Ok((vb, layers))
-}
-
-/// Additive attention bias `(batch, 1, 1, seq)`: 0 where `mask` is 1, the most
-/// negative float where it is 0 (as Hugging Face does).
-pub fn padding_bias(mask: &Tensor) -> Result<Tensor> {
-    let (batch, seq) = mask.dims2()?;
-    let mask = mask.to_dtype(candle_core::DType::F32)?;
-    let blocked = ((mask.ones_like()? - mask)? * f64::from(f32::MIN))?;
-    Ok(blocked.reshape((batch, 1, 1, seq))?)
 }
 
 /// erf as a rational function of x² on [-4, 4] (saturating beyond), the
@@ -756,54 +865,83 @@ mod tests {
             .collect()
     }
 
-    /// A right-padded batch computed on its real tokens alone gives those
-    /// tokens' states of the padded computation (the padding masked by
-    /// its bias), with and without a bias shared by every sequence, and
-    /// zeros for the padding.
+    /// Embeddings of a 40-word vocabulary and 16 positions, BERT style.
+    fn embeddings(hidden: usize) -> TokenEmbeddings {
+        let dev = candle_core::Device::Cpu;
+        let mut tensors = std::collections::HashMap::new();
+        for (name, rows, seed) in [
+            ("word_embeddings", 40, 3),
+            ("position_embeddings", 16, 4),
+            ("token_type_embeddings", 2, 5),
+        ] {
+            let t = Tensor::from_vec(pseudo(rows * hidden, seed), (rows, hidden), &dev).unwrap();
+            tensors.insert(format!("{name}.weight"), t);
+        }
+        for (name, seed) in [("weight", 6), ("bias", 7)] {
+            let t = Tensor::from_vec(pseudo(hidden, seed), hidden, &dev).unwrap();
+            tensors.insert(format!("LayerNorm.{name}"), t);
+        }
+        let vb = VarBuilder::from_tensors(tensors, candle_core::DType::F32, &dev);
+        let shape = EmbeddingShape {
+            vocab: 40,
+            positions: 16,
+            hidden,
+            eps: 1e-12,
+            first_position: 0,
+            token_types: Some(2),
+        };
+        TokenEmbeddings::load(vb, shape).unwrap()
+    }
+
+    /// Sequences of different lengths encoded together give each the
+    /// states it has alone (its own tokens only, no padding), with and
+    /// without a bias shared by every sequence; bad input is an error.
     #[test]
-    fn real_tokens_alone_are_the_padded_batch() {
+    fn a_sequence_in_a_batch_is_the_sequence_alone() {
         let shape = LayerShape {
             hidden: 32,
             heads: 2,
             intermediate: 64,
             eps: 1e-12,
         };
-        let stack = layers(2, shape);
-        let (batch, seq, lengths) = (3, 7, [5, 2, 7]);
-        let dev = candle_core::Device::Cpu;
-        let x = Tensor::from_vec(pseudo(batch * seq * 32, 99), (batch * seq, 32), &dev).unwrap();
-        let mask: Vec<f32> = lengths
-            .iter()
-            .flat_map(|&l| (0..seq).map(move |j| f32::from(u8::from(j < l))))
-            .collect();
-        let mask = Tensor::from_vec(mask, (batch, seq), &dev).unwrap();
-        assert_eq!(
-            prefix_lengths(&mask).unwrap().as_deref(),
-            Some(&lengths[..])
-        );
-        let shared = Tensor::from_vec(pseudo(2 * seq * seq, 5), (1, 2, seq, seq), &dev).unwrap();
-        let padding = padding_bias(&mask).unwrap();
-        for bias in [None, Some(shared)] {
-            let masked = match &bias {
-                Some(b) => b.broadcast_add(&padding).unwrap(),
-                None => padding.clone(),
-            };
-            let dense = run_layers(&stack, &x, (batch, seq), Some(&masked), None).unwrap();
-            let ragged =
-                run_layers(&stack, &x, (batch, seq), bias.as_ref(), Some(&lengths)).unwrap();
-            let (dense, ragged) = (
-                dense.to_vec3::<f32>().unwrap(),
-                ragged.to_vec3::<f32>().unwrap(),
-            );
-            for (b, &len) in lengths.iter().enumerate() {
-                assert_eq!(ragged[b][..len], dense[b][..len], "sequence {b}");
-                assert!(ragged[b][len..].iter().flatten().all(|&v| v == 0.0));
+        let (stack, table) = (layers(2, shape), embeddings(32));
+        let sequences: [&[u32]; 3] = [&[1, 7, 9, 30, 2], &[1, 2], &[1, 5, 5, 8, 13, 21, 2]];
+        let shared = AttentionBias::new(2, 7, |h, i, j| {
+            (h as f32 - 0.5) * (j as f32 - i as f32) / 4.0
+        });
+        for bias in [None, Some(&shared)] {
+            let batch = encode(&table, &stack, &sequences, bias).unwrap();
+            let mut start = 0;
+            for s in sequences {
+                let alone = encode(&table, &stack, &[s], bias).unwrap();
+                assert_eq!(batch[start..][..alone.len()], alone[..]);
+                start += alone.len();
             }
+            assert_eq!(start, batch.len());
         }
-        let left_padded = Tensor::new(&[[0f32, 1.0], [1.0, 1.0]], &dev).unwrap();
-        assert_eq!(prefix_lengths(&left_padded).unwrap(), None);
-        let wrong = run_layers(&stack, &x, (batch, seq), None, Some(&[8, 1, 1]));
-        assert!(wrong.is_err());
+        // The shared bias changes the states, so it is read.
+        assert_ne!(
+            encode(&table, &stack, &sequences, None).unwrap(),
+            encode(&table, &stack, &sequences, Some(&shared)).unwrap()
+        );
+        let short = AttentionBias::new(2, 3, |_, _, _| 0.0);
+        assert!(encode(&table, &stack, &sequences, Some(&short)).is_err());
+        assert!(encode(&table, &stack, &[&[1, 40]], None).is_err());
+        assert!(encode(&table, &stack, &[&[1; 17]], None).is_err());
+        let ids = Tensor::new(&[[1u32, 2, 0], [3, 4, 5]], &candle_core::Device::Cpu).unwrap();
+        let right = Tensor::new(
+            &[[1f32, 1.0, 0.0], [1.0, 1.0, 1.0]],
+            &candle_core::Device::Cpu,
+        );
+        assert_eq!(
+            real_tokens(&ids, Some(&right.unwrap())).unwrap(),
+            vec![vec![1, 2], vec![3, 4, 5]]
+        );
+        let left = Tensor::new(
+            &[[0f32, 1.0, 1.0], [1.0, 1.0, 1.0]],
+            &candle_core::Device::Cpu,
+        );
+        assert!(real_tokens(&ids, Some(&left.unwrap())).is_err());
     }
 
     #[test]

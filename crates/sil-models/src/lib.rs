@@ -31,6 +31,7 @@ mod sentence;
 #[cfg(feature = "local-llm")]
 pub mod smollm;
 mod store;
+mod team;
 mod threads;
 mod tokenize;
 mod weights;

@@ -14,12 +14,13 @@
 //! The layers themselves are shared with BERT ([`crate::encoder`]).
 
 use crate::encoder::{
-    load_encoder, padding_bias, prefix_lengths, run_layers, EncoderLayer, LayerShape, MPNET_NAMES,
+    encode, forward_padded, load_encoder, AttentionBias, EmbeddingShape, EncoderLayer, LayerShape,
+    TokenEmbeddings, MPNET_NAMES,
 };
 use crate::linear::Precision;
 use crate::Result;
-use candle_core::{Device, Module, Tensor};
-use candle_nn::{layer_norm, Embedding, LayerNorm, VarBuilder};
+use candle_core::Tensor;
+use candle_nn::VarBuilder;
 use serde::Deserialize;
 
 /// The fields of MPNet's `config.json` this implementation reads.
@@ -74,45 +75,13 @@ pub fn relative_position_bucket(relative_position: i64, num_buckets: usize) -> u
     bucket
 }
 
-struct MpnetEmbeddings {
-    word_embeddings: Embedding,
-    position_embeddings: Embedding,
-    layer_norm: LayerNorm,
-    first_position: u32,
-}
-
-impl MpnetEmbeddings {
-    fn load(vb: VarBuilder, config: &Config) -> Result<Self> {
-        let h = config.hidden_size;
-        Ok(Self {
-            word_embeddings: candle_nn::embedding(config.vocab_size, h, vb.pp("word_embeddings"))?,
-            position_embeddings: candle_nn::embedding(
-                config.max_position_embeddings,
-                h,
-                vb.pp("position_embeddings"),
-            )?,
-            layer_norm: layer_norm(h, config.layer_norm_eps, vb.pp("LayerNorm"))?,
-            first_position: config.pad_token_id + 1,
-        })
-    }
-
-    fn forward(&self, input_ids: &Tensor) -> Result<Tensor> {
-        let (_, seq_len) = input_ids.dims2()?;
-        let start = self.first_position;
-        let positions = Tensor::arange(start, start + seq_len as u32, input_ids.device())?;
-        let words = self.word_embeddings.forward(input_ids)?;
-        let x = words.broadcast_add(&self.position_embeddings.forward(&positions)?)?;
-        Ok(self.layer_norm.forward(&x)?)
-    }
-}
-
 /// The MPNet transformer: token ids in, contextual hidden states out.
 pub struct MpnetModel {
-    embeddings: MpnetEmbeddings,
+    embeddings: TokenEmbeddings,
     layers: Vec<EncoderLayer>,
-    relative_attention_bias: Tensor,
+    /// `[buckets × heads]` relative-position biases.
+    relative_attention_bias: Vec<f32>,
     config: Config,
-    device: Device,
 }
 
 impl MpnetModel {
@@ -135,19 +104,33 @@ impl MpnetModel {
             &MPNET_NAMES,
             precision,
         )?;
-        let relative_attention_bias = vb.pp("encoder.relative_attention_bias").get(
-            (
-                config.relative_attention_num_buckets,
-                config.num_attention_heads,
-            ),
-            "weight",
+        let relative_attention_bias = vb
+            .pp("encoder.relative_attention_bias")
+            .get(
+                (
+                    config.relative_attention_num_buckets,
+                    config.num_attention_heads,
+                ),
+                "weight",
+            )?
+            .flatten_all()?
+            .to_vec1()?;
+        let embeddings = TokenEmbeddings::load(
+            vb.pp("embeddings"),
+            EmbeddingShape {
+                vocab: config.vocab_size,
+                positions: config.max_position_embeddings,
+                hidden: config.hidden_size,
+                eps: config.layer_norm_eps,
+                first_position: config.pad_token_id as usize + 1,
+                token_types: None,
+            },
         )?;
         Ok(Self {
-            embeddings: MpnetEmbeddings::load(vb.pp("embeddings"), config)?,
+            embeddings,
             layers,
             relative_attention_bias,
             config: config.clone(),
-            device: vb.device().clone(),
         })
     }
 
@@ -156,53 +139,33 @@ impl MpnetModel {
         &self.config
     }
 
-    /// The relative-position bias `(1, heads, seq, seq)` for a sequence length.
-    fn position_bias(&self, seq: usize) -> Result<Tensor> {
-        let buckets: Vec<u32> = (0..seq)
-            .flat_map(|context| {
-                (0..seq).map(move |memory| {
-                    relative_position_bucket(
-                        memory as i64 - context as i64,
-                        self.config.relative_attention_num_buckets,
-                    ) as u32
-                })
-            })
-            .collect();
-        let idx = Tensor::from_vec(buckets, seq * seq, &self.device)?;
+    /// The relative-position bias of every head for sequences up to `seq`:
+    /// query `i`'s score of key `j` gets the bias of the bucket of `j - i`.
+    fn position_bias(&self, seq: usize) -> AttentionBias {
         let heads = self.config.num_attention_heads;
-        Ok(self
-            .relative_attention_bias
-            .index_select(&idx, 0)?
-            .reshape((seq, seq, heads))?
-            .permute((2, 0, 1))?
-            .unsqueeze(0)?
-            .contiguous()?)
+        let buckets = self.config.relative_attention_num_buckets;
+        AttentionBias::new(heads, seq, |head, i, j| {
+            let bucket = relative_position_bucket(j as i64 - i as i64, buckets);
+            self.relative_attention_bias[bucket * heads + head]
+        })
+    }
+
+    /// The hidden states of every sequence's tokens, one sequence after
+    /// the other, `hidden_size` values a row.
+    pub fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {
+        let longest = sequences.iter().map(|s| s.len()).max().unwrap_or(0);
+        let bias = self.position_bias(longest);
+        encode(&self.embeddings, &self.layers, sequences, Some(&bias))
     }
 
     /// Hidden states `(batch, seq, hidden)` for `input_ids` `(batch, seq)` (u32).
-    /// `attention_mask` `(batch, seq)` is 1 for real tokens and 0 for padding;
-    /// `None` means no padding.
+    /// `attention_mask` `(batch, seq)` is 1 for real tokens and 0 for
+    /// padding, which must follow them (right padding); `None` means no
+    /// padding. Padding's states are zeros.
     pub fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        let (batch, seq) = input_ids.dims2()?;
-        let hidden = self.config.hidden_size;
-        let mut bias = self.position_bias(seq)?;
-        // A right-padded batch computes its real tokens only; any other
-        // mask is added to the bias.
-        let lengths = attention_mask.map(prefix_lengths).transpose()?.flatten();
-        if let (Some(mask), None) = (attention_mask, &lengths) {
-            bias = bias.broadcast_add(&padding_bias(mask)?)?;
-        }
-        let x = self
-            .embeddings
-            .forward(input_ids)?
-            .reshape((batch * seq, hidden))?;
-        run_layers(
-            &self.layers,
-            &x,
-            (batch, seq),
-            Some(&bias),
-            lengths.as_deref(),
-        )
+        forward_padded(input_ids, attention_mask, self.config.hidden_size, |s| {
+            self.states(s)
+        })
     }
 }
 

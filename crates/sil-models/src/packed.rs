@@ -401,7 +401,7 @@ fn tiled_product(
     let mut y = vec![0f32; rows * out];
     let blocks = out / BLOCK;
     let groups = blocks.div_ceil(group);
-    let tasks = rayon::current_num_threads().clamp(1, groups.max(1));
+    let tasks = crate::team::width().clamp(1, groups.max(1));
     let out_addr = y.as_mut_ptr() as usize;
     let run = |task: usize| {
         let first = (groups * task / tasks) * group;
@@ -453,16 +453,7 @@ fn tiled_product(
             });
         }
     };
-    if tasks == 1 {
-        run(0);
-    } else {
-        rayon::scope(|s| {
-            for task in 1..tasks {
-                s.spawn(move |_| run(task));
-            }
-            run(0);
-        });
-    }
+    crate::team::for_each_task(tasks, run);
     y
 }
 

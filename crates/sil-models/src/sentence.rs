@@ -8,7 +8,7 @@ use crate::linear::Precision;
 use crate::store::{ModelId, ModelStore};
 use crate::tokenize::SentenceTokenizer;
 use crate::{Error, Result};
-use candle_core::{DType, Device, Tensor, D};
+use candle_core::Device;
 use lru::LruCache;
 use serde::Deserialize;
 use sil_core::{Embedder, Embedding};
@@ -28,12 +28,9 @@ pub trait TransformerEncoder: Send + Sync + Sized {
     /// Width of the hidden states (the embedding dimension).
     fn hidden_size(&self) -> usize;
 
-    /// The id used to pad shorter sequences of a batch.
-    fn pad_id(&self) -> u32;
-
-    /// Hidden states `(batch, seq, hidden)`; `attention_mask` `(batch, seq)` is
-    /// `None` when no sequence is padded.
-    fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor>;
+    /// The hidden states of every sequence's tokens, one sequence after
+    /// the other ([`Self::hidden_size`] values a row; no padding).
+    fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>>;
 }
 
 /// Options of a [`SentenceEmbedder`].
@@ -85,7 +82,6 @@ pub(crate) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T
 pub struct SentenceEmbedder<M> {
     model: M,
     tokenizer: SentenceTokenizer,
-    device: Device,
     options: EmbedOptions,
     cache: Option<Mutex<LruCache<String, Embedding>>>,
 }
@@ -110,7 +106,6 @@ impl<M: TransformerEncoder> SentenceEmbedder<M> {
         Ok(Self {
             model,
             tokenizer,
-            device,
             options,
             cache,
         })
@@ -153,7 +148,7 @@ impl<M: TransformerEncoder> SentenceEmbedder<M> {
             self.options.max_batch_tokens,
         ) {
             let rows: Vec<&[u32]> = batch.iter().map(|&i| ids[i].as_slice()).collect();
-            let vectors = crate::threads::compute(|| self.embed_ids(&rows))?;
+            let vectors = crate::threads::compute_with_team(|| self.embed_ids(&rows))?;
             for (i, v) in batch.iter().zip(vectors) {
                 out[*i] = v;
             }
@@ -161,47 +156,42 @@ impl<M: TransformerEncoder> SentenceEmbedder<M> {
         Ok(out)
     }
 
-    /// Pads one batch, runs the model, mean-pools and normalises.
+    /// Runs the model on one batch, mean-pools each sentence's tokens
+    /// (special tokens included) and normalises.
     fn embed_ids(&self, rows: &[&[u32]]) -> Result<Vec<Vec<f32>>> {
-        let seq = rows.iter().map(|r| r.len()).max().unwrap_or(0);
-        let batch = rows.len();
-        if batch == 0 || seq == 0 {
-            return Ok(vec![Vec::new(); batch]);
-        }
-        let pad = self.model.pad_id();
-        let mut flat = Vec::with_capacity(batch * seq);
-        let mut mask = Vec::with_capacity(batch * seq);
-        for r in rows {
-            flat.extend_from_slice(r);
-            flat.extend(std::iter::repeat_n(pad, seq - r.len()));
-            mask.extend(std::iter::repeat_n(1f32, r.len()));
-            mask.extend(std::iter::repeat_n(0f32, seq - r.len()));
-        }
-        let input_ids = Tensor::from_vec(flat, (batch, seq), &self.device)?;
-        let padded = rows.iter().any(|r| r.len() != seq);
-        let mask = Tensor::from_vec(mask, (batch, seq), &self.device)?;
-        let hidden = self.model.forward(&input_ids, padded.then_some(&mask))?;
-        let pooled = mean_pool(&hidden, &mask)?;
-        Ok(l2_normalize(&pooled)?.to_vec2::<f32>()?)
+        let hidden = self.model.hidden_size();
+        let states = self.model.states(rows)?;
+        let mut start = 0;
+        Ok(rows
+            .iter()
+            .map(|ids| {
+                let tokens = &states[start..][..ids.len() * hidden];
+                start += tokens.len();
+                mean_and_normalise(tokens, hidden)
+            })
+            .collect())
     }
 }
 
-/// Mean over the tokens whose mask is 1: `(batch, seq, hidden)` → `(batch, hidden)`.
-fn mean_pool(hidden: &Tensor, mask: &Tensor) -> candle_core::Result<Tensor> {
-    let mask = mask.to_dtype(DType::F32)?.unsqueeze(2)?;
-    let summed = hidden.broadcast_mul(&mask)?.sum(1)?;
-    let counts = mask.sum(1)?.clamp(1e-9, f64::INFINITY)?;
-    summed.broadcast_div(&counts)
-}
-
-/// Row-wise `x / max(‖x‖, 1e-12)`, as `torch.nn.functional.normalize`.
-fn l2_normalize(x: &Tensor) -> candle_core::Result<Tensor> {
-    let norms = x
-        .sqr()?
-        .sum_keepdim(D::Minus1)?
-        .sqrt()?
-        .clamp(1e-12, f64::INFINITY)?;
-    x.broadcast_div(&norms)
+/// The mean of `rows` (`hidden` values each; zeros for none), divided by
+/// its length (at least 1e-12), as sentence-transformers' mean pooling and
+/// `torch.nn.functional.normalize`.
+fn mean_and_normalise(rows: &[f32], hidden: usize) -> Vec<f32> {
+    let mut mean = vec![0f32; hidden];
+    for row in rows.chunks_exact(hidden) {
+        for (m, &v) in mean.iter_mut().zip(row) {
+            *m += v;
+        }
+    }
+    let count = (rows.len() / hidden).max(1) as f32;
+    for m in &mut mean {
+        *m /= count;
+    }
+    let norm = mean.iter().map(|m| m * m).sum::<f32>().sqrt().max(1e-12);
+    for m in &mut mean {
+        *m /= norm;
+    }
+    mean
 }
 
 impl<M: TransformerEncoder> Embedder for SentenceEmbedder<M> {

@@ -58,3 +58,16 @@ fn pool_with(threads: usize) -> &'static rayon::ThreadPool {
 pub fn compute<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     pool_with(threads_from_env()).install(f)
 }
+
+/// [`compute`] for a forward pass of this crate's encoders: their products
+/// and attention hand their tasks to the pool's width of spinning threads
+/// ([`crate::team`]) rather than to rayon workers that may be asleep.
+/// Passes with candle's own kernels (the LLM) keep [`compute`]: rayon
+/// splits those.
+pub fn compute_with_team<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    let width = pool_with(threads_from_env()).current_num_threads();
+    match crate::team::Pass::begin(width) {
+        Some(_pass) => f(),
+        None => compute(f),
+    }
+}
