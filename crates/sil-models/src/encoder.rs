@@ -96,25 +96,70 @@ impl Norm {
 
     /// `x ← LayerNorm(x + residual)`, row by row.
     fn add_and_normalise(&self, x: &mut [f32], residual: &[f32]) {
-        let h = self.weight.len();
-        for (row, res) in x.chunks_exact_mut(h).zip(residual.chunks_exact(h)) {
-            for (v, &r) in row.iter_mut().zip(res) {
-                *v += r;
-            }
-            self.normalise(row);
-        }
+        pulp::Arch::new().dispatch(NormRows {
+            norm: self,
+            rows: x,
+            residual: Some(residual),
+        });
     }
 
     /// `row ← LayerNorm(row)`.
     fn normalise(&self, row: &mut [f32]) {
-        let h = row.len() as f32;
-        let mean = row.iter().sum::<f32>() / h;
-        let var = row.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / h;
-        let inv = 1.0 / (var + self.eps).sqrt();
-        for ((v, &w), &b) in row.iter_mut().zip(&self.weight).zip(&self.bias) {
-            *v = (*v - mean) * inv * w + b;
+        pulp::Arch::new().dispatch(NormRows {
+            norm: self,
+            rows: row,
+            residual: None,
+        });
+    }
+}
+
+/// LayerNorm of rows, with a residual added first: a pulp operation, so
+/// that it is compiled for the widest vectors the CPU has; the sums run in
+/// [`sum16`]'s fixed order, so the result is the same on every CPU.
+struct NormRows<'a> {
+    norm: &'a Norm,
+    rows: &'a mut [f32],
+    residual: Option<&'a [f32]>,
+}
+
+impl WithSimd for NormRows<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _: S) {
+        let Norm { weight, bias, eps } = self.norm;
+        let h = weight.len();
+        for (r, row) in self.rows.chunks_exact_mut(h).enumerate() {
+            if let Some(residual) = self.residual {
+                for (v, &x) in row.iter_mut().zip(&residual[r * h..][..h]) {
+                    *v += x;
+                }
+            }
+            let mean = sum16(row, |v| v) / h as f32;
+            let var = sum16(row, |v| (v - mean) * (v - mean)) / h as f32;
+            let inv = 1.0 / (var + eps).sqrt();
+            for ((v, &w), &b) in row.iter_mut().zip(weight).zip(bias) {
+                *v = (*v - mean) * inv * w + b;
+            }
         }
     }
+}
+
+/// The sum of `f(v)` over `values` in 16 interleaved partial sums (one
+/// vector of AVX-512, two of AVX2), which are then added in order, and the
+/// last values one by one: the same bits whatever the vector width.
+#[inline(always)]
+fn sum16(values: &[f32], f: impl Fn(f32) -> f32) -> f32 {
+    let mut partial = [0f32; 16];
+    let chunks = values.chunks_exact(16);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (p, &v) in partial.iter_mut().zip(chunk) {
+            *p += f(v);
+        }
+    }
+    let sum = partial.iter().fold(0.0, |s, &p| s + p);
+    rest.iter().fold(sum, |s, &v| s + f(v))
 }
 
 /// A model's token embeddings: each token's word row plus its position's
@@ -942,6 +987,43 @@ mod tests {
             &candle_core::Device::Cpu,
         );
         assert!(real_tokens(&ids, Some(&left.unwrap())).is_err());
+    }
+
+    /// LayerNorm gives the same bits with the CPU's vectors and without,
+    /// for rows of whole and partial vectors, and normalises.
+    #[test]
+    fn layer_norm_is_the_same_whatever_the_vectors() {
+        for h in [384, 40, 7] {
+            let norm = Norm {
+                weight: pseudo(h, 11),
+                bias: pseudo(h, 12),
+                eps: 1e-12,
+            };
+            let (x, residual) = (pseudo(3 * h, 13), pseudo(3 * h, 14));
+            let mut vector = x.clone();
+            norm.add_and_normalise(&mut vector, &residual);
+            let mut scalar = x.clone();
+            NormRows {
+                norm: &norm,
+                rows: &mut scalar,
+                residual: Some(&residual),
+            }
+            .with_simd(pulp::Scalar::new());
+            assert_eq!(vector, scalar, "h {h}");
+            let plain = Norm {
+                weight: vec![1.0; h],
+                bias: vec![0.0; h],
+                eps: 1e-12,
+            };
+            let mut row = x[..h].to_vec();
+            plain.normalise(&mut row);
+            let mean = row.iter().sum::<f32>() / h as f32;
+            let var = row.iter().map(|v| v * v).sum::<f32>() / h as f32;
+            assert!(
+                mean.abs() < 1e-5 && (var - 1.0).abs() < 1e-4,
+                "{mean} {var}"
+            );
+        }
     }
 
     #[test]

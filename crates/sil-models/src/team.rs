@@ -236,10 +236,18 @@ impl Team {
     /// then parked until the next pass.
     fn serve(&self) {
         let mut idle_since: Option<Instant> = None;
+        let mut looks = 0u32;
         loop {
             if let Some(i) = self.claim() {
                 self.execute(i);
                 idle_since = None;
+                continue;
+            }
+            // The clock is read every 64 looks (a look is a few ns, a
+            // reading of the clock tens).
+            looks = looks.wrapping_add(1);
+            if !looks.is_multiple_of(64) {
+                std::hint::spin_loop();
                 continue;
             }
             let idle = idle_since.get_or_insert_with(Instant::now).elapsed();
