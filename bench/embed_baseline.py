@@ -389,7 +389,8 @@ Rust side: {m['rustc']}, `target/release/sil --precision P bench embed`.
 Latency: "{r['sil'][0]['short_command']}" embedded alone, {r['sil'][0]['models'][0]['single_runs']} timed
 calls after warm-up. Throughput: the 64 reference sentences, best of the passes; sil and ONNX Runtime
 use sil's length-grouped batch plan (batches of ≤ 32 sentences, ≤ 4096 tokens), sentence-transformers its
-own batches of 32. Min cosine: the least cosine over the 64 sentences against sentence-transformers'
+own batches of 32. ONNX Runtime computes the padded batches (1345 tokens for the 959 real ones); sil
+computes each sentence's own tokens only. Min cosine: the least cosine over the 64 sentences against sentence-transformers'
 embedding of the same sentence as `testdata/embeddings/` pins it, each row's embedding made alone and in
 the batched call. RSS: sentence-transformers and
 ONNX Runtime one process per model (ru_maxrss); sil RSS after the model ran, both models in one process.
