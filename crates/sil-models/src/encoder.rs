@@ -1,20 +1,22 @@
-//! The transformer encoder layer shared by MPNet and BERT (MiniLM): self
-//! attention with an additive bias, residual + LayerNorm, exact-GELU
-//! feed-forward, residual + LayerNorm. Only the weight names and the bias
-//! differ between the two models.
+//! The transformer encoder shared by MPNet and BERT (MiniLM): token
+//! embeddings, then layers of self attention with an additive bias,
+//! residual + LayerNorm, exact-GELU feed-forward, residual + LayerNorm.
+//! Only the weight names, the positions and the bias differ between the
+//! two models.
 //!
-//! For speed on short inputs a layer runs on plain row-major `f32` values,
-//! not candle tensors: between the layers of a sentence there is then no
-//! tensor op to dispatch, no strided copy and one buffer per step (the
-//! product's output). The Q, K, V projections are one fused matrix product
+//! For speed on short inputs [`encode`] runs on plain row-major `f32`
+//! values from the token ids to the hidden states, no candle op on the way:
+//! there is no tensor op to dispatch, no strided copy, one buffer per step
+//! (the product's output), and nothing that wakes the rayon pool while the
+//! team ([`crate::team`]) runs the products and attention. The Q, K, V projections are one fused matrix product
 //! with `1/sqrt(head_dim)` folded into the query weights at load (exact for
 //! head sizes that are powers of four); attention is computed per sequence
 //! and head in one pass (scores, softmax, weighted values), the residual is
 //! added inside LayerNorm's pass, and GELU (a vectorisable erf, max abs
 //! error 4.2e-7 against `math.erf` over [-6, 6]) inside the feed-forward
-//! product ([`crate::linear`]). A right-padded batch runs on its real tokens
-//! only (each sequence's attention over its own rows): the padding costs
-//! no products, and a sentence batched is the sentence alone, to the bit.
+//! product ([`crate::linear`]). A batch is its sequences' real tokens one
+//! after the other (each sequence's attention over its own rows): padding
+//! costs nothing, and a sentence batched is the sentence alone, to the bit.
 
 use crate::linear::{linear, Linear, Precision};
 use crate::Result;

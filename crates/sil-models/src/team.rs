@@ -183,8 +183,16 @@ impl Team {
         while let Some(i) = self.claim() {
             self.execute(i);
         }
+        // A helper the system took off its core mid-task may need this
+        // core back: after about a millisecond of spinning, yield it.
+        let mut looks = 0u32;
         while self.done.load(Ordering::Acquire) < tasks {
-            std::hint::spin_loop();
+            looks = looks.saturating_add(1);
+            if looks < 1 << 14 {
+                std::hint::spin_loop();
+            } else {
+                std::thread::yield_now();
+            }
         }
         let panic = match self.panic.lock() {
             Ok(mut first) => first.take(),
@@ -284,7 +292,7 @@ mod tests {
         let pass = Pass::begin(2).expect("the team, held by no one else");
         assert_eq!(width(), 2);
         let threads = Mutex::new(std::collections::HashSet::new());
-        for tasks in [2, 3, 17, 200] {
+        for tasks in [2, 3, 17, 400] {
             let seen = counts(tasks);
             for_each_task(tasks, |i| {
                 seen[i].fetch_add(1, Ordering::Relaxed);
