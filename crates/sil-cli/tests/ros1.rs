@@ -161,6 +161,20 @@ impl Master {
         (num("x:", "position:"), num("y:", "position:"))
     }
 
+    /// The node's latest `/sil_status` (latched).
+    fn status(&self) -> serde_json::Value {
+        let text = self
+            .rostopic(&["echo", "-n", "1", "-p", "/sil_status"])
+            .unwrap();
+        let json = text
+            .lines()
+            .last()
+            .and_then(|l| l.split_once(','))
+            .unwrap()
+            .1;
+        serde_json::from_str(json).unwrap()
+    }
+
     fn probe(&self, args: &[&str]) -> serde_json::Value {
         let out = self
             .env(&mut Command::new("/usr/bin/python3"))
@@ -290,16 +304,7 @@ fn through_move_base_utterances_drive_the_base_stops_cancel_and_memory_survives_
         ((x - 1.75).powi(2) + (y + 4.0).powi(2)).sqrt() < 0.2,
         "at ({x}, {y})"
     );
-    let status = m
-        .rostopic(&["echo", "-n", "1", "-p", "/sil_status"])
-        .unwrap();
-    let json = status
-        .lines()
-        .last()
-        .and_then(|l| l.split_once(','))
-        .unwrap()
-        .1;
-    let status: serde_json::Value = serde_json::from_str(json).unwrap();
+    let status = m.status();
     assert_eq!(status["active"], true, "{status}");
     assert_eq!(status["interactions"], 2, "{status}");
     assert_eq!(status["navigation"], "action server", "{status}");
@@ -408,6 +413,118 @@ fn without_a_navigator_the_planner_drives_and_the_watchdog_stops_a_lost_robot() 
     wait_reply(&out, "The robot is back", 20);
     m.say("/llm_input", "turn left 90 degrees");
     wait_reply(&out, "Done", 60);
+}
+
+/// Says `command` and waits for a reply containing `done`, confirming with
+/// "yes" if the agent makes sure first.
+fn say_done(m: &Master, out: &Proc, command: &str, done: &str) {
+    let said = data(out).len();
+    m.say("/llm_input", command);
+    let mut confirmed = false;
+    let ok = wait_until(60, || {
+        let new = &data(out)[said..];
+        if !confirmed && new.iter().any(|r| r.starts_with("Just to be sure")) {
+            m.say("/llm_input", "yes");
+            confirmed = true;
+        }
+        new.iter().any(|r| r.contains(done))
+    });
+    assert!(ok, "{command:?}: no {done:?}; replies {:?}", data(out));
+}
+
+/// How far the base is from where it was.
+fn moved_from(m: &Master, (x0, y0): (f64, f64)) -> f64 {
+    let (x, y) = m.odom();
+    (x - x0).hypot(y - y0)
+}
+
+/// `/emergency_stop` in the types robots use for it, each published by a
+/// real rospy publisher or `rostopic pub`: a `std_msgs/Bool` `true` stops
+/// the driving base within 100 ms and holds it — a new command is refused
+/// and nothing moves — until a `false`; a `std_msgs/Empty` stops it; a
+/// publisher of a type the node cannot read holds the base, said on
+/// `/sil_status`, until it leaves.
+#[test]
+fn an_emergency_stop_of_each_type_stops_the_base_and_a_bool_holds_it_until_released() {
+    let m = Master::start();
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = m.base(&["--no-move-base"], &log);
+    let home = common::home_with_models();
+    let _sil = m.sil(&["--ephemeral"], home.path());
+    let out = m.echo("/llm_output");
+    let cmd = m.echo("/cmd_vel");
+
+    // std_msgs/Bool true while driving: zero velocity at once, and held.
+    start_drive(&m, &out, &cmd, "go forward 3 meters");
+    let t = m.probe(&["stop", "--type", "bool", "--data", "true"]);
+    eprintln!("Bool emergency stop during a drive: {t}");
+    let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
+    assert!(zero < 100.0, "{t}");
+    wait_reply(&out, "will not move until it is released", 10);
+    assert_eq!(m.status()["emergency_stop"], "engaged");
+    let here = m.odom();
+    say_done(
+        &m,
+        &out,
+        "go forward 1 meter",
+        "the emergency stop is engaged",
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(moved_from(&m, here) < 0.02, "the base moved while held");
+
+    // std_msgs/Bool false releases it; the next command drives.
+    m.rostopic(&[
+        "pub",
+        "-1",
+        "/emergency_stop",
+        "std_msgs/Bool",
+        "data: false",
+    ])
+    .unwrap();
+    wait_reply(&out, "The emergency stop is released", 10);
+    assert_eq!(m.status()["emergency_stop"], "clear");
+    say_done(&m, &out, "turn left 30 degrees", "Done: turn left 30");
+
+    // std_msgs/Empty stops a drive too (a wall is 2.65 m ahead now).
+    start_drive(&m, &out, &cmd, "go forward 2 meters");
+    let t = m.probe(&["stop", "--type", "empty"]);
+    eprintln!("Empty emergency stop during a drive: {t}");
+    let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
+    assert!(zero < 100.0, "{t}");
+
+    // A publisher of a type the node cannot read holds the base while it is there.
+    let int32 = Proc::spawn(m.env(&mut Command::new("rostopic")).args([
+        "pub",
+        "-r",
+        "2",
+        "/emergency_stop",
+        "std_msgs/Int32",
+        "data: 1",
+    ]));
+    let unreadable = || {
+        m.status()["emergency_stop"]
+            .as_str()
+            .is_some_and(|s| s.contains("std_msgs/Int32"))
+    };
+    assert!(wait_until(20, unreadable), "status: {}", m.status());
+    assert_eq!(m.status()["robot"], "held");
+    let here = m.odom();
+    say_done(
+        &m,
+        &out,
+        "turn left 30 degrees",
+        "cannot read as an emergency stop",
+    );
+    assert!(moved_from(&m, here) < 0.02, "the base moved while held");
+    // Ctrl-C: rostopic unregisters (a killed node stays on the master
+    // until `rosnode cleanup`, and the base stays held till then).
+    let mut int32 = int32;
+    int32.signal("-INT");
+    int32.wait_exit(20).expect("rostopic pub ended");
+    let clear = || m.status()["emergency_stop"] == "clear";
+    assert!(wait_until(20, clear), "status: {}", m.status());
+    say_done(&m, &out, "turn right 30 degrees", "Done: turn right 30");
 }
 
 /// A panic inside a turn while the robot drives (a fault the debug build

@@ -378,3 +378,112 @@ fn a_web_session_drives_the_ros2_base() {
     d.say("/llm_input", "where are you?");
     wait_line(&out, "I'm at", 60);
 }
+
+/// Runs the stop probe with `args` until the base moves, says `command`
+/// (confirming if the agent makes sure first), and returns the ms from the
+/// probe's e-stop to the first zero velocity.
+fn stop_while_driving(d: &Domain, out: &Proc, args: &[&str], command: &str) -> f64 {
+    let mut all = vec!["stop", "--when-moving", "60"];
+    all.extend(args);
+    let mut probe = d.spawn(&all);
+    probe.wait_for("stop: ready", 30);
+    d.say("/llm_input", command);
+    let end = Instant::now() + Duration::from_secs(60);
+    let asked = out.output().matches("Just to be sure").count();
+    let mut confirmed = false;
+    while probe.child.try_wait().unwrap().is_none() && Instant::now() < end {
+        if !confirmed && out.output().matches("Just to be sure").count() > asked {
+            d.say("/llm_input", "yes");
+            confirmed = true;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    probe.wait_exit(10).expect("the probe ended");
+    let text = probe.output();
+    let t: serde_json::Value = serde_json::from_str(text.trim().lines().last().unwrap_or("null"))
+        .unwrap_or_else(|e| panic!("probe said {text:?}: {e}"));
+    eprintln!("emergency stop {args:?} over DDS: {t}");
+    assert_ne!(t["moving"], false, "the base never drove: {}", out.output());
+    t["zero_ms"].as_f64().expect("no zero velocity within 2 s")
+}
+
+/// Says `command` while the base is held: the reply says `why`, and the
+/// base (its log of poses) does not move.
+fn refused_while_held(d: &Domain, out: &Proc, log: &Path, command: &str, why: &str) {
+    let here = last_pose(log);
+    say_confirmed(d, out, command, why);
+    let (x, y) = last_pose(log);
+    let moved = (x - here.0).hypot(y - here.1);
+    assert!(moved < 0.02, "the base moved {moved} m while held");
+}
+
+/// `/emergency_stop` over DDS in the types robots use for it, from Cyclone
+/// DDS writers: a `std_msgs/Bool` `true` stops the driving base within
+/// 100 ms and holds it until a `false`; `std_msgs/Empty` stops it; a
+/// writer of a type the node cannot read holds the base, said on
+/// `/sil_status`, until it leaves.
+#[test]
+fn an_emergency_stop_of_each_type_over_dds_stops_the_base_and_a_bool_holds_it() {
+    let d = Domain::new(4);
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("base.log");
+    let _base = d.spawn(&["base", "--log", log.to_str().unwrap()]);
+    let home = common::home_with_models();
+    let _sil = d.sil(home.path());
+    let out = d.echo("/llm_output");
+    let status = d.echo("/sil_status");
+
+    let zero = stop_while_driving(
+        &d,
+        &out,
+        &["--type", "bool", "--data", "true"],
+        "go forward 3 meters",
+    );
+    assert!(zero < 100.0, "Bool: {zero} ms");
+    wait_line(&out, "will not move until it is released", 10);
+    refused_while_held(
+        &d,
+        &out,
+        &log,
+        "go forward 1 meter",
+        "the emergency stop is engaged",
+    );
+
+    let release = d
+        .dds(&["stop", "--type", "bool", "--data", "false"])
+        .output()
+        .unwrap();
+    assert!(
+        release.status.success(),
+        "{}",
+        String::from_utf8_lossy(&release.stderr)
+    );
+    wait_line(&out, "The emergency stop is released", 10);
+    say_confirmed(&d, &out, "turn left 30 degrees", "Done: turn left 30");
+
+    let zero = stop_while_driving(&d, &out, &["--type", "empty"], "go forward 2 meters");
+    assert!(zero < 100.0, "Empty: {zero} ms");
+
+    // A writer of std_msgs/Int32 on the e-stop topic, there for 15 s.
+    let mut int32 = d.spawn(&["stop", "--type", "int32", "--hold", "15"]);
+    wait_line(&status, "std_msgs::msg::dds_::Int32_", 30);
+    refused_while_held(
+        &d,
+        &out,
+        &log,
+        "turn left 30 degrees",
+        "cannot read as an emergency stop",
+    );
+    int32.wait_exit(40).expect("the Int32 writer ended");
+    let end = Instant::now() + Duration::from_secs(30);
+    while !status
+        .output()
+        .lines()
+        .last()
+        .is_some_and(|l| l.contains("\"emergency_stop\":\"clear\""))
+    {
+        assert!(Instant::now() < end, "still held: {}", status.output());
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    say_confirmed(&d, &out, "turn right 30 degrees", "Done: turn right 30");
+}

@@ -9,7 +9,7 @@
 use crate::bus::{Bus, BusError, GoalState, Odometry, Transform};
 use crate::control::{Twist, VelocityLimits};
 use sil_world::Pose;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
@@ -32,6 +32,15 @@ struct Latest {
     moving: bool,
 }
 
+/// What keeps the base held: halted, and not released by a new turn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Hold {
+    /// A `std_msgs/Bool` emergency stop is engaged (`true` until `false`).
+    EmergencyStop,
+    /// The emergency-stop topic has a publisher whose type cannot be read.
+    UnreadableEmergencyStop,
+}
+
 /// The robot base as the node sees it.
 pub struct Base {
     bus: Arc<dyn Bus>,
@@ -39,6 +48,7 @@ pub struct Base {
     latest: Mutex<Latest>,
     changed: Condvar,
     halted: AtomicBool,
+    holds: Mutex<BTreeMap<Hold, String>>,
     started: Instant,
 }
 
@@ -61,6 +71,7 @@ impl Base {
             latest: Mutex::new(Latest::default()),
             changed: Condvar::new(),
             halted: AtomicBool::new(false),
+            holds: Mutex::new(BTreeMap::new()),
             started: Instant::now(),
         }
     }
@@ -215,9 +226,41 @@ impl Base {
         self.changed.notify_all();
     }
 
-    /// Lets the base move again (a new turn began).
+    /// Lets the base move again (a new turn began), unless it is held.
     pub fn release(&self) {
-        self.halted.store(false, Ordering::SeqCst);
+        let holds = self.holds();
+        if holds.is_empty() {
+            self.halted.store(false, Ordering::SeqCst);
+        }
+    }
+
+    fn holds(&self) -> MutexGuard<'_, BTreeMap<Hold, String>> {
+        self.holds.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Halts the base and keeps it halted for `why` until
+    /// [`Base::unhold`]; whether this hold is new.
+    pub fn hold(&self, hold: Hold, why: &str) -> bool {
+        let new = self.holds().insert(hold, why.to_string()).is_none();
+        self.halt();
+        new
+    }
+
+    /// Ends a hold; whether it was held. The base stays halted until the
+    /// next [`Base::release`] (a new command), and held by any other hold.
+    pub fn unhold(&self, hold: Hold) -> bool {
+        self.holds().remove(&hold).is_some()
+    }
+
+    /// Why the base is held, when it is (every hold's reason).
+    pub fn held(&self) -> Option<String> {
+        let holds = self.holds();
+        (!holds.is_empty()).then(|| holds.values().cloned().collect::<Vec<_>>().join("; "))
+    }
+
+    /// Whether `hold` holds the base.
+    pub fn is_held_by(&self, hold: Hold) -> bool {
+        self.holds().contains_key(&hold)
     }
 
     /// Sends a navigation goal and makes it the running one.
@@ -269,6 +312,65 @@ pub fn compose(a: Pose, b: Pose) -> Pose {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A bus that keeps the velocities it was given.
+    #[derive(Default)]
+    struct Recorded(Mutex<Vec<Twist>>);
+
+    impl Bus for Recorded {
+        fn publish_text(&self, _: crate::bus::TextTopic, _: &str) -> Result<(), BusError> {
+            Ok(())
+        }
+        fn publish_twist(&self, twist: Twist) -> Result<(), BusError> {
+            self.0.lock().unwrap().push(twist);
+            Ok(())
+        }
+        fn navigation_available(&self) -> bool {
+            false
+        }
+        fn send_goal(&self, _: &str, _: Pose) -> Result<(), BusError> {
+            Ok(())
+        }
+        fn cancel_goal(&self, _: &str) -> Result<(), BusError> {
+            Ok(())
+        }
+        fn describe(&self) -> String {
+            "recorded".into()
+        }
+    }
+
+    #[test]
+    fn a_hold_outlives_a_new_turn_and_only_its_end_lets_the_base_move() {
+        let bus = Arc::new(Recorded::default());
+        let limits = VelocityLimits {
+            max_linear_mps: 1.0,
+            max_angular_rps: 1.0,
+            linear_accel_mps2: 1.0,
+            angular_accel_rps2: 1.0,
+        };
+        let base = Base::new(bus.clone(), limits);
+        let go = Twist {
+            linear: 0.3,
+            angular: 0.0,
+        };
+        assert!(base.hold(Hold::EmergencyStop, "the emergency stop is engaged"));
+        assert!(
+            !base.hold(Hold::EmergencyStop, "again"),
+            "a repeat is not new"
+        );
+        base.release(); // a new turn
+        base.drive(go).unwrap();
+        assert!(base.held().is_some());
+        assert!(base.unhold(Hold::EmergencyStop));
+        assert!(!base.unhold(Hold::EmergencyStop));
+        base.drive(go).unwrap(); // still halted until the next command
+        base.release();
+        base.drive(go).unwrap();
+        let sent = bus.0.lock().unwrap().clone();
+        let moving: Vec<bool> = sent.iter().map(|t| *t != Twist::ZERO).collect();
+        // hold's zero, the repeat's zero, two zeros while held/halted, then motion.
+        assert_eq!(moving, [false, false, false, false, true]);
+    }
 
     #[test]
     fn composing_with_the_map_transform_moves_and_turns_the_pose() {

@@ -68,8 +68,11 @@ pub enum Inbound {
     Feedback(String),
     /// A node command (`/sil_command`).
     Command(String),
-    /// Anything on `/emergency_stop`.
-    EmergencyStop(String),
+    /// A message on `/emergency_stop`, read by its type ([`crate::estop`]).
+    EmergencyStop(crate::estop::Signal),
+    /// Whether `/emergency_stop` can be read: the reason when a publisher's
+    /// type cannot, None when every publisher's can (again).
+    EmergencyStopUnreadable(Option<String>),
     /// Detections from an external detector, JSON (`/sil_detections`).
     Detections(String),
     /// The robot's odometry.

@@ -9,6 +9,7 @@
 //! - [`control`]: closed-loop primitive skills and a path follower on odometry.
 //! - [`robot`]: [`RosRobot`], the agent's `Robot` seam on a real robot.
 //! - [`detections`]: the perception seam (`/sil_detections`).
+//! - [`estop`]: `/emergency_stop` in `std_msgs/Bool`, `Empty` or `String`.
 //! - [`node`]: the topic interface around the agent: turns, stops, the
 //!   watchdog, status, feedback and commands.
 //! - [`topics`]: the topic names, from the authors' `sil_config.yaml`.
@@ -17,6 +18,7 @@ pub mod base;
 pub mod bus;
 pub mod control;
 pub mod detections;
+pub mod estop;
 pub mod feedback;
 pub mod node;
 pub mod robot;

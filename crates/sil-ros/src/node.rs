@@ -7,9 +7,10 @@
 //! the turn interrupted. A watchdog sends zero velocity when odometry stops
 //! and says so; `/sil_status` goes out every second.
 
-use crate::base::Base;
+use crate::base::{Base, Hold};
 use crate::bus::{Inbound, TextTopic};
 use crate::detections::Detections;
+use crate::estop::Signal;
 use crate::feedback::ExplicitFeedback;
 use serde_json::json;
 use sil_agent::{Agent, Event, StopHandle};
@@ -77,11 +78,25 @@ impl Shared {
         let _ = self.work.lock().unwrap_or_else(|e| e.into_inner()).send(w);
     }
 
+    /// The e-stop as `/sil_status` shows it: `clear`, `engaged`, or why it
+    /// cannot be read.
+    fn emergency_stop_state(&self) -> String {
+        if self.base.is_held_by(Hold::UnreadableEmergencyStop) {
+            self.base.held().unwrap_or_default()
+        } else if self.base.is_held_by(Hold::EmergencyStop) {
+            "engaged".into()
+        } else {
+            "clear".into()
+        }
+    }
+
     fn status(&self) -> String {
         let robot = if self.base.odometry_age().is_none() {
             "waiting for odometry"
         } else if !self.base.is_alive() {
             "lost (no odometry)"
+        } else if self.base.held().is_some() {
+            "held"
         } else if self.base.is_halted() {
             "halted"
         } else if self.base.is_moving() {
@@ -100,6 +115,7 @@ impl Shared {
             "interactions": self.interactions.load(Ordering::SeqCst),
             "current_task": task,
             "robot": robot,
+            "emergency_stop": self.emergency_stop_state(),
             "localised": self.base.localised(),
             "navigation": if self.base.bus().navigation_available() { "action server" } else { "own planner" },
         })
@@ -214,10 +230,8 @@ fn dispatch(shared: &Shared, m: Inbound) {
         Inbound::Odometry(o) => shared.base.on_odometry(o),
         Inbound::Transforms(ts) => shared.base.on_transforms(ts),
         Inbound::Goal { id, state, text } => shared.base.on_goal(id, state, text),
-        Inbound::EmergencyStop(why) => {
-            shared.stop_now(&format!("emergency stop ({})", why.trim()));
-            shared.say("Emergency stop: I stopped.");
-        }
+        Inbound::EmergencyStop(signal) => emergency_stop(shared, signal),
+        Inbound::EmergencyStopUnreadable(why) => unreadable_emergency_stop(shared, why),
         Inbound::Utterance(text) => {
             if sil_agent::safety::is_stop_with(text.trim(), &shared.stop_words) {
                 // Now, not after the running turn.
@@ -235,6 +249,60 @@ fn dispatch(shared: &Shared, m: Inbound) {
                 tracing::warn!("{e}");
                 let err = json!({"type": "error", "topic": "sil_detections", "text": e});
                 shared.publish(TextTopic::Events, &err.to_string());
+            }
+        }
+    }
+}
+
+/// Acts on an emergency-stop message: a stop halts at once; an engaged
+/// stop (Bool `true`) holds the base until a release (Bool `false`), and
+/// only a change is said, so a stop published at 10 Hz is said once.
+fn emergency_stop(shared: &Shared, signal: Signal) {
+    match signal {
+        Signal::Stop(why) => {
+            shared.stop_now(&format!("emergency stop ({})", why.trim()));
+            shared.say("Emergency stop: I stopped.");
+        }
+        Signal::Engage => {
+            let new = shared
+                .base
+                .hold(Hold::EmergencyStop, "the emergency stop is engaged");
+            shared.stop_now("emergency stop engaged");
+            if new {
+                shared.say("Emergency stop: I stopped, and I will not move until it is released.");
+                shared.publish(TextTopic::Status, &shared.status());
+            }
+        }
+        Signal::Release => {
+            if shared.base.unhold(Hold::EmergencyStop) {
+                tracing::info!("emergency stop released");
+                shared.say("The emergency stop is released. Tell me what to do next.");
+                shared.publish(TextTopic::Status, &shared.status());
+            }
+        }
+    }
+}
+
+/// A publisher of a type the node cannot read on the e-stop topic holds
+/// the base, with an error on the log, `/sil_events` and `/sil_status`.
+fn unreadable_emergency_stop(shared: &Shared, why: Option<String>) {
+    match why {
+        Some(why) => {
+            let new = shared.base.hold(Hold::UnreadableEmergencyStop, &why);
+            shared.stop_now("the emergency stop cannot be read");
+            if new {
+                tracing::error!(
+                    "/emergency_stop: {why}; the robot will not move until it can be read"
+                );
+                let err = json!({"type": "error", "topic": "emergency_stop", "text": why});
+                shared.publish(TextTopic::Events, &err.to_string());
+                shared.publish(TextTopic::Status, &shared.status());
+            }
+        }
+        None => {
+            if shared.base.unhold(Hold::UnreadableEmergencyStop) {
+                tracing::info!("/emergency_stop can be read again");
+                shared.publish(TextTopic::Status, &shared.status());
             }
         }
     }

@@ -63,6 +63,9 @@ impl RosRobot {
 
     /// The pose, or why the robot cannot be driven now.
     fn ready(&self) -> Result<Pose, RobotError> {
+        if let Some(why) = self.base.held() {
+            return Err(RobotError(format!("{why}, so I cannot move the robot")));
+        }
         if self.base.odometry_age().is_none() {
             // Right after start, DDS discovery may still be under way.
             self.base.wait_odometry(None, FIRST_ODOMETRY_WAIT);

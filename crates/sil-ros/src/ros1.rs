@@ -12,9 +12,12 @@ use crate::bus::{
     Transform,
 };
 use crate::control::Twist;
+use crate::estop::{self, Kind, Publishers};
 use crate::topics::Topics;
 use sil_world::map::OccupancyGrid;
 use sil_world::Pose;
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -49,6 +52,8 @@ pub struct Ros1 {
     cancel: rosrust::Publisher<actionlib_msgs::GoalID>,
     status_seen: Arc<Mutex<Option<Instant>>>,
     subscribers: Mutex<Vec<rosrust::Subscriber>>,
+    estop: Arc<Publishers>,
+    running: Arc<AtomicBool>,
 }
 
 fn bus_err(what: &str, e: impl std::fmt::Display) -> BusError {
@@ -121,8 +126,92 @@ impl Ros1 {
             cancel: rosrust::publish(&format!("{ns}/cancel"), 10).map_err(|e| bus_err(ns, e))?,
             status_seen: Arc::new(Mutex::new(None)),
             subscribers: Mutex::new(Vec::new()),
+            estop: Arc::new(Publishers::default()),
+            running: Arc::new(AtomicBool::new(true)),
         })
     }
+}
+
+impl Ros1 {
+    /// Subscribes to the e-stop topic in whatever type its publishers send
+    /// (rosrust's `RawMessage`: md5sum and type `*`, as `rostopic echo`
+    /// subscribes) and reads each message by its publisher's type, from the
+    /// connection header; a thread asks the master every
+    /// [`ESTOP_MASTER_PERIOD`] which publishers are left and of which type.
+    fn subscribe_emergency_stop(
+        &self,
+        topic: &str,
+        sink: Sink,
+    ) -> Result<rosrust::Subscriber, BusError> {
+        let (publishers, on_message) = (self.estop.clone(), sink.clone());
+        let (connected, on_connect) = (self.estop.clone(), sink.clone());
+        let sub = rosrust::subscribe_with_ids_and_headers(
+            topic,
+            100,
+            move |m: rosrust::RawMessage, caller: &str| {
+                let signal = match publishers.type_of(caller) {
+                    Some(t) => match Kind::from_ros1(&t) {
+                        Some(kind) => kind.decode_ros1(&m.0),
+                        // Unreadable: the base is held already.
+                        None => return,
+                    },
+                    None => estop::decode_ros1_unknown(&m.0),
+                };
+                on_message(Inbound::EmergencyStop(signal));
+            },
+            move |header: HashMap<String, String>| {
+                let caller = header.get("callerid").map_or("", String::as_str);
+                let type_name = header.get("type").map_or("", String::as_str);
+                connected.insert(caller, type_name);
+                on_connect(Inbound::EmergencyStopUnreadable(
+                    connected.unreadable(Kind::from_ros1),
+                ));
+            },
+        )
+        .map_err(|e| bus_err(topic, e))?;
+        let (topic, publishers, running) =
+            (topic.to_string(), self.estop.clone(), self.running.clone());
+        std::thread::spawn(move || {
+            while running.load(Ordering::SeqCst) {
+                if let Some(why) = ask_master_about_estop(&topic, &publishers) {
+                    sink(Inbound::EmergencyStopUnreadable(why));
+                }
+                std::thread::sleep(ESTOP_MASTER_PERIOD);
+            }
+        });
+        Ok(sub)
+    }
+}
+
+/// How often the master is asked about the e-stop topic's publishers.
+const ESTOP_MASTER_PERIOD: Duration = Duration::from_millis(500);
+
+/// Asks the master who publishes `topic` (forgetting publishers that left)
+/// and of which type: whether the topic can be read (None: the master did
+/// not answer).
+fn ask_master_about_estop(topic: &str, publishers: &Publishers) -> Option<Option<String>> {
+    let state = rosrust::state().ok()?;
+    let names: Vec<String> = state
+        .publishers
+        .into_iter()
+        .filter(|t| t.name == topic)
+        .flat_map(|t| t.connections)
+        .collect();
+    publishers.retain(|id| names.iter().any(|n| n == id));
+    let master_type = rosrust::topics()
+        .ok()?
+        .into_iter()
+        .find(|t| t.name == topic)
+        .map(|t| t.datatype)
+        .filter(|t| t != "*" && !names.is_empty() && Kind::from_ros1(t).is_none());
+    Some(publishers.unreadable(Kind::from_ros1).or_else(|| {
+        master_type.map(|t| {
+            format!(
+                "the master says {topic} is of type {t}, which I cannot read as an emergency stop \
+                 (std_msgs/Bool, Empty or String)"
+            )
+        })
+    }))
 }
 
 impl Middleware for Ros1 {
@@ -153,11 +242,11 @@ impl Middleware for Ros1 {
     fn subscribe(&self, topics: &Topics, sink: Sink) -> Result<(), BusError> {
         let mut subs = Vec::new();
         type Wrap = fn(String) -> Inbound;
-        let texts: [(&str, Wrap); 5] = [
+        subs.push(self.subscribe_emergency_stop(&topics.emergency_stop, sink.clone())?);
+        let texts: [(&str, Wrap); 4] = [
             (&topics.llm_input, Inbound::Utterance),
             (&topics.sil_feedback, Inbound::Feedback),
             (&topics.sil_command, Inbound::Command),
-            (&topics.emergency_stop, Inbound::EmergencyStop),
             (&topics.sil_detections, Inbound::Detections),
         ];
         for (topic, wrap) in texts {
@@ -245,6 +334,7 @@ impl Middleware for Ros1 {
 
     /// Unregisters the node from the master.
     fn shutdown(&self) {
+        self.running.store(false, Ordering::SeqCst);
         self.subscribers
             .lock()
             .unwrap_or_else(|e| e.into_inner())

@@ -13,11 +13,15 @@ use crate::bus::{
     Bus, BusError, Inbound, Middleware, Odometry, Sink, TextPublishers, TextTopic, Transform,
 };
 use crate::control::Twist;
+use crate::estop::{self, Decoded, Publishers, Signal};
 use crate::ros2_msg::{geometry_msgs, nav_msgs, std_msgs, tf2_msgs};
 use crate::ros2_nav::Nav2;
 use crate::topics::Topics;
-use ros2_client::{Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions};
+use ros2_client::{
+    Context, ContextOptions, MessageInfo, MessageTypeName, Name, Node, NodeName, NodeOptions,
+};
 use rustdds::policy::{Durability, History, Reliability};
+use rustdds::{DomainParticipantStatusEvent, DomainParticipantStatusListener, StatusEvented};
 use rustdds::{QosPolicies, QosPolicyBuilder};
 use serde::de::DeserializeOwned;
 use sil_world::map::OccupancyGrid;
@@ -38,6 +42,8 @@ pub struct Ros2 {
     nav: Arc<Nav2>,
     running: Arc<AtomicBool>,
     reader: Mutex<Option<std::thread::JoinHandle<()>>>,
+    participant: rustdds::DomainParticipant,
+    estop: Arc<Publishers>,
 }
 
 fn bus_err(what: &str, e: impl std::fmt::Debug) -> BusError {
@@ -179,6 +185,8 @@ impl Ros2 {
             nav: Arc::new(nav),
             running: Arc::new(AtomicBool::new(true)),
             reader: Mutex::new(None),
+            participant: context.domain_participant(),
+            estop: Arc::new(Publishers::default()),
         })
     }
 
@@ -198,6 +206,26 @@ impl Ros2 {
     where
         M: DeserializeOwned + Send + 'static,
         F: Fn(M) -> Option<Inbound> + Send + 'static,
+    {
+        let convert = move |m: M, _: &MessageInfo| convert(m);
+        self.subscription_with_info(topic, package, type_name, qos, poll, sink, convert)
+    }
+
+    /// [`Ros2::subscription`] whose `convert` also sees who wrote the message.
+    #[allow(clippy::too_many_arguments)]
+    fn subscription_with_info<M, F>(
+        &self,
+        topic: &str,
+        package: &str,
+        type_name: &str,
+        qos: QosPolicies,
+        poll: Option<(&mio_06::Poll, usize)>,
+        sink: Sink,
+        convert: F,
+    ) -> Result<Drain, BusError>
+    where
+        M: DeserializeOwned + Send + 'static,
+        F: Fn(M, &MessageInfo) -> Option<Inbound> + Send + 'static,
     {
         let mut node = self.node.lock().unwrap_or_else(|e| e.into_inner());
         let t = node
@@ -220,21 +248,139 @@ impl Ros2 {
             .map_err(|e| bus_err("polling", e))?;
         }
         let topic = topic.to_string();
-        let drain: Drain = Box::new(move || loop {
-            match reader.take() {
-                Ok(Some((m, _))) => {
-                    if let Some(i) = convert(m) {
-                        sink(i)
+        // A message that cannot be read is passed over (RustDDS moves on
+        // past it), so it never hides the ones after it; the bound keeps a
+        // reader that fails for another reason from spinning.
+        let drain: Drain = Box::new(move || {
+            for _ in 0..MAX_UNREADABLE_PER_DRAIN {
+                match reader.take() {
+                    Ok(Some((m, info))) => {
+                        if let Some(i) = convert(m, &info) {
+                            sink(i)
+                        }
                     }
-                }
-                Ok(None) => break,
-                Err(e) => {
-                    tracing::warn!("{topic}: a message could not be read: {e:?}");
-                    break;
+                    Ok(None) => return,
+                    Err(e) => tracing::debug!("{topic}: a message could not be read: {e:?}"),
                 }
             }
         });
         Ok(drain)
+    }
+}
+
+/// Reads taken from one subscription's queue per wake-up, at most, when
+/// messages keep failing to read.
+const MAX_UNREADABLE_PER_DRAIN: usize = 1000;
+
+/// The e-stop topic's writers as DDS discovery announces them (their GUID
+/// and type): which of the three e-stop readers a message belongs to, and
+/// whether a writer of a type the node cannot read is there.
+struct EStopDiscovery {
+    listener: DomainParticipantStatusListener,
+    writers: Arc<Publishers>,
+}
+
+impl EStopDiscovery {
+    /// Takes the discovery events waiting; tells `sink` whether the e-stop
+    /// topic can be read after each change of its writers.
+    fn poll(&self, topic: &str, sink: &Sink) {
+        let mut changed = false;
+        while let Some(event) = self.listener.try_recv_status() {
+            match event {
+                DomainParticipantStatusEvent::WriterDetected { writer }
+                    if writer.topic_name == topic =>
+                {
+                    self.writers
+                        .insert(&format!("{:?}", writer.guid), &writer.type_name);
+                    changed = true;
+                }
+                DomainParticipantStatusEvent::WriterLost { guid, .. } => {
+                    let id = format!("{guid:?}");
+                    changed |= self.writers.type_of(&id).is_some();
+                    self.writers.remove(&id);
+                }
+                _ => {}
+            }
+        }
+        if changed {
+            sink(Inbound::EmergencyStopUnreadable(
+                self.writers.unreadable(estop::Kind::from_dds),
+            ));
+        }
+    }
+}
+
+impl Ros2 {
+    fn discovery(&self) -> EStopDiscovery {
+        EStopDiscovery {
+            listener: self.participant.status_listener(),
+            writers: self.estop.clone(),
+        }
+    }
+
+    /// The e-stop reader of `kind`. DDS peers match readers by type name, so
+    /// a Bool writer reaches the Bool reader; but RustDDS keeps one queue per
+    /// topic name, so each reader sees every e-stop message and reads only
+    /// those whose writer discovery announced with its type. A message from
+    /// a writer not announced yet is read as this reader's type, except
+    /// that it only ever stops (never holds nor releases).
+    fn emergency_stop(
+        &self,
+        topic: &str,
+        kind: estop::Kind,
+        poll: Option<(&mio_06::Poll, usize)>,
+        sink: Sink,
+    ) -> Result<Drain, BusError> {
+        let writers = self.estop.clone();
+        let mine = move |info: &MessageInfo| match writers
+            .type_of(&format!("{:?}", info.writer_guid()))
+            .map(|t| estop::Kind::from_dds(&t))
+        {
+            Some(Some(k)) => Some(k == kind),
+            // Unreadable: the base is held already.
+            Some(None) => Some(false),
+            None => None,
+        };
+        let signal = move |decoded: Decoded, info: &MessageInfo| match mine(info) {
+            Some(true) => Some(Inbound::EmergencyStop(kind.signal(decoded))),
+            Some(false) => None,
+            // Not announced yet: a momentary stop, never a hold or a release.
+            None => match kind.signal(decoded) {
+                Signal::Release => None,
+                Signal::Engage => Some(Inbound::EmergencyStop(Signal::Stop(String::new()))),
+                s => Some(Inbound::EmergencyStop(s)),
+            },
+        };
+        let (qos, name) = (reliable(), kind.name());
+        match kind {
+            estop::Kind::Bool => self.subscription_with_info(
+                topic,
+                "std_msgs",
+                name,
+                qos,
+                poll,
+                sink,
+                move |m: std_msgs::Bool, info| signal(Decoded::Bool(m.data), info),
+            ),
+            estop::Kind::Empty => self.subscription_with_info(
+                topic,
+                "std_msgs",
+                name,
+                qos,
+                poll,
+                sink,
+                move |_: std_msgs::Empty, info| signal(Decoded::Empty, info),
+            ),
+            estop::Kind::String => self.subscription_with_info(
+                topic,
+                "std_msgs",
+                name,
+                qos,
+                poll,
+                sink,
+                move |m: std_msgs::String, info| signal(Decoded::Text(m.data), info),
+            ),
+        }
     }
 }
 
@@ -244,11 +390,19 @@ impl Middleware for Ros2 {
         let poll = mio_06::Poll::new().map_err(|e| bus_err("polling", e))?;
         let mut subs: Vec<Drain> = Vec::new();
         type Wrap = fn(String) -> Inbound;
-        let texts: [(&str, Wrap); 5] = [
+        for kind in estop::Kind::ALL {
+            let d = self.emergency_stop(
+                &topics.emergency_stop,
+                kind,
+                Some((&poll, subs.len())),
+                sink.clone(),
+            )?;
+            subs.push(d);
+        }
+        let texts: [(&str, Wrap); 4] = [
             (&topics.llm_input, Inbound::Utterance),
             (&topics.sil_feedback, Inbound::Feedback),
             (&topics.sil_command, Inbound::Command),
-            (&topics.emergency_stop, Inbound::EmergencyStop),
             (&topics.sil_detections, Inbound::Detections),
         ];
         for (topic, wrap) in texts {
@@ -310,6 +464,8 @@ impl Middleware for Ros2 {
         }
         let running = self.running.clone();
         let nav = self.nav.clone();
+        let discovery = self.discovery();
+        let estop_topic = format!("rt/{}", topics.emergency_stop.trim_start_matches('/'));
         let handle = std::thread::spawn(move || {
             let mut events = mio_06::Events::with_capacity(64);
             // Messages that came before the registration are drained once.
@@ -319,10 +475,10 @@ impl Middleware for Ros2 {
             while running.load(Ordering::SeqCst) {
                 // The navigator's answers are polled, not registered.
                 nav.poll(&sink);
-                if poll
-                    .poll(&mut events, Some(Duration::from_millis(20)))
-                    .is_err()
-                {
+                let woke = poll.poll(&mut events, Some(Duration::from_millis(20)));
+                // Discovery first: an e-stop message is read by its writer's type.
+                discovery.poll(&estop_topic, &sink);
+                if woke.is_err() {
                     continue;
                 }
                 for e in events.iter() {

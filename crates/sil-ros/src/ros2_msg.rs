@@ -39,6 +39,17 @@ pub mod std_msgs {
     }
 
     #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Bool {
+        pub data: bool,
+    }
+
+    /// `std_msgs/Empty`: IDL gives an empty structure one octet.
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Empty {
+        pub structure_needs_at_least_one_member: u8,
+    }
+
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
     pub struct Header {
         pub stamp: builtin_interfaces::Time,
         pub frame_id: std::string::String,
