@@ -163,6 +163,9 @@ pub struct Evidence<'a> {
     /// a motion whose number was not said).
     drives: usize,
     turns: usize,
+    /// A number was written that reads as none ("1/0"): no default nor a
+    /// lone unit word stands for it.
+    unreadable_number: bool,
 }
 
 fn count_motions(steps: &[Step], drives: &mut usize, turns: &mut usize) {
@@ -231,6 +234,29 @@ fn numbers_of(steps: &[Step], out: &mut Vec<f64>) {
     }
 }
 
+/// Whether `w` is written as a number that the lexer could not read
+/// ("1/0", "1e999"): digits and number signs only, unlike "2nd".
+fn is_unreadable_number(w: &str) -> bool {
+    w.starts_with(|c: char| c.is_ascii_digit())
+        && w.chars()
+            .all(|c| c.is_ascii_digit() || ".,/^eE+-".contains(c))
+}
+
+/// The numbers in `toks`, each with the unit word after it, if any.
+fn numbers_said(toks: &[Tok]) -> Vec<(f64, Option<String>)> {
+    toks.iter()
+        .enumerate()
+        .filter_map(|(i, t)| {
+            let unit = toks
+                .get(i + 1)
+                .and_then(Tok::word)
+                .filter(|w| crate::rules::lexer::is_unit_word(w) || is_turn_unit(w))
+                .map(str::to_string);
+            t.num().map(|n| (n, unit))
+        })
+        .collect()
+}
+
 impl<'a> Evidence<'a> {
     /// The evidence of `utterance` in `ctx`.
     pub fn new(utterance: &str, ctx: &'a Context) -> Self {
@@ -244,6 +270,9 @@ impl<'a> Evidence<'a> {
                 .count()
         };
         let said_distances = unit_after(|w| distance_unit(w).is_some());
+        let unreadable_number = toks
+            .iter()
+            .any(|t| t.word().is_some_and(is_unreadable_number));
         let said_angles = unit_after(|w| angle_unit(w) || is_turn_unit(w));
         let words = toks
             .iter()
@@ -252,18 +281,11 @@ impl<'a> Evidence<'a> {
                 _ => None,
             })
             .collect();
-        let said = toks
-            .iter()
-            .enumerate()
-            .filter_map(|(i, t)| {
-                let unit = toks
-                    .get(i + 1)
-                    .and_then(Tok::word)
-                    .filter(|w| crate::rules::lexer::is_unit_word(w) || is_turn_unit(w))
-                    .map(str::to_string);
-                t.num().map(|n| (n, unit))
-            })
-            .collect();
+        let mut said = numbers_said(&toks);
+        // "1,500": the number read with a decimal comma is said too.
+        if let Some(other) = crate::rules::digits::european_reading(utterance) {
+            said.extend(numbers_said(&tokenize(&other, &lexicon(ctx))));
+        }
         let count = |ws: &[&str]| {
             toks.iter()
                 .filter(|t| t.word().is_some_and(|w| ws.contains(&w)))
@@ -298,6 +320,7 @@ impl<'a> Evidence<'a> {
             side_words,
             way_words,
             drives: 0,
+            unreadable_number,
             turns: 0,
         }
     }
@@ -340,10 +363,11 @@ impl<'a> Evidence<'a> {
         self.said
             .iter()
             .any(|(n, u)| unit(u.as_deref()).is_some_and(|f| close(v, n * f)))
-            || self
-                .words
-                .iter()
-                .any(|w| unit(Some(w)).is_some_and(|f| close(v, f)))
+            || !self.unreadable_number
+                && self
+                    .words
+                    .iter()
+                    .any(|w| unit(Some(w)).is_some_and(|f| close(v, f)))
             || self.known.iter().any(|n| close(v, *n))
     }
 
@@ -355,6 +379,7 @@ impl<'a> Evidence<'a> {
             return Ok(());
         }
         if DEFAULT_DISTANCES_M.iter().any(|d| close(v, *d))
+            && !self.unreadable_number
             && self.drives > self.said_distances
             && (self.has(MOVING) || self.has(FORWARD))
         {
@@ -378,6 +403,7 @@ impl<'a> Evidence<'a> {
             || self.known.iter().any(|n| close(v, *n));
         if said
             || self.turns > self.said_angles
+                && !self.unreadable_number
                 && DEFAULT_ANGLES_DEG.iter().any(|d| close(v, *d))
                 && (self.has(TURNING) || self.has(LEFT) || self.has(RIGHT))
         {

@@ -2,6 +2,7 @@
 //! digits or words turned into values, units and degree signs split off,
 //! politeness dropped and typos corrected against the interpreter's lexicon.
 
+use super::digits::{self, Digits};
 use std::collections::HashSet;
 
 /// One token of an utterance.
@@ -169,17 +170,39 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
         let negative = c == '-'
             && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
             && (i == 0 || chars[i - 1].is_whitespace() || matches!(chars[i - 1], '(' | '[' | ','));
-        if c.is_ascii_digit() || negative {
+        // ".5 meters": a decimal point that starts a number.
+        let leading_point = c == '.'
+            && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
+            && (i == 0 || chars[i - 1].is_whitespace());
+        if c.is_ascii_digit() || negative || leading_point {
             let start = i;
             i += 1;
             while i < chars.len()
                 && (chars[i].is_ascii_digit()
-                    || (chars[i] == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())))
+                    || (matches!(chars[i], '.' | ',')
+                        && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())))
             {
                 i += 1;
             }
+            let run: String = chars[start..i].iter().collect();
+            let s = match digits::read(&run, list_follows(&chars, i)) {
+                Digits::Number(s) => s,
+                Digits::List(items) => {
+                    for (k, item) in items.iter().enumerate() {
+                        if k > 0 {
+                            out.push(Tok::Punct(','));
+                        }
+                        match item.parse::<f64>() {
+                            Ok(v) if v.is_finite() => out.push(Tok::Num(v)),
+                            _ => out.push(Tok::Word(item.clone())),
+                        }
+                    }
+                    continue;
+                }
+            };
             // Scientific notation: "1.5e1", "1e-9", "2E+3".
             let exp_digits = |j: usize| chars.get(j).is_some_and(|d| d.is_ascii_digit());
+            let exponent = i;
             if matches!(chars.get(i), Some('e' | 'E'))
                 && (exp_digits(i + 1)
                     || (matches!(chars.get(i + 1), Some('-' | '+')) && exp_digits(i + 2)))
@@ -189,7 +212,10 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
                     i += 1;
                 }
             }
-            let s: String = chars[start..i].iter().collect();
+            let s: String = s
+                .chars()
+                .chain(chars[exponent..i].iter().copied())
+                .collect();
             let mut value = s.parse::<f64>().ok();
             // A power: "10^9".
             if chars.get(i) == Some(&'^') && exp_digits(i + 1) {
@@ -200,6 +226,27 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
                 }
                 let e: String = chars[from..i].iter().collect();
                 value = value.zip(e.parse::<i32>().ok()).map(|(b, e)| b.powi(e));
+            }
+            // A fraction: "1/2", "3/4"; "1 1/2" adds to the whole number before
+            // it. A slash before digits that make no fraction ("1/0") leaves a
+            // word no rule reads.
+            if chars.get(i) == Some(&'/') && exp_digits(i + 1) {
+                match value.and_then(|v| digits::fraction(&chars, i, v)) {
+                    Some((v, end)) if v.is_finite() => {
+                        i = end;
+                        digits::push_fraction(&mut out, v);
+                    }
+                    _ => {
+                        let from = i;
+                        i += 1;
+                        while exp_digits(i) {
+                            i += 1;
+                        }
+                        let slash: String = chars[from..i].iter().collect();
+                        out.push(Tok::Word(format!("{s}{slash}")));
+                    }
+                }
+                continue;
             }
             // A number that does not parse, or overflows, is said as a word
             // that no grammar rule reads (so the clause is refused, never
@@ -238,6 +285,17 @@ fn raw_pieces(text: &str) -> Vec<Tok> {
         i += 1;
     }
     out
+}
+
+/// Whether another number follows the one that ends at `chars[i]` in a
+/// list: `,`, `&`, "and" or "or", then digits ("1,2 and 3").
+fn list_follows(chars: &[char], i: usize) -> bool {
+    let rest: String = chars[i.min(chars.len())..].iter().take(12).collect();
+    let rest = rest.trim_start();
+    let after = ["and", "or", ",", "&"]
+        .iter()
+        .find_map(|sep| rest.strip_prefix(sep));
+    after.is_some_and(|a| a.trim_start().starts_with(|c: char| c.is_ascii_digit()))
 }
 
 /// Titles written with a period ("Ms.", "Dr.").
@@ -412,10 +470,25 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
                 }
             }
         }
-        // "one and a half", "2 and a half"
-        if word(j) == "and" && matches!(word(j + 1), "a" | "an") && word(j + 2) == "half" {
-            value += 0.5;
-            j += 3;
+        // "one half", "three quarters", "two thirds": a count of parts.
+        if let Some(part) = part_value(word(j)) {
+            value *= part;
+            j += 1;
+        }
+        // "one and a half", "2 and a half", "one and one half", "1 and 1/2"
+        if word(j) == "and" && value.fract() == 0.0 {
+            let part = if matches!(word(j + 1), "a" | "an" | "one") {
+                part_value(word(j + 2)).filter(|p| *p < 1.0).map(|p| (p, 3))
+            } else {
+                toks.get(j + 1)
+                    .and_then(Tok::num)
+                    .filter(|f| *f > 0.0 && *f < 1.0)
+                    .map(|f| (f, 2))
+            };
+            if let Some((p, n)) = part {
+                value += p;
+                j += n;
+            }
         }
         // "one thousand million": scales multiply.
         while let Some(scale) = scale_value(word(j)) {
@@ -443,7 +516,32 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
         }
         k += 1;
     }
+    // "3/4 of a meter", "three quarters of a meter": a part of a unit.
+    let mut k = 0;
+    while k + 2 < out.len() {
+        let part = matches!(out[k], Tok::Num(v) if v > 0.0 && v < 1.0);
+        let article = usize::from(matches!(out[k + 2].word(), Some("a" | "an")));
+        let unit = out
+            .get(k + 2 + article)
+            .and_then(Tok::word)
+            .is_some_and(is_unit_word);
+        if part && out[k + 1].is("of") && unit {
+            out.drain(k + 1..k + 2 + article);
+        }
+        k += 1;
+    }
     out
+}
+
+/// The value of one part named by a word ("half", "quarters", "thirds").
+fn part_value(w: &str) -> Option<f64> {
+    Some(match w {
+        "half" | "halves" => 0.5,
+        "quarter" | "quarters" => 0.25,
+        // Not "third": after a number it is more often an ordinal.
+        "thirds" => 1.0 / 3.0,
+        _ => return None,
+    })
 }
 
 /// The factor of a scale word ("thousand").

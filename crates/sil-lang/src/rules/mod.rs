@@ -18,6 +18,7 @@ mod asides;
 mod clause;
 mod conditions;
 mod coverage;
+pub(crate) mod digits;
 pub(crate) mod lexer;
 mod motion;
 pub(crate) mod objects;
@@ -369,29 +370,51 @@ impl RulesInterpreter {
             corrections: lexer::corrections(x.text(), &lexicon),
             run_on_budget: RUN_ON_BUDGET,
         };
-        let alts = utterance(&toks, &mut parse).normalized();
-        // Coverage is of the words as read.
-        let read = as_read(&toks, ctx);
+        // "1,500": thousands, or a decimal comma; both readings, equally
+        // likely (a reading out of range is refused below, the other asked),
+        // each covering the words as it read them.
+        let mut readings = vec![(toks.clone(), 1.0)];
+        if let Some(text) = digits::european_reading(x.text()) {
+            readings = vec![(toks.clone(), 0.5), (lexer::tokenize(&text, &lexicon), 0.5)];
+        }
         // Why a reading was refused ("an angle (°) must be a number in
         // [0, 3600], got 1000000000"): said back if no reading is left.
         let mut refused: Option<sil_core::plan::PlanError> = None;
-        let mut out: Vec<Candidate> = alts
-            .0
-            .into_iter()
-            .filter(|a| !a.steps.is_empty())
-            .filter_map(|a| {
-                let plan = Plan::new(a.steps);
-                if let Err(e) = plan.validate() {
-                    refused.get_or_insert(e);
-                    return None;
+        let mut out: Vec<Candidate> = Vec::new();
+        for (toks, share) in &readings {
+            // Coverage is of the words as read.
+            let read = as_read(toks, ctx);
+            for a in utterance(toks, &mut parse).normalized().0 {
+                if a.steps.is_empty() {
+                    continue;
                 }
-                let mut c = Candidate::new(plan, a.weight.ln() as f32);
+                let plan = Plan::new(a.steps);
+                let weight = a.weight * share;
+                let plan = match plan.validate() {
+                    Ok(()) => plan,
+                    // With two readings, one out of range is a question
+                    // beside the other, so that the two are asked about.
+                    Err(sil_core::plan::PlanError::Invalid(why)) if readings.len() > 1 => {
+                        Plan::new(vec![out_of_range(toks, &why)])
+                    }
+                    Err(e) => {
+                        refused.get_or_insert(e);
+                        continue;
+                    }
+                };
+                if let Some(c) = out.iter_mut().find(|c| c.plan == plan) {
+                    let p = c.probability.unwrap_or(0.0) + weight as f32;
+                    (c.probability, c.score) = (Some(p), p.ln());
+                    continue;
+                }
+                let mut c = Candidate::new(plan, weight.ln() as f32);
                 c.unread = coverage::unread(&read, &c.plan.steps, ctx);
                 c.unread.extend(coverage::unresolved(&c.plan.steps));
-                c.probability = Some(a.weight as f32);
-                Some(c)
-            })
-            .collect();
+                c.probability = Some(weight as f32);
+                out.push(c);
+            }
+        }
+        out.sort_by(|a, b| b.score.total_cmp(&a.score));
         // A plan made only of questions about what to do is one question
         // about the whole utterance.
         for c in &mut out {
@@ -411,15 +434,22 @@ impl RulesInterpreter {
         }
         if out.is_empty() {
             let plan = match refused {
-                Some(sil_core::plan::PlanError::Invalid(why)) => Plan::new(vec![Step::Clarify {
-                    slot: Slot::Parameters,
-                    about: sil_core::plan::clip_text(&format!("{}: {why}", lexer::words(&toks))),
-                }]),
+                Some(sil_core::plan::PlanError::Invalid(why)) => {
+                    Plan::new(vec![out_of_range(&toks, &why)])
+                }
                 _ => Plan::new(clause::clarify(Slot::Intent, &toks)),
             };
             out.push(Candidate::new(plan, 0.0));
         }
         Ok(out)
+    }
+}
+
+/// A question about a number out of its range, with the words and why.
+fn out_of_range(toks: &[Tok], why: &str) -> Step {
+    Step::Clarify {
+        slot: Slot::Parameters,
+        about: sil_core::plan::clip_text(&format!("{}: {why}", lexer::words(toks))),
     }
 }
 
