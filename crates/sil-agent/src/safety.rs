@@ -5,7 +5,7 @@
 //! (when configured), and the stop words.
 
 use crate::robot::Limits;
-use sil_core::plan::{PlaceRef, Plan, Slot, Step};
+use sil_core::plan::{walk, Nested, PlaceRef, Plan, Slot, Step};
 use sil_world::{Point, Pose, World};
 
 /// Words that stop the robot and cancel what is pending.
@@ -236,7 +236,7 @@ fn unresolved_place(world: &World, p: &PlaceRef) -> Option<String> {
 }
 
 fn risk(steps: &[Step], limits: &Limits, distance_m: f64, speed_mps: f64) -> Option<String> {
-    steps.iter().find_map(|s| match s {
+    walk(steps, Nested::RUN).steps().find_map(|s| match s {
         Step::Forward { distance_m: d } | Step::Backward { distance_m: d } if *d > distance_m => {
             Some(format!("drive {d:.1} m in a straight line"))
         }
@@ -249,11 +249,6 @@ fn risk(steps: &[Step], limits: &Limits, distance_m: f64, speed_mps: f64) -> Opt
         Step::SetSpeed {
             speed: sil_core::plan::Speed::Value { m_s },
         } if *m_s > speed_mps => Some(format!("go at {m_s:.1} m/s")),
-        Step::If {
-            then, otherwise, ..
-        } => risk(then, limits, distance_m, speed_mps)
-            .or_else(|| risk(otherwise, limits, distance_m, speed_mps)),
-        Step::Repeat { steps, .. } => risk(steps, limits, distance_m, speed_mps),
         _ => None,
     })
 }

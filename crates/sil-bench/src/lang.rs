@@ -199,38 +199,18 @@ fn unknown_name(expect: &str, world: &World) -> Option<String> {
 
 /// `steps` in canonical form: rotations as turns, half and full turns to the left.
 pub fn canonical(steps: &[Step]) -> Vec<Step> {
-    steps
-        .iter()
-        .map(|s| match s {
-            Step::Rotate { angle_deg } => turn(
-                if *angle_deg < 0.0 {
-                    Side::Right
-                } else {
-                    Side::Left
-                },
-                angle_deg.abs(),
-            ),
-            Step::Turn { side, angle_deg } => turn(*side, *angle_deg),
-            Step::Repeat { times, steps } => Step::Repeat {
-                times: *times,
-                steps: canonical(steps),
+    sil_core::plan::map_steps(steps, &|s| match s {
+        Step::Rotate { angle_deg } => turn(
+            if *angle_deg < 0.0 {
+                Side::Right
+            } else {
+                Side::Left
             },
-            Step::If {
-                condition,
-                then,
-                otherwise,
-            } => Step::If {
-                condition: condition.clone(),
-                then: canonical(then),
-                otherwise: canonical(otherwise),
-            },
-            Step::TeachAlias { phrase, plan } => Step::TeachAlias {
-                phrase: phrase.clone(),
-                plan: canonical(plan),
-            },
-            other => other.clone(),
-        })
-        .collect()
+            angle_deg.abs(),
+        ),
+        Step::Turn { side, angle_deg } => turn(*side, *angle_deg),
+        other => other.clone(),
+    })
 }
 
 fn turn(side: Side, angle_deg: f64) -> Step {

@@ -32,7 +32,7 @@ use crate::rules::{lexicon, teach};
 use crate::Context;
 use sil_core::names::{normalize_name, rank_names};
 use sil_core::plan::{
-    named_places, Condition, PlaceRef, Plan, Quantity, Setting, Side, Speed, Step,
+    named_places, walk, Condition, Nested, PlaceRef, Plan, Quantity, Setting, Side, Speed, Step,
 };
 use std::collections::HashSet;
 
@@ -169,19 +169,10 @@ pub struct Evidence<'a> {
 }
 
 fn count_motions(steps: &[Step], drives: &mut usize, turns: &mut usize) {
-    for s in steps {
+    for s in walk(steps, Nested::ALL).steps() {
         match s {
             Step::Forward { .. } | Step::Backward { .. } => *drives += 1,
             Step::Turn { .. } | Step::Rotate { .. } | Step::Arc { .. } => *turns += 1,
-            Step::If {
-                then, otherwise, ..
-            } => {
-                count_motions(then, drives, turns);
-                count_motions(otherwise, drives, turns);
-            }
-            Step::Repeat { steps, .. } | Step::TeachAlias { plan: steps, .. } => {
-                count_motions(steps, drives, turns)
-            }
             _ => {}
         }
     }
@@ -200,7 +191,7 @@ fn close(a: f64, b: f64) -> bool {
 }
 
 fn numbers_of(steps: &[Step], out: &mut Vec<f64>) {
-    for s in steps {
+    for s in walk(steps, Nested::ALL).steps() {
         match s {
             Step::Forward { distance_m } | Step::Backward { distance_m } => out.push(*distance_m),
             Step::Turn { angle_deg, .. } | Step::Rotate { angle_deg } => out.push(*angle_deg),
@@ -214,21 +205,10 @@ fn numbers_of(steps: &[Step], out: &mut Vec<f64>) {
                 speed: Speed::Value { m_s },
             } => out.push(*m_s),
             Step::If {
-                condition,
-                then,
-                otherwise,
-            } => {
-                if let Condition::Compare { value, .. } = condition {
-                    out.push(*value);
-                }
-                numbers_of(then, out);
-                numbers_of(otherwise, out);
-            }
-            Step::Repeat { times, steps } => {
-                out.push(*times as f64);
-                numbers_of(steps, out);
-            }
-            Step::TeachAlias { plan, .. } => numbers_of(plan, out),
+                condition: Condition::Compare { value, .. },
+                ..
+            } => out.push(*value),
+            Step::Repeat { times, .. } => out.push(*times as f64),
             _ => {}
         }
     }
@@ -592,8 +572,9 @@ impl<'a> Evidence<'a> {
         self.steps(&plan.steps)
     }
 
+    /// Every step, nested ones included, in the order of the walk.
     fn steps(&mut self, steps: &[Step]) -> Result<(), Ungrounded> {
-        for s in steps {
+        for s in walk(steps, Nested::ALL).steps() {
             self.step(s)?;
         }
         Ok(())
@@ -650,11 +631,7 @@ impl<'a> Evidence<'a> {
             },
             Step::MoveToObject { object } => self.object(object, "drives to the"),
             Step::SetSpeed { speed } => self.speed(speed),
-            Step::If {
-                condition,
-                then,
-                otherwise,
-            } => {
+            Step::If { condition, .. } => {
                 match condition {
                     Condition::Compare {
                         quantity, value, ..
@@ -678,16 +655,17 @@ impl<'a> Evidence<'a> {
                     }
                     Condition::Seen { object, .. } => self.object(object, "looks for the")?,
                 }
+                // Every place under the `if`, its branches' too, before
+                // the branches' other checks.
                 let places = sil_core::plan::places(std::slice::from_ref(s));
                 for p in places {
                     if let PlaceRef::Named { name } = p {
                         self.place(&name)?;
                     }
                 }
-                self.steps(then)?;
-                self.steps(otherwise)
+                Ok(())
             }
-            Step::Repeat { times, steps } => {
+            Step::Repeat { times, .. } => {
                 let t = *times as f64;
                 let counted = t == 1.0
                     || self.said.iter().any(|(n, _)| *n == t)
@@ -700,15 +678,15 @@ impl<'a> Evidence<'a> {
                         "repeats {times} times, a count that was not said"
                     )));
                 }
-                self.steps(steps)
+                Ok(())
             }
-            Step::TeachAlias { phrase, plan } => {
+            Step::TeachAlias { phrase, .. } => {
                 if !teach::reads_as_teaching(&self.toks) {
                     return Err(Ungrounded(format!(
                         "learns \"{phrase}\", but the words do not teach anything"
                     )));
                 }
-                self.steps(plan)
+                Ok(())
             }
             Step::TeachPreference { key, .. } => {
                 if !teach::reads_as_teaching(&self.toks) {

@@ -13,7 +13,7 @@
 use super::lexer::{angle_unit, distance_unit, time_unit, Tok};
 use super::words::ACTION_VERBS;
 use crate::Context;
-use sil_core::plan::{PlaceRef, Slot, Speed, Step};
+use sil_core::plan::{walk, Nested, PlaceRef, Slot, Speed, Step};
 
 /// Words any reading may skip: articles, pronouns, auxiliaries and modals,
 /// prepositions, conjunctions, fillers and hesitations, politeness and the
@@ -571,20 +571,16 @@ const TURN_NOUNS: &[&str] = &["turn", "turns", "rotation", "rotations", "circle"
 
 /// Steps that each read one action verb.
 fn action_slots(steps: &[Step]) -> usize {
-    steps
-        .iter()
-        .map(|s| match s {
-            Step::Repeat { steps, .. } => action_slots(steps),
-            Step::SetSpeed { .. } => 0,
-            _ => 1,
-        })
-        .sum()
+    walk(steps, Nested::REPEATS)
+        .steps()
+        .filter(|s| !matches!(s, Step::Repeat { .. } | Step::SetSpeed { .. }))
+        .count()
 }
 
 /// The unread content words of `toks` under the reading `steps`, in order.
 pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String> {
     let mut known = Known::default();
-    for s in steps {
+    for s in walk(steps, Nested::REPEATS).steps() {
         known.add(s, ctx);
     }
     if known.everything {
@@ -1005,12 +1001,9 @@ impl Known {
             Step::ReportOrientation => self.list(HEADING),
             Step::Stop => self.list(STOPPING),
             Step::SetSpeed { speed } => self.speed(speed, ctx),
-            Step::Repeat { times, steps } => {
+            Step::Repeat { times, .. } => {
                 self.list(REPEATING);
                 self.numbers.push(f64::from(*times));
-                for s in steps {
-                    self.add(s, ctx);
-                }
             }
             Step::RunAlias { phrase } => {
                 self.list(super::clause::ALIAS_LEADS);
