@@ -85,7 +85,7 @@ pub(crate) fn cosine(a: &[f32], b: &[f32]) -> Result<f32> {
 ///
 /// Implementations: `sil_models::Mpnet` (all-mpnet-base-v2, 768-d),
 /// `sil_models::Bert` (all-MiniLM-L6-v2, 384-d), and, for unit tests of other
-/// crates, [`HashEmbedder`](crate::HashEmbedder) behind the `test-utils` feature.
+/// crates, `HashEmbedder` behind the `test-utils` feature.
 pub trait Embedder: Send + Sync {
     /// Embeds every text, in order; one embedding per input.
     fn embed(&self, texts: &[&str]) -> Result<Vec<Embedding>>;

@@ -21,8 +21,8 @@
 //! ```
 //!
 //! Features:
-//! - `test-utils`: the deterministic [`HashEmbedder`] and the fuzz targets'
-//!   budget ([`fuzz::cases`]), for other crates' tests only.
+//! - `test-utils`: the deterministic `HashEmbedder` and the fuzz targets'
+//!   budget (`fuzz::cases`), for other crates' tests only.
 
 mod belief;
 pub mod clarify;

@@ -36,12 +36,12 @@ const SYNONYMS: &[&[&str]] = &[
     &["children", "childrens"],
 ];
 
-/// The word standing for `w`'s group of [`SYNONYMS`] (`w` itself if none).
+/// The word standing for `w`'s group of `SYNONYMS` (`w` itself if none).
 pub fn canonical_word(w: &str) -> &str {
     SYNONYMS.iter().find(|g| g.contains(&w)).map_or(w, |g| g[0])
 }
 
-/// The words of [`SYNONYMS`] that name what `w` names, `w` among them.
+/// The words of `SYNONYMS` that name what `w` names, `w` among them.
 pub fn word_synonyms(w: &str) -> &[&str] {
     SYNONYMS
         .iter()

@@ -49,7 +49,7 @@ pub struct LearnedName {
     pub first_ms: i64,
     /// When the evidence last changed, Unix ms.
     pub last_ms: i64,
-    /// Utterances that confirmed it, newest last (at most [`EXAMPLES`]).
+    /// Utterances that confirmed it, newest last (at most `EXAMPLES`).
     pub examples: Vec<String>,
 }
 

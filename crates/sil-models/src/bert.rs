@@ -3,7 +3,7 @@
 //!
 //! It follows Hugging Face's `modeling_bert.py` (absolute positions from 0,
 //! token-type embedding 0 added) and shares its layers with MPNet
-//! ([`crate::encoder`]); candle-transformers' BERT gives the same numbers but
+//! (`crate::encoder`); candle-transformers' BERT gives the same numbers but
 //! ran ~1.5× slower on short commands here (unfused projections, batched
 //! small matrix products).
 

@@ -11,7 +11,7 @@
 //!   shared by all layers, with T5-style bidirectional buckets (max distance 128);
 //! - attention weights live under `attention.attn.{q,k,v,o}`.
 //!
-//! The layers themselves are shared with BERT ([`crate::encoder`]).
+//! The layers themselves are shared with BERT (`crate::encoder`).
 
 use crate::encoder::{
     encode, forward_padded, load_encoder, AttentionBias, EmbeddingShape, EncoderLayer, LayerShape,

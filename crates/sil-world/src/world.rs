@@ -27,7 +27,7 @@ pub struct WorldFiles {
     /// The image `map.yaml` names: its path as resolved (relative to `dir`
     /// unless absolute, as map_server resolves it), and its bytes.
     pub image: (String, Vec<u8>),
-    /// Which places file was read (one of [`PLACES_FILES`]).
+    /// Which places file was read (one of `PLACES_FILES`).
     pub places_file: String,
     /// Its contents.
     pub places_yaml: String,

@@ -1,7 +1,7 @@
 //! [`Agent`]: the SIL turn (DESIGN.md §2) — embed → AttnPool → φ → ensemble
 //! → beliefs and ρ → clarification or safety check → robot → reply →
 //! learning — with the clarification protocol across turns. Each stage has
-//! its module: [`understand`], [`candidates`], [`decide`], [`act`], [`learn`].
+//! its module: `understand`, `candidates`, `decide`, `act`, `learn`.
 
 mod act;
 mod candidates;

@@ -4,7 +4,7 @@
 //! task and several wordings per kind (synonyms, numbers as words, units,
 //! politeness, place aliases); multi-turn episodes mix in distractor tasks.
 //! Every expectation is computed from the world's ground truth: the
-//! simulator driven by the human's intent ([`truth::Truth`]), the planner's
+//! simulator driven by the human's intent (`truth::Truth`), the planner's
 //! route lengths, line-of-sight visibility, and what a noise-free camera
 //! could have seen of each place's objects.
 

@@ -17,7 +17,7 @@
 //! [`PlaceRef::Unresolved`] — it leads to clarification, never to an
 //! invented coordinate.
 //!
-//! By concern: [`types`](self) (the schema's types, `types.rs`), validation
+//! By concern: the schema's types (`types.rs`), validation
 //! (`check.rs`), the one walk over a plan's steps that every crate uses
 //! (`walk.rs`), and the English paraphrase (`words.rs`).
 

@@ -4,7 +4,7 @@
 //! - build its prompt with [`prompt`] (world, memory context, schema), so
 //!   every provider asks the same question;
 //! - parse the answer with [`sil_core::Plan::from_json`], take it through
-//!   [`accept`] (places onto the world, grounding in the words) and re-ask
+//!   `accept` (places onto the world, grounding in the words) and re-ask
 //!   once with the reason when it is not a valid, grounded plan, then return
 //!   [`crate::Error::InvalidAnswer`];
 //! - return [`crate::Error::Backend`] when the server cannot be reached or

@@ -5,12 +5,12 @@
 //!
 //! 1. the words are lexed and read as the rules interpreter reads them
 //!    (numbers, units, repairs, fillers) and split into clauses;
-//! 2. each clause is *delexicalised* ([`slots`]): places, objects and taught
+//! 2. each clause is *delexicalised* (`slots`): places, objects and taught
 //!    phrases found through the world's and the session's names, numbers with
 //!    their units and sides are written as fixed fillers ("head over to the
 //!    loading bay" → "head over to the room");
 //! 3. the delexicalised clause is embedded (MiniLM) and compared with every
-//!    exemplar ([`bank`]) that takes exactly the clause's slots — the
+//!    exemplar (`bank`) that takes exactly the clause's slots — the
 //!    shipped bank and the user's own successful commands;
 //! 4. the nearest one's skeleton is filled with the clause's values.
 //!

@@ -1,14 +1,14 @@
 //! The rule-based interpreter: a semantic parser for how people talk to a
 //! robot, returning an n-best list of plans with probabilities.
 //!
-//! The pipeline: [`lexer`] (lower case, quotes, numbers in digits and words,
+//! The pipeline: `lexer` (lower case, quotes, numbers in digits and words,
 //! units, typo correction against the grammar's and the world's words) →
-//! utterance forms ([`teach`]: teaching and forgetting; [`conditions`]:
-//! "if … otherwise …") → [`sequence`] (clauses joined by "then", "and",
-//! "after that") → [`clause`] (aliases, repetition, speed words, questions,
-//! skills) with [`places`] (world names, fuzzy matches, "here", "the start",
+//! utterance forms (`teach`: teaching and forgetting; `conditions`:
+//! "if … otherwise …") → `sequence` (clauses joined by "then", "and",
+//! "after that") → `clause` (aliases, repetition, speed words, questions,
+//! skills) with `places` (world names, fuzzy matches, "here", "the start",
 //! deictic words resolved from the dialogue). Every ambiguous piece yields
-//! weighted alternatives ([`alts`]); a sequence's readings multiply. The
+//! weighted alternatives (`alts`); a sequence's readings multiply. The
 //! n-best list is the normalised result, and a member at temperature T
 //! draws from softmax(ln p / T): ambiguity shows up as members disagreeing,
 //! not as a keyword that forces a question.

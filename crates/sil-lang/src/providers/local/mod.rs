@@ -1,5 +1,5 @@
 //! SmolLM2-135M-Instruct on the CPU (DESIGN.md §7) with schema-constrained
-//! decoding ([`grammar`]): every answer is JSON of the plan schema; the
+//! decoding (`grammar`): every answer is JSON of the plan schema; the
 //! members of an ensemble share the prompt's KV cache and differ in their
 //! temperature and seed.
 //!
