@@ -353,7 +353,7 @@ impl<'a> Executor<'a> {
             .place(name)
             .or_else(|| {
                 self.world
-                    .find_places(name, 0.85)
+                    .find_places(name, sil_world::PLACE_NAME_SCORE)
                     .first()
                     .and_then(|m| self.world.place(&m.key))
             })

@@ -27,9 +27,6 @@ pub use sil_memory::Target;
 use sil_memory::{LearnedName, Memory, MemoryStore};
 use sil_world::World;
 
-/// Score at which a phrase is taken as a name the map already has.
-pub const WORLD_NAME_SCORE: f64 = 0.85;
-
 /// Words before a place phrase that are not part of its name.
 const LEADS: &[&str] = &[
     "the", "a", "an", "my", "our", "your", "his", "her", "their", "this", "that", "to",
@@ -89,7 +86,7 @@ pub fn phrase_key(phrase: &str) -> String {
 /// class of object — that `phrase` already names, if any.
 pub fn shadowed(world: &World, phrase: &str, target: &Target) -> Option<Target> {
     let place = world
-        .find_places(phrase, WORLD_NAME_SCORE)
+        .find_places(phrase, sil_world::PLACE_NAME_SCORE)
         .into_iter()
         .map(|m| m.key)
         .find(|k| !matches!(target, Target::Place(p) if p == k))

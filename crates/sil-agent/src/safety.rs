@@ -229,7 +229,9 @@ fn unresolved_place(world: &World, p: &PlaceRef) -> Option<String> {
     match p {
         PlaceRef::Unresolved { phrase } => Some(phrase.clone()),
         PlaceRef::Named { name } => (world.place(name).is_none()
-            && world.find_places(name, 0.85).is_empty())
+            && world
+                .find_places(name, sil_world::PLACE_NAME_SCORE)
+                .is_empty())
         .then(|| name.clone()),
         PlaceRef::TurnStart | PlaceRef::SessionStart => None,
     }

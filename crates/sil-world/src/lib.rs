@@ -43,4 +43,4 @@ pub use planner::{
 };
 pub use robot::{CameraConfig, RobotConfig};
 pub use sim::{Motion, MotionError, MotionReport, Outcome, Sample, SimConfig, SimRobot};
-pub use world::{World, WorldFiles, BUILTIN_WORLDS};
+pub use world::{World, WorldFiles, BUILTIN_WORLDS, PLACE_NAME_SCORE};

@@ -10,6 +10,10 @@ use crate::robot::RobotConfig;
 use crate::{map_image, planner, Error, Result};
 use std::path::{Path, PathBuf};
 
+/// The score of [`World::find_places`] at which a spoken phrase is taken
+/// as naming a place of the world (a typo or another spelling of its name).
+pub const PLACE_NAME_SCORE: f64 = 0.85;
+
 /// Names of the built-in worlds.
 pub const BUILTIN_WORLDS: [&str; 1] = ["office"];
 
@@ -295,7 +299,8 @@ impl World {
         self.places.iter().find(|p| p.key == key)
     }
 
-    /// Candidates for a spoken place name, best first (score ≥ `min_score`).
+    /// Candidates for a spoken place name, best first (score ≥ `min_score`;
+    /// [`PLACE_NAME_SCORE`] takes a phrase as naming the place).
     pub fn find_places(&self, query: &str, min_score: f64) -> Vec<PlaceMatch> {
         rank_places(&self.places, query, min_score)
     }

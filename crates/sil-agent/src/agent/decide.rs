@@ -391,7 +391,11 @@ impl Agent {
         if text.split_whitespace().count() > 6 {
             return Ok(None);
         }
-        let place = self.world.find_places(text, 0.85).into_iter().next();
+        let place = self
+            .world
+            .find_places(text, sil_world::PLACE_NAME_SCORE)
+            .into_iter()
+            .next();
         let object = self.seen_object_class(&phrase_key(text));
         // A place's own name first, then an object's, then a place's
         // resembling name ("the coffee machine" is not the "coffee room").

@@ -7,7 +7,7 @@
 
 use super::{now_ms, Agent, Understood};
 use crate::clarify::ClarOption;
-use crate::nicknames::{self, goes_to, phrase_key, targets, Nickname, Target, WORLD_NAME_SCORE};
+use crate::nicknames::{self, goes_to, phrase_key, targets, Nickname, Target};
 use crate::safety::Verdict;
 use crate::Result;
 use sil_core::names::rank_names;
@@ -148,7 +148,7 @@ impl Agent {
             let phrase = self.naming_words(&u.text, &o.plan)?;
             let strong = self
                 .world
-                .find_places(&phrase, WORLD_NAME_SCORE)
+                .find_places(&phrase, sil_world::PLACE_NAME_SCORE)
                 .iter()
                 .any(|m| m.key == guess);
             if strong {
@@ -391,7 +391,7 @@ impl Agent {
         let names_it = match target {
             Target::Place(place) => self
                 .world
-                .find_places(&key, WORLD_NAME_SCORE)
+                .find_places(&key, sil_world::PLACE_NAME_SCORE)
                 .first()
                 .is_some_and(|m| m.key == *place),
             Target::Object(class) => {
