@@ -393,14 +393,6 @@ impl Default for RunOptions {
 }
 
 /// The message of a caught panic.
-fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
-    panic
-        .downcast_ref::<String>()
-        .cloned()
-        .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-        .unwrap_or_else(|| "unknown panic".into())
-}
-
 /// Runs `episodes` (indices into the scenario) on one agent, in order, on
 /// a thread of their own, and collects each result within `timeout`. A
 /// panic fails the episode it happened in; a timeout fails that episode
@@ -458,7 +450,7 @@ fn run_unit(
                     }
                     Err(panic) => EpisodeResult::failed(
                         episode,
-                        format!("crashed: {}", panic_message(&*panic)),
+                        format!("crashed: {}", sil_agent::panic_text(&*panic)),
                     ),
                 };
                 if tx.send((n, r)).is_err() {

@@ -318,8 +318,7 @@ fn turn(shared: &Shared, agent: &mut Agent, text: &str) {
         .lock()
         .unwrap_or_else(|e| e.into_inner()) = Some(text.to_string());
     let mut sink = |e: Event| publish_event(shared, &e);
-    let ran =
-        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| agent.turn(text, &mut sink)));
+    let ran = agent.turn_catching_panics(text, &mut sink);
     shared.interactions.fetch_add(1, Ordering::SeqCst);
     *shared
         .current_task
@@ -340,14 +339,9 @@ fn turn(shared: &Shared, agent: &mut Agent, text: &str) {
                 }
             }
         }
-        Err(panic) => {
+        Err(what) => {
             // The robot stops before anything else is said.
             shared.base.halt();
-            let what = panic
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_else(|| "unknown".into());
             tracing::error!("a turn panicked: {what}");
             shared.say(&format!(
                 "Something broke on my side ({what}). I stopped the robot; say the command again to go on."

@@ -12,7 +12,6 @@ use serde_json::json;
 use sil_agent::feedback::Rating;
 use sil_agent::{Agent, Event, StopHandle};
 use sil_memory::TaughtKind;
-use std::panic::AssertUnwindSafe;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{self, Receiver, SyncSender, TrySendError};
 use std::sync::{Arc, Mutex};
@@ -327,21 +326,14 @@ impl Worker {
         self.feed.publish(json!({ "type": "turn", "text": text }));
         let feed = &self.feed;
         let agent = &mut self.agent;
-        let ran = std::panic::catch_unwind(AssertUnwindSafe(|| {
-            agent.turn(text, &mut |e: Event| {
-                feed.view().apply(&e);
-                match serde_json::to_value(&e) {
-                    Ok(v) => feed.publish(v),
-                    Err(err) => tracing::error!("an event did not serialise: {err}"),
-                }
-            })
-        }));
-        if let Err(panic) = ran {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown failure".into());
+        let ran = agent.turn_catching_panics(text, &mut |e: Event| {
+            feed.view().apply(&e);
+            match serde_json::to_value(&e) {
+                Ok(v) => feed.publish(v),
+                Err(err) => tracing::error!("an event did not serialise: {err}"),
+            }
+        });
+        if let Err(what) = ran {
             let message = format!(
                 "The agent failed during this turn ({what}); the robot was stopped. You can go on."
             );
