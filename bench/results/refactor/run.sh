@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# runbench.sh BIN OUT: every number issue 40 asks to keep identical.
+# run.sh BIN OUT: every number issue 40 asks to keep identical, run by
+# the binary BIN into the folder OUT (from the repository's root; the
+# independent sets are read from ../shared/lang/independent/).
 set -u
-BIN=$1; OUT=$2; mkdir -p $OUT
-cd /work/main
+BIN=$(realpath "$1"); mkdir -p "$2"; OUT=$(realpath "$2")
+cd "$(dirname "$0")/../../.."
 for f in testdata/lang/*.yaml ../shared/lang/independent/blind1/blind1.yaml; do
   n=$(basename $f .yaml)
   /usr/bin/time -f "$n %e s" $BIN --threads 1 bench lang --file $f --jobs 2 --out $OUT/lang-$n > $OUT/lang-$n.log 2>&1 || echo "lang $n failed"

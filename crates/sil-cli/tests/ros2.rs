@@ -162,26 +162,8 @@ fn cyclone_dds_peers_drive_the_node_and_the_node_drives_the_base() {
     // 100 ms, and the drive ends short. The probe is matched before the
     // command and stops the robot at its first velocity that is not zero.
     let (x0, y0) = last_pose(&log);
-    let mut probe = d.spawn(&["stop", "--when-moving", "60"]);
-    probe.wait_for("stop: ready", 30);
-    d.say("/llm_input", "go forward 2 meters");
-    let end = Instant::now() + Duration::from_secs(60);
-    let mut confirmed = false;
-    while probe.child.try_wait().unwrap().is_none() && Instant::now() < end {
-        if !confirmed && out.output().contains("Just to be sure") {
-            d.say("/llm_input", "yes");
-            confirmed = true;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    probe.wait_exit(10).expect("the probe ended");
-    let text = probe.output();
-    let t: serde_json::Value = serde_json::from_str(text.trim().lines().last().unwrap_or("null"))
-        .unwrap_or_else(|e| panic!("probe said {text:?}: {e}"));
-    eprintln!("emergency stop over DDS: {t}");
-    assert_ne!(t["moving"], false, "the base never drove: {}", out.output());
-    let zero = t["zero_ms"].as_f64().expect("no zero velocity within 2 s");
-    assert!(zero < 100.0, "{t}");
+    let zero = stop_while_driving(&d, &out, &[], "go forward 2 meters");
+    assert!(zero < 100.0, "{zero} ms");
     wait_line(&out, "Emergency stop", 10);
     let (x1, y1) = last_pose(&log);
     let driven = (x1 - x0).hypot(y1 - y0);

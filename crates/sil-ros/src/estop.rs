@@ -167,14 +167,14 @@ impl Publishers {
     /// names, by `kind_of`), or None when every publisher is readable.
     pub fn unreadable(&self, kind_of: fn(&str) -> Option<Kind>) -> Option<String> {
         let map = self.map();
-        let bad: Vec<&str> = map
+        let mut bad: Vec<&str> = map
             .values()
             .filter(|t| kind_of(t).is_none())
             .map(String::as_str)
             .collect();
+        bad.sort_unstable();
+        bad.dedup();
         (!bad.is_empty()).then(|| {
-            let mut bad = bad;
-            bad.dedup();
             format!(
                 "a publisher sends {}, which I cannot read as an emergency stop \
                  (std_msgs/Bool, Empty or String)",

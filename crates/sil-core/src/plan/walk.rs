@@ -38,12 +38,6 @@ impl Nested {
         repeats: true,
         taught: false,
     };
-    /// The top level only.
-    pub const NONE: Nested = Nested {
-        branches: false,
-        repeats: false,
-        taught: false,
-    };
 
     /// The step lists nested directly in `step` that this walk enters, in
     /// order (at most two: an `if`'s `then` and `otherwise`).

@@ -373,15 +373,16 @@ impl RulesInterpreter {
         // "1,500": thousands, or a decimal comma; both readings, equally
         // likely (a reading out of range is refused below, the other asked),
         // each covering the words as it read them.
-        let mut readings = vec![(toks.clone(), 1.0)];
-        if let Some(text) = digits::european_reading(x.text()) {
-            readings = vec![(toks.clone(), 0.5), (lexer::tokenize(&text, &lexicon), 0.5)];
-        }
+        let decimal = digits::european_reading(x.text()).map(|t| lexer::tokenize(&t, &lexicon));
+        let share = if decimal.is_some() { 0.5 } else { 1.0 };
+        let readings: Vec<(&[Tok], f64)> = std::iter::once((toks.as_slice(), share))
+            .chain(decimal.as_deref().map(|d| (d, share)))
+            .collect();
         // Why a reading was refused ("an angle (°) must be a number in
         // [0, 3600], got 1000000000"): said back if no reading is left.
         let mut refused: Option<sil_core::plan::PlanError> = None;
         let mut out: Vec<Candidate> = Vec::new();
-        for (toks, share) in &readings {
+        for &(toks, share) in &readings {
             // Coverage is of the words as read.
             let read = as_read(toks, ctx);
             for a in utterance(toks, &mut parse).normalized().0 {
