@@ -62,8 +62,6 @@ pub struct Pending {
     pub uncertainty: f32,
     /// What is asked.
     pub kind: PendingKind,
-    /// Questions asked for this command so far.
-    pub attempts: usize,
     /// For an unclear destination: the command's plan, whose unclear place
     /// a place named in the answer fills ("go there" — "the kitchen").
     pub template: Option<Plan>,

@@ -1,5 +1,6 @@
 //! The agent's settings and the evaluation's variants (paper Table II).
 
+use crate::policy::Policy;
 use serde::{Deserialize, Serialize};
 use sil_core::CoreConfig;
 use sil_lang::EnsembleConfig;
@@ -93,8 +94,8 @@ pub struct AgentConfig {
     pub memory: MemoryConfig,
     /// Whether episodes are stored and retrieved.
     pub episodic: bool,
-    /// Whether the agent asks for clarification at all.
-    pub clarify: bool,
+    /// When the agent asks rather than acts, and what its questions offer.
+    pub policy: Policy,
     /// Whether beliefs, the human model and φ learn after a turn.
     pub adapt: bool,
     /// Whether nicknames are learned from interaction and used
@@ -102,10 +103,6 @@ pub struct AgentConfig {
     pub learn_nicknames: bool,
     /// Whether φ's training uses elastic weight consolidation.
     pub ewc: bool,
-    /// Clarification attempts for one command before the agent gives up.
-    pub max_clarifications: usize,
-    /// Options offered in a clarification question.
-    pub max_options: usize,
     /// Ask before risky actions (see [`crate::safety`]); a taught
     /// preference ("always confirm") can switch it on.
     pub confirm_risky: bool,
@@ -113,15 +110,6 @@ pub struct AgentConfig {
     pub risky_distance_m: f64,
     /// A speed above this is risky, m/s.
     pub risky_speed_mps: f64,
-    /// Ask when at least this share of the ensemble's members reads a
-    /// different place than the consensus (the destination is in doubt
-    /// even when ρ is not low); 0.4 = two of five members, so one hot
-    /// member drawing an unlikely reading does not make the agent ask.
-    pub place_disagreement: f32,
-    /// Ask when the interpreter's own probability of the consensus reading
-    /// (e^score, for interpreters that report ln p) is below this: "turn"
-    /// (left or right), "go to the office" (which of four).
-    pub min_reading_probability: f32,
     /// Ask for the angle of a turn that names none ("turn left") instead
     /// of turning the documented default of 90°.
     pub ask_missing_angle: bool,
@@ -143,17 +131,13 @@ impl AgentConfig {
             ensemble: EnsembleConfig::default(),
             memory: MemoryConfig::default(),
             episodic: true,
-            clarify: true,
+            policy: Policy::default(),
             adapt: true,
             ewc: true,
             learn_nicknames: true,
-            max_clarifications: 2,
-            max_options: 3,
             confirm_risky: false,
             risky_distance_m: 10.0,
             risky_speed_mps: 1.0,
-            place_disagreement: 0.4,
-            min_reading_probability: 0.6,
             ask_missing_angle: false,
             seed: 0,
             triplet_window: 200,
@@ -176,7 +160,7 @@ impl AgentConfig {
                 c.core.ablation.coadaptation = false;
                 c.core.ablation.preference_model = false;
                 c.episodic = false;
-                c.clarify = false;
+                c.policy.clarify = false;
                 c.adapt = false;
             }
             Variant::NoCoadapt => c.core.ablation.coadaptation = false,

@@ -168,7 +168,7 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
         "sil.max_clarification_attempts",
         "agent `max_clarifications`",
         |s, v| {
-            s.agent.max_clarifications = count(v)?;
+            s.agent.policy.max_clarifications = count(v)?;
             Ok(())
         },
     ),
@@ -487,7 +487,7 @@ mod tests {
         assert_eq!(llm.model, "gpt-4o");
         assert_eq!(llm.max_tokens, 500);
         assert_eq!(llm.retries, 2);
-        assert_eq!(agent.max_clarifications, 1);
+        assert_eq!(agent.policy.max_clarifications, 1);
         assert_eq!(agent.memory.capacity, 20000);
         assert_eq!(agent.ensemble.temperatures.len(), 3);
         assert_eq!(agent.stop_words, AgentConfig::default().stop_words);

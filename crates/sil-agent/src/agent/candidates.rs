@@ -1,16 +1,13 @@
 //! Stage ii: the candidate plans — the ensemble's distinct readings and the
-//! plans of similar past episodes (belief-aware retrieval) — and the options
-//! of a question, ranked by their alignment with the agent's belief.
+//! plans of similar past episodes (belief-aware retrieval) — their
+//! latents, and the plans with likely places substituted for unclear ones.
 
 use super::decide::places_of;
-use super::{Agent, Understood, RETRIEVED_SIMILARITY};
+use super::Agent;
 use crate::clarify::ClarOption;
 use crate::execute::area_of;
-use crate::safety::Verdict;
-use crate::{safety, Result};
-use sil_core::clarify::rank_candidates;
-use sil_core::clarify::Candidate as RankCandidate;
-use sil_core::plan::{PlaceRef, Plan, Slot, Step};
+use crate::Result;
+use sil_core::plan::{PlaceRef, Plan, Step};
 use sil_lang::Interpretation;
 use sil_memory::Query;
 
@@ -66,7 +63,8 @@ impl Agent {
                 for (input, plan, probability) in found {
                     // Offered only when the past command also reads like this one.
                     let past = self.similarity_vector(&input)?;
-                    if sil_core::vector::dot(&said, &past) < RETRIEVED_SIMILARITY {
+                    if sil_core::vector::dot(&said, &past) < self.config.policy.retrieved_similarity
+                    {
                         continue;
                     }
                     if !plans.iter().any(|(p, _, _, _)| *p == plan) {
@@ -107,103 +105,14 @@ impl Agent {
         Ok(())
     }
 
-    /// Options for a question, best first: executable candidates, or for an
-    /// unresolved place the consensus with each likely place substituted.
-    pub(super) fn ranked_options(
-        &self,
-        u: &Understood,
-        reading: &Plan,
-        verdict: &Verdict,
-        place_doubt: bool,
-    ) -> Result<Vec<ClarOption>> {
-        let mut opts: Vec<ClarOption> = u
-            .options
-            .iter()
-            .filter(|o| {
-                matches!(
-                    safety::check_plan(&o.plan, &self.world, &self.robot.limits(), None),
-                    Verdict::Go
-                )
-            })
-            .cloned()
-            .collect();
-        if let Verdict::Clarify {
-            slot: Slot::Destination,
-            about,
-        } = verdict
-        {
-            // The command as said, with each likely place for the unclear one.
-            let mut places = self.place_options(reading, about)?;
-            places.retain(|p| !opts.iter().any(|o| o.plan == p.plan));
-            opts.extend(places);
-        } else if place_doubt {
-            // The reading's place is a guess: the dialogue's other places instead.
-            let plan = reading;
-            let here = area_of(&self.world, self.robot.pose().point());
-            let used = places_of(plan);
-            let keys: Vec<String> = self
-                .state
-                .recent_places
-                .iter()
-                .filter(|k| Some(*k) != here.as_ref())
-                .filter(|k| !used.contains(&PlaceRef::Named { name: (*k).clone() }))
-                .take(self.config.max_options)
-                .cloned()
-                .collect();
-            let mut places = self.substituted_where(plan, keys, true)?;
-            places.retain(|p| !opts.iter().any(|o| o.plan == p.plan));
-            opts.extend(places);
-        }
-        // The interpreters' candidates are ranked by alignment with the
-        // agent's belief (φ of each paraphrase); the dialogue's substitutes
-        // by their recency alone (a neutral alignment), which spares an MPNet
-        // batch of long paraphrases in every place question.
-        let (mut read, substitutes): (Vec<ClarOption>, Vec<ClarOption>) =
-            opts.into_iter().partition(|o| o.from_interpreter);
-        read.sort_by(|a, b| b.score.total_cmp(&a.score));
-        read.truncate(self.config.max_options.max(1));
-        self.with_latents(&mut read)?;
-        const W_ALIGN: f32 = 0.5;
-        let mut out: Vec<ClarOption> = match &self.state.beliefs {
-            Some(b) => {
-                let cands: Vec<RankCandidate<'_>> = read
-                    .iter()
-                    .map(|o| RankCandidate {
-                        z: &o.z,
-                        prior: o.score.clamp(0.0, 1.0),
-                    })
-                    .collect();
-                rank_candidates(b.agent.z(), &cands, W_ALIGN)?
-                    .into_iter()
-                    .map(|r| ClarOption {
-                        score: r.score,
-                        ..read[r.index].clone()
-                    })
-                    .collect()
-            }
-            None => read,
-        };
-        // Readings an interpreter made of the words come before the places
-        // the agent substitutes for an unclear one.
-        out.sort_by(|a, b| b.score.total_cmp(&a.score));
-        let mut substitutes: Vec<ClarOption> = substitutes
-            .into_iter()
-            .map(|o| ClarOption {
-                score: W_ALIGN * 0.5 + (1.0 - W_ALIGN) * o.score.clamp(0.0, 1.0),
-                ..o
-            })
-            .collect();
-        substitutes.sort_by(|a, b| b.score.total_cmp(&a.score));
-        out.extend(substitutes);
-        out.truncate(self.config.max_options.max(1));
-        Ok(out)
-    }
-
     /// The plan with its unresolved place replaced by each likely place:
     /// the dialogue's recent places, then those whose names resemble the words.
     pub(super) fn place_options(&self, plan: &Plan, about: &str) -> Result<Vec<ClarOption>> {
         let mut keys: Vec<String> = self.state.recent_places.clone();
-        for m in self.world.find_places(about, 0.8) {
+        for m in self
+            .world
+            .find_places(about, self.config.policy.resembling_place_score)
+        {
             if !keys.contains(&m.key) {
                 keys.push(m.key);
             }
@@ -215,7 +124,7 @@ impl Agent {
             }
         }
         keys.retain(|k| Some(k) != here.as_ref());
-        keys.truncate(self.config.max_options.max(1) + 2);
+        keys.truncate(self.config.policy.max_options.max(1) + 2);
         self.substituted(plan, keys)
     }
 

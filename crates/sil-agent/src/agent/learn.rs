@@ -11,6 +11,12 @@ use sil_core::plan::{Plan, Step};
 use sil_core::{EpisodeId, OutcomeStatus};
 use sil_memory::{Origin, Teach};
 
+/// MiniLM similarity above which a past successful command is φ's positive
+/// for a triplet anchored on this one.
+const POSITIVE_SIMILARITY: f32 = 0.7;
+/// MiniLM similarity below which a past command is φ's negative (else the
+/// most similar failed one is).
+const NEGATIVE_SIMILARITY: f32 = 0.3;
 /// The detail of an episode the person said was wrong.
 const CORRECTED: &str = "the user said it was wrong";
 
@@ -215,8 +221,8 @@ impl Agent {
                     .get(input)
                     .map_or(f32::NAN, |v| sil_core::vector::dot(v, &anchor))
             },
-            0.7,
-            0.3,
+            POSITIVE_SIMILARITY,
+            NEGATIVE_SIMILARITY,
         );
         let Some(ids) = ids else {
             return Ok(None);

@@ -1,11 +1,17 @@
-//! [`Agent`]: the SIL turn (DESIGN.md §2) — embed → AttnPool → φ → ensemble
-//! → beliefs and ρ → clarification or safety check → robot → reply →
-//! learning — with the clarification protocol across turns. Each stage has
-//! its module: `understand`, `candidates`, `decide`, `act`, `learn`.
+//! [`Agent`]: the SIL turn (DESIGN.md §2), read top-down in
+//! [`Agent::turn`]: intake (the gates: nothing said, a stop, memory gone, a
+//! correction) → the answer to an open question → understand (ensemble,
+//! embed, AttnPool, φ, candidates, safety check) → decide (beliefs and ρ:
+//! act, confirm or ask; a pure function) → act or ask → learn. Each stage
+//! has its module: `intake`, `answer`, `understand` with `candidates`,
+//! `decide`, `act` and `ask`, `learn` with `resolution`.
 
 mod act;
+mod answer;
+mod ask;
 mod candidates;
 mod decide;
+mod intake;
 mod learn;
 mod rating;
 mod resolution;
@@ -19,18 +25,19 @@ use crate::clarify::{ClarOption, Pending};
 use crate::config::AgentConfig;
 use crate::events::{Event, EventSink};
 use crate::execute::StopHandle;
-use crate::feedback::{correction, is_bare_no, Correction};
 use crate::lock::PersonLock;
 use crate::reply::Style;
 use crate::robot::Robot;
-use crate::safety::{self};
+use crate::safety;
 use crate::state::SessionState;
 use crate::store::AnyStore;
 use crate::timing::{Stage, StageTimes};
 use crate::{Error, Result};
-use sil_core::plan::{Plan, Step};
+use decide::Decision;
+use intake::Intake;
+use sil_core::plan::Plan;
 use sil_core::{Embedder, EpisodeId, OutcomeStatus, SharedBeliefs};
-use sil_lang::{Ensemble, Interpretation, Interpreter, Utterance};
+use sil_lang::{Ensemble, Interpretation, Interpreter};
 use sil_memory::{Memory, MemoryStore};
 use sil_models::phi::{LearnerConfig, OnlineLearner};
 use sil_world::perception::{SemanticMap, TrackerConfig};
@@ -42,8 +49,6 @@ use std::time::Instant;
 
 /// Utterances of the dialogue kept for AttnPool.
 const DIALOGUE: usize = 8;
-/// MiniLM similarity a past command needs to be offered as an option.
-const RETRIEVED_SIMILARITY: f32 = 0.6;
 /// Turns between automatic saves of the session state and φ.
 const SAVE_EVERY: u64 = 10;
 
@@ -117,14 +122,45 @@ impl TurnReport {
     }
 }
 
-/// One interpreted command, before acting.
-struct Understood {
+/// One command as the ensemble read it (stages i–ii).
+struct Interpreted {
+    /// The words.
     text: String,
+    /// Their sentence embedding (MPNet, 768-d).
     u: Vec<f32>,
+    /// Their latent φ(AttnPool(u, dialogue)).
     z: Vec<f32>,
+    /// The ensemble's reading, U and its parts.
     interp: Interpretation,
+    /// The distinct candidate plans: the members', then similar past episodes'.
     options: Vec<ClarOption>,
+    /// Which of `options` is the consensus.
     consensus: usize,
+}
+
+/// Everything the decision ([`decide::decide`]) reads about one command.
+struct Understood {
+    /// The ensemble's reading and candidates.
+    heard: Interpreted,
+    /// The reading acted on or asked about, with its latent: the consensus,
+    /// or for a consensus that only asks what to do, a member's reading of
+    /// the words as a place nobody knows.
+    reading: ClarOption,
+    /// The safety check of `reading`.
+    verdict: safety::Verdict,
+    /// A learned nickname said that `reading` does not follow, with the
+    /// options of its question.
+    doubted_nickname: Option<(crate::nicknames::Nickname, Vec<ClarOption>)>,
+    /// The candidates that can run as they are.
+    executable: Vec<ClarOption>,
+    /// For an unclear destination: the command with each likely place.
+    place_options: Vec<ClarOption>,
+    /// For a reading whose place is a guess: the dialogue's other places instead.
+    dialogue_places: Vec<ClarOption>,
+    /// How readily this person is asked ([`Agent::ask_readiness`]).
+    readiness: f32,
+    /// The person moved on from a question only the misalignment asked.
+    moved_on: bool,
 }
 
 /// The SIL agent.
@@ -394,108 +430,17 @@ impl Agent {
         r
     }
 
+    /// The turn's stages, top-down.
     fn turn_inner(
         &mut self,
         text: &str,
         sink: &mut dyn EventSink,
         times: &mut StageTimes,
     ) -> Result<TurnReport> {
-        let trimmed = text.trim();
-        if trimmed.is_empty() {
-            return Ok(Self::only_said(
-                sink,
-                "I didn't hear a command. Try, for example, \"go to the kitchen\".",
-            ));
-        }
-        if let Err(e) = Utterance::new(trimmed) {
-            return Ok(Self::only_said(sink, format!("I can't take that: {e}.")));
-        }
-        if safety::is_stop_with(trimmed, &self.config.stop_words) {
-            self.robot.stop();
-            let mut r = TurnReport::new(OutcomeStatus::Interrupted);
-            let stop = Plan::new(vec![Step::Stop]);
-            r.plan = Some(stop.paraphrase());
-            r.reading = Some(stop);
-            let text = if self.pending.take().is_some() {
-                // A cancelled question was not a question that failed to
-                // help: asked again later, it is asked afresh.
-                self.last_question = None;
-                "Okay, cancelled. What would you like me to do?"
-            } else {
-                "Stopped."
-            };
-            Self::say(sink, &mut r, text);
-            return Ok(r);
-        }
-        // Another robot of the fleet may have written this person's memory
-        // since; and with the memory server gone the robot does not act, as
-        // it could not remember what it did (a stop, above, never waits).
-        let refreshed = self
-            .memory
-            .refresh()
-            .map_err(Error::from)
-            .and_then(|_| self.pull_person_state());
-        if let Err(e) = refreshed {
-            tracing::warn!("memory unavailable: {e}");
-            return Ok(Self::only_said(
-                sink,
-                format!(
-                    "I can't reach my memory right now ({e}), so I won't act on that. Please say it again in a moment."
-                ),
-            ));
-        }
-        let mut text = trimmed.to_string();
-        // Words left open are resolved by this turn, or by the answer to
-        // the question this turn asked about them.
-        if self.pending.is_none() {
-            self.resolving = None;
-        }
-        // A bare "no" to an open question declines it; otherwise it corrects.
-        let correcting =
-            correction(trimmed).filter(|_| !(self.pending.is_some() && is_bare_no(trimmed)));
-        if let Some(c) = correcting {
-            // With a question open, "no, I meant …" answers it by a new
-            // instruction; otherwise it says the previous turn was wrong.
-            match self.pending.take() {
-                Some(p) => {
-                    self.learn_abandoned()?;
-                    self.resolving = decide::resolving(&p).or_else(|| self.resolving.take());
-                }
-                None => match self.previous_turn() {
-                    Some((input, plan)) => {
-                        self.mark_previous_failed()?;
-                        self.contradict_nicknames(&input, &plan)?;
-                        if matches!(c, Correction::Instead(_)) {
-                            self.resolving = self.naming_words(&input, &plan).map(|phrase| {
-                                resolution::Resolving {
-                                    phrase,
-                                    said: input.clone(),
-                                    wrong: Some(plan.clone()),
-                                    by: "correction",
-                                }
-                            });
-                        }
-                    }
-                    // "No" before anything was done: nothing to correct.
-                    None if c == Correction::Only => {
-                        return Ok(Self::only_said(
-                            sink,
-                            "There is nothing of mine to correct. What would you like me to do?",
-                        ));
-                    }
-                    None => {}
-                },
-            }
-            match c {
-                Correction::Only => {
-                    return Ok(Self::only_said(
-                        sink,
-                        "Sorry about that. What did you mean?",
-                    ));
-                }
-                Correction::Instead(rest) => text = rest,
-            }
-        }
+        let text = match self.intake(text, sink)? {
+            Intake::Done(r) => return Ok(r),
+            Intake::Command(t) => t,
+        };
         if let Some(pending) = self.pending.take() {
             let answered = decision_time(times, |times| {
                 self.answer_pending(&text, pending, sink, times)
@@ -506,16 +451,36 @@ impl Agent {
         }
         let understood = self.understand(&text, times)?;
         // Say when the configured interpreter did not answer, and why.
-        let note = understood.interp.fallback.as_ref().map(|why| {
+        let note = understood.heard.interp.fallback.as_ref().map(|why| {
             format!(
                 "(The {} interpreter answered instead: {why}.)",
-                understood.interp.backend
+                understood.heard.interp.backend
             )
         });
         if let Some(n) = &note {
             sink.emit(Event::reply(n.clone()));
         }
-        let mut report = decision_time(times, |times| self.decide(understood, 0, sink, times))?;
+        let mut report = decision_time(times, |times| {
+            let beliefs = self
+                .state
+                .beliefs
+                .as_ref()
+                .ok_or_else(|| Error::Config("beliefs missing after initialisation".into()))?;
+            sink.emit(Event::Belief(decide::belief_metrics(&understood, beliefs)));
+            let rho = beliefs.turn_alignment(understood.heard.interp.u);
+            match decide::decide(&understood, beliefs, &self.config.policy) {
+                Decision::Act(option) => {
+                    let p = ask::pending_for(&understood, None);
+                    let mut r = self.act(&p, option, false, sink, times)?;
+                    r.rho = Some(rho);
+                    Ok(r)
+                }
+                Decision::Confirm { option, risk } => {
+                    Ok(self.confirm(&understood, option, &risk, rho, sink))
+                }
+                Decision::Ask(a) => self.ask(&understood, a, rho, sink),
+            }
+        })?;
         if let Some(n) = note {
             report.said.insert(0, n);
         }

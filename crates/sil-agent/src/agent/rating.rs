@@ -70,7 +70,7 @@ impl Agent {
             (false, false) => 0,
         };
         if step != 0 {
-            if self.config.adapt && self.config.clarify {
+            if self.config.adapt && self.config.policy.clarify {
                 let before = self.readiness_steps();
                 let after = (before + step).clamp(-READINESS_MAX_STEPS, READINESS_MAX_STEPS);
                 self.state.ask_readiness_steps = after;

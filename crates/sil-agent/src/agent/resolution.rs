@@ -5,7 +5,7 @@
 //! turned out wrong loses evidence. The rule for using a nickname is in
 //! [`crate::nicknames`].
 
-use super::{now_ms, Agent, Understood};
+use super::{now_ms, Agent, Interpreted};
 use crate::clarify::ClarOption;
 use crate::nicknames::{self, goes_to, phrase_key, targets, Nickname, Target};
 use crate::safety::Verdict;
@@ -114,7 +114,7 @@ impl Agent {
     /// words as going to a place nobody knows ("go to the brew room"), or
     /// to a place whose name the words only resemble: the question is then
     /// where the words' place is (the member's guess becomes unresolved).
-    pub(super) fn destination_reading(&self, u: &Understood) -> Option<ClarOption> {
+    pub(super) fn destination_reading(&self, u: &Interpreted) -> Option<ClarOption> {
         let consensus = &u.options.get(u.consensus)?.plan;
         let asks_only = !consensus.steps.is_empty()
             && consensus.steps.iter().all(|s| {
@@ -181,7 +181,7 @@ impl Agent {
     /// "No, I meant the brew room" with a name nobody knows: the corrected
     /// command with its place unresolved, to be asked about; "no, I meant
     /// the microwave": the corrected command driving to the object.
-    fn corrected_place(&self, u: &Understood) -> Option<ClarOption> {
+    fn corrected_place(&self, u: &Interpreted) -> Option<ClarOption> {
         let r = self.resolving.as_ref().filter(|r| r.by == "correction")?;
         let phrase = phrase_key(&u.text);
         if phrase.split(' ').count() > SPAN_WORDS || !can_be_nickname(&phrase) {
@@ -221,7 +221,7 @@ impl Agent {
     /// named the reading's doubtful place.
     pub(super) fn question_phrase(
         &self,
-        u: &Understood,
+        u: &Interpreted,
         verdict: &Verdict,
         reading: &Plan,
         place_doubt: bool,
