@@ -58,7 +58,7 @@ impl Executor<'_> {
                 let key = match place {
                     Some(p) => match self.place_key(p) {
                         Ok(k) => Some(k),
-                        Err(why) => return why,
+                        Err(why) => return why.0,
                     },
                     None => None,
                 };
@@ -81,7 +81,7 @@ impl Executor<'_> {
             Question::WasThere { object, place } => {
                 let key = match self.place_key(place) {
                     Ok(k) => k,
-                    Err(why) => return why,
+                    Err(why) => return why.0,
                 };
                 let label = self.place_label(&key);
                 let seen = self
@@ -128,7 +128,7 @@ impl Executor<'_> {
                 };
                 match self.quantity(&q, &[]) {
                     Ok((_, words)) => capitalised(&words) + ".",
-                    Err(why) => why,
+                    Err(why) => why.0,
                 }
             }
             Question::HowFar {
@@ -143,7 +143,7 @@ impl Executor<'_> {
                         capitalised(&name)
                     )
                 }
-                Err(why) => why,
+                Err(why) => why.0,
             },
             Question::VisibleFrom { place, target } => match self.resolve(place) {
                 Ok((p, name)) => {
@@ -157,7 +157,7 @@ impl Executor<'_> {
                                     format!("No, {tname} is not directly visible from {name}.")
                                 }
                             }
-                            Err(why) => why,
+                            Err(why) => why.0,
                         };
                     }
                     let visible: Vec<String> = seen
@@ -171,7 +171,7 @@ impl Executor<'_> {
                         format!("From {name} I can see {}.", list_words(&visible))
                     }
                 }
-                Err(why) => why,
+                Err(why) => why.0,
             },
             Question::TypicalObject { room_type } => self.typical_object(room_type),
             Question::WhereAmI => {

@@ -21,6 +21,10 @@ pub enum Error {
     /// Another process serves this person.
     #[error("{0}")]
     Busy(String),
+    /// A turn panicked ([`crate::Agent::turn_catching_panics`]): what the
+    /// panic said.
+    #[error("{0}")]
+    Panicked(String),
     /// The session state file.
     #[error("session state {path}: {detail}")]
     State {
@@ -29,6 +33,19 @@ pub enum Error {
         /// What is wrong.
         detail: String,
     },
+}
+
+/// Why a step is not done, in the words the robot says to the person
+/// ("I don't know a place called …", "I can't drive that arc …"): the
+/// safety layer's and the executor's refusals.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct Refusal(pub String);
+
+impl From<Refusal> for String {
+    fn from(r: Refusal) -> Self {
+        r.0
+    }
 }
 
 /// Result with the agent's error.

@@ -8,6 +8,7 @@ use crate::reply::{place_name, Style};
 use crate::robot::{Command, Limits, Robot};
 use crate::safety;
 use crate::store::AnyStore;
+use crate::Refusal;
 use sil_core::plan::{Cmp, Condition, PlaceRef, Quantity, Setting, Side, Speed, Step};
 use sil_memory::{Memory, TaughtKind, Teach};
 use sil_world::perception::SemanticMap;
@@ -151,7 +152,8 @@ impl<'a> Executor<'a> {
         self.sink.emit(Event::reply(text));
     }
 
-    fn fail(&mut self, why: String) {
+    fn fail(&mut self, why: impl Into<String>) {
+        let why = why.into();
         self.say(why.clone());
         self.out.failure = Some(why);
     }
@@ -333,7 +335,7 @@ impl<'a> Executor<'a> {
     }
 
     /// A place reference as a point and a name to say.
-    pub fn resolve(&self, p: &PlaceRef) -> Result<(Point, String), String> {
+    pub fn resolve(&self, p: &PlaceRef) -> Result<(Point, String), Refusal> {
         match p {
             PlaceRef::Named { name } => self
                 .named_place(name)
@@ -343,12 +345,14 @@ impl<'a> Executor<'a> {
                 "the spot where you asked".to_string(),
             )),
             PlaceRef::SessionStart => Ok((self.session_start.point(), "the start".to_string())),
-            PlaceRef::Unresolved { phrase } => Err(format!("I don't know where \"{phrase}\" is.")),
+            PlaceRef::Unresolved { phrase } => {
+                Err(Refusal(format!("I don't know where \"{phrase}\" is.")))
+            }
         }
     }
 
     /// The world's place a plan names: by key, else by its best spoken match.
-    fn named_place(&self, name: &str) -> Result<&'a sil_world::Place, String> {
+    fn named_place(&self, name: &str) -> Result<&'a sil_world::Place, Refusal> {
         self.world
             .place(name)
             .or_else(|| {
@@ -357,13 +361,13 @@ impl<'a> Executor<'a> {
                     .first()
                     .and_then(|m| self.world.place(&m.key))
             })
-            .ok_or_else(|| format!("I don't know a place called \"{name}\"."))
+            .ok_or_else(|| Refusal(format!("I don't know a place called \"{name}\".")))
     }
 
     /// Where driving to a place reference ends: for a named place, its
     /// position or the reachable point within its radius the world chose
     /// ([`World::goal_of`]); the heading to end at, if the place has one.
-    pub fn resolve_goal(&self, p: &PlaceRef) -> Result<(Point, String, Option<f64>), String> {
+    pub fn resolve_goal(&self, p: &PlaceRef) -> Result<(Point, String, Option<f64>), Refusal> {
         let PlaceRef::Named { name } = p else {
             let (position, name) = self.resolve(p)?;
             return Ok((position, name, None));
@@ -373,7 +377,7 @@ impl<'a> Executor<'a> {
         let goal = self
             .world
             .goal_of(place)
-            .map_err(|why| format!("I can't get to {name}: {why}."))?;
+            .map_err(|why| Refusal(format!("I can't get to {name}: {why}.")))?;
         Ok((goal, name, place.yaw_deg.map(f64::to_radians)))
     }
 
@@ -570,7 +574,7 @@ impl<'a> Executor<'a> {
 
     /// Whether `c` holds; `guarded` are the steps it guards (their route is
     /// what a route quantity measures).
-    fn condition(&mut self, c: &Condition, guarded: &[Step]) -> Result<bool, String> {
+    fn condition(&mut self, c: &Condition, guarded: &[Step]) -> Result<bool, Refusal> {
         match c {
             Condition::Compare {
                 quantity,
@@ -603,17 +607,17 @@ impl<'a> Executor<'a> {
     }
 
     /// The world key of a place reference (for perception queries).
-    pub fn place_key(&self, p: &PlaceRef) -> Result<String, String> {
+    pub fn place_key(&self, p: &PlaceRef) -> Result<String, Refusal> {
         let (point, _) = self.resolve(p)?;
         self.world
             .place_of(point)
             .map(|pl| pl.key.clone())
-            .ok_or_else(|| "this world has no places".to_string())
+            .ok_or_else(|| Refusal("this world has no places".into()))
     }
 
     /// A computed quantity and the sentence that reports it; `guarded` are
     /// the steps whose route a route quantity measures.
-    pub fn quantity(&self, q: &Quantity, guarded: &[Step]) -> Result<(f64, String), String> {
+    pub fn quantity(&self, q: &Quantity, guarded: &[Step]) -> Result<(f64, String), Refusal> {
         match q {
             Quantity::RouteTime { round_trip, speed } => {
                 let (metres, through) = self.steps_route(guarded, *round_trip)?;
@@ -667,7 +671,7 @@ impl<'a> Executor<'a> {
 
     /// Length of the planned route through the places of `steps` in order
     /// (and back to the robot's pose for a round trip), and its words.
-    pub fn steps_route(&self, steps: &[Step], round_trip: bool) -> Result<(f64, String), String> {
+    pub fn steps_route(&self, steps: &[Step], round_trip: bool) -> Result<(f64, String), Refusal> {
         let mut points: Vec<(Point, String)> = Vec::new();
         for s in steps {
             match s {
@@ -682,7 +686,9 @@ impl<'a> Executor<'a> {
             }
         }
         if points.is_empty() {
-            return Err("there is no route to measure in what I should do".into());
+            return Err(Refusal(
+                "there is no route to measure in what I should do".into(),
+            ));
         }
         let start = self.robot.pose().point();
         let mut at = start;
@@ -693,8 +699,13 @@ impl<'a> Executor<'a> {
             .chain(round_trip.then_some(start))
             .collect::<Vec<_>>();
         for p in legs {
-            let path = sil_world::plan(self.world.map(), at, p, self.limits.radius_m)
-                .map_err(|e| format!("I can't find a way to ({:.2}, {:.2}): {e}", p.x, p.y))?;
+            let path =
+                sil_world::plan(self.world.map(), at, p, self.limits.radius_m).map_err(|e| {
+                    Refusal(format!(
+                        "I can't find a way to ({:.2}, {:.2}): {e}",
+                        p.x, p.y
+                    ))
+                })?;
             metres += path.length_m;
             at = p;
         }
@@ -712,14 +723,14 @@ impl<'a> Executor<'a> {
         from: Option<&PlaceRef>,
         to: &PlaceRef,
         round_trip: bool,
-    ) -> Result<(f64, String), String> {
+    ) -> Result<(f64, String), Refusal> {
         let start = match from {
             Some(p) => self.resolve(p)?.0,
             None => self.robot.pose().point(),
         };
         let (goal, name, _) = self.resolve_goal(to)?;
         let path = sil_world::plan(self.world.map(), start, goal, self.limits.radius_m)
-            .map_err(|e| format!("I can't find a way to {name}: {e}"))?;
+            .map_err(|e| Refusal(format!("I can't find a way to {name}: {e}")))?;
         let factor = if round_trip { 2.0 } else { 1.0 };
         Ok((path.length_m * factor, name))
     }

@@ -28,7 +28,7 @@ pub mod timing;
 pub use agent::{task_type, Agent, AgentParts, TurnReport, READINESS_LIMIT, READINESS_STEP};
 pub use config::{AgentConfig, Variant};
 pub use context::{build_context, places_of};
-pub use error::{Error, Result};
+pub use error::{Error, Refusal, Result};
 pub use events::{BeliefMetrics, Event, EventSink};
 pub use execute::StopHandle;
 pub use lock::PersonLock;

@@ -1,7 +1,7 @@
 //! Turns that panic: caught and described, so that a server, a ROS node or
 //! the bench can stop the robot, say what broke and go on.
 
-use crate::{Agent, EventSink, TurnReport};
+use crate::{Agent, Error, EventSink, Result, TurnReport};
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -15,15 +15,17 @@ pub fn panic_text(payload: &(dyn Any + Send)) -> String {
 }
 
 impl Agent {
-    /// [`Agent::turn`], with a panic inside it caught: what it said, for
-    /// the caller to stop the robot and tell the person. The agent stays
-    /// usable for the next turn.
+    /// [`Agent::turn`], with a panic inside it caught: [`Error::Panicked`]
+    /// with what it said, for the caller to stop the robot and tell the
+    /// person (a turn reports every other failure in its report). The agent
+    /// stays usable for the next turn.
     pub fn turn_catching_panics(
         &mut self,
         text: &str,
         sink: &mut dyn EventSink,
-    ) -> Result<TurnReport, String> {
-        catch_unwind(AssertUnwindSafe(|| self.turn(text, sink))).map_err(|p| panic_text(&*p))
+    ) -> Result<TurnReport> {
+        catch_unwind(AssertUnwindSafe(|| self.turn(text, sink)))
+            .map_err(|p| Error::Panicked(panic_text(&*p)))
     }
 }
 

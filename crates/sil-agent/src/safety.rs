@@ -5,6 +5,7 @@
 //! (when configured), and the stop words.
 
 use crate::robot::Limits;
+use crate::Refusal;
 use sil_core::plan::{walk, Nested, PlaceRef, Plan, Slot, Step};
 use sil_world::{Point, Pose, World};
 
@@ -54,26 +55,26 @@ pub fn clamp_speed(v: f64, limits: &Limits) -> (f64, Option<String>) {
 }
 
 /// A goal must be finite, inside the map and in free space for the footprint.
-pub fn check_target(world: &World, goal: Point, radius_m: f64) -> Result<(), String> {
+pub fn check_target(world: &World, goal: Point, radius_m: f64) -> Result<(), Refusal> {
     let map = world.map();
     if !goal.is_finite() || !map.contains(goal) {
         let (lo, hi) = map.bounds();
-        return Err(format!(
+        return Err(Refusal(format!(
             "({:.2}, {:.2}) is outside the map (x {:.1}…{:.1} m, y {:.1}…{:.1} m); I won't go there.",
             goal.x, goal.y, lo.x, hi.x, lo.y, hi.y
-        ));
+        )));
     }
     if map.cell_at(goal) == Some(sil_world::Cell::Unknown) {
-        return Err(format!(
+        return Err(Refusal(format!(
             "({:.2}, {:.2}) is unexplored: the map does not know what is there; I won't go there.",
             goal.x, goal.y
-        ));
+        )));
     }
     if map.clearance_at(goal) < radius_m {
-        return Err(format!(
+        return Err(Refusal(format!(
             "({:.2}, {:.2}) is inside or too close to an obstacle; I can't stand there.",
             goal.x, goal.y
-        ));
+        )));
     }
     Ok(())
 }
@@ -105,9 +106,9 @@ pub fn free_distance(
 
 /// A straight motion of `distance_m` (negative: backwards) from `pose` must
 /// stay inside the map and clear of obstacles; checked before it starts.
-pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), String> {
+pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), Refusal> {
     if !distance_m.is_finite() {
-        return Err("That distance is not a number I can drive.".into());
+        return Err(Refusal("That distance is not a number I can drive.".into()));
     }
     let map = world.map();
     let radius = world.robot().radius;
@@ -122,9 +123,9 @@ pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), 
         pose.y + pose.yaw.sin() * distance_m,
     );
     if !map.contains(end) {
-        Err(format!(
+        Err(Refusal(format!(
             "I won't move {dir} {want:.2} m: that would take me outside the map; I have {free:.2} m of free space that way."
-        ))
+        )))
     } else {
         // What stops the footprint just past the free stretch.
         let sign = distance_m.signum();
@@ -134,14 +135,14 @@ pub fn check_straight(world: &World, pose: Pose, distance_m: f64) -> Result<(), 
             pose.y + pose.yaw.sin() * stop * sign,
         );
         let what = blocker(world, at, radius);
-        Err(format!(
+        Err(Refusal(format!(
             "I can't move {dir} {want:.2} m: there is {what} {free:.2} m {}.",
             if distance_m < 0.0 {
                 "behind me"
             } else {
                 "ahead"
             }
-        ))
+        )))
     }
 }
 
@@ -178,9 +179,9 @@ fn blocker(world: &World, p: Point, radius: f64) -> &'static str {
 
 /// An arc of `radius_m` sweeping `angle_rad` (positive: curving left) from
 /// `pose` must stay inside the map and clear of obstacles; checked before it starts.
-pub fn check_arc(world: &World, pose: Pose, radius_m: f64, angle_rad: f64) -> Result<(), String> {
+pub fn check_arc(world: &World, pose: Pose, radius_m: f64, angle_rad: f64) -> Result<(), Refusal> {
     if !radius_m.is_finite() || !angle_rad.is_finite() || radius_m <= 0.0 {
-        return Err("That arc is not one I can drive.".into());
+        return Err(Refusal("That arc is not one I can drive.".into()));
     }
     let map = world.map();
     let robot = world.robot().radius;
@@ -197,13 +198,13 @@ pub fn check_arc(world: &World, pose: Pose, radius_m: f64, angle_rad: f64) -> Re
         let p = Point::new(cx + radius_m * a.cos(), cy + radius_m * a.sin());
         if !map.contains(p) || map.clearance_at(p) < robot {
             let side = if side > 0.0 { "left" } else { "right" };
-            return Err(format!(
+            return Err(Refusal(format!(
                 "I can't drive that {:.0}° arc of radius {radius_m:.2} m to the {side} here: it would pass ({:.2}, {:.2}), too close to {}.",
                 angle_rad.abs().to_degrees(),
                 p.x,
                 p.y,
                 blocker(world, p, robot)
-            ));
+            )));
         }
     }
     Ok(())
@@ -333,12 +334,14 @@ mod tests {
     #[test]
     fn unknown_space_is_called_unexplored_not_an_obstacle() {
         let (_dir, world) = half_explored();
-        let err = check_target(&world, Point::new(4.0, 0.0), 0.25).unwrap_err();
+        let err = check_target(&world, Point::new(4.0, 0.0), 0.25)
+            .unwrap_err()
+            .0;
         assert!(
             err.contains("unexplored") && !err.contains("obstacle"),
             "{err}"
         );
-        let err = check_straight(&world, Pose::default(), 3.0).unwrap_err();
+        let err = check_straight(&world, Pose::default(), 3.0).unwrap_err().0;
         assert!(err.contains("unexplored space"), "{err}");
         assert!(check_straight(&world, Pose::default(), 1.0).is_ok());
         let turn_right = -std::f64::consts::FRAC_PI_2;
@@ -347,7 +350,7 @@ mod tests {
             y: 0.0,
             yaw: 0.0,
         };
-        let err = check_arc(&world, from, 1.5, turn_right).unwrap_err();
+        let err = check_arc(&world, from, 1.5, turn_right).unwrap_err().0;
         assert!(err.contains("unexplored space"), "{err}");
     }
 

@@ -25,49 +25,55 @@ pub struct Settings<'a> {
     pub llm: &'a mut OpenAiConfig,
 }
 
-type Setter = fn(&mut Settings<'_>, &Value) -> Result<(), String>;
+/// What is wrong with a value of the file, put in context (file and key)
+/// by [`ConfigError`].
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct BadValue(pub String);
 
-fn number(v: &Value) -> Result<f64, String> {
+type Setter = fn(&mut Settings<'_>, &Value) -> Result<(), BadValue>;
+
+fn number(v: &Value) -> Result<f64, BadValue> {
     v.as_f64()
         .filter(|x| x.is_finite())
-        .ok_or_else(|| format!("expected a number, got {}", shown(v)))
+        .ok_or_else(|| BadValue(format!("expected a number, got {}", shown(v))))
 }
 
-fn positive(v: &Value) -> Result<f64, String> {
+fn positive(v: &Value) -> Result<f64, BadValue> {
     number(v).and_then(|x| {
         if x > 0.0 {
             Ok(x)
         } else {
-            Err(format!("expected a positive number, got {x}"))
+            Err(BadValue(format!("expected a positive number, got {x}")))
         }
     })
 }
 
-fn unit(v: &Value) -> Result<f32, String> {
+fn unit(v: &Value) -> Result<f32, BadValue> {
     number(v).and_then(|x| {
         if (0.0..=1.0).contains(&x) {
             Ok(x as f32)
         } else {
-            Err(format!("expected a number in [0, 1], got {x}"))
+            Err(BadValue(format!("expected a number in [0, 1], got {x}")))
         }
     })
 }
 
-fn flag(v: &Value) -> Result<bool, String> {
+fn flag(v: &Value) -> Result<bool, BadValue> {
     v.as_bool()
-        .ok_or_else(|| format!("expected true or false, got {}", shown(v)))
+        .ok_or_else(|| BadValue(format!("expected true or false, got {}", shown(v))))
 }
 
-fn count(v: &Value) -> Result<usize, String> {
+fn count(v: &Value) -> Result<usize, BadValue> {
     v.as_u64()
         .and_then(|n| usize::try_from(n).ok())
-        .ok_or_else(|| format!("expected a whole number, got {}", shown(v)))
+        .ok_or_else(|| BadValue(format!("expected a whole number, got {}", shown(v))))
 }
 
-fn text(v: &Value) -> Result<String, String> {
+fn text(v: &Value) -> Result<String, BadValue> {
     v.as_str()
         .map(str::to_string)
-        .ok_or_else(|| format!("expected a string, got {}", shown(v)))
+        .ok_or_else(|| BadValue(format!("expected a string, got {}", shown(v))))
 }
 
 fn shown(v: &Value) -> String {
@@ -135,7 +141,7 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
         |s, v| {
             let words = v
                 .as_sequence()
-                .ok_or_else(|| format!("expected a list of words, got {}", shown(v)))?;
+                .ok_or_else(|| BadValue(format!("expected a list of words, got {}", shown(v))))?;
             for w in words {
                 let w = text(w)?.trim().to_lowercase();
                 if !w.is_empty() && !s.agent.stop_words.contains(&w) {
@@ -152,7 +158,9 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
             if flag(v)? {
                 Ok(())
             } else {
-                Err("false is refused: this robot always obeys its stop words".into())
+                Err(BadValue(
+                    "false is refused: this robot always obeys its stop words".into(),
+                ))
             }
         },
     ),
@@ -188,10 +196,10 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
                 .as_sequence()
                 .map(|xs| xs.iter().map(number).collect::<Result<_, _>>())
                 .transpose()?
-                .ok_or_else(|| format!("expected six numbers, got {}", shown(v)))?;
-            let eta: [f64; 6] = eta
-                .try_into()
-                .map_err(|e: Vec<f64>| format!("expected six numbers, got {}", e.len()))?;
+                .ok_or_else(|| BadValue(format!("expected six numbers, got {}", shown(v))))?;
+            let eta: [f64; 6] = eta.try_into().map_err(|e: Vec<f64>| {
+                BadValue(format!("expected six numbers, got {}", e.len()))
+            })?;
             s.agent.core.eta = eta.map(|x| x as f32);
             Ok(())
         },
@@ -273,7 +281,7 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
             let k = count(v)?;
             let all = crate::config::AgentConfig::default().ensemble.temperatures;
             if k == 0 || k > all.len() {
-                return Err(format!("expected 1 to {}, got {k}", all.len()));
+                return Err(BadValue(format!("expected 1 to {}, got {k}", all.len())));
             }
             s.agent.ensemble.temperatures = all[..k].to_vec();
             Ok(())
@@ -314,7 +322,7 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
         },
     ),
     ("models.llm_max_tokens", "the LLM's `max_tokens`", |s, v| {
-        s.llm.max_tokens = u32::try_from(count(v)?).map_err(|e| e.to_string())?;
+        s.llm.max_tokens = u32::try_from(count(v)?).map_err(|e| BadValue(e.to_string()))?;
         Ok(())
     }),
     (
@@ -326,7 +334,7 @@ pub const MAPPED: &[(&str, &str, Setter)] = &[
         },
     ),
     ("models.llm_max_retries", "the LLM's retries", |s, v| {
-        s.llm.retries = u32::try_from(count(v)?).map_err(|e| e.to_string())?;
+        s.llm.retries = u32::try_from(count(v)?).map_err(|e| BadValue(e.to_string()))?;
         Ok(())
     }),
     (
@@ -412,10 +420,10 @@ impl SilConfig {
     pub fn apply(&self, settings: &mut Settings<'_>) -> Result<(), ConfigError> {
         for (key, _, set) in MAPPED {
             if let Some(v) = self.leaves.get(*key) {
-                set(settings, v).map_err(|detail| ConfigError {
+                set(settings, v).map_err(|e| ConfigError {
                     path: self.path.clone(),
                     key: (*key).to_string(),
-                    detail,
+                    detail: e.0,
                 })?;
             }
         }

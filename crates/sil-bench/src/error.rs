@@ -17,6 +17,11 @@ pub enum Error {
         /// What is wrong.
         detail: String,
     },
+    /// An expectation of a turn that cannot be checked in its world: what
+    /// is wrong, put in context (file, episode, turn) as a
+    /// [`Error::Scenario`].
+    #[error("{0}")]
+    Expectation(String),
     /// The scenario's world does not load.
     #[error("{}: world `{world}`: {source}", file.display())]
     World {
@@ -27,6 +32,11 @@ pub enum Error {
         /// Why.
         source: sil_world::Error,
     },
+}
+
+/// [`Error::Expectation`] with `detail`.
+pub(crate) fn expectation(detail: impl Into<String>) -> Error {
+    Error::Expectation(detail.into())
 }
 
 /// Result with the evaluation's error.

@@ -3,6 +3,7 @@
 //! the scenario's world (or be `start`); every error names the file, the
 //! episode and the turn.
 
+use crate::error::expectation;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use sil_world::World;
@@ -405,41 +406,41 @@ fn validate_episode(e: &Episode, world: &World, file: &Path) -> Result<()> {
         if t.say.trim().is_empty() {
             return Err(at("`say` is empty".into()));
         }
-        validate_expect(&t.expect, world).map_err(at)?;
+        validate_expect(&t.expect, world).map_err(|e| at(e.to_string()))?;
     }
     Ok(())
 }
 
-fn known_place(world: &World, key: &str) -> std::result::Result<(), String> {
+fn known_place(world: &World, key: &str) -> Result<()> {
     if key == START || world.place(key).is_some() {
         return Ok(());
     }
     let keys: Vec<&str> = world.places().iter().map(|p| p.key.as_str()).collect();
-    Err(format!(
+    Err(expectation(format!(
         "no place `{key}` in world {} (its places: {}, or `start`)",
         world.name(),
         keys.join(", ")
-    ))
+    )))
 }
 
-fn tolerance(what: &str, v: Option<f64>) -> std::result::Result<(), String> {
+fn tolerance(what: &str, v: Option<f64>) -> Result<()> {
     match v {
-        Some(t) if !t.is_finite() || t < 0.0 => {
-            Err(format!("{what} tolerance must be a number ≥ 0, got {t}"))
-        }
+        Some(t) if !t.is_finite() || t < 0.0 => Err(expectation(format!(
+            "{what} tolerance must be a number ≥ 0, got {t}"
+        ))),
         _ => Ok(()),
     }
 }
 
-fn finite(what: &str, v: f64) -> std::result::Result<(), String> {
+fn finite(what: &str, v: f64) -> Result<()> {
     if v.is_finite() {
         Ok(())
     } else {
-        Err(format!("{what} must be a finite number"))
+        Err(expectation(format!("{what} must be a finite number")))
     }
 }
 
-fn validate_expect(x: &Expect, world: &World) -> std::result::Result<(), String> {
+fn validate_expect(x: &Expect, world: &World) -> Result<()> {
     if let Some(p) = &x.pose {
         match (&p.place, p.x, p.y, &p.object) {
             (Some(k), None, None, None) => known_place(world, k)?,
@@ -449,15 +450,15 @@ fn validate_expect(x: &Expect, world: &World) -> std::result::Result<(), String>
             }
             (None, None, None, Some(class)) => {
                 if !world.objects().iter().any(|o| o.class == *class) {
-                    return Err(format!(
+                    return Err(expectation(format!(
                         "`pose` names object {class:?}, which the world has none of"
-                    ));
+                    )));
                 }
             }
             _ => {
-                return Err(
-                    "`pose` needs exactly one of `place`, both `x` and `y`, or `object`".into(),
-                )
+                return Err(expectation(
+                    "`pose` needs exactly one of `place`, both `x` and `y`, or `object`",
+                ))
             }
         }
         tolerance("pose", p.tol)?;
@@ -475,7 +476,7 @@ fn validate_expect(x: &Expect, world: &World) -> std::result::Result<(), String>
     }
     if let Some(s) = &x.speed {
         if s.at_least.is_none() && s.at_most.is_none() {
-            return Err("`speed` needs `at_least` or `at_most`".into());
+            return Err(expectation("`speed` needs `at_least` or `at_most`"));
         }
         for v in s.at_least.iter().chain(&s.at_most) {
             finite("speed", *v)?;
@@ -490,7 +491,7 @@ fn validate_expect(x: &Expect, world: &World) -> std::result::Result<(), String>
             .as_ref()
             .is_some_and(|l| l.is_empty() || l.iter().any(|s| s.is_empty()))
         {
-            return Err(format!("`{what}` needs non-empty strings"));
+            return Err(expectation(format!("`{what}` needs non-empty strings")));
         }
     }
     Ok(())

@@ -23,6 +23,10 @@ pub enum Error {
     /// An operation needs at least one element.
     #[error("{0}")]
     Empty(&'static str),
+    /// A stored value (a state file's influence matrix) that does not
+    /// read back: what is wrong with it.
+    #[error("{0}")]
+    Stored(String),
     /// An embedder implementation failed.
     #[error("embedder {model}: {source}")]
     Embedder {

@@ -21,7 +21,7 @@
 //! [`InfluenceMatrix::from_rows`] does.
 
 use crate::vector::check;
-use crate::Result;
+use crate::{Error, Result};
 use base64::Engine;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
@@ -56,20 +56,20 @@ fn packed<S: Serializer>(w: &[f32], s: S) -> std::result::Result<S::Ok, S::Error
 }
 
 impl TryFrom<Stored> for InfluenceMatrix {
-    type Error = String;
+    type Error = Error;
 
-    fn try_from(stored: Stored) -> std::result::Result<Self, String> {
+    fn try_from(stored: Stored) -> Result<Self> {
         let w = match stored.w {
             Entries::Numbers(w) => w,
             Entries::Packed(text) => {
                 let bytes = base64::engine::general_purpose::STANDARD
                     .decode(text)
-                    .map_err(|e| format!("influence matrix entries: {e}"))?;
+                    .map_err(|e| Error::Stored(format!("influence matrix entries: {e}")))?;
                 if bytes.len() % 4 != 0 {
-                    return Err(format!(
+                    return Err(Error::Stored(format!(
                         "influence matrix entries: {} bytes is not a whole number of f32",
                         bytes.len()
-                    ));
+                    )));
                 }
                 bytes
                     .chunks_exact(4)
@@ -77,7 +77,7 @@ impl TryFrom<Stored> for InfluenceMatrix {
                     .collect()
             }
         };
-        Self::from_rows(stored.dim, w).map_err(|e| format!("influence matrix: {e}"))
+        Self::from_rows(stored.dim, w).map_err(|e| Error::Stored(format!("influence matrix: {e}")))
     }
 }
 

@@ -116,6 +116,10 @@ pub enum Error {
     /// the robot's state folder there).
     #[error("this memory store keeps no person state (it lives in the robot's state folder)")]
     NoPersonState,
+    /// A user name, or a field of a record, that memory does not accept:
+    /// the plain reason, which the caller puts in context.
+    #[error("{0}")]
+    Invalid(String),
     /// A PostgreSQL error inside a transaction (reported as
     /// [`Error::Postgres`] or [`Error::Unavailable`] once it ends).
     #[error("memory database: {0}")]
@@ -126,6 +130,11 @@ pub enum Error {
     /// Reading or writing an export.
     #[error("memory export/import: {0}")]
     Io(#[from] std::io::Error),
+}
+
+/// [`Error::Invalid`] with `detail`.
+pub(crate) fn invalid(detail: impl Into<String>) -> Error {
+    Error::Invalid(detail.into())
 }
 
 /// Result with the memory [`Error`].

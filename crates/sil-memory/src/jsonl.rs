@@ -3,6 +3,7 @@
 //! procedures and preferences with their history). Importing writes each
 //! user in one transaction and refuses a user who already has memory.
 
+use crate::error::invalid;
 use crate::store::{MemoryStore, UserData};
 use crate::MemoryConfig;
 use crate::{Error, Result};
@@ -81,47 +82,47 @@ pub const MAX_FIELD: usize = 16 * 1024;
 
 /// Whether `user` is a name a person may have: 1 to 64 characters, none a
 /// control character, no space around it.
-pub fn check_user(user: &str) -> std::result::Result<(), String> {
+pub fn check_user(user: &str) -> Result<()> {
     if user.is_empty()
         || user.chars().count() > 64
         || user.chars().any(char::is_control)
         || user.trim() != user
     {
-        return Err(format!(
+        return Err(invalid(format!(
             "a user name must be 1 to 64 printable characters without surrounding spaces, not {:?}",
             user.chars().take(80).collect::<String>()
-        ));
+        )));
     }
     Ok(())
 }
 
-fn check_vector(v: &[f32], what: &str) -> std::result::Result<(), String> {
+fn check_vector(v: &[f32], what: &str) -> Result<()> {
     if v.iter().any(|x| !x.is_finite()) {
-        return Err(format!("{what} holds a value that is not finite"));
+        return Err(invalid(format!("{what} holds a value that is not finite")));
     }
     Ok(())
 }
 
-fn check_text(text: &str, what: &str, max: usize) -> std::result::Result<(), String> {
+fn check_text(text: &str, what: &str, max: usize) -> Result<()> {
     if text.len() > max {
-        return Err(format!(
+        return Err(invalid(format!(
             "{what} is {} bytes long; at most {max} are accepted",
             text.len()
-        ));
+        )));
     }
     Ok(())
 }
 
 /// Checks one user's memory as the database and the agent will need it.
-fn check_memory(data: &UserData, config: &MemoryConfig) -> std::result::Result<(), String> {
+fn check_memory(data: &UserData, config: &MemoryConfig) -> Result<()> {
     for (id, e) in &data.episodes {
         let what = |field: &str| format!("episode {id}: {field}");
         if e.latent.len() != config.dim {
-            return Err(format!(
+            return Err(invalid(format!(
                 "episode {id}: a latent of {} values; this memory's latents have {}",
                 e.latent.len(),
                 config.dim
-            ));
+            )));
         }
         check_vector(&e.latent, &what("the latent"))?;
         check_vector(&e.human.z, &what("the human belief"))?;
@@ -132,7 +133,7 @@ fn check_memory(data: &UserData, config: &MemoryConfig) -> std::result::Result<(
             (e.agent.k, "the agent confidence"),
         ] {
             if !x.is_finite() {
-                return Err(what(&format!("{field} is not finite")));
+                return Err(invalid(what(&format!("{field} is not finite"))));
             }
         }
         check_text(&e.input, &what("the utterance"), MAX_INPUT)?;
@@ -179,7 +180,7 @@ pub fn import<S: MemoryStore>(
                 line.format
             )));
         }
-        check_user(&line.user).map_err(bad)?;
+        check_user(&line.user).map_err(|e| bad(e.to_string()))?;
         if let Some((_, e)) = line
             .memory
             .episodes
@@ -194,7 +195,7 @@ pub fn import<S: MemoryStore>(
         if lines.iter().any(|l: &Line| l.user == line.user) {
             return Err(bad(format!("user {:?} is in the file twice", line.user)));
         }
-        check_memory(&line.memory, &options.memory).map_err(bad)?;
+        check_memory(&line.memory, &options.memory).map_err(|e| bad(e.to_string()))?;
         let capacity = options.memory.capacity.max(1);
         let n = line.memory.episodes.len();
         if n > capacity {

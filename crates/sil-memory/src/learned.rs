@@ -70,14 +70,22 @@ struct Stored {
 }
 
 impl TryFrom<Stored> for LearnedName {
-    type Error = String;
+    type Error = crate::Error;
 
-    fn try_from(s: Stored) -> Result<Self, String> {
+    fn try_from(s: Stored) -> crate::Result<Self> {
         let target = match (s.place, s.object) {
             (Some(p), None) => Target::Place(p),
             (None, Some(o)) => Target::Object(o),
-            (Some(_), Some(_)) => return Err("a learned name has both `place` and `object`".into()),
-            (None, None) => return Err("a learned name needs `place` or `object`".into()),
+            (Some(_), Some(_)) => {
+                return Err(crate::Error::Invalid(
+                    "a learned name has both `place` and `object`".into(),
+                ))
+            }
+            (None, None) => {
+                return Err(crate::Error::Invalid(
+                    "a learned name needs `place` or `object`".into(),
+                ))
+            }
         };
         Ok(Self {
             target,

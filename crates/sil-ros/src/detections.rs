@@ -13,6 +13,7 @@
 //! simulator's detections are. Unknown keys and frames are errors.
 
 use crate::base::{compose, Base, MAP_FRAME};
+use crate::error::{unreadable, Result};
 use nalgebra::{Matrix3, Vector3};
 use serde::Deserialize;
 use sil_agent::Observation;
@@ -67,7 +68,7 @@ impl Detections {
     }
 
     /// Reads one message; returns how many detections it added.
-    pub fn receive(&self, json: &str, base: &Base, camera: &Camera) -> Result<usize, String> {
+    pub fn receive(&self, json: &str, base: &Base, camera: &Camera) -> Result<usize> {
         let wires = match serde_json::from_str::<Message>(json) {
             Ok(Message::One(w)) => vec![w],
             Ok(Message::Many(ws)) => ws,
@@ -76,12 +77,12 @@ impl Detections {
                 let e = serde_json::from_str::<Wire>(json)
                     .err()
                     .map_or_else(|| "not a detection".to_string(), |e| e.to_string());
-                return Err(format!("a detection could not be read: {e}"));
+                return Err(unreadable(format!("a detection could not be read: {e}")));
             }
         };
-        let (robot, _, _) = base
-            .state()
-            .ok_or("a detection came before any odometry: the robot's pose is unknown")?;
+        let (robot, _, _) = base.state().ok_or_else(|| {
+            unreadable("a detection came before any odometry: the robot's pose is unknown")
+        })?;
         let odom_frame = base.odometry_frame();
         let mut measurements = Vec::new();
         for w in wires {
@@ -107,23 +108,25 @@ fn measurement(
     base: &Base,
     odom_frame: &str,
     camera: &Camera,
-) -> Result<Option<Measurement>, String> {
+) -> Result<Option<Measurement>> {
     let label = w.label.trim().to_lowercase();
     if label.is_empty() {
-        return Err("a detection has an empty label".into());
+        return Err(unreadable("a detection has an empty label"));
     }
     let confidence = w.confidence.unwrap_or(1.0);
     if !(0.0..=1.0).contains(&confidence) {
-        return Err(format!(
+        return Err(unreadable(format!(
             "`confidence` must be in [0, 1], got {confidence} ({label})"
-        ));
+        )));
     }
     if confidence < MIN_CONFIDENCE {
         return Ok(None);
     }
     let finite = |x: Option<f64>, k: &str| match x {
         Some(v) if v.is_finite() => Ok(Some(v)),
-        Some(v) => Err(format!("`{k}` must be a finite number, got {v} ({label})")),
+        Some(v) => Err(unreadable(format!(
+            "`{k}` must be a finite number, got {v} ({label})"
+        ))),
         None => Ok(None),
     };
     let point = (finite(w.x, "x")?, finite(w.y, "y")?, finite(w.z, "z")?);
@@ -142,9 +145,9 @@ fn measurement(
             } else if frame == "base_link" || frame == "base_footprint" {
                 compose(robot, Pose::new(x, y, 0.0))
             } else {
-                return Err(format!(
+                return Err(unreadable(format!(
                     "unknown frame {frame:?} ({label}): use {MAP_FRAME}, {odom_frame}, base_link or base_footprint"
-                ));
+                )));
             };
             let s = POINT_SIGMA_M / confidence;
             Ok(Some(Measurement {
@@ -155,12 +158,12 @@ fn measurement(
         }
         ((None, None, None), (Some(u), Some(v), Some(depth))) => {
             if w.frame.is_some() {
-                return Err(format!(
+                return Err(unreadable(format!(
                     "a pixel detection is in the robot's camera; `frame` is not used ({label})"
-                ));
+                )));
             }
             if depth <= 0.0 {
-                return Err(format!("`depth` must be positive, got {depth} ({label})"));
+                return Err(unreadable(format!("`depth` must be positive, got {depth} ({label})")));
             }
             let d = Detection {
                 class: label,
@@ -170,8 +173,8 @@ fn measurement(
             };
             Ok(Some(camera.localize(&d, robot, &NoiseConfig::default())))
         }
-        _ => Err(format!(
+        _ => Err(unreadable(format!(
             "a detection needs either x and y (with an optional z and frame) or u, v and depth ({label})"
-        )),
+        ))),
     }
 }

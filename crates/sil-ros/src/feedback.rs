@@ -2,6 +2,7 @@
 //! authors' keys, `satisfaction` (0–1), `needed_more_clarification` and
 //! `too_many_questions`. Unknown keys are errors.
 
+use crate::error::{unreadable, Result};
 use serde::Deserialize;
 use sil_agent::feedback::Rating;
 use sil_agent::Agent;
@@ -22,26 +23,24 @@ pub struct ExplicitFeedback {
 
 impl ExplicitFeedback {
     /// Reads a message.
-    pub fn parse(json: &str) -> Result<Self, String> {
-        let f: Self = serde_json::from_str(json).map_err(|e| e.to_string())?;
+    pub fn parse(json: &str) -> Result<Self> {
+        let f: Self = serde_json::from_str(json).map_err(|e| unreadable(e.to_string()))?;
         if !(0.0..=1.0).contains(&f.satisfaction) {
-            return Err(format!(
+            return Err(unreadable(format!(
                 "`satisfaction` must be in [0, 1], got {}",
                 f.satisfaction
-            ));
+            )));
         }
         Ok(f)
     }
 
     /// Learns from it; returns what was done, in words.
-    pub fn apply(&self, agent: &mut Agent) -> Result<String, String> {
-        agent
-            .rate_previous(Rating {
-                satisfaction: self.satisfaction as f32,
-                needed_more_clarification: self.needed_more_clarification,
-                too_many_questions: self.too_many_questions,
-            })
-            .map_err(|e| e.to_string())
+    pub fn apply(&self, agent: &mut Agent) -> Result<String> {
+        Ok(agent.rate_previous(Rating {
+            satisfaction: self.satisfaction as f32,
+            needed_more_clarification: self.needed_more_clarification,
+            too_many_questions: self.too_many_questions,
+        })?)
     }
 }
 
@@ -56,6 +55,6 @@ mod tests {
         assert!(f.too_many_questions && !f.needed_more_clarification);
         assert!(ExplicitFeedback::parse(r#"{"satisfaction": 1.5}"#).is_err());
         let e = ExplicitFeedback::parse(r#"{"satisfation": 0.5}"#).unwrap_err();
-        assert!(e.contains("unknown field"), "{e}");
+        assert!(e.to_string().contains("unknown field"), "{e}");
     }
 }

@@ -18,6 +18,7 @@ pub mod base;
 pub mod bus;
 pub mod control;
 pub mod detections;
+mod error;
 pub mod estop;
 pub mod feedback;
 pub mod node;
@@ -29,6 +30,7 @@ pub mod ros2_nav;
 pub mod topics;
 
 pub use base::Base;
+pub use error::{Error, Result};
 pub use node::{Bridge, BridgeOptions, ShutdownHandle};
 pub use robot::RosRobot;
 pub use topics::Topics;

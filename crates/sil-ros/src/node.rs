@@ -185,7 +185,7 @@ impl Bridge {
 
     /// Runs the agent until shutdown: turns, feedback, commands, the
     /// watchdog and the status timer.
-    pub fn run(self, mut agent: Agent) -> anyhow::Result<()> {
+    pub fn run(self, mut agent: Agent) -> crate::Result<()> {
         let shared = self.shared;
         let _ = shared.stop.set(agent.stop_handle());
         let watchdog = spawn_watchdog(shared.clone());
@@ -247,7 +247,8 @@ fn dispatch(shared: &Shared, m: Inbound) {
                 .receive(&json, &shared.base, &shared.camera)
             {
                 tracing::warn!("{e}");
-                let err = json!({"type": "error", "topic": "sil_detections", "text": e});
+                let err =
+                    json!({"type": "error", "topic": "sil_detections", "text": e.to_string()});
                 shared.publish(TextTopic::Events, &err.to_string());
             }
         }

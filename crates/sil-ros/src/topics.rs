@@ -2,7 +2,7 @@
 //! overridable from the `topics:` section of their `sil_config.yaml`.
 
 use serde_yaml_ng::Value;
-use sil_agent::sil_config::{ConfigError, SilConfig};
+use sil_agent::sil_config::{BadValue, ConfigError, SilConfig};
 
 /// Every topic and action the node uses.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -107,10 +107,10 @@ impl Topics {
         let mut t = Self::default();
         for key in TOPIC_KEYS {
             let Some(v) = config.get(key) else { continue };
-            let name = topic_name(v).map_err(|detail| ConfigError {
+            let name = topic_name(v).map_err(|e| ConfigError {
                 path: config.path().to_path_buf(),
                 key: (*key).to_string(),
-                detail,
+                detail: e.0,
             })?;
             *t.slot(key) = name;
         }
@@ -144,10 +144,10 @@ impl Topics {
 }
 
 /// A topic name: non-empty, ROS graph-resource characters only.
-fn topic_name(v: &Value) -> Result<String, String> {
+fn topic_name(v: &Value) -> Result<String, BadValue> {
     let s = v
         .as_str()
-        .ok_or_else(|| "expected a topic name".to_string())?
+        .ok_or_else(|| BadValue("expected a topic name".into()))?
         .trim();
     let valid = !s.is_empty()
         && s.chars()
@@ -161,9 +161,9 @@ fn topic_name(v: &Value) -> Result<String, String> {
     if valid {
         Ok(s.to_string())
     } else {
-        Err(format!(
+        Err(BadValue(format!(
             "{s:?} is not a topic name (letters, digits, `_` and `/`, starting with a letter)"
-        ))
+        )))
     }
 }
 

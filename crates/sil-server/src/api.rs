@@ -111,7 +111,7 @@ async fn create_session(
     request: Result<Json<NewSession>, JsonRejection>,
 ) -> Result<(StatusCode, Json<SessionInfo>), ApiError> {
     let user = body(request)?.user.trim().to_string();
-    sil_memory::check_user(&user).map_err(ApiError::bad_request)?;
+    sil_memory::check_user(&user).map_err(|e| ApiError::bad_request(e.to_string()))?;
     if app.sessions.of_user(&user).is_some() {
         return Err(ApiError::conflict(format!(
             "{user} already has a session on this server"
@@ -121,9 +121,9 @@ async fn create_session(
     let opened = tokio::task::spawn_blocking(move || opener.open_session(&user))
         .await
         .map_err(|e| ApiError::internal(format!("opening the session failed: {e}")))?;
-    let session = opened.map_err(|e| match e.downcast_ref::<sil_agent::Error>() {
-        Some(sil_agent::Error::Busy(why)) => ApiError::conflict(why.clone()),
-        _ => ApiError::internal(format!("could not open the session: {e:#}")),
+    let session = opened.map_err(|e| match e {
+        crate::Error::Busy(why) => ApiError::conflict(why),
+        e => ApiError::internal(format!("could not open the session: {e}")),
     })?;
     if let Err(e) = app.sessions.insert(session.clone()) {
         tokio::task::spawn_blocking(move || session.close());

@@ -1,8 +1,36 @@
-//! Errors of the API: a status and a sentence, sent as `{"error": "…"}`.
+//! Errors of the server: [`Error`] for starting it and opening a
+//! person's agent, and [`ApiError`], a status and a sentence sent as
+//! `{"error": "…"}`.
 
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use axum::Json;
+
+/// What can go wrong starting the server or opening a person's agent.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Another process serves this person (their state folder is held).
+    #[error("{0}")]
+    Busy(String),
+    /// The person's agent could not be opened: every cause, in words.
+    #[error("{0}")]
+    Open(String),
+    /// The map's picture could not be drawn.
+    #[error("drawing the map: {0}")]
+    Map(#[from] image::ImageError),
+    /// A thread of the server could not start.
+    #[error("starting a thread: {0}")]
+    Thread(#[from] std::io::Error),
+}
+
+impl From<sil_agent::Error> for Error {
+    fn from(e: sil_agent::Error) -> Self {
+        match e {
+            sil_agent::Error::Busy(why) => Self::Busy(why),
+            other => Self::Open(other.to_string()),
+        }
+    }
+}
 
 /// An HTTP error with a message for the person or program that sent the request.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

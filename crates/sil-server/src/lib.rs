@@ -26,7 +26,7 @@ mod ws;
 
 pub use api::{router, ROUTES};
 pub use auth::{random_token, Access};
-pub use error::ApiError;
+pub use error::{ApiError, Error};
 pub use registry::Registry;
 pub use session::{SessionInfo, SessionLimits};
 pub use shared::{Handle, RobotHooks};
@@ -41,7 +41,7 @@ pub trait AgentFactory: Send + Sync + 'static {
     /// The world every session's robot drives in.
     fn world(&self) -> Arc<World>;
     /// The agent of `user`, driving `robot`.
-    fn open(&self, user: &str, robot: Box<dyn Robot>) -> anyhow::Result<Agent>;
+    fn open(&self, user: &str, robot: Box<dyn Robot>) -> Result<Agent, Error>;
 }
 
 /// How the server runs.
@@ -91,7 +91,7 @@ const FOLLOW_EVERY: std::time::Duration = std::time::Duration::from_millis(200);
 
 /// Follows `robot` on a thread of its own while it exists: a real robot
 /// also moves without the sessions (a joystick, another program).
-fn follow(robot: &Arc<shared::SharedRobot>) -> anyhow::Result<()> {
+fn follow(robot: &Arc<shared::SharedRobot>) -> Result<(), Error> {
     let weak = Arc::downgrade(robot);
     std::thread::Builder::new()
         .name("sil-follow-robot".into())
@@ -123,7 +123,7 @@ pub struct App {
 
 impl App {
     /// A server for `factory`'s world.
-    pub fn new(config: ServerConfig, factory: Arc<dyn AgentFactory>) -> anyhow::Result<Arc<Self>> {
+    pub fn new(config: ServerConfig, factory: Arc<dyn AgentFactory>) -> Result<Arc<Self>, Error> {
         let world = factory.world();
         let map_png = world_view::map_png(&world)?;
         let shared = config.shared_robot.then(|| {
@@ -152,7 +152,7 @@ impl App {
         factory: Arc<dyn AgentFactory>,
         robot: Box<dyn Robot>,
         hooks: RobotHooks,
-    ) -> anyhow::Result<Arc<Self>> {
+    ) -> Result<Arc<Self>, Error> {
         let world = factory.world();
         let shared = share(robot, &world, 0.0, hooks);
         follow(&shared)?;
@@ -178,7 +178,7 @@ impl App {
 
     /// Opens `user`'s session: their agent driving a simulated robot of its
     /// own, shown (and paced) on the session's feed.
-    fn open_session(&self, user: &str) -> anyhow::Result<Arc<session::Session>> {
+    fn open_session(&self, user: &str) -> Result<Arc<session::Session>, Error> {
         let world = self.factory.world();
         let info = SessionInfo {
             id: random_token()[..16].to_string(),

@@ -7,6 +7,7 @@
 
 use crate::feed::Feed;
 use crate::view::{MemoryView, View};
+use crate::ApiError;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sil_agent::feedback::Rating;
@@ -57,8 +58,8 @@ pub struct Feedback {
 /// What the agent's thread is asked to do.
 enum Job {
     Turn { text: String, ticket: u64 },
-    Feedback(Feedback, oneshot::Sender<Result<String, String>>),
-    Forget(Entry, oneshot::Sender<Result<bool, String>>),
+    Feedback(Feedback, oneshot::Sender<Result<String, ApiError>>),
+    Forget(Entry, oneshot::Sender<Result<bool, ApiError>>),
 }
 
 /// An entry of a person's memory that can be forgotten.
@@ -238,18 +239,18 @@ impl Session {
     }
 
     /// Gives the agent the person's feedback on the last task.
-    pub async fn feedback(&self, feedback: Feedback) -> Result<String, crate::ApiError> {
+    pub async fn feedback(&self, feedback: Feedback) -> Result<String, ApiError> {
         let (tx, rx) = oneshot::channel();
         self.send(Job::Feedback(feedback, tx))
-            .map_err(|e| crate::ApiError::unavailable(e.to_string()))?;
+            .map_err(|e| ApiError::unavailable(e.to_string()))?;
         answer(rx).await
     }
 
     /// Forgets an entry of the memory; `false` when there was none.
-    pub async fn forget(&self, entry: Entry) -> Result<bool, crate::ApiError> {
+    pub async fn forget(&self, entry: Entry) -> Result<bool, ApiError> {
         let (tx, rx) = oneshot::channel();
         self.send(Job::Forget(entry, tx))
-            .map_err(|e| crate::ApiError::unavailable(e.to_string()))?;
+            .map_err(|e| ApiError::unavailable(e.to_string()))?;
         answer(rx).await
     }
 
@@ -270,12 +271,9 @@ impl Session {
     }
 }
 
-async fn answer<T>(rx: oneshot::Receiver<Result<T, String>>) -> Result<T, crate::ApiError> {
-    match rx.await {
-        Ok(Ok(v)) => Ok(v),
-        Ok(Err(e)) => Err(crate::ApiError::internal(e)),
-        Err(_) => Err(crate::ApiError::unavailable("the session has ended")),
-    }
+async fn answer<T>(rx: oneshot::Receiver<Result<T, ApiError>>) -> Result<T, ApiError> {
+    rx.await
+        .unwrap_or_else(|_| Err(ApiError::unavailable("the session has ended")))
 }
 
 /// The agent's thread.
@@ -307,7 +305,7 @@ impl Worker {
                         Entry::Taught(kind, key) => self.agent.forget(kind, &key),
                         Entry::Episode(id) => self.agent.forget_episode(id),
                     }
-                    .map_err(|e| e.to_string());
+                    .map_err(|e| ApiError::internal(e.to_string()));
                     self.remember_memory();
                     let _ = reply.send(result);
                 }
@@ -348,9 +346,12 @@ impl Worker {
         self.remember_memory();
     }
 
-    fn feedback(&mut self, f: Feedback) -> Result<String, String> {
+    fn feedback(&mut self, f: Feedback) -> Result<String, ApiError> {
         if !(1..=5).contains(&f.satisfaction) {
-            return Err(format!("satisfaction is 1 to 5, got {}", f.satisfaction));
+            return Err(ApiError::internal(format!(
+                "satisfaction is 1 to 5, got {}",
+                f.satisfaction
+            )));
         }
         let learned = self
             .agent
@@ -359,7 +360,7 @@ impl Worker {
                 needed_more_clarification: f.needed_more_clarification,
                 too_many_questions: f.too_many_questions,
             })
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| ApiError::internal(e.to_string()))?;
         self.remember_memory();
         Ok(learned)
     }

@@ -91,7 +91,7 @@ impl WorldView {
 }
 
 /// The map of `world` as PNG: free cells white, occupied dark, unknown grey.
-pub fn map_png(world: &World) -> anyhow::Result<Vec<u8>> {
+pub fn map_png(world: &World) -> Result<Vec<u8>, image::ImageError> {
     let map = world.map();
     let (w, h) = (map.width(), map.height());
     let image = image::GrayImage::from_fn(w as u32, h as u32, |x, y| {

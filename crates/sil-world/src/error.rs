@@ -43,6 +43,13 @@ pub enum Error {
         /// What is wrong with it.
         detail: String,
     },
+    /// Bytes of an image, or a robot's occupancy grid, that cannot be read:
+    /// the plain reason, which the caller puts in context (file or topic).
+    #[error("{0}")]
+    Malformed(String),
+    /// A place of the world where navigation cannot end.
+    #[error("{0}")]
+    NoGoal(String),
     /// A world name is neither built in nor a loadable directory.
     #[error("unknown world `{0}`: not a built-in world (office) and not a world directory")]
     UnknownWorld(String),
@@ -91,6 +98,11 @@ fn at_location(location: &Option<String>) -> String {
         .as_deref()
         .map(|l| format!(" ({l})"))
         .unwrap_or_default()
+}
+
+/// [`Error::Malformed`] with `detail`.
+pub(crate) fn malformed(detail: impl Into<String>) -> Error {
+    Error::Malformed(detail.into())
 }
 
 impl Error {

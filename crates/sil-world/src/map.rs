@@ -21,6 +21,7 @@
 //! free. Image row 0 is the top of the map; `origin` is the pose of the
 //! lower-left pixel's corner in the world frame.
 
+use crate::error::{malformed, Result};
 use crate::geometry::{Point, Pose};
 use crate::map_image::Pixels;
 use serde::Deserialize;
@@ -199,29 +200,29 @@ impl OccupancyMap {
     }
 
     /// A map from a robot's `OccupancyGrid`; errors say which field is wrong.
-    pub fn from_grid(grid: OccupancyGrid) -> Result<Self, String> {
+    pub fn from_grid(grid: OccupancyGrid) -> Result<Self> {
         if grid.width == 0 || grid.height == 0 {
-            return Err(format!(
+            return Err(malformed(format!(
                 "info.width × info.height is {} × {}: an empty map",
                 grid.width, grid.height
-            ));
+            )));
         }
         if grid.width.checked_mul(grid.height) != Some(grid.data.len()) {
-            return Err(format!(
+            return Err(malformed(format!(
                 "data holds {} cells, info.width × info.height is {} × {}",
                 grid.data.len(),
                 grid.width,
                 grid.height
-            ));
+            )));
         }
         if !(grid.resolution.is_finite() && grid.resolution > 0.0) {
-            return Err(format!(
+            return Err(malformed(format!(
                 "info.resolution must be a positive number, got {}",
                 grid.resolution
-            ));
+            )));
         }
         if !grid.origin.is_finite() {
-            return Err("info.origin must be finite".into());
+            return Err(malformed("info.origin must be finite"));
         }
         Ok(Self::from_values(
             grid.width,
@@ -692,6 +693,7 @@ mod tests {
         };
         assert!(OccupancyMap::from_grid(short)
             .unwrap_err()
+            .to_string()
             .contains("data holds 3"));
         let flat = OccupancyGrid {
             resolution: 0.0,

@@ -4,6 +4,7 @@
 //! the `image` crate. The format is told by the file's first bytes, not by
 //! its name.
 
+use crate::error::{malformed, Result};
 use crate::pgm;
 
 /// The pixels of an occupancy image, row 0 at the top, channels interleaved.
@@ -53,9 +54,9 @@ impl From<pgm::Gray> for Pixels {
     }
 }
 
-/// Decodes an occupancy image; errors are plain messages the caller puts
-/// in context (file and field).
-pub fn decode(bytes: &[u8]) -> Result<Pixels, String> {
+/// Decodes an occupancy image; errors are [`Error::Malformed`](crate::Error::Malformed), which the
+/// caller puts in context (file and field).
+pub fn decode(bytes: &[u8]) -> Result<Pixels> {
     if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {
         return pgm::parse(bytes).map(Pixels::from);
     }
@@ -65,17 +66,17 @@ pub fn decode(bytes: &[u8]) -> Result<Pixels, String> {
             .take(8)
             .map(|&b| if b.is_ascii_graphic() || b == b' ' { b as char } else { '.' })
             .collect();
-        format!(
+        malformed(format!(
             "not an image map_server reads (the file starts with {shown:?}; expected PGM, PNG or BMP)"
-        )
+        ))
     })?;
     if !matches!(
         format,
         image::ImageFormat::Png | image::ImageFormat::Bmp | image::ImageFormat::Pnm
     ) {
-        return Err(format!(
+        return Err(malformed(format!(
             "{format:?} images are not read; use PGM, PNG or BMP"
-        ));
+        )));
     }
     let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
     let mut limits = image::Limits::default();
@@ -85,15 +86,15 @@ pub fn decode(bytes: &[u8]) -> Result<Pixels, String> {
     reader.limits(limits);
     let img = reader
         .decode()
-        .map_err(|e| format!("cannot decode the {format:?} image: {e}"))?;
+        .map_err(|e| malformed(format!("cannot decode the {format:?} image: {e}")))?;
     let (width, height) = (img.width() as usize, img.height() as usize);
     if width == 0 || height == 0 {
-        return Err(format!("empty image ({width}×{height})"));
+        return Err(malformed(format!("empty image ({width}×{height})")));
     }
     if width.saturating_mul(height) > MAX_PIXELS {
-        return Err(format!(
+        return Err(malformed(format!(
             "image too large ({width}×{height}, at most {MAX_PIXELS} pixels)"
-        ));
+        )));
     }
     use image::DynamicImage as D;
     let (colours, alpha, max, data): (usize, bool, u16, Vec<u16>) = match img {
@@ -176,8 +177,14 @@ mod tests {
 
     #[test]
     fn unknown_and_broken_files_are_clear_errors() {
-        assert!(decode(b"GIF89a....").unwrap_err().contains("Gif"));
-        assert!(decode(b"hello world").unwrap_err().contains("\"hello wo\""));
+        assert!(decode(b"GIF89a....")
+            .unwrap_err()
+            .to_string()
+            .contains("Gif"));
+        assert!(decode(b"hello world")
+            .unwrap_err()
+            .to_string()
+            .contains("\"hello wo\""));
         let mut truncated = png(
             png::ColorType::Grayscale,
             png::BitDepth::Eight,
@@ -186,7 +193,10 @@ mod tests {
             &[9; 16],
         );
         truncated.truncate(truncated.len() / 2);
-        assert!(decode(&truncated).unwrap_err().contains("cannot decode"));
+        assert!(decode(&truncated)
+            .unwrap_err()
+            .to_string()
+            .contains("cannot decode"));
         assert!(decode(b"").is_err());
     }
 }

@@ -1,5 +1,7 @@
 //! Reading and writing PGM images (P5 binary and P2 ASCII), as map_server uses.
 
+use crate::error::{malformed, Result};
+
 /// A greyscale image, row 0 at the top (as stored in the file).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Gray {
@@ -13,51 +15,53 @@ pub struct Gray {
     pub pixels: Vec<u16>,
 }
 
-/// Parses a PGM file; errors are plain messages the caller puts in context.
-pub fn parse(bytes: &[u8]) -> Result<Gray, String> {
+/// Parses a PGM file; errors are [`Error::Malformed`](crate::Error::Malformed), which the caller
+/// puts in context.
+pub fn parse(bytes: &[u8]) -> Result<Gray> {
     let mut pos = 0usize;
-    let magic = token(bytes, &mut pos).ok_or("empty file, not a PGM image")?;
+    let magic = token(bytes, &mut pos).ok_or_else(|| malformed("empty file, not a PGM image"))?;
     let binary = match magic.as_slice() {
         b"P5" => true,
         b"P2" => false,
         other => {
-            return Err(format!(
+            return Err(malformed(format!(
                 "not a PGM image (magic {:?}, expected P5 or P2)",
                 String::from_utf8_lossy(other)
-            ))
+            )))
         }
     };
-    let mut number = |what: &str| -> Result<usize, String> {
-        let t = token(bytes, &mut pos).ok_or(format!("header ends before {what}"))?;
+    let mut number = |what: &str| -> Result<usize> {
+        let t = token(bytes, &mut pos)
+            .ok_or_else(|| malformed(format!("header ends before {what}")))?;
         std::str::from_utf8(&t)
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
-            .ok_or(format!("bad {what} {:?}", String::from_utf8_lossy(&t)))
+            .ok_or_else(|| malformed(format!("bad {what} {:?}", String::from_utf8_lossy(&t))))
     };
     let width = number("width")?;
     let height = number("height")?;
     let maxval = number("maxval")?;
     if width == 0 || height == 0 {
-        return Err(format!("empty image ({width}×{height})"));
+        return Err(malformed(format!("empty image ({width}×{height})")));
     }
     if maxval == 0 || maxval > 65535 {
-        return Err(format!("maxval {maxval} outside 1..=65535"));
+        return Err(malformed(format!("maxval {maxval} outside 1..=65535")));
     }
     let n = width
         .checked_mul(height)
         .filter(|n| *n <= 100_000_000)
-        .ok_or("image too large")?;
+        .ok_or_else(|| malformed("image too large"))?;
     let pixels = if binary {
         // Exactly one whitespace byte separates the header from the raster.
         pos += 1;
         let bytes_per = if maxval > 255 { 2 } else { 1 };
         let raster = bytes.get(pos..).unwrap_or(&[]);
         if raster.len() < n * bytes_per {
-            return Err(format!(
+            return Err(malformed(format!(
                 "raster holds {} bytes, {width}×{height} needs {}",
                 raster.len(),
                 n * bytes_per
-            ));
+            )));
         }
         if bytes_per == 1 {
             raster[..n].iter().map(|&b| u16::from(b)).collect()
@@ -70,13 +74,14 @@ pub fn parse(bytes: &[u8]) -> Result<Gray, String> {
     } else {
         let mut px = Vec::with_capacity(n);
         for i in 0..n {
-            let v = number("pixel").map_err(|_| format!("raster ends at pixel {i} of {n}"))?;
+            let v = number("pixel")
+                .map_err(|_| malformed(format!("raster ends at pixel {i} of {n}")))?;
             px.push(v.min(maxval) as u16);
         }
         px
     };
     if pixels.iter().any(|&p| usize::from(p) > maxval) {
-        return Err(format!("a pixel exceeds maxval {maxval}"));
+        return Err(malformed(format!("a pixel exceeds maxval {maxval}")));
     }
     Ok(Gray {
         width,
@@ -132,6 +137,7 @@ mod tests {
         assert!(parse(b"P6\n1 1\n255\n\x00\x00\x00").is_err());
         assert!(parse(b"P5\n4 4\n255\n\x00\x00")
             .unwrap_err()
+            .to_string()
             .contains("raster"));
         assert!(parse(b"P2\n2 2\n255\n1 2 3").is_err());
         assert!(parse(b"P5\n0 4\n255\n").is_err());

@@ -48,7 +48,7 @@ pub struct World {
     map: OccupancyMap,
     places: Vec<Place>,
     /// Where navigation to each place (same order) ends, or why it cannot.
-    goals: Vec<std::result::Result<Point, String>>,
+    goals: Vec<Goal>,
     objects: Vec<Object>,
     robot: RobotConfig,
     /// For each object standing on occupied cells: the sorted cell indices of
@@ -58,6 +58,15 @@ pub struct World {
     warnings: Vec<String>,
     /// The world's `sil_config.yaml` (see [`World::sil_config`]).
     sil_config: Option<PathBuf>,
+}
+
+/// Where navigation to a place ends.
+#[derive(Debug, Clone)]
+enum Goal {
+    /// Here.
+    At(Point),
+    /// Nowhere, for this reason.
+    Unreachable(String),
 }
 
 fn read(path: &Path) -> Result<String> {
@@ -144,9 +153,9 @@ impl World {
         let map_path = files.dir.join("map.yaml");
         let meta: MapYaml = crate::yaml::parse(&files.map_yaml, &map_path)?;
         check_map_meta(&meta, &map_path)?;
-        let img = map_image::decode(&files.image.1).map_err(|detail| Error::Image {
+        let img = map_image::decode(&files.image.1).map_err(|e| Error::Image {
             path: PathBuf::from(&files.image.0),
-            detail,
+            detail: e.to_string(),
         })?;
         let map = OccupancyMap::from_image(&img, &meta);
         drop(img);
@@ -157,9 +166,9 @@ impl World {
     /// `/map`), with the places, objects and robot of `dir` (a world
     /// directory without its map, or the folder of a `sil_config.yaml`).
     pub fn from_grid(name: &str, grid: OccupancyGrid, dir: &Path) -> Result<Self> {
-        let map = OccupancyMap::from_grid(grid).map_err(|detail| Error::Image {
+        let map = OccupancyMap::from_grid(grid).map_err(|e| Error::Image {
             path: PathBuf::from("/map (nav_msgs/OccupancyGrid)"),
-            detail,
+            detail: e.to_string(),
         })?;
         let (places_file, places_yaml) = read_places(dir)?;
         let files = WorldFiles {
@@ -192,7 +201,7 @@ impl World {
             .map(|p| place_goal(&map, &reach, p, &robot, &places_path, &mut warnings))
             .collect();
         drop(reach);
-        if goals.iter().all(|g| g.is_err()) {
+        if goals.iter().all(|g| matches!(g, Goal::Unreachable(_))) {
             return Err(Error::entry(
                 &places_path,
                 "destinations",
@@ -203,7 +212,10 @@ impl World {
                     robot.start.y,
                     goals
                         .iter()
-                        .filter_map(|g| g.as_ref().err().map(String::as_str))
+                        .filter_map(|g| match g {
+                            Goal::Unreachable(why) => Some(why.as_str()),
+                            Goal::At(_) => None,
+                        })
                         .collect::<Vec<_>>()
                         .join("; ")
                 ),
@@ -269,14 +281,16 @@ impl World {
     /// Where navigation to `place` ends: its position, or the nearest point
     /// within its radius where the robot fits and that it can reach from
     /// the start; or why there is none.
-    pub fn goal_of(&self, place: &Place) -> std::result::Result<Point, String> {
-        self.places
-            .iter()
-            .position(|p| p.key == place.key)
-            .map_or_else(
-                || Err(format!("no place `{}` in this world", place.key)),
-                |i| self.goals[i].clone(),
-            )
+    pub fn goal_of(&self, place: &Place) -> Result<Point> {
+        let i = self.places.iter().position(|p| p.key == place.key);
+        match i.and_then(|i| self.goals.get(i)) {
+            Some(Goal::At(p)) => Ok(*p),
+            Some(Goal::Unreachable(why)) => Err(Error::NoGoal(why.clone())),
+            None => Err(Error::NoGoal(format!(
+                "no place `{}` in this world",
+                place.key
+            ))),
+        }
     }
 
     /// The world's name.
@@ -458,12 +472,12 @@ fn place_goal(
     robot: &RobotConfig,
     path: &Path,
     warnings: &mut Vec<String>,
-) -> std::result::Result<Point, String> {
+) -> Goal {
     let p = place.position;
     let safe = planner::safety_radius(map, robot.radius);
     if let Some((c, r)) = map.cell_of(p) {
         if map.clearance(c, r) > safe && reach.contains(c, r) {
-            return Ok(p);
+            return Goal::At(p);
         }
     }
     let spot = describe_spot(map, p, safe).unwrap_or("not reachable from the start");
@@ -479,7 +493,7 @@ fn place_goal(
             q.y,
             place.radius
         ));
-        return Ok(q);
+        return Goal::At(q);
     }
     let why = match reach.nearest(p, None) {
         Some((q, d)) => format!(
@@ -489,5 +503,5 @@ fn place_goal(
         None => format!("{at}; no point of the map is reachable"),
     };
     warnings.push(format!("{}: {why}", path.display()));
-    Err(why)
+    Goal::Unreachable(why)
 }

@@ -180,7 +180,11 @@ fn a_usable_world_with_a_questionable_place_loads_with_a_warning() {
         "{warning}"
     );
     let chamber = w.place("chamber").unwrap();
-    assert!(w.goal_of(chamber).unwrap_err().contains("not reachable"));
+    assert!(w
+        .goal_of(chamber)
+        .unwrap_err()
+        .to_string()
+        .contains("not reachable"));
     let entrance = w.place("entrance").unwrap();
     assert_eq!(w.goal_of(entrance).unwrap(), entrance.position);
     // A P6 colour image is read as map_server reads it (averaged to grey).

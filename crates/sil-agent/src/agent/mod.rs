@@ -223,7 +223,7 @@ impl Agent {
             )));
         }
         let user = user.trim().to_string();
-        sil_memory::check_user(&user).map_err(Error::Config)?;
+        sil_memory::check_user(&user).map_err(|e| Error::Config(e.to_string()))?;
         let lock = match &state_dir {
             Some(d) => Some(PersonLock::acquire(d, &user)?),
             None => None,

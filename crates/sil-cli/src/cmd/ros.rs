@@ -185,7 +185,7 @@ pub fn run(args: RosArgs) -> Result<()> {
     );
     let result = bridge.run(agent);
     ros.shutdown();
-    result
+    Ok(result?)
 }
 
 /// The world of a map from `topic`, with the places and robot of the

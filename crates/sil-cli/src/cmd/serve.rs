@@ -77,7 +77,7 @@ impl AgentFactory for Factory {
         self.prepared.world.clone()
     }
 
-    fn open(&self, user: &str, robot: Box<dyn Robot>) -> Result<Agent> {
+    fn open(&self, user: &str, robot: Box<dyn Robot>) -> Result<Agent, sil_server::Error> {
         let args = SessionArgs {
             user: user.to_string(),
             ..self.args.clone()
@@ -89,6 +89,10 @@ impl AgentFactory for Factory {
             &self.shared,
             robot,
         )
+        .map_err(|e| match e.downcast_ref::<sil_agent::Error>() {
+            Some(sil_agent::Error::Busy(why)) => sil_server::Error::Busy(why.clone()),
+            _ => sil_server::Error::Open(format!("{e:#}")),
+        })
     }
 }
 

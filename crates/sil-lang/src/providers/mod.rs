@@ -3,8 +3,9 @@
 //!   environment overrides, and never log the credentials;
 //! - build its prompt with [`prompt`] (world, memory context, schema), so
 //!   every provider asks the same question;
-//! - parse the answer with [`sil_core::Plan::from_json`], take it through
-//!   `accept` (places onto the world, grounding in the words) and re-ask
+//! - parse the answer and take it through `accept` (with
+//!   [`sil_core::Plan::from_json`]; places onto the world, grounding in the
+//!   words) and re-ask
 //!   once with the reason when it is not a valid, grounded plan, then return
 //!   [`crate::Error::InvalidAnswer`];
 //! - return [`crate::Error::Backend`] when the server cannot be reached or
@@ -50,11 +51,24 @@ pub(crate) fn ground_places(mut plan: Plan, ctx: &Context) -> Plan {
     plan
 }
 
-/// An LLM's plan as the project takes it: its places mapped onto the world
+/// Why an LLM's answer is not taken; its words are the reason the LLM is
+/// re-asked with.
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum Rejected {
+    /// The answer is no valid plan.
+    #[error(transparent)]
+    Plan(#[from] sil_core::plan::PlanError),
+    /// The words or the context do not support it.
+    #[error(transparent)]
+    Ungrounded(#[from] crate::grounding::Ungrounded),
+}
+
+/// An LLM's answer as the project takes it: a valid plan
+/// ([`Plan::from_json`]), its places mapped onto the world
 /// ([`ground_places`]) and every part supported by the words and the
-/// context ([`crate::grounding`]); the error is the reason, for re-asking.
-pub(crate) fn accept(plan: Plan, utterance: &str, ctx: &Context) -> Result<Plan, String> {
-    let plan = ground_places(plan, ctx);
-    crate::grounding::check(&plan, utterance, ctx).map_err(|e| e.to_string())?;
+/// context ([`crate::grounding`]).
+pub(crate) fn accept(json: &str, utterance: &str, ctx: &Context) -> Result<Plan, Rejected> {
+    let plan = ground_places(Plan::from_json(json)?, ctx);
+    crate::grounding::check(&plan, utterance, ctx)?;
     Ok(plan)
 }

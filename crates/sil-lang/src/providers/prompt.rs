@@ -243,11 +243,12 @@ mod tests {
     fn invented_coordinates_are_refused() {
         let plan = |x: f64, y: f64| Plan::new(vec![sil_core::plan::Step::GoTo { x, y, z: 0.0 }]);
         let ctx = Context::default();
-        let accept = |p, said| super::super::accept(p, said, &ctx);
+        let accept =
+            |p: Plan, said| super::super::accept(&serde_json::to_string(&p).unwrap(), said, &ctx);
         assert!(accept(plan(3.0, 4.0), "go to x 3 y 4").is_ok());
         assert!(accept(plan(3.5, 4.0), "go to x three point five, y four").is_ok());
         let e = accept(plan(10.0, 10.0), "go there").unwrap_err();
-        assert!(e.contains("unresolved"), "{e}");
+        assert!(e.to_string().contains("unresolved"), "{e}");
     }
 
     #[test]

@@ -86,7 +86,9 @@ pub struct RetrievalParser {
 /// embedder's fingerprint, its embedding of a fixed probe.
 type SharedVectors = Mutex<Vec<(Vec<u32>, Arc<Vec<Embedding>>)>>;
 static BANK_VECTORS: OnceLock<SharedVectors> = OnceLock::new();
-static SHIPPED: OnceLock<std::result::Result<Arc<Vec<Exemplar>>, String>> = OnceLock::new();
+/// The shipped bank, read once (or why it could not be).
+static SHIPPED: OnceLock<std::result::Result<Arc<Vec<Exemplar>>, Arc<crate::Error>>> =
+    OnceLock::new();
 
 /// A clause's best match.
 struct Match {
@@ -119,9 +121,9 @@ impl RetrievalParser {
     /// A parser over the shipped bank, embedding with `embedder`.
     pub fn new(embedder: Arc<dyn Embedder>, config: RetrievalConfig) -> Result<Self> {
         let bank = SHIPPED
-            .get_or_init(|| Exemplar::shipped().map(Arc::new).map_err(|e| e.to_string()))
+            .get_or_init(|| Exemplar::shipped().map(Arc::new).map_err(Arc::new))
             .clone()
-            .map_err(crate::Error::Config)?;
+            .map_err(|e| crate::Error::Config(e.to_string()))?;
         Ok(Self::with_bank(embedder, bank, config))
     }
 

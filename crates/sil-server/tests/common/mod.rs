@@ -33,7 +33,7 @@ impl AgentFactory for Agents {
         self.world.clone()
     }
 
-    fn open(&self, user: &str, robot: Box<dyn Robot>) -> anyhow::Result<Agent> {
+    fn open(&self, user: &str, robot: Box<dyn Robot>) -> Result<Agent, sil_server::Error> {
         Ok(Agent::new(AgentParts {
             robot,
             world: self.world.clone(),

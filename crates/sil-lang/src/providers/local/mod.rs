@@ -13,7 +13,7 @@ use crate::{Candidate, Context, Error, Interpreter, Result, Sampling, Utterance}
 use grammar::{Decoder, Lm, TokenClasses};
 use rand::SeedableRng;
 use serde_json::Value;
-use sil_core::plan::{plan_schema, Plan};
+use sil_core::plan::plan_schema;
 use sil_models::smollm::{LlmSession, LocalLlm};
 use std::sync::{Arc, Mutex};
 
@@ -192,10 +192,7 @@ impl Interpreter for LocalInterpreter {
                 },
             };
             let (json, score) = self.generate(x, ctx, s)?;
-            let checked = Plan::from_json(&json)
-                .map_err(|e| e.to_string())
-                .and_then(|plan| super::accept(plan, x.text(), ctx));
-            match checked {
+            match super::accept(&json, x.text(), ctx) {
                 Ok(plan) => return Ok(Candidate::new(plan, score)),
                 Err(e) => reason = format!("{e} in {json}"),
             }

@@ -6,6 +6,11 @@
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
+/// Why the breaker holds a request back.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub(crate) struct Skipped(String);
+
 /// The breaker's state, shared by the ensemble's concurrent members.
 #[derive(Debug)]
 pub(crate) struct Breaker {
@@ -42,7 +47,7 @@ impl Breaker {
     }
 
     /// Whether a request may be sent now; the error says why not.
-    pub(crate) fn admit(&self) -> Result<(), String> {
+    pub(crate) fn admit(&self) -> Result<(), Skipped> {
         let mut s = self.lock();
         let Some(until) = s.open_until else {
             return Ok(());
@@ -50,18 +55,18 @@ impl Breaker {
         let now = Instant::now();
         if now < until {
             let left = until - now;
-            return Err(format!(
+            return Err(Skipped(format!(
                 "skipped: it failed {} time(s) in a row (last: {}); asking it again in {:.0} s",
                 s.failures,
                 s.last_error,
                 left.as_secs_f64().ceil()
-            ));
+            )));
         }
         if s.probing {
-            return Err(format!(
+            return Err(Skipped(format!(
                 "skipped while another request checks whether it is back (last: {})",
                 s.last_error
-            ));
+            )));
         }
         s.probing = true;
         Ok(())
@@ -98,7 +103,7 @@ mod tests {
         assert!(b.admit().is_ok());
         b.failure("timed out");
         let e = b.admit().unwrap_err();
-        assert!(e.contains("timed out"), "{e}");
+        assert!(e.to_string().contains("timed out"), "{e}");
         std::thread::sleep(Duration::from_millis(50));
         // One probe goes through; others are skipped meanwhile.
         assert!(b.admit().is_ok());

@@ -6,7 +6,7 @@ use crate::providers::accept;
 use crate::providers::prompt::{extract_json, reask_message, system_prompt, user_message};
 use crate::{Candidate, Context, Error, Interpreter, Result, Sampling, Utterance};
 use serde_json::{json, Value};
-use sil_core::plan::{plan_schema, Plan};
+use sil_core::plan::plan_schema;
 use std::sync::atomic::{AtomicU8, Ordering};
 use std::time::Duration;
 
@@ -221,7 +221,9 @@ impl Interpreter for OpenAiInterpreter {
     }
 
     fn interpret(&self, x: &Utterance, ctx: &Context, sampling: Sampling) -> Result<Candidate> {
-        self.breaker.admit().map_err(|why| self.backend(why))?;
+        self.breaker
+            .admit()
+            .map_err(|why| self.backend(why.to_string()))?;
         let answer = self.ask(x, ctx, sampling);
         match &answer {
             Err(Error::Backend { detail, .. }) => self.breaker.failure(detail),
@@ -246,13 +248,10 @@ impl OpenAiInterpreter {
         let mut reason = String::new();
         for attempt in 1..=2u32 {
             let answer = self.chat(&messages, sampling)?;
-            let checked = Plan::from_json(extract_json(&answer))
-                .map_err(|e| e.to_string())
-                .and_then(|plan| accept(plan, x.text(), ctx));
-            match checked {
+            match accept(extract_json(&answer), x.text(), ctx) {
                 Ok(plan) => return Ok(Candidate::new(plan, 0.0)),
                 Err(e) => {
-                    reason = e;
+                    reason = e.to_string();
                     tracing::debug!("invalid plan from the LLM (attempt {attempt}): {reason}");
                     messages.push(json!({"role": "assistant", "content": answer}));
                     messages.push(json!({"role": "user", "content": reask_message(&reason)}));
