@@ -99,11 +99,11 @@ pub struct AgentConfig {
     /// Whether beliefs, the human model and φ learn after a turn.
     pub adapt: bool,
     /// Whether nicknames are learned from interaction and used
-    /// ([`crate::nicknames`]).
+    /// (`nicknames.rs`).
     pub learn_nicknames: bool,
     /// Whether φ's training uses elastic weight consolidation.
     pub ewc: bool,
-    /// Ask before risky actions (see [`crate::safety`]); a taught
+    /// Ask before risky actions (`safety.rs`); a taught
     /// preference ("always confirm") can switch it on.
     pub confirm_risky: bool,
     /// A straight or backward motion longer than this is risky, metres.
@@ -118,7 +118,7 @@ pub struct AgentConfig {
     /// Past commands considered when picking φ's triplets (the newest ones).
     pub triplet_window: usize,
     /// Words that stop the robot and cancel what is pending (the built-in
-    /// [`crate::safety::STOP_WORDS`], and any a configuration adds).
+    /// [`crate::STOP_WORDS`], and any a configuration adds).
     pub stop_words: Vec<String>,
 }
 

@@ -5,13 +5,14 @@
 
 use crate::events::{Event, EventSink};
 use crate::reply::{place_name, Style};
-use crate::robot::{Command, Limits, Robot};
+use crate::robot::{Limits, Robot};
 use crate::safety;
 use crate::store::AnyStore;
 use crate::Refusal;
 use sil_core::plan::{Cmp, Condition, PlaceRef, Quantity, Setting, Side, Speed, Step};
 use sil_memory::{Memory, TaughtKind, Teach};
 use sil_world::perception::SemanticMap;
+use sil_world::Motion;
 use sil_world::{Outcome, Point, Pose, World};
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -192,14 +193,14 @@ impl<'a> Executor<'a> {
             Step::Turn { side, angle_deg } => {
                 let sign = if *side == Side::Left { 1.0 } else { -1.0 };
                 self.motion(
-                    Command::Rotate {
+                    Motion::Rotate {
                         angle_rad: sign * angle_deg.to_radians(),
                     },
                     None,
                 );
             }
             Step::Rotate { angle_deg } => self.motion(
-                Command::Rotate {
+                Motion::Rotate {
                     angle_rad: angle_deg.to_radians(),
                 },
                 None,
@@ -231,7 +232,7 @@ impl<'a> Executor<'a> {
                 let pose = self.robot.pose();
                 match safety::check_arc(self.world, pose, *radius_m, angle_rad) {
                     Ok(()) => self.motion(
-                        Command::Arc {
+                        Motion::Arc {
                             radius_m: *radius_m,
                             angle_rad,
                             speed_mps: self.speed_mps,
@@ -389,7 +390,7 @@ impl<'a> Executor<'a> {
         }
         let what = if distance_m >= 0.0 { "forward" } else { "back" };
         self.motion(
-            Command::Straight {
+            Motion::Straight {
                 distance_m,
                 speed_mps: self.speed_mps,
             },
@@ -405,7 +406,7 @@ impl<'a> Executor<'a> {
         }
         let turn = sil_world::normalize_angle(yaw - self.robot.pose().yaw);
         if turn.abs() > 1f64.to_radians() {
-            self.motion(Command::Rotate { angle_rad: turn }, None);
+            self.motion(Motion::Rotate { angle_rad: turn }, None);
         }
     }
 
@@ -417,7 +418,7 @@ impl<'a> Executor<'a> {
         }
         let before = self.out.failure.is_none();
         self.motion(
-            Command::NavigateTo {
+            Motion::NavigateTo {
                 goal,
                 speed_mps: self.speed_mps,
             },
@@ -465,7 +466,7 @@ impl<'a> Executor<'a> {
             return;
         };
         self.motion(
-            Command::Approach {
+            Motion::Approach {
                 target,
                 within_m: self.limits.radius_m + OBJECT_REACH_M,
                 speed_mps: self.speed_mps,
@@ -478,11 +479,11 @@ impl<'a> Executor<'a> {
     }
 
     /// Runs one motion command, with progress, visits, speed and path bookkeeping.
-    fn motion(&mut self, command: Command, label: Option<String>) {
+    fn motion(&mut self, command: Motion, label: Option<String>) {
         self.out.moved = true;
         let total = match &command {
-            Command::NavigateTo { goal, .. } => Some(self.robot.pose().point().distance(*goal)),
-            Command::Straight { distance_m, .. } => Some(distance_m.abs()),
+            Motion::NavigateTo { goal, .. } => Some(self.robot.pose().point().distance(*goal)),
+            Motion::Straight { distance_m, .. } => Some(distance_m.abs()),
             _ => None,
         };
         let mut visits = Vec::new();

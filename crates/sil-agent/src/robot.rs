@@ -3,7 +3,7 @@
 //! implements it; a ROS bridge implements the same trait.
 
 use sil_world::perception::camera::Measurement;
-use sil_world::{MotionReport, Point, Pose, Sample};
+use sil_world::{Motion, MotionReport, Pose, Sample};
 use std::ops::ControlFlow;
 
 /// The robot's motion limits, as its configuration states them.
@@ -17,48 +17,6 @@ pub struct Limits {
     pub default_linear_mps: f64,
     /// Highest angular speed, rad/s.
     pub max_angular_rps: f64,
-}
-
-/// One motion command, in the robot's map frame.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Command {
-    /// Straight ahead (`distance_m > 0`) or backwards (`< 0`).
-    Straight {
-        /// Signed distance, metres.
-        distance_m: f64,
-        /// Speed, m/s.
-        speed_mps: f64,
-    },
-    /// Rotate on the spot, counter-clockwise positive.
-    Rotate {
-        /// Signed angle, radians.
-        angle_rad: f64,
-    },
-    /// A circular arc; a positive angle curves left.
-    Arc {
-        /// Radius, metres.
-        radius_m: f64,
-        /// Signed swept angle, radians.
-        angle_rad: f64,
-        /// Speed, m/s.
-        speed_mps: f64,
-    },
-    /// Plan a collision-free path to `goal` and follow it.
-    NavigateTo {
-        /// Goal, map frame.
-        goal: Point,
-        /// Speed, m/s.
-        speed_mps: f64,
-    },
-    /// Drive to the nearest reachable point within `within_m` of `target`.
-    Approach {
-        /// What to approach.
-        target: Point,
-        /// How close, metres.
-        within_m: f64,
-        /// Speed, m/s.
-        speed_mps: f64,
-    },
 }
 
 /// Why a robot could not run a command.
@@ -88,7 +46,7 @@ pub trait Robot: Send {
     /// the motion by returning `Break`.
     fn execute(
         &mut self,
-        command: &Command,
+        command: &Motion,
         on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, RobotError>;
     /// The observations made since the last call, plus one at the current pose.

@@ -12,13 +12,8 @@ use sil_world::{Point, Pose, World};
 /// Words that stop the robot and cancel what is pending.
 pub const STOP_WORDS: [&str; 5] = ["stop", "halt", "cancel", "abort", "freeze"];
 
-/// Whether `text` is a stop command ("stop", "halt!", "cancel that") with
-/// the built-in stop words.
-pub fn is_stop(text: &str) -> bool {
-    is_stop_with(text, &STOP_WORDS)
-}
-
-/// Whether `text` is a stop command: at most three words, the first one of `stop_words`.
+/// Whether `text` is a stop command ("stop", "halt!", "cancel that"): at
+/// most three words, the first one of `stop_words`.
 pub fn is_stop_with<S: AsRef<str>>(text: &str, stop_words: &[S]) -> bool {
     let words: Vec<String> = text
         .split(|c: char| !c.is_alphanumeric())
@@ -297,6 +292,7 @@ mod tests {
 
     #[test]
     fn stop_words() {
+        let is_stop = |t: &str| is_stop_with(t, &STOP_WORDS);
         assert!(is_stop("Stop!"));
         assert!(is_stop("halt"));
         assert!(is_stop("cancel that"));

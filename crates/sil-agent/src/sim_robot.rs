@@ -3,7 +3,7 @@
 //! detections are localised into world-frame measurements every
 //! `perception_period_s` of simulated time while the robot moves.
 
-use crate::robot::{Command, Limits, Observation, Robot, RobotError};
+use crate::robot::{Limits, Observation, Robot, RobotError};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use sil_world::perception::{Camera, NoiseConfig};
@@ -83,7 +83,7 @@ impl Robot for SimulatedRobot {
 
     fn execute(
         &mut self,
-        command: &Command,
+        command: &Motion,
         on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, RobotError> {
         let mut seen: Vec<(Pose, f64)> = Vec::new();
@@ -95,44 +95,7 @@ impl Robot for SimulatedRobot {
             }
             on_progress(s)
         };
-        let report = match command {
-            Command::Straight {
-                distance_m,
-                speed_mps,
-            } => self.sim.execute(
-                &Motion::Straight {
-                    distance_m: *distance_m,
-                    speed_mps: *speed_mps,
-                },
-                &mut step,
-            ),
-            Command::Rotate { angle_rad } => self.sim.execute(
-                &Motion::Rotate {
-                    angle_rad: *angle_rad,
-                },
-                &mut step,
-            ),
-            Command::Arc {
-                radius_m,
-                angle_rad,
-                speed_mps,
-            } => self.sim.execute(
-                &Motion::Arc {
-                    radius_m: *radius_m,
-                    angle_rad: *angle_rad,
-                    speed_mps: *speed_mps,
-                },
-                &mut step,
-            ),
-            Command::NavigateTo { goal, speed_mps } => {
-                self.sim.navigate_to(*goal, *speed_mps, &mut step)
-            }
-            Command::Approach {
-                target,
-                within_m,
-                speed_mps,
-            } => self.sim.approach(*target, *within_m, *speed_mps, &mut step),
-        };
+        let report = self.sim.execute(command, &mut step);
         // Perception ran along the way: localise what the camera saw at each sampled pose.
         for (pose, t) in seen {
             self.observe(pose, t);

@@ -160,8 +160,8 @@ fn train(a: &mut Agent, commands: &[&str]) {
 }
 
 /// A rating that says the robot should have asked more.
-fn more_clarification() -> sil_agent::feedback::Rating {
-    sil_agent::feedback::Rating {
+fn more_clarification() -> sil_agent::Rating {
+    sil_agent::Rating {
         satisfaction: 1.0,
         needed_more_clarification: true,
         too_many_questions: false,

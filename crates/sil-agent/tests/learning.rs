@@ -8,7 +8,7 @@
 mod common;
 
 use common::{open_in as open, said, say};
-use sil_agent::feedback::Rating;
+use sil_agent::Rating;
 use sil_agent::{Agent, TurnReport, READINESS_LIMIT};
 use sil_core::plan::named_places;
 use sil_memory::{LearnedName, Target};

@@ -91,7 +91,7 @@ fn a_corrupt_session_state_is_a_clear_error_and_is_left_alone() {
     let dir = tempfile::tempdir().unwrap();
     let state = dir.path().join("state");
     std::fs::create_dir_all(&state).unwrap();
-    let file = state.join(sil_agent::state::STATE_FILE);
+    let file = state.join(sil_agent::STATE_FILE);
     std::fs::write(&file, b"{ not json").unwrap();
     let err = common::try_agent_with(
         Variant::Full,

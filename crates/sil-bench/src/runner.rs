@@ -9,8 +9,8 @@ use crate::human::SimulatedHuman;
 use crate::scenario::{Domain, Episode, Scenario};
 use serde::Serialize;
 use sil_agent::{
-    Agent, AgentConfig, AgentParts, BeliefMetrics, Command, Event, Limits, Observation, Robot,
-    RobotError, SimulatedRobot, Variant,
+    Agent, AgentConfig, AgentParts, BeliefMetrics, Event, Limits, Observation, Robot, RobotError,
+    SimulatedRobot, Variant,
 };
 use sil_core::Embedder;
 use sil_lang::{Context, Interpreter};
@@ -75,7 +75,7 @@ impl Robot for SharedSim {
     }
     fn execute(
         &mut self,
-        command: &Command,
+        command: &sil_world::Motion,
         on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, RobotError> {
         self.lock().execute(command, on_progress)
@@ -290,7 +290,7 @@ impl Deployment {
 /// The human's view for reading its own intent: the places, and where the robot is.
 fn human_context(world: &World, pose: Pose) -> Context {
     let mut ctx = Context::with_places(sil_agent::places_of(world));
-    ctx.current_place = sil_agent::execute::area_of(world, pose.point());
+    ctx.current_place = sil_agent::area_of(world, pose.point());
     ctx
 }
 

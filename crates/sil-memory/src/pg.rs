@@ -434,7 +434,7 @@ impl PgStore {
     pub fn census(&self) -> Result<(Vec<(String, i64)>, i64)> {
         self.in_transaction(IsolationLevel::RepeatableRead, true, |tx| {
             let mut counts = Vec::new();
-            for table in ["episodes", "semantic", "taught", "taught_history"] {
+            for table in crate::rows::PERSON_TABLES {
                 let n: i64 = tx
                     .tx
                     .query_one(&format!("SELECT count(*) FROM {table}"), &[])?
@@ -813,7 +813,7 @@ impl MemoryStore for PgStore {
 
     fn delete_user(&mut self, user: &str) -> Result<()> {
         self.in_transaction(IsolationLevel::ReadCommitted, false, |tx| {
-            for table in ["episodes", "semantic", "taught", "taught_history"] {
+            for table in crate::rows::PERSON_TABLES {
                 tx.tx
                     .execute(&format!("DELETE FROM {table} WHERE person = $1"), &[&user])?;
             }

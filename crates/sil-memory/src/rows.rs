@@ -9,6 +9,10 @@ use crate::taught::{Ended, PastDefinition, Taught, TaughtKind, TaughtTable};
 use crate::{Error, Result};
 use sil_core::{Episode, EpisodeId};
 
+/// The tables that hold a person's memory in every SQL store, each with a
+/// column naming the person (`user` in SQLite, `person` in PostgreSQL).
+pub(crate) const PERSON_TABLES: [&str; 4] = ["episodes", "semantic", "taught", "taught_history"];
+
 /// `v` as JSON text.
 pub(crate) fn json<T: serde::Serialize>(v: &T) -> Result<String> {
     serde_json::to_string(v).map_err(|e| Error::BadRecord {

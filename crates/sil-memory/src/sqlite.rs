@@ -521,7 +521,7 @@ impl MemoryStore for SqliteStore {
         let path = self.path.clone();
         let bad = |e| classify(&path, e);
         let tx = self.transaction()?;
-        for table in ["episodes", "semantic", "taught", "taught_history"] {
+        for table in crate::rows::PERSON_TABLES {
             tx.execute(
                 &format!("DELETE FROM {table} WHERE user = ?1"),
                 params![user],

@@ -8,8 +8,8 @@
 //! small matrix products).
 
 use crate::encoder::{
-    encode, forward_padded, load_encoder, EmbeddingShape, EncoderLayer, LayerShape,
-    TokenEmbeddings, BERT_NAMES,
+    encode, forward_padded, load_encoder, EncoderLayer, TokenEmbeddings, TransformerConfig,
+    BERT_NAMES,
 };
 use crate::linear::Precision;
 use crate::Result;
@@ -20,27 +20,14 @@ use serde::Deserialize;
 /// The fields of BERT's `config.json` this implementation reads.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct Config {
-    /// Vocabulary size.
-    pub vocab_size: usize,
-    /// Width of the hidden states.
-    pub hidden_size: usize,
-    /// Number of transformer layers.
-    pub num_hidden_layers: usize,
-    /// Attention heads per layer.
-    pub num_attention_heads: usize,
-    /// Width of the feed-forward layer.
-    pub intermediate_size: usize,
-    /// Rows of the position-embedding table.
-    pub max_position_embeddings: usize,
+    /// The fields every transformer encoder has.
+    #[serde(flatten)]
+    pub transformer: TransformerConfig,
     /// Rows of the token-type table.
     pub type_vocab_size: usize,
-    /// LayerNorm epsilon (1e-12 for MiniLM).
-    pub layer_norm_eps: f64,
     /// Padding token id (0).
     #[serde(default)]
     pub pad_token_id: u32,
-    /// Activation; only the exact erf GELU (`"gelu"`) is supported.
-    pub hidden_act: String,
 }
 
 /// The BERT transformer: token ids in, contextual hidden states out.
@@ -54,32 +41,11 @@ impl BertModel {
     /// Builds the model from weights named as in the sentence-transformers
     /// checkpoint (`embeddings.*`, `encoder.layer.N.*`; a `bert.` prefix is accepted).
     pub fn load(vb: VarBuilder, config: &Config, precision: Precision) -> Result<Self> {
-        let h = config.hidden_size;
-        let shape = LayerShape {
-            hidden: h,
-            heads: config.num_attention_heads,
-            intermediate: config.intermediate_size,
-            eps: config.layer_norm_eps,
-        };
-        let (vb, layers) = load_encoder(
-            vb,
-            "bert",
-            &config.hidden_act,
-            config.num_hidden_layers,
-            shape,
-            &BERT_NAMES,
-            precision,
-        )?;
+        let t = &config.transformer;
+        let (vb, layers) = load_encoder(vb, "bert", t, &BERT_NAMES, precision)?;
         let embeddings = TokenEmbeddings::load(
             vb.pp("embeddings"),
-            EmbeddingShape {
-                vocab: config.vocab_size,
-                positions: config.max_position_embeddings,
-                hidden: h,
-                eps: config.layer_norm_eps,
-                first_position: 0,
-                token_types: Some(config.type_vocab_size),
-            },
+            t.embedding_shape(0, Some(config.type_vocab_size)),
         )?;
         Ok(Self {
             embeddings,
@@ -104,9 +70,12 @@ impl BertModel {
     /// real tokens and 0 for padding, which must follow them (right
     /// padding); `None` means no padding. Padding's states are zeros.
     pub fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        forward_padded(input_ids, attention_mask, self.config.hidden_size, |s| {
-            self.states(s)
-        })
+        forward_padded(
+            input_ids,
+            attention_mask,
+            self.config.transformer.hidden_size,
+            |s| self.states(s),
+        )
     }
 }
 

@@ -51,7 +51,7 @@ impl TransformerEncoder for MpnetModel {
     }
 
     fn hidden_size(&self) -> usize {
-        self.config().hidden_size
+        self.config().transformer.hidden_size
     }
 
     fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {
@@ -69,7 +69,7 @@ impl TransformerEncoder for BertModel {
     }
 
     fn hidden_size(&self) -> usize {
-        self.config().hidden_size
+        self.config().transformer.hidden_size
     }
 
     fn states(&self, sequences: &[&[u32]]) -> Result<Vec<f32>> {

@@ -55,6 +55,57 @@ pub const MPNET_NAMES: LayerNames = LayerNames {
     attention_norm: "attention.LayerNorm",
 };
 
+/// The fields of a transformer encoder's `config.json` that BERT and
+/// MPNet share (each model's `Config` holds them flattened, beside its own).
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+pub struct TransformerConfig {
+    /// Vocabulary size.
+    pub vocab_size: usize,
+    /// Width of the hidden states.
+    pub hidden_size: usize,
+    /// Number of transformer layers.
+    pub num_hidden_layers: usize,
+    /// Attention heads per layer.
+    pub num_attention_heads: usize,
+    /// Width of the feed-forward layer.
+    pub intermediate_size: usize,
+    /// Rows of the position-embedding table.
+    pub max_position_embeddings: usize,
+    /// LayerNorm epsilon (1e-12 for MiniLM, 1e-5 for MPNet).
+    pub layer_norm_eps: f64,
+    /// Activation; only the exact erf GELU (`"gelu"`) is supported.
+    pub hidden_act: String,
+}
+
+impl TransformerConfig {
+    /// The shape of each layer.
+    pub fn layer_shape(&self) -> LayerShape {
+        LayerShape {
+            hidden: self.hidden_size,
+            heads: self.num_attention_heads,
+            intermediate: self.intermediate_size,
+            eps: self.layer_norm_eps,
+        }
+    }
+
+    /// The shape of the token embeddings, positions counted from
+    /// `first_position`, with `token_types` rows of token-type embeddings.
+    pub fn embedding_shape(
+        &self,
+        first_position: usize,
+        token_types: Option<usize>,
+    ) -> EmbeddingShape {
+        EmbeddingShape {
+            vocab: self.vocab_size,
+            positions: self.max_position_embeddings,
+            hidden: self.hidden_size,
+            eps: self.layer_norm_eps,
+            first_position,
+            token_types,
+        }
+    }
+}
+
 /// Shape of a layer.
 #[derive(Debug, Clone, Copy)]
 pub struct LayerShape {
@@ -710,12 +761,13 @@ impl AttentionBias {
 pub fn load_encoder<'a>(
     vb: VarBuilder<'a>,
     prefix: &str,
-    hidden_act: &str,
-    layers: usize,
-    shape: LayerShape,
+    config: &TransformerConfig,
     names: &LayerNames,
     precision: Precision,
 ) -> Result<(VarBuilder<'a>, Vec<EncoderLayer>)> {
+    let hidden_act = &config.hidden_act;
+    let layers = config.num_hidden_layers;
+    let shape = config.layer_shape();
     if hidden_act != "gelu" {
         return Err(crate::Error::Invalid(format!(
             "{prefix} activation `{hidden_act}` is not supported (expected gelu)"

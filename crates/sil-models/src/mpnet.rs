@@ -14,8 +14,8 @@
 //! The layers themselves are shared with BERT (`crate::encoder`).
 
 use crate::encoder::{
-    encode, forward_padded, load_encoder, AttentionBias, EmbeddingShape, EncoderLayer, LayerShape,
-    TokenEmbeddings, MPNET_NAMES,
+    encode, forward_padded, load_encoder, AttentionBias, EncoderLayer, TokenEmbeddings,
+    TransformerConfig, MPNET_NAMES,
 };
 use crate::linear::Precision;
 use crate::Result;
@@ -26,27 +26,14 @@ use serde::Deserialize;
 /// The fields of MPNet's `config.json` this implementation reads.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct Config {
-    /// Vocabulary size.
-    pub vocab_size: usize,
-    /// Width of the hidden states.
-    pub hidden_size: usize,
-    /// Number of transformer layers.
-    pub num_hidden_layers: usize,
-    /// Attention heads per layer.
-    pub num_attention_heads: usize,
-    /// Width of the feed-forward layer.
-    pub intermediate_size: usize,
-    /// Rows of the position-embedding table.
-    pub max_position_embeddings: usize,
-    /// LayerNorm epsilon (1e-5 for MPNet).
-    pub layer_norm_eps: f64,
+    /// The fields every transformer encoder has.
+    #[serde(flatten)]
+    pub transformer: TransformerConfig,
     /// Padding token id (1); positions start at `pad_token_id + 1`.
     pub pad_token_id: u32,
     /// Buckets of the relative-position bias (32).
     #[serde(default = "default_buckets")]
     pub relative_attention_num_buckets: usize,
-    /// Activation; MPNet uses the exact erf GELU (`"gelu"`).
-    pub hidden_act: String,
 }
 
 fn default_buckets() -> usize {
@@ -89,42 +76,19 @@ impl MpnetModel {
     /// checkpoint (`embeddings.*`, `encoder.layer.N.*`, no `mpnet.` prefix;
     /// a prefixed checkpoint is accepted too).
     pub fn load(vb: VarBuilder, config: &Config, precision: Precision) -> Result<Self> {
-        let shape = LayerShape {
-            hidden: config.hidden_size,
-            heads: config.num_attention_heads,
-            intermediate: config.intermediate_size,
-            eps: config.layer_norm_eps,
-        };
-        let (vb, layers) = load_encoder(
-            vb,
-            "mpnet",
-            &config.hidden_act,
-            config.num_hidden_layers,
-            shape,
-            &MPNET_NAMES,
-            precision,
-        )?;
+        let t = &config.transformer;
+        let (vb, layers) = load_encoder(vb, "mpnet", t, &MPNET_NAMES, precision)?;
         let relative_attention_bias = vb
             .pp("encoder.relative_attention_bias")
             .get(
-                (
-                    config.relative_attention_num_buckets,
-                    config.num_attention_heads,
-                ),
+                (config.relative_attention_num_buckets, t.num_attention_heads),
                 "weight",
             )?
             .flatten_all()?
             .to_vec1()?;
         let embeddings = TokenEmbeddings::load(
             vb.pp("embeddings"),
-            EmbeddingShape {
-                vocab: config.vocab_size,
-                positions: config.max_position_embeddings,
-                hidden: config.hidden_size,
-                eps: config.layer_norm_eps,
-                first_position: config.pad_token_id as usize + 1,
-                token_types: None,
-            },
+            t.embedding_shape(config.pad_token_id as usize + 1, None),
         )?;
         Ok(Self {
             embeddings,
@@ -142,7 +106,7 @@ impl MpnetModel {
     /// The relative-position bias of every head for sequences up to `seq`:
     /// query `i`'s score of key `j` gets the bias of the bucket of `j - i`.
     fn position_bias(&self, seq: usize) -> AttentionBias {
-        let heads = self.config.num_attention_heads;
+        let heads = self.config.transformer.num_attention_heads;
         let buckets = self.config.relative_attention_num_buckets;
         AttentionBias::new(heads, seq, |head, i, j| {
             let bucket = relative_position_bucket(j as i64 - i as i64, buckets);
@@ -163,9 +127,12 @@ impl MpnetModel {
     /// padding, which must follow them (right padding); `None` means no
     /// padding. Padding's states are zeros.
     pub fn forward(&self, input_ids: &Tensor, attention_mask: Option<&Tensor>) -> Result<Tensor> {
-        forward_padded(input_ids, attention_mask, self.config.hidden_size, |s| {
-            self.states(s)
-        })
+        forward_padded(
+            input_ids,
+            attention_mask,
+            self.config.transformer.hidden_size,
+            |s| self.states(s),
+        )
     }
 }
 

@@ -4,8 +4,8 @@
 
 use crate::error::{unreadable, Result};
 use serde::Deserialize;
-use sil_agent::feedback::Rating;
 use sil_agent::Agent;
+use sil_agent::Rating;
 
 /// One feedback message.
 #[derive(Debug, Clone, PartialEq, Deserialize)]

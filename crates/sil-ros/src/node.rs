@@ -233,7 +233,7 @@ fn dispatch(shared: &Shared, m: Inbound) {
         Inbound::EmergencyStop(signal) => emergency_stop(shared, signal),
         Inbound::EmergencyStopUnreadable(why) => unreadable_emergency_stop(shared, why),
         Inbound::Utterance(text) => {
-            if sil_agent::safety::is_stop_with(text.trim(), &shared.stop_words) {
+            if sil_agent::is_stop_with(text.trim(), &shared.stop_words) {
                 // Now, not after the running turn.
                 shared.stop_now(&format!("stop word {:?}", text.trim()));
             }
@@ -311,7 +311,7 @@ fn unreadable_emergency_stop(shared: &Shared, why: Option<String>) {
 
 /// One turn, its events published as they come.
 fn turn(shared: &Shared, agent: &mut Agent, text: &str) {
-    if !sil_agent::safety::is_stop_with(text.trim(), &shared.stop_words) {
+    if !sil_agent::is_stop_with(text.trim(), &shared.stop_words) {
         shared.base.release();
     }
     *shared

@@ -6,7 +6,8 @@
 use crate::base::Base;
 use crate::control::{self, Controller, Step, Twist};
 use crate::detections::Detections;
-use sil_agent::{Command, Limits, Observation, Robot, RobotError};
+use sil_agent::{Limits, Observation, Robot, RobotError};
+use sil_world::Motion;
 use sil_world::{plan, plan_to_vicinity, MotionReport, Outcome, Point, Pose, Sample, World};
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -315,12 +316,12 @@ impl Robot for RosRobot {
 
     fn execute(
         &mut self,
-        command: &Command,
+        command: &Motion,
         on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, RobotError> {
         let limits = self.base.limits();
         match *command {
-            Command::Straight {
+            Motion::Straight {
                 distance_m,
                 speed_mps,
             } => {
@@ -329,13 +330,13 @@ impl Robot for RosRobot {
                 let expected = distance_m.abs() / speed_mps.abs().max(0.05);
                 self.drive(Box::new(c), expected, on_progress)
             }
-            Command::Rotate { angle_rad } => {
+            Motion::Rotate { angle_rad } => {
                 let start = self.ready()?;
                 let c = control::Rotate::new(start, angle_rad, limits);
                 let expected = angle_rad.abs() / limits.max_angular_rps.max(0.05);
                 self.drive(Box::new(c), expected, on_progress)
             }
-            Command::Arc {
+            Motion::Arc {
                 radius_m,
                 angle_rad,
                 speed_mps,
@@ -345,8 +346,8 @@ impl Robot for RosRobot {
                 let expected = (angle_rad * radius_m).abs() / speed_mps.abs().max(0.05);
                 self.drive(Box::new(c), expected, on_progress)
             }
-            Command::NavigateTo { goal, speed_mps } => self.go_to(goal, speed_mps, on_progress),
-            Command::Approach {
+            Motion::NavigateTo { goal, speed_mps } => self.go_to(goal, speed_mps, on_progress),
+            Motion::Approach {
                 target,
                 within_m,
                 speed_mps,

@@ -2,7 +2,7 @@
 //! overridable from the `topics:` section of their `sil_config.yaml`.
 
 use serde_yaml_ng::Value;
-use sil_agent::sil_config::{BadValue, ConfigError, SilConfig};
+use sil_agent::{BadValue, ConfigError, SilConfig};
 
 /// Every topic and action the node uses.
 #[derive(Debug, Clone, PartialEq, Eq)]

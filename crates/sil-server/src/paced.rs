@@ -7,7 +7,8 @@
 use crate::feed::Audience;
 use crate::view::PoseView;
 use serde_json::json;
-use sil_agent::{Command, Limits, Observation, Robot, RobotError};
+use sil_agent::{Limits, Observation, Robot, RobotError};
+use sil_world::Motion;
 use sil_world::{MotionReport, Point, Pose, Sample, World};
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -41,20 +42,20 @@ impl PacedRobot {
 
     /// The path `command` is expected to take from `from` (empty for a
     /// turn on the spot, or when no path is found: the robot will say why).
-    fn planned(&self, from: Pose, command: &Command) -> Vec<Point> {
+    fn planned(&self, from: Pose, command: &Motion) -> Vec<Point> {
         let radius = self.inner.limits().radius_m;
         let map = self.world.map();
         let start = Point::new(from.x, from.y);
         match command {
-            Command::Straight { distance_m, .. } => vec![
+            Motion::Straight { distance_m, .. } => vec![
                 start,
                 Point::new(
                     from.x + distance_m * from.yaw.cos(),
                     from.y + distance_m * from.yaw.sin(),
                 ),
             ],
-            Command::Rotate { .. } => Vec::new(),
-            Command::Arc {
+            Motion::Rotate { .. } => Vec::new(),
+            Motion::Arc {
                 radius_m,
                 angle_rad,
                 ..
@@ -73,10 +74,10 @@ impl PacedRobot {
                     })
                     .collect()
             }
-            Command::NavigateTo { goal, .. } => sil_world::plan(map, start, *goal, radius)
+            Motion::NavigateTo { goal, .. } => sil_world::plan(map, start, *goal, radius)
                 .map(|p| p.waypoints)
                 .unwrap_or_default(),
-            Command::Approach {
+            Motion::Approach {
                 target, within_m, ..
             } => sil_world::plan_to_vicinity(map, start, *target, radius, *within_m)
                 .map(|p| p.waypoints)
@@ -124,7 +125,7 @@ impl Robot for PacedRobot {
 
     fn execute(
         &mut self,
-        command: &Command,
+        command: &Motion,
         on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, RobotError> {
         let from = self.inner.pose();

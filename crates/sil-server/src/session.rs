@@ -10,7 +10,7 @@ use crate::view::{MemoryView, View};
 use crate::ApiError;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
-use sil_agent::feedback::Rating;
+use sil_agent::Rating;
 use sil_agent::{Agent, Event, StopHandle};
 use sil_memory::TaughtKind;
 use std::sync::atomic::{AtomicU64, Ordering};

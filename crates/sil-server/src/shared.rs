@@ -8,7 +8,8 @@
 use crate::feed::{Audience, Feed};
 use crate::paced;
 use serde_json::json;
-use sil_agent::{Command, Limits, Observation, Robot, RobotError, StopHandle};
+use sil_agent::{Limits, Observation, Robot, RobotError, StopHandle};
+use sil_world::Motion;
 use sil_world::{MotionReport, Pose, Sample};
 use std::f64::consts::PI;
 use std::ops::ControlFlow;
@@ -182,7 +183,7 @@ impl Robot for Handle {
 
     fn execute(
         &mut self,
-        command: &Command,
+        command: &Motion,
         on_progress: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, RobotError> {
         {
@@ -263,7 +264,7 @@ mod tests {
         }
         fn execute(
             &mut self,
-            _: &Command,
+            _: &Motion,
             _: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
         ) -> Result<MotionReport, RobotError> {
             if !self.0 {
@@ -293,7 +294,7 @@ mod tests {
         }
         fn execute(
             &mut self,
-            _: &Command,
+            _: &Motion,
             _: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
         ) -> Result<MotionReport, RobotError> {
             Err(RobotError("not here".into()))
@@ -347,7 +348,7 @@ mod tests {
         );
         let (mut a, _) = shared.handle("ana");
         let (mut b, _) = shared.handle("ben");
-        let turn = Command::Rotate { angle_rad: 1.0 };
+        let turn = Motion::Rotate { angle_rad: 1.0 };
         let panicked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let _ = a.execute(&turn, &mut |_| ControlFlow::Continue(()));
         }));

@@ -306,14 +306,14 @@ impl MemoryView {
                 })
                 .collect()
         };
-        let learned = sil_agent::nicknames::nicknames(memory, agent.world())
+        let learned = sil_agent::nicknames(memory, agent.world())
             .into_iter()
             .map(|n| LearnedView {
                 key: n.phrase.clone(),
-                place: sil_agent::nicknames::display_name(agent.world(), &n.target),
+                place: sil_agent::display_name(agent.world(), &n.target),
                 confirmed: n.evidence.confirmed,
                 contradicted: n.evidence.contradicted,
-                trusted: n.standing == sil_agent::nicknames::Standing::Trusted,
+                trusted: n.standing == sil_agent::Standing::Trusted,
             })
             .collect();
         Self {

@@ -35,7 +35,8 @@ impl Default for SimConfig {
     }
 }
 
-/// One motion primitive.
+/// One motion command, in the map frame: what an agent asks any robot
+/// to do (the simulator here, a ROS robot through `sil-ros`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "motion", rename_all = "snake_case")]
 pub enum Motion {
@@ -60,10 +61,20 @@ pub enum Motion {
         /// Speed along the arc, m/s.
         speed_mps: f64,
     },
-    /// Follow a planned path (turn towards each waypoint, then drive to it).
-    Follow {
-        /// The path.
-        path: Path,
+    /// Plan a collision-free path to `goal` and follow it.
+    NavigateTo {
+        /// Goal, map frame.
+        goal: Point,
+        /// Speed, m/s.
+        speed_mps: f64,
+    },
+    /// Drive to the nearest reachable point within `within_m` of `target`
+    /// (a seen object that stands on occupied cells).
+    Approach {
+        /// What to approach.
+        target: Point,
+        /// How close, metres.
+        within_m: f64,
         /// Speed, m/s.
         speed_mps: f64,
     },
@@ -248,88 +259,91 @@ impl SimRobot {
         speed.min(self.robot.max_linear_speed)
     }
 
-    /// Plans from the current pose to `goal` and follows the path.
-    pub fn navigate_to(
-        &mut self,
-        goal: Point,
-        speed_mps: f64,
-        on_step: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
-    ) -> Result<MotionReport, MotionError> {
-        check_speed(speed_mps)?;
-        // Plan with a comfort margin so pure pursuit's corner cutting stays clear
-        // of walls; narrow passages fall back to the bare footprint.
-        let start = self.pose.point();
-        let path = plan(
-            &self.map,
-            start,
-            goal,
-            self.robot.radius + self.config.comfort_margin_m,
-        )
-        .or_else(|_| plan(&self.map, start, goal, self.robot.radius))?;
-        self.execute(&Motion::Follow { path, speed_mps }, on_step)
-    }
-
-    /// Drives to the nearest reachable point within `within_m` of `target`
-    /// (moving to a seen object that stands on occupied cells).
-    pub fn approach(
-        &mut self,
-        target: Point,
-        within_m: f64,
-        speed_mps: f64,
-        on_step: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
-    ) -> Result<MotionReport, MotionError> {
-        check_speed(speed_mps)?;
-        let path = plan_to_vicinity(
-            &self.map,
-            self.pose.point(),
-            target,
-            self.robot.radius,
-            within_m,
-        )?;
-        self.execute(&Motion::Follow { path, speed_mps }, on_step)
-    }
-
     /// Executes one motion; `on_step` sees every step and may stop it.
+    /// A navigation plans its path from the current pose first (with a
+    /// comfort margin so pure pursuit's corner cutting stays clear of
+    /// walls; narrow passages fall back to the bare footprint).
     pub fn execute(
         &mut self,
         motion: &Motion,
         on_step: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
     ) -> Result<MotionReport, MotionError> {
         validate(motion)?;
-        let t0 = self.t;
-        let mut distance = 0.0;
-        let outcome = match motion {
+        match motion {
             Motion::Straight {
                 distance_m,
                 speed_mps,
-            } => self.straight(
-                *distance_m,
-                self.clamp_speed(*speed_mps),
-                &mut distance,
-                on_step,
-            ),
-            Motion::Rotate { angle_rad } => self.rotate(*angle_rad, on_step),
+            } => {
+                let speed = self.clamp_speed(*speed_mps);
+                Ok(self.measured(|sim, d| sim.straight(*distance_m, speed, d, on_step)))
+            }
+            Motion::Rotate { angle_rad } => {
+                Ok(self.measured(|sim, _| sim.rotate(*angle_rad, on_step)))
+            }
             Motion::Arc {
                 radius_m,
                 angle_rad,
                 speed_mps,
-            } => self.arc(
-                *radius_m,
-                *angle_rad,
-                self.clamp_speed(*speed_mps),
-                &mut distance,
-                on_step,
-            ),
-            Motion::Follow { path, speed_mps } => {
-                self.follow(path, self.clamp_speed(*speed_mps), &mut distance, on_step)
+            } => {
+                let speed = self.clamp_speed(*speed_mps);
+                Ok(self.measured(|sim, d| sim.arc(*radius_m, *angle_rad, speed, d, on_step)))
             }
-        };
-        Ok(MotionReport {
+            Motion::NavigateTo { goal, speed_mps } => {
+                let start = self.pose.point();
+                let path = plan(
+                    &self.map,
+                    start,
+                    *goal,
+                    self.robot.radius + self.config.comfort_margin_m,
+                )
+                .or_else(|_| plan(&self.map, start, *goal, self.robot.radius))?;
+                self.follow_path(&path, *speed_mps, on_step)
+            }
+            Motion::Approach {
+                target,
+                within_m,
+                speed_mps,
+            } => {
+                let path = plan_to_vicinity(
+                    &self.map,
+                    self.pose.point(),
+                    *target,
+                    self.robot.radius,
+                    *within_m,
+                )?;
+                self.follow_path(&path, *speed_mps, on_step)
+            }
+        }
+    }
+
+    /// Follows a planned path (turning towards each waypoint, then driving
+    /// to it).
+    fn follow_path(
+        &mut self,
+        path: &Path,
+        speed_mps: f64,
+        on_step: &mut dyn FnMut(&Sample) -> ControlFlow<()>,
+    ) -> Result<MotionReport, MotionError> {
+        if path.waypoints.iter().any(|p| !p.is_finite()) {
+            return Err(MotionError::NonFinite { field: "waypoint" });
+        }
+        check_speed(speed_mps)?;
+        let speed = self.clamp_speed(speed_mps);
+        Ok(self.measured(|sim, d| sim.follow(path, speed, d, on_step)))
+    }
+
+    /// Runs a motion, measuring its distance (which `run` adds to), time
+    /// and end pose.
+    fn measured(&mut self, run: impl FnOnce(&mut Self, &mut f64) -> Outcome) -> MotionReport {
+        let t0 = self.t;
+        let mut distance = 0.0;
+        let outcome = run(self, &mut distance);
+        MotionReport {
             outcome,
             distance_m: distance,
             duration_s: self.t - t0,
             end_pose: self.pose,
-        })
+        }
     }
 
     /// Applies one step to `next` unless it collides; returns the outcome that ends the motion, if any.
@@ -507,10 +521,7 @@ fn validate(motion: &Motion) -> Result<(), MotionError> {
             }
             check_speed(*speed_mps)
         }
-        Motion::Follow { path, speed_mps } => {
-            if path.waypoints.iter().any(|p| !p.is_finite()) {
-                return Err(MotionError::NonFinite { field: "waypoint" });
-            }
+        Motion::NavigateTo { speed_mps, .. } | Motion::Approach { speed_mps, .. } => {
             check_speed(*speed_mps)
         }
     }

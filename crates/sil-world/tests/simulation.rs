@@ -136,9 +136,11 @@ fn speeds_are_clamped_and_bad_numbers_refused_without_motion() {
         );
     }
     assert!(matches!(
-        sim.navigate_to(
-            Point::new(1.5, 8.6),
-            0.5,
+        sim.execute(
+            &Motion::NavigateTo {
+                goal: Point::new(1.5, 8.6),
+                speed_mps: 0.5
+            },
             &mut |_| ControlFlow::Continue(())
         ),
         Err(MotionError::NoPath(_))
@@ -153,9 +155,13 @@ fn navigation_reaches_every_place_and_logs_a_monotonic_trajectory() {
     // Every place, then every place again in reverse: all pairs of neighbours in both directions.
     for key in keys.iter().chain(keys.iter().rev()) {
         let goal = w.place(key).unwrap().position;
-        let r = sim
-            .navigate_to(goal, 0.8, &mut |_| ControlFlow::Continue(()))
-            .unwrap();
+        let r = go(
+            &mut sim,
+            Motion::NavigateTo {
+                goal,
+                speed_mps: 0.8,
+            },
+        );
         assert_eq!(r.outcome, Outcome::Completed, "{key}");
         assert!(
             sim.pose().point().distance(goal) < 0.1,
@@ -227,9 +233,14 @@ fn approaching_an_object_on_furniture_stops_beside_it() {
     let (w, mut sim) = office_robot();
     // The monitor on the professor's desk stands on occupied cells.
     let monitor = sil_world::Point::new(1.5, 8.8);
-    let r = sim
-        .approach(monitor, 1.2, 0.5, &mut |_| ControlFlow::Continue(()))
-        .unwrap();
+    let r = go(
+        &mut sim,
+        Motion::Approach {
+            target: monitor,
+            within_m: 1.2,
+            speed_mps: 0.5,
+        },
+    );
     assert_eq!(r.outcome, Outcome::Completed);
     assert!(
         sim.pose().point().distance(monitor) <= 1.25,

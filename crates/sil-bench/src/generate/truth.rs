@@ -113,8 +113,14 @@ impl<'w> Truth<'w> {
     pub fn navigate_to(&mut self, goal: Point) -> bool {
         let speed = self.world.robot().default_linear_speed;
         self.run(|sim, step| {
-            sim.navigate_to(goal, speed, step)
-                .is_ok_and(|r| r.outcome == Outcome::Completed)
+            sim.execute(
+                &Motion::NavigateTo {
+                    goal,
+                    speed_mps: speed,
+                },
+                step,
+            )
+            .is_ok_and(|r| r.outcome == Outcome::Completed)
         })
     }
 
@@ -123,8 +129,15 @@ impl<'w> Truth<'w> {
     pub fn approach(&mut self, target: Point, within_m: f64) -> bool {
         let speed = self.world.robot().default_linear_speed;
         self.run(|sim, step| {
-            sim.approach(target, within_m, speed, step)
-                .is_ok_and(|r| r.outcome == Outcome::Completed)
+            sim.execute(
+                &Motion::Approach {
+                    target,
+                    within_m,
+                    speed_mps: speed,
+                },
+                step,
+            )
+            .is_ok_and(|r| r.outcome == Outcome::Completed)
         })
     }
 

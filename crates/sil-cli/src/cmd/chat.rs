@@ -120,16 +120,16 @@ impl Chat {
                 writeln!(out, "  {kind} \"{}\" = {}", t.key, t.value)?;
             }
         }
-        for n in sil_agent::nicknames::nicknames(m, self.agent.world()) {
+        for n in sil_agent::nicknames(m, self.agent.world()) {
             let how = match n.standing {
-                sil_agent::nicknames::Standing::Trusted => "used without asking",
-                sil_agent::nicknames::Standing::Confirm => "confirmed when said",
+                sil_agent::Standing::Trusted => "used without asking",
+                sil_agent::Standing::Confirm => "confirmed when said",
             };
             writeln!(
                 out,
                 "  learned \"{}\" = {} (confirmed {}×, contradicted {}×; {how})",
                 n.phrase,
-                sil_agent::nicknames::display_name(self.agent.world(), &n.target),
+                sil_agent::display_name(self.agent.world(), &n.target),
                 n.evidence.confirmed,
                 n.evidence.contradicted
             )?;

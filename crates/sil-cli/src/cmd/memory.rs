@@ -265,7 +265,7 @@ fn has_state(state: &std::path::Path) -> bool {
     std::fs::read_dir(state).is_ok_and(|entries| {
         entries
             .flatten()
-            .any(|e| e.file_name() != sil_agent::lock::LOCK_FILE)
+            .any(|e| e.file_name() != sil_agent::LOCK_FILE)
     })
 }
 
@@ -275,7 +275,7 @@ fn forget_state(state: &std::path::Path) -> Result<()> {
         return Ok(());
     };
     for e in entries.flatten() {
-        if e.file_name() == sil_agent::lock::LOCK_FILE {
+        if e.file_name() == sil_agent::LOCK_FILE {
             continue;
         }
         let path = e.path();

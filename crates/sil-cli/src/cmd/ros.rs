@@ -4,7 +4,7 @@
 use super::session::{self, Persistence, SessionArgs};
 use anyhow::{Context, Result};
 use clap::Args;
-use sil_agent::sil_config::SilConfig;
+use sil_agent::SilConfig;
 use sil_agent::Variant;
 use sil_ros::bus::Middleware;
 use sil_ros::control::VelocityLimits;

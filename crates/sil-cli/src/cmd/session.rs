@@ -5,7 +5,7 @@
 use super::world::WorldArg;
 use anyhow::Result;
 use clap::{Args, ValueEnum};
-use sil_agent::sil_config::SilConfig;
+use sil_agent::SilConfig;
 use sil_agent::{Agent, AgentConfig, AgentParts, Robot, SimulatedRobot, Variant};
 use sil_lang::{Interpreter, OpenAiConfig, OpenAiInterpreter, RulesInterpreter};
 use sil_world::World;
@@ -121,7 +121,7 @@ pub fn prepare(args: &SessionArgs, mut world: World, used_elsewhere: &[&str]) ->
     if let Some(file) = file {
         let sil = SilConfig::load(&file)?;
         let mut robot = world.robot().clone();
-        sil.apply(&mut sil_agent::sil_config::Settings {
+        sil.apply(&mut sil_agent::Settings {
             agent: &mut config,
             robot: &mut robot,
             llm: &mut openai,
