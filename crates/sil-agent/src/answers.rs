@@ -4,7 +4,8 @@
 
 use crate::execute::Executor;
 use crate::reply::{capitalised, list_words, place_name};
-use sil_core::plan::{Plan, Question};
+use crate::Refusal;
+use sil_core::plan::{PlaceRef, Plan, Quantity, Question, Speed};
 use sil_core::Episode;
 use sil_world::perception::Track;
 use sil_world::Point;
@@ -49,168 +50,183 @@ impl Executor<'_> {
         self.memory.episodes().map(|(_, e)| e).collect()
     }
 
-    /// The answer to `q`, in words.
+    /// The answer to `q`, in words (what keeps it from being answered, when
+    /// something does: an unknown place, no route).
     pub fn answer(&mut self, q: &Question) -> String {
-        match q {
-            Question::LastLocation => self.last_location(),
-            Question::LastTask => self.last_task(),
-            Question::WhatSeen { place } => {
-                let key = match place {
-                    Some(p) => match self.place_key(p) {
-                        Ok(k) => Some(k),
-                        Err(why) => return why.0,
-                    },
-                    None => None,
-                };
-                let tracks: Vec<&Track> = self
-                    .seen
-                    .tracks()
-                    .iter()
-                    .filter(|t| key.as_ref().is_none_or(|k| t.place.as_ref() == Some(k)))
-                    .collect();
-                let where_ = key
-                    .as_deref()
-                    .map(|k| format!(" in {}", self.place_label(k)))
-                    .unwrap_or_default();
-                if tracks.is_empty() {
-                    format!("I haven't seen anything{where_} yet.")
-                } else {
-                    format!("I saw {}{where_}.", objects_words(&tracks))
-                }
-            }
-            Question::WasThere { object, place } => {
-                let key = match self.place_key(place) {
-                    Ok(k) => k,
-                    Err(why) => return why.0,
-                };
-                let label = self.place_label(&key);
-                let seen = self
-                    .seen
-                    .tracks()
-                    .iter()
-                    .any(|t| matches_class(t, object) && t.place.as_deref() == Some(&key));
-                if seen {
-                    format!("Yes, I saw a {object} in {label}.")
-                } else {
-                    format!("No, I haven't seen a {object} in {label}.")
-                }
-            }
-            Question::WhereSeen { object } => {
-                let places: Vec<String> = {
-                    let mut keys: Vec<&str> = self
-                        .seen
-                        .tracks()
-                        .iter()
-                        .filter(|t| matches_class(t, object))
-                        .filter_map(|t| t.place.as_deref())
-                        .collect();
-                    keys.dedup();
-                    keys.into_iter().map(|k| self.place_label(k)).collect()
-                };
-                if places.is_empty() {
-                    format!("I haven't seen a {object} yet.")
-                } else {
-                    format!("I saw a {object} in {}.", list_words(&places))
-                }
-            }
+        let answered = match q {
+            Question::LastLocation => Ok(self.last_location()),
+            Question::LastTask => Ok(self.last_task()),
+            Question::WhatSeen { place } => self.what_seen(place.as_ref()),
+            Question::WasThere { object, place } => self.was_there(object, place),
+            Question::WhereSeen { object } => Ok(self.where_seen(object)),
             Question::HowLong {
                 from,
                 to,
                 round_trip,
                 speed,
-            } => {
-                let speed = speed.unwrap_or(sil_core::plan::Speed::Normal);
-                let q = sil_core::plan::Quantity::TravelTime {
-                    from: from.clone(),
-                    to: to.clone(),
-                    round_trip: *round_trip,
-                    speed,
-                };
-                match self.quantity(&q, &[]) {
-                    Ok((_, words)) => capitalised(&words) + ".",
-                    Err(why) => why.0,
-                }
-            }
+            } => self.how_long(from.as_ref(), to, *round_trip, *speed),
             Question::HowFar {
                 from,
                 to,
                 round_trip,
-            } => match self.route(from.as_ref(), to, *round_trip) {
-                Ok((m, name)) => {
-                    let trip = if *round_trip { "there and back " } else { "" };
-                    format!(
-                        "{} is {m:.1} m away {trip}along the way I'd drive.",
-                        capitalised(&name)
-                    )
-                }
-                Err(why) => why.0,
-            },
-            Question::VisibleFrom { place, target } => match self.resolve(place) {
-                Ok((p, name)) => {
-                    let seen = sil_world::visibility::places_visible_from(self.world, p);
-                    if let Some(t) = target {
-                        return match self.resolve(t) {
-                            Ok((tp, tname)) => {
-                                if seen.iter().any(|pl| pl.position.distance(tp) < 0.1) {
-                                    format!("Yes, {tname} is directly visible from {name}.")
-                                } else {
-                                    format!("No, {tname} is not directly visible from {name}.")
-                                }
-                            }
-                            Err(why) => why.0,
-                        };
-                    }
-                    let visible: Vec<String> = seen
-                        .into_iter()
-                        .filter(|pl| pl.position.distance(p) > 0.1)
-                        .map(place_name)
-                        .collect();
-                    if visible.is_empty() {
-                        format!("No other place is directly visible from {name}.")
-                    } else {
-                        format!("From {name} I can see {}.", list_words(&visible))
-                    }
-                }
-                Err(why) => why.0,
-            },
-            Question::TypicalObject { room_type } => self.typical_object(room_type),
-            Question::WhereAmI => {
-                let p = self.robot.pose();
-                match self.world.place_of(p.point()) {
-                    Some(pl) if pl.position.distance(p.point()) <= pl.radius => format!(
-                        "I'm in {} (x = {:.2} m, y = {:.2} m).",
-                        place_name(pl),
-                        metres(p.x),
-                        metres(p.y)
-                    ),
-                    Some(pl) if pl.position.distance(p.point()) <= pl.radius + NEARBY_M => format!(
-                        "I'm near {} (x = {:.2} m, y = {:.2} m).",
-                        place_name(pl),
-                        metres(p.x),
-                        metres(p.y)
-                    ),
-                    // Far from every place: "near" would mislead.
-                    Some(pl) => format!(
-                        "I'm at x = {:.2} m, y = {:.2} m, {:.1} m from {}, the closest place I know.",
-                        metres(p.x),
-                        metres(p.y),
-                        pl.position.distance(p.point()),
-                        place_name(pl)
-                    ),
-                    None => format!("I'm at x = {:.2} m, y = {:.2} m.", metres(p.x), metres(p.y)),
-                }
-            }
-            Question::Facing => {
-                let p = self.robot.pose();
-                let ahead = Point::new(p.x + 2.0 * p.yaw.cos(), p.y + 2.0 * p.yaw.sin());
-                let toward = self
-                    .world
-                    .place_of(ahead)
-                    .map(|pl| format!(", towards {}", place_name(pl)))
-                    .unwrap_or_default();
-                format!("I'm facing {:.0}°{toward}.", p.yaw.to_degrees())
-            }
+            } => self.how_far(from.as_ref(), to, *round_trip),
+            Question::VisibleFrom { place, target } => self.visible_from(place, target.as_ref()),
+            Question::TypicalObject { room_type } => Ok(self.typical_object(room_type)),
+            Question::WhereAmI => Ok(self.where_am_i()),
+            Question::Facing => Ok(self.facing()),
+        };
+        answered.unwrap_or_else(|why| why.0)
+    }
+
+    /// What the robot has seen, everywhere or in `place`.
+    fn what_seen(&self, place: Option<&PlaceRef>) -> Result<String, Refusal> {
+        let key = place.map(|p| self.place_key(p)).transpose()?;
+        let tracks: Vec<&Track> = self
+            .seen
+            .tracks()
+            .iter()
+            .filter(|t| key.as_ref().is_none_or(|k| t.place.as_ref() == Some(k)))
+            .collect();
+        let where_ = key
+            .as_deref()
+            .map(|k| format!(" in {}", self.place_label(k)))
+            .unwrap_or_default();
+        Ok(if tracks.is_empty() {
+            format!("I haven't seen anything{where_} yet.")
+        } else {
+            format!("I saw {}{where_}.", objects_words(&tracks))
+        })
+    }
+
+    /// Whether an `object` was seen in `place`.
+    fn was_there(&self, object: &str, place: &PlaceRef) -> Result<String, Refusal> {
+        let key = self.place_key(place)?;
+        let label = self.place_label(&key);
+        let seen = self
+            .seen
+            .tracks()
+            .iter()
+            .any(|t| matches_class(t, object) && t.place.as_deref() == Some(&key));
+        Ok(if seen {
+            format!("Yes, I saw a {object} in {label}.")
+        } else {
+            format!("No, I haven't seen a {object} in {label}.")
+        })
+    }
+
+    /// Where an `object` was seen.
+    fn where_seen(&self, object: &str) -> String {
+        let mut keys: Vec<&str> = self
+            .seen
+            .tracks()
+            .iter()
+            .filter(|t| matches_class(t, object))
+            .filter_map(|t| t.place.as_deref())
+            .collect();
+        keys.dedup();
+        let places: Vec<String> = keys.into_iter().map(|k| self.place_label(k)).collect();
+        if places.is_empty() {
+            format!("I haven't seen a {object} yet.")
+        } else {
+            format!("I saw a {object} in {}.", list_words(&places))
         }
+    }
+
+    /// How long the way to `to` takes (the words of the travel-time quantity).
+    fn how_long(
+        &self,
+        from: Option<&PlaceRef>,
+        to: &PlaceRef,
+        round_trip: bool,
+        speed: Option<Speed>,
+    ) -> Result<String, Refusal> {
+        let q = Quantity::TravelTime {
+            from: from.cloned(),
+            to: to.clone(),
+            round_trip,
+            speed: speed.unwrap_or(Speed::Normal),
+        };
+        let (_, words) = self.quantity(&q, &[])?;
+        Ok(capitalised(&words) + ".")
+    }
+
+    /// How far `to` is along the way the robot would drive.
+    fn how_far(
+        &self,
+        from: Option<&PlaceRef>,
+        to: &PlaceRef,
+        round_trip: bool,
+    ) -> Result<String, Refusal> {
+        let (m, name) = self.route(from, to, round_trip)?;
+        let trip = if round_trip { "there and back " } else { "" };
+        Ok(format!(
+            "{} is {m:.1} m away {trip}along the way I'd drive.",
+            capitalised(&name)
+        ))
+    }
+
+    /// Which places can be seen from `place`, or whether `target` can.
+    fn visible_from(&self, place: &PlaceRef, target: Option<&PlaceRef>) -> Result<String, Refusal> {
+        let (p, name) = self.resolve(place)?;
+        let seen = sil_world::visibility::places_visible_from(self.world, p);
+        if let Some(t) = target {
+            let (tp, tname) = self.resolve(t)?;
+            return Ok(if seen.iter().any(|pl| pl.position.distance(tp) < 0.1) {
+                format!("Yes, {tname} is directly visible from {name}.")
+            } else {
+                format!("No, {tname} is not directly visible from {name}.")
+            });
+        }
+        let visible: Vec<String> = seen
+            .into_iter()
+            .filter(|pl| pl.position.distance(p) > 0.1)
+            .map(place_name)
+            .collect();
+        Ok(if visible.is_empty() {
+            format!("No other place is directly visible from {name}.")
+        } else {
+            format!("From {name} I can see {}.", list_words(&visible))
+        })
+    }
+
+    /// Where the robot is: in, near, or only closest to a place.
+    fn where_am_i(&self) -> String {
+        let p = self.robot.pose();
+        match self.world.place_of(p.point()) {
+            Some(pl) if pl.position.distance(p.point()) <= pl.radius => format!(
+                "I'm in {} (x = {:.2} m, y = {:.2} m).",
+                place_name(pl),
+                metres(p.x),
+                metres(p.y)
+            ),
+            Some(pl) if pl.position.distance(p.point()) <= pl.radius + NEARBY_M => format!(
+                "I'm near {} (x = {:.2} m, y = {:.2} m).",
+                place_name(pl),
+                metres(p.x),
+                metres(p.y)
+            ),
+            // Far from every place: "near" would mislead.
+            Some(pl) => format!(
+                "I'm at x = {:.2} m, y = {:.2} m, {:.1} m from {}, the closest place I know.",
+                metres(p.x),
+                metres(p.y),
+                pl.position.distance(p.point()),
+                place_name(pl)
+            ),
+            None => format!("I'm at x = {:.2} m, y = {:.2} m.", metres(p.x), metres(p.y)),
+        }
+    }
+
+    /// Which way the robot faces, and the place 2 m ahead.
+    fn facing(&self) -> String {
+        let p = self.robot.pose();
+        let ahead = Point::new(p.x + 2.0 * p.yaw.cos(), p.y + 2.0 * p.yaw.sin());
+        let toward = self
+            .world
+            .place_of(ahead)
+            .map(|pl| format!(", towards {}", place_name(pl)))
+            .unwrap_or_default();
+        format!("I'm facing {:.0}°{toward}.", p.yaw.to_degrees())
     }
 
     fn last_location(&self) -> String {

@@ -615,86 +615,18 @@ impl<'a> Evidence<'a> {
                 self.distance(*radius_m, "curves with a radius of")?;
                 self.angle(*angle_deg, "curves by")
             }
-            Step::GoTo { x, y, .. } => {
-                for v in [x, y] {
-                    if !self.said.iter().any(|(n, _)| close(*v, *n)) {
-                        return Err(Ungrounded(format!(
-                            "drives to the coordinate {v}, which was not said (a place that is not known is {{\"ref\": \"unresolved\"}})"
-                        )));
-                    }
-                }
-                Ok(())
-            }
+            Step::GoTo { x, y, .. } => self.coordinates(*x, *y),
             Step::Navigate { to } => match to {
                 PlaceRef::Named { name } => self.place(name),
                 _ => Ok(()),
             },
             Step::MoveToObject { object } => self.object(object, "drives to the"),
             Step::SetSpeed { speed } => self.speed(speed),
-            Step::If { condition, .. } => {
-                match condition {
-                    Condition::Compare {
-                        quantity, value, ..
-                    } => {
-                        let unit = |u: Option<&str>| match u {
-                            None => Some(1.0),
-                            Some(w) => distance_unit(w).or_else(|| time_unit(w)),
-                        };
-                        if !self.supports(*value, &unit) {
-                            return Err(Ungrounded(format!(
-                                "compares with {value}, a number that was not said"
-                            )));
-                        }
-                        if let Quantity::TravelTime { speed, .. }
-                        | Quantity::RouteTime { speed, .. } = quantity
-                        {
-                            if !matches!(speed, Speed::Normal) {
-                                self.speed(speed)?;
-                            }
-                        }
-                    }
-                    Condition::Seen { object, .. } => self.object(object, "looks for the")?,
-                }
-                // Every place under the `if`, its branches' too, before
-                // the branches' other checks.
-                let places = sil_core::plan::places(std::slice::from_ref(s));
-                for p in places {
-                    if let PlaceRef::Named { name } = p {
-                        self.place(&name)?;
-                    }
-                }
-                Ok(())
-            }
-            Step::Repeat { times, .. } => {
-                let t = *times as f64;
-                let counted = t == 1.0
-                    || self.said.iter().any(|(n, _)| *n == t)
-                    || self.known.contains(&t)
-                    || REPEATING
-                        .iter()
-                        .any(|(w, n)| *n == t && self.words.contains(*w));
-                if !counted {
-                    return Err(Ungrounded(format!(
-                        "repeats {times} times, a count that was not said"
-                    )));
-                }
-                Ok(())
-            }
-            Step::TeachAlias { phrase, .. } => {
-                if !teach::reads_as_teaching(&self.toks) {
-                    return Err(Ungrounded(format!(
-                        "learns \"{phrase}\", but the words do not teach anything"
-                    )));
-                }
-                Ok(())
-            }
+            Step::If { condition, .. } => self.condition(s, condition),
+            Step::Repeat { times, .. } => self.count(*times),
+            Step::TeachAlias { phrase, .. } => self.teaching(&format!("learns \"{phrase}\"")),
             Step::TeachPreference { key, .. } => {
-                if !teach::reads_as_teaching(&self.toks) {
-                    return Err(Ungrounded(format!(
-                        "learns what \"{key}\" means, but the words do not teach anything"
-                    )));
-                }
-                Ok(())
+                self.teaching(&format!("learns what \"{key}\" means"))
             }
             Step::Forget { phrase } => {
                 if !teach::reads_as_forgetting(&self.toks) {
@@ -704,25 +636,7 @@ impl<'a> Evidence<'a> {
                 }
                 Ok(())
             }
-            Step::RunAlias { phrase } => {
-                let taught = self
-                    .ctx
-                    .aliases
-                    .iter()
-                    .any(|a| normalize_name(&a.phrase) == normalize_name(phrase));
-                let referred = self
-                    .ctx
-                    .last_plan
-                    .as_ref()
-                    .is_some_and(|p| p.steps.contains(s))
-                    && self.has(REFERRING);
-                if (taught && self.says_phrase(phrase)) || referred {
-                    return Ok(());
-                }
-                Err(Ungrounded(format!(
-                    "runs \"{phrase}\", a taught command that was not said"
-                )))
-            }
+            Step::RunAlias { phrase } => self.run_alias(s, phrase),
             Step::Answer { .. }
             | Step::SendImage
             | Step::DescribeSurroundings
@@ -731,6 +645,104 @@ impl<'a> Evidence<'a> {
             | Step::Stop
             | Step::Clarify { .. } => Ok(()),
         }
+    }
+
+    /// A coordinate goal: both numbers said.
+    fn coordinates(&self, x: f64, y: f64) -> Result<(), Ungrounded> {
+        for v in [x, y] {
+            if !self.said.iter().any(|(n, _)| close(v, *n)) {
+                return Err(Ungrounded(format!(
+                    "drives to the coordinate {v}, which was not said (a place that is not known is {{\"ref\": \"unresolved\"}})"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// An `if` step `s`: the number compared with said, a speed or an
+    /// object it names supported, and every place under it, its branches'
+    /// too, before the branches' other checks.
+    fn condition(&mut self, s: &Step, condition: &Condition) -> Result<(), Ungrounded> {
+        match condition {
+            Condition::Compare {
+                quantity, value, ..
+            } => {
+                let unit = |u: Option<&str>| match u {
+                    None => Some(1.0),
+                    Some(w) => distance_unit(w).or_else(|| time_unit(w)),
+                };
+                if !self.supports(*value, &unit) {
+                    return Err(Ungrounded(format!(
+                        "compares with {value}, a number that was not said"
+                    )));
+                }
+                if let Quantity::TravelTime { speed, .. } | Quantity::RouteTime { speed, .. } =
+                    quantity
+                {
+                    if !matches!(speed, Speed::Normal) {
+                        self.speed(speed)?;
+                    }
+                }
+            }
+            Condition::Seen { object, .. } => self.object(object, "looks for the")?,
+        }
+        let places = sil_core::plan::places(std::slice::from_ref(s));
+        for p in places {
+            if let PlaceRef::Named { name } = p {
+                self.place(&name)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// A repetition's count: once, said, known from the context, or a word
+    /// of repeating ("twice").
+    fn count(&self, times: u32) -> Result<(), Ungrounded> {
+        let t = times as f64;
+        let counted = t == 1.0
+            || self.said.iter().any(|(n, _)| *n == t)
+            || self.known.contains(&t)
+            || REPEATING
+                .iter()
+                .any(|(w, n)| *n == t && self.words.contains(*w));
+        if !counted {
+            return Err(Ungrounded(format!(
+                "repeats {times} times, a count that was not said"
+            )));
+        }
+        Ok(())
+    }
+
+    /// A step that learns (`what` it learns, in words): the words must teach.
+    fn teaching(&self, what: &str) -> Result<(), Ungrounded> {
+        if !teach::reads_as_teaching(&self.toks) {
+            return Err(Ungrounded(format!(
+                "{what}, but the words do not teach anything"
+            )));
+        }
+        Ok(())
+    }
+
+    /// Running a taught command `s`: its phrase taught and said, or the
+    /// last plan referred to ("do that again").
+    fn run_alias(&self, s: &Step, phrase: &str) -> Result<(), Ungrounded> {
+        let taught = self
+            .ctx
+            .aliases
+            .iter()
+            .any(|a| normalize_name(&a.phrase) == normalize_name(phrase));
+        let referred = self
+            .ctx
+            .last_plan
+            .as_ref()
+            .is_some_and(|p| p.steps.contains(s))
+            && self.has(REFERRING);
+        if (taught && self.says_phrase(phrase)) || referred {
+            return Ok(());
+        }
+        Err(Ungrounded(format!(
+            "runs \"{phrase}\", a taught command that was not said"
+        )))
     }
 }
 

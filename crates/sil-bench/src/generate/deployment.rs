@@ -216,8 +216,48 @@ pub fn generate_deployment(
         )));
     }
     let mut rng = StdRng::seed_from_u64(seed);
-    // Nicknames: each person's own places and phrases, none resembling a
-    // name of the world.
+    let nicks = place_nicknames(world, &reachable, people, &shape, &mut rng).map_err(fail)?;
+    let mut sessions = place_sessions(&reachable, &nicks, people, &shape, &mut rng);
+    sessions.extend(object_sessions(world, &reachable, people, &shape, seed));
+    sessions.extend(errand_sessions(world, &reachable, people, &shape, &mut rng).map_err(fail)?);
+    sessions.sort_by(|a, b| a.at.total_cmp(&b.at));
+    // Each person keeps one way of speaking.
+    let personas: Vec<Option<Persona>> = (0..people)
+        .map(|_| {
+            Some(Persona {
+                verbosity: Some(f64::from(rng.random_range(0..=10u32)) / 10.0),
+                formality: Some(f64::from(rng.random_range(0..=10u32)) / 10.0),
+            })
+        })
+        .collect();
+    let episodes = sessions
+        .into_iter()
+        .enumerate()
+        .map(|(i, s)| Episode {
+            id: format!("{}-{:03}-{}", s.kind, i + 1, PEOPLE[s.person]),
+            domain: s.domain,
+            persona: personas[s.person],
+            user: Some(PEOPLE[s.person].to_string()),
+            restart: i > 0 && i % shape.restart_every.max(1) == 0,
+            turns: s.turns,
+        })
+        .collect();
+    Ok(Generated {
+        world: world_ref.to_string(),
+        carry_memory: true,
+        episodes,
+    })
+}
+
+/// Each person's nicknames of places: phrases none resembling a name of
+/// the world, each for another reachable place of the person's.
+fn place_nicknames(
+    world: &World,
+    reachable: &[&Place],
+    people: usize,
+    shape: &DeploymentShape,
+    rng: &mut StdRng,
+) -> Result<Vec<Nick>, String> {
     let mut phrases: Vec<String> = HEADS
         .iter()
         .flat_map(|h| NOUNS.iter().map(move |n| format!("{h} {n}")))
@@ -228,7 +268,7 @@ pub fn generate_deployment(
         let mut used: Vec<String> = Vec::new();
         for _ in 0..shape.nicknames {
             if phrases.is_empty() {
-                return Err(fail("no unused nickname is left".into()));
+                return Err("no unused nickname is left".into());
             }
             let phrase = phrases.swap_remove(rng.random_range(0..phrases.len()));
             let pool: Vec<&&Place> = reachable
@@ -244,6 +284,19 @@ pub fn generate_deployment(
             });
         }
     }
+    Ok(nicks)
+}
+
+/// The sessions that use the place nicknames: each one's first use, the
+/// reuses, the phrase a second person means another place by (a
+/// conflict), and the last person's habit that changes at 70 %.
+fn place_sessions(
+    reachable: &[&Place],
+    nicks: &[Nick],
+    people: usize,
+    shape: &DeploymentShape,
+    rng: &mut StdRng,
+) -> Vec<Session> {
     let mut sessions: Vec<Session> = Vec::new();
     let place = |key: &str| reachable.iter().find(|p| p.key == key).copied();
     // A phrase two people use for different places: the second person's
@@ -327,10 +380,22 @@ pub fn generate_deployment(
             });
         }
     }
-    // Object nicknames: each person's own objects and phrases (drawn apart,
-    // so the rest of a seed's deployment is the same with or without them).
+    sessions
+}
+
+/// Each person's nicknames of objects and their sessions, drawn from a
+/// generator of their own so that the rest of a seed's deployment is the
+/// same with or without them.
+fn object_sessions(
+    world: &World,
+    reachable: &[&Place],
+    people: usize,
+    shape: &DeploymentShape,
+    seed: u64,
+) -> Vec<Session> {
+    let mut sessions: Vec<Session> = Vec::new();
     let mut rng_objects = StdRng::seed_from_u64(seed.wrapping_add(0x0b_1ec7));
-    let mut objects = nameable_objects(world, &reachable);
+    let mut objects = nameable_objects(world, reachable);
     let mut object_phrases: Vec<String> = OBJECT_HEADS
         .iter()
         .flat_map(|h| OBJECT_NOUNS.iter().map(move |n| format!("{h} {n}")))
@@ -375,7 +440,18 @@ pub fn generate_deployment(
             }
         }
     }
-    // Plain errands of every domain, from the paper's generator.
+    sessions
+}
+
+/// Plain errands of every domain, from the paper's generator.
+fn errand_sessions(
+    world: &World,
+    reachable: &[&Place],
+    people: usize,
+    shape: &DeploymentShape,
+    rng: &mut StdRng,
+) -> Result<Vec<Session>, String> {
+    let mut sessions: Vec<Session> = Vec::new();
     let domains = [
         (Domain::Eif, 4),
         (Domain::Qor, 3),
@@ -389,7 +465,7 @@ pub fn generate_deployment(
     while errands < shape.errands {
         tries += 1;
         if tries > 200 * shape.errands.max(1) {
-            return Err(fail("no errand fits its places and map".into()));
+            return Err("no errand fits its places and map".into());
         }
         let mut pick = rng.random_range(0..weights);
         let domain = domains
@@ -401,7 +477,7 @@ pub fn generate_deployment(
             })
             .map_or(Domain::Eif, |(d, _)| *d);
         let sub = StdRng::seed_from_u64(rng.random());
-        let mut g = Gen::new(world, &reachable, sub);
+        let mut g = Gen::new(world, reachable, sub);
         let Some(turns) = g.episode(domain).filter(|t| !t.is_empty()) else {
             continue;
         };
@@ -414,31 +490,5 @@ pub fn generate_deployment(
             turns,
         });
     }
-    sessions.sort_by(|a, b| a.at.total_cmp(&b.at));
-    // Each person keeps one way of speaking.
-    let personas: Vec<Option<Persona>> = (0..people)
-        .map(|_| {
-            Some(Persona {
-                verbosity: Some(f64::from(rng.random_range(0..=10u32)) / 10.0),
-                formality: Some(f64::from(rng.random_range(0..=10u32)) / 10.0),
-            })
-        })
-        .collect();
-    let episodes = sessions
-        .into_iter()
-        .enumerate()
-        .map(|(i, s)| Episode {
-            id: format!("{}-{:03}-{}", s.kind, i + 1, PEOPLE[s.person]),
-            domain: s.domain,
-            persona: personas[s.person],
-            user: Some(PEOPLE[s.person].to_string()),
-            restart: i > 0 && i % shape.restart_every.max(1) == 0,
-            turns: s.turns,
-        })
-        .collect();
-    Ok(Generated {
-        world: world_ref.to_string(),
-        carry_memory: true,
-        episodes,
-    })
+    Ok(sessions)
 }

@@ -269,8 +269,19 @@ fn moves(s: &Step) -> bool {
     )
 }
 
-/// The skills a clause may name.
+/// The skills a clause may name, in the order they are tried.
 fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
+    halt(toks)
+        .or_else(|| carrying(toks))
+        .or_else(|| camera(toks))
+        .or_else(|| reports(toks, p, speed))
+        .or_else(|| motions(toks, p))
+        .or_else(|| going(toks, p))
+}
+
+/// A stop: "stop", "emergency stop", "stand still", or a wait for as long
+/// as the clause says.
+fn halt(toks: &[Tok]) -> Option<Alts> {
     let first = toks.first().and_then(Tok::word).unwrap_or("");
     // "wait here until I come back", "stay put while I check": a stop for
     // as long as the clause says.
@@ -283,9 +294,12 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
     {
         return Some(Alts::one(vec![Step::Stop]));
     }
-    let image = |w: &str| {
-        IMAGE_NOUNS.contains(&w) || IMAGE_NOUNS.iter().any(|n| w.strip_suffix('s') == Some(n))
-    };
+    None
+}
+
+/// Carrying something, which the robot cannot: a question of intent.
+fn carrying(toks: &[Tok]) -> Option<Alts> {
+    let first = toks.first().and_then(Tok::word).unwrap_or("");
     // "bring me a coffee", "carry this box to the bay": the robot carries
     // nothing ("bring me to the lab" is going).
     if TRANSPORT_VERBS.contains(&first) {
@@ -303,6 +317,15 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
             return Some(Alts::one(clarify(Slot::Intent, toks)));
         }
     }
+    None
+}
+
+/// The camera: "show me what you see", pictures (and how many).
+fn camera(toks: &[Tok]) -> Option<Alts> {
+    let first = toks.first().and_then(Tok::word).unwrap_or("");
+    let image = |w: &str| {
+        IMAGE_NOUNS.contains(&w) || IMAGE_NOUNS.iter().any(|n| w.strip_suffix('s') == Some(n))
+    };
     // "grab a shot of the room": a shot taken is a picture.
     let shot = |(j, t): (usize, &Tok)| {
         t.is("shot")
@@ -336,6 +359,13 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
             None => one,
         }));
     }
+    None
+}
+
+/// Describing the surroundings, reporting the pose, or a question asked
+/// as a report ("tell me how far …").
+fn reports(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
+    let first = toks.first().and_then(Tok::word).unwrap_or("");
     if matches!(first, "describe")
         || has(toks, &["look", "around"])
         || has_any(toks, &["surroundings", "surrounding"])
@@ -367,6 +397,11 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
             return Some(a);
         }
     }
+    None
+}
+
+/// A motion by amounts: an arc, a turn, coordinates, a straight drive.
+fn motions(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     if let Some(a) = motion::arc(toks) {
         return Some(a);
     }
@@ -398,6 +433,13 @@ fn actions(toks: &[Tok], p: &Parse<'_>, speed: Option<Speed>) -> Option<Alts> {
             return Some(a);
         }
     }
+    None
+}
+
+/// Going somewhere: charging, back to the turn's start, a place, an
+/// object, or waiting where the robot is.
+fn going(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
+    let first = toks.first().and_then(Tok::word).unwrap_or("");
     if let Some(a) = charging(toks, p) {
         return Some(a);
     }

@@ -145,64 +145,79 @@ fn parts(toks: &[Tok]) -> Option<(&[Tok], &[Tok], &[Tok])> {
     Some((cond, then, otherwise))
 }
 
-/// The condition's readings with weights.
+/// The condition's readings with weights: something seen, or a
+/// quantity compared with a number.
 fn condition(toks: &[Tok], p: &Parse<'_>) -> Vec<(Condition, f64)> {
     let seen = has_any(toks, &["seen", "saw", "see", "spotted", "found", "noticed"])
         || (has_any(toks, &["there"])
             && has_any(toks, &["is", "was", "are", "were"])
             && !has_any(toks, &["trip", "takes", "far", "distance"]));
     if seen {
-        let verb = toks.iter().position(|t| {
-            t.word().is_some_and(|w| {
-                matches!(
+        return seen_condition(toks, p);
+    }
+    comparison(toks, p)
+}
+
+/// "If you have seen a mug (in the kitchen)": the object, and the place's
+/// readings.
+fn seen_condition(toks: &[Tok], p: &Parse<'_>) -> Vec<(Condition, f64)> {
+    let verb = toks.iter().position(|t| {
+        t.word().is_some_and(|w| {
+            matches!(
+                w,
+                "seen"
+                    | "saw"
+                    | "see"
+                    | "spotted"
+                    | "found"
+                    | "noticed"
+                    | "is"
+                    | "was"
+                    | "are"
+                    | "were"
+            )
+        })
+    });
+    let Some(v) = verb else { return Vec::new() };
+    let in_at = toks.iter().rposition(|t| {
+        t.word()
+            .is_some_and(|w| matches!(w, "in" | "at" | "inside"))
+    });
+    let obj_end = in_at.filter(|i| *i > v).unwrap_or(toks.len());
+    let said = object_phrase(&toks[v + 1..obj_end]);
+    if said.is_empty() {
+        return Vec::new();
+    }
+    let object = object_class(&said, p.ctx)
+        .unwrap_or_else(|| said.split(' ').map(singular).collect::<Vec<_>>().join("_"));
+    match in_at.filter(|i| *i > v) {
+        Some(i) => resolve(&toks[i + 1..], p.ctx, &p.refs)
+            .into_iter()
+            .map(|(place, w)| {
+                (
+                    Condition::Seen {
+                        object: object.clone(),
+                        place: Some(place),
+                    },
                     w,
-                    "seen"
-                        | "saw"
-                        | "see"
-                        | "spotted"
-                        | "found"
-                        | "noticed"
-                        | "is"
-                        | "was"
-                        | "are"
-                        | "were"
                 )
             })
-        });
-        let Some(v) = verb else { return Vec::new() };
-        let in_at = toks.iter().rposition(|t| {
-            t.word()
-                .is_some_and(|w| matches!(w, "in" | "at" | "inside"))
-        });
-        let obj_end = in_at.filter(|i| *i > v).unwrap_or(toks.len());
-        let said = object_phrase(&toks[v + 1..obj_end]);
-        if said.is_empty() {
-            return Vec::new();
-        }
-        let object = object_class(&said, p.ctx)
-            .unwrap_or_else(|| said.split(' ').map(singular).collect::<Vec<_>>().join("_"));
-        return match in_at.filter(|i| *i > v) {
-            Some(i) => resolve(&toks[i + 1..], p.ctx, &p.refs)
-                .into_iter()
-                .map(|(place, w)| {
-                    (
-                        Condition::Seen {
-                            object: object.clone(),
-                            place: Some(place),
-                        },
-                        w,
-                    )
-                })
-                .collect(),
-            None => vec![(
-                Condition::Seen {
-                    object,
-                    place: None,
-                },
-                1.0,
-            )],
-        };
+            .collect(),
+        None => vec![(
+            Condition::Seen {
+                object,
+                place: None,
+            },
+            1.0,
+        )],
     }
+}
+
+/// "If the trip to P takes less than 30 s", "if P is under 10 m away", "if
+/// the round trip is under 15 s": the quantity, the comparison, the value
+/// in seconds or metres, and the destination's readings (none: the route
+/// of the steps the condition guards).
+fn comparison(toks: &[Tok], p: &Parse<'_>) -> Vec<(Condition, f64)> {
     let Some((cmp_at, cmp_len, cmp)) = COMPARATORS
         .iter()
         .filter_map(|(ws, c)| find(toks, ws).map(|i| (i, ws.len(), *c)))

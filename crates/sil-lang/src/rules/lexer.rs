@@ -430,45 +430,7 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
             continue;
         }
         if from_words {
-            if tens_value(w).is_some() {
-                if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
-                    value += u;
-                    j += 1;
-                }
-            }
-            if word(j) == "hundred" {
-                value *= 100.0;
-                j += 1;
-                let mut k = j;
-                if word(k) == "and" {
-                    k += 1;
-                }
-                let rest = unit_value(word(k)).or_else(|| tens_value(word(k)));
-                if let Some(r) = rest {
-                    value += r;
-                    j = k + 1;
-                    if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
-                        if r >= 20.0 {
-                            value += u;
-                            j += 1;
-                        }
-                    }
-                }
-            }
-            if word(j) == "point" {
-                let mut digits = String::new();
-                let mut k = j + 1;
-                while let Some(d) = unit_value(word(k)).filter(|d| *d < 10.0) {
-                    digits.push_str(&format!("{}", d as u32));
-                    k += 1;
-                }
-                if let Ok(frac) = format!("0.{digits}").parse::<f64>() {
-                    if !digits.is_empty() {
-                        value += frac;
-                        j = k;
-                    }
-                }
-            }
+            (value, j) = spelled_rest(&toks, w, value, j);
         }
         // "one half", "three quarters", "two thirds": a count of parts.
         if let Some(part) = part_value(word(j)) {
@@ -498,8 +460,58 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
         out.push(Tok::Num(value));
         i = j;
     }
-    let out = signed_numbers(out);
-    let mut out = compound_distances(out);
+    units_in_parts(compound_distances(signed_numbers(out)))
+}
+
+/// The rest of a number said in words from `w` at token `j - 1` with
+/// `value` so far: "twenty *five*", "two *hundred and six*", "one *point
+/// five*"; the value and the index after it.
+fn spelled_rest(toks: &[Tok], w: &str, mut value: f64, mut j: usize) -> (f64, usize) {
+    let word = |i: usize| toks.get(i).and_then(Tok::word).unwrap_or("");
+    if tens_value(w).is_some() {
+        if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
+            value += u;
+            j += 1;
+        }
+    }
+    if word(j) == "hundred" {
+        value *= 100.0;
+        j += 1;
+        let mut k = j;
+        if word(k) == "and" {
+            k += 1;
+        }
+        let rest = unit_value(word(k)).or_else(|| tens_value(word(k)));
+        if let Some(r) = rest {
+            value += r;
+            j = k + 1;
+            if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
+                if r >= 20.0 {
+                    value += u;
+                    j += 1;
+                }
+            }
+        }
+    }
+    if word(j) == "point" {
+        let mut digits = String::new();
+        let mut k = j + 1;
+        while let Some(d) = unit_value(word(k)).filter(|d| *d < 10.0) {
+            digits.push_str(&format!("{}", d as u32));
+            k += 1;
+        }
+        if let Ok(frac) = format!("0.{digits}").parse::<f64>() {
+            if !digits.is_empty() {
+                value += frac;
+                j = k;
+            }
+        }
+    }
+    (value, j)
+}
+
+/// "a meter and a half" as 1.5 meters, and "3/4 of a meter" as 0.75 meters.
+fn units_in_parts(mut out: Vec<Tok>) -> Vec<Tok> {
     // "a meter and a half": a unit after "a", then "and a half".
     let mut k = 0;
     while k + 4 < out.len() {

@@ -12,6 +12,100 @@
 //! n-best list is the normalised result, and a member at temperature T
 //! draws from softmax(ln p / T): ambiguity shows up as members disagreeing,
 //! not as a keyword that forces a question.
+//!
+//! # What each stage reads
+//!
+//! `lexer.rs` (quotes, contractions, titles with a period, numbers in digits
+//! and words — `digits.rs` reads decimal commas "1,5", thousands "1,500"
+//! (whose decimal reading "1.5" is parsed beside it and asked about),
+//! "1.500,5", lists "1,2 and 3", fractions "1/2", "1 1/2", "3/4 of a";
+//! word fractions "one and a half", "three quarters";
+//! scientific notation and powers exactly, a number that does
+//! not parse or overflows becomes a word no rule reads, "one eighty",
+//! thousand/million, minus — units, compound distances of one system
+//! "two feet six inches", politeness and fillers, the social frame of a
+//! request — a contentless opening clause up to a comma ("whenever you're
+//! ready, …") and contentless words before the first action verb that speak
+//! of "you" or "I" (or follow "could you …") and end where a request's verb
+//! follows or at a colon ("my request is that you …", "it would be
+//! wonderful if you could …", "I've got a small favour to ask: …", "be a
+//! dear and …", "the plan is that you …"; "going to need you to" is no
+//! going), tags after a comma ("…, okay?", "…, will you?"), hedges around an
+//! amount that leave it as said (", say, two meters or so"); a frame never holds
+//! a negation, a number, a direction, seeing, a definition or a condition
+//! the robot can check — words a transcriber confuses put back (a number
+//! word before a unit, "forward to meters", "won meter"; "turn write"),
+//! ways of saying "go to" ("a quick trip to"),
+//! "front" before an amount as forward, "no. 2" as "number 2", typo
+//! correction against the grammar's own words — read from the string
+//! literals of its code, not its comments, so no table is missed — and the
+//! context's names — never into a word that withdraws or stops a command,
+//! "sorry", "stop", "wait"; a place's name a transcriber split elsewhere put
+//! back, "the robotic slab", "the elevate or"; "take a pitcher", "for word";
+//! "two oh four" as 204) → `repair.rs` (self-repairs:
+//! "turn left, no, right", a hesitation between commas "go to the gents,
+//! er, the ladies", "turn left, wait, no, right"; the words after the marker
+//! replace the part of the same kind; nothing after it makes a question;
+//! what to do instead of a negation stays: "don't go to the kitchen, go to
+//! the workshop", "go to the lab, not the kitchen"; a negation with nothing
+//! instead stays and is asked about) → `asides.rs` (a sentence, the part
+//! before ", so" / ", but", or a reason after "because" that asks nothing
+//! and carries nothing to heed — no number, no name of the world or the
+//! session, no negation, caution or condition — is dropped when another
+//! part requests: "Good morning! Could you …", "… I left my phone there.",
+//! "I know you're busy, but can you …"; asides alone are asked about) →
+//! `teach.rs` (aliases, preferences, naming
+//! "let's call X the Y", equations of a new name and a world place
+//! "remember, my spot is the cloakroom", "X is what I call Y", "use the word
+//! X for Y", a bare "is" between a noun phrase and a place said with its
+//! article "the boss's office is the dean's office" — never of where to go,
+//! "the next stop is …" —, openers "any time / next time / if I ever say"; a taught phrase
+//! is kept as said — leading article dropped, typo corrections undone —
+//! forgetting) / `conditions.rs` ("if … otherwise …"
+//! over travel time, distance, what was seen) → `sequence.rs` (clauses) →
+//! `clause.rs` (aliases, also after "do your …", "go on your …", repetition,
+//! speed words, questions, skills; charging — "go and charge", "recharge
+//! your battery" — goes to the world's places whose name or type says
+//! charging, or to the start; a verb the grammar does not know followed by
+//! "to &lt;place&gt;" or by a direction and a distance is read by that frame:
+//! "journey to the lab", "nudge back 30 cm") with `places.rs` (world names
+//! with fuzzy matching; a number or a number and a letter in a name is part
+//! of it, "gallery two", "study four b", "gallery number 2"; the one place
+//! a name says another way: its number alone "go to 206", a room word after
+//! a name "the ladies' room", "the room of professor Kim", a room word after
+//! words only one place's names hold "Kim's room"; a plural of a name, "the
+//! computer labs"; "wait in X" goes there;
+//! "here"; "home", "dock", "the start": the world's place of that name
+//! first, the start pose otherwise; deictic words resolved from the
+//! dialogue's referents into weighted alternatives) and `objects.rs`.
+//! `coverage.rs` is the coverage accounting: every token is read by the
+//! reading (a number it uses, a word of a place or object it names —
+//! numbers in names included —, a verb or direction of one of its skills;
+//! one action verb per step; a clause's first word before the frame of the
+//! motion the reading makes) or
+//! skippable (function words, fillers, politeness, the frame of a request);
+//! never read away: a clause of time or of a condition the robot cannot
+//! check ("when the coffee is ready", "once everyone has left"; not a
+//! frame, "when you're ready", nor an order, "after that", nor a place,
+//! "till the cloakroom"; a stop needs no end, "wait here until I come
+//! back"; a deadline without a place, "before it closes", is kept by going
+//! now), a word that picks one place the words do not
+//! name ("the last gallery", "my office"); a run-on never splits at a
+//! relation of places ("the office | across the hall"), "the room between
+//! A and B" is asked about, and carrying things ("bring me a coffee",
+//! "carry this box") is no trip;
+//! a clause whose best reading leaves content words unread is tried as a
+//! spoken run-on (the longest first part that reads completely, then the
+//! rest, recursively: "drive ahead two meters take a picture"; clauses up to
+//! 120 tokens, at most 400 clause readings per utterance), and words
+//! still unread make the reading share its weight with a question naming
+//! them; every candidate carries its unread words (`Candidate::unread`)
+//! and its probability, which C_ling counts. Every ambiguous piece yields
+//! weighted alternatives (`alts.rs`); a sequence's readings multiply (beam
+//! 16). `n_best` returns plans with ln p; a member samples from
+//! softmax(ln p / T) (the list is read once per utterance: `interpret_each`). An unreadable command is a clarification of intent; a
+//! reading the plan's ranges refuse is a clarification that says why; an
+//! unknown place stays `Unresolved`.
 
 mod alts;
 mod asides;
