@@ -38,6 +38,7 @@ mod hash_embedder;
 pub mod human;
 pub mod influence;
 pub mod names;
+pub mod numbers;
 pub mod plan;
 pub mod uncertainty;
 pub mod vector;

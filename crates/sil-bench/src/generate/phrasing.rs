@@ -11,58 +11,7 @@ pub struct Phrasing {
     rng: StdRng,
 }
 
-const SMALL: [&str; 20] = [
-    "zero",
-    "one",
-    "two",
-    "three",
-    "four",
-    "five",
-    "six",
-    "seven",
-    "eight",
-    "nine",
-    "ten",
-    "eleven",
-    "twelve",
-    "thirteen",
-    "fourteen",
-    "fifteen",
-    "sixteen",
-    "seventeen",
-    "eighteen",
-    "nineteen",
-];
-const TENS: [&str; 10] = [
-    "", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety",
-];
-
-/// A whole number below 1000 in words ("one hundred and twenty").
-pub fn number_words(n: u32) -> String {
-    match n {
-        0..=19 => SMALL[n as usize].to_string(),
-        20..=99 => {
-            let (t, u) = (n / 10, n % 10);
-            if u == 0 {
-                TENS[t as usize].to_string()
-            } else {
-                format!("{}-{}", TENS[t as usize], SMALL[u as usize])
-            }
-        }
-        _ => {
-            let (h, rest) = (n / 100, n % 100);
-            if rest == 0 {
-                format!("{} hundred", SMALL[h as usize % 20])
-            } else {
-                format!(
-                    "{} hundred and {}",
-                    SMALL[h as usize % 20],
-                    number_words(rest)
-                )
-            }
-        }
-    }
-}
+use sil_core::numbers::number_words;
 
 /// A number as digits, without a trailing ".0".
 pub fn digits(x: f64) -> String {

@@ -3,6 +3,7 @@
 //! politeness dropped and typos corrected against the interpreter's lexicon.
 
 use super::digits::{self, Digits};
+use sil_core::numbers;
 use std::collections::HashSet;
 
 /// One token of an utterance.
@@ -57,89 +58,30 @@ pub(crate) fn words(toks: &[Tok]) -> String {
         .join(" ")
 }
 
+/// The value of a word of 0 to 19 ([`sil_core::numbers::UNITS`]); "none"
+/// is zero too.
 fn unit_value(w: &str) -> Option<f64> {
-    Some(match w {
-        "zero" | "none" => 0.0,
-        "one" => 1.0,
-        "two" => 2.0,
-        "three" => 3.0,
-        "four" => 4.0,
-        "five" => 5.0,
-        "six" => 6.0,
-        "seven" => 7.0,
-        "eight" => 8.0,
-        "nine" => 9.0,
-        "ten" => 10.0,
-        "eleven" => 11.0,
-        "twelve" => 12.0,
-        "thirteen" => 13.0,
-        "fourteen" => 14.0,
-        "fifteen" => 15.0,
-        "sixteen" => 16.0,
-        "seventeen" => 17.0,
-        "eighteen" => 18.0,
-        "nineteen" => 19.0,
-        _ => return None,
-    })
+    if w == "none" {
+        return Some(0.0);
+    }
+    numbers::unit_value(w)
 }
 
-fn tens_value(w: &str) -> Option<f64> {
-    Some(match w {
-        "twenty" => 20.0,
-        "thirty" => 30.0,
-        "forty" => 40.0,
-        "fifty" => 50.0,
-        "sixty" => 60.0,
-        "seventy" => 70.0,
-        "eighty" => 80.0,
-        "ninety" => 90.0,
-        _ => return None,
-    })
-}
-
-/// Words the lexer itself understands (kept out of typo correction's reach).
-pub(crate) const NUMBER_WORDS: &[&str] = &[
-    "zero",
-    "one",
-    "two",
-    "three",
-    "four",
-    "five",
-    "six",
-    "seven",
-    "eight",
-    "nine",
-    "ten",
-    "eleven",
-    "twelve",
-    "thirteen",
-    "fourteen",
-    "fifteen",
-    "sixteen",
-    "seventeen",
-    "eighteen",
-    "nineteen",
-    "twenty",
-    "thirty",
-    "forty",
-    "fifty",
-    "sixty",
-    "seventy",
-    "eighty",
-    "ninety",
-    "hundred",
-    "thousand",
-    "million",
-    "billion",
-    "minus",
-    "negative",
-    "half",
-    "quarter",
-    "point",
-    "twice",
-    "thrice",
-    "once",
+/// Words of numbers the lexer reads besides the number table's: signs,
+/// parts, the decimal point, counts of times.
+const OTHER_NUMBER_WORDS: [&str; 8] = [
+    "minus", "negative", "half", "quarter", "point", "twice", "thrice", "once",
 ];
+
+/// Whether the lexer itself understands `w` as (part of) a number (such
+/// words are kept out of typo correction's reach).
+fn is_number_word(w: &str) -> bool {
+    numbers::unit_value(w).is_some()
+        || numbers::tens_value(w).is_some()
+        || w == numbers::HUNDRED
+        || numbers::scale_value(w).is_some()
+        || OTHER_NUMBER_WORDS.contains(&w)
+}
 
 /// Splits text into raw pieces: words, numbers with their decimals, quoted
 /// phrases, punctuation; `90°` → `90 degrees`, `2m` → `2 m`.
@@ -347,7 +289,7 @@ fn push_word(out: &mut Vec<Tok>, w: &str) {
     }
     // "forty-five" is "forty five".
     if let Some((tens, unit)) = w.split_once('-') {
-        if tens_value(tens).is_some() && unit_value(unit).is_some() {
+        if numbers::tens_value(tens).is_some() && unit_value(unit).is_some() {
             out.push(Tok::Word(tens.into()));
             out.push(Tok::Word(unit.into()));
             return;
@@ -399,7 +341,7 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
             continue;
         }
         let start_value = unit_value(w)
-            .or_else(|| tens_value(w))
+            .or_else(|| numbers::tens_value(w))
             .or_else(|| (w == "hundred").then_some(100.0));
         let Some(mut value) = start_value.or_else(|| toks[i].num()) else {
             out.push(toks[i].clone());
@@ -418,7 +360,7 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
             i = j + 2;
             continue;
         }
-        if let (Some(d), Some(tens)) = (digit, tens_value(word(j))) {
+        if let (Some(d), Some(tens)) = (digit, numbers::tens_value(word(j))) {
             value = d * 100.0 + tens;
             j += 1;
             if let Some(u) = unit_value(word(j)).filter(|u| (1.0..10.0).contains(u)) {
@@ -453,7 +395,7 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
             }
         }
         // "one thousand million": scales multiply.
-        while let Some(scale) = scale_value(word(j)) {
+        while let Some(scale) = numbers::scale_value(word(j)) {
             value *= scale;
             j += 1;
         }
@@ -468,7 +410,7 @@ fn fold_numbers(mut toks: Vec<Tok>) -> Vec<Tok> {
 /// five*"; the value and the index after it.
 fn spelled_rest(toks: &[Tok], w: &str, mut value: f64, mut j: usize) -> (f64, usize) {
     let word = |i: usize| toks.get(i).and_then(Tok::word).unwrap_or("");
-    if tens_value(w).is_some() {
+    if numbers::tens_value(w).is_some() {
         if let Some(u) = unit_value(word(j)).filter(|u| *u > 0.0 && *u < 10.0) {
             value += u;
             j += 1;
@@ -481,7 +423,7 @@ fn spelled_rest(toks: &[Tok], w: &str, mut value: f64, mut j: usize) -> (f64, us
         if word(k) == "and" {
             k += 1;
         }
-        let rest = unit_value(word(k)).or_else(|| tens_value(word(k)));
+        let rest = unit_value(word(k)).or_else(|| numbers::tens_value(word(k)));
         if let Some(r) = rest {
             value += r;
             j = k + 1;
@@ -552,16 +494,6 @@ fn part_value(w: &str) -> Option<f64> {
         "quarter" | "quarters" => 0.25,
         // Not "third": after a number it is more often an ordinal.
         "thirds" => 1.0 / 3.0,
-        _ => return None,
-    })
-}
-
-/// The factor of a scale word ("thousand").
-fn scale_value(w: &str) -> Option<f64> {
-    Some(match w {
-        "thousand" => 1e3,
-        "million" => 1e6,
-        "billion" => 1e9,
         _ => return None,
     })
 }
@@ -1523,10 +1455,7 @@ fn homophones(toks: &mut [Tok]) {
         let next = toks.get(i + 1).and_then(Tok::word).map(str::to_string);
         let next = next.as_deref();
         let after_number = i > 0
-            && (toks[i - 1].num().is_some()
-                || toks[i - 1]
-                    .word()
-                    .is_some_and(|w| NUMBER_WORDS.contains(&w)));
+            && (toks[i - 1].num().is_some() || toks[i - 1].word().is_some_and(is_number_word));
         let Tok::Word(w) = &mut toks[i] else {
             continue;
         };
@@ -1589,7 +1518,7 @@ pub(crate) fn corrections(text: &str, lexicon: &Lexicon) -> Vec<(String, String)
     raw_pieces(text)
         .into_iter()
         .filter_map(|t| match t {
-            Tok::Word(w) if !NUMBER_WORDS.contains(&w.as_str()) => {
+            Tok::Word(w) if !is_number_word(&w) => {
                 lexicon.correct(&w).map(|c| (c.to_string(), w.clone()))
             }
             _ => None,
@@ -1606,7 +1535,7 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
     let mut pieces: Vec<Tok> = raw
         .into_iter()
         .map(|t| match t {
-            Tok::Word(w) if !NUMBER_WORDS.contains(&w.as_str()) => match lexicon.correct(&w) {
+            Tok::Word(w) if !is_number_word(&w) => match lexicon.correct(&w) {
                 Some(c) => Tok::Word(c.to_string()),
                 None => Tok::Word(w),
             },
