@@ -6,6 +6,9 @@ use super::digits::{self, Digits};
 use sil_core::numbers;
 use std::collections::HashSet;
 
+// The clean-up vocabulary, from `lexicon/cleanup.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/cleanup.rs"));
+
 /// One token of an utterance.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Tok {
@@ -590,48 +593,6 @@ pub(crate) fn time_unit(w: &str) -> Option<f64> {
     })
 }
 
-/// Words that carry no meaning for a robot command.
-const FILLERS: &[&str] = &[
-    "please", "pls", "plz", "kindly", "thanks", "thx", "hey", "hi", "hello", "okay", "ok", "um",
-    "uh", "erm", "ah", "er", "hmm", "mm", "uhm", "umm", "uhh", "eh", "yeah", "alright",
-];
-
-/// Words that address the robot ("robot, go …", "… please, buddy"):
-/// dropped at either end of a clause or beside a comma, kept inside a name
-/// ("the robot arm").
-const VOCATIVES: &[&str] = &["robot", "buddy"];
-
-/// Multi-word openers dropped at the start of a clause.
-const OPENERS: &[&[&str]] = &[
-    &["i", "would", "like", "you", "to"],
-    &["i", "want", "you", "to"],
-    &["i", "need", "you", "to"],
-    &["would", "you", "mind"],
-    &["why", "do", "not", "you"],
-    &["why", "not"],
-    &["how", "about", "you"],
-    &["how", "about"],
-    &["feel", "free", "to"],
-    &["could", "you"],
-    &["can", "you"],
-    &["would", "you"],
-    &["will", "you"],
-    &["go", "ahead", "and"],
-    &["thank", "you"],
-    &["well"],
-    &["oh"],
-    &["now"],
-    &["just"],
-    &["so"],
-    &["and"],
-    &["also"],
-    &["first"],
-    &["firstly"],
-    &["finally"],
-    &["lastly"],
-    &["next"],
-];
-
 /// Drops filler words anywhere, "like" before an amount ("like three
 /// meters"), a word said twice in a row ("the the"), and polite openers at
 /// the start.
@@ -776,21 +737,6 @@ pub(crate) fn strip_politeness(toks: &mut Vec<Tok>) {
     }
 }
 
-/// Tags after a request ("…, okay?", "…, would you?").
-const TAGS: &[&[&str]] = &[
-    &["okay"],
-    &["ok"],
-    &["alright"],
-    &["yeah"],
-    &["thanks"],
-    &["will", "you"],
-    &["would", "you"],
-    &["could", "you"],
-    &["can", "you"],
-    &["won't", "you"],
-    &["will", "not", "you"],
-];
-
 /// Drops the hedges around an amount that leave it as said: "say" between
 /// commas before it ("go forward, say, two meters") and "or so" after its
 /// unit ("two meters or so").
@@ -820,164 +766,6 @@ fn strip_amount_hedges(toks: &mut Vec<Tok>) {
         i += 1;
     }
 }
-
-/// Words of the social frame around a request ("I was wondering if you
-/// could possibly …", "would it be at all possible for you to …", "hey there,
-/// could you do me a favour and …"). Never "not", "say" or "mean": a
-/// negation or a definition is no frame.
-const FRAME_WORDS: &[&str] = &[
-    "i",
-    "you",
-    "we",
-    "it",
-    "me",
-    "us",
-    "would",
-    "could",
-    "can",
-    "will",
-    "should",
-    "must",
-    "be",
-    "is",
-    "was",
-    "were",
-    "if",
-    "to",
-    "that",
-    "for",
-    "possible",
-    "possibly",
-    "at",
-    "all",
-    "really",
-    "like",
-    "what",
-    "do",
-    "right",
-    "now",
-    "think",
-    "best",
-    "great",
-    "good",
-    "nice",
-    "wondering",
-    "wonder",
-    "hoping",
-    "hope",
-    "the",
-    "a",
-    "too",
-    "much",
-    "trouble",
-    "please",
-    "there",
-    "hey",
-    "favour",
-    "favor",
-    "and",
-    "so",
-    "just",
-    "mind",
-    "ok",
-    "okay",
-    "when",
-    "have",
-    "moment",
-    "second",
-    "need",
-    "want",
-    "wanted",
-    "love",
-    "appreciate",
-    "maybe",
-    "perhaps",
-    "kindly",
-    "able",
-    "ready",
-    "then",
-    "also",
-    "actually",
-    "thought",
-    "idea",
-    "quick",
-];
-
-/// Words that are never part of a social frame: a negation, a direction,
-/// an amount, seeing, a question, a speed, a definition, a place or a
-/// condition the robot can check (a frame has no content of its own).
-const NOT_FRAME: &[&str] = &[
-    "not",
-    "never",
-    "no",
-    "left",
-    "forward",
-    "forwards",
-    "backward",
-    "backwards",
-    "back",
-    "ahead",
-    "around",
-    "see",
-    "seen",
-    "saw",
-    "visible",
-    "view",
-    "where",
-    "which",
-    "how",
-    "slowly",
-    "quickly",
-    "fast",
-    "faster",
-    "slow",
-    "slower",
-    "carefully",
-    "say",
-    "said",
-    "mean",
-    "means",
-    "call",
-    "called",
-    "far",
-    "near",
-    "close",
-    "long",
-    "busy",
-    "free",
-    "open",
-    "closed",
-    "empty",
-    "full",
-    "dark",
-    "the",
-    "this",
-    "these",
-    "those",
-    "here",
-    "there",
-    "unless",
-    "until",
-    "except",
-    "after",
-    "before",
-    "first",
-];
-
-/// Last words of a frame, right before the request's verb ("… if you
-/// could", "… for you to", "my request is that you", "… and").
-const FRAME_ENDS: &[&str] = &[
-    "you", "to", "could", "would", "can", "will", "might", "and", "please", "kindly", "is", "mind",
-    "just", "by",
-];
-
-/// Nouns that a frame speaks through ("the plan is that you …", "the
-/// idea is to …", "the thing is, …").
-const FRAME_NOUNS: &[&str] = &["plan", "idea", "thing", "deal", "point", "request"];
-
-/// Openers of a frame that ends at a comma ("whenever you're ready,", "at
-/// your earliest convenience,", "if it isn't too much of a hassle,").
-const INTRO_STARTS: &[&str] = &["if", "when", "whenever", "at", "once", "as"];
 
 /// Whether `frame` has no content: no number, no word of [`NOT_FRAME`]
 /// (a "not" only in "not too much", "not mind", "not a problem"; "right"
@@ -1113,64 +901,6 @@ fn strip_frame_before_verb(toks: &mut Vec<Tok>, addressed: bool) {
     }
 }
 
-/// Hesitations said before a comma at the start ("wait, …", "let me
-/// think, …").
-const PAUSES: &[&[&str]] = &[
-    &["wait"],
-    &["listen"],
-    &["listen", "carefully"],
-    &["listen", "up"],
-    &["look"],
-    &["before", "that"],
-    &["hold", "on"],
-    &["hang", "on"],
-    &["let", "me", "think"],
-    &["let", "me", "see"],
-    &["let", "us", "see"],
-];
-
-/// Adverbs that comment on what a speaker says, said before a comma.
-const DISCOURSE_ADVERBS: &[&str] = &[
-    "honestly",
-    "basically",
-    "seriously",
-    "frankly",
-    "obviously",
-    "ideally",
-    "hopefully",
-    "personally",
-    "literally",
-    "essentially",
-    "anyway",
-    "anyhow",
-    "admittedly",
-    "naturally",
-];
-
-/// Ways of saying "stay" ("stay where you are", "stay put").
-const STAY_PHRASES: &[&[&str]] = &[
-    &["stay", "where", "you", "are"],
-    &["remain", "where", "you", "are"],
-    &["wait", "where", "you", "are"],
-    &["stay", "right", "where", "you", "are"],
-    &["stay", "right", "there"],
-    &["stay", "right", "here"],
-    &["stay", "put"],
-];
-
-/// Words before a request for a picture that ask for nothing more ("open
-/// your camera and take a picture").
-const CAMERA_PREAMBLES: &[&[&str]] = &[
-    &["open", "your", "camera", "and"],
-    &["open", "the", "camera", "and"],
-    &["turn", "on", "your", "camera", "and"],
-    &["turn", "on", "the", "camera", "and"],
-    &["switch", "on", "your", "camera", "and"],
-    &["activate", "your", "camera", "and"],
-    &["use", "your", "camera", "to"],
-    &["use", "the", "camera", "to"],
-];
-
 /// "keep going forward", "continue driving": the verb itself.
 fn keep_doing(toks: &mut Vec<Tok>) {
     let mut i = 0;
@@ -1182,61 +912,6 @@ fn keep_doing(toks: &mut Vec<Tok>) {
         i += 1;
     }
 }
-
-/// Verbs after "going to" in a frame ("I'm going to need you to …").
-const FUTURE_OF_A_FRAME: &[&str] = &["need", "want", "have", "ask", "be", "like", "love"];
-
-/// Ways of saying "turn around" (half a turn).
-const AROUND_PHRASES: &[&[&str]] = &[&["halfway", "around"], &["half", "way", "around"]];
-
-/// Ways of saying "go to", as people do ("make a trip to the lab",
-/// "swing by the office", "pay a visit to the kitchen").
-const NAV_PHRASES: &[&[&str]] = &[
-    &["make", "a", "trip", "to"],
-    &["a", "quick", "trip", "to"],
-    &["a", "short", "trip", "to"],
-    &["a", "trip", "to"],
-    &["a", "quick", "visit", "to"],
-    &["go", "and", "have", "a", "look", "at"],
-    &["go", "have", "a", "look", "at"],
-    &["go", "and", "take", "a", "look", "at"],
-    &["go", "take", "a", "look", "at"],
-    &["take", "yourself", "off", "to"],
-    &["make", "your", "way", "over", "to"],
-    &["make", "your", "way", "to"],
-    &["make", "a", "run", "to"],
-    &["pay", "a", "visit", "to"],
-    &["get", "yourself", "over", "to"],
-    &["get", "yourself", "to"],
-    &["get", "over", "to"],
-    &["run", "over", "to"],
-    &["head", "on", "over", "to"],
-    &["pop", "over", "to"],
-    &["pop", "by"],
-    &["swing", "by"],
-    &["stop", "by"],
-    &["drop", "by"],
-    &["make", "a", "beeline", "for"],
-    &["make", "a", "beeline", "to"],
-    &["make", "tracks", "for"],
-    &["head", "for"],
-    &["make", "for"],
-    &["set", "off", "for"],
-    &["set", "off", "to"],
-    &["set", "out", "for"],
-    &["leave", "for"],
-    &["park", "yourself", "in"],
-    &["park", "yourself", "at"],
-    &["park", "in"],
-    &["park", "at"],
-    &["wait", "in"],
-    &["wait", "at"],
-    &["stay", "in"],
-    &["stay", "at"],
-    &["go", "until"],
-    &["go", "in"],
-    &["go", "inside"],
-];
 
 /// "go in front three meter", "go front two meter": "front" before an
 /// amount is forward ("in front of the desk" is a place, and stays).
@@ -1578,6 +1253,53 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_cleanup_lexicon_is_lower_case_trimmed_and_without_repeats() {
+        let words: [&[&str]; 10] = [
+            FILLERS,
+            VOCATIVES,
+            FRAME_WORDS,
+            NOT_FRAME,
+            FRAME_ENDS,
+            FRAME_NOUNS,
+            INTRO_STARTS,
+            DISCOURSE_ADVERBS,
+            FUTURE_OF_A_FRAME,
+            &OTHER_NUMBER_WORDS,
+        ];
+        let phrases: [&[&[&str]]; 6] = [
+            OPENERS,
+            TAGS,
+            PAUSES,
+            STAY_PHRASES,
+            CAMERA_PREAMBLES,
+            AROUND_PHRASES,
+        ];
+        let lists = words
+            .iter()
+            .map(|l| l.iter().map(|w| vec![*w]).collect::<Vec<_>>())
+            .chain(
+                phrases
+                    .iter()
+                    .chain([&NAV_PHRASES])
+                    .map(|l| l.iter().map(|p| p.to_vec()).collect()),
+            );
+        for list in lists {
+            for (i, entry) in list.iter().enumerate() {
+                for w in entry {
+                    assert!(
+                        !w.is_empty() && *w == w.trim() && *w == w.to_lowercase(),
+                        "{w:?}"
+                    );
+                }
+                assert!(!list[..i].contains(entry), "{entry:?} twice");
+            }
+        }
+        for w in FILLERS.iter().chain(VOCATIVES) {
+            assert!(!NOT_FRAME.contains(w), "{w} is dropped and content at once");
+        }
+    }
 
     fn toks(s: &str) -> Vec<Tok> {
         tokenize(
