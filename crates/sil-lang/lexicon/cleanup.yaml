@@ -1,7 +1,9 @@
 # The lexer's clean-up vocabulary: the words and phrases of politeness,
 # framing, hedges and fillers that the lexer drops or reads around a
 # request. `build.rs` turns each list into a constant of the same name in
-# upper case (a list of `words`, or of `phrases` written with spaces),
+# upper case (a list of `words`; of `phrases`, written with spaces and
+# matched word by word; or of `names`, each kept whole), private to the
+# module that includes the file unless the list says `public: true`,
 # checking that every entry is lower-case and trimmed, no list repeats
 # an entry, and the lists under `disjoint` share none.
 

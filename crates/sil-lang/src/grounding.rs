@@ -44,15 +44,8 @@ pub const DEFAULT_DISTANCES_M: &[f64] = &[0.3, 0.5, 1.0, 2.0];
 /// (15°, 30°, 45°), "turn around" (180°), "spin" (360°).
 pub const DEFAULT_ANGLES_DEG: &[f64] = &[15.0, 30.0, 45.0, 90.0, 180.0, 360.0];
 
-/// Words that name nothing by themselves (a place is not named by "where
-/// are you").
-const FUNCTION: &[&str] = &[
-    "the", "a", "an", "to", "of", "in", "on", "at", "by", "for", "from", "with", "into", "onto",
-    "me", "you", "your", "my", "i", "we", "us", "it", "its", "is", "are", "am", "was", "were",
-    "be", "been", "where", "what", "which", "who", "how", "when", "why", "there", "here", "this",
-    "that", "these", "those", "do", "does", "did", "can", "could", "would", "will", "please", "go",
-    "get", "come", "take", "bring", "now", "then", "and", "or", "not", "no", "so",
-];
+// The vocabulary, from `lexicon/grounding.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/grounding.rs"));
 
 /// Whether `w` could name something ("wc" can): no number, not a
 /// [`FUNCTION`] word.
@@ -60,32 +53,6 @@ fn is_content_word(w: &str) -> bool {
     w.parse::<f64>().is_err() && !FUNCTION.contains(&w)
 }
 
-/// Words that name the way forward.
-const FORWARD: &[&str] = &[
-    "forward", "forwards", "ahead", "straight", "onward", "onwards", "further", "farther", "closer",
-];
-/// Words that name the way back.
-const BACKWARD: &[&str] = &["backward", "backwards", "back", "reverse", "backup"];
-/// Words that name the left side.
-const LEFT: &[&str] = &["left", "counterclockwise", "anticlockwise", "ccw"];
-/// Words that name the right side.
-const RIGHT: &[&str] = &["right", "clockwise", "cw"];
-/// Words that ask for a turn without an angle.
-const TURNING: &[&str] = &[
-    "turn", "turns", "rotate", "rotation", "spin", "pivot", "face", "around", "u-turn", "circle",
-    "about",
-];
-/// Verbs of motion that ask for a drive without a distance.
-const MOVING: &[&str] = &[
-    "move", "go", "drive", "head", "roll", "walk", "travel", "advance", "proceed", "step", "come",
-    "get", "back", "reverse", "bit", "little", "slightly", "tad", "some",
-];
-/// Words that refer to something said or done before.
-const REFERRING: &[&str] = &[
-    "there", "it", "that", "same", "previous", "last", "other", "back", "again", "return",
-    "before", "came", "were", "place", "room", "location", "spot", "visited", "this", "one",
-    "them", "those", "these",
-];
 /// Whether `phrase` holds a word that names something by itself rather
 /// than referring back ("the brew room" does; "there", "that room" and
 /// "the same place" do not): the test for a phrase the agent may learn as
@@ -112,28 +79,6 @@ pub fn can_be_nickname(phrase: &str) -> bool {
             .all(|w| w.parse::<f64>().is_err() && !command.iter().any(|list| list.contains(&w)))
 }
 
-/// Words that ask for a speed.
-const FAST: &[&str] = &[
-    "fast", "faster", "fastest", "max", "maximum", "top", "full", "quick", "quickly", "quicker",
-    "hurry", "rush", "rapid", "rapidly", "speed", "high", "swift", "swiftly", "asap",
-];
-/// Words that ask for a slow speed.
-const SLOW: &[&str] = &[
-    "slow",
-    "slowly",
-    "slower",
-    "slowest",
-    "careful",
-    "carefully",
-    "gently",
-    "gentle",
-    "low",
-    "creep",
-    "cautious",
-    "cautiously",
-    "speed",
-    "steady",
-];
 /// Words of a repetition without a number.
 const REPEATING: &[(&str, f64)] = &[("twice", 2.0), ("again", 2.0), ("thrice", 3.0)];
 

@@ -116,6 +116,47 @@ pub enum TextTopic {
 #[error("{0}")]
 pub struct BusError(pub String);
 
+/// What a text message on an input topic becomes.
+pub type Wrap = fn(String) -> Inbound;
+
+/// The text topics the node reads, each with the [`Inbound`] its messages
+/// become: the same for both ROS versions.
+pub fn text_inputs(topics: &Topics) -> [(&str, Wrap); 4] {
+    [
+        (&topics.llm_input, Inbound::Utterance),
+        (&topics.sil_feedback, Inbound::Feedback),
+        (&topics.sil_command, Inbound::Command),
+        (&topics.sil_detections, Inbound::Detections),
+    ]
+}
+
+/// The text and velocity half of a [`Bus`] impl, the same for both ROS
+/// versions: their generated `std_msgs/String` and `geometry_msgs/Twist`
+/// have the same fields, and only the publisher's method (`$send`)
+/// differs. Expects `texts: TextPublishers<_>`, `cmd_vel` and a `bus_err`
+/// in the implementing module.
+macro_rules! publish_text_and_twist {
+    ($send:ident) => {
+        fn publish_text(&self, topic: TextTopic, text: &str) -> Result<(), BusError> {
+            let Some(p) = self.texts.get(topic) else {
+                return Ok(());
+            };
+            p.$send(std_msgs::String { data: text.into() })
+                .map_err(|e| bus_err("publishing text", e))
+        }
+
+        fn publish_twist(&self, t: Twist) -> Result<(), BusError> {
+            let mut m = geometry_msgs::Twist::default();
+            m.linear.x = t.linear;
+            m.angular.z = t.angular;
+            self.cmd_vel
+                .$send(m)
+                .map_err(|e| bus_err("publishing cmd_vel", e))
+        }
+    };
+}
+pub(crate) use publish_text_and_twist;
+
 /// The outbound side of a middleware.
 pub trait Bus: Send + Sync {
     /// Publishes `text` on a text topic.

@@ -241,15 +241,8 @@ impl Middleware for Ros1 {
     /// rosrust's callback threads).
     fn subscribe(&self, topics: &Topics, sink: Sink) -> Result<(), BusError> {
         let mut subs = Vec::new();
-        type Wrap = fn(String) -> Inbound;
         subs.push(self.subscribe_emergency_stop(&topics.emergency_stop, sink.clone())?);
-        let texts: [(&str, Wrap); 4] = [
-            (&topics.llm_input, Inbound::Utterance),
-            (&topics.sil_feedback, Inbound::Feedback),
-            (&topics.sil_command, Inbound::Command),
-            (&topics.sil_detections, Inbound::Detections),
-        ];
-        for (topic, wrap) in texts {
+        for (topic, wrap) in crate::bus::text_inputs(topics) {
             let s = sink.clone();
             subs.push(
                 rosrust::subscribe(topic, 100, move |m: std_msgs::String| s(wrap(m.data)))
@@ -344,22 +337,7 @@ impl Middleware for Ros1 {
 }
 
 impl Bus for Ros1 {
-    fn publish_text(&self, topic: TextTopic, text: &str) -> Result<(), BusError> {
-        let Some(p) = self.texts.get(topic) else {
-            return Ok(());
-        };
-        p.send(std_msgs::String { data: text.into() })
-            .map_err(|e| bus_err("publishing text", e))
-    }
-
-    fn publish_twist(&self, t: Twist) -> Result<(), BusError> {
-        let mut m = geometry_msgs::Twist::default();
-        m.linear.x = t.linear;
-        m.angular.z = t.angular;
-        self.cmd_vel
-            .send(m)
-            .map_err(|e| bus_err("publishing cmd_vel", e))
-    }
+    crate::bus::publish_text_and_twist!(send);
 
     fn navigation_available(&self) -> bool {
         let fresh = self

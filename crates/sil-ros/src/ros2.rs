@@ -389,7 +389,6 @@ impl Middleware for Ros2 {
     fn subscribe(&self, topics: &Topics, sink: Sink) -> Result<(), BusError> {
         let poll = mio_06::Poll::new().map_err(|e| bus_err("polling", e))?;
         let mut subs: Vec<Drain> = Vec::new();
-        type Wrap = fn(String) -> Inbound;
         for kind in estop::Kind::ALL {
             let d = self.emergency_stop(
                 &topics.emergency_stop,
@@ -399,13 +398,7 @@ impl Middleware for Ros2 {
             )?;
             subs.push(d);
         }
-        let texts: [(&str, Wrap); 4] = [
-            (&topics.llm_input, Inbound::Utterance),
-            (&topics.sil_feedback, Inbound::Feedback),
-            (&topics.sil_command, Inbound::Command),
-            (&topics.sil_detections, Inbound::Detections),
-        ];
-        for (topic, wrap) in texts {
+        for (topic, wrap) in crate::bus::text_inputs(topics) {
             let d = self.subscription(
                 topic,
                 "std_msgs",
@@ -540,22 +533,7 @@ impl Middleware for Ros2 {
 }
 
 impl Bus for Ros2 {
-    fn publish_text(&self, topic: TextTopic, text: &str) -> Result<(), BusError> {
-        let Some(p) = self.texts.get(topic) else {
-            return Ok(());
-        };
-        p.publish(std_msgs::String { data: text.into() })
-            .map_err(|e| bus_err("publishing text", e))
-    }
-
-    fn publish_twist(&self, t: Twist) -> Result<(), BusError> {
-        let mut m = geometry_msgs::Twist::default();
-        m.linear.x = t.linear;
-        m.angular.z = t.angular;
-        self.cmd_vel
-            .publish(m)
-            .map_err(|e| bus_err("publishing cmd_vel", e))
-    }
+    crate::bus::publish_text_and_twist!(publish);
 
     fn navigation_available(&self) -> bool {
         self.nav.available()

@@ -15,48 +15,15 @@
 //! request; an utterance of asides alone is left as it is (and asked
 //! about).
 
-use super::lexer::{strip_politeness, Tok};
+use super::cleanup::strip_politeness;
+use super::lexer::Tok;
 use super::questions::opens_question;
 use super::sequence::CLAUSE_STARTS;
 use super::words::ACTION_VERBS;
 use crate::Context;
 
-/// Words that always keep a part: negations.
-const NEGATIONS: &[&str] = &["not", "never", "no", "nothing", "without", "nobody", "none"];
-/// Words of caution or of a condition that keep a part a request depends on.
-const CAUTIONS: &[&str] = &[
-    "closed",
-    "busy",
-    "blocked",
-    "locked",
-    "broken",
-    "careful",
-    "carefully",
-    "dangerous",
-    "wet",
-    "slippery",
-    "only",
-    "unless",
-    "until",
-    "except",
-    "instead",
-    "wrong",
-    "stop",
-    "wait",
-    "slow",
-    "slowly",
-    "quickly",
-    "fast",
-    "hurry",
-    "quiet",
-    "quietly",
-    "if",
-    "when",
-    "first",
-    "then",
-    "after",
-    "before",
-];
+// The vocabulary, from `lexicon/asides.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/asides.rs"));
 
 /// What a part of an utterance is.
 #[derive(Debug, Clone, Copy, PartialEq)]

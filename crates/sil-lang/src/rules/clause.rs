@@ -3,7 +3,8 @@
 //! coordinates, navigate, move to an object, drive straight).
 
 use super::alts::Alts;
-use super::lexer::{distance_unit, strip_politeness, words, Tok};
+use super::cleanup::strip_politeness;
+use super::lexer::{distance_unit, words, Tok};
 use super::motion::{self, take_speed};
 use super::objects::{learned_class, object_class, object_phrase};
 use super::places::{self, resolve};
@@ -13,19 +14,8 @@ use super::Parse;
 use sil_core::names::normalize_name;
 use sil_core::plan::{named_places, PlaceRef, Slot, Speed, Step};
 
-/// Verbs that move the robot to a destination.
-const NAV_VERBS: &[&str] = &[
-    "go", "navigate", "head", "drive", "walk", "come", "return", "get", "proceed", "travel",
-    "visit", "move", "reach", "bring", "take", "lead", "run", "roll", "hurry", "rush", "patrol",
-    "pop", "make",
-];
-
-/// Words between a navigation verb and its destination.
-const NAV_FILLERS: &[&str] = &[
-    "me", "us", "yourself", "your", "way", "over", "on", "back", "again", "straight", "directly",
-    "right", "all", "the", "to", "into", "towards", "toward", "in", "inside", "up", "down", "off",
-    "along", "a", "an", "at", "for",
-];
+// The vocabulary, from `lexicon/clause.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/clause.rs"));
 
 /// A clarification of what to do, quoting the words.
 pub(crate) fn clarify(slot: Slot, toks: &[Tok]) -> Vec<Step> {
@@ -96,13 +86,6 @@ fn is_again(toks: &[Tok]) -> bool {
             || w.contains(&"repeat")
             || (w.contains(&"once") && w.contains(&"more")))
 }
-
-/// Words before a taught phrase that only say "do it" ("do your sweep",
-/// "run the patrol", "go to my corner").
-pub(crate) const ALIAS_LEADS: &[&str] = &[
-    "do", "run", "perform", "execute", "start", "begin", "your", "the", "a", "go", "head", "drive",
-    "to", "on", "let", "us", "lets", "off", "with",
-];
 
 /// A taught alias the clause says (exactly, or nearly, or after words that
 /// only say "do it"), as alternatives.
@@ -228,17 +211,6 @@ pub(crate) fn clause(raw: &[Tok], p: &mut Parse<'_>) -> Alts {
         None => alts,
     }
 }
-
-/// Verbs that open a request for a picture or a description, question
-/// mark or not.
-const SKILL_STARTS: &[&str] = &["take", "snap", "capture", "photograph", "send", "describe"];
-
-/// Verbs that open a request to move, question mark or not.
-const MOTION_STARTS: &[&str] = &[
-    "go", "move", "drive", "navigate", "head", "walk", "come", "return", "turn", "rotate", "spin",
-    "travel", "proceed", "visit", "roll", "advance", "circle", "draw", "trace", "reverse", "face",
-    "approach", "back", "stop", "halt", "then", "and",
-];
 
 /// The best reading's places become what later clauses' "there" means;
 /// a reading that moves makes a later "come back" mean this turn's start.
@@ -480,49 +452,6 @@ fn going(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     }
     None
 }
-
-/// Nouns of a camera image (and their plurals, with an "s").
-const IMAGE_NOUNS: &[&str] = &[
-    "picture",
-    "photo",
-    "image",
-    "snapshot",
-    "pic",
-    "photograph",
-    "snap",
-];
-
-/// Verbs of carrying something somewhere.
-const TRANSPORT_VERBS: &[&str] = &["bring", "fetch", "carry", "deliver"];
-
-/// Verbs of taking a picture ("take a shot", "grab a shot").
-const SHOOTING_VERBS: &[&str] = &["take", "grab", "get", "snap"];
-
-/// Verbs of charging the robot's battery.
-pub(crate) const CHARGE_VERBS: &[&str] = &["charge", "recharge"];
-
-/// Words around a verb of charging ("go and charge yourself", "recharge
-/// your battery").
-pub(crate) const CHARGE_WORDS: &[&str] = &[
-    "go",
-    "and",
-    "to",
-    "head",
-    "off",
-    "back",
-    "yourself",
-    "your",
-    "battery",
-    "batteries",
-    "up",
-    "now",
-    "charge",
-    "recharge",
-    "charging",
-    "a",
-    "the",
-    "bit",
-];
 
 /// Whether a place is where the robot charges (by its key, type or names).
 pub(crate) fn is_charging_place(p: &crate::PlaceInfo) -> bool {

@@ -36,38 +36,8 @@ const COMPARATORS: &[(&[&str], Cmp)] = &[
     (&["at", "least"], Cmp::Ge),
 ];
 
-/// Words of a condition's subject that name no place, only "the route"
-/// ("the round-trip time", "the whole trip", "it").
-const ROUTE_WORDS: &[&str] = &[
-    "the",
-    "round",
-    "trip",
-    "round-trip",
-    "roundtrip",
-    "time",
-    "travel",
-    "journey",
-    "drive",
-    "route",
-    "whole",
-    "total",
-    "it",
-    "this",
-    "that",
-    "ride",
-    "duration",
-    "length",
-    "distance",
-];
-
-const ELSE: &[&[&str]] = &[
-    &["otherwise"],
-    &["else"],
-    &["or", "else"],
-    &["if", "not"],
-    &["and", "if", "not"],
-    &["but", "if", "not"],
-];
+// The vocabulary, from `lexicon/conditions.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/conditions.rs"));
 
 /// Splits "if COND[,| then] THEN [otherwise ELSE]" or "THEN if COND".
 fn parts(toks: &[Tok]) -> Option<(&[Tok], &[Tok], &[Tok])> {

@@ -2,7 +2,9 @@
 //! robot, returning an n-best list of plans with probabilities.
 //!
 //! The pipeline: `lexer` (lower case, quotes, numbers in digits and words,
-//! units, typo correction against the grammar's and the world's words) →
+//! units, typo correction against the grammar's and the world's words;
+//! after repairs and asides, `cleanup` reads politeness, the social frame,
+//! hedges and tags away in named stages) →
 //! utterance forms (`teach`: teaching and forgetting; `conditions`:
 //! "if … otherwise …") → `sequence` (clauses joined by "then", "and",
 //! "after that") → `clause` (aliases, repetition, speed words, questions,
@@ -110,6 +112,7 @@
 mod alts;
 mod asides;
 mod clause;
+pub(crate) mod cleanup;
 mod conditions;
 mod coverage;
 pub(crate) mod digits;
@@ -157,12 +160,8 @@ pub(crate) fn sequence_alts(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     out.normalized()
 }
 
-/// Words that relate a place to another ("the office across the hall",
-/// "the room behind the kitchen"): a run-on's clause never starts with one.
-const RELATIONS: &[&str] = &[
-    "across", "behind", "beside", "opposite", "near", "next", "past", "beyond", "between",
-    "facing", "from", "of", "below", "above", "under",
-];
+// The vocabulary, from `lexicon/interpreter.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/interpreter.rs"));
 
 /// Longest clause (in tokens) searched for spoken run-ons.
 const MAX_RUN_ON: usize = 120;
@@ -257,7 +256,7 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     let toks = asides::drop_asides(&toks, p.ctx);
     let toks = toks.as_slice();
     let mut t = toks.to_vec();
-    lexer::strip_politeness(&mut t);
+    cleanup::strip_politeness(&mut t);
     // What to forget is taken as said (the politeness pass drops a final "now").
     let mut said: Vec<Tok> = toks.to_vec();
     said.retain(|t| !t.word().is_some_and(|w| matches!(w, "please" | "kindly")));
@@ -301,18 +300,11 @@ fn utterance(toks: &[Tok], p: &mut Parse<'_>) -> Alts {
     sequence_alts(&t, p)
 }
 
-/// Openings of a question whose first comma ends a preface, not a clause.
-/// (besides the supposing openers of [`questions::SUPPOSING`]).
-const PREFACES: &[&[&str]] = &[
-    &["based", "on"],
-    &["base", "on"],
-    &["judging", "by"],
-    &["judging", "from"],
-    &["from", "what", "you"],
-];
-
-/// The grammar's sources: its words are the quoted words of its tables.
+/// The grammar's sources: its words are the quoted words of its tables,
+/// in its modules and in the vocabulary `build.rs` compiles from their
+/// `lexicon/` files.
 const GRAMMAR_SOURCES: &[&str] = &[
+    include_str!("cleanup.rs"),
     include_str!("clause.rs"),
     include_str!("conditions.rs"),
     include_str!("coverage.rs"),
@@ -325,6 +317,19 @@ const GRAMMAR_SOURCES: &[&str] = &[
     include_str!("sequence.rs"),
     include_str!("teach.rs"),
     include_str!("words.rs"),
+    include_str!(concat!(env!("OUT_DIR"), "/cleanup.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/clause.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/conditions.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/coverage.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/lexer.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/motion.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/objects.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/places.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/questions.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/repair.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/sequence.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/teach.rs")),
+    include_str!(concat!(env!("OUT_DIR"), "/words.rs")),
 ];
 
 /// Every word the grammar matches (typo correction maps unknown words onto
@@ -361,71 +366,6 @@ pub(crate) fn is_grammar_word(word: &str) -> bool {
         .binary_search_by(|g| g.as_str().cmp(word))
         .is_ok()
 }
-
-/// Common English words typo correction leaves alone.
-const ENGLISH: &[&str] = &[
-    "when",
-    "what",
-    "that",
-    "this",
-    "with",
-    "from",
-    "your",
-    "have",
-    "been",
-    "were",
-    "they",
-    "them",
-    "then",
-    "than",
-    "there",
-    "their",
-    "would",
-    "could",
-    "should",
-    "about",
-    "into",
-    "mean",
-    "means",
-    "say",
-    "said",
-    "want",
-    "need",
-    "like",
-    "know",
-    "tell",
-    "also",
-    "just",
-    "only",
-    "very",
-    "much",
-    "many",
-    "some",
-    "more",
-    "most",
-    "next",
-    "last",
-    "time",
-    "room",
-    "make",
-    "sure",
-    "wait",
-    "while",
-    "before",
-    "after",
-    "again",
-    "always",
-    "never",
-    "going",
-    "think",
-    "guess",
-    "maybe",
-    "perhaps",
-    "probably",
-    "somewhere",
-    "something",
-    "anything",
-];
 
 /// The rule-based interpreter (the embedded default; needs no model).
 #[derive(Debug, Clone, Default)]
@@ -589,7 +529,7 @@ pub(crate) fn as_read(toks: &[Tok], ctx: &Context) -> Vec<Tok> {
     };
     let read = repair::drop_negated_alternatives(&read, &|t| places::names_a_place(t, ctx));
     let mut read = asides::drop_asides(&read, ctx);
-    lexer::strip_politeness(&mut read);
+    cleanup::strip_politeness(&mut read);
     read
 }
 

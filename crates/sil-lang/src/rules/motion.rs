@@ -5,23 +5,8 @@ use super::lexer::{angle_unit, distance_unit, Tok};
 use super::words::{find, has, has_any, remove, starts_with};
 use sil_core::plan::{Side, Speed, Step};
 
-/// Words that mean forward.
-const FORWARD: &[&str] = &[
-    "forward", "forwards", "ahead", "straight", "onward", "onwards",
-];
-/// Words that mean backward.
-const BACKWARD: &[&str] = &["backward", "backwards", "back", "reverse", "backup"];
-/// Vague amounts ("a bit").
-const VAGUE: &[&[&str]] = &[
-    &["a", "bit"],
-    &["a", "little", "bit"],
-    &["a", "little"],
-    &["slightly"],
-    &["a", "tad"],
-    &["some"],
-    &["a", "few", "steps"],
-    &["a", "short", "distance"],
-];
+// The vocabulary, from `lexicon/motion.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/motion.rs"));
 
 /// The side named in `toks`, if any.
 pub(crate) fn side_of(toks: &[Tok]) -> Option<Side> {

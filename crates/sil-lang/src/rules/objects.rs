@@ -5,65 +5,8 @@ use super::words::{trim_leading, trim_trailing, LEADERS};
 use crate::Context;
 use sil_core::names::{name_similarity, normalize_name};
 
-/// Object classes people commonly name indoors, known even before the robot
-/// has seen one (so "where did you see a cup?" parses before any cup is seen).
-pub(crate) const COMMON_OBJECTS: &[&str] = &[
-    "chair",
-    "table",
-    "desk",
-    "door",
-    "cup",
-    "mug",
-    "bottle",
-    "book",
-    "bookshelf",
-    "shelf",
-    "monitor",
-    "screen",
-    "computer",
-    "laptop",
-    "keyboard",
-    "printer",
-    "plant",
-    "bin",
-    "trash can",
-    "cabinet",
-    "whiteboard",
-    "sofa",
-    "couch",
-    "sink",
-    "fridge",
-    "refrigerator",
-    "microwave",
-    "coffee machine",
-    "toilet",
-    "mirror",
-    "toolbox",
-    "workbench",
-    "robot arm",
-    "fire extinguisher",
-    "window",
-    "lamp",
-    "box",
-    "bag",
-    "backpack",
-    "phone",
-    "person",
-    "ball",
-    "bed",
-    "tv",
-    "television",
-    "clock",
-    "kettle",
-    "oven",
-    "bench",
-];
-
-/// Adjectives dropped from object phrases.
-pub(crate) const ADJECTIVES: &[&str] = &[
-    "red", "blue", "green", "yellow", "black", "white", "big", "small", "large", "little",
-    "nearest", "closest", "any", "some", "other", "same",
-];
+// The vocabulary, from `lexicon/objects.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/objects.rs"));
 
 /// The noun phrase of an object, articles, adjectives and trailing words dropped.
 pub(crate) fn object_phrase(toks: &[Tok]) -> String {

@@ -25,89 +25,8 @@ const OLDER: f64 = 0.25;
 /// Weight of "none of those" beside dialogue referents for a deictic word.
 const DEICTIC_OPEN: f64 = 0.35;
 
-/// Phrases that mean the robot's pose at the start of this turn.
-const HERE: &[&[&str]] = &[
-    &["here"],
-    &["back", "here"],
-    &["where", "you", "are", "now"],
-    &["where", "you", "are", "right", "now"],
-    &["where", "you", "are"],
-    &["where", "you", "are", "standing"],
-    &["where", "i", "am"],
-    &["this", "spot"],
-    &["this", "place"],
-    &["your", "current", "position"],
-    &["current", "position"],
-    &["me"],
-    &["here", "to", "me"],
-    &["back", "to", "me"],
-];
-/// Phrases that mean the session's start pose.
-const START: &[&[&str]] = &[
-    &["home"],
-    &["start"],
-    &["the", "start"],
-    &["starting", "point"],
-    &["starting", "position"],
-    &["start", "position"],
-    &["start", "point"],
-    &["origin"],
-    &["where", "you", "started"],
-    &["where", "you", "began"],
-    &["base"],
-    &["home", "base"],
-    &["beginning"],
-    &["initial", "position"],
-    &["dock"],
-    &["charging", "station"],
-];
-/// Phrases that point at something said or done before.
-const DEICTIC: &[&[&str]] = &[
-    &["there"],
-    &["back", "there"],
-    &["over", "there"],
-    &["that", "room"],
-    &["that", "place"],
-    &["that", "location"],
-    &["that", "spot"],
-    &["that", "one"],
-    &["the", "location"],
-    &["location"],
-    &["the", "place"],
-    &["place"],
-    &["the", "room"],
-    &["room"],
-    &["it"],
-    &["same", "place"],
-    &["the", "same", "place"],
-    &["the", "other", "room"],
-    &["other", "room"],
-    &["the", "previous", "room"],
-    &["previous", "room"],
-    &["previous", "place"],
-    &["previous", "location"],
-    &["where", "you", "were"],
-    &["where", "you", "were", "before"],
-    &["where", "you", "came", "from"],
-    &["the", "last", "place"],
-    &["last", "place"],
-];
-
-/// Phrases that mean the place visited last (even the one the robot is in).
-const LAST_VISITED: &[&[&str]] = &[
-    &["the", "last", "visited", "area"],
-    &["last", "visited", "area"],
-    &["the", "last", "visited", "place"],
-    &["last", "visited", "place"],
-    &["the", "last", "visited", "location"],
-    &["last", "visited", "location"],
-    &["the", "last", "visited", "room"],
-    &["last", "visited", "room"],
-    &["the", "last", "area", "you", "visited"],
-    &["the", "last", "place", "you", "visited"],
-    &["the", "last", "location", "you", "visited"],
-    &["the", "last", "room", "you", "visited"],
-];
+// The vocabulary, from `lexicon/places.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/places.rs"));
 
 /// Dialogue referents: places mentioned or visited, most recent first.
 #[derive(Debug, Clone, Default)]
@@ -301,10 +220,6 @@ pub(crate) fn named(said: &str, ctx: &Context) -> Vec<(PlaceRef, f64)> {
     }
     out
 }
-
-/// Words that say only that a place is a room ("the ladies' room", "Kim's
-/// place").
-const ROOM_HEADS: &[&str] = &["room", "place", "area", "space"];
 
 /// The one place a name that is no exact name of the world says another
 /// way: its number alone ("go to 206" in a world with one "Room 206"), a

@@ -8,57 +8,8 @@ use super::words::{has, has_any, starts_with};
 use crate::Context;
 use sil_core::plan::{PlaceRef, Question, Speed, Step};
 
-/// Openers that turn a request into a question ("tell me where …").
-const ASKING: &[&[&str]] = &[
-    &["can", "you", "tell", "me"],
-    &["could", "you", "tell", "me"],
-    &["do", "you", "know"],
-    &["do", "you", "remember"],
-    &["tell", "me"],
-    &["let", "me", "know"],
-    &["i", "wonder"],
-    &["i", "want", "to", "know"],
-    &["i", "would", "like", "to", "know"],
-    &["remind", "me"],
-];
-
-/// Ways of putting the robot somewhere in thought.
-pub(crate) const SUPPOSING: &[&[&str]] = &[
-    &["if", "you", "were"],
-    &["if", "you", "stood"],
-    &["if", "you", "are"],
-    &["imagine", "you"],
-    &["imagine", "yourself"],
-    &["suppose", "you"],
-    &["supposing", "you"],
-    &["pretend", "you"],
-    &["assume", "you"],
-    &["picture", "yourself"],
-    &["say", "you"],
-    &["let", "us", "say", "you"],
-];
-
-/// Adverbs a question may hold anywhere ("where exactly are you now").
-const QUESTION_ADVERBS: &[&str] = &[
-    "exactly",
-    "currently",
-    "now",
-    "right",
-    "just",
-    "precisely",
-    "actually",
-    "at",
-    "the",
-    "moment",
-    "current",
-    "presently",
-];
-
-/// Words that open a question.
-const QUESTION_WORDS: &[&str] = &[
-    "what", "where", "which", "how", "was", "were", "is", "are", "did", "do", "does", "have",
-    "has", "whether", "if", "when", "who",
-];
+// The vocabulary, from `lexicon/questions.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/questions.rs"));
 
 /// Whether `word` opens a question ("which", "where", "is", …).
 pub(crate) fn opens_question(word: &str) -> bool {
@@ -136,16 +87,6 @@ struct Route<'a> {
     to: &'a [Tok],
     from: Option<&'a [Tok]>,
 }
-
-const ROUND_TRIP: &[&[&str]] = &[
-    &["and", "back"],
-    &["and", "come", "back"],
-    &["and", "return"],
-    &["and", "then", "back"],
-    &["there", "and", "back"],
-    &["round", "trip"],
-    &["both", "ways"],
-];
 
 /// Verbs of arriving that may open a destination ("to reach the lab").
 const ARRIVE: [&str; 6] = ["reach", "get", "go", "drive", "travel", "arrive"];

@@ -13,45 +13,8 @@ use super::lexer::{is_unit_word, Tok};
 use super::sequence::CLAUSE_STARTS;
 use super::words::{find, starts_with};
 
-/// Markers of a repair, longest first.
-const MARKERS: &[&[&str]] = &[
-    &["no", "sorry", "i", "mean"],
-    &["sorry", "i", "mean"],
-    &["sorry", "i", "meant"],
-    &["no", "i", "mean"],
-    &["actually", "make", "that"],
-    &["no", "make", "that"],
-    &["or", "rather"],
-    &["no", "sorry"],
-    &["no", "wait"],
-    &["wait", "no"],
-    &["i", "mean"],
-    &["i", "meant"],
-    &["make", "that"],
-    &["actually"],
-    &["sorry"],
-    &["no"],
-];
-/// Words that may follow a marker before the repair proper.
-const MARKER_TAIL: &[&str] = &[
-    "no", "sorry", "wait", "i", "mean", "meant", "actually", "rather",
-];
-/// Words before "no" that make it a determiner, not a repair ("there is no cup").
-const NOT_REPAIR_BEFORE: &[&str] = &[
-    "is", "are", "was", "were", "there", "see", "saw", "with", "have", "has", "if", "say", "said",
-];
-const SIDES: &[&str] = &["left", "right"];
-/// Words of a straight drive's direction.
-pub(crate) const DIRECTIONS: &[&str] = &[
-    "forward",
-    "forwards",
-    "ahead",
-    "back",
-    "backward",
-    "backwards",
-    "straight",
-];
-const PREPOSITIONS: &[&str] = &["to", "into", "towards", "toward", "till", "until", "by"];
+// The vocabulary, from `lexicon/repair.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/repair.rs"));
 
 /// What a repair left.
 #[derive(Debug, PartialEq)]
@@ -121,10 +84,6 @@ fn marker(toks: &[Tok]) -> Option<(usize, usize)> {
     }
     None
 }
-
-/// Hesitations that edit what came before when said between commas ("turn
-/// right, er, left", "go to the gents, wait, the ladies").
-const EDITING: &[&str] = &["er", "erm", "uh", "um", "uhm", "umm", "uhh", "wait", "hmm"];
 
 /// Whether `toks[i]` is a hesitation between commas followed by a phrase
 /// that goes on no clause ("…, um, and then …" is no repair).
@@ -244,15 +203,6 @@ pub(crate) fn drop_negated_alternatives(toks: &[Tok], names: &dyn Fn(&[Tok]) -> 
     }
     body
 }
-
-/// Markers of what not to do after what to do.
-const INSTEAD_OF: &[&[&str]] = &[
-    &["and", "not"],
-    &["but", "not"],
-    &["not"],
-    &["instead", "of"],
-    &["rather", "than"],
-];
 
 #[cfg(test)]
 mod tests {

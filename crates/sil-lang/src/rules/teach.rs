@@ -10,54 +10,8 @@ use super::words::{find, has_any, starts_with, trim_leading, trim_trailing};
 use super::{sequence_alts, Parse};
 use sil_core::plan::{Setting, Slot, Step, MAX_TEXT};
 
-/// Openers of a teaching utterance before the taught phrase.
-const TEACH_OPENERS: &[&[&str]] = &[
-    &["when", "i", "say"],
-    &["whenever", "i", "say"],
-    &["if", "i", "say"],
-    &["if", "i", "ever", "say"],
-    &["any", "time", "i", "say"],
-    &["anytime", "i", "say"],
-    &["every", "time", "i", "say"],
-    &["each", "time", "i", "say"],
-    &["next", "time", "i", "say"],
-    &["the", "next", "time", "i", "say"],
-    &["when", "i", "tell", "you"],
-    &["whenever", "i", "tell", "you"],
-];
-
-/// What joins the phrase and its meaning.
-const CONNECTORS: &[&[&str]] = &[
-    &["i", "mean"],
-    &["i", "want", "you", "to"],
-    &["that", "means"],
-    &["it", "means"],
-    &["this", "means"],
-    &["means"],
-    &["mean"],
-    &["you", "should"],
-    &["is", "short", "for"],
-    &["stands", "for"],
-    &["should", "mean"],
-    &["is", "when", "you"],
-    &["is", "when"],
-];
-
-/// Words that may stand between "means" and a setting ("use the fastest speed").
-const SETTING_FILLERS: &[&str] = &[
-    "the", "use", "speed", "move", "go", "drive", "at", "mode", "driving", "moving", "you",
-    "should", "to", "a", "be", "your", "set", "in",
-];
-
-/// Openers of a new name for a place ("let's call the lab the workshop").
-const NAMING_OPENERS: &[&[&str]] = &[
-    &["let", "us", "call"],
-    &["we", "will", "call"],
-    &["we", "call"],
-    &["i", "will", "call"],
-    &["i", "call"],
-    &["call"],
-];
+// The vocabulary, from `lexicon/teach.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/teach.rs"));
 
 /// "let's call the packing area the pack zone": a new name for a place,
 /// taught as an alias that goes there. The place must be a name the world
@@ -85,58 +39,6 @@ fn naming(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     None
 }
 
-/// Openers that announce a definition without "when I say".
-const LEARN_OPENERS: &[&[&str]] = &[
-    &["learn", "that"],
-    &["remember", "that"],
-    &["remember"],
-    &["let", "us", "say"],
-    &["let", "us", "agree", "that"],
-    &["note", "that"],
-    &["from", "now", "on"],
-    &["understand", "that"],
-    &["keep", "in", "mind", "that"],
-];
-
-/// Connectors of an equation between a new name and a place ("my spot
-/// is the cloakroom", "the cold room is what I call cold storage"): the side
-/// that is a place of the world is the place, the other the new name.
-const EQUATING: &[&[&str]] = &[
-    &["is", "what", "i", "call"],
-    &["is", "what", "we", "call"],
-    &["is", "my", "name", "for"],
-    &["is", "our", "name", "for"],
-    &["is", "what", "i", "mean", "by"],
-    &["is", "another", "name", "for"],
-    &["is", "another", "word", "for"],
-    &["is", "also", "called"],
-    &["for"],
-];
-
-/// Openers of "use the word X for Y" (a connector "for" is needed).
-const WORD_OPENERS: &[&[&str]] = &[
-    &["use", "the", "word"],
-    &["use", "the", "name"],
-    &["use", "the", "term"],
-    &["say"],
-];
-
-/// Words that open a noun phrase naming something ("the boss's office",
-/// "my corner").
-const DETERMINERS: &[&str] = &["the", "my"];
-
-/// Words of a noun phrase that says where to go, not what a place is called
-/// ("the next stop is the lab" sends the robot there).
-const ROUTE_NOUNS: &[&str] = &[
-    "next",
-    "stop",
-    "destination",
-    "goal",
-    "target",
-    "first",
-    "last",
-];
-
 /// Whether the words are a short noun phrase, "is" and a phrase with its
 /// article: "the boss's office is the dean's office", "my corner is the
 /// lounge" (a name given without an announcing opener).
@@ -154,11 +56,6 @@ fn names_as_noun_phrase(toks: &[Tok]) -> bool {
                     .any(|t| t.word().is_some_and(|w| ROUTE_NOUNS.contains(&w)))
         })
 }
-
-/// Words a new name never holds (it would be a sentence, not a name).
-const NOT_IN_NAMES: &[&str] = &[
-    "where", "what", "when", "how", "which", "who", "i", "you", "we", "not", "if",
-];
 
 /// "remember, my spot is the cloakroom", "let's say the den is the meeting
 /// room", "the cold room is what I call cold storage": a new name for a
@@ -243,14 +140,6 @@ fn said_phrase(phrase: &str, p: &Parse<'_>) -> String {
         .collect();
     sil_core::plan::clip_text(&ws.join(" "))
 }
-
-/// Connectors that define without "when I say" ("X means Y").
-const DEFINING: &[&[&str]] = &[
-    &["means"],
-    &["stands", "for"],
-    &["is", "short", "for"],
-    &["should", "mean"],
-];
 
 fn split_at_connector(toks: &[Tok]) -> Option<(&[Tok], &[Tok])> {
     split_at(toks, CONNECTORS)

@@ -61,44 +61,5 @@ pub(crate) fn remove(toks: &mut Vec<Tok>, ws: &[&str]) -> bool {
     }
 }
 
-/// Articles and prepositions that precede a noun phrase.
-pub(crate) const LEADERS: &[&str] = &[
-    "the", "a", "an", "to", "into", "towards", "toward", "in", "at", "inside", "over", "up", "of",
-    "my", "our", "your", "on", "onto", "till", "until",
-];
-
-/// Verbs that open an action, in their base form.
-pub(crate) const ACTION_VERBS: &[&str] = &[
-    "go",
-    "move",
-    "drive",
-    "navigate",
-    "head",
-    "walk",
-    "come",
-    "return",
-    "turn",
-    "rotate",
-    "spin",
-    "pivot",
-    "take",
-    "send",
-    "describe",
-    "look",
-    "reverse",
-    "travel",
-    "proceed",
-    "visit",
-    "roll",
-    "advance",
-    "stop",
-    "halt",
-    "snap",
-    "capture",
-    "photograph",
-    "report",
-    "tell",
-    "show",
-    "find",
-    "approach",
-];
+// The vocabulary, from `lexicon/words.yaml` (see `build.rs`).
+include!(concat!(env!("OUT_DIR"), "/words.rs"));
