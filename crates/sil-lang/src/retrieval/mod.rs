@@ -357,7 +357,7 @@ impl RetrievalParser {
                 .filter(|w| {
                     let w = w.as_str();
                     !FUNCTION_WORDS.contains(&w)
-                        && !sequence::CLAUSE_STARTS.contains(&w)
+                        && !sequence::is_clause_start(w)
                         && rules::is_grammar_word(w)
                         && !clause.words().any(|x| x == w)
                 })
@@ -507,8 +507,7 @@ const NEGATIONS: &[&str] = &["not", "never", "no", "dont", "don't", "nothing", "
 /// right after another verb: "go take a picture" is one part).
 fn run_on_parts(c: &Delexicalised) -> Vec<Delexicalised> {
     use slots::Piece;
-    let verb =
-        |p: &Piece| matches!(p, Piece::Word(w) if sequence::CLAUSE_STARTS.contains(&w.as_str()));
+    let verb = |p: &Piece| matches!(p, Piece::Word(w) if sequence::is_clause_start(w));
     let mut parts: Vec<Vec<Piece>> = vec![Vec::new()];
     for (i, p) in c.pieces.iter().enumerate() {
         let after_verb_or_to = i > 0

@@ -18,7 +18,7 @@
 use super::cleanup::strip_politeness;
 use super::lexer::Tok;
 use super::questions::opens_question;
-use super::sequence::CLAUSE_STARTS;
+use super::sequence::is_clause_start;
 use super::words::ACTION_VERBS;
 use crate::Context;
 
@@ -102,7 +102,7 @@ fn kind(part: &[Tok], concession: bool, ctx: &Context) -> Part {
     let Some(first) = body.iter().find_map(Tok::word) else {
         return Part::Other;
     };
-    if CLAUSE_STARTS.contains(&first) || opens_question(first) {
+    if is_clause_start(first) || opens_question(first) {
         return Part::Request;
     }
     let words: Vec<&str> = body.iter().filter_map(Tok::word).collect();

@@ -7,7 +7,7 @@ use super::lexer::{distance_unit, time_unit, Tok};
 use super::motion::take_speed;
 use super::objects::{object_class, object_phrase, singular};
 use super::places::resolve;
-use super::sequence::CLAUSE_STARTS;
+use super::sequence::is_clause_start;
 use super::words::{find, has, has_any};
 use super::{sequence_alts, Parse};
 use sil_core::plan::{Cmp, Condition, PlaceRef, Quantity, Question, Speed, Step};
@@ -97,7 +97,7 @@ fn parts(toks: &[Tok]) -> Option<(&[Tok], &[Tok], &[Tok])> {
             .skip(2)
             .find(|(_, t)| {
                 t.word().is_some_and(|w| {
-                    CLAUSE_STARTS.contains(&w)
+                    is_clause_start(w)
                         && !matches!(w, "have" | "was" | "were" | "did" | "take" | "get")
                 })
             })

@@ -10,7 +10,7 @@
 //! command open: it becomes a question.
 
 use super::lexer::{is_unit_word, Tok};
-use super::sequence::CLAUSE_STARTS;
+use super::sequence::is_clause_start;
 use super::words::{find, starts_with};
 
 // The vocabulary, from `lexicon/repair.yaml` (see `build.rs`).
@@ -94,7 +94,7 @@ fn edits_between_commas(toks: &[Tok], i: usize) -> bool {
         && matches!(toks.get(i + 1), Some(Tok::Punct(',')));
     let next = toks[i + 1..].iter().find_map(Tok::word);
     let goes_on = next.is_some_and(|w| {
-        CLAUSE_STARTS.contains(&w) || matches!(w, "and" | "then" | "also" | "after" | "next")
+        is_clause_start(w) || matches!(w, "and" | "then" | "also" | "after" | "next")
     });
     hesitation && commas && next.is_some() && !goes_on
 }
@@ -108,7 +108,7 @@ fn replace(head: &[Tok], fix: &[Tok]) -> Vec<Tok> {
         v.extend_from_slice(tail);
         v
     };
-    if first.word().is_some_and(|w| CLAUSE_STARTS.contains(&w)) {
+    if first.word().is_some_and(is_clause_start) {
         return fix.to_vec();
     }
     if first.word().is_some_and(|w| SIDES.contains(&w)) {
@@ -143,7 +143,7 @@ fn replace(head: &[Tok], fix: &[Tok]) -> Vec<Tok> {
         return join(&head[..=i], fix);
     }
     match head.first() {
-        Some(v) if v.word().is_some_and(|w| CLAUSE_STARTS.contains(&w)) => join(&head[..1], fix),
+        Some(v) if v.word().is_some_and(is_clause_start) => join(&head[..1], fix),
         _ => fix.to_vec(),
     }
 }
@@ -170,7 +170,7 @@ pub(crate) fn drop_negated_alternatives(toks: &[Tok], names: &dyn Fn(&[Tok]) -> 
             let positive = rest
                 .first()
                 .and_then(Tok::word)
-                .is_some_and(|w| CLAUSE_STARTS.contains(&w) || w == "instead");
+                .is_some_and(|w| is_clause_start(w) || w == "instead");
             if positive && !rest.iter().any(|t| t.is("not")) {
                 let rest = if rest.first().is_some_and(|t| t.is("instead")) {
                     &rest[1..]

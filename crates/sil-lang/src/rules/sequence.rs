@@ -7,6 +7,13 @@ use super::words::starts_with;
 // The vocabulary, from `lexicon/sequence.yaml` (see `build.rs`).
 include!(concat!(env!("OUT_DIR"), "/sequence.rs"));
 
+/// Whether `w` starts a new action when it follows "and" or a comma: an
+/// action verb ([`super::words::ACTION_VERBS`]) or one of the other
+/// clause starts.
+pub(crate) fn is_clause_start(w: &str) -> bool {
+    super::words::ACTION_VERBS.contains(&w) || OTHER_CLAUSE_STARTS.contains(&w)
+}
+
 /// Ordinals that open a clause after a comma ("first go to the kitchen,
 /// second the workshop"; "the second aisle" is a name).
 pub(crate) const ORDINALS: &[&str] =
@@ -39,9 +46,7 @@ pub(crate) fn split(toks: &[Tok]) -> Vec<&[Tok]> {
                     start = i;
                     continue;
                 }
-                let starts_clause = next
-                    .and_then(Tok::word)
-                    .is_some_and(|w| CLAUSE_STARTS.contains(&w))
+                let starts_clause = next.and_then(Tok::word).is_some_and(is_clause_start)
                     || SEPARATORS.iter().any(|s| starts_with(&toks[i + 1..], s))
                     || next.is_some_and(|n| n.is("and"));
                 if starts_clause {
@@ -62,7 +67,7 @@ pub(crate) fn split(toks: &[Tok]) -> Vec<&[Tok]> {
         if t.is("and") {
             let next = toks.get(i + 1).and_then(Tok::word);
             let back_up = next == Some("back") && toks.get(i + 2).is_some_and(|t| t.is("up"));
-            if next.is_some_and(|w| CLAUSE_STARTS.contains(&w)) || back_up {
+            if next.is_some_and(is_clause_start) || back_up {
                 out.push(&toks[start..i]);
                 i += 1;
                 start = i;
