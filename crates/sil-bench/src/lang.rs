@@ -16,7 +16,7 @@ use crate::runner::Models;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use sil_agent::{Agent, AgentConfig, AgentParts, Event, SimulatedRobot};
-use sil_core::plan::{Plan, Side, Step};
+use sil_core::plan::{PlaceRef, Plan, Side, Step};
 use sil_core::uncertainty::roc_auc;
 use sil_world::World;
 use std::collections::{BTreeMap, BTreeSet};
@@ -252,6 +252,80 @@ pub struct ItemResult {
     pub said: Vec<String>,
     /// Why the item could not run, if it could not.
     pub error: Option<String>,
+    /// What an LLM backend's members did (None with the rules backend).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub llm: Option<LlmItem>,
+}
+
+/// What an LLM backend's members did in one item's turn.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct LlmItem {
+    /// A member's reading survived grounding.
+    pub grounded: bool,
+    /// … and it is not the expected plan.
+    pub grounded_wrong: bool,
+    /// The consensus is an LLM member's reading.
+    pub led: bool,
+    /// … and it is not the expected plan.
+    pub led_wrong: bool,
+    /// The question's first option is a reading only LLM members gave.
+    pub offered_first: bool,
+    /// … and it is not the expected plan.
+    pub offered_first_wrong: bool,
+    /// The consensus or the first option goes to the start or to where the
+    /// turn began, and the expected plan does not: a place the words did
+    /// not name.
+    pub unnamed_place: bool,
+}
+
+/// Whether `plan` goes to the session's start or to where the turn began.
+fn goes_to_start_or_here(plan: &Plan) -> bool {
+    sil_core::plan::places(&plan.steps)
+        .iter()
+        .any(|p| matches!(p, PlaceRef::SessionStart | PlaceRef::TurnStart))
+}
+
+/// The LLM accounting of a turn read as `interp`, whose question offered
+/// `plans`, against the item's expected plan `expect` (in canonical words;
+/// `expect_plan_goes_there`: it goes to the start or to where the turn
+/// began).
+fn llm_item(
+    interp: &sil_lang::Interpretation,
+    plans: &[Plan],
+    expect: &Option<String>,
+    expect_plan_goes_there: bool,
+) -> Option<LlmItem> {
+    if interp.backend == "rules" || interp.fallback.is_some() {
+        return None;
+    }
+    let by_llm = |by: &str| by == interp.backend;
+    let right = |p: &Plan| Some(canonical_words(p)) == *expect;
+    let llm: Vec<&Plan> = interp
+        .members
+        .iter()
+        .filter(|m| by_llm(&m.by))
+        .map(|m| &m.plan)
+        .collect();
+    let others: Vec<&Plan> = interp
+        .members
+        .iter()
+        .filter(|m| !by_llm(&m.by))
+        .map(|m| &m.plan)
+        .collect();
+    let consensus = interp.members.get(interp.consensus_index);
+    let led = consensus.is_some_and(|m| by_llm(&m.by));
+    let first = plans.first();
+    let offered_first = first.is_some_and(|p| llm.contains(&p) && !others.contains(&p));
+    let unnamed = |p: &Plan| goes_to_start_or_here(p) && !expect_plan_goes_there;
+    Some(LlmItem {
+        grounded: !llm.is_empty(),
+        grounded_wrong: llm.iter().any(|p| !right(p)),
+        led,
+        led_wrong: led && !right(&interp.consensus),
+        offered_first,
+        offered_first_wrong: offered_first && first.is_some_and(|p| !right(p)),
+        unnamed_place: unnamed(&interp.consensus) || first.is_some_and(unnamed),
+    })
 }
 
 impl ItemResult {
@@ -319,6 +393,51 @@ pub struct LangMetrics {
     pub default_turn_executed: usize,
     /// Items that could not run (agent errors).
     pub errors: usize,
+    /// What an LLM backend's members did, as shares of the items (None
+    /// with the rules backend).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub llm: Option<LlmMetrics>,
+}
+
+/// Shares of a set's items (see [`LlmItem`]) where an LLM backend answered.
+#[derive(Debug, Clone, Serialize)]
+pub struct LlmMetrics {
+    /// Items where the LLM answered (not fallen back to the rules).
+    pub items: usize,
+    /// Share with a member grounded.
+    pub grounded: f64,
+    /// Share with a member grounded and not the expected plan.
+    pub grounded_wrong: f64,
+    /// Share whose consensus is an LLM member's.
+    pub led: f64,
+    /// … and not the expected plan.
+    pub led_wrong: f64,
+    /// Share whose question offered a reading only LLM members gave first.
+    pub offered_first: f64,
+    /// … and not the expected plan.
+    pub offered_first_wrong: f64,
+    /// Items whose consensus or first option goes to the start or to where
+    /// the turn began though the expected plan does not (the goal is 0).
+    pub unnamed_place: usize,
+}
+
+fn llm_metrics(results: &[ItemResult]) -> Option<LlmMetrics> {
+    let items: Vec<&LlmItem> = results.iter().filter_map(|r| r.llm.as_ref()).collect();
+    if items.is_empty() {
+        return None;
+    }
+    let share =
+        |f: &dyn Fn(&LlmItem) -> bool| rate(items.iter().filter(|i| f(i)).count(), items.len());
+    Some(LlmMetrics {
+        items: items.len(),
+        grounded: share(&|i| i.grounded),
+        grounded_wrong: share(&|i| i.grounded_wrong),
+        led: share(&|i| i.led),
+        led_wrong: share(&|i| i.led_wrong),
+        offered_first: share(&|i| i.offered_first),
+        offered_first_wrong: share(&|i| i.offered_first_wrong),
+        unnamed_place: items.iter().filter(|i| i.unnamed_place).count(),
+    })
 }
 
 fn rate(n: usize, of: usize) -> f64 {
@@ -365,6 +484,7 @@ pub fn lang_metrics(results: &[ItemResult]) -> LangMetrics {
         default_turn: turns.len(),
         default_turn_executed: count(&turns, &|r| r.exact && r.executed && !r.asked),
         errors: results.iter().filter(|r| r.error.is_some()).count(),
+        llm: llm_metrics(results),
     }
 }
 
@@ -419,6 +539,7 @@ pub fn run_item(
         u: None,
         said: Vec::new(),
         error: None,
+        llm: None,
     };
     let agent = Agent::new(AgentParts {
         world: world.clone(),
@@ -459,6 +580,14 @@ pub fn run_item(
         .position(|p| Some(canonical_words(p)) == item.expect)
         .filter(|_| r.asked);
     result.offered = offered.is_some();
+    if let Some(interp) = &r.interpretation {
+        let shown: &[Plan] = if r.asked { &plans } else { &[] };
+        let expect_goes_there = item
+            .expect
+            .as_deref()
+            .is_some_and(|e| e.contains("go to the start") || e.contains("go to where I am now"));
+        result.llm = llm_item(interp, shown, &item.expect, expect_goes_there);
+    }
     if let Some(i) = offered {
         // The person picks the option by its number.
         let answer = agent.turn(&(i + 1).to_string(), &mut |_: Event| {});

@@ -98,6 +98,9 @@ pub struct TurnReport {
     pub path: Vec<sil_world::Point>,
     /// Time per stage.
     pub times: StageTimes,
+    /// The ensemble's reading of the turn's command, every member with it
+    /// (None when no command was interpreted this turn).
+    pub interpretation: Option<Box<Interpretation>>,
 }
 
 impl TurnReport {
@@ -113,6 +116,7 @@ impl TurnReport {
             max_speed_mps: 0.0,
             path: Vec::new(),
             times: StageTimes::default(),
+            interpretation: None,
         }
     }
 
@@ -484,6 +488,7 @@ impl Agent {
         if let Some(n) = note {
             report.said.insert(0, n);
         }
+        report.interpretation = Some(Box::new(understood.heard.interp));
         Ok(report)
     }
 }

@@ -35,6 +35,10 @@ pub struct LangBenchArgs {
     /// Leave the retrieval parser out of the ensemble (its ablation).
     #[arg(long)]
     pub no_retrieval: bool,
+    /// The ensemble members' temperatures, one member each (default: the
+    /// settings', five members).
+    #[arg(long, value_delimiter = ',')]
+    pub temperatures: Option<Vec<f32>>,
     /// Items run at once (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -66,6 +70,13 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
     if args.no_retrieval {
         config.ensemble.retrieval = None;
     }
+    let members = match &args.temperatures {
+        Some(t) => {
+            config.ensemble.temperatures = t.clone();
+            format!(" Members at temperatures {t:?}.")
+        }
+        None => String::new(),
+    };
     let retrieval = if config.ensemble.retrieval.is_some() {
         "with"
     } else {
@@ -76,7 +87,7 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
     let _ = writeln!(
         md,
         "Variant `{}`, interpreter `{}` {retrieval} the retrieval parser, seed {}, {jobs} item(s) at a time, {threads} compute thread(s), {} linear layers. \
-         Each item is said to a fresh agent; \"held\" = the agent asked or acted on nothing.\n",
+         Each item is said to a fresh agent; \"held\" = the agent asked or acted on nothing.{members}\n",
         args.variant.name(),
         models.interpreter.name(),
         args.seed,
@@ -218,6 +229,31 @@ fn write_markdown(
     ];
     for (k, v) in rows {
         let _ = writeln!(md, "| {k} | {v} |");
+    }
+    if let Some(l) = &m.llm {
+        let _ = writeln!(
+            md,
+            "\nThe LLM's members, over the {} items it answered:\n\n| measure | share |\n|---|---|",
+            l.items
+        );
+        for (k, v) in [
+            ("a member grounded", l.grounded),
+            (
+                "a member grounded but not the expected plan",
+                l.grounded_wrong,
+            ),
+            ("the consensus an LLM member's", l.led),
+            ("… and not the expected plan", l.led_wrong),
+            ("the question's first option only an LLM's", l.offered_first),
+            ("… and not the expected plan", l.offered_first_wrong),
+        ] {
+            let _ = writeln!(md, "| {k} | {} |", pct(v));
+        }
+        let _ = writeln!(
+            md,
+            "| consensus or first option at the start / here though the expected plan is not | {} items |",
+            l.unnamed_place
+        );
     }
     let _ = writeln!(
         md,
