@@ -290,15 +290,22 @@ fn goes_to_start_or_here(plan: &Plan) -> bool {
 /// `expect_plan_goes_there`: it goes to the start or to where the turn
 /// began).
 fn llm_item(
+    llm_name: &str,
     interp: &sil_lang::Interpretation,
     plans: &[Plan],
     expect: &Option<String>,
     expect_plan_goes_there: bool,
 ) -> Option<LlmItem> {
-    if interp.backend == "rules" || interp.fallback.is_some() {
+    // The LLM answered unless it failed or was skipped; an answer the
+    // words do not support counts (as not grounded).
+    let answered = interp
+        .fallback
+        .as_deref()
+        .is_none_or(|f| f.contains("no valid plan") || f.contains("no reading the words support"));
+    if llm_name == "rules" || !answered {
         return None;
     }
-    let by_llm = |by: &str| by == interp.backend;
+    let by_llm = |by: &str| by == llm_name;
     let right = |p: &Plan| Some(canonical_words(p)) == *expect;
     let llm: Vec<&Plan> = interp
         .members
@@ -402,7 +409,8 @@ pub struct LangMetrics {
 /// Shares of a set's items (see [`LlmItem`]) where an LLM backend answered.
 #[derive(Debug, Clone, Serialize)]
 pub struct LlmMetrics {
-    /// Items where the LLM answered (not fallen back to the rules).
+    /// Items where the LLM answered (it did not fail and was not
+    /// skipped; its answer may not be grounded).
     pub items: usize,
     /// Share with a member grounded.
     pub grounded: f64,
@@ -586,7 +594,8 @@ pub fn run_item(
             .expect
             .as_deref()
             .is_some_and(|e| e.contains("go to the start") || e.contains("go to where I am now"));
-        result.llm = llm_item(interp, shown, &item.expect, expect_goes_there);
+        let name = models.interpreter.name();
+        result.llm = llm_item(&name, interp, shown, &item.expect, expect_goes_there);
     }
     if let Some(i) = offered {
         // The person picks the option by its number.
