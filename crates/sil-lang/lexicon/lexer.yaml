@@ -23,3 +23,29 @@ lists:
       - "prof"
       - "st"
       - "mx"
+  distance_units:
+    doc: "Metres per unit of distance (a step is half a metre)."
+    values:
+      - {value: 1.0, words: ["m", "meter", "meters", "metre", "metres", "mtr", "mtrs"]}
+      - {value: 0.01, words: ["cm", "centimeter", "centimeters", "centimetre", "centimetres"]}
+      - {value: 0.001, words: ["mm", "millimeter", "millimeters", "millimetre", "millimetres"]}
+      - {value: 1000.0, words: ["km", "kilometer", "kilometers", "kilometre", "kilometres"]}
+      - {value: 0.3048, words: ["ft", "foot", "feet"]}
+      - {value: 0.0254, words: ["in", "inch", "inches"]}
+      - {value: 0.9144, words: ["yd", "yds", "yard", "yards"]}
+      - {value: 0.5, words: ["step", "steps"]}
+  angle_units:
+    doc: "Words of degrees."
+    words: ["degree", "degrees", "deg", "degs"]
+  time_units:
+    doc: "Seconds per unit of time."
+    values:
+      - {value: 1.0, words: ["s", "sec", "secs", "second", "seconds"]}
+      - {value: 60.0, words: ["min", "mins", "minute", "minutes"]}
+      - {value: 3600.0, words: ["h", "hour", "hours"]}
+  speed_units:
+    doc: "Words of metres per second."
+    words: ["mps", "m/s"]
+  other_number_words:
+    doc: "Words of numbers the lexer reads besides the number table's (`sil_core::numbers`): signs, parts, the decimal point, counts of times."
+    words: ["minus", "negative", "half", "quarter", "point", "twice", "thrice", "once"]

@@ -67,12 +67,6 @@ fn unit_value(w: &str) -> Option<f64> {
     numbers::unit_value(w)
 }
 
-/// Words of numbers the lexer reads besides the number table's: signs,
-/// parts, the decimal point, counts of times.
-const OTHER_NUMBER_WORDS: [&str; 8] = [
-    "minus", "negative", "half", "quarter", "point", "twice", "thrice", "once",
-];
-
 /// Whether the lexer itself understands `w` as (part of) a number (such
 /// words are kept out of typo correction's reach).
 fn is_number_word(w: &str) -> bool {
@@ -557,37 +551,27 @@ pub(crate) fn is_unit_word(w: &str) -> bool {
     distance_unit(w).is_some()
         || angle_unit(w)
         || time_unit(w).is_some()
-        || matches!(w, "mps" | "m/s")
+        || SPEED_UNITS.contains(&w)
 }
 
-/// Metres per unit of distance.
+/// The value of `w` in a list of words with values.
+fn value_in(list: &[(&str, f64)], w: &str) -> Option<f64> {
+    list.iter().find(|(u, _)| *u == w).map(|(_, v)| *v)
+}
+
+/// Metres per unit of distance ([`DISTANCE_UNITS`]).
 pub(crate) fn distance_unit(w: &str) -> Option<f64> {
-    Some(match w {
-        "m" | "meter" | "meters" | "metre" | "metres" | "mtr" | "mtrs" => 1.0,
-        "cm" | "centimeter" | "centimeters" | "centimetre" | "centimetres" => 0.01,
-        "mm" | "millimeter" | "millimeters" | "millimetre" | "millimetres" => 0.001,
-        "km" | "kilometer" | "kilometers" | "kilometre" | "kilometres" => 1000.0,
-        "ft" | "foot" | "feet" => 0.3048,
-        "in" | "inch" | "inches" => 0.0254,
-        "yd" | "yds" | "yard" | "yards" => 0.9144,
-        "step" | "steps" => 0.5,
-        _ => return None,
-    })
+    value_in(DISTANCE_UNITS, w)
 }
 
 /// Whether `w` names degrees.
 pub(crate) fn angle_unit(w: &str) -> bool {
-    matches!(w, "degree" | "degrees" | "deg" | "degs")
+    ANGLE_UNITS.contains(&w)
 }
 
-/// Seconds per unit of time.
+/// Seconds per unit of time ([`TIME_UNITS`]).
 pub(crate) fn time_unit(w: &str) -> Option<f64> {
-    Some(match w {
-        "s" | "sec" | "secs" | "second" | "seconds" => 1.0,
-        "min" | "mins" | "minute" | "minutes" => 60.0,
-        "h" | "hour" | "hours" => 3600.0,
-        _ => return None,
-    })
+    value_in(TIME_UNITS, w)
 }
 
 /// The words typo correction may map an unknown word to.
