@@ -24,6 +24,11 @@ mod ensemble;
 mod error;
 pub mod grounding;
 mod interpreter;
+#[cfg(test)]
+#[path = "../lexicon/compile.rs"]
+mod lexicon_compile;
+#[cfg(test)]
+mod lexicon_tests;
 pub mod providers;
 pub mod retrieval;
 pub mod rules;
