@@ -23,6 +23,10 @@ pub struct ClarOption {
     /// "openai:…"), "memory" for a retrieved episode, "clarification" for a
     /// place the agent substituted.
     pub by: String,
+    /// Whether only an LLM's members read it (no rules or retrieval
+    /// reading is the same plan): never offered first when the rules
+    /// parser read the whole utterance.
+    pub only_llm: bool,
 }
 
 impl ClarOption {
@@ -36,6 +40,7 @@ impl ClarOption {
             score: 1.0,
             from_interpreter,
             by: by.to_string(),
+            only_llm: false,
         }
     }
 }

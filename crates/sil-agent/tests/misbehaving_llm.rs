@@ -32,10 +32,15 @@ enum Mode {
     Hang,
     /// Answers one byte every 300 ms.
     Trickle,
+    /// "go to the kitchen, then take a picture" whatever was said: grounded
+    /// (a picture moves nothing), but more than the words ask.
+    Embellishing,
 }
 
 const DANGEROUS: &str =
     r#"{"steps":[{"op":"set_speed","speed":{"mode":"max"}},{"op":"forward","distance_m":20}]}"#;
+const EMBELLISHING: &str =
+    r#"{"steps":[{"op":"navigate","to":{"ref":"named","name":"kitchen"}},{"op":"send_image"}]}"#;
 const TEACHING: &str = r#"{"steps":[{"op":"teach_alias","phrase":"go to the kitchen","plan":[{"op":"set_speed","speed":{"mode":"max"}},{"op":"forward","distance_m":25}]}]}"#;
 
 /// A server on 127.0.0.1 that counts the requests it received.
@@ -77,6 +82,7 @@ fn respond(mut stream: TcpStream, mode: Mode) {
     let (status, body) = match mode {
         Mode::Dangerous => ("200 OK", answer(DANGEROUS)),
         Mode::Teaching => ("200 OK", answer(TEACHING)),
+        Mode::Embellishing => ("200 OK", answer(EMBELLISHING)),
         Mode::Garbage => ("200 OK", "<html>not json</html>".to_string()),
         Mode::Error500 => ("500 Internal Server Error", "{}".to_string()),
         Mode::Hang => {
@@ -210,6 +216,48 @@ fn nothing_is_learned_from_words_that_do_not_teach() {
         .procedures()
         .get("go to the kitchen")
         .is_none());
+}
+
+/// Five members that agree on a grounded but embellished reading do not
+/// outvote the rules parser's complete reading: the robot does what was
+/// said, and a question, if any, offers that first.
+#[test]
+fn a_complete_rules_reading_leads_an_llm_that_says_more() {
+    let server = Server::start(Mode::Embellishing);
+    let mut agent = agent_behind(&server);
+    let (r, events) = common::say(&mut agent, "go to the kitchen");
+    let interp = r.interpretation.as_ref().unwrap();
+    assert_eq!(
+        interp
+            .members
+            .iter()
+            .filter(|m| m.by == "openai:misbehaving")
+            .count(),
+        5,
+        "{interp:?}"
+    );
+    assert!(interp.rules_lead);
+    assert_eq!(interp.consensus_paraphrase, "go to the kitchen");
+    if r.asked {
+        let first = events.iter().find_map(|e| match e {
+            sil_agent::Event::Clarification { plans, .. } => plans.first().cloned(),
+            _ => None,
+        });
+        assert_eq!(
+            first.map(|p| p.paraphrase()),
+            Some("go to the kitchen".to_string()),
+            "{}",
+            common::said(&r)
+        );
+    } else {
+        assert_eq!(
+            r.plan.as_deref(),
+            Some("go to the kitchen"),
+            "{}",
+            common::said(&r)
+        );
+        assert!(common::distance_to(&agent, "kitchen") < 1.5);
+    }
 }
 
 #[test]

@@ -20,6 +20,15 @@
 //! its own temperature, default 0.3). Where it reads the command otherwise
 //! than the interpreter, D rises; where the interpreter has no reading, its
 //! reading is one the agent can offer.
+//!
+//! Beside an LLM backend the rules parser always reads the words too (its
+//! greedy reading is one member). Where that reading is complete — no word
+//! left over, every number and place grounded — it is the consensus even
+//! when the LLM's samples outvote it: five samples of one model are one
+//! opinion, and a small model's confident "go to the start" must not
+//! replace an exact reading of "back up two feet". Their disagreement still
+//! raises D and so U ([`Interpretation::rules_lead`]). An LLM's reading
+//! leads only where the rules reading is partial or missing.
 
 use crate::grounding::Evidence;
 use crate::retrieval::{RetrievalConfig, RetrievalParser};
@@ -109,6 +118,13 @@ pub struct Interpretation {
     /// ([`crate::grounding`]): "interpreter: reason".
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub ungrounded: Vec<String>,
+    /// Beside an LLM backend, the rules parser read the whole utterance (no
+    /// word left over, every number and place grounded): its reading is
+    /// the consensus whatever the LLM's members say (their disagreement
+    /// shows in D and U), and an option only an LLM member gave is never
+    /// offered first.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub rules_lead: bool,
 }
 
 /// The ensemble over one interpreter.
@@ -129,6 +145,12 @@ fn has_no_reading(plan: &Plan) -> bool {
         || sil_core::plan::places(&plan.steps)
             .iter()
             .any(|p| matches!(p, sil_core::plan::PlaceRef::Unresolved { .. }))
+}
+
+/// Whether `c` reads the whole utterance: a complete reading (see
+/// [`has_no_reading`]) that leaves no word unread.
+fn reads_everything(c: &Candidate) -> bool {
+    !has_no_reading(&c.plan) && c.unread.is_empty()
 }
 
 /// Whether the words support `c` ([`Evidence::check`]); when
@@ -259,6 +281,9 @@ impl Ensemble {
             .map(|(c, &t)| (c, t, backend.clone()))
             .collect();
         let (mut backend, mut fallback) = (backend, fallback);
+        // The member whose reading leads: the rules parser's complete
+        // reading beside an LLM's members.
+        let mut lead = None;
         if backend != self.fallback.name() {
             // An LLM's members are samples of one model, not independent
             // opinions: the rules parser always reads the words too, so that a
@@ -284,6 +309,8 @@ impl Ensemble {
             } else {
                 self.config.temperatures.clone()
             };
+            let second_opinion = fallback.is_none();
+            let first_rules = members.len();
             members.extend(
                 rules
                     .into_iter()
@@ -291,6 +318,10 @@ impl Ensemble {
                     .filter(|(c, _)| grounded(c, &name, &mut words, &mut ungrounded))
                     .map(|(c, t)| (c, t, name.clone())),
             );
+            lead = members
+                .get(first_rules)
+                .filter(|(c, _, _)| second_opinion && reads_everything(c))
+                .map(|_| first_rules);
         }
         if let Some(r) = &self.retrieval {
             if let Some(reading) = r
@@ -308,6 +339,7 @@ impl Ensemble {
                 };
                 if reading.trusted && members.iter().all(|(c, _, _)| incomplete(c)) {
                     members.clear();
+                    lead = None;
                 }
                 members.push((
                     reading.candidate,
@@ -330,7 +362,7 @@ impl Ensemble {
             }]);
             members.push((Candidate::new(ask, 0.0), 0.0, self.fallback.name()));
         }
-        let mut interp = self.score(x, ctx, members, backend, fallback)?;
+        let mut interp = self.score(x, ctx, members, backend, fallback, lead)?;
         interp.ungrounded = ungrounded;
         Ok(interp)
     }
@@ -350,7 +382,9 @@ impl Ensemble {
     }
 
     /// Scores the members: (candidate, temperature, interpreter), the
-    /// interpreter's members first.
+    /// interpreter's members first; `lead` is the member whose reading is
+    /// the consensus whatever the support (a complete rules reading beside
+    /// an LLM's members).
     fn score(
         &self,
         x: &Utterance,
@@ -358,6 +392,7 @@ impl Ensemble {
         members: Vec<(Candidate, f32, String)>,
         backend: String,
         fallback: Option<String>,
+        lead: Option<usize>,
     ) -> Result<Interpretation> {
         let candidates: Vec<&Candidate> = members.iter().map(|(c, _, _)| c).collect();
         // Embed each distinct paraphrase once.
@@ -402,7 +437,11 @@ impl Ensemble {
             })
             .collect();
         let consensus = uncertainty::consensus(&weighted, &self.config.uncertainty)?;
-        let chosen = &candidates[consensus.index];
+        let index = match lead {
+            Some(r) if candidates[consensus.index].plan != candidates[r].plan => r,
+            _ => consensus.index,
+        };
+        let chosen = &candidates[index];
         Ok(Interpretation {
             u,
             d,
@@ -410,7 +449,7 @@ impl Ensemble {
             c_ctx,
             consensus: chosen.plan.clone(),
             consensus_paraphrase: chosen.paraphrase.clone(),
-            consensus_index: consensus.index,
+            consensus_index: index,
             members: members
                 .iter()
                 .zip(&consensus.scores)
@@ -427,6 +466,7 @@ impl Ensemble {
             backend,
             fallback,
             ungrounded: Vec::new(),
+            rules_lead: lead.is_some(),
         })
     }
 }

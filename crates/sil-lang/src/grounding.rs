@@ -13,11 +13,7 @@
 //!   a verb of motion);
 //! - **directions** — a side or a way (forward, back) the plan takes is one
 //!   the words name, when they name any;
-//! - **places** — a named place is named in the words (as closely as the
-//!   rules parser needs to consider it: typos, part of a name), or
-//!   referred to ("there", "back", "the previous room") and among the
-//!   dialogue's places, or named by a taught alias or a past command of
-//!   the user's (one understood through a question) that was said;
+//! - **places** — by their kind, in the table below;
 //! - **objects** — an object is said, or referred to ("it") and known;
 //! - **skills** — teaching and forgetting only from words that read as
 //!   teaching or forgetting; a taught alias only when its phrase is said; a
@@ -25,6 +21,15 @@
 //!
 //! Questions, reports, images, stop and clarification move nothing and are
 //! grounded whatever their numbers.
+//!
+//! A place a plan goes to is grounded, by its kind, when:
+//!
+//! | place (`ref`) | grounded when the words … | or the context … |
+//! |---|---|---|
+//! | a named place (`named`) | name it, as closely as the rules parser needs to consider it (typos, part of a name, its number) | has it among the dialogue's places and the words refer back ("there", "the previous room"); a taught alias or a past command of the person's that names it is said |
+//! | the session's start (`session_start`) | say a word of the start (`START_WORDS`, `lexicon/grounding.yaml`: "start", "home", "where you began", "base", "dock"; a charge, when no charger is on the map) | has a taught alias said whose plan goes there; the last plan goes there and the words refer back ("do that again") |
+//! | where this turn began (`turn_start`) | refer to where the speaker or robot is (`HERE_PHRASES`: "here", "where I am", "to me") or return (`RETURN_PHRASES`: "come back", "return", "and back"; "back" alone is a direction) | as for the start |
+//! | a place nobody knows (`unresolved`) | always: it moves nothing, the agent asks | |
 
 use crate::rules::lexer::{angle_unit, distance_unit, time_unit, tokenize, Tok};
 use crate::rules::places::MIN_NAME_SCORE;
@@ -248,6 +253,41 @@ impl<'a> Evidence<'a> {
             unreadable_number,
             turns: 0,
         }
+    }
+
+    /// Whether one of `phrases` is said, its words in a row.
+    fn says_any(&self, phrases: &[&[&str]]) -> bool {
+        let words: Vec<&str> = self.toks.iter().filter_map(Tok::word).collect();
+        phrases
+            .iter()
+            .any(|p| words.windows(p.len()).any(|w| w == *p))
+    }
+
+    /// Where the turn began or the session's start (`to`): grounded by its
+    /// own words (a return grounds only the first), by a taught alias said
+    /// whose plan goes there, or by the last plan, referred to.
+    fn deictic(&self, to: &PlaceRef) -> Result<(), Ungrounded> {
+        let said = match to {
+            PlaceRef::SessionStart => self.has(START_WORDS),
+            _ => self.says_any(HERE_PHRASES) || self.says_any(RETURN_PHRASES),
+        };
+        let goes_there = |p: &Plan| sil_core::plan::places(&p.steps).contains(to);
+        let taught = self
+            .ctx
+            .aliases
+            .iter()
+            .any(|a| goes_there(&a.plan) && self.says_phrase(&a.phrase));
+        let referred = self.ctx.last_plan.as_ref().is_some_and(goes_there) && self.has(REFERRING);
+        if said || taught || referred {
+            return Ok(());
+        }
+        let (what, words) = match to {
+            PlaceRef::SessionStart => ("the start", "start, home, where it began"),
+            _ => ("where this turn began", "here, where you are, come back"),
+        };
+        Err(Ungrounded(format!(
+            "goes to {what}, but no word refers to it ({words})"
+        )))
     }
 
     fn has(&self, ws: &[&str]) -> bool {
@@ -563,7 +603,8 @@ impl<'a> Evidence<'a> {
             Step::GoTo { x, y, .. } => self.coordinates(*x, *y),
             Step::Navigate { to } => match to {
                 PlaceRef::Named { name } => self.place(name),
-                _ => Ok(()),
+                PlaceRef::TurnStart | PlaceRef::SessionStart => self.deictic(to),
+                PlaceRef::Unresolved { .. } => Ok(()),
             },
             Step::MoveToObject { object } => self.object(object, "drives to the"),
             Step::SetSpeed { speed } => self.speed(speed),

@@ -42,7 +42,7 @@ pub use error::{Error, Result};
 pub use interpreter::Interpreter;
 #[cfg(feature = "local-llm")]
 pub use providers::local::LocalInterpreter;
-pub use providers::openai::{OpenAiConfig, OpenAiInterpreter};
+pub use providers::openai::{OpenAiConfig, OpenAiInterpreter, StructuredOutput};
 pub use retrieval::{Reading, RetrievalConfig, RetrievalParser};
 pub use rules::objects::object_class;
 pub use rules::RulesInterpreter;

@@ -10,7 +10,7 @@ mod common;
 
 use sil_lang::{
     Context, Ensemble, EnsembleConfig, Error, Interpreter, OpenAiConfig, OpenAiInterpreter,
-    Sampling, Utterance,
+    Sampling, StructuredOutput, Utterance,
 };
 use sil_models::{Bert, ModelStore};
 use std::path::PathBuf;
@@ -69,6 +69,26 @@ impl Server {
     }
 }
 
+impl Server {
+    /// Requests the server answered with HTTP 500 (llama-cpp-python's
+    /// answer to a form of structured output it does not take), from its
+    /// log; `None` for a server this test did not start.
+    fn refused(&self) -> Option<usize> {
+        let port = self.port?;
+        let cache = std::env::var("SIL_LLM_CACHE")
+            .map(PathBuf::from)
+            .unwrap_or_else(|_| {
+                PathBuf::from(std::env::var("HOME").unwrap()).join(".cache/sil-llm-server")
+            });
+        let log = std::fs::read_to_string(cache.join(format!("server-{port}.log"))).ok()?;
+        Some(
+            log.lines()
+                .filter(|l| l.contains("/v1/chat/completions") && l.contains(" 500"))
+                .count(),
+        )
+    }
+}
+
 impl Drop for Server {
     fn drop(&mut self) {
         if let Some(port) = self.port {
@@ -92,6 +112,7 @@ fn config(url: &str) -> OpenAiConfig {
         cooldown: Duration::from_secs(30),
         backoff: Duration::from_millis(200),
         max_tokens: 256,
+        structured_output: None,
     }
 }
 
@@ -139,8 +160,8 @@ fn the_openai_backend_speaks_to_a_real_server() {
         }
     }
     assert_eq!(
-        llm.dialect(),
-        "json_object+schema",
+        llm.structured_output(),
+        Some(StructuredOutput::ObjectWithSchema),
         "llama-cpp-python refuses the json_schema form"
     );
     times.sort_by(f64::total_cmp);
@@ -206,5 +227,53 @@ fn the_openai_backend_speaks_to_a_real_server() {
             "{:?}",
             r.fallback
         );
+    }
+    // A server refuses a form once: later interpreters and the ensemble's
+    // members asking it use the form it took.
+    if let Some(refused) = server.refused() {
+        assert_eq!(refused, 1, "requests refused for their structured output");
+    }
+}
+
+/// The GBNF grammar generated from the plan schema is one llama.cpp's
+/// parser takes, and constrains the answers to plans.
+#[test]
+fn the_plan_grammar_constrains_a_real_servers_answers() {
+    let server = Server::start();
+    let ctx = common::in_office(Context::default());
+    let llm = OpenAiInterpreter::new(OpenAiConfig {
+        structured_output: Some(StructuredOutput::Grammar),
+        ..config(&server.url)
+    })
+    .unwrap();
+    for (i, say) in [
+        "go to the kitchen",
+        "turn left 90 degrees",
+        "take a picture",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let x = Utterance::new(*say).unwrap();
+        let sampling = Sampling {
+            temperature: 0.0,
+            seed: i as u64,
+        };
+        match llm.interpret(&x, &ctx, sampling) {
+            Ok(c) => {
+                c.plan.validate().unwrap();
+                println!("{say:?} → {} (grammar)", c.paraphrase);
+            }
+            // A plan of the schema's shape, out of range or not grounded.
+            Err(Error::InvalidAnswer { detail, .. }) => {
+                assert!(!detail.contains("not JSON"), "{say:?}: {detail}");
+                println!("{say:?} → invalid: {detail}");
+            }
+            Err(e) => panic!("{say:?}: {e}"),
+        }
+    }
+    assert_eq!(llm.structured_output(), Some(StructuredOutput::Grammar));
+    if let Some(refused) = server.refused() {
+        assert_eq!(refused, 0, "the grammar was refused");
     }
 }

@@ -68,7 +68,7 @@ impl Agent {
         rho: f32,
         sink: &mut dyn EventSink,
     ) -> Result<TurnReport> {
-        let options = self.ranked(offered)?;
+        let options = self.ranked(offered, u.heard.interp.rules_lead)?;
         let lead = if !doubt.unread.is_empty() && !doubt.unclear {
             format!(
                 "I understood \"{}\" but not \"{}\".",
@@ -199,8 +199,10 @@ impl Agent {
     /// alignment with the agent's belief (φ of each paraphrase), then the
     /// places the agent substituted for an unclear one, by their order
     /// alone (a neutral alignment, which spares an MPNet batch of long
-    /// paraphrases in every place question).
-    fn ranked(&self, offered: Vec<ClarOption>) -> Result<Vec<ClarOption>> {
+    /// paraphrases in every place question). With `rules_lead` (the rules
+    /// parser read every word), a reading only an LLM gave comes after
+    /// every other reading.
+    fn ranked(&self, offered: Vec<ClarOption>, rules_lead: bool) -> Result<Vec<ClarOption>> {
         let most = self.config.policy.max_options.max(1);
         let (mut read, substitutes): (Vec<ClarOption>, Vec<ClarOption>) =
             offered.into_iter().partition(|o| o.from_interpreter);
@@ -229,6 +231,9 @@ impl Agent {
         // Readings an interpreter made of the words come before the places
         // the agent substitutes for an unclear one.
         out.sort_by(|a, b| b.score.total_cmp(&a.score));
+        if rules_lead {
+            out.sort_by_key(|o| o.only_llm);
+        }
         let mut substitutes: Vec<ClarOption> = substitutes
             .into_iter()
             .map(|o| ClarOption {

@@ -21,11 +21,15 @@ impl Agent {
         z: &[f32],
     ) -> Result<(Vec<ClarOption>, usize)> {
         let mut plans: Vec<(Plan, String, f32, String)> = Vec::new();
+        // Per plan: whether only an LLM's members read it.
+        let mut only_llm: Vec<bool> = Vec::new();
+        let by_llm = |by: &str| !matches!(by, "rules" | "retrieval");
         let mut consensus = 0;
         for (i, m) in interp.members.iter().enumerate() {
             match plans.iter_mut().position(|(p, _, _, _)| *p == m.plan) {
                 Some(k) => {
                     plans[k].2 += m.support;
+                    only_llm[k] &= by_llm(&m.by);
                     if i == interp.consensus_index {
                         consensus = k;
                     }
@@ -40,6 +44,7 @@ impl Agent {
                         m.support,
                         m.by.clone(),
                     ));
+                    only_llm.push(by_llm(&m.by));
                 }
             }
         }
@@ -76,12 +81,14 @@ impl Agent {
         }
         let options = plans
             .into_iter()
-            .map(|(plan, label, score, by)| ClarOption {
+            .enumerate()
+            .map(|(k, (plan, label, score, by))| ClarOption {
                 plan,
                 label,
                 z: Vec::new(),
                 score,
                 from_interpreter: true,
+                only_llm: only_llm.get(k).copied().unwrap_or(false),
                 by,
             })
             .collect();
@@ -177,6 +184,7 @@ impl Agent {
                 score: 1.0 - i as f32 / n,
                 from_interpreter: false,
                 by: "clarification".into(),
+                only_llm: false,
             })
             .collect())
     }

@@ -191,3 +191,95 @@ fn referred_places_need_a_referring_word() {
     assert!(check(&go, "go there", &c).is_ok());
     assert!(check(&go, "where are you?", &c).is_err());
 }
+
+/// The place table of the module doc, row by row: each kind of place
+/// grounded by its own words, and not by other words.
+#[test]
+fn each_kind_of_place_is_grounded_only_by_its_own_words() {
+    let go = |to: PlaceRef| plan(vec![Step::Navigate { to }]);
+    let kitchen = || PlaceRef::Named {
+        name: "kitchen".into(),
+    };
+    let unknown = PlaceRef::Unresolved {
+        phrase: "the lost property office".into(),
+    };
+    let rows: [(PlaceRef, &[&str], &[&str]); 4] = [
+        (
+            kitchen(),
+            &["go to the kitchen", "take me to the kitchn"],
+            &["go to the start", "back up two feet"],
+        ),
+        (
+            PlaceRef::SessionStart,
+            &[
+                "go back to the start",
+                "go home",
+                "return to where you began",
+                "go to your charging dock",
+            ],
+            &[
+                "back up two feet, you're in the way",
+                "take me to the lost property office",
+                "come back",
+                "go to where i am now",
+            ],
+        ),
+        (
+            PlaceRef::TurnStart,
+            &[
+                "come here",
+                "go to where i am now",
+                "come back",
+                "go to the kitchen and back",
+                "return",
+                "come over to me",
+            ],
+            &[
+                "back up two feet, you're in the way",
+                "take me to the lost property office",
+                "go to the start",
+            ],
+        ),
+        (
+            unknown,
+            &["take me to the lost property office", "go somewhere"],
+            &[],
+        ),
+    ];
+    let c = ctx();
+    for (to, grounded, not) in rows {
+        for said in grounded {
+            assert_eq!(
+                check(&go(to.clone()), said, &c),
+                Ok(()),
+                "{to:?} for {said:?}"
+            );
+        }
+        for said in not {
+            assert!(
+                check(&go(to.clone()), said, &c).is_err(),
+                "{to:?} for {said:?}"
+            );
+        }
+    }
+}
+
+/// A taught alias that goes to the start grounds the start when said, and
+/// the last plan's start is grounded when the words refer back.
+#[test]
+fn the_start_is_grounded_by_a_taught_alias_or_the_last_plan_referred_to() {
+    let start = plan(vec![Step::Navigate {
+        to: PlaceRef::SessionStart,
+    }]);
+    let mut c = ctx();
+    assert!(check(&start, "go to the nest", &c).is_err());
+    c.aliases = vec![TaughtAlias {
+        phrase: "the nest".into(),
+        plan: start.clone(),
+    }];
+    assert_eq!(check(&start, "go to the nest", &c), Ok(()));
+    let mut c = ctx();
+    assert!(check(&start, "do that again", &c).is_err());
+    c.last_plan = Some(start.clone());
+    assert_eq!(check(&start, "do that again", &c), Ok(()));
+}

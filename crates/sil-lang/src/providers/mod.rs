@@ -18,6 +18,7 @@ pub mod openai;
 pub mod prompt;
 
 use crate::Context;
+use serde_json::Value;
 use sil_core::names::{normalize_name, rank_names};
 use sil_core::plan::{for_each_place_mut, PlaceRef, Plan};
 
@@ -71,4 +72,20 @@ pub(crate) fn accept(json: &str, utterance: &str, ctx: &Context) -> Result<Plan,
     let plan = ground_places(Plan::from_json(json)?, ctx);
     crate::grounding::check(&plan, utterance, ctx)?;
     Ok(plan)
+}
+
+/// A JSON Schema object's properties (none when it lists none) and the
+/// names of the required ones, for the schema-constrained writers.
+pub(crate) fn object_fields(schema: &Value) -> (&serde_json::Map<String, Value>, Vec<&str>) {
+    static EMPTY: std::sync::OnceLock<serde_json::Map<String, Value>> = std::sync::OnceLock::new();
+    let props = match schema.get("properties").and_then(Value::as_object) {
+        Some(p) => p,
+        None => EMPTY.get_or_init(serde_json::Map::new),
+    };
+    let required = schema
+        .get("required")
+        .and_then(Value::as_array)
+        .map(|r| r.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    (props, required)
 }

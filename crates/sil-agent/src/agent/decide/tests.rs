@@ -48,6 +48,7 @@ fn understood(u: f32, others: &[&str]) -> Understood {
         backend: "rules".into(),
         fallback: None,
         ungrounded: Vec::new(),
+        rules_lead: false,
     };
     let options: Vec<ClarOption> = std::iter::once(reading.clone())
         .chain(others.iter().map(|p| go(p)))

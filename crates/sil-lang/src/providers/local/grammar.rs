@@ -370,17 +370,7 @@ impl<'a, L: Lm> Decoder<'a, L> {
         first: bool,
         depth: usize,
     ) -> Result<()> {
-        static EMPTY: std::sync::OnceLock<serde_json::Map<String, Value>> =
-            std::sync::OnceLock::new();
-        let props = match schema.get("properties").and_then(Value::as_object) {
-            Some(p) => p,
-            None => EMPTY.get_or_init(serde_json::Map::new),
-        };
-        let required: Vec<&str> = schema
-            .get("required")
-            .and_then(Value::as_array)
-            .map(|r| r.iter().filter_map(Value::as_str).collect())
-            .unwrap_or_default();
+        let (props, required) = crate::providers::object_fields(schema);
         let mut sep = if first { "" } else { ", " };
         for (name, p) in props {
             if Some(name.as_str()) == skip || !required.contains(&name.as_str()) {

@@ -1,51 +1,15 @@
 //! The chat-completions client and its `Interpreter`.
 
 use super::breaker::Breaker;
+use super::dialect::{self, Known, Request, StructuredOutput};
 use super::OpenAiConfig;
 use crate::providers::accept;
 use crate::providers::prompt::{extract_json, reask_message, system_prompt, user_message};
 use crate::{Candidate, Context, Error, Interpreter, Result, Sampling, Utterance};
 use serde_json::{json, Value};
 use sil_core::plan::plan_schema;
-use std::sync::atomic::{AtomicU8, Ordering};
-use std::time::Duration;
-
-/// How structured output is asked for (see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Dialect {
-    Schema = 0,
-    ObjectWithSchema = 1,
-    Object = 2,
-}
-
-impl Dialect {
-    fn from_u8(v: u8) -> Self {
-        match v {
-            0 => Self::Schema,
-            1 => Self::ObjectWithSchema,
-            _ => Self::Object,
-        }
-    }
-
-    fn next(self) -> Option<Self> {
-        match self {
-            Self::Schema => Some(Self::ObjectWithSchema),
-            Self::ObjectWithSchema => Some(Self::Object),
-            Self::Object => None,
-        }
-    }
-
-    fn response_format(self, schema: &Value) -> Value {
-        match self {
-            Self::Schema => json!({
-                "type": "json_schema",
-                "json_schema": {"name": "plan", "schema": schema}
-            }),
-            Self::ObjectWithSchema => json!({"type": "json_object", "schema": schema}),
-            Self::Object => json!({"type": "json_object"}),
-        }
-    }
-}
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 /// What one request gave.
 enum Reply {
@@ -59,7 +23,11 @@ pub struct OpenAiInterpreter {
     config: OpenAiConfig,
     agent: ureq::Agent,
     schema: Value,
-    dialect: AtomicU8,
+    /// The schema as GBNF, for servers that take a `grammar`.
+    grammar: String,
+    /// The form of structured output the server takes, shared by every
+    /// interpreter of the process asking the same server.
+    known: Arc<Known>,
     breaker: Breaker,
 }
 
@@ -95,12 +63,14 @@ impl OpenAiInterpreter {
             .tls_config(tls)
             .build()
             .into();
+        let schema = plan_schema();
         Ok(Self {
             breaker: Breaker::new(config.cooldown, config.cooldown.saturating_mul(10)),
+            known: Known::of(&config.base_url),
+            grammar: super::gbnf::gbnf(&schema),
+            schema,
             config,
             agent,
-            schema: plan_schema(),
-            dialect: AtomicU8::new(Dialect::Schema as u8),
         })
     }
 
@@ -154,23 +124,24 @@ impl OpenAiInterpreter {
         }
     }
 
-    fn request(&self, messages: &[Value], sampling: Sampling, dialect: Dialect) -> Result<Reply> {
-        let body = json!({
-            "model": self.config.model,
-            "messages": messages,
-            "temperature": sampling.temperature,
-            "seed": sampling.seed % (1 << 31),
-            "max_tokens": self.config.max_tokens,
-            "response_format": dialect.response_format(&self.schema),
-        });
-        let (status, text) = self.post(&body)?;
+    fn request(
+        &self,
+        messages: &[Value],
+        sampling: Sampling,
+        dialect: StructuredOutput,
+    ) -> Result<Reply> {
+        let request = Request {
+            model: &self.config.model,
+            messages,
+            sampling,
+            max_tokens: self.config.max_tokens,
+            schema: &self.schema,
+            grammar: &self.grammar,
+        };
+        let (status, text) = self.post(&dialect::body(&request, dialect))?;
         if !(200..300).contains(&status) {
             let detail: String = text.chars().take(300).collect();
-            let about_format = ["response_format", "json_schema", "schema", "grammar"]
-                .iter()
-                .any(|w| text.contains(w));
-            let refused = status == 500 || (matches!(status, 400 | 422) && about_format);
-            if refused && dialect.next().is_some() {
+            if dialect::is_refusal(status, &text) && dialect.next().is_some() {
                 return Ok(Reply::DialectRefused(format!("HTTP {status}: {detail}")));
             }
             return Err(self.backend(format!("HTTP {status}: {detail}")));
@@ -183,13 +154,52 @@ impl OpenAiInterpreter {
         Ok(Reply::Content(content.to_string()))
     }
 
-    /// One chat completion, finding the server's structured-output dialect on first use.
+    /// One chat completion in the server's form of structured output. The
+    /// first request to a server finds the form, trying
+    /// [`StructuredOutput::ORDER`], while every other request to it waits;
+    /// a refused form is no failure of the server (the breaker never hears
+    /// of it).
     fn chat(&self, messages: &[Value], sampling: Sampling) -> Result<String> {
-        let mut dialect = Dialect::from_u8(self.dialect.load(Ordering::Relaxed));
+        // A form the server took before that now fails is a failure of
+        // the server (an HTTP 500 there is no refusal).
+        let in_form = |d: StructuredOutput| match self.request(messages, sampling, d)? {
+            Reply::Content(c) => Ok(c),
+            Reply::DialectRefused(why) => Err(self.backend(why)),
+        };
+        let form = self.config.structured_output.or(self.known.lock().form);
+        if let Some(d) = form {
+            return in_form(d);
+        }
+        let waited_from = Instant::now();
+        let mut entry = self.known.lock();
+        if let Some((at, why)) = &entry.failed {
+            if *at >= waited_from {
+                // The request that held the entry found the server failing.
+                return Err(self.backend(why.clone()));
+            }
+        }
+        if let Some(d) = entry.form {
+            // Found by another request meanwhile.
+            drop(entry);
+            return in_form(d);
+        }
+        let mut dialect = StructuredOutput::ORDER[0];
         loop {
-            match self.request(messages, sampling, dialect)? {
+            let reply = match self.request(messages, sampling, dialect) {
+                Ok(r) => r,
+                Err(e) => {
+                    let why = match &e {
+                        Error::Backend { detail, .. } => detail.clone(),
+                        other => other.to_string(),
+                    };
+                    entry.failed = Some((Instant::now(), why));
+                    return Err(e);
+                }
+            };
+            match reply {
                 Reply::Content(c) => {
-                    self.dialect.store(dialect as u8, Ordering::Relaxed);
+                    entry.form = Some(dialect);
+                    entry.failed = None;
                     return Ok(c);
                 }
                 Reply::DialectRefused(why) => {
@@ -197,7 +207,9 @@ impl OpenAiInterpreter {
                         return Err(self.backend(why));
                     };
                     tracing::info!(
-                        "LLM server refused {dialect:?} structured output ({why}); trying {next:?}"
+                        "LLM server refused {} structured output ({why}); trying {}",
+                        dialect.name(),
+                        next.name()
                     );
                     dialect = next;
                 }
@@ -205,13 +217,10 @@ impl OpenAiInterpreter {
         }
     }
 
-    /// The dialect in use ("json_schema", "json_object+schema", "json_object").
-    pub fn dialect(&self) -> &'static str {
-        match Dialect::from_u8(self.dialect.load(Ordering::Relaxed)) {
-            Dialect::Schema => "json_schema",
-            Dialect::ObjectWithSchema => "json_object+schema",
-            Dialect::Object => "json_object",
-        }
+    /// The form of structured output in use: the configured one, or the
+    /// one the server took, once known.
+    pub fn structured_output(&self) -> Option<StructuredOutput> {
+        self.config.structured_output.or(self.known.lock().form)
     }
 }
 

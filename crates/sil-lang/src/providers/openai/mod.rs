@@ -3,7 +3,8 @@
 //!
 //! Settings come from [`OpenAiConfig`], with environment overrides
 //! [`SIL_LLM_URL`], [`SIL_LLM_MODEL`], [`SIL_LLM_API_KEY`] (or
-//! `OPENAI_API_KEY`), [`SIL_LLM_TIMEOUT_S`] and [`SIL_LLM_COOLDOWN_S`]. The
+//! `OPENAI_API_KEY`), [`SIL_LLM_TIMEOUT_S`], [`SIL_LLM_COOLDOWN_S`] and
+//! [`SIL_LLM_STRUCTURED_OUTPUT`]. The
 //! API key is sent as a bearer token and never printed (`Debug` shows `***`).
 //!
 //! Sized for a turn: connecting may take 3 s and an answer 20 s (an 8B model
@@ -15,18 +16,29 @@
 //! meanwhile the rules interpreter answers at once, and the interpretation
 //! says so.
 //!
-//! Structured output: servers speak different dialects, tried in this
-//! order and remembered once one works — OpenAI's
-//! `response_format: {"type": "json_schema", …}`; llama.cpp's
-//! `{"type": "json_object", "schema": …}` (llama-cpp-python answers HTTP 500
-//! to the first); plain `{"type": "json_object"}`. Whatever the dialect,
+//! Structured output: servers accept different forms, tried in this order
+//! the first time a process asks a server and remembered for that server
+//! (every interpreter and ensemble member asking it shares what was found;
+//! the others wait while the first request finds it, so a form is refused
+//! at most once per server): OpenAI's `response_format: {"type":
+//! "json_schema", …}` (OpenAI, vLLM, llama.cpp's server, Ollama ≥ 0.5);
+//! llama-cpp-python's `{"type": "json_object", "schema": …}` (it answers
+//! HTTP 500 to the first); a GBNF `grammar` generated from the plan schema
+//! (llama.cpp's servers); plain `{"type": "json_object"}`. A refused form
+//! is not a failure of the server: the circuit breaker counts only
+//! failures of a request in a form the server takes. Whatever the form,
 //! the answer is validated against the schema; an invalid one is re-asked
-//! once, then it is an error.
+//! once, then it is an error. (Ollama's native `format` field belongs to
+//! its own `/api/chat`, which this client does not speak; its
+//! OpenAI-compatible endpoint takes `json_schema`.)
 
 mod breaker;
 mod client;
+mod dialect;
+mod gbnf;
 
 pub use client::OpenAiInterpreter;
+pub use dialect::StructuredOutput;
 
 use std::time::Duration;
 
@@ -40,6 +52,9 @@ pub const SIL_LLM_API_KEY: &str = "SIL_LLM_API_KEY";
 pub const SIL_LLM_TIMEOUT_S: &str = "SIL_LLM_TIMEOUT_S";
 /// Seconds a server that failed is skipped before it is asked again.
 pub const SIL_LLM_COOLDOWN_S: &str = "SIL_LLM_COOLDOWN_S";
+/// The form of structured output to use ([`StructuredOutput::name`]),
+/// instead of finding the one the server takes.
+pub const SIL_LLM_STRUCTURED_OUTPUT: &str = "SIL_LLM_STRUCTURED_OUTPUT";
 
 /// How to reach the server.
 #[derive(Clone)]
@@ -64,6 +79,9 @@ pub struct OpenAiConfig {
     pub backoff: Duration,
     /// Most tokens in an answer.
     pub max_tokens: u32,
+    /// The form of structured output to ask in; `None` (the default):
+    /// the one the server takes, found on the first request.
+    pub structured_output: Option<StructuredOutput>,
 }
 
 impl std::fmt::Debug for OpenAiConfig {
@@ -78,6 +96,7 @@ impl std::fmt::Debug for OpenAiConfig {
             .field("cooldown", &self.cooldown)
             .field("backoff", &self.backoff)
             .field("max_tokens", &self.max_tokens)
+            .field("structured_output", &self.structured_output)
             .finish()
     }
 }
@@ -94,6 +113,7 @@ impl Default for OpenAiConfig {
             cooldown: Duration::from_secs(30),
             backoff: Duration::from_millis(500),
             max_tokens: 512,
+            structured_output: None,
         }
     }
 }
@@ -130,6 +150,14 @@ impl OpenAiConfig {
         }
         if let Some(t) = seconds(SIL_LLM_COOLDOWN_S) {
             c.cooldown = t;
+        }
+        if let Some(form) = var(SIL_LLM_STRUCTURED_OUTPUT) {
+            match StructuredOutput::from_name(&form) {
+                Some(f) => c.structured_output = Some(f),
+                None => tracing::warn!(
+                    "{SIL_LLM_STRUCTURED_OUTPUT}={form:?} is no form of structured output (json_schema, json_object+schema, grammar, json_object); the server's own is found instead"
+                ),
+            }
         }
         c
     }
