@@ -20,14 +20,15 @@
 //!   speed only when a word of speed (or a taught preference) is said.
 //!
 //! Questions, reports, images, stop and clarification move nothing and are
-//! grounded whatever their numbers.
+//! grounded whatever their numbers; the places a question or a condition
+//! names are grounded like any other.
 //!
 //! A place a plan goes to is grounded, by its kind, when:
 //!
 //! | place (`ref`) | grounded when the words … | or the context … |
 //! |---|---|---|
 //! | a named place (`named`) | name it, as closely as the rules parser needs to consider it (typos, part of a name, its number) | has it among the dialogue's places and the words refer back ("there", "the previous room"); a taught alias or a past command of the person's that names it is said |
-//! | the session's start (`session_start`) | say a word of the start (`START_WORDS`, `lexicon/grounding.yaml`: "start", "home", "where you began", "base", "dock"; a charge, when no charger is on the map) | has a taught alias said whose plan goes there; the last plan goes there and the words refer back ("do that again") |
+//! | the session's start (`session_start`) | say a word of the start (`START_PHRASES`, `lexicon/grounding.yaml`: "the start", "home", "where you began", "base", "your dock"; a charge, when no charger is on the map — phrases, so that "the seminar is starting" or "the loading dock" name none) | has a taught alias said whose plan goes there; the last plan goes there and the words refer back ("do that again") |
 //! | where this turn began (`turn_start`) | refer to where the speaker or robot is (`HERE_PHRASES`: "here", "where I am", "to me") or return (`RETURN_PHRASES`: "come back", "return", "and back"; "back" alone is a direction) | as for the start |
 //! | a place nobody knows (`unresolved`) | always: it moves nothing, the agent asks | |
 
@@ -268,7 +269,7 @@ impl<'a> Evidence<'a> {
     /// whose plan goes there, or by the last plan, referred to.
     fn deictic(&self, to: &PlaceRef) -> Result<(), Ungrounded> {
         let said = match to {
-            PlaceRef::SessionStart => self.has(START_WORDS),
+            PlaceRef::SessionStart => self.says_any(START_PHRASES),
             _ => self.says_any(HERE_PHRASES) || self.says_any(RETURN_PHRASES),
         };
         let goes_there = |p: &Plan| sil_core::plan::places(&p.steps).contains(to);
@@ -623,8 +624,10 @@ impl<'a> Evidence<'a> {
                 Ok(())
             }
             Step::RunAlias { phrase } => self.run_alias(s, phrase),
-            Step::Answer { .. }
-            | Step::SendImage
+            // A question moves nothing, but the places it asks about are
+            // named or referred to like any other.
+            Step::Answer { .. } => self.places_of(s),
+            Step::SendImage
             | Step::DescribeSurroundings
             | Step::ReportCoordinates
             | Step::ReportOrientation
@@ -672,10 +675,17 @@ impl<'a> Evidence<'a> {
             }
             Condition::Seen { object, .. } => self.object(object, "looks for the")?,
         }
-        let places = sil_core::plan::places(std::slice::from_ref(s));
-        for p in places {
-            if let PlaceRef::Named { name } = p {
-                self.place(&name)?;
+        self.places_of(s)
+    }
+
+    /// Every place under `s` (a condition's, a question's, its branches'),
+    /// each grounded by its kind.
+    fn places_of(&mut self, s: &Step) -> Result<(), Ungrounded> {
+        for p in sil_core::plan::places(std::slice::from_ref(s)) {
+            match &p {
+                PlaceRef::Named { name } => self.place(name)?,
+                PlaceRef::TurnStart | PlaceRef::SessionStart => self.deictic(&p)?,
+                PlaceRef::Unresolved { .. } => {}
             }
         }
         Ok(())

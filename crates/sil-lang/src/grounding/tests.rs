@@ -216,12 +216,16 @@ fn each_kind_of_place_is_grounded_only_by_its_own_words() {
                 "go home",
                 "return to where you began",
                 "go to your charging dock",
+                "okay we're done, head back to the start",
+                "go charge your battery",
             ],
             &[
                 "back up two feet, you're in the way",
                 "take me to the lost property office",
                 "come back",
                 "go to where i am now",
+                "if dr. okafor is in her lab tell her the seminar is starting",
+                "when the pizza arrives go to the loading dock",
             ],
         ),
         (
@@ -282,4 +286,35 @@ fn the_start_is_grounded_by_a_taught_alias_or_the_last_plan_referred_to() {
     assert!(check(&start, "do that again", &c).is_err());
     c.last_plan = Some(start.clone());
     assert_eq!(check(&start, "do that again", &c), Ok(()));
+}
+
+/// A question moves nothing, but the place it asks about must be named or
+/// referred to like any other.
+#[test]
+fn the_place_a_question_asks_about_is_grounded_like_any_other() {
+    let seen_at = |place: PlaceRef| {
+        plan(vec![Step::Answer {
+            question: sil_core::plan::Question::WhatSeen { place: Some(place) },
+        }])
+    };
+    let c = ctx();
+    let said = "what did you see?";
+    assert!(check(&seen_at(PlaceRef::SessionStart), said, &c).is_err());
+    assert!(check(&seen_at(PlaceRef::TurnStart), said, &c).is_err());
+    let kitchen = || PlaceRef::Named {
+        name: "kitchen".into(),
+    };
+    assert!(check(&seen_at(kitchen()), said, &c).is_err());
+    assert_eq!(
+        check(&seen_at(kitchen()), "what did you see in the kitchen?", &c),
+        Ok(())
+    );
+    assert_eq!(
+        check(
+            &seen_at(PlaceRef::SessionStart),
+            "what did you see at the start?",
+            &c
+        ),
+        Ok(())
+    );
 }
