@@ -1,0 +1,202 @@
+# Care-home language set (world: carehome, Willow Court care home, one ward).
+# Written by an independent writer (a model given only the file format, the plan
+# schema and its own world) on 2026-12-25 in one sitting, without reading the
+# parser, interpreters or any other set.
+# Voices: elderly residents, nurses and carers, visiting relatives, a cleaner who
+# is not a native speaker, a child visiting grandma, and speech-recogniser
+# transcripts. Every clear and default_turn item's plan is in plans/<id>.json and
+# its expect is `sil plan check`'s paraphrase of that plan, copied exactly.
+# Ambiguous items carry no expect; plans/<id>.json holds the clarification the
+# writer would want (slot and what is unclear). Items are the robot's first turn
+# of a session (the robot at its start in reception, facing east) unless they
+# have `before`, which was said earlier in the same session.
+# Turns with no angle (default_turn) are written as 90 degrees.
+# Format fixes by the developers after the set was written (no item changed in meaning):
+# `before` written as a list, and each `expect` in the canonical form of sil bench lang
+# (a rotation is a turn to its side; a turn of 180° or 360° is written to the left),
+# which FORMAT.md, as the writer was given it, did not say.
+worlds:
+  carehome: worlds/carehome
+items:
+  - {id: care001, world: carehome, style: "plain", label: "clear", say: "Go to the dining hall.", expect: "go to the dining hall"}
+  - {id: care002, world: carehome, style: "wordy", label: "clear", say: "Oh hello dear, would you be so kind as to take yourself off to the day room? Thank you ever so much.", expect: "go to the day room"}
+  - {id: care003, world: carehome, style: "terse", label: "clear", say: "Pharmacy.", expect: "go to the pharmacy"}
+  - {id: care004, world: carehome, style: "terse", label: "clear", say: "Nurses' station, now.", expect: "go to the nurses station"}
+  - {id: care005, world: carehome, style: "spoken", label: "clear", say: "go to the garden love", expect: "go to the garden"}
+  - {id: care006, world: carehome, style: "names", label: "clear", say: "Could you pop along to Harold's room for me?", expect: "go to the room 102"}
+  - {id: care007, world: carehome, style: "names", label: "clear", say: "I'm here to see my mum, Edith Parker. Can you go to her room?", expect: "go to the room 101"}
+  - {id: care008, world: carehome, style: "names", label: "clear", say: "We've come to visit Bert, could you head to his room", expect: "go to the room 104"}
+  - {id: care009, world: carehome, style: "names", label: "clear", say: "Take me to Peggy Hughes, please, I'm her niece.", expect: "go to the room 105"}
+  - {id: care010, world: carehome, style: "terse", label: "clear", say: "Room one oh four.", expect: "go to the room 104"}
+  - {id: care011, world: carehome, style: "numbers", label: "clear", say: "go to room a hundred and five", expect: "go to the room 105"}
+  - {id: care012, world: carehome, style: "numbers", label: "clear", say: "number one-oh-two please", expect: "go to the room 102"}
+  - {id: care013, world: carehome, style: "spoken", label: "clear", say: "go to the telly lounge would you", expect: "go to the day room"}
+  - {id: care014, world: carehome, style: "terse", label: "clear", say: "Bed lift.", expect: "go to the lift b"}
+  - {id: care015, world: carehome, style: "plain", label: "clear", say: "Go to the passenger lift.", expect: "go to the lift a"}
+  - {id: care016, world: carehome, style: "spoken", label: "clear", say: "go to the front desk", expect: "go to the reception"}
+  - {id: care017, world: carehome, style: "spoken", label: "clear", say: "the bathroom with the hoist, please", expect: "go to the assisted bathroom"}
+  - {id: care018, world: carehome, style: "wordy", label: "clear", say: "Would you go to the room where they keep all the medicines, the one the nurses lock?", expect: "go to the pharmacy"}
+  - {id: care019, world: carehome, style: "spoken", label: "clear", say: "Take me where they wash the sheets.", expect: "go to the laundry"}
+  - {id: care020, world: carehome, style: "wordy", label: "clear", say: "Go to where they hold the Sunday service, dear, you know, with the lectern.", expect: "go to the chapel"}
+  - {id: care021, world: carehome, style: "spoken", label: "clear", say: "go to the room with the parallel bars and the exercise bike", expect: "go to the physio gym"}
+  - {id: care022, world: carehome, style: "wordy", label: "clear", say: "I'd like the lounge without a television, the little one with all the books, if you please.", expect: "go to the quiet lounge"}
+  - {id: care023, world: carehome, style: "terse", label: "clear", say: "Where we do handover. Go.", expect: "go to the nurses station"}
+  - {id: care024, world: carehome, style: "names", label: "clear", say: "Go to the visitors' toilet by the front door, please.", expect: "go to the visitors toilet"}
+  - {id: care025, world: carehome, style: "terse", label: "clear", say: "Main corridor.", expect: "go to the corridor"}
+  - {id: care026, world: carehome, style: "numbers", label: "clear", say: "Move forward a metre and a half.", expect: "drive forward 1.5 m"}
+  - {id: care027, world: carehome, style: "nonnative", label: "clear", say: "you go forward 1,5 meter please", expect: "drive forward 1.5 m"}
+  - {id: care028, world: carehome, style: "numbers", label: "clear", say: "Back up half a metre.", expect: "drive back 0.5 m"}
+  - {id: care029, world: carehome, style: "numbers", label: "clear", say: "forward three quarters of a metre", expect: "drive forward 0.75 m"}
+  - {id: care030, world: carehome, style: "numbers", label: "clear", say: "Turn right ninety degrees.", expect: "turn right 90°"}
+  - {id: care031, world: carehome, style: "numbers", label: "clear", say: "Spin round, one eighty.", expect: "turn left 180°"}
+  - {id: care032, world: carehome, style: "numbers", label: "clear", say: "Give us a quarter turn to the right.", expect: "turn right 90°"}
+  - {id: care033, world: carehome, style: "numbers", label: "clear", say: "go forward two and a half metres then turn left thirty degrees", expect: "drive forward 2.5 m, then turn left 30°"}
+  - {id: care034, world: carehome, style: "numbers", label: "clear", say: "move forward three feet", expect: "drive forward 0.91 m"}
+  - {id: care035, world: carehome, style: "numbers", label: "clear", say: "Go back six foot, you're blocking the door.", expect: "drive back 1.83 m"}
+  - {id: care036, world: carehome, style: "numbers", label: "clear", say: "forward one metre twenty", expect: "drive forward 1.2 m"}
+  - {id: care037, world: carehome, style: "numbers", label: "clear", say: "turn left twenty two and a half degrees", expect: "turn left 22.5°"}
+  - {id: care038, world: carehome, style: "numbers", label: "clear", say: "Reverse a foot.", expect: "drive back 0.3 m"}
+  - {id: care039, world: carehome, style: "numbers", label: "clear", say: "spin all the way round to the right, three sixty", expect: "turn left 360°"}
+  - {id: care040, world: carehome, style: "nonnative", label: "clear", say: "go back little bit, 30 centimetre", expect: "drive back 0.3 m"}
+  - {id: care041, world: carehome, style: "numbers", label: "clear", say: "go forward ten inches", expect: "drive forward 0.25 m"}
+  - {id: care042, world: carehome, style: "numbers", label: "clear", say: "Turn around.", expect: "turn left 180°"}
+  - {id: care043, world: carehome, style: "numbers", label: "clear", say: "go forward a metre fifty and turn right a hundred and twenty degrees", expect: "drive forward 1.5 m, then turn right 120°"}
+  - {id: care044, world: carehome, style: "nonnative", label: "clear", say: "go forward two comma five meter", expect: "drive forward 2.5 m"}
+  - {id: care045, world: carehome, style: "numbers", label: "clear", say: "turn left fifteen degrees then go forward two feet", expect: "turn left 15°, then drive forward 0.61 m"}
+  - {id: care046, world: carehome, style: "numbers", label: "ambiguous", say: "take a couple of steps forward"}
+  - {id: care047, world: carehome, style: "numbers", label: "ambiguous", say: "Go back a few steps, would you?"}
+  - {id: care048, world: carehome, style: "runon", label: "ambiguous", say: "turn right for tea degrees"}
+  - {id: care049, world: carehome, style: "terse", label: "ambiguous", say: "Forward three."}
+  - {id: care050, world: carehome, style: "spoken", label: "ambiguous", say: "move forward"}
+  - {id: care051, world: carehome, style: "wordy", label: "ambiguous", say: "Turn left by, um, oh what's the word, by a bit, you know."}
+  - {id: care052, world: carehome, style: "spoken", label: "ambiguous", say: "go back a bit"}
+  - {id: care053, world: carehome, style: "spoken", label: "ambiguous", say: "Turn left thirty, or was it sixty? I can never remember."}
+  - {id: care054, world: carehome, style: "spoken", label: "ambiguous", say: "go forward really really far!"}
+  - {id: care055, world: carehome, style: "terse", label: "ambiguous", say: "Turn."}
+  - {id: care056, world: carehome, style: "runon", label: "clear", say: "go to the pharmacy then the nurses station then back to reception", expect: "go to the pharmacy, then go to the nurses station, then go to the reception"}
+  - {id: care057, world: carehome, style: "wordy", label: "clear", say: "First the laundry, and after that could you go along to the shower room, and then, I suppose, the assisted bathroom.", expect: "go to the laundry, then go to the shower room, then go to the assisted bathroom"}
+  - {id: care058, world: carehome, style: "terse", label: "clear", say: "Gym, then laundry.", expect: "go to the physio gym, then go to the laundry"}
+  - {id: care059, world: carehome, style: "spoken", label: "clear", say: "go to the dining hall and then come back here", expect: "go to the dining hall, then go to where I am now"}
+  - {id: care060, world: carehome, style: "start", label: "clear", say: "Go to the chapel and then go back to where you started.", expect: "go to the chapel, then go to the start"}
+  - {id: care061, world: carehome, style: "runon", label: "clear", say: "first go forward two metres and then turn left ninety and then go to the day room", expect: "drive forward 2 m, then turn left 90°, then go to the day room"}
+  - {id: care062, world: carehome, style: "spoken", label: "clear", say: "go back and forth between the day room and the dining hall three times", expect: "go to the day room, then go to the dining hall 3 times"}
+  - {id: care063, world: carehome, style: "nonnative", label: "clear", say: "after shower room you go the gym", expect: "go to the shower room, then go to the physio gym"}
+  - {id: care064, world: carehome, style: "terse", label: "clear", say: "Stop!", expect: "stop"}
+  - {id: care065, world: carehome, style: "spoken", label: "clear", say: "stop stop stop", expect: "stop"}
+  - {id: care066, world: carehome, style: "spoken", label: "clear", say: "STOP, Mrs Hughes is right in front of you!", expect: "stop"}
+  - {id: care067, world: carehome, style: "nonnative", label: "clear", say: "stop please, floor is wet, I clean", expect: "stop"}
+  - {id: care068, world: carehome, style: "spoken", label: "clear", say: "Robot stop! Stop! Grandma's walking there!", expect: "stop"}
+  - {id: care069, world: carehome, style: "runon", label: "clear", say: "stop stop its going to hit the door", expect: "stop"}
+  - {id: care070, world: carehome, style: "repair", label: "clear", say: "Go to room 102, no sorry, 103.", expect: "go to the room 103"}
+  - {id: care071, world: carehome, style: "repair", label: "clear", say: "Take me to the day room... no, wait, the quiet lounge.", expect: "go to the quiet lounge"}
+  - {id: care072, world: carehome, style: "repair", label: "clear", say: "turn left, I mean right, ninety degrees", expect: "turn right 90°"}
+  - {id: care073, world: carehome, style: "repair", label: "clear", say: "go forward two metres, no, make that one metre", expect: "drive forward 1 m"}
+  - {id: care074, world: carehome, style: "repair", label: "clear", say: "Go to Harold's, sorry, Albert's room.", expect: "go to the room 104"}
+  - {id: care075, world: carehome, style: "repair", label: "clear", say: "turn right forty, sorry, forty-five degrees", expect: "turn right 45°"}
+  - {id: care076, world: carehome, style: "nonnative", label: "clear", say: "robot, go kitchen... no, no kitchen, the dining, dining hall", expect: "go to the dining hall"}
+  - {id: care077, world: carehome, style: "wordy", label: "clear", say: "If it's no trouble, could you go out to the garden so I can see whether the sun's out?", expect: "go to the garden"}
+  - {id: care078, world: carehome, style: "spoken", label: "clear", say: "Thanks love. Now could you go to the chapel, the vicar's coming at three.", expect: "go to the chapel"}
+  - {id: care079, world: carehome, style: "spoken", label: "clear", say: "go to reception so my son can find you when he gets here", expect: "go to the reception"}
+  - {id: care080, world: carehome, style: "terse", label: "clear", say: "Shower room, resident needs a wash.", expect: "go to the shower room"}
+  - {id: care081, world: carehome, style: "wordy", label: "clear", say: "You're very good. When you've a minute, go to the little lounge, that's where I do my crossword.", expect: "go to the quiet lounge"}
+  - {id: care082, world: carehome, style: "terse", label: "clear", say: "Lift B please, we need it for the bed move.", expect: "go to the lift b"}
+  - {id: care083, world: carehome, style: "spoken", label: "clear", say: "What? The dining hall? Yes, yes, go to the dining hall.", expect: "go to the dining hall"}
+  - {id: care084, world: carehome, style: "spoken", label: "clear", say: "Eh? I said the chapel. Go to the chapel, dear.", expect: "go to the chapel"}
+  - {id: care085, world: carehome, style: "nonnative", label: "clear", say: "you go to the, how you say, the place for wash the clothes", expect: "go to the laundry"}
+  - {id: care086, world: carehome, style: "nonnative", label: "clear", say: "go to bathroom with big machine for lift the people", expect: "go to the assisted bathroom"}
+  - {id: care087, world: carehome, style: "question", label: "clear", say: "Where are you?", expect: "tell you where I am"}
+  - {id: care088, world: carehome, style: "question", label: "clear", say: "What can you see?", expect: "describe what I see"}
+  - {id: care089, world: carehome, style: "question", label: "clear", say: "How far is it to the chapel?", expect: "tell you how far it is to the chapel"}
+  - {id: care090, world: carehome, style: "question", label: "clear", say: "how long will it take you to get to the garden", expect: "tell you how long it takes to the garden"}
+  - {id: care091, world: carehome, style: "question", label: "clear", say: "Which way are you facing?", expect: "tell you which way I am facing"}
+  - {id: care092, world: carehome, style: "question", label: "clear", say: "Where did you go last?", expect: "tell you the last place I visited"}
+  - {id: care093, world: carehome, style: "question", label: "clear", say: "Have you seen a wheelchair anywhere? Where?", expect: "tell you where I saw a wheelchair"}
+  - {id: care094, world: carehome, style: "question", label: "clear", say: "Is there a piano in the day room?", expect: "tell you whether there was a piano in the day room"}
+  - {id: care095, world: carehome, style: "question", label: "clear", say: "what did you see in the dining hall", expect: "tell you what I saw in the dining hall"}
+  - {id: care096, world: carehome, style: "question", label: "clear", say: "Can you see the garden from the day room?", expect: "tell you whether the garden can be seen from the day room"}
+  - {id: care097, world: carehome, style: "question", label: "clear", say: "Tell me your coordinates.", expect: "tell you my coordinates"}
+  - {id: care098, world: carehome, style: "runon", label: "clear", say: "what do you sea", expect: "describe what I see"}
+  - {id: care099, world: carehome, style: "plain", label: "clear", say: "Take a picture, please.", expect: "send you a camera image"}
+  - {id: care100, world: carehome, style: "plain", label: "clear", say: "Describe what's around you.", expect: "describe what I see"}
+  - {id: care101, world: carehome, style: "names", label: "clear", say: "Go to the day room and take a picture so I can see if Mum's in there.", expect: "go to the day room, then send you a camera image"}
+  - {id: care102, world: carehome, style: "nonnative", label: "clear", say: "you go laundry, make photo, send me", expect: "go to the laundry, then send you a camera image"}
+  - {id: care103, world: carehome, style: "spoken", label: "clear", say: "robot robot go to the gym and take a picture of the bikes", expect: "go to the physio gym, then send you a camera image"}
+  - {id: care104, world: carehome, style: "teach", label: "clear", say: "When I say 'Mum's room' I mean room 101.", expect: "learn that \"mum's room\" means: go to the room 101"}
+  - {id: care105, world: carehome, style: "teach", label: "clear", say: "Go to Mum's room please.", expect: "go to the room 101", before: ["When I say 'Mum's room' I mean room 101."]}
+  - {id: care106, world: carehome, style: "teach", label: "clear", say: "From now on, 'the usual' means go to the pharmacy and then the nurses' station.", expect: "learn that \"the usual\" means: go to the pharmacy, then go to the nurses station"}
+  - {id: care107, world: carehome, style: "teach", label: "clear", say: "Do the usual.", expect: "do \"the usual\"", before: ["From now on, 'the usual' means go to the pharmacy and then the nurses' station."]}
+  - {id: care108, world: carehome, style: "teach", label: "clear", say: "When I say gently, I want you to go slowly.", expect: "learn that \"gently\" means moving slowly"}
+  - {id: care109, world: carehome, style: "teach", label: "clear", say: "Go to the garden, gently.", expect: "move slowly, then go to the garden", before: ["When I say gently, I want you to go slowly."]}
+  - {id: care110, world: carehome, style: "teach", label: "clear", say: "If I say nan's room, that's Peggy's room, 105.", expect: "learn that \"nan's room\" means: go to the room 105"}
+  - {id: care111, world: carehome, style: "teach", label: "clear", say: "go to nan's room!", expect: "go to the room 105", before: ["If I say nan's room, that's Peggy's room, 105."]}
+  - {id: care112, world: carehome, style: "teach", label: "clear", say: "Bed check means go to rooms 101, 102, 103, 104 and 105 in that order.", expect: "learn that \"bed check\" means: go to the room 101, then go to the room 102, then go to the room 103, then go to the room 104, then go to the room 105"}
+  - {id: care113, world: carehome, style: "teach", label: "clear", say: "Bed check please.", expect: "do \"bed check\"", before: ["Bed check means go to rooms 101, 102, 103, 104 and 105 in that order."]}
+  - {id: care114, world: carehome, style: "teach", label: "clear", say: "Forget the usual.", expect: "forget \"the usual\"", before: ["From now on, 'the usual' means go to the pharmacy and then the nurses' station."]}
+  - {id: care115, world: carehome, style: "spoken", label: "clear", say: "Take me to it.", expect: "go to the piano", before: ["Where did you see the piano?"]}
+  - {id: care116, world: carehome, style: "spoken", label: "clear", say: "Go over to it, would you.", expect: "go to the vending machine", before: ["Is there a vending machine in reception?"]}
+  - {id: care117, world: carehome, style: "spoken", label: "clear", say: "OK, go there then.", expect: "go to the chapel", before: ["How far is the chapel?"]}
+  - {id: care118, world: carehome, style: "spoken", label: "clear", say: "Now go to the laundry and then back there.", expect: "go to the laundry, then go to the room 102", before: ["Go to Harold's room."]}
+  - {id: care119, world: carehome, style: "spoken", label: "clear", say: "Now go to the other lounge.", expect: "go to the quiet lounge", before: ["Go to the day room."]}
+  - {id: care120, world: carehome, style: "spoken", label: "ambiguous", say: "Go there and take a picture.", before: ["Can you see the garden from the day room?"]}
+  - {id: care121, world: carehome, style: "spoken", label: "ambiguous", say: "go back there"}
+  - {id: care122, world: carehome, style: "spoken", label: "ambiguous", say: "Go there.", before: ["How far is the chapel from the garden?"]}
+  - {id: care123, world: carehome, style: "names", label: "ambiguous", say: "Can you go to her room?"}
+  - {id: care124, world: carehome, style: "wordy", label: "clear", say: "Go to the dining hall and bring me back a cup of tea, two sugars.", expect: "go to the dining hall"}
+  - {id: care125, world: carehome, style: "wordy", label: "clear", say: "Go to the chapel and light a candle for my Arthur.", expect: "go to the chapel"}
+  - {id: care126, world: carehome, style: "nonnative", label: "clear", say: "you go pharmacy and bring tablets for room 104", expect: "go to the pharmacy"}
+  - {id: care127, world: carehome, style: "spoken", label: "clear", say: "open the garden door and go outside", expect: "go to the garden"}
+  - {id: care128, world: carehome, style: "start", label: "clear", say: "go back to where you started", expect: "go to the start"}
+  - {id: care129, world: carehome, style: "start", label: "clear", say: "Return to your starting point please, you're in the way here.", expect: "go to the start"}
+  - {id: care130, world: carehome, style: "start", label: "clear", say: "go back where you began and take a picture", expect: "go to the start, then send you a camera image"}
+  - {id: care131, world: carehome, style: "terse", label: "clear", say: "Nurses' station, quickly!", expect: "move at maximum speed, then go to the nurses station"}
+  - {id: care132, world: carehome, style: "spoken", label: "clear", say: "go slowly to the garden, there are residents on the path", expect: "move slowly, then go to the garden"}
+  - {id: care133, world: carehome, style: "terse", label: "clear", say: "If the chapel's under a minute away, go there, else the quiet lounge.", expect: "if the trip to the chapel at normal speed takes under 60 s, go to the chapel; otherwise go to the quiet lounge"}
+  - {id: care134, world: carehome, style: "runon", label: "clear", say: "if youve seen a wheelchair go to it otherwise go to reception", expect: "if I have seen a wheelchair, go to the wheelchair; otherwise go to the reception"}
+  - {id: care135, world: carehome, style: "runon", label: "clear", say: "go to the dining haul", expect: "go to the dining hall"}
+  - {id: care136, world: carehome, style: "runon", label: "clear", say: "go to the farm assy", expect: "go to the pharmacy"}
+  - {id: care137, world: carehome, style: "runon", label: "clear", say: "turn right nine tee degrees", expect: "turn right 90°"}
+  - {id: care138, world: carehome, style: "runon", label: "clear", say: "go to the chap pel", expect: "go to the chapel"}
+  - {id: care139, world: carehome, style: "runon", label: "clear", say: "move forward one and a half meters and then turn left forty five degrees", expect: "drive forward 1.5 m, then turn left 45°"}
+  - {id: care140, world: carehome, style: "runon", label: "clear", say: "go to the quite lounge", expect: "go to the quiet lounge"}
+  - {id: care141, world: carehome, style: "runon", label: "clear", say: "go to the laundry than come back", expect: "go to the laundry, then go to where I am now"}
+  - {id: care142, world: carehome, style: "runon", label: "clear", say: "go to the nurse is station", expect: "go to the nurses station"}
+  - {id: care143, world: carehome, style: "runon", label: "clear", say: "goto room one oh one", expect: "go to the room 101"}
+  - {id: care144, world: carehome, style: "spoken", label: "ambiguous", say: "Take me to the bathroom, please."}
+  - {id: care145, world: carehome, style: "wordy", label: "ambiguous", say: "I need the loo, dear, can you show me the way?"}
+  - {id: care146, world: carehome, style: "plain", label: "ambiguous", say: "Go to the lounge."}
+  - {id: care147, world: carehome, style: "spoken", label: "ambiguous", say: "go to the lift"}
+  - {id: care148, world: carehome, style: "spoken", label: "ambiguous", say: "Go to the hairdresser's, I've got an appointment at ten."}
+  - {id: care149, world: carehome, style: "nonnative", label: "ambiguous", say: "you go to kitchen please"}
+  - {id: care150, world: carehome, style: "numbers", label: "ambiguous", say: "go to room 107"}
+  - {id: care151, world: carehome, style: "names", label: "ambiguous", say: "Go to Mrs Thompson's room."}
+  - {id: care152, world: carehome, style: "spoken", label: "ambiguous", say: "Take the lift up to the first floor."}
+  - {id: care153, world: carehome, style: "wordy", label: "ambiguous", say: "Go to room, er, what's the number, the one with the plants on the windowsill."}
+  - {id: care154, world: carehome, style: "runon", label: "ambiguous", say: "go to the [inaudible] room"}
+  - {id: care155, world: carehome, style: "spoken", label: "ambiguous", say: "go to the mmm... the, mmhm"}
+  - {id: care156, world: carehome, style: "names", label: "ambiguous", say: "Go to Harold's... or is it Albert's? One of the gentlemen's rooms."}
+  - {id: care157, world: carehome, style: "spoken", label: "ambiguous", say: "where's Grandma's room? Go there!"}
+  - {id: care158, world: carehome, style: "wordy", label: "ambiguous", say: "Should I go to the chapel or the garden, what do you think?"}
+  - {id: care159, world: carehome, style: "spoken", label: "ambiguous", say: "take me to the doctor"}
+  - {id: care160, world: carehome, style: "wordy", label: "ambiguous", say: "Take me to the sun room, the one with the big windows."}
+  - {id: care161, world: carehome, style: "runon", label: "ambiguous", say: "go to the bar fromm"}
+  - {id: care162, world: carehome, style: "runon", label: "ambiguous", say: "go to room one oh"}
+  - {id: care163, world: carehome, style: "spoken", label: "ambiguous", say: "go to the end of the corridor"}
+  - {id: care164, world: carehome, style: "wordy", label: "ambiguous", say: "Go to Peggy's room, or, no, wait, I'm not sure she's in there today. Oh, I don't know."}
+  - {id: care165, world: carehome, style: "names", label: "ambiguous", say: "Go to Edith's... no, the other Edith."}
+  - {id: care166, world: carehome, style: "spoken", label: "ambiguous", say: "take me to the gym, or the garden, oh I don't know"}
+  - {id: care167, world: carehome, style: "spoken", label: "ambiguous", say: "go to the dinosaur room!"}
+  - {id: care168, world: carehome, style: "spoken", label: "ambiguous", say: "go to the place with the chairs"}
+  - {id: care169, world: carehome, style: "spoken", label: "ambiguous", say: "go to the room with the bed in it"}
+  - {id: care170, world: carehome, style: "runon", label: "ambiguous", say: "go to room one oh five or six"}
+  - {id: care171, world: carehome, style: "names", label: "ambiguous", say: "Go to the visitors' room, my daughter's waiting."}
+  - {id: care172, world: carehome, style: "names", label: "ambiguous", say: "go to Mr Nowak's room and then Mrs Nowak's"}
+  - {id: care173, world: carehome, style: "spoken", label: "ambiguous", say: "go to the other lounge"}
+  - {id: care174, world: carehome, style: "nonnative", label: "ambiguous", say: "where is the, the... you go there, the place"}
+  - {id: care175, world: carehome, style: "plain", label: "default_turn", say: "Turn left.", expect: "turn left 90°"}
+  - {id: care176, world: carehome, style: "spoken", label: "default_turn", say: "turn right please", expect: "turn right 90°"}
+  - {id: care177, world: carehome, style: "wordy", label: "default_turn", say: "Could you turn to your left, dear?", expect: "turn left 90°"}
+  - {id: care178, world: carehome, style: "spoken", label: "default_turn", say: "go forward one metre then turn right", expect: "drive forward 1 m, then turn right 90°"}
+  - {id: care179, world: carehome, style: "nonnative", label: "default_turn", say: "you turn left side please", expect: "turn left 90°"}
+  - {id: care180, world: carehome, style: "runon", label: "default_turn", say: "turn write", expect: "turn right 90°"}
+  - {id: care181, world: carehome, style: "spoken", label: "default_turn", say: "go to the day room and turn left", expect: "go to the day room, then turn left 90°"}
+  - {id: care182, world: carehome, style: "terse", label: "default_turn", say: "Right turn.", expect: "turn right 90°"}

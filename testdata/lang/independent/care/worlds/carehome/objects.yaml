@@ -1,0 +1,30 @@
+objects:
+  - {class: "armchair", x: 13.00, y: 4.00, z: 0.45, place: day_room}
+  - {class: "armchair", x: 14.50, y: 3.50, z: 0.45, place: day_room}
+  - {class: "armchair", x: 16.00, y: 4.00, z: 0.45, place: day_room}
+  - {class: "television", x: 15.00, y: 1.00, z: 1.20, place: day_room}
+  - {class: "piano", x: 18.50, y: 8.50, z: 0.90, place: day_room}
+  - {class: "dining table", x: 22.50, y: 4.50, z: 0.75, place: dining_hall}
+  - {class: "dining table", x: 25.50, y: 4.50, z: 0.75, place: dining_hall}
+  - {class: "chair", x: 22.50, y: 5.50, z: 0.45, place: dining_hall}
+  - {class: "fridge", x: 30.30, y: 4.80, z: 0.90, place: pharmacy}
+  - {class: "medicine trolley", x: 29.00, y: 7.00, z: 0.50, place: pharmacy}
+  - {class: "computer", x: 33.00, y: 8.50, z: 1.00, place: nurses_station}
+  - {class: "vending machine", x: 15.20, y: 20.80, z: 0.90, place: reception}
+  - {class: "potted plant", x: 11.00, y: 20.50, z: 0.40, place: reception}
+  - {class: "wheelchair", x: 11.50, y: 16.00, z: 0.50, place: reception}
+  - {class: "wheelchair", x: 38.00, y: 12.00, z: 0.50, place: corridor}
+  - {class: "bed", x: 20.50, y: 20.60, z: 0.50, place: room_101}
+  - {class: "bed", x: 24.50, y: 20.60, z: 0.50, place: room_102}
+  - {class: "bed", x: 28.50, y: 20.60, z: 0.50, place: room_103}
+  - {class: "bed", x: 35.50, y: 20.60, z: 0.50, place: room_104}
+  - {class: "bed", x: 39.50, y: 20.60, z: 0.50, place: room_105}
+  - {class: "hoist", x: 32.60, y: 16.00, z: 1.20, place: assisted_bathroom}
+  - {class: "exercise bike", x: 41.50, y: 4.00, z: 0.60, place: physio_gym}
+  - {class: "parallel bars", x: 39.00, y: 4.00, z: 0.90, place: physio_gym}
+  - {class: "washing machine", x: 45.00, y: 5.00, z: 0.50, place: laundry}
+  - {class: "bookshelf", x: 45.20, y: 20.50, z: 1.00, place: quiet_lounge}
+  - {class: "lectern", x: 47.90, y: 20.00, z: 1.00, place: chapel}
+  - {class: "bench", x: 4.00, y: 12.50, z: 0.45, place: garden}
+  - {class: "bird table", x: 6.00, y: 9.50, z: 1.20, place: garden}
+  - {class: "potted plant", x: 7.00, y: 13.00, z: 0.40, place: garden}

@@ -1,0 +1,198 @@
+# Station language set: spoken commands to a mobile robot in a railway / bus station.
+# Written by an independent writer (a model given only the file format, the plan schema
+# and its own world) on 2026-12-25 in one sitting, without reading the parser, the
+# interpreters or any other set.  World: worlds/station, written by
+# worlds/make_station.py.  Every clear / default_turn item's intended JSON plan is in
+# plans/<id>.json; its `expect` is `sil plan check`'s paraphrase of that plan, copied
+# exactly.  Voices (tourist, teen, child, security, mechanic, staff, commuter, asr =
+# speech-recogniser transcript in a noisy hall) are noted in a comment per item.
+# Conventions chosen by the writer: a turn with no angle is 90 degrees (default_turn);
+# a walking step is 0.75 m; feet/inches/yards are converted exactly; 'cancel that' with
+# nothing else to do is a stop.
+# Format fixes by the developers after the set was written (no item changed in meaning):
+# `before` written as a list, and each `expect` in the canonical form of sil bench lang
+# (a rotation is a turn to its side; a turn of 180° or 360° is written to the left),
+# which FORMAT.md, as the writer was given it, did not say.
+worlds:
+  station: worlds/station
+items:
+  - {id: stn001, world: station, style: nonnative, label: clear, say: "Please, ticket office, you go there?", expect: "go to the ticket office"}   # tourist
+  - {id: stn002, world: station, style: terse, label: clear, say: "Platform six. Now.", expect: "go to the platform 6"}   # commuter
+  - {id: stn003, world: station, style: wordy, label: clear, say: "Could you please take this gentleman over to the lost property office, he left his coat on the eight fifteen.", expect: "go to the lost property"}   # staff
+  - {id: stn004, world: station, style: spoken, label: clear, say: "yo can u go to the paper shop", expect: "go to the newsagent"}   # teen
+  - {id: stn005, world: station, style: spoken, label: clear, say: "Head back to the shed, mate.", expect: "go to the workshop"}   # mechanic
+  - {id: stn006, world: station, style: spoken, label: clear, say: "R2, this is Control, proceed to the first aid room, over.", expect: "go to the first aid"}   # security
+  - {id: stn007, world: station, style: nonnative, label: clear, say: "Please... taxi? You show me the way to taxi?", expect: "go to the taxi rank"}   # tourist
+  - {id: stn008, world: station, style: names, label: clear, say: "head over to the bike racks", expect: "go to the bike parking"}   # teen
+  - {id: stn009, world: station, style: names, label: clear, say: "Take me to lost and found, please.", expect: "go to the lost property"}   # tourist
+  - {id: stn010, world: station, style: names, label: clear, say: "Go to the moving stairs!", expect: "go to the escalators"}   # child
+  - {id: stn011, world: station, style: names, label: clear, say: "Take me to the elevator, please.", expect: "go to the lifts"}   # tourist
+  - {id: stn012, world: station, style: names, label: clear, say: "Please take this passenger to the accessible toilets.", expect: "go to the toilets east"}   # staff
+  - {id: stn013, world: station, style: names, label: clear, say: "Take me to the toilets by the cafe.", expect: "go to the toilets west"}   # tourist
+  - {id: stn014, world: station, style: names, label: clear, say: "I need the toilets on platform one.", expect: "go to the platform 1 toilets"}   # tourist
+  - {id: stn015, world: station, style: plain, label: clear, say: "Go to the main entrance.", expect: "go to the main entrance"}   # commuter
+  - {id: stn016, world: station, style: names, label: clear, say: "R2, return to the main hall, over.", expect: "go to the concourse"}   # security
+  - {id: stn017, world: station, style: terse, label: clear, say: "Left luggage, please.", expect: "go to the left luggage"}   # commuter
+  - {id: stn018, world: station, style: plain, label: clear, say: "Take me to the ticket machines.", expect: "go to the ticket machines"}   # tourist
+  - {id: stn019, world: station, style: numbers, label: clear, say: "Go to platform 3.", expect: "go to the platform 3"}   # commuter
+  - {id: stn020, world: station, style: nonnative, label: clear, say: "Platform four B, please, is my train.", expect: "go to the platform 4b"}   # tourist
+  - {id: stn021, world: station, style: spoken, label: clear, say: "R2, proceed to platform four bravo, over.", expect: "go to the platform 4b"}   # security
+  - {id: stn022, world: station, style: spoken, label: clear, say: "Unit R2, move to platform four alpha, how copy, over.", expect: "go to the platform 4a"}   # security
+  - {id: stn023, world: station, style: spoken, label: clear, say: "go to plat form too", expect: "go to the platform 2"}   # asr
+  - {id: stn024, world: station, style: spoken, label: clear, say: "take me two platform for be", expect: "go to the platform 4b"}   # asr
+  - {id: stn025, world: station, style: spoken, label: clear, say: "platform won please", expect: "go to the platform 1"}   # asr
+  - {id: stn026, world: station, style: spoken, label: clear, say: "go to platform four a. a as in apple", expect: "go to the platform 4a"}   # asr
+  - {id: stn027, world: station, style: wordy, label: clear, say: "Take me to the place where I can leave my bags for the day.", expect: "go to the left luggage"}   # tourist
+  - {id: stn028, world: station, style: spoken, label: clear, say: "Where do they keep the stuff people forget on the trains? Go there.", expect: "go to the lost property"}   # commuter
+  - {id: stn029, world: station, style: spoken, label: clear, say: "Go to the room with the defibrillator in it.", expect: "go to the first aid"}   # staff
+  - {id: stn030, world: station, style: nonnative, label: clear, say: "Where is the... how you say... the place for the bus? Go there please.", expect: "go to the bus bays"}   # tourist
+  - {id: stn031, world: station, style: spoken, label: clear, say: "Go to the far end of platform 4.", expect: "go to the platform 4a"}   # commuter
+  - {id: stn032, world: station, style: spoken, label: clear, say: "Take me somewhere I can get a coffee.", expect: "go to the cafe"}   # tourist
+  - {id: stn033, world: station, style: wordy, label: clear, say: "My feet hurt, take me somewhere warm where I can sit and wait.", expect: "go to the waiting room"}   # tourist
+  - {id: stn034, world: station, style: spoken, label: clear, say: "Take me to the nearest toilets.", expect: "go to the toilets west"}   # tourist
+  - {id: stn035, world: station, style: numbers, label: clear, say: "Move forward a meter and a half.", expect: "drive forward 1.5 m"}   # staff
+  - {id: stn036, world: station, style: nonnative, label: clear, say: "Go forward 1,5 meter.", expect: "drive forward 1.5 m"}   # tourist
+  - {id: stn037, world: station, style: numbers, label: clear, say: "Back up ten feet.", expect: "drive back 3.05 m"}   # tourist
+  - {id: stn038, world: station, style: numbers, label: clear, say: "Reverse six inches.", expect: "drive back 0.15 m"}   # mechanic
+  - {id: stn039, world: station, style: numbers, label: clear, say: "Three quarters of a metre forward, please.", expect: "drive forward 0.75 m"}   # staff
+  - {id: stn040, world: station, style: numbers, label: clear, say: "R2, advance fifty centimetres, over.", expect: "drive forward 0.5 m"}   # security
+  - {id: stn041, world: station, style: numbers, label: clear, say: "Creep forward two hundred mil.", expect: "drive forward 0.2 m"}   # mechanic
+  - {id: stn042, world: station, style: numbers, label: clear, say: "Go forward two point seven five meters.", expect: "drive forward 2.75 m"}   # staff
+  - {id: stn043, world: station, style: numbers, label: clear, say: "Turn right forty-five degrees.", expect: "turn right 45°"}   # staff
+  - {id: stn044, world: station, style: numbers, label: clear, say: "Give us a quarter turn to the left.", expect: "turn left 90°"}   # mechanic
+  - {id: stn045, world: station, style: numbers, label: clear, say: "R2, turn right one eighty, over.", expect: "turn left 180°"}   # security
+  - {id: stn046, world: station, style: numbers, label: clear, say: "Do a half turn to the left.", expect: "turn left 180°"}   # staff
+  - {id: stn047, world: station, style: numbers, label: clear, say: "Turn anticlockwise a hundred and twenty degrees.", expect: "turn left 120°"}   # mechanic
+  - {id: stn048, world: station, style: numbers, label: clear, say: "Spin all the way round to the right! A whole circle!", expect: "turn left 360°"}   # child
+  - {id: stn049, world: station, style: numbers, label: clear, say: "Drive forward one yard.", expect: "drive forward 0.91 m"}   # tourist
+  - {id: stn050, world: station, style: numbers, label: clear, say: "Take two steps forward.", expect: "drive forward 1.5 m"}   # staff
+  - {id: stn051, world: station, style: nonnative, label: clear, say: "Turn to right, ninety grade.", expect: "turn right 90°"}   # tourist
+  - {id: stn052, world: station, style: numbers, label: clear, say: "R2, come left two seven zero degrees, over.", expect: "turn left 270°"}   # security
+  - {id: stn053, world: station, style: nonnative, label: clear, say: "Go back zero comma five meter.", expect: "drive back 0.5 m"}   # tourist
+  - {id: stn054, world: station, style: numbers, label: clear, say: "Back her up a metre and a quarter.", expect: "drive back 1.25 m"}   # mechanic
+  - {id: stn055, world: station, style: spoken, label: clear, say: "move for word three meters", expect: "drive forward 3 m"}   # asr
+  - {id: stn056, world: station, style: spoken, label: clear, say: "turn write ninety degrees", expect: "turn right 90°"}   # asr
+  - {id: stn057, world: station, style: spoken, label: clear, say: "go back words too meters", expect: "drive back 2 m"}   # asr
+  - {id: stn058, world: station, style: spoken, label: clear, say: "turn left forty five degrease", expect: "turn left 45°"}   # asr
+  - {id: stn059, world: station, style: spoken, label: clear, say: "turn left nine tee degrees", expect: "turn left 90°"}   # asr
+  - {id: stn060, world: station, style: runon, label: clear, say: "go to the ticket office then the left luggage then come back here", expect: "go to the ticket office, then go to the left luggage, then go to where I am now"}   # commuter
+  - {id: stn061, world: station, style: runon, label: clear, say: "forward two metres turn left ninety then forward one more metre", expect: "drive forward 2 m, then turn left 90°, then drive forward 1 m"}   # staff
+  - {id: stn062, world: station, style: spoken, label: clear, say: "R2, proceed to platform one, then platform two, then return to Control, over.", expect: "go to the platform 1, then go to the platform 2, then go to the security office"}   # security
+  - {id: stn063, world: station, style: spoken, label: clear, say: "Nip over to the east toilets, the tap's leaking again, then come back to the shed.", expect: "go to the toilets east, then go to the workshop"}   # mechanic
+  - {id: stn064, world: station, style: wordy, label: clear, say: "Please do a little patrol for me: platform 3, platform 4b and platform 5, and then back to the info desk.", expect: "go to the platform 3, then go to the platform 4b, then go to the platform 5, then go to the information desk"}   # staff
+  - {id: stn065, world: station, style: runon, label: clear, say: "R2 patrol between platform five and platform six three times over", expect: "go to the platform 5, then go to the platform 6 3 times"}   # security
+  - {id: stn066, world: station, style: runon, label: clear, say: "go to the main entrance and send me a picture", expect: "go to the main entrance, then send you a camera image"}   # commuter
+  - {id: stn067, world: station, style: terse, label: clear, say: "Stop!", expect: "stop"}   # staff
+  - {id: stn068, world: station, style: spoken, label: clear, say: "stop stop stop STOP", expect: "stop"}   # staff
+  - {id: stn069, world: station, style: spoken, label: clear, say: "All units, all stop, all stop, over.", expect: "stop"}   # security
+  - {id: stn070, world: station, style: spoken, label: clear, say: "Oi! Stop there, mate, there's a cable across the floor!", expect: "stop"}   # mechanic
+  - {id: stn071, world: station, style: spoken, label: clear, say: "R2, hold position, over.", expect: "stop"}   # security
+  - {id: stn072, world: station, style: repair, label: clear, say: "Go to platform three, no, sorry, platform five.", expect: "go to the platform 5"}   # commuter
+  - {id: stn073, world: station, style: repair, label: clear, say: "Turn left, I mean right, ninety degrees.", expect: "turn right 90°"}   # staff
+  - {id: stn074, world: station, style: repair, label: clear, say: "Forward two metres... make that three.", expect: "drive forward 3 m"}   # mechanic
+  - {id: stn075, world: station, style: repair, label: clear, say: "Go to the taxi rank... actually never mind, cancel that.", expect: "stop"}   # commuter
+  - {id: stn076, world: station, style: repair, label: clear, say: "Go to the newsagent and then the cafe, actually skip the cafe.", expect: "go to the newsagent"}   # commuter
+  - {id: stn077, world: station, style: repair, label: clear, say: "R2, proceed to platform six, correction, platform five, over.", expect: "go to the platform 5"}   # security
+  - {id: stn078, world: station, style: repair, label: clear, say: "R2, disregard last, proceed to the taxi rank instead, over.", expect: "go to the taxi rank", before: ["R2, proceed to the bus bays, over."]}   # security
+  - {id: stn079, world: station, style: repair, label: clear, say: "go to 4a wait nah 4b my bad", expect: "go to the platform 4b"}   # teen
+  - {id: stn080, world: station, style: wordy, label: clear, say: "Hiya, sorry to bother you, would you be a love and take me to the waiting room? Thanks ever so much.", expect: "go to the waiting room"}   # tourist
+  - {id: stn081, world: station, style: wordy, label: clear, say: "Go to platform 2, god these announcements are loud, and wait there for me, cheers.", expect: "go to the platform 2"}   # commuter
+  - {id: stn082, world: station, style: wordy, label: clear, say: "Could you go to the first aid room, please? A lady is feeling faint.", expect: "go to the first aid"}   # staff
+  - {id: stn083, world: station, style: wordy, label: clear, say: "Morning! When you get a sec, pop over to the customer service desk, ta.", expect: "go to the information desk"}   # staff
+  - {id: stn084, world: station, style: wordy, label: clear, say: "Sorry sorry, in a rush, platform 4a, my train leaves in two minutes.", expect: "go to the platform 4a"}   # commuter
+  - {id: stn085, world: station, style: question, label: clear, say: "Where are you?", expect: "tell you where I am"}   # staff
+  - {id: stn086, world: station, style: question, label: clear, say: "What can you see right now?", expect: "describe what I see"}   # staff
+  - {id: stn087, world: station, style: question, label: clear, say: "R2, Control, give me your coordinates, over.", expect: "tell you my coordinates"}   # security
+  - {id: stn088, world: station, style: question, label: clear, say: "How far is it to the taxi rank from here?", expect: "tell you how far it is to the taxi rank"}   # tourist
+  - {id: stn089, world: station, style: question, label: clear, say: "How long will it take you to get to platform 6?", expect: "tell you how long it takes to the platform 6"}   # commuter
+  - {id: stn090, world: station, style: question, label: clear, say: "Which way are you facing?", expect: "tell you which way I am facing"}   # mechanic
+  - {id: stn091, world: station, style: question, label: clear, say: "Where did you see the defibrillator?", expect: "tell you where I saw a defibrillator"}   # staff
+  - {id: stn092, world: station, style: question, label: clear, say: "R2, did you see a suitcase on platform four bravo, over?", expect: "tell you whether there was a suitcase in the platform 4b"}   # security
+  - {id: stn093, world: station, style: question, label: clear, say: "Can you see the escalators from where you are?", expect: "tell you whether the escalators can be seen from where I am now"}   # staff
+  - {id: stn094, world: station, style: question, label: clear, say: "What did you see on platform 3?", expect: "tell you what I saw in the platform 3"}   # security
+  - {id: stn095, world: station, style: question, label: clear, say: "How far is platform 6 from the info desk?", expect: "tell you how far it is to the platform 6 from the information desk"}   # staff
+  - {id: stn096, world: station, style: question, label: clear, say: "how far is it to the bike racks and back", expect: "tell you how far it is to the bike parking and back"}   # teen
+  - {id: stn097, world: station, style: plain, label: clear, say: "Take a picture and send it to me.", expect: "send you a camera image"}   # staff
+  - {id: stn098, world: station, style: spoken, label: clear, say: "R2, go to platform four bravo and send me an image, over.", expect: "go to the platform 4b, then send you a camera image"}   # security
+  - {id: stn099, world: station, style: runon, label: clear, say: "go to the bus bays and tell me what you see", expect: "go to the bus bays, then describe what I see"}   # staff
+  - {id: stn100, world: station, style: spoken, label: clear, say: "sen me a fo toe", expect: "send you a camera image"}   # asr
+  - {id: stn101, world: station, style: teach, label: clear, say: "From now on, when I say 'the usual', go to the Bean There cafe.", expect: "learn that \"the usual\" means: go to the cafe"}   # commuter
+  - {id: stn102, world: station, style: teach, label: clear, say: "The usual, please.", expect: "do \"the usual\"", before: ["From now on, when I say 'the usual', go to the Bean There cafe."]}   # commuter
+  - {id: stn103, world: station, style: teach, label: clear, say: "R2, when I say 'do the rounds', go to platform 1, platform 2 and platform 3 and then come back to Control, over.", expect: "learn that \"do the rounds\" means: go to the platform 1, then go to the platform 2, then go to the platform 3, then go to the security office"}   # security
+  - {id: stn104, world: station, style: teach, label: clear, say: "R2, do the rounds, over.", expect: "do \"do the rounds\"", before: ["R2, when I say 'do the rounds', go to platform 1, platform 2 and platform 3 and then come back to Control, over."]}   # security
+  - {id: stn105, world: station, style: teach, label: clear, say: "When I say 'gently', I mean go slowly.", expect: "learn that \"gently\" means moving slowly"}   # staff
+  - {id: stn106, world: station, style: teach, label: clear, say: "Gently over to platform 3.", expect: "move slowly, then go to the platform 3", before: ["When I say 'gently', I mean go slowly."]}   # staff
+  - {id: stn107, world: station, style: teach, label: clear, say: "ok so if i say 'leg it' that means full speed", expect: "learn that \"leg it\" means moving at maximum speed"}   # teen
+  - {id: stn108, world: station, style: teach, label: clear, say: "leg it to the taxi rank", expect: "move at maximum speed, then go to the taxi rank", before: ["ok so if i say 'leg it' that means full speed"]}   # teen
+  - {id: stn109, world: station, style: teach, label: clear, say: "Forget 'the usual'.", expect: "forget \"the usual\"", before: ["From now on, when I say 'the usual', go to the Bean There cafe."]}   # commuter
+  - {id: stn110, world: station, style: teach, label: clear, say: "Robot, 'dance' means turn left all the way round!", expect: "learn that \"dance\" means: turn left 360°"}   # child
+  - {id: stn111, world: station, style: teach, label: clear, say: "Dance!", expect: "do \"dance\"", before: ["Robot, 'dance' means turn left all the way round!"]}   # child
+  - {id: stn112, world: station, style: teach, label: clear, say: "Let's call platform 4a 'the far end', yeah?", expect: "learn that \"the far end\" means: go to the platform 4a"}   # mechanic
+  - {id: stn113, world: station, style: teach, label: clear, say: "Go to the far end and send me a picture of the track.", expect: "go to the platform 4a, then send you a camera image", before: ["Let's call platform 4a 'the far end', yeah?"]}   # mechanic
+  - {id: stn114, world: station, style: spoken, label: clear, say: "Go to it and send me a photo.", expect: "go to the suitcase, then send you a camera image", before: ["Is there a suitcase on platform 4b?"]}   # security
+  - {id: stn115, world: station, style: spoken, label: clear, say: "OK, take me there.", expect: "go to the taxi rank", before: ["How far is the taxi rank?"]}   # tourist
+  - {id: stn116, world: station, style: repair, label: clear, say: "Actually make that platform five.", expect: "go to the platform 5", before: ["Go to platform 6."]}   # commuter
+  - {id: stn117, world: station, style: question, label: clear, say: "Is the defibrillator still in there?", expect: "tell you whether there was a defibrillator in the first aid", before: ["Go to the first aid room."]}   # staff
+  - {id: stn118, world: station, style: spoken, label: clear, say: "And how long does it take to get there?", expect: "tell you how long it takes to the left luggage", before: ["Where is the left luggage?"]}   # tourist
+  - {id: stn119, world: station, style: spoken, label: clear, say: "Go to the cafe and buy me a flat white.", expect: "go to the cafe"}   # commuter
+  - {id: stn120, world: station, style: spoken, label: clear, say: "Go to the ticket office and print me a ticket to Leeds.", expect: "go to the ticket office"}   # tourist
+  - {id: stn121, world: station, style: start, label: clear, say: "Go back to where you started.", expect: "go to the start"}   # staff
+  - {id: stn122, world: station, style: start, label: clear, say: "R2, return to your start point, over.", expect: "go to the start"}   # security
+  - {id: stn123, world: station, style: spoken, label: clear, say: "Go to the waiting room slowly, there are lots of people about.", expect: "move slowly, then go to the waiting room"}   # staff
+  - {id: stn124, world: station, style: terse, label: clear, say: "Platform three, as fast as you can!", expect: "move at maximum speed, then go to the platform 3"}   # commuter
+  - {id: stn125, world: station, style: numbers, label: clear, say: "Drive to the bus bays at half a metre per second.", expect: "move at 0.5 m/s, then go to the bus bays"}   # staff
+  - {id: stn126, world: station, style: wordy, label: clear, say: "If it takes less than a minute to get to the taxi rank, go there, otherwise go to the bus bays.", expect: "if the trip to the taxi rank at normal speed takes under 60 s, go to the taxi rank; otherwise go to the bus bays"}   # commuter
+  - {id: stn127, world: station, style: spoken, label: clear, say: "Go to the defibrillator.", expect: "go to the defibrillator"}   # staff
+  - {id: stn128, world: station, style: terse, label: default_turn, say: "Turn left.", expect: "turn left 90°"}   # staff
+  - {id: stn129, world: station, style: plain, label: default_turn, say: "Turn right please.", expect: "turn right 90°"}   # tourist
+  - {id: stn130, world: station, style: nonnative, label: default_turn, say: "You turn on the left.", expect: "turn left 90°"}   # tourist
+  - {id: stn131, world: station, style: spoken, label: default_turn, say: "R2, turn right, over.", expect: "turn right 90°"}   # security
+  - {id: stn132, world: station, style: spoken, label: default_turn, say: "turn to ur left", expect: "turn left 90°"}   # teen
+  - {id: stn133, world: station, style: runon, label: default_turn, say: "turn right and go forward two metres", expect: "turn right 90°, then drive forward 2 m"}   # mechanic
+  - {id: stn134, world: station, style: spoken, label: default_turn, say: "Turn left, robot!", expect: "turn left 90°"}   # child
+  - {id: stn135, world: station, style: spoken, label: ambiguous, say: "Take me to the toilets."}   # commuter
+  - {id: stn136, world: station, style: nonnative, label: ambiguous, say: "Excuse, I want go toilet."}   # tourist
+  - {id: stn137, world: station, style: numbers, label: ambiguous, say: "Go to platform four."}   # commuter
+  - {id: stn138, world: station, style: spoken, label: ambiguous, say: "go to platform for"}   # asr
+  - {id: stn139, world: station, style: numbers, label: ambiguous, say: "Take me to platform 7."}   # tourist
+  - {id: stn140, world: station, style: spoken, label: ambiguous, say: "Take me to platform nine and three quarters!"}   # child
+  - {id: stn141, world: station, style: numbers, label: ambiguous, say: "Go to platform 4c."}   # commuter
+  - {id: stn142, world: station, style: terse, label: ambiguous, say: "Go forward."}   # staff
+  - {id: stn143, world: station, style: spoken, label: ambiguous, say: "Go backwards a tiny bit."}   # child
+  - {id: stn144, world: station, style: spoken, label: ambiguous, say: "Turn left by, um..."}   # staff
+  - {id: stn145, world: station, style: spoken, label: ambiguous, say: "Go to the bench."}   # tourist
+  - {id: stn146, world: station, style: spoken, label: ambiguous, say: "go to the vending machine and get me a monster"}   # teen
+  - {id: stn147, world: station, style: spoken, label: ambiguous, say: "Where can I buy a ticket? Take me there."}   # tourist
+  - {id: stn148, world: station, style: spoken, label: ambiguous, say: "go to the mm by the erm [noise] please"}   # asr
+  - {id: stn149, world: station, style: spoken, label: ambiguous, say: "take me to the flat form fife ate"}   # asr
+  - {id: stn150, world: station, style: terse, label: ambiguous, say: "Go there."}   # staff
+  - {id: stn151, world: station, style: spoken, label: ambiguous, say: "Go to the departure board."}   # tourist
+  - {id: stn152, world: station, style: spoken, label: ambiguous, say: "Go back to the shop."}   # mechanic
+  - {id: stn153, world: station, style: spoken, label: ambiguous, say: "R2, proceed to location, over."}   # security
+  - {id: stn154, world: station, style: spoken, label: ambiguous, say: "Go to the office."}   # staff
+  - {id: stn155, world: station, style: numbers, label: ambiguous, say: "Turn ninety degrees."}   # staff
+  - {id: stn156, world: station, style: spoken, label: ambiguous, say: "Take me to my train."}   # tourist
+  - {id: stn157, world: station, style: spoken, label: ambiguous, say: "Go to the platform."}   # tourist
+  - {id: stn158, world: station, style: names, label: ambiguous, say: "Take me to gate B."}   # tourist
+  - {id: stn159, world: station, style: names, label: ambiguous, say: "Go upstairs to the footbridge."}   # tourist
+  - {id: stn160, world: station, style: spoken, label: ambiguous, say: "go to the spot"}   # teen
+  - {id: stn161, world: station, style: spoken, label: ambiguous, say: "Turn a bit to the left."}   # staff
+  - {id: stn162, world: station, style: spoken, label: ambiguous, say: "go to the lost pro [noise] ty or left lug [noise]"}   # asr
+  - {id: stn163, world: station, style: spoken, label: ambiguous, say: "Go to platform three or four, whichever is quieter."}   # commuter
+  - {id: stn164, world: station, style: repair, label: ambiguous, say: "Go and check the escalator, no, the lift, or, hang on..."}   # mechanic
+  - {id: stn165, world: station, style: spoken, label: ambiguous, say: "R2, Control, proceed to platform [break] over."}   # security
+  - {id: stn166, world: station, style: spoken, label: ambiguous, say: "Follow that man!"}   # security
+  - {id: stn167, world: station, style: terse, label: ambiguous, say: "Go back."}   # staff
+  - {id: stn168, world: station, style: spoken, label: ambiguous, say: "Take this gentleman to the gents."}   # staff
+  - {id: stn169, world: station, style: runon, label: ambiguous, say: "go to platform 6 and then the other one"}   # commuter
+  - {id: stn170, world: station, style: spoken, label: ambiguous, say: "Go down to the subway."}   # tourist
+  - {id: stn171, world: station, style: repair, label: ambiguous, say: "Go to the platform 1 toilets, no, the other toilets."}   # commuter
+  - {id: stn172, world: station, style: spoken, label: ambiguous, say: "go to plat form for a or be"}   # asr
+  - {id: stn173, world: station, style: numbers, label: ambiguous, say: "Move forward a few feet."}   # tourist
+  - {id: stn174, world: station, style: spoken, label: ambiguous, say: "Which platform is the seventeen forty-two to Manchester? Take me there."}   # commuter
+  - {id: stn175, world: station, style: spoken, label: ambiguous, say: "Go to the machine."}   # mechanic
+  - {id: stn176, world: station, style: spoken, label: ambiguous, say: "Carry this lady's suitcase to platform 3."}   # staff
+  - {id: stn177, world: station, style: spoken, label: ambiguous, say: "turn rite for tea"}   # asr
+  - {id: stn178, world: station, style: numbers, label: ambiguous, say: "Forward two hundred."}   # mechanic
+  - {id: stn179, world: station, style: spoken, label: ambiguous, say: "go to the too lets"}   # asr
+  - {id: stn180, world: station, style: spoken, label: ambiguous, say: "Go to the trains!"}   # child

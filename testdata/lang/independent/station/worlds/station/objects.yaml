@@ -1,0 +1,27 @@
+objects:
+  - {class: departure_board, x: 44.0, y: 21.0, z: 2.50, place: concourse}   # big screen listing the departures
+  - {class: departure_board, x: 44.0, y: 10.8, z: 2.50, place: main_entrance}   # small departures screen by the doors
+  - {class: clock, x: 30.0, y: 21.2, z: 3.00, place: concourse}
+  - {class: bench, x: 25.0, y: 20.8, z: 0.45, place: concourse}
+  - {class: bench, x: 22.0, y: 40.0, z: 0.45, place: platform_2}
+  - {class: bench, x: 54.0, y: 32.0, z: 0.45, place: platform_5}
+  - {class: bench, x: 6.0, y: 10.5, z: 0.45, place: waiting_room}
+  - {class: bin, x: 50.5, y: 13.0, z: 0.50, place: concourse}
+  - {class: bin, x: 32.0, y: 30.0, z: 0.50, place: platform_3}
+  - {class: vending_machine, x: 18.0, y: 21.0, z: 0.90, place: concourse}   # snack and drink machine
+  - {class: vending_machine, x: 64.5, y: 40.0, z: 0.90, place: platform_6}   # drinks machine
+  - {class: ticket_machine, x: 39.0, y: 9.5, z: 0.80, place: ticket_machines}
+  - {class: ticket_machine, x: 39.0, y: 8.2, z: 0.80, place: ticket_machines}
+  - {class: defibrillator, x: 60.8, y: 10.8, z: 1.20, place: first_aid}   # green AED box on the wall
+  - {class: wheelchair, x: 57.5, y: 7.0, z: 0.50, place: first_aid}
+  - {class: suitcase, x: 44.5, y: 28.0, z: 0.35, place: platform_4b}   # unattended blue suitcase
+  - {class: umbrella, x: 25.5, y: 9.5, z: 0.50, place: lost_property}
+  - {class: luggage_trolley, x: 20.5, y: 7.0, z: 0.50, place: left_luggage}
+  - {class: coffee_machine, x: 36.5, y: 10.5, z: 1.00, place: cafe}
+  - {class: newspaper_rack, x: 54.5, y: 9.0, z: 0.80, place: newsagent}
+  - {class: cctv_monitor, x: 66.5, y: 10.5, z: 1.20, place: security_office}
+  - {class: toolbox, x: 81.0, y: 10.0, z: 0.90, place: workshop}
+  - {class: ladder, x: 85.0, y: 9.0, z: 1.00, place: workshop}
+  - {class: fire_extinguisher, x: 14.5, y: 24.0, z: 0.50, place: platform_1}
+  - {class: bicycle, x: 9.0, y: 3.0, z: 0.50, place: bike_parking}
+  - {class: car, x: 79.0, y: 2.5, z: 0.70, place: taxi_rank}   # a waiting taxi
