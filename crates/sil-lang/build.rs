@@ -24,6 +24,7 @@ const FILES: &[&str] = &[
     "questions",
     "repair",
     "sequence",
+    "stops",
     "teach",
     "words",
 ];

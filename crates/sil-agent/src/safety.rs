@@ -12,18 +12,12 @@ use sil_world::{Point, Pose, World};
 /// Words that stop the robot and cancel what is pending.
 pub const STOP_WORDS: [&str; 5] = ["stop", "halt", "cancel", "abort", "freeze"];
 
-/// Whether `text` is a stop command ("stop", "halt!", "cancel that"): at
-/// most three words, the first one of `stop_words`.
+/// Whether `text` is a stop command ("stop", "halt!", "cancel that",
+/// "whoa whoa stop stop", "STOP, she's right in front of you!"): a stop
+/// word of `stop_words` said as a clause of its own, which wins over the
+/// rest (see [`sil_lang::rules::stops`]).
 pub fn is_stop_with<S: AsRef<str>>(text: &str, stop_words: &[S]) -> bool {
-    let words: Vec<String> = text
-        .split(|c: char| !c.is_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .map(str::to_lowercase)
-        .collect();
-    words.len() <= 3
-        && words
-            .first()
-            .is_some_and(|w| stop_words.iter().any(|s| s.as_ref() == w))
+    sil_lang::rules::stops::says_stop(text, stop_words)
 }
 
 /// A speed within the robot's limits, and a note when it had to change.

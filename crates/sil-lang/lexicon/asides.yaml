@@ -4,7 +4,8 @@
 
 lists:
   cautions:
-    doc: "Words of caution or of a condition that keep a part a request depends on."
+    doc: "Words of caution or of a condition that keep a part a request depends on (and that, unread, could change the plan)."
+    public: true
     words:
       - "closed"
       - "busy"
@@ -39,6 +40,7 @@ lists:
       - "before"
   negations:
     doc: "Words that always keep a part: negations."
+    public: true
     words:
       - "not"
       - "never"
@@ -47,3 +49,44 @@ lists:
       - "without"
       - "nobody"
       - "none"
+  subjects:
+    doc: "Words that open a clause with a subject of its own (\"…, it's going to hit the door\", \"…, there are residents on the path\"): a statement, not a command to the robot."
+    words:
+      - "i"
+      - "we"
+      - "he"
+      - "she"
+      - "they"
+      - "it"
+      - "its"
+      - "there"
+      - "that"
+      - "this"
+  states:
+    doc: "Verbs after \"you\" that make a statement of it (\"you're blocking the door\"), not a command (\"you go to the kitchen\")."
+    words:
+      - "are"
+      - "were"
+      - "have"
+      - "had"
+      - "look"
+      - "seem"
+  auxiliaries:
+    doc: "Verbs that make a statement of the few words before them (\"the floor is wet\", \"my son can find you\", \"resident needs a wash\")."
+    words:
+      - "is"
+      - "are"
+      - "was"
+      - "were"
+      - "am"
+      - "has"
+      - "have"
+      - "had"
+      - "can"
+      - "could"
+      - "will"
+      - "would"
+      - "needs"
+      - "wants"
+      - "keeps"
+      - "gets"

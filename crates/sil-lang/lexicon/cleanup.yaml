@@ -17,6 +17,7 @@ disjoint:
 lists:
   fillers:
     doc: "Words that carry no meaning for a robot command."
+    public: true
     words:
       - "please"
       - "pls"
@@ -44,6 +45,7 @@ lists:
       - "alright"
   vocatives:
     doc: "Words that address the robot (\"robot, go …\", \"… please, buddy\"): dropped at either end of a clause or beside a comma, kept inside a name (\"the robot arm\")."
+    public: true
     words:
       - "robot"
       - "buddy"
@@ -78,7 +80,7 @@ lists:
       - "lastly"
       - "next"
   tags:
-    doc: "Tags after a request (\"…, okay?\", \"…, would you?\")."
+    doc: "Tags after a request (\"…, okay?\", \"…, would you?\"), thanks and radio sign-offs (\"…, ta\", \"…, how copy, over\")."
     phrases:
       - "okay"
       - "ok"
@@ -91,6 +93,20 @@ lists:
       - "can you"
       - "won't you"
       - "will not you"
+      - "over"
+      - "over and out"
+      - "out"
+      - "copy"
+      - "how copy"
+      - "do you copy"
+      - "roger"
+      - "ta"
+      - "cheers"
+      - "cheers mate"
+      - "ta mate"
+      - "thanks a lot"
+      - "thanks ever so much"
+      - "ever so much"
   frame_words:
     doc: "Words of the social frame around a request (\"I was wondering if you could possibly …\", \"would it be at all possible for you to …\", \"hey there, could you do me a favour and …\"). Never \"not\", \"say\" or \"mean\": a negation or a definition is no frame."
     words:

@@ -658,3 +658,16 @@ lists:
       - "rotation"
       - "rotations"
       - "circle"
+  wh_words:
+    doc: "Question words: an unread one makes a question of the words (\"um wait what\")."
+    words:
+      - "what"
+      - "where"
+      - "which"
+      - "who"
+      - "whom"
+      - "whose"
+      - "why"
+      - "how"
+      - "when"
+      - "whether"

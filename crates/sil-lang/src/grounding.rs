@@ -75,14 +75,18 @@ pub fn can_name(phrase: &str) -> bool {
 /// speed ("brew room" could; "please drive", "over there" and "left
 /// corner" could not).
 pub fn can_be_nickname(phrase: &str) -> bool {
-    let command: [&[&str]; 9] = [
-        FUNCTION, MOVING, TURNING, FORWARD, BACKWARD, LEFT, RIGHT, FAST, SLOW,
-    ];
     can_name(phrase)
         && normalize_name(phrase)
             .split(' ')
             .filter(|w| !w.is_empty())
-            .all(|w| w.parse::<f64>().is_err() && !command.iter().any(|list| list.contains(&w)))
+            .all(|w| w.parse::<f64>().is_err() && !FUNCTION.contains(&w) && !names_motion(w))
+}
+
+/// Whether `word` asks for a motion, a turn, a way, a side or a speed.
+pub(crate) fn names_motion(word: &str) -> bool {
+    [MOVING, TURNING, FORWARD, BACKWARD, LEFT, RIGHT, FAST, SLOW]
+        .iter()
+        .any(|list| list.contains(&word))
 }
 
 /// Words of a repetition without a number.

@@ -20,6 +20,7 @@ const FILES: &[(&str, &str)] = &[
     ("questions", include_str!("../lexicon/questions.yaml")),
     ("repair", include_str!("../lexicon/repair.yaml")),
     ("sequence", include_str!("../lexicon/sequence.yaml")),
+    ("stops", include_str!("../lexicon/stops.yaml")),
     ("teach", include_str!("../lexicon/teach.yaml")),
     ("words", include_str!("../lexicon/words.yaml")),
 ];

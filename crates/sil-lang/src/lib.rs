@@ -20,6 +20,7 @@
 //! ```
 
 mod context;
+pub mod english;
 mod ensemble;
 mod error;
 pub mod grounding;

@@ -4,14 +4,17 @@
 //! doing an inventory check, so please head to aisle B", "I know you're
 //! busy, but can you …").
 //!
-//! A sentence (or the part of one before ", so" or ", but", or a reason
-//! after "because") is an aside when it asks nothing — its first word,
+//! A sentence (or the part of one before ", so" or ", but", a reason
+//! after "because", or a statement with a subject of its own after a
+//! comma or "so": "go back six foot, you're blocking the door", "go to
+//! reception so my son can find you") is an aside when it asks nothing — its first word,
 //! past politeness and the frame of a request, opens no command and no
 //! question, and no verb of the robot's skills is in it — and carries
 //! nothing the robot could act on or must heed: no number, no name of the
 //! world or the session (a whole name: "the kids are in class" names no
 //! "Art Class"), no negation and no word of caution or of a condition ("the
-//! kitchen is closed", "careful, it's wet"). Asides are dropped when another part of the utterance is a
+//! kitchen is closed", "careful, it's wet"), and no word of motion, side
+//! or way ("turn left, I think right"). Asides are dropped when another part of the utterance is a
 //! request; an utterance of asides alone is left as it is (and asked
 //! about).
 
@@ -36,8 +39,10 @@ enum Part {
     Other,
 }
 
-/// `toks` without its asides (see the module docs).
+/// `toks` without its asides (see the module docs) and without the
+/// address of a radio call ([`radio_address`]).
 pub(crate) fn drop_asides(toks: &[Tok], ctx: &Context) -> Vec<Tok> {
+    let toks = &toks[radio_address(toks, ctx)..];
     let parts = split(toks);
     if parts.len() < 2 {
         return toks.to_vec();
@@ -58,9 +63,42 @@ pub(crate) fn drop_asides(toks: &[Tok], ctx: &Context) -> Vec<Tok> {
     out
 }
 
+/// How many tokens at the start of `toks` address a radio call: a call
+/// sign — a word of letters and digits that names no place, after "unit"
+/// or "all" or not ("R2, …", "Unit R2, …"), or "all units" — and a comma,
+/// then the caller's "this is X" up to a comma ("R2, this is Control,
+/// proceed to …"). 0 when there is none.
+fn radio_address(toks: &[Tok], ctx: &Context) -> usize {
+    let call_sign = |w: &str| {
+        w.chars().any(|c| c.is_ascii_digit())
+            && w.chars().any(|c| c.is_ascii_alphabetic())
+            && !super::places::mentions_place(&[w], ctx)
+    };
+    let words: Vec<&str> = toks.iter().map_while(Tok::word).collect();
+    let sign = match words.as_slice() {
+        [w] if call_sign(w) => 1,
+        ["unit" | "all", w] if call_sign(w) => 2,
+        ["all", "units"] => 2,
+        _ => return 0,
+    };
+    if !matches!(toks.get(sign), Some(Tok::Punct(','))) {
+        return 0;
+    }
+    let rest = &toks[sign + 1..];
+    let caller: Vec<&str> = rest.iter().map_while(Tok::word).collect();
+    let identifies = matches!(caller.as_slice(), ["this", "is", name @ ..] if (1..=2).contains(&name.len()))
+        && matches!(rest.get(caller.len()), Some(Tok::Punct(',')));
+    if identifies {
+        sign + 1 + caller.len() + 1
+    } else {
+        sign + 1
+    }
+}
+
 /// The parts of an utterance: sentences (to ".", "!", "?", ";"), each cut
 /// before ", so" and ", but" (the part before is a concession when "but"
-/// follows) and before "because".
+/// follows), before "because", and before a statement ([`states`]) after a
+/// comma or "so".
 fn split(toks: &[Tok]) -> Vec<(std::ops::Range<usize>, bool)> {
     let mut out = Vec::new();
     let mut start = 0;
@@ -70,13 +108,16 @@ fn split(toks: &[Tok]) -> Vec<(std::ops::Range<usize>, bool)> {
         let so_or_but =
             matches!(toks[i], Tok::Punct(',')) && next.is_some_and(|n| n.is("so") || n.is("but"));
         let because = i > start && toks[i].is("because");
+        let statement = i > start
+            && (matches!(toks[i], Tok::Punct(',')) || toks[i].is("so"))
+            && states(&words_of(&toks[i + 1..]));
         if end_of_sentence {
             out.push((start..i + 1, false));
             start = i + 1;
         } else if so_or_but {
             out.push((start..i, next.is_some_and(|n| n.is("but"))));
             start = i;
-        } else if because {
+        } else if because || statement {
             out.push((start..i, false));
             start = i;
         }
@@ -98,16 +139,32 @@ fn kind(part: &[Tok], concession: bool, ctx: &Context) -> Part {
     {
         body.remove(0);
     }
+    // A statement is told by its own words, before the politeness pass
+    // takes "my son can" for the frame of a request; one with a command
+    // after a comma is none ("once you're there, take a picture").
+    let commands_after_comma = body
+        .windows(2)
+        .any(|w| matches!(w[0], Tok::Punct(',')) && w[1].word().is_some_and(is_clause_start));
+    let statement =
+        !commands_after_comma && states(&body.iter().filter_map(Tok::word).collect::<Vec<_>>());
     strip_politeness(&mut body);
     let Some(first) = body.iter().find_map(Tok::word) else {
         return Part::Other;
     };
-    if is_clause_start(first) || opens_question(first) {
+    let words: Vec<&str> = body.iter().filter_map(Tok::word).collect();
+    if !statement && (is_clause_start(first) || opens_question(first)) {
         return Part::Request;
     }
-    let words: Vec<&str> = body.iter().filter_map(Tok::word).collect();
-    // "once you're there, take a picture": a request inside.
-    if words.iter().any(|w| ACTION_VERBS.contains(w)) {
+    // "once you're there, take a picture": a request inside ("so my son
+    // can find you" has a subject of its own).
+    if !statement && words.iter().any(|w| ACTION_VERBS.contains(w)) {
+        return Part::Other;
+    }
+    // "I think right" keeps a side; "I left my phone there" is a verb.
+    let motion = (0..words.len()).any(|i| {
+        crate::grounding::names_motion(words[i]) && !(i > 0 && SUBJECTS.contains(&words[i - 1]))
+    });
+    if motion {
         return Part::Other;
     }
     let not_sure = |i: usize| words.get(i + 1) == Some(&"sure");
@@ -122,6 +179,33 @@ fn kind(part: &[Tok], concession: bool, ctx: &Context) -> Part {
         Part::Other
     } else {
         Part::Aside
+    }
+}
+
+/// The words of `toks`, up to the next punctuation mark.
+fn words_of(toks: &[Tok]) -> Vec<&str> {
+    toks.iter().map_while(Tok::word).collect()
+}
+
+/// Whether `words` open a statement with a subject of its own rather than
+/// a command to the robot: a [`SUBJECTS`] word not followed by a verb of
+/// the robot's ("it's going to hit the door", but "there turn left"),
+/// "you" with a verb of [`STATES`] ("you're blocking the door"), or one to
+/// three words that are no verb of the robot's before an [`AUXILIARIES`]
+/// verb or a verb's "-ing" form ("the floor is wet", "my son can find
+/// you", "the vicar's coming").
+fn states(words: &[&str]) -> bool {
+    let verb = |w: &&str| is_clause_start(w) || ACTION_VERBS.contains(w);
+    match words {
+        [first, second, ..] if SUBJECTS.contains(first) => !verb(second),
+        ["you", second, ..] => STATES.contains(second),
+        [first, ..] if super::coverage::is_subordinator(first) => false,
+        _ => (1..words.len().min(4)).any(|k| {
+            let w = words[k];
+            let ing = w.ends_with("ing")
+                && crate::english::lookup(w).is_some_and(|e| e.verb_share() >= 0.5);
+            (AUXILIARIES.contains(&w) || ing) && !words[..k].iter().any(verb)
+        }),
     }
 }
 
@@ -181,12 +265,32 @@ mod tests {
             dropped("turn left because a visitor is waiting"),
             "turn left"
         );
+        // A statement with a subject of its own, after a comma or "so".
+        assert_eq!(
+            dropped("Go back six foot, you're blocking the door."),
+            "go back 6 foot"
+        );
+        assert_eq!(dropped("turn left so my son can find you"), "turn left");
+        assert_eq!(
+            dropped("turn left, there are residents on the path"),
+            "turn left"
+        );
+        assert_eq!(dropped("turn left, resident needs a wash."), "turn left");
+        // The address of a radio call.
+        assert_eq!(dropped("R2, turn left"), "turn left");
+        assert_eq!(dropped("Unit R2, this is Kitchen, turn left"), "turn left");
+        assert_eq!(dropped("B2, turn left"), "turn left");
+        assert_eq!(dropped("kitchen, turn left"), "kitchen turn left");
         // What the robot must heed, or may refer to, stays.
         for kept in [
             "The floor is wet. Turn left.",
             "The kitchen is nice. Go there.",
             "Don't hurry. Turn left.",
             "I'm not happy, but turn left",
+            "Go to the lab, I think it's the kitchen",
+            "Turn left, I mean right",
+            "Go to the kitchen, you go there",
+            "Once you're there, take a picture. First, go to the kitchen.",
         ] {
             assert_eq!(dropped(kept), words(&tokenize(kept, &Lexicon::new([]))));
         }

@@ -206,18 +206,22 @@ fn drop_closing_words(toks: &mut Vec<Tok>) {
     }
 }
 
-/// Drops a tag after a comma at the end ("…, okay?", "…, will you?").
+/// Drops the tags after a comma at the end ("…, okay?", "…, will you?",
+/// "…, how copy, over").
 fn drop_tag(toks: &mut Vec<Tok>) {
-    // "…, okay?", "…, will you?": a tag after a comma asks nothing.
-    for tag in TAGS {
+    // A tag after a comma asks nothing; the tags are dropped from the end
+    // while one is there.
+    while let Some(at) = TAGS.iter().find_map(|tag| {
         let n = tag.len();
         let at = toks.len().saturating_sub(n + 1);
-        if toks.len() > n + 2
+        let tagged = toks.len() > n + 2
             && matches!(toks[at], Tok::Punct(','))
-            && toks[at + 1..].iter().zip(*tag).all(|(t, w)| t.is(w))
-        {
-            toks.truncate(at);
-            break;
+            && toks[at + 1..].iter().zip(*tag).all(|(t, w)| t.is(w));
+        tagged.then_some(at)
+    }) {
+        toks.truncate(at);
+        while toks.last().is_some_and(|t| matches!(t, Tok::Punct(_))) && toks.len() > 1 {
+            toks.pop();
         }
     }
 }

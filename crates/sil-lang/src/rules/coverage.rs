@@ -4,11 +4,16 @@
 //! plan uses, a word of a place or object it names, a verb or direction of
 //! one of its skills — or skippable: function words, fillers, politeness and
 //! the social frame around a request ("I was wondering if you could …").
-//! What is left are *unread* content words. They are first tried as further
-//! clauses of a spoken run-on ("drive ahead two meters take a picture");
-//! what still cannot be read makes the interpreter doubt its reading and
-//! names the part it could not read, so that a plan never silently covers
-//! only part of what was said.
+//! What is left are *unread* words, kept only if they could change the
+//! plan ([`plan_weight`]): a number, a word of the world's names, a verb of
+//! a skill or of an action, a side or a way, or a word English uses as a
+//! noun and rarely enough to name something ("centrifuge"); a very common
+//! word or one that is no noun ("first", "ya", "forth", "let me know")
+//! cannot, and is read as part of how people talk. Unread words are first
+//! tried as further clauses of a spoken run-on ("drive ahead two meters
+//! take a picture"); what still cannot be read makes the interpreter doubt
+//! its reading and names the part it could not read, so that a plan never
+//! silently covers only part of what was said.
 
 use super::lexer::{angle_unit, distance_unit, time_unit, Tok};
 use super::words::ACTION_VERBS;
@@ -42,6 +47,7 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
     // says how long.
     let stops_only = !steps.is_empty() && steps.iter().all(|s| matches!(s, Step::Stop));
     let unchecked = unchecked_conditions(toks, ctx);
+    let vocabulary = std::cell::OnceCell::new();
     let kept_by_going_now = deadlines(toks, ctx);
     for (i, t) in toks.iter().enumerate() {
         if kept_by_going_now.contains(&i) {
@@ -135,13 +141,92 @@ pub(crate) fn unread(toks: &[Tok], steps: &[Step], ctx: &Context) -> Vec<String>
                         || (unit && !known.numbers.is_empty())
                 };
                 if !read {
-                    out.push(w.clone());
+                    let vocab = vocabulary.get_or_init(|| ctx.vocabulary());
+                    // A word that picks one place, or that goes on a name
+                    // the reading read ("the parking lot" read as "the
+                    // packing area"), changes which place is meant.
+                    let continues_name = i > 0
+                        && toks[i - 1]
+                            .word()
+                            .is_some_and(|p| known.place_words.iter().any(|k| k == p));
+                    if picks_one
+                        || continues_name
+                        || plan_weight(toks, i, vocab) >= CHANGES_THE_PLAN
+                    {
+                        out.push(w.clone());
+                    }
                 }
             }
         }
         explained_number = false;
     }
     out
+}
+
+/// Whether `w` opens a clause of time or condition ("once", "when", "if").
+pub(crate) fn is_subordinator(w: &str) -> bool {
+    SUBORDINATORS.contains(&w)
+}
+
+/// The least [`plan_weight`] of a word that could change the plan.
+const CHANGES_THE_PLAN: f32 = 0.3;
+
+/// Words before a verb of a skill that make it no command to the robot
+/// ("what it looks like").
+const SUBJECTS: &[&str] = &[
+    "i", "it", "he", "she", "they", "we", "that", "this", "what", "which", "who", "there",
+];
+
+/// Words before any other verb that make it no command to the robot: a
+/// subject ("when you get a chance"), a modal or auxiliary ("so I can
+/// check", "is starting"), the one it is for ("let me know").
+const NOT_COMMANDING: &[&str] = &[
+    "you", "can", "could", "will", "would", "may", "might", "should", "must", "shall", "is", "are",
+    "was", "were", "am", "be", "been", "being", "has", "have", "had", "do", "does", "did", "me",
+    "us", "let",
+];
+
+/// How much the unread word `toks[i]` could change the plan, in [0, 1],
+/// given the world's and session's `vocabulary` (sorted,
+/// [`Context::vocabulary`]). 1 for a word of the world's names, a verb of
+/// one of the robot's skills said as a command (not after a subject), a
+/// word of motion, side, way, speed or unit, a negation, another verb said
+/// as a command (an action the robot may not be able to do: "open the
+/// door", "and wash the dishes"), or a word that is not among the
+/// commonest English words (a name, or a misheard one). Otherwise how
+/// informative the word is (see [`crate::english`]), if English uses it as
+/// a noun at least half as often as otherwise: "printout" 1, "wave" 0.55,
+/// "chance" 0.3, "first", "forth", "ya" 0.
+pub(crate) fn plan_weight(toks: &[Tok], i: usize, vocabulary: &[String]) -> f32 {
+    let Some(w) = toks[i].word() else {
+        return 1.0;
+    };
+    let prev = toks.get(i.wrapping_sub(1)).and_then(Tok::word);
+    let after = |list: &[&str]| prev.is_some_and(|p| list.contains(&p));
+    let names_world = vocabulary.binary_search_by(|v| v.as_str().cmp(w)).is_ok();
+    if names_world
+        || (!after(SUBJECTS) && ACTION_VERBS.contains(&w))
+        || crate::grounding::names_motion(w)
+        || super::lexer::is_unit_word(w)
+        || super::asides::NEGATIONS.contains(&w)
+        || super::asides::CAUTIONS.contains(&w)
+        || WH_WORDS.contains(&w)
+    {
+        return 1.0;
+    }
+    // An adjective before a word qualifies it ("the other way"); a word
+    // that can be one, after a form of "be", says what state something is
+    // in ("if it is open").
+    let qualifies = matches!(toks.get(i + 1), Some(Tok::Word(_)));
+    let state = prev.is_some_and(|p| matches!(p, "is" | "are" | "was" | "were" | "be" | "being"));
+    match crate::english::lookup(w) {
+        None => 1.0,
+        Some(e) if e.verb_share() >= 0.5 && !after(SUBJECTS) && !after(NOT_COMMANDING) => 1.0,
+        // "the other way", "halfway to the kitchen", "if it's open".
+        Some(e) if qualifies && e.adjective_share() >= 0.5 => 1.0,
+        Some(e) if state && e.adjective_share() > 0.0 => 1.0,
+        Some(e) => (2.0 * e.noun_share()).min(1.0) * e.informativeness(),
+    }
 }
 
 /// The positions of the words of clauses of time or condition the robot

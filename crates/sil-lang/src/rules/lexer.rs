@@ -429,7 +429,9 @@ fn spelled_rest(toks: &[Tok], w: &str, mut value: f64, mut j: usize) -> (f64, us
             }
         }
     }
-    if word(j) == "point" {
+    // "two point five", and "two comma five" as people with a decimal
+    // comma say it.
+    if matches!(word(j), "point" | "comma") {
         let mut digits = String::new();
         let mut k = j + 1;
         while let Some(d) = unit_value(word(k)).filter(|d| *d < 10.0) {
@@ -464,6 +466,62 @@ fn units_in_parts(mut out: Vec<Tok>) -> Vec<Tok> {
         }
         k += 1;
     }
+    // "a full meter", "a whole turn": the unit itself.
+    let mut k = 0;
+    while k + 2 < out.len() {
+        let article = matches!(out[k].word(), Some("a" | "an" | "one"));
+        let whole = matches!(
+            out[k + 1].word(),
+            Some("full" | "whole" | "complete" | "entire")
+        );
+        if article && whole && out[k + 2].word().is_some_and(is_unit_word) {
+            out.remove(k + 1);
+        }
+        k += 1;
+    }
+    // "a metre and a quarter", "two meters and a half": a unit, then "and"
+    // and a part of it.
+    let mut k = 0;
+    while k + 3 < out.len() {
+        let whole = whole_units(&out[k]);
+        let unit = out[k + 1].word().is_some_and(is_unit_word);
+        let article = usize::from(out[k + 3].is("a"));
+        let part = match out.get(k + 3 + article) {
+            Some(Tok::Num(p)) if *p > 0.0 && *p < 1.0 => Some(*p),
+            Some(t) if t.is("half") => Some(0.5),
+            _ => None,
+        };
+        if let (Some(w), true, true, Some(p)) = (whole, unit, out[k + 2].is("and"), part) {
+            out[k] = Tok::Num(w + p);
+            out.drain(k + 2..k + 4 + article);
+        }
+        k += 1;
+    }
+    // "a metre fifty", "one metre twenty", "five foot six": a length said
+    // as metres and centimetres, or feet and inches (nothing follows the
+    // second number but the end, a mark or another word than a unit).
+    let mut k = 0;
+    while k + 2 < out.len() {
+        let whole = whole_units(&out[k]);
+        let per = match out[k + 1].word() {
+            Some("m" | "meter" | "meters" | "metre" | "metres") => 100.0,
+            Some("foot" | "feet" | "ft") => 12.0,
+            _ => 0.0,
+        };
+        let rest = match out[k + 2] {
+            Tok::Num(r) if r.fract() == 0.0 && r >= 1.0 && r < per => Some(r),
+            _ => None,
+        };
+        let ends = out.get(k + 3).is_none_or(|t| {
+            !t.word()
+                .is_some_and(|w| is_unit_word(w) || matches!(w, "times" | "time" | "x"))
+        });
+        if let (Some(w), Some(r), true) = (whole, rest, ends) {
+            out[k] = Tok::Num(w + r / per);
+            out.remove(k + 2);
+        }
+        k += 1;
+    }
     // "3/4 of a meter", "three quarters of a meter": a part of a unit.
     let mut k = 0;
     while k + 2 < out.len() {
@@ -479,6 +537,16 @@ fn units_in_parts(mut out: Vec<Tok>) -> Vec<Tok> {
         k += 1;
     }
     out
+}
+
+/// How many whole units a token before a unit says: a whole number, or 1
+/// for "a" or "an".
+fn whole_units(t: &Tok) -> Option<f64> {
+    match t {
+        Tok::Num(v) if v.fract() == 0.0 => Some(*v),
+        Tok::Word(a) if a == "a" || a == "an" => Some(1.0),
+        _ => None,
+    }
 }
 
 /// The value of one part named by a word ("half", "quarters", "thirds").
@@ -883,6 +951,22 @@ pub(crate) mod tests {
         assert_eq!(nums("turn -30 degrees"), [-30.0]);
         assert_eq!(nums("a quarter of a meter"), [0.25]);
         assert_eq!(words(&toks("a meter and a half")), "1.5 meter");
+        assert_eq!(words(&toks("a metre and a quarter")), "1.25 meter");
+        assert_eq!(words(&toks("two meters and a half")), "2.5 meters");
+        assert_eq!(
+            words(&toks("forward a metre fifty and turn")),
+            "forward 1.5 meter and turn"
+        );
+        assert_eq!(words(&toks("one metre twenty")), "1.2 meter");
+        assert_eq!(words(&toks("a full meter")), "a meter");
+        assert_eq!(nums("go back zero comma five meter"), [0.5]);
+        assert_eq!(nums("two comma five meter"), [2.5]);
+        assert_eq!(words(&toks("five foot six")), "5.5 foot");
+        assert_eq!(words(&toks("two meters 3 times")), "2 meters 3 times");
+        assert_eq!(
+            words(&toks("two meters 150 degrees")),
+            "2 meters 150 degrees"
+        );
         assert_eq!(words(&toks("turn 90° left")), "turn 90 degrees left");
         assert_eq!(words(&toks("2m then 50cm")), "2 m then 50 cm");
     }

@@ -123,6 +123,7 @@ pub(crate) mod places;
 mod questions;
 mod repair;
 pub(crate) mod sequence;
+pub mod stops;
 pub(crate) mod teach;
 mod words;
 
@@ -171,7 +172,9 @@ const MAX_RUN_ON: usize = 120;
 /// leaves words unread is tried as a spoken run-on: the longest first part
 /// that reads completely, then the rest as further clauses ("drive ahead
 /// two meters take a picture"). Words that still cannot be read make the
-/// reading doubtful: it shares its weight with a question naming them.
+/// reading doubtful: it shares its weight with a question naming them. A
+/// clause with no reading and no word that could change a plan adds no
+/// step.
 fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
     let before = p.refs.clone();
     let whole = clause::clause(c, p);
@@ -182,6 +185,13 @@ fn read_clause(c: &[Tok], p: &mut Parse<'_>) -> (Alts, Vec<String>) {
     } else {
         coverage::unread(c, best, p.ctx)
     };
+    // A clause none of whose words could change a plan ("thanks ever so
+    // much", "my bad") asks for nothing: it adds no step (an utterance of
+    // nothing else is asked about as a whole).
+    let only_words = c.iter().all(|t| matches!(t, Tok::Word(_) | Tok::Punct(_)));
+    if unreadable && left.is_empty() && only_words {
+        return (Alts::one(Vec::new()), Vec::new());
+    }
     if left.is_empty() || c.len() > MAX_RUN_ON {
         return (whole, Vec::new());
     }

@@ -38,9 +38,13 @@ pub(crate) fn repair(toks: &[Tok]) -> Repaired {
         };
         let head: Vec<Tok> = trim_punct_end(&cur[..at]).to_vec();
         let mut rest = &cur[at + len..];
+        // What may follow a marker before the repair proper: punctuation,
+        // its tail words and further markers ("uh, scratch that, …").
         while let Some(t) = rest.first() {
             if matches!(t, Tok::Punct(_)) || t.word().is_some_and(|w| MARKER_TAIL.contains(&w)) {
                 rest = &rest[1..];
+            } else if let Some(m) = MARKERS.iter().find(|m| starts_with(rest, m)) {
+                rest = &rest[m.len()..];
             } else {
                 break;
             }
@@ -74,6 +78,10 @@ fn marker(toks: &[Tok]) -> Option<(usize, usize)> {
                 continue;
             }
             if *m == ["actually"] && toks[..i].iter().all(|t| matches!(t, Tok::Punct(_))) {
+                continue;
+            }
+            // "can you make it to the lab": reaching, no repair.
+            if *m == ["make", "it"] && toks.get(i + 2).is_some_and(|t| t.is("to")) {
                 continue;
             }
             return Some((i, m.len()));
@@ -128,7 +136,10 @@ fn replace(head: &[Tok], fix: &[Tok]) -> Vec<Tok> {
             return join(&head[..i], fix);
         }
     }
-    if first.num().is_some() {
+    // "…, a meter": an amount, as a number is.
+    let a_unit = matches!(first.word(), Some("a" | "an"))
+        && fix.get(1).and_then(Tok::word).is_some_and(is_unit_word);
+    if first.num().is_some() || a_unit {
         if let Some(i) = last_of(&|t: &Tok| t.num().is_some()) {
             let fix_has_unit = fix.iter().any(|t| t.word().is_some_and(is_unit_word));
             let unit: Vec<Tok> = match head.get(i + 1) {
@@ -276,6 +287,24 @@ mod tests {
         assert_eq!(fixed("go to aisle a no aisle b"), "go to aisle b");
         assert_eq!(fixed("go to the kitchen, no, turn left"), "turn left");
         assert_eq!(fixed("go to the kitchen, no,"), "open: go to the kitchen");
+        // Other markers people use.
+        assert_eq!(
+            fixed("move back half a meter, uh, scratch that, a full meter"),
+            "move back a meter"
+        );
+        assert_eq!(
+            fixed("drive forward two meters, make it one"),
+            "drive forward 1 meters"
+        );
+        assert_eq!(
+            fixed("go to the kitchen, uh, correction, the lab"),
+            "go to the lab"
+        );
+        assert_eq!(fixed("go to aisle a wait nah aisle b"), "go to aisle b");
+        assert_eq!(
+            fixed("can you make it to the lab"),
+            "can you make it to the lab"
+        );
     }
 
     #[test]
