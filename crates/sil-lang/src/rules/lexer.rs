@@ -69,7 +69,7 @@ fn unit_value(w: &str) -> Option<f64> {
 
 /// Whether the lexer itself understands `w` as (part of) a number (such
 /// words are kept out of typo correction's reach).
-fn is_number_word(w: &str) -> bool {
+pub(crate) fn is_number_word(w: &str) -> bool {
     numbers::unit_value(w).is_some()
         || numbers::tens_value(w).is_some()
         || w == numbers::HUNDRED
@@ -648,6 +648,8 @@ pub(crate) struct Lexicon {
     by_len: Vec<Vec<String>>,
     /// Names of places, said as one word ("roboticslab"), and their words.
     joined: std::collections::HashMap<String, Vec<String>>,
+    /// Names of places, for hearing them through speech errors.
+    names: super::sounds::Names,
 }
 
 impl Lexicon {
@@ -672,6 +674,7 @@ impl Lexicon {
             words: set,
             by_len,
             joined: std::collections::HashMap::new(),
+            names: super::sounds::Names::default(),
         }
     }
 
@@ -679,6 +682,7 @@ impl Lexicon {
     /// split elsewhere ("the robotic slab", "the elevate or").
     pub(crate) fn with_names<'a>(mut self, names: impl IntoIterator<Item = &'a str>) -> Self {
         for n in names {
+            self.names.add(n);
             let lower = n.to_lowercase();
             let all: Vec<&str> = lower
                 .split(|c: char| !c.is_alphanumeric())
@@ -734,18 +738,21 @@ impl Lexicon {
     /// is no typo of "sink"), known, or nothing is close enough. Among equally
     /// close words one with the same first letter wins (people rarely mistype
     /// the first letter: "foward" is "forward", not "toward"). Never one of
-    /// [`NEVER_GUESSED`].
+    /// [`NEVER_GUESSED`]. A real English word (one the dictionary, WordNet,
+    /// knows: "freezer", "mother") is only ever corrected into a word of a
+    /// place's name, which the world needs.
     pub(crate) fn correct(&self, w: &str) -> Option<&str> {
         let n = w.chars().count();
         if n < 5 || self.contains(w) || !w.chars().all(char::is_alphabetic) {
             return None;
         }
+        let real = crate::english::lookup(w).is_some_and(|e| e.uses.iter().any(Option::is_some));
         let max_edits = if n >= 8 { 2 } else { 1 };
         let first = w.chars().next();
         let mut best: Option<(usize, &str)> = None;
         for len in n.saturating_sub(max_edits)..=(n + max_edits).min(31) {
             for cand in &self.by_len[len] {
-                if NEVER_GUESSED.contains(&cand.as_str()) {
+                if NEVER_GUESSED.contains(&cand.as_str()) || (real && !self.names.has_word(cand)) {
                     continue;
                 }
                 let d = strsim::damerau_levenshtein(w, cand);
@@ -862,6 +869,8 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
     homophones(&mut raw);
     split_homophones(&mut raw);
     resplit_names(&mut raw, lexicon);
+    let known = |w: &str| lexicon.contains(w) || crate::english::lookup(w).is_some();
+    super::sounds::restore_names(&mut raw, &lexicon.names, &known);
     let mut pieces: Vec<Tok> = raw
         .into_iter()
         .map(|t| match t {
@@ -951,13 +960,13 @@ pub(crate) mod tests {
         assert_eq!(nums("turn -30 degrees"), [-30.0]);
         assert_eq!(nums("a quarter of a meter"), [0.25]);
         assert_eq!(words(&toks("a meter and a half")), "1.5 meter");
-        assert_eq!(words(&toks("a metre and a quarter")), "1.25 meter");
+        assert_eq!(words(&toks("a metre and a quarter")), "1.25 metre");
         assert_eq!(words(&toks("two meters and a half")), "2.5 meters");
         assert_eq!(
             words(&toks("forward a metre fifty and turn")),
-            "forward 1.5 meter and turn"
+            "forward 1.5 metre and turn"
         );
-        assert_eq!(words(&toks("one metre twenty")), "1.2 meter");
+        assert_eq!(words(&toks("one metre twenty")), "1.2 metre");
         assert_eq!(words(&toks("a full meter")), "a meter");
         assert_eq!(nums("go back zero comma five meter"), [0.5]);
         assert_eq!(nums("two comma five meter"), [2.5]);

@@ -123,6 +123,7 @@ pub(crate) mod places;
 mod questions;
 mod repair;
 pub(crate) mod sequence;
+mod sounds;
 pub mod stops;
 pub(crate) mod teach;
 mod words;
