@@ -46,6 +46,13 @@ impl EnglishWord {
         }
     }
 
+    /// Whether the dictionary (WordNet) knows it as a noun, verb, adjective
+    /// or adverb; a word it does not know is a function word, an
+    /// interjection or a name ("the", "ya", "whoa").
+    pub fn in_dictionary(&self) -> bool {
+        self.uses.iter().any(Option::is_some)
+    }
+
     /// The share of its uses as a noun.
     pub fn noun_share(&self) -> f32 {
         self.share(NOUN)

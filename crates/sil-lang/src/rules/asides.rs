@@ -7,16 +7,16 @@
 //! A sentence (or the part of one before ", so" or ", but", a reason
 //! after "because", or a statement with a subject of its own after a
 //! comma or "so": "go back six foot, you're blocking the door", "go to
-//! reception so my son can find you") is an aside when it asks nothing — its first word,
-//! past politeness and the frame of a request, opens no command and no
-//! question, and no verb of the robot's skills is in it — and carries
-//! nothing the robot could act on or must heed: no number, no name of the
-//! world or the session (a whole name: "the kids are in class" names no
-//! "Art Class"), no negation and no word of caution or of a condition ("the
-//! kitchen is closed", "careful, it's wet"), and no word of motion, side
-//! or way ("turn left, I think right"). Asides are dropped when another part of the utterance is a
-//! request; an utterance of asides alone is left as it is (and asked
-//! about).
+//! reception so my son can find you") is an aside when it asks nothing —
+//! its first word, past politeness and the frame of a request, opens no
+//! command and no question, and no verb of the robot's skills is in it —
+//! and carries nothing the robot could act on or must heed: no number, no
+//! name of the world or the session (a whole name: "the kids are in class"
+//! names no "Art Class"), no negation and no word of caution or of a
+//! condition ("the kitchen is closed", "careful, it's wet"), and no word of
+//! motion, side or way ("turn left, I think right"). Asides are dropped
+//! when another part of the utterance is a request; an utterance of asides
+//! alone is left as it is (and asked about).
 
 use super::cleanup::strip_politeness;
 use super::lexer::Tok;

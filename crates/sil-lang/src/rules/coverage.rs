@@ -171,21 +171,6 @@ pub(crate) fn is_subordinator(w: &str) -> bool {
 /// The least [`plan_weight`] of a word that could change the plan.
 const CHANGES_THE_PLAN: f32 = 0.3;
 
-/// Words before a verb of a skill that make it no command to the robot
-/// ("what it looks like").
-const SUBJECTS: &[&str] = &[
-    "i", "it", "he", "she", "they", "we", "that", "this", "what", "which", "who", "there",
-];
-
-/// Words before any other verb that make it no command to the robot: a
-/// subject ("when you get a chance"), a modal or auxiliary ("so I can
-/// check", "is starting"), the one it is for ("let me know").
-const NOT_COMMANDING: &[&str] = &[
-    "you", "can", "could", "will", "would", "may", "might", "should", "must", "shall", "is", "are",
-    "was", "were", "am", "be", "been", "being", "has", "have", "had", "do", "does", "did", "me",
-    "us", "let",
-];
-
 /// How much the unread word `toks[i]` could change the plan, in [0, 1],
 /// given the world's and session's `vocabulary` (sorted,
 /// [`Context::vocabulary`]). 1 for a word of the world's names, a verb of
@@ -203,9 +188,10 @@ pub(crate) fn plan_weight(toks: &[Tok], i: usize, vocabulary: &[String]) -> f32 
     };
     let prev = toks.get(i.wrapping_sub(1)).and_then(Tok::word);
     let after = |list: &[&str]| prev.is_some_and(|p| list.contains(&p));
+    let (subject, not_commanding) = (after(VERB_SUBJECTS), after(NOT_COMMANDING));
     let names_world = vocabulary.binary_search_by(|v| v.as_str().cmp(w)).is_ok();
     if names_world
-        || (!after(SUBJECTS) && ACTION_VERBS.contains(&w))
+        || (!subject && ACTION_VERBS.contains(&w))
         || crate::grounding::names_motion(w)
         || super::lexer::is_unit_word(w)
         || super::asides::NEGATIONS.contains(&w)
@@ -218,10 +204,10 @@ pub(crate) fn plan_weight(toks: &[Tok], i: usize, vocabulary: &[String]) -> f32 
     // that can be one, after a form of "be", says what state something is
     // in ("if it is open").
     let qualifies = matches!(toks.get(i + 1), Some(Tok::Word(_)));
-    let state = prev.is_some_and(|p| matches!(p, "is" | "are" | "was" | "were" | "be" | "being"));
+    let state = after(BE_FORMS);
     match crate::english::lookup(w) {
         None => 1.0,
-        Some(e) if e.verb_share() >= 0.5 && !after(SUBJECTS) && !after(NOT_COMMANDING) => 1.0,
+        Some(e) if e.verb_share() >= 0.5 && !subject && !not_commanding => 1.0,
         // "the other way", "halfway to the kitchen", "if it's open".
         Some(e) if qualifies && e.adjective_share() >= 0.5 => 1.0,
         Some(e) if state && e.adjective_share() > 0.0 => 1.0,

@@ -450,22 +450,6 @@ fn spelled_rest(toks: &[Tok], w: &str, mut value: f64, mut j: usize) -> (f64, us
 
 /// "a meter and a half" as 1.5 meters, and "3/4 of a meter" as 0.75 meters.
 fn units_in_parts(mut out: Vec<Tok>) -> Vec<Tok> {
-    // "a meter and a half": a unit after "a", then "and a half".
-    let mut k = 0;
-    while k + 4 < out.len() {
-        let is_a = matches!(out.get(k), Some(Tok::Word(a)) if a == "a" || a == "an");
-        let unit = out.get(k + 1).and_then(Tok::word).is_some_and(is_unit_word);
-        let and_half = out.get(k + 2).is_some_and(|t| t.is("and"))
-            && out.get(k + 3).is_some_and(|t| t.is("a"))
-            && out
-                .get(k + 4)
-                .is_some_and(|t| matches!(t, Tok::Num(v) if *v == 0.5) || t.is("half"));
-        if is_a && unit && and_half {
-            out[k] = Tok::Num(1.5);
-            out.drain(k + 2..k + 5);
-        }
-        k += 1;
-    }
     // "a full meter", "a whole turn": the unit itself.
     let mut k = 0;
     while k + 2 < out.len() {
@@ -746,7 +730,7 @@ impl Lexicon {
         if n < 5 || self.contains(w) || !w.chars().all(char::is_alphabetic) {
             return None;
         }
-        let real = crate::english::lookup(w).is_some_and(|e| e.uses.iter().any(Option::is_some));
+        let real = crate::english::lookup(w).is_some_and(|e| e.in_dictionary());
         let max_edits = if n >= 8 { 2 } else { 1 };
         let first = w.chars().next();
         let mut best: Option<(usize, &str)> = None;

@@ -33,16 +33,15 @@ fn code(w: &str) -> String {
         .encode(w)
 }
 
-/// Whether `said` sounds like `name`, is another word and is spelled
-/// nearly like it: codes of at least two sounds ("a" and "eh" match
-/// nothing), and at most one edit per three letters of the name, rounded
-/// up ("rum" is
-/// "room", "big" is no "PC").
-fn sounds_like(said: &str, name: &str) -> bool {
-    said != name && strsim::damerau_levenshtein(said, name) <= name.chars().count().div_ceil(3) && {
-        let c = code(said);
-        c.len() >= 2 && c == code(name)
-    }
+/// Whether `said` (with its [`code`]) sounds like `name` (with its code),
+/// is another word and is spelled nearly like it: codes of at least two
+/// sounds ("a" and "eh" match nothing), and at most one edit per three
+/// letters of the name, rounded up ("rum" is "room", "big" is no "PC").
+fn sounds_like(said: &str, said_code: &str, name: &str, name_code: &str) -> bool {
+    said != name
+        && said_code.len() >= 2
+        && said_code == name_code
+        && strsim::damerau_levenshtein(said, name) <= name.chars().count().div_ceil(3)
 }
 
 /// Whether `w` is a number, in digits or words.
@@ -50,10 +49,17 @@ fn is_number(w: &str) -> bool {
     w.chars().all(|c| c.is_ascii_digit()) || crate::rules::lexer::is_number_word(w)
 }
 
-/// The names of the world, each as its words (lower case), for
-/// [`restore_names`].
+/// One name of the world: its words (lower case) and their [`code`]s.
+#[derive(Debug, PartialEq)]
+struct Name {
+    words: Vec<String>,
+    codes: Vec<String>,
+}
+
+/// The names of the world, for [`restore_names`]; each name's sounds are
+/// encoded once, when it is added.
 #[derive(Debug, Default)]
-pub(crate) struct Names(Vec<Vec<String>>);
+pub(crate) struct Names(Vec<Name>);
 
 impl Names {
     /// Adds a name ("Server Room" → ["server", "room"]).
@@ -64,43 +70,55 @@ impl Names {
             .filter(|w| !w.is_empty() && *w != "s")
             .map(str::to_string)
             .collect();
-        if !words.is_empty() && !self.0.contains(&words) {
-            self.0.push(words);
+        if !words.is_empty() && !self.0.iter().any(|n| n.words == words) {
+            let codes = words.iter().map(|w| code(w)).collect();
+            self.0.push(Name { words, codes });
         }
     }
 
     /// Whether `w` is a word of one of the names.
     pub(crate) fn has_word(&self, w: &str) -> bool {
-        self.0.iter().flatten().any(|n| n == w)
+        self.0.iter().flat_map(|n| &n.words).any(|n| n == w)
     }
 
     /// The one-word name two words said together sound like (rule 1).
     fn joined(&self, a: &str, b: &str) -> Option<&str> {
         let said = format!("{a}{b}");
-        if said.len() < 5 || code(&said).len() < 3 {
+        let said_code = code(&said);
+        if said.len() < 5 || said_code.len() < 3 {
             return None;
         }
         self.0
             .iter()
-            .filter(|n| n.len() == 1 && n[0] != a && n[0] != b)
-            .map(|n| n[0].as_str())
-            .find(|n| sounds_like(&said, n))
+            .filter(|n| n.words.len() == 1 && n.words[0] != a && n.words[0] != b)
+            .find(|n| sounds_like(&said, &said_code, &n.words[0], &n.codes[0]))
+            .map(|n| n.words[0].as_str())
     }
 
     /// The name word `a` or `b` was misheard for, beside the other word of
     /// the name (rule 2): (which of the two, the word).
     fn beside(&self, a: &str, b: &str) -> Option<(usize, &str)> {
-        self.0.iter().flat_map(|n| n.windows(2)).find_map(|pair| {
-            let (first, second) = (pair[0].as_str(), pair[1].as_str());
-            let numbered = second.chars().all(|c| c.is_ascii_digit()) && is_number(b);
-            // A word of another name is said as meant ("the west ward").
-            if a == first && sounds_like(b, second) && !is_number(b) && !self.has_word(b) {
-                Some((1, second))
-            } else if sounds_like(a, first) && (b == second || numbered) && !self.has_word(a) {
-                Some((0, first))
-            } else {
-                None
-            }
+        let (code_a, code_b) = (code(a), code(b));
+        self.0.iter().find_map(|n| {
+            (0..n.words.len().saturating_sub(1)).find_map(|j| {
+                let (first, second) = (n.words[j].as_str(), n.words[j + 1].as_str());
+                let numbered = second.chars().all(|c| c.is_ascii_digit()) && is_number(b);
+                // A word of another name is said as meant ("the west ward").
+                if a == first
+                    && sounds_like(b, &code_b, second, &n.codes[j + 1])
+                    && !is_number(b)
+                    && !self.has_word(b)
+                {
+                    Some((1, second))
+                } else if sounds_like(a, &code_a, first, &n.codes[j])
+                    && (b == second || numbered)
+                    && !self.has_word(a)
+                {
+                    Some((0, first))
+                } else {
+                    None
+                }
+            })
         })
     }
 
@@ -109,11 +127,14 @@ impl Names {
         if w.len() < 4 {
             return None;
         }
-        self.0
-            .iter()
-            .flatten()
-            .find(|n| n.len() >= 4 && sounds_like(w, n))
-            .map(String::as_str)
+        let said_code = code(w);
+        self.0.iter().find_map(|n| {
+            n.words
+                .iter()
+                .zip(&n.codes)
+                .find(|(word, c)| word.len() >= 4 && sounds_like(w, &said_code, word, c))
+                .map(|(word, _)| word.as_str())
+        })
     }
 }
 
@@ -128,7 +149,7 @@ pub(crate) fn restore_names(toks: &mut Vec<Tok>, names: &Names, known: &dyn Fn(&
     let grammar = |w: &str| {
         super::words::ACTION_VERBS.contains(&w)
             || is_number(w)
-            || crate::english::lookup(w).is_some_and(|e| e.uses.iter().all(Option::is_none))
+            || crate::english::lookup(w).is_some_and(|e| !e.in_dictionary())
     };
     let mut i = 0;
     while i < toks.len() {

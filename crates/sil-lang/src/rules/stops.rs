@@ -6,13 +6,14 @@
 //! A stop clause is a stop word (the agent's, configurable) that stands
 //! alone: at the start of the utterance or of a sentence, after a comma,
 //! after another stop word, or after words that only lead in (fillers,
-//! vocatives, `lead_ins` of `lexicon/stops.yaml`: "whoa", "no no"); and followed by the end, a
-//! punctuation mark, another stop word, or words that only close it
-//! (fillers, vocatives, its `tails`). Stop words inside a command are left to
-//! the parser: "go forward three meters then stop", "go to the bus stop",
-//! "stop by the kitchen", "don't stop". So is a stop clause that a further
-//! command follows ("cancel that, go to the lab"; "stop, then turn left"):
-//! a self-repair or a sequence, read as such.
+//! vocatives, the `lead_ins` of `lexicon/stops.yaml`: "whoa", "no no");
+//! and followed by the end, a punctuation mark, another stop word, or
+//! words that only close it (fillers, vocatives, its `tails`). Stop words
+//! inside a command are left to the parser: "go forward three meters then
+//! stop", "go to the bus stop", "stop by the kitchen", "don't stop". So is
+//! a stop clause that a further command follows ("cancel that, go to the
+//! lab"; "stop, then turn left"): a self-repair or a sequence, read as
+//! such.
 
 use super::cleanup::{FILLERS, VOCATIVES};
 use super::lexer::{tokenize, Lexicon, Tok};
