@@ -15,13 +15,19 @@ use sil_lang::{
 use sil_models::{Bert, ModelStore};
 use std::path::PathBuf;
 use std::process::Command;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
+
+/// One server at a time: two llama.cpp servers of two threads each on the
+/// two cores CI has starve each other (generation fell from 2 to 0.4 tokens
+/// a second, and requests ran past any timeout).
+static ONE_SERVER: Mutex<()> = Mutex::new(());
 
 /// A server this test started (stopped on drop), or one given by `SIL_LLM_URL`.
 struct Server {
     url: String,
     port: Option<u16>,
+    _alone: MutexGuard<'static, ()>,
 }
 
 fn script() -> PathBuf {
@@ -30,8 +36,15 @@ fn script() -> PathBuf {
 
 impl Server {
     fn start() -> Self {
+        let alone = ONE_SERVER
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
         if let Ok(url) = std::env::var("SIL_LLM_URL") {
-            return Self { url, port: None };
+            return Self {
+                url,
+                port: None,
+                _alone: alone,
+            };
         }
         // The model must be in the store.
         let store = ModelStore::from_env().unwrap();
@@ -65,6 +78,7 @@ impl Server {
         Self {
             url,
             port: Some(port),
+            _alone: alone,
         }
     }
 }
@@ -106,7 +120,9 @@ fn config(url: &str) -> OpenAiConfig {
         base_url: url.to_string(),
         model: "smollm2".into(),
         api_key: None,
-        timeout: Duration::from_secs(120),
+        // Bounds a hang, not speed: on 2 shared cores one schema-constrained
+        // answer of the 135M model has taken 70 s.
+        timeout: Duration::from_secs(300),
         connect_timeout: Duration::from_secs(5),
         retries: 1,
         cooldown: Duration::from_secs(30),
