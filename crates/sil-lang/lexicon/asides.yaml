@@ -62,6 +62,12 @@ lists:
       - "there"
       - "that"
       - "this"
+  predicate_openers:
+    doc: "Forms of \"be\" that open a statement whose subject was left out when a possessive follows (\"Platform 4b, please, is my train\")."
+    words: ["is", "are", "was", "were"]
+  possessives:
+    doc: "Possessive determiners (\"my train\", \"our stop\")."
+    words: ["my", "our", "your", "his", "her", "their"]
   states:
     doc: "Verbs after \"you\" that make a statement of it (\"you're blocking the door\"), not a command (\"you go to the kitchen\")."
     words:

@@ -13,6 +13,18 @@ lists:
       - "forget"
       - "stop"
       - "wait"
+  number_homophones:
+    doc: "Words a transcriber writes for a number word that sounds the same (\"won meter\", \"platform too\"): read as the number before a unit, or after a word a numbered name of the world starts with."
+    public: true
+    values:
+      - {value: 1.0, words: ["won"]}
+      - {value: 2.0, words: ["to", "too"]}
+      - {value: 4.0, words: ["for", "fore"]}
+      - {value: 8.0, words: ["ate"]}
+  spelling_alphabet:
+    doc: "The radio spelling alphabet (ICAO), with common spellings: each word is its first letter (\"platform four bravo\" is platform 4b)."
+    public: true
+    words: ["alfa", "alpha", "bravo", "charlie", "delta", "echo", "foxtrot", "golf", "hotel", "india", "juliett", "juliet", "kilo", "lima", "mike", "november", "oscar", "papa", "quebec", "romeo", "sierra", "tango", "uniform", "victor", "whiskey", "whisky", "xray", "yankee", "zulu"]
   titles:
     doc: "Titles written with a period (\"Ms.\", \"Dr.\")."
     words:

@@ -5,6 +5,7 @@
 lists:
   connectors:
     doc: "What joins the phrase and its meaning."
+    public: true
     phrases:
       - "i mean"
       - "i want you to"
@@ -122,6 +123,8 @@ lists:
       - "each time i say"
       - "next time i say"
       - "the next time i say"
+      - "when i tell you to"
+      - "whenever i tell you to"
       - "when i tell you"
       - "whenever i tell you"
   word_openers:

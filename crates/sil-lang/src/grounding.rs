@@ -89,6 +89,14 @@ pub(crate) fn names_motion(word: &str) -> bool {
         .any(|list| list.contains(&word))
 }
 
+/// Whether `word` names a way or a side to go, or a speed ("left",
+/// "back", "slowly"), not the act of moving itself.
+pub(crate) fn names_way(word: &str) -> bool {
+    [FORWARD, BACKWARD, LEFT, RIGHT, FAST, SLOW]
+        .iter()
+        .any(|list| list.contains(&word))
+}
+
 /// Words of a repetition without a number.
 const REPEATING: &[(&str, f64)] = &[("twice", 2.0), ("again", 2.0), ("thrice", 3.0)];
 

@@ -69,6 +69,46 @@ fn names_with_numbers_are_read_whole() {
     assert_eq!(got, "drive forward 2 m");
 }
 
+/// Numbered rooms and platforms, their numbers with points and letters.
+fn station_labs() -> Context {
+    Context::with_places(vec![
+        place("lab_214", "Lab 2.14", &[]),
+        place("lab_216", "Lab 2.16", &[]),
+        place("platform_1", "Platform 1", &[]),
+        place("platform_2", "Platform 2", &[]),
+        place("platform_4a", "Platform 4a", &[]),
+        place("platform_4b", "Platform 4b", &[]),
+    ])
+}
+
+#[test]
+fn numbers_of_names_said_in_pieces_are_the_names_numbers() {
+    assert_reads(
+        &[
+            (
+                "head to lab 2.14 and describe what you see",
+                "go to the lab 214, then describe what I see",
+            ),
+            ("take me to lab two one four", "go to the lab 214"),
+            ("drive to lab two point one four", "go to the lab 214"),
+            ("go to two sixteen", "go to the lab 216"),
+            (
+                "lab 2.16, after that 2.14",
+                "go to the lab 216, then go to the lab 214",
+            ),
+            ("go to platform four alpha", "go to the platform 4a"),
+            ("platform too please", "go to the platform 2"),
+            ("turn left nine tee degrees", "turn left 90°"),
+            // Numbers no name holds stay numbers.
+            (
+                "move forward 2 meters then turn 14 degrees",
+                "drive forward 2 m, then turn left 14°",
+            ),
+        ],
+        &station_labs(),
+    );
+}
+
 #[test]
 fn teaching_without_when_i_say_keeps_the_words_as_said() {
     assert_reads(

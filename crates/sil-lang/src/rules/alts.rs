@@ -60,7 +60,10 @@ impl Alts {
         Self(merged)
     }
 
-    /// Every reading of `self` followed by every reading of `next`.
+    /// Every reading of `self` followed by every reading of `next`; a trip
+    /// to the place the reading has just gone to is said once ("the
+    /// seminar room, go there"; "the dining hall? Yes, go to the dining
+    /// hall").
     pub fn then(self, next: Alts) -> Self {
         if self.is_empty() {
             return next;
@@ -72,7 +75,11 @@ impl Alts {
         for a in &self.0 {
             for b in &next.0 {
                 let mut steps = a.steps.clone();
-                steps.extend(b.steps.iter().cloned());
+                let again = matches!(
+                    (a.steps.last(), b.steps.first()),
+                    (Some(x @ Step::Navigate { .. }), Some(y)) if x == y
+                );
+                steps.extend(b.steps.iter().skip(usize::from(again)).cloned());
                 out.push(Alt {
                     steps,
                     weight: a.weight * b.weight,

@@ -145,14 +145,28 @@ fn kind(part: &[Tok], concession: bool, ctx: &Context) -> Part {
     let commands_after_comma = body
         .windows(2)
         .any(|w| matches!(w[0], Tok::Punct(',')) && w[1].word().is_some_and(is_clause_start));
-    let statement =
-        !commands_after_comma && states(&body.iter().filter_map(Tok::word).collect::<Vec<_>>());
+    // "…, is my train?" asks.
+    let question = matches!(body.last(), Some(Tok::Punct('?')));
+    let statement = !commands_after_comma
+        && !question
+        && states(&body.iter().filter_map(Tok::word).collect::<Vec<_>>());
     strip_politeness(&mut body);
     let Some(first) = body.iter().find_map(Tok::word) else {
         return Part::Other;
     };
+    // "…, I mean return to the kitchen": what the words mean, said.
+    if super::teach::CONNECTORS
+        .iter()
+        .any(|c| super::words::starts_with(&body, c))
+    {
+        return Part::Other;
+    }
     let words: Vec<&str> = body.iter().filter_map(Tok::word).collect();
-    if !statement && (is_clause_start(first) || opens_question(first)) {
+    // A terse request names its place alone: "Shower room, resident needs
+    // a wash."
+    let bare_place = super::places::names_a_place(&body, ctx)
+        && super::places::is_exact_place(&super::places::said(&body), ctx);
+    if !statement && (is_clause_start(first) || opens_question(first) || bare_place) {
         return Part::Request;
     }
     // "once you're there, take a picture": a request inside ("so my son
@@ -160,9 +174,19 @@ fn kind(part: &[Tok], concession: bool, ctx: &Context) -> Part {
     if !statement && words.iter().any(|w| ACTION_VERBS.contains(w)) {
         return Part::Other;
     }
-    // "I think right" keeps a side; "I left my phone there" is a verb.
+    // "I think right" keeps a side; "I left my phone there" is a verb; a
+    // word of motion after a noun or a determiner is a noun ("we need it
+    // for the bed move", "a turn").
+    let noun_before = |i: usize| {
+        i > 0
+            && (POSSESSIVES.contains(&words[i - 1])
+                || matches!(words[i - 1], "the" | "a" | "an" | "this" | "that")
+                || crate::english::lookup(words[i - 1]).is_some_and(|e| e.noun_share() > 0.0))
+    };
     let motion = (0..words.len()).any(|i| {
-        crate::grounding::names_motion(words[i]) && !(i > 0 && SUBJECTS.contains(&words[i - 1]))
+        crate::grounding::names_motion(words[i])
+            && !(i > 0 && SUBJECTS.contains(&words[i - 1]))
+            && !(statement && noun_before(i) && !crate::grounding::names_way(words[i]))
     });
     if motion {
         return Part::Other;
@@ -199,6 +223,7 @@ fn states(words: &[&str]) -> bool {
     match words {
         [first, second, ..] if SUBJECTS.contains(first) => !verb(second),
         ["you", second, ..] => STATES.contains(second),
+        [be, possessive, ..] if PREDICATE_OPENERS.contains(be) => POSSESSIVES.contains(possessive),
         [first, ..] if super::coverage::is_subordinator(first) => false,
         _ => (1..words.len().min(4)).any(|k| {
             let w = words[k];
@@ -276,6 +301,11 @@ mod tests {
             "turn left"
         );
         assert_eq!(dropped("turn left, resident needs a wash."), "turn left");
+        assert_eq!(
+            dropped("Kitchen please, we need it for the bed move."),
+            "kitchen please"
+        );
+        assert_eq!(dropped("Kitchen, please, is my train."), "kitchen please");
         // The address of a radio call.
         assert_eq!(dropped("R2, turn left"), "turn left");
         assert_eq!(dropped("Unit R2, this is Kitchen, turn left"), "turn left");
@@ -290,6 +320,8 @@ mod tests {
             "Go to the lab, I think it's the kitchen",
             "Turn left, I mean right",
             "Go to the kitchen, you go there",
+            "Go to the kitchen, is my bag there?",
+            "When I say tour, I mean return to the kitchen and draw a circle",
             "Once you're there, take a picture. First, go to the kitchen.",
         ] {
             assert_eq!(dropped(kept), words(&tokenize(kept, &Lexicon::new([]))));

@@ -446,6 +446,15 @@ fn going(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     if !said.is_empty() && places::is_exact_place(&words(said), p.ctx) {
         return navigate_to(said, p);
     }
+    // A room's number alone, as a room is numbered: "2.14 then 2.16", "214".
+    if let [Tok::Num(v)] = said {
+        let numbered = v.fract() != 0.0 || *v >= 100.0;
+        if let Some(name) = places::named_another_way(&words(said), p.ctx).filter(|_| numbered) {
+            return Some(Alts::one(vec![Step::Navigate {
+                to: PlaceRef::Named { name },
+            }]));
+        }
+    }
     // A bare learned name of an object, as of a place: "the bean machine".
     if let Some(object) = learned_class(&object_phrase(toks), p.ctx) {
         return Some(Alts::one(vec![Step::MoveToObject { object }]));
@@ -625,9 +634,20 @@ fn navigation(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     if dest.is_empty() || dest.iter().all(|t| t.is("back")) {
         return match verb {
             // "go there and come back": back to where this turn began.
+            // After a trip, "go back" / "head back" with no amount is the
+            // way back, as "come back" is.
             "return" | "come" if p.refs.moved => Some(Alts::one(vec![Step::Navigate {
                 to: PlaceRef::TurnStart,
             }])),
+            "go" | "head"
+                if p.refs.moved
+                    && has_any(toks, &["back"])
+                    && toks.iter().all(|t| t.num().is_none()) =>
+            {
+                Some(Alts::one(vec![Step::Navigate {
+                    to: PlaceRef::TurnStart,
+                }]))
+            }
             "return" | "come" => Some(back(Alts::weighted([
                 (
                     vec![Step::Navigate {

@@ -319,6 +319,14 @@ pub(crate) fn unresolved(steps: &[Step]) -> Vec<String> {
     out
 }
 
+/// The numbers with a decimal point written in `text` ("Lab 2.16": 2.16).
+fn decimals_in(text: &str) -> Vec<f64> {
+    text.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .filter(|w| w.contains('.'))
+        .filter_map(|w| w.trim_matches('.').parse::<f64>().ok())
+        .collect()
+}
+
 /// What a reading explains.
 #[derive(Default)]
 struct Known {
@@ -369,6 +377,13 @@ impl Known {
         if parts.len() > 1 {
             self.words.push(parts.concat());
         }
+        // "Lab 2.16": said "2.16", or put together from pieces, "216".
+        for n in super::numbered::numbers_in(&lower) {
+            let digits: String = n.chars().filter(char::is_ascii_digit).collect();
+            self.numbers.extend(digits.parse::<f64>());
+            self.words.push(n);
+        }
+        self.numbers.extend(decimals_in(&lower));
         for w in parts {
             self.list(sil_core::names::word_synonyms(w));
             // "3a" is said "three a" as well: its number and its letter.

@@ -607,6 +607,11 @@ pub(crate) fn is_unit_word(w: &str) -> bool {
 }
 
 /// The value of `w` in a list of words with values.
+/// The number a word that sounds like a number word stands for ("won": 1).
+pub(crate) fn number_homophone(w: &str) -> Option<f64> {
+    value_in(NUMBER_HOMOPHONES, w)
+}
+
 fn value_in(list: &[(&str, f64)], w: &str) -> Option<f64> {
     list.iter().find(|(u, _)| *u == w).map(|(_, v)| *v)
 }
@@ -634,6 +639,8 @@ pub(crate) struct Lexicon {
     joined: std::collections::HashMap<String, Vec<String>>,
     /// Names of places, for hearing them through speech errors.
     names: super::sounds::Names,
+    /// The numbers in names of places, for hearing them said in pieces.
+    name_numbers: super::numbered::NameNumbers,
 }
 
 impl Lexicon {
@@ -659,6 +666,7 @@ impl Lexicon {
             by_len,
             joined: std::collections::HashMap::new(),
             names: super::sounds::Names::default(),
+            name_numbers: super::numbered::NameNumbers::default(),
         }
     }
 
@@ -667,6 +675,7 @@ impl Lexicon {
     pub(crate) fn with_names<'a>(mut self, names: impl IntoIterator<Item = &'a str>) -> Self {
         for n in names {
             self.names.add(n);
+            self.name_numbers.add(n);
             let lower = n.to_lowercase();
             let all: Vec<&str> = lower
                 .split(|c: char| !c.is_alphanumeric())
@@ -723,8 +732,9 @@ impl Lexicon {
     /// close words one with the same first letter wins (people rarely mistype
     /// the first letter: "foward" is "forward", not "toward"). Never one of
     /// [`NEVER_GUESSED`]. A real English word (one the dictionary, WordNet,
-    /// knows: "freezer", "mother") is only ever corrected into a word of a
-    /// place's name, which the world needs.
+    /// knows: "freezer", "mother") is only ever corrected into another form
+    /// of a word of a place's name, which the world needs ("toilets" into
+    /// "toilet"; "train" never into "trail").
     pub(crate) fn correct(&self, w: &str) -> Option<&str> {
         let n = w.chars().count();
         if n < 5 || self.contains(w) || !w.chars().all(char::is_alphabetic) {
@@ -736,7 +746,13 @@ impl Lexicon {
         let mut best: Option<(usize, &str)> = None;
         for len in n.saturating_sub(max_edits)..=(n + max_edits).min(31) {
             for cand in &self.by_len[len] {
-                if NEVER_GUESSED.contains(&cand.as_str()) || (real && !self.names.has_word(cand)) {
+                // A real word is no typo: at most another form of a word of
+                // a name ("toilets", "robotic"), never another word ("train"
+                // is no "trail", "sending" no "vending").
+                let form = cand.starts_with(w) || w.starts_with(cand.as_str());
+                if NEVER_GUESSED.contains(&cand.as_str())
+                    || (real && !(self.names.has_word(cand) && form))
+                {
                     continue;
                 }
                 let d = strsim::damerau_levenshtein(w, cand);
@@ -781,11 +797,11 @@ fn homophones(toks: &mut [Tok]) {
             continue;
         };
         let before_unit = next.is_some_and(is_spoken_unit) && !after_number;
+        if let Some(v) = number_homophone(w).filter(|_| before_unit) {
+            *w = numbers::UNITS[v as usize].to_string();
+            continue;
+        }
         let heard = match w.as_str() {
-            "to" | "too" if before_unit => "two",
-            "for" | "fore" if before_unit => "four",
-            "won" if before_unit => "one",
-            "ate" if before_unit => "eight",
             "write" | "rite" | "wright" => "right",
             "pitcher" | "pitchur" if taken => "picture",
             "too" | "two" if next.is_some_and(|n| matches!(n, "the" | "a" | "an")) => "to",
@@ -796,12 +812,13 @@ fn homophones(toks: &mut [Tok]) {
 }
 
 /// Words a transcriber writes as two, put back: "for word" is "forward",
-/// "a head" "ahead".
+/// "back words" "backwards", "a head" "ahead".
 fn split_homophones(toks: &mut Vec<Tok>) {
     let mut i = 0;
     while i + 1 < toks.len() {
         let one = match (toks[i].word(), toks[i + 1].word()) {
             (Some("for" | "four"), Some("word" | "ward")) => Some("forward"),
+            (Some("back"), Some("words" | "word")) => Some("backwards"),
             (Some("a"), Some("head")) => Some("ahead"),
             _ => None,
         };
@@ -855,6 +872,7 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
     resplit_names(&mut raw, lexicon);
     let known = |w: &str| lexicon.contains(w) || crate::english::lookup(w).is_some();
     super::sounds::restore_names(&mut raw, &lexicon.names, &known);
+    super::sounds::restore_split_numbers(&mut raw);
     let mut pieces: Vec<Tok> = raw
         .into_iter()
         .map(|t| match t {
@@ -895,7 +913,9 @@ pub(crate) fn tokenize(text: &str, lexicon: &Lexicon) -> Vec<Tok> {
             None => i += 1,
         }
     }
-    fold_numbers(pieces)
+    let mut toks = fold_numbers(pieces);
+    super::numbered::join_name_numbers(&mut toks, &lexicon.name_numbers);
+    toks
 }
 
 #[cfg(test)]
@@ -914,6 +934,18 @@ pub(crate) mod tests {
 
     fn nums(s: &str) -> Vec<f64> {
         toks(s).iter().filter_map(Tok::num).collect()
+    }
+
+    #[test]
+    fn a_real_word_is_corrected_only_into_another_form_of_a_name() {
+        let lexicon = Lexicon::new(["toilet", "paper", "trail", "vending", "machine"])
+            .with_names(["Toilet", "Paper Trail", "Vending machine"]);
+        let said = |s: &str| words(&tokenize(s, &lexicon));
+        assert_eq!(said("is my train"), "is my train");
+        assert_eq!(said("the sending machine"), "the sending machine");
+        assert_eq!(said("go to the toilets"), "go to the toilet");
+        // A word that is no English word is still a typo.
+        assert_eq!(said("go to the toilett"), "go to the toilet");
     }
 
     #[test]

@@ -44,7 +44,10 @@
 //! context's names — never into a word that withdraws or stops a command,
 //! "sorry", "stop", "wait"; a place's name a transcriber split elsewhere put
 //! back, "the robotic slab", "the elevate or"; "take a pitcher", "for word";
-//! "two oh four" as 204) → `repair.rs` (self-repairs:
+//! "two oh four" as 204; a number word split in two by its sound, "nine
+//! tee" as ninety; `numbered.rs`: the number of a numbered name said in
+//! pieces, "two fourteen", "two one six", "four bravo", "platform won",
+//! put together where the world has that number) → `repair.rs` (self-repairs:
 //! "turn left, no, right", a hesitation between commas "go to the gents,
 //! er, the ladies", "turn left, wait, no, right"; the words after the marker
 //! replace the part of the same kind; nothing after it makes a question;
@@ -118,6 +121,7 @@ mod coverage;
 pub(crate) mod digits;
 pub(crate) mod lexer;
 mod motion;
+mod numbered;
 pub(crate) mod objects;
 pub(crate) mod places;
 mod questions;

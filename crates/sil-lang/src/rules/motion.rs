@@ -407,6 +407,8 @@ const SPEED_PHRASES: &[(&[&str], Speed)] = &[
     (&["slow", "speed"], Speed::Slow),
     (&["low", "speed"], Speed::Slow),
     (&["slowly"], Speed::Slow),
+    (&["slow", "down"], Speed::Slow),
+    (&["slow"], Speed::Slow),
     (&["carefully"], Speed::Slow),
     (&["gently"], Speed::Slow),
     (&["quickly"], Speed::Max),

@@ -97,9 +97,13 @@ fn matches_exactly(toks: &[Tok], table: &[&[&str]]) -> bool {
 }
 
 /// The noun phrase of a place: leading articles/prepositions and trailing
-/// punctuation removed.
+/// punctuation removed, and a last word that orders or times the trip
+/// ("the kitchenette first", "the lab now").
 pub(crate) fn phrase(toks: &[Tok]) -> &[Tok] {
-    trim_trailing(trim_leading(toks, LEADERS), &["please", "again", "now"])
+    trim_trailing(
+        trim_leading(toks, LEADERS),
+        &["please", "again", "now", "first"],
+    )
 }
 
 /// Whether a phrase names one of the world's places well: its best
@@ -158,9 +162,13 @@ pub(crate) fn resolve(toks: &[Tok], ctx: &Context, refs: &Referents) -> Vec<(Pla
         };
     }
     if is_deictic(toks) {
+        // "… then go back there": back is where the robot is not by then.
+        let back = toks.iter().any(|t| t.is("back")) && refs.moved;
+        let skip = usize::from(back && refs.recent.first().is_some_and(|k| refs.fresh.contains(k)));
         let mut out: Vec<(PlaceRef, f64)> = refs
             .candidates()
             .into_iter()
+            .skip(skip)
             .take(3)
             .map(|(k, w)| {
                 (

@@ -178,9 +178,70 @@ pub(crate) fn restore_names(toks: &mut Vec<Tok>, names: &Names, known: &dyn Fn(&
     }
 }
 
+/// A number word a transcriber split in two, put back by its sound: "nine
+/// tee" is ninety, "four teen" fourteen. Only after a number word (so
+/// "for tea" stays), never with a function word ("nine to five"), and only
+/// into a tens or a teen.
+pub(crate) fn restore_split_numbers(toks: &mut Vec<Tok>) {
+    use sil_core::numbers::{TENS, UNITS};
+    let whole: Vec<(&str, String)> = TENS
+        .iter()
+        .chain(&UNITS[13..])
+        .filter(|w| !w.is_empty())
+        .map(|w| (*w, code(w)))
+        .collect();
+    let mut i = 0;
+    while i + 1 < toks.len() {
+        let (Some(a), Some(b)) = (toks[i].word(), toks[i + 1].word()) else {
+            i += 1;
+            continue;
+        };
+        let said = format!("{a}{b}");
+        let said_code = code(&said);
+        // "nine to five" is a range: no function word, number or a word
+        // that stands for one.
+        let piece = b.len() <= 4
+            && !is_number(b)
+            && crate::rules::lexer::number_homophone(b).is_none()
+            && crate::english::lookup(b).is_none_or(|e| e.in_dictionary());
+        let joined = (sil_core::numbers::unit_value(a).is_some() && piece)
+            .then(|| {
+                whole
+                    .iter()
+                    .find(|(w, c)| *w == said || sounds_like(&said, &said_code, w, c))
+            })
+            .flatten();
+        match joined {
+            Some((w, _)) => {
+                let w = (*w).to_string();
+                toks.splice(i..i + 2, [Tok::Word(w)]);
+            }
+            None => i += 1,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn number_words_split_in_two_are_put_back() {
+        let put_back = |s: &str| {
+            let mut t: Vec<Tok> = s.split(' ').map(|w| Tok::Word(w.into())).collect();
+            restore_split_numbers(&mut t);
+            t.iter().filter_map(Tok::word).collect::<Vec<_>>().join(" ")
+        };
+        assert_eq!(
+            put_back("turn right nine tee degrees"),
+            "turn right ninety degrees"
+        );
+        assert_eq!(put_back("four teen meters"), "fourteen meters");
+        assert_eq!(put_back("six tee"), "sixty");
+        // Not after a word that is no number, nor into a unit's word.
+        assert_eq!(put_back("go for tea"), "go for tea");
+        assert_eq!(put_back("nine to five"), "nine to five");
+    }
 
     fn heard(text: &str, names: &[&str]) -> String {
         let mut n = Names::default();

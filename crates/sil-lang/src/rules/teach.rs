@@ -221,6 +221,9 @@ pub(crate) fn teaching(toks: &[Tok], p: &mut Parse<'_>) -> Option<Alts> {
     if phrase.is_empty() || phrase.len() > MAX_TEXT {
         return Some(Alts::one(clarify(Slot::Intent, toks)));
     }
+    // "…, I want you to go slowly": the connector as a whole, then what
+    // is left of one.
+    let meaning = strip_connector(meaning);
     let meaning = trim_leading(
         meaning,
         &["that", "it", "means", "mean", "to", "you", "should", "i"],

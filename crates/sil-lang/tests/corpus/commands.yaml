@@ -133,7 +133,7 @@ cases:
   - {say: "go back there", ctx: after_lab_then_kitchen, plan: "go to the robotics lab"}
   - {say: "go there", plan: "go to \"there\""}
   - {say: "go to that room", plan: "go to \"that room\""}
-  - {say: "go to the kitchen and then go to the lab and then go back there", plan: "go to the kitchen, then go to the robotics lab, then go to the robotics lab"}
+  - {say: "go to the kitchen and then go to the lab and then go back there", plan: "go to the kitchen, then go to the robotics lab, then go to the kitchen"}
   # Sequences.
   - {say: "go to the lab, then turn left", plan: "go to the robotics lab, then turn left 90°"}
   - {say: "go to the kitchen and then turn right", plan: "go to the kitchen, then turn right 90°"}
