@@ -63,7 +63,9 @@ mod state;
 mod store;
 mod timing;
 
-pub use agent::{task_type, Agent, AgentParts, TurnReport, READINESS_LIMIT, READINESS_STEP};
+pub use agent::{
+    task_type, Agent, AgentParts, AskBasis, Thresholds, TurnReport, READINESS_LIMIT, READINESS_STEP,
+};
 pub use config::{AgentConfig, Variant};
 pub use context::{build_context, places_of, ContextInputs};
 pub use error::{Error, Refusal, Result};

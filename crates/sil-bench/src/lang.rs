@@ -221,9 +221,58 @@ fn turn(side: Side, angle_deg: f64) -> Step {
     }
 }
 
+/// A share as the reports write it ("12.5 %"; "–" for none).
+pub fn percent(v: f64) -> String {
+    if v.is_nan() {
+        "–".into()
+    } else {
+        format!("{:.1} %", v * 100.0)
+    }
+}
+
 /// The canonical paraphrase of `plan`.
 pub fn canonical_words(plan: &Plan) -> String {
     Plan::new(canonical(&plan.steps)).paraphrase()
+}
+
+/// Whether the reading `got` (a canonical paraphrase) is the expected one:
+/// the same words, or the same once each taught phrase is written as the
+/// agent matches it (`sil_core::names::normalize_name`: case, articles,
+/// possessives) — "the usual" and "usual" are one alias to the robot, so
+/// a writer's article decides nothing.
+pub fn reads_as(got: Option<&str>, expect: Option<&str>) -> bool {
+    match (got, expect) {
+        (Some(g), Some(e)) => g == e || taught_phrases_matched(g) == taught_phrases_matched(e),
+        _ => false,
+    }
+}
+
+/// `text` with the quoted phrase after each `learn that`, `forget` and
+/// `do` normalised as names are.
+fn taught_phrases_matched(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(q) = rest.find('"') {
+        let (before, after) = rest.split_at(q + 1);
+        out.push_str(before);
+        let Some(end) = after.find('"') else {
+            rest = after;
+            break;
+        };
+        let phrase = &after[..end];
+        let taught = ["learn that \"", "forget \"", "do \""]
+            .iter()
+            .any(|lead| before.ends_with(lead));
+        if taught {
+            out.push_str(&sil_core::names::normalize_name(phrase));
+        } else {
+            out.push_str(phrase);
+        }
+        out.push('"');
+        rest = &after[end + 1..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// What the agent did with one item.
@@ -248,6 +297,9 @@ pub struct ItemResult {
     pub resolved: bool,
     /// U of the turn (the agent's effective uncertainty), if it interpreted.
     pub u: Option<f32>,
+    /// What the turn's decision to ask rested on, if it interpreted (to
+    /// replay it at other thresholds: [`crate::calibrate`]).
+    pub ask: Option<sil_agent::AskBasis>,
     /// Everything the agent said.
     pub said: Vec<String>,
     /// Why the item could not run, if it could not.
@@ -306,7 +358,7 @@ fn llm_item(
         return None;
     }
     let by_llm = |by: &str| by == llm_name;
-    let right = |p: &Plan| Some(canonical_words(p)) == *expect;
+    let right = |p: &Plan| reads_as(Some(&canonical_words(p)), expect.as_deref());
     let llm: Vec<&Plan> = interp
         .members
         .iter()
@@ -336,6 +388,24 @@ fn llm_item(
 }
 
 impl ItemResult {
+    /// The result of an item before it ran: nothing got, asked or done.
+    pub fn empty(item: LangItem) -> Self {
+        Self {
+            item,
+            got: None,
+            exact: false,
+            asked: false,
+            executed: false,
+            offered: false,
+            resolved: false,
+            u: None,
+            ask: None,
+            said: Vec::new(),
+            error: None,
+            llm: None,
+        }
+    }
+
     /// Held back: asked, or acted on nothing (said it could not understand).
     pub fn held(&self) -> bool {
         self.asked || !self.executed
@@ -536,19 +606,7 @@ pub fn run_item(
     config: AgentConfig,
 ) -> ItemResult {
     let seed = config.seed;
-    let mut result = ItemResult {
-        item: item.clone(),
-        got: None,
-        exact: false,
-        asked: false,
-        executed: false,
-        offered: false,
-        resolved: false,
-        u: None,
-        said: Vec::new(),
-        error: None,
-        llm: None,
-    };
+    let mut result = ItemResult::empty(item.clone());
     let agent = Agent::new(AgentParts {
         world: world.clone(),
         robot: Box::new(SimulatedRobot::new(world, seed)),
@@ -578,14 +636,15 @@ pub fn run_item(
         _ => {}
     });
     result.u = u;
+    result.ask = r.ask_basis;
     result.asked = r.asked;
     result.executed = r.plan.is_some() && !r.asked;
     result.got = r.reading.as_ref().map(canonical_words);
-    result.exact = result.got.is_some() && result.got == item.expect;
+    result.exact = reads_as(result.got.as_deref(), item.expect.as_deref());
     result.said = r.said;
     let offered = plans
         .iter()
-        .position(|p| Some(canonical_words(p)) == item.expect)
+        .position(|p| reads_as(Some(&canonical_words(p)), item.expect.as_deref()))
         .filter(|_| r.asked);
     result.offered = offered.is_some();
     if let Some(interp) = &r.interpretation {
@@ -602,7 +661,10 @@ pub fn run_item(
         let answer = agent.turn(&(i + 1).to_string(), &mut |_: Event| {});
         result.resolved = !answer.asked
             && answer.plan.is_some()
-            && answer.reading.as_ref().map(canonical_words) == item.expect;
+            && reads_as(
+                answer.reading.as_ref().map(canonical_words).as_deref(),
+                item.expect.as_deref(),
+            );
     }
     // The agent's own "something went wrong on my side" is an internal error.
     result.error = result
@@ -627,6 +689,29 @@ mod tests {
             },
         ]);
         assert_eq!(canonical_words(&p), "turn right 30°, then turn left 180°");
+    }
+
+    #[test]
+    fn a_taught_phrase_compares_as_the_agent_matches_it() {
+        let yes = |g: &str, e: &str| reads_as(Some(g), Some(e));
+        assert!(yes(
+            "learn that \"usual\" means: go to the cafe",
+            "learn that \"the usual\" means: go to the cafe"
+        ));
+        assert!(yes("do \"usual\"", "do \"The Usual\""));
+        assert!(yes("forget \"fishbowl\"", "forget \"the fishbowl\""));
+        // Other words, other quotes and other places still count.
+        assert!(!yes("do \"usual\"", "do \"usual run\""));
+        assert!(!yes(
+            "learn that \"to hurry\" means moving at maximum speed",
+            "learn that \"hurry\" means moving at maximum speed"
+        ));
+        assert!(!yes(
+            "ask you what to do (\"the lab\")",
+            "ask you what to do (\"lab\")"
+        ));
+        assert!(!yes("go to the kitchen", "go to the kitchenette"));
+        assert!(!reads_as(None, Some("go to the kitchen")));
     }
 
     #[test]

@@ -4,6 +4,7 @@
 //! trajectory and the world's places — never against what the agent says
 //! about itself.
 
+pub mod calibrate;
 pub mod checks;
 pub mod deployment;
 mod error;

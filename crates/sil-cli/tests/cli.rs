@@ -647,21 +647,13 @@ fn bench_lang_scores_a_labelled_set_and_refuses_a_bad_one_by_item() {
     )
     .unwrap();
     let out_dir = home.path().join("lang");
-    let out = sil(
-        &[
-            "bench",
-            "lang",
-            "--file",
-            set.to_str().unwrap(),
-            "--jobs",
-            "1",
-            "--out",
-            out_dir.to_str().unwrap(),
-        ],
-        b"",
-        home.path(),
-    );
-    assert_ok(&out);
+    let bench_lang = |files: &[&std::path::Path]| {
+        let mut args = vec!["bench", "lang", "--file"];
+        args.extend(files.iter().map(|f| f.to_str().unwrap()));
+        args.extend(["--jobs", "1", "--out", out_dir.to_str().unwrap()]);
+        assert_ok(&sil(&args, b"", home.path()));
+    };
+    bench_lang(&[&set]);
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out_dir.join("lang.json")).unwrap()).unwrap();
     let m = &report["sets"][0]["metrics"];
@@ -671,6 +663,31 @@ fn bench_lang_scores_a_labelled_set_and_refuses_a_bad_one_by_item() {
     assert_eq!(m["ambiguous_asked"], 1.0, "{report}");
     let md = std::fs::read_to_string(out_dir.join("lang.md")).unwrap();
     assert!(md.contains("ROC AUC of U") && md.contains("None."), "{md}");
+    // Each turn's ask basis is kept, and sets of two writers are
+    // calibrated over: the project's and an independent one.
+    assert!(
+        report["sets"][0]["items"][0]["ask"]["rho"].is_number(),
+        "{report}"
+    );
+    let other = home.path().join("independent/other");
+    std::fs::create_dir_all(&other).unwrap();
+    let other_set = other.join("other.yaml");
+    std::fs::write(
+        &other_set,
+        "items:\n\
+         - {id: d, label: clear, say: \"turn right\", expect: \"turn right 90°\"}\n\
+         - {id: e, label: ambiguous, say: \"go to the office\"}\n",
+    )
+    .unwrap();
+    bench_lang(&[&set, &other_set]);
+    let md = std::fs::read_to_string(out_dir.join("lang.md")).unwrap();
+    assert!(
+        md.contains("thresholds calibrated over 2 writers")
+            && md.contains("| other | 2 |")
+            && md.contains("| project | 3 |")
+            && md.contains("Chosen on every writer"),
+        "{md}"
+    );
     // A misspelt key is an error naming the item.
     std::fs::write(
         &set,

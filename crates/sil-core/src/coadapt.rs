@@ -194,7 +194,12 @@ impl SharedBeliefs {
     /// above `ask_above`, both thresholds moved by the person's ask
     /// readiness `r` (0: as configured; > 0 asks more readily, < 0 less).
     pub fn is_misaligned(&self, u: f32, r: f32) -> bool {
-        self.turn_alignment(u) < self.config.tau_mis + r || clamp_unit(u) > self.ask_above(r)
+        self.turn_alignment(u) < self.tau_mis(r) || clamp_unit(u) > self.ask_above(r)
+    }
+
+    /// The ρ below which a person with ask readiness `r` is asked.
+    pub fn tau_mis(&self, r: f32) -> f32 {
+        self.config.tau_mis + r
     }
 
     /// The U above which a person with ask readiness `r` is asked even

@@ -84,31 +84,126 @@ pub(super) fn belief_metrics(u: &Understood, beliefs: &SharedBeliefs) -> BeliefM
     }
 }
 
+/// The thresholds of asking: U and ρ (the beliefs', moved by the
+/// person's ask readiness) and the place doubt of the [`Policy`].
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Thresholds {
+    /// U above which a turn asks.
+    pub ask_above: f32,
+    /// ρ below which a turn asks.
+    pub tau_mis: f32,
+    /// The interpreter's probability of its reading below which the
+    /// reading is in doubt.
+    pub min_reading_probability: f32,
+    /// The share of members that read another place at which the place is
+    /// in doubt.
+    pub place_disagreement: f32,
+}
+
+impl Thresholds {
+    /// The thresholds in force for a person with ask readiness `r`.
+    pub fn of(beliefs: &SharedBeliefs, policy: &Policy, r: f32) -> Self {
+        Self {
+            ask_above: beliefs.ask_above(r),
+            tau_mis: beliefs.tau_mis(r),
+            min_reading_probability: policy.min_reading_probability,
+            place_disagreement: policy.place_disagreement,
+        }
+    }
+}
+
+/// What a turn's question rests on, for calibrating the thresholds of
+/// asking offline (`sil bench lang` replays it at other thresholds): the
+/// turn asks when [`AskBasis::asks`] says so at the thresholds in force.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct AskBasis {
+    /// U of the turn's interpretation.
+    pub u: f32,
+    /// ρ of the turn.
+    pub rho: f32,
+    /// The reading cannot run as it is (an unknown place, a step that asks).
+    pub unclear: bool,
+    /// The interpreter's probability of the consensus reading.
+    pub reading_probability: f32,
+    /// The share of members that read another place than the consensus.
+    pub place_disagreement: f32,
+    /// The reading goes to a named place.
+    pub has_places: bool,
+    /// Readings that can run could be offered.
+    pub offers_readings: bool,
+    /// Places could be offered for a place in doubt.
+    pub offers_places: bool,
+    /// Only U decides among the thresholds of the beliefs (a person who
+    /// moved on from "just to be sure" is not asked again for a low ρ).
+    pub u_only: bool,
+    /// A learned nickname was said that the reading does not follow: asked
+    /// about whatever the thresholds.
+    pub doubted_nickname: bool,
+}
+
+impl AskBasis {
+    /// Whether the reading's place is in doubt, and whether it is in doubt
+    /// at all, at `t`.
+    fn doubt(&self, t: &Thresholds) -> (bool, bool) {
+        let in_doubt = self.place_disagreement >= t.place_disagreement
+            || self.reading_probability < t.min_reading_probability;
+        (
+            in_doubt,
+            in_doubt && (self.place_disagreement > 0.0 || self.has_places),
+        )
+    }
+
+    /// Whether the turn asks at thresholds `t` (clarification on): the
+    /// reading is unclear, or there is something to offer and the reading
+    /// is in doubt or the beliefs are misaligned.
+    pub fn asks(&self, t: &Thresholds) -> bool {
+        let (in_doubt, place_doubt) = self.doubt(t);
+        let can_offer = if place_doubt {
+            self.offers_places
+        } else {
+            self.offers_readings
+        };
+        let u = sil_core::clamp_unit(self.u);
+        let misaligned = u > t.ask_above || (!self.u_only && self.rho < t.tau_mis);
+        self.doubted_nickname || self.unclear || (can_offer && (in_doubt || misaligned))
+    }
+}
+
+/// The basis of the decision about `u`.
+pub(super) fn ask_basis(u: &Understood, beliefs: &SharedBeliefs, policy: &Policy) -> AskBasis {
+    let interp = &u.heard.interp;
+    let consensus_member = interp.members.get(interp.consensus_index);
+    AskBasis {
+        u: interp.u,
+        rho: beliefs.turn_alignment(interp.u),
+        unclear: matches!(u.verdict, Verdict::Clarify { .. }),
+        reading_probability: consensus_member.map_or(1.0, |m| m.score.min(0.0).exp()),
+        place_disagreement: place_disagreement(interp),
+        has_places: places_of(&u.reading.plan)
+            .iter()
+            .any(|p| matches!(p, PlaceRef::Named { .. })),
+        offers_readings: !offers(u, false).is_empty(),
+        offers_places: !offers(u, true).is_empty(),
+        // A person who moved on from a "just to be sure" to a new command
+        // did not object: the low alignment alone does not ask again (it
+        // would, every turn, since only acting lets ρ recover).
+        u_only: u.moved_on,
+        doubted_nickname: u.doubted_nickname.is_some() && policy.clarify,
+    }
+}
+
 /// Acts, confirms or asks: asks when the reading is unclear, the beliefs
 /// are misaligned (ρ below τ_mis or U above the person's cut-off), or the
 /// reading's place is in doubt; confirms a risky plan; acts otherwise.
 pub(super) fn decide(u: &Understood, beliefs: &SharedBeliefs, policy: &Policy) -> Decision {
     let interp = &u.heard.interp;
     let u_raw = interp.u;
-    let ask_above = beliefs.ask_above(u.readiness);
-    // A person who moved on from a "just to be sure" to a new command did
-    // not object: the low alignment alone does not ask again (it would,
-    // every turn, since only acting lets ρ recover).
-    let misaligned = if u.moved_on {
-        u_raw > ask_above
-    } else {
-        beliefs.is_misaligned(u_raw, u.readiness)
-    };
-    let unclear = matches!(u.verdict, Verdict::Clarify { .. });
+    let thresholds = Thresholds::of(beliefs, policy, u.readiness);
+    let basis = ask_basis(u, beliefs, policy);
+    let unclear = basis.unclear;
+    let (in_doubt, place_doubt) = basis.doubt(&thresholds);
+    let offered = offers(u, place_doubt);
     let consensus_member = interp.members.get(interp.consensus_index);
-    let reading_p = consensus_member.map_or(1.0, |m| m.score.min(0.0).exp());
-    let has_places = places_of(&u.reading.plan)
-        .iter()
-        .any(|p| matches!(p, PlaceRef::Named { .. }));
-    let disagreement = place_disagreement(interp);
-    let in_doubt =
-        disagreement >= policy.place_disagreement || reading_p < policy.min_reading_probability;
-    let place_doubt = in_doubt && (disagreement > 0.0 || has_places);
     // A learned nickname said, that the reading does not follow (a trusted
     // one leads every interpreter there; one to be confirmed, or that is a
     // name of another place of the map, does not): its place is offered
@@ -125,36 +220,34 @@ pub(super) fn decide(u: &Understood, beliefs: &SharedBeliefs, policy: &Policy) -
             return Decision::Act(chosen.clone());
         }
     }
-    if policy.clarify && (unclear || misaligned || in_doubt) {
+    if policy.clarify && basis.asks(&thresholds) {
         let unread = consensus_member
             .map(|m| m.unread.join(" "))
             .unwrap_or_default();
-        let offered = offers(u, place_doubt);
-        // With nothing to offer, a clear reading runs after all.
-        if unclear || !offered.is_empty() {
-            let about = match &u.verdict {
-                Verdict::Clarify { about, .. } => about.clone(),
-                _ if !unread.is_empty() => unread.clone(),
-                _ => u.heard.text.clone(),
-            };
-            let source = if place_doubt {
-                "destination".to_string()
-            } else {
-                uncertainty_source(&u.heard)
-            };
-            let only_misaligned = !unclear && !in_doubt && unread.is_empty() && u_raw <= ask_above;
-            return Decision::Ask(Ask {
-                topic: Topic::Reading(Doubt {
-                    about,
-                    unread,
-                    unclear,
-                    place_doubt,
-                    source,
-                    only_misaligned,
-                }),
-                offered,
-            });
-        }
+        // With nothing to offer, a clear reading runs after all (`AskBasis::asks`).
+        let about = match &u.verdict {
+            Verdict::Clarify { about, .. } => about.clone(),
+            _ if !unread.is_empty() => unread.clone(),
+            _ => u.heard.text.clone(),
+        };
+        let source = if place_doubt {
+            "destination".to_string()
+        } else {
+            uncertainty_source(&u.heard)
+        };
+        let only_misaligned =
+            !unclear && !in_doubt && unread.is_empty() && u_raw <= thresholds.ask_above;
+        return Decision::Ask(Ask {
+            topic: Topic::Reading(Doubt {
+                about,
+                unread,
+                unclear,
+                place_doubt,
+                source,
+                only_misaligned,
+            }),
+            offered,
+        });
     }
     if let Verdict::Confirm(risk) = &u.verdict {
         return Decision::Confirm {

@@ -15,7 +15,7 @@ use sil_lang::Utterance;
 /// What the gates made of an utterance.
 pub(super) enum Intake {
     /// The turn ends here with this report.
-    Done(TurnReport),
+    Done(Box<TurnReport>),
     /// The command to understand (a correction's own words, for one).
     Command(String),
 }
@@ -25,19 +25,19 @@ impl Agent {
     pub(super) fn intake(&mut self, text: &str, sink: &mut dyn EventSink) -> Result<Intake> {
         let trimmed = text.trim();
         if trimmed.is_empty() {
-            return Ok(Intake::Done(Self::only_said(
+            return Ok(Intake::Done(Box::new(Self::only_said(
                 sink,
                 "I didn't hear a command. Try, for example, \"go to the kitchen\".",
-            )));
+            ))));
         }
         if let Err(e) = Utterance::new(trimmed) {
-            return Ok(Intake::Done(Self::only_said(
+            return Ok(Intake::Done(Box::new(Self::only_said(
                 sink,
                 format!("I can't take that: {e}."),
-            )));
+            ))));
         }
         if safety::is_stop_with(trimmed, &self.config.stop_words) {
-            return Ok(Intake::Done(self.stopped(sink)));
+            return Ok(Intake::Done(Box::new(self.stopped(sink))));
         }
         // Another robot of the fleet may have written this person's memory
         // since; and with the memory server gone the robot does not act, as
@@ -49,12 +49,12 @@ impl Agent {
             .and_then(|_| self.pull_person_state());
         if let Err(e) = refreshed {
             tracing::warn!("memory unavailable: {e}");
-            return Ok(Intake::Done(Self::only_said(
+            return Ok(Intake::Done(Box::new(Self::only_said(
                 sink,
                 format!(
                     "I can't reach my memory right now ({e}), so I won't act on that. Please say it again in a moment."
                 ),
-            )));
+            ))));
         }
         // Words left open are resolved by this turn, or by the answer to
         // the question this turn asked about them.
@@ -114,19 +114,19 @@ impl Agent {
                 }
                 // "No" before anything was done: nothing to correct.
                 None if c == Correction::Only => {
-                    return Ok(Intake::Done(Self::only_said(
+                    return Ok(Intake::Done(Box::new(Self::only_said(
                         sink,
                         "There is nothing of mine to correct. What would you like me to do?",
-                    )));
+                    ))));
                 }
                 None => {}
             },
         }
         Ok(match c {
-            Correction::Only => Intake::Done(Self::only_said(
+            Correction::Only => Intake::Done(Box::new(Self::only_said(
                 sink,
                 "Sorry about that. What did you mean?",
-            )),
+            ))),
             Correction::Instead(rest) => Intake::Command(rest),
         })
     }

@@ -11,6 +11,7 @@ mod answer;
 mod ask;
 mod candidates;
 mod decide;
+pub use decide::{AskBasis, Thresholds};
 mod intake;
 mod learn;
 mod rating;
@@ -85,6 +86,9 @@ pub struct TurnReport {
     pub asked: bool,
     /// ρ of the turn (None when nothing was interpreted).
     pub rho: Option<f32>,
+    /// What the decision to ask rested on (None when nothing was
+    /// interpreted), to replay it at other thresholds.
+    pub ask_basis: Option<AskBasis>,
     /// The plan it executed, in words (None when it executed none).
     pub plan: Option<String>,
     /// The plan of the reading it acted on or asked about: the consensus,
@@ -110,6 +114,7 @@ impl TurnReport {
             said: Vec::new(),
             asked: false,
             rho: None,
+            ask_basis: None,
             plan: None,
             reading: None,
             visits: Vec::new(),
@@ -442,7 +447,7 @@ impl Agent {
         times: &mut StageTimes,
     ) -> Result<TurnReport> {
         let text = match self.intake(text, sink)? {
-            Intake::Done(r) => return Ok(r),
+            Intake::Done(r) => return Ok(*r),
             Intake::Command(t) => t,
         };
         if let Some(pending) = self.pending.take() {
@@ -472,18 +477,21 @@ impl Agent {
                 .ok_or_else(|| Error::Config("beliefs missing after initialisation".into()))?;
             sink.emit(Event::Belief(decide::belief_metrics(&understood, beliefs)));
             let rho = beliefs.turn_alignment(understood.heard.interp.u);
-            match decide::decide(&understood, beliefs, &self.config.policy) {
+            let basis = decide::ask_basis(&understood, beliefs, &self.config.policy);
+            let mut r = match decide::decide(&understood, beliefs, &self.config.policy) {
                 Decision::Act(option) => {
                     let p = ask::pending_for(&understood, None);
                     let mut r = self.act(&p, option, false, sink, times)?;
                     r.rho = Some(rho);
-                    Ok(r)
+                    r
                 }
                 Decision::Confirm { option, risk } => {
-                    Ok(self.confirm(&understood, option, &risk, rho, sink))
+                    self.confirm(&understood, option, &risk, rho, sink)
                 }
-                Decision::Ask(a) => self.ask(&understood, a, rho, sink),
-            }
+                Decision::Ask(a) => self.ask(&understood, a, rho, sink)?,
+            };
+            r.ask_basis = Some(basis);
+            Ok(r)
         })?;
         if let Some(n) = note {
             report.said.insert(0, n);

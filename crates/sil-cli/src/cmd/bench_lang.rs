@@ -9,7 +9,9 @@ use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use sil_agent::Variant;
-use sil_bench::lang::{lang_metrics, run_set, ItemResult, Label, LangMetrics, LangSet};
+use sil_bench::lang::{
+    lang_metrics, percent as pct, run_set, ItemResult, Label, LangMetrics, LangSet,
+};
 use sil_bench::Models;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -83,6 +85,7 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
         "without"
     };
     let mut json = Vec::new();
+    let mut by_writer: BTreeMap<String, Vec<ItemResult>> = BTreeMap::new();
     let mut md = String::from("# Language sets\n\n");
     let _ = writeln!(
         md,
@@ -116,6 +119,26 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
             "by_style": by_style(&results),
             "items": results,
         }));
+        by_writer
+            .entry(sil_bench::calibrate::writer_of(&set.file))
+            .or_default()
+            .extend(results);
+    }
+    if by_writer.len() > 1 {
+        let writers: BTreeMap<String, Vec<&ItemResult>> = by_writer
+            .iter()
+            .map(|(w, r)| (w.clone(), r.iter().collect()))
+            .collect();
+        let configured = sil_agent::Thresholds {
+            ask_above: config.core.uncertainty.ask_above,
+            tau_mis: config.core.tau_mis,
+            min_reading_probability: config.policy.min_reading_probability,
+            place_disagreement: config.policy.place_disagreement,
+        };
+        let section = sil_bench::calibrate::markdown(&writers, configured);
+        println!("\n{section}");
+        md.push('\n');
+        md.push_str(&section);
     }
     let report = serde_json::json!({
         "variant": args.variant.name(),
@@ -131,14 +154,6 @@ pub fn run(args: LangBenchArgs, threads: usize) -> Result<()> {
     std::fs::write(args.out.join("lang.md"), md)?;
     println!("wrote {} (lang.json, lang.md)", args.out.display());
     Ok(())
-}
-
-fn pct(v: f64) -> String {
-    if v.is_nan() {
-        "–".into()
-    } else {
-        format!("{:.1} %", v * 100.0)
-    }
 }
 
 fn summary(m: &LangMetrics) -> String {

@@ -316,3 +316,42 @@ fn the_belief_metrics_name_where_the_uncertainty_lies() {
     assert!((m.u - 0.5).abs() < 1e-6);
     assert!(m.rho > 0.0 && m.rho <= 1.0);
 }
+
+/// Commands of each kind the tests above decide about.
+fn kinds_of_command() -> Vec<Understood> {
+    let mut moved_on = understood(0.3, &[]);
+    moved_on.moved_on = true;
+    let mut improbable = understood(0.05, &[]);
+    improbable.heard.interp.members[0].score = 0.5f32.ln();
+    vec![
+        understood(0.05, &[]),
+        understood(0.9, &[]),
+        understood(0.05, &["lab", "office", "kitchen", "kitchen"]),
+        moved_on,
+        improbable,
+    ]
+}
+
+#[test]
+fn the_ask_basis_replays_the_decision_at_any_thresholds() {
+    let b = beliefs();
+    let lenient = Policy {
+        place_disagreement: 0.6,
+        min_reading_probability: 0.4,
+        ..policy()
+    };
+    for p in [policy(), lenient] {
+        for readiness in [-0.2, 0.0, 0.4] {
+            for mut u in kinds_of_command() {
+                u.readiness = readiness;
+                let asks = ask_basis(&u, &b, &p).asks(&Thresholds::of(&b, &p, readiness));
+                let decided = matches!(decide(&u, &b, &p), Decision::Ask(_));
+                assert_eq!(
+                    asks, decided,
+                    "U {}, readiness {readiness}",
+                    u.heard.interp.u
+                );
+            }
+        }
+    }
+}
