@@ -449,7 +449,10 @@ fn going(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     // A room's number alone, as a room is numbered: "2.14 then 2.16", "214".
     if let [Tok::Num(v)] = said {
         let numbered = v.fract() != 0.0 || *v >= 100.0;
-        if let Some(name) = places::named_another_way(&words(said), p.ctx).filter(|_| numbered) {
+        if let Some(name) = numbered
+            .then(|| places::named_another_way(&words(said), p.ctx))
+            .flatten()
+        {
             return Some(Alts::one(vec![Step::Navigate {
                 to: PlaceRef::Named { name },
             }]));
@@ -633,16 +636,14 @@ fn navigation(toks: &[Tok], p: &Parse<'_>) -> Option<Alts> {
     let dest = destination(&body).unwrap_or(&[]);
     if dest.is_empty() || dest.iter().all(|t| t.is("back")) {
         return match verb {
-            // "go there and come back": back to where this turn began.
-            // After a trip, "go back" / "head back" with no amount is the
-            // way back, as "come back" is.
-            "return" | "come" if p.refs.moved => Some(Alts::one(vec![Step::Navigate {
-                to: PlaceRef::TurnStart,
-            }])),
-            "go" | "head"
+            // "go there and come back": back to where this turn began; after
+            // a trip, "go back" / "head back" with no amount is the way back
+            // too.
+            "return" | "come" | "go" | "head"
                 if p.refs.moved
-                    && has_any(toks, &["back"])
-                    && toks.iter().all(|t| t.num().is_none()) =>
+                    && (matches!(verb, "return" | "come")
+                        || (has_any(toks, &["back"])
+                            && toks.iter().all(|t| t.num().is_none()))) =>
             {
                 Some(Alts::one(vec![Step::Navigate {
                     to: PlaceRef::TurnStart,

@@ -184,12 +184,14 @@ pub(crate) fn restore_names(toks: &mut Vec<Tok>, names: &Names, known: &dyn Fn(&
 /// into a tens or a teen.
 pub(crate) fn restore_split_numbers(toks: &mut Vec<Tok>) {
     use sil_core::numbers::{TENS, UNITS};
-    let whole: Vec<(&str, String)> = TENS
-        .iter()
-        .chain(&UNITS[13..])
-        .filter(|w| !w.is_empty())
-        .map(|w| (*w, code(w)))
-        .collect();
+    static WHOLE: OnceLock<Vec<(&str, String)>> = OnceLock::new();
+    let whole = WHOLE.get_or_init(|| {
+        TENS.iter()
+            .chain(&UNITS[13..])
+            .filter(|w| !w.is_empty())
+            .map(|w| (*w, code(w)))
+            .collect()
+    });
     let mut i = 0;
     while i + 1 < toks.len() {
         let (Some(a), Some(b)) = (toks[i].word(), toks[i + 1].word()) else {
